@@ -1,0 +1,52 @@
+# polywall's two everyday commands: `make report` and `make test`. Each installs what is missing,
+# configures build/ (Release), builds and runs.
+BUILD      ?= build
+JOBS       ?= $(shell nproc)
+CMAKE_ARGS ?=
+
+# Debian 12 packages the build, the tests and the report need.
+PACKAGES := cmake g++ make pkg-config libeigen3-dev nlohmann-json3-dev libfmt-dev \
+            libgtest-dev libgmock-dev libbenchmark-dev libosmesa6-dev libegl-dev libegl-mesa0 libgl-dev \
+            libgles-dev libcairo2-dev libpango1.0-dev libpng-dev fonts-dejavu-core ffmpeg chromium
+
+.PHONY: all deps configure build report test test-sanitize bench update-golden clean
+
+all: build
+
+deps:
+	@missing=$$(for p in $(PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  if [ "$$(id -u)" = 0 ]; then \
+	    echo "installing:" $$missing; \
+	    apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $$missing; \
+	  else \
+	    echo "missing Debian packages; run:"; echo "  sudo apt-get update && sudo apt-get install -y" $$missing; exit 1; \
+	  fi; \
+	fi
+
+configure: deps
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_ARGS) >/dev/null
+
+build: configure
+	@cmake --build $(BUILD) -j $(JOBS)
+
+report: build
+	@./$(BUILD)/app/polywall report --out out/report
+
+test: build
+	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# The tests again under AddressSanitizer and UndefinedBehaviorSanitizer (Debug, its own build folder).
+test-sanitize: deps
+	@cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DPOLYWALL_SANITIZE=ON -DPOLYWALL_BUILD_BENCH=OFF >/dev/null
+	@cmake --build build-sanitize -j $(JOBS)
+	@cd build-sanitize && ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -j $(JOBS) -LE slow
+
+bench: build
+	@./$(BUILD)/bench/polywall_bench
+
+update-golden: build
+	@cmake --build $(BUILD) --target update-golden
+
+clean:
+	rm -rf $(BUILD) build-sanitize

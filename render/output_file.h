@@ -1,0 +1,44 @@
+// Files that appear whole or not at all: written under a temporary name, then renamed.
+// Every output of polywall goes through here, so an interrupted run never leaves a file that looks finished.
+#pragma once
+
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace polywall {
+
+// An output that can't be written (unwritable folder, full disk). what() names the path.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Opens "<path>.tmp-<pid>"; commit() flushes, closes and renames it to `path`.
+// Destroyed without commit(), it removes the temporary file.
+class AtomicFile {
+ public:
+  explicit AtomicFile(std::string path);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  void write(const void* data, size_t bytes);
+  void write(std::string_view text) { write(text.data(), text.size()); }
+  std::FILE* handle() { return file_; }  // for libraries that write to a FILE*
+  const std::string& temp_path() const { return temp_; }
+  void commit();
+
+ private:
+  std::string path_, temp_;
+  std::FILE* file_ = nullptr;
+};
+
+// Writes `bytes` to `path` atomically. Throws OutputError.
+void write_file_atomic(const std::string& path, std::string_view bytes);
+
+// Creates `dir` and its parents; throws OutputError naming it when that fails or it is not writable.
+void ensure_directory(const std::string& dir);
+
+}  // namespace polywall

@@ -1,0 +1,2 @@
+add_library(polywall_report INTERFACE)
+target_link_libraries(polywall_report INTERFACE polywall_render)

@@ -1,0 +1,94 @@
+// Running a scenario: one Simulation per method, and what a run leaves behind.
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/scenario.h"
+
+namespace polywall {
+
+// Distances of one tracked robot, every step (the lower parts of Figs. 7, 9 and 10).
+struct TrackedSeries {
+  int id = 0;                           // 1-based robot id
+  std::vector<int> neighbours;          // ids of N_i, ascending
+  Eigen::MatrixXd neighbour_distance;   // ||p_i - p_j|| (steps+1 x neighbours.size())
+  Eigen::VectorXd wall_distance;        // signed distance s_i to the nearest obstacle (steps+1)
+};
+
+// Per-step swarm-wide figures, for the comparison plots.
+struct StepSeries {
+  Eigen::VectorXd min_pair_distance;  // min over pairs of ||p_i - p_j|| (steps+1)
+  Eigen::VectorXd min_wall_distance;  // min over robots of s_i; +inf without obstacles (steps+1)
+  Eigen::VectorXd formation_rms;      // RMS over edges of ||p_i - p_j - d_j|| (steps+1)
+};
+
+// metrics.json, per method. Ids are 1-based; a step is the state after that many steps.
+struct Metrics {
+  double min_pair_distance = 0;
+  int min_pair_step = 0;
+  int min_pair_ids[2] = {0, 0};
+  long long pair_collision_steps = 0;  // pair-steps with distance < 2r
+  int pair_collision_robots = 0;       // distinct robots ever in one
+
+  bool has_obstacles = false;
+  double min_wall_distance = 0;
+  int min_wall_step = 0;
+  int min_wall_id = 0;
+  std::string min_wall_obstacle;
+  long long wall_collision_steps = 0;  // robot-steps with s < r
+  int wall_collision_robots = 0;
+
+  double detour_mean = 0;  // path length / straight start-to-end distance
+  double detour_max = 0;
+
+  double formation_rms_final = 0;
+  double formation_rms_max = 0;
+
+  std::optional<int> cleared_step;  // first step with every robot past max x + H of the obstacles
+
+  int tunable_parameters = 0;  // the paper's headline comparison
+};
+
+struct RunResult {
+  Method method = Method::polygon_wall;
+  int steps = 0;       // K: steps simulated
+  int save_every = 1;  // S: trajectory keeps steps 0, S, 2S, ...
+  // Positions kept every S steps: column f holds x1 y1 x2 y2 ... after f*S steps, so the memory is
+  // already the C-order (frames x N x 2) array that trajectory.npy stores (2N x floor(K/S)+1).
+  Eigen::MatrixXd trajectory;
+  StepSeries series;
+  std::vector<TrackedSeries> tracked;
+  Metrics metrics;
+  double seconds = 0;  // wall time of the simulation
+
+  int frames() const { return static_cast<int>(trajectory.cols()); }
+  int robots() const { return static_cast<int>(trajectory.rows() / 2); }
+  // Positions after `step` steps (2 x N view); step must be a multiple of save_every.
+  Eigen::Map<const Eigen::Matrix2Xd> positions_at(int step) const {
+    return {trajectory.col(step / save_every).data(), 2, robots()};
+  }
+};
+
+struct RunOptions {
+  std::optional<int> steps;  // overrides the scenario's steps
+  int save_every = 1;
+  // Called now and then from the simulating thread with (steps done, steps total) of this method.
+  std::function<void(Method, int, int)> progress;
+};
+
+// Simulates one method. Deterministic: the same scenario and options give the same bits.
+RunResult simulate(const Scenario& scenario, Method method, const RunOptions& options);
+
+// Simulates several methods side by side, one thread each when `threads` > 1 (0: one per core).
+// Results come back in the order of `methods` and are identical whatever the thread count.
+std::vector<RunResult> simulate_methods(const Scenario& scenario, const std::vector<Method>& methods,
+                                        const RunOptions& options, int threads = 0);
+
+// Memory a run would need, in bytes, so callers can refuse a run that will not fit before starting it.
+double estimate_run_bytes(const Scenario& scenario, int steps, int save_every);
+
+}  // namespace polywall

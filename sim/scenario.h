@@ -1,0 +1,104 @@
+// Scenario: the plain, validated description of one experiment (MODEL.md, "The paper's scenarios").
+// It is parsed and checked once, at the boundary (load_scenario); everything downstream trusts it.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace polywall {
+
+// The two obstacle laws compared by the paper. The same tokens are used in JSON, the CLI and folders.
+enum class Method { potential, polygon_wall };
+inline constexpr std::array<Method, 2> kAllMethods = {Method::potential, Method::polygon_wall};
+const char* method_name(Method m);                  // "potential" or "polygon_wall"
+std::optional<Method> parse_method(const std::string& s);
+
+// Adjacency weights a_ij of eq. 24 (MODEL.md, "Formation").
+enum class Weights { exponential, binary };
+
+struct SwarmDef {
+  int rows = 40;              // m: robots per column (along y)
+  int cols = 40;              // n: columns across the direction of travel (along x)
+  double spacing = 1.0;       // d*: lattice spacing of the formation
+  double front_x = 40.0;      // x of column 1, the front
+  double bottom_y = 150.5;    // y of row 1, the lowest
+  double robot_radius = 0.1;  // r: robots collide below 2r, hit walls below r
+  int count() const { return rows * cols; }
+};
+
+struct ControlDef {
+  double alpha = 0.005;          // gain shared by the potential-gradient inputs (goal, repulsion, potential)
+  double epsilon = 0.2;          // eps of the consensus formation input, eq. 24
+  double sensor_range = 50.0;    // S: robots farther apart than S neither weigh nor repel each other
+  Weights weights = Weights::exponential;
+  double x_goal = 500.0;         // target x of column 1; column c aims at x_goal - (c-1) d*
+  double k_g = 0.01;             // goal potential gain
+  double k_c = 1.0;              // robot-robot repulsion gain
+  double sigma_c = 0.5;          // robot-robot repulsion width
+};
+
+// Eq. 25: the time-varying potential of the authors' earlier method.
+struct PotentialDef {
+  double k_o = 800.0;
+  double sigma_o = 2.0;
+  double k_sigma = 0.025;
+  double k_theta = 0.001;
+  double theta_s = 1.5707963267948966;  // MODEL.md: pi/2, with an unsigned theta_go
+};
+
+// Eq. 26: the polygon-wall repulsion.
+struct PolygonWallDef {
+  double k_w = 0.4;  // wall push gain
+  double H = 1.0;    // wall influence distance
+};
+
+enum class ObstacleType { polygon, circle };
+
+struct Obstacle {
+  std::string name;
+  ObstacleType type = ObstacleType::polygon;
+  std::vector<Eigen::Vector2d> vertices;  // polygon only, in the file's order (either orientation)
+  Eigen::Vector2d center{0, 0};           // p_o of eq. 25 (polygon default: area centroid)
+  double radius = 0;                      // circle only
+  double size = 0;                        // R of eq. 25 (polygon default: mean centre-vertex distance)
+};
+
+// Optional camera window in world units, for the renderer.
+struct ViewDef {
+  double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+};
+
+struct Scenario {
+  std::string name;         // defaults to the file's stem
+  std::string description;  // free text, may be empty
+  std::string source;       // the file it came from, for messages
+  std::string hash;         // hex digest of the canonical scenario, to recognise earlier outputs
+  int steps = 3000;
+  SwarmDef swarm;
+  ControlDef control;
+  std::optional<PotentialDef> potential;
+  std::optional<PolygonWallDef> polygon_wall;
+  std::vector<Obstacle> obstacles;
+  std::vector<int> tracked;    // 1-based robot ids
+  std::vector<int> snapshots;  // steps in 0..steps, ascending
+  std::optional<ViewDef> view;
+
+  bool has_method(Method m) const { return m == Method::potential ? potential.has_value() : polygon_wall.has_value(); }
+};
+
+// A scenario that can't be used. what() reads "FILE: JSON.PATH: what was expected".
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Reads, parses and validates a scenario file. Throws ScenarioError.
+Scenario load_scenario(const std::string& path);
+// Same, from text already in memory; `source` names it in messages.
+Scenario parse_scenario(const std::string& text, const std::string& source);
+
+}  // namespace polywall
