@@ -1,0 +1,152 @@
+#include "app/run_files.h"
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include <fmt/format.h>
+
+#include "app/cli.h"
+#include "render/output_file.h"
+
+namespace polywall::app {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+json finite_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+
+std::string npy_header(int frames, int robots) {
+  std::string dict = fmt::format("{{'descr': '<f8', 'fortran_order': False, 'shape': ({}, {}, 2), }}", frames, robots);
+  // Magic (6) + version (2) + length (2) + dict + '\n' must be a multiple of 64 (the format's alignment).
+  size_t total = 10 + dict.size() + 1;
+  dict.append((64 - total % 64) % 64, ' ');
+  dict += '\n';
+  std::string h("\x93NUMPY\x01\x00", 8);
+  h += static_cast<char>(dict.size() & 0xff);
+  h += static_cast<char>(dict.size() >> 8);
+  return h + dict;
+}
+
+}  // namespace
+
+json metrics_to_json(const Scenario& sc, const RunResult& run) {
+  const Metrics& m = run.metrics;
+  json j;
+  j["scenario"] = sc.name;
+  j["scenario_hash"] = sc.hash;
+  j["method"] = method_name(run.method);
+  j["robots"] = sc.swarm.count();
+  j["steps"] = run.steps;
+  j["save_every"] = run.save_every;
+  j["seconds"] = run.seconds;
+  j["robot_robot"] = {{"min_distance", finite_or_null(m.min_pair_distance)},
+                      {"min_step", m.min_pair_step},
+                      {"min_pair", {m.min_pair_ids[0], m.min_pair_ids[1]}},
+                      {"collision_pair_steps", m.pair_collision_steps},
+                      {"collision_robots", m.pair_collision_robots}};
+  j["robot_obstacle"] = m.has_obstacles ? json{{"min_distance", m.min_wall_distance},
+                                               {"min_step", m.min_wall_step},
+                                               {"min_robot", m.min_wall_id},
+                                               {"min_obstacle", m.min_wall_obstacle},
+                                               {"collision_robot_steps", m.wall_collision_steps},
+                                               {"collision_robots", m.wall_collision_robots}}
+                                        : json(nullptr);
+  j["detour"] = {{"mean", m.detour_mean}, {"max", m.detour_max}};
+  j["formation_rms"] = {{"final", m.formation_rms_final}, {"max", m.formation_rms_max}};
+  j["cleared_step"] = m.cleared_step ? json(*m.cleared_step) : json(nullptr);
+  j["tunable_parameters"] = m.tunable_parameters;
+  return j;
+}
+
+void write_trajectory_npy(const std::string& path, const RunResult& run) {
+  AtomicFile f(path);
+  f.write(npy_header(run.frames(), run.robots()));
+  static_assert(std::endian::native == std::endian::little, ".npy is written as '<f8'");
+  f.write(run.trajectory.data(), static_cast<size_t>(run.trajectory.size()) * sizeof(double));
+  f.commit();
+}
+
+void write_tracked_csv(const std::string& path, const RunResult& run) {
+  AtomicFile f(path);
+  fmt::memory_buffer buf;
+  fmt::format_to(std::back_inserter(buf), "step");
+  for (const auto& t : run.tracked) {
+    for (int j : t.neighbours) fmt::format_to(std::back_inserter(buf), ",d{}_{}", t.id, j);
+    fmt::format_to(std::back_inserter(buf), ",d{}_wall", t.id);
+  }
+  buf.push_back('\n');
+  for (int k = 0; k <= run.steps; ++k) {
+    fmt::format_to(std::back_inserter(buf), "{}", k);
+    for (const auto& t : run.tracked) {
+      for (Eigen::Index c = 0; c < t.neighbour_distance.cols(); ++c)
+        fmt::format_to(std::back_inserter(buf), ",{}", t.neighbour_distance(k, c));
+      if (std::isfinite(t.wall_distance[k])) fmt::format_to(std::back_inserter(buf), ",{}", t.wall_distance[k]);
+      else fmt::format_to(std::back_inserter(buf), ",");  // no obstacle: an empty field, which numpy reads as nan
+    }
+    buf.push_back('\n');
+    if (buf.size() > (1 << 20)) f.write(buf.data(), buf.size()), buf.clear();
+  }
+  f.write(buf.data(), buf.size());
+  f.commit();
+}
+
+void write_run_outputs(const std::string& dir, const Scenario& sc, const std::vector<RunResult>& runs) {
+  json summary;
+  summary["scenario"] = sc.name;
+  summary["scenario_hash"] = sc.hash;
+  for (const RunResult& run : runs) {
+    const std::string sub = (fs::path(dir) / method_name(run.method)).string();
+    ensure_directory(sub);
+    write_trajectory_npy(sub + "/trajectory.npy", run);
+    write_tracked_csv(sub + "/tracked.csv", run);
+    json m = metrics_to_json(sc, run);
+    write_file_atomic(sub + "/metrics.json", m.dump(2) + "\n");
+    summary["methods"][method_name(run.method)] = m;
+  }
+  write_file_atomic((fs::path(dir) / "summary.json").string(), summary.dump(2) + "\n");
+}
+
+std::optional<RunResult> load_run_trajectory(const std::string& dir, const Scenario& sc, Method method) {
+  const fs::path sub = fs::path(dir) / method_name(method);
+  const fs::path mpath = sub / "metrics.json", tpath = sub / "trajectory.npy";
+  if (!fs::exists(mpath) || !fs::exists(tpath)) return std::nullopt;
+  json m;
+  try {
+    std::ifstream in(mpath);
+    m = json::parse(in);
+  } catch (const std::exception& e) {
+    throw cli::InputError(fmt::format("{}: unreadable ({}); delete it or run polywall run again", mpath.string(),
+                                      e.what()));
+  }
+  if (m.value("scenario_hash", "") != sc.hash) return std::nullopt;  // another scenario's outputs
+  RunResult run;
+  run.method = method;
+  run.steps = m.value("steps", -1);
+  run.save_every = m.value("save_every", 1);
+  const int n = sc.swarm.count();
+  if (run.steps < 0 || run.save_every < 1)
+    throw cli::InputError(fmt::format("{}: steps or save_every missing", mpath.string()));
+  const int frames = run.steps / run.save_every + 1;
+  const std::string header = npy_header(frames, n);
+  const auto want = header.size() + static_cast<uintmax_t>(frames) * n * 2 * sizeof(double);
+  std::ifstream in(tpath, std::ios::binary);
+  std::string got(header.size(), '\0');
+  if (!in.read(got.data(), static_cast<std::streamsize>(got.size())) || got != header)
+    throw cli::InputError(fmt::format("{}: not the (frames={}, N={}, 2) float64 array its metrics.json describes; "
+                                      "delete it or run polywall run again", tpath.string(), frames, n));
+  if (fs::file_size(tpath) != want)
+    throw cli::InputError(fmt::format("{}: truncated or padded ({} bytes, expected {}); run polywall run again",
+                                      tpath.string(), fs::file_size(tpath), want));
+  run.trajectory.resize(2 * static_cast<Eigen::Index>(n), frames);
+  in.read(reinterpret_cast<char*>(run.trajectory.data()),
+          static_cast<std::streamsize>(run.trajectory.size() * sizeof(double)));
+  if (!in) throw cli::InputError(fmt::format("{}: cannot read", tpath.string()));
+  return run;
+}
+
+}  // namespace polywall::app

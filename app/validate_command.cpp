@@ -1,0 +1,35 @@
+#include <fmt/format.h>
+
+#include "app/cli.h"
+#include "app/commands.h"
+#include "sim/scenario.h"
+
+namespace polywall::app {
+
+namespace {
+constexpr const char* kHelp = R"(usage: polywall validate FILE...
+
+Parses and checks each scenario file. Prints "FILE: ok" or the first error of each file, naming the JSON
+path and what was expected. Exit code 0 when every file is valid, 2 otherwise.
+)";
+}  // namespace
+
+int validate_command(int argc, char** argv) {
+  cli::Args args(argc, argv, {}, {"help"});
+  if (args.flag("help")) return fmt::print("{}", kHelp), cli::kExitOk;
+  if (args.positionals().empty()) throw cli::InputError("expected at least one scenario file (see --help)");
+  int code = cli::kExitOk;
+  for (const auto& file : args.positionals()) {
+    try {
+      Scenario sc = load_scenario(file);
+      fmt::print("{}: ok ({}, {} robots, {} steps, {} obstacles)\n", file, sc.name, sc.swarm.count(), sc.steps,
+                 sc.obstacles.size());
+    } catch (const ScenarioError& e) {
+      fmt::print(stderr, "{}\n", e.what());
+      code = cli::kExitInput;
+    }
+  }
+  return code;
+}
+
+}  // namespace polywall::app

@@ -1,0 +1,49 @@
+// Steps per second of the simulation core: the paper's diamond scenario per method, and square swarms
+// of 10k to 1M robots with the paper's gains and no obstacle (cost per step should grow linearly in N).
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "sim/scenario.h"
+#include "sim/simulation.h"
+
+namespace {
+
+using namespace polywall;
+
+const Scenario& diamond() {
+  static const Scenario sc = load_scenario(POLYWALL_SOURCE_DIR "/scenarios/paper-diamond.json");
+  return sc;
+}
+
+// Steps a state forever-ish: enough steps that the benchmark never reaches the end, keeping 2 frames.
+void step_loop(benchmark::State& state, const Scenario& sc, Method method) {
+  constexpr int kSteps = 1'000'000;
+  Simulation sim(sc, method, kSteps, kSteps);
+  for (auto _ : state) benchmark::DoNotOptimize(sim.step());
+  state.counters["steps/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["N"] = sc.swarm.count();
+}
+
+void BM_DiamondPotential(benchmark::State& s) { step_loop(s, diamond(), Method::potential); }
+void BM_DiamondPolygonWall(benchmark::State& s) { step_loop(s, diamond(), Method::polygon_wall); }
+BENCHMARK(BM_DiamondPotential)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DiamondPolygonWall)->Unit(benchmark::kMicrosecond);
+
+void BM_SquareSwarm(benchmark::State& state) {
+  Scenario sc = diamond();
+  sc.obstacles.clear();
+  sc.tracked.clear();
+  const int side = static_cast<int>(std::lround(std::sqrt(static_cast<double>(state.range(0)))));
+  sc.swarm.rows = sc.swarm.cols = side;
+  // Fewer kept steps for big swarms so the series stay small; a run this long is never reached.
+  Simulation sim(sc, Method::polygon_wall, 100'000, 100'000);
+  for (auto _ : state) benchmark::DoNotOptimize(sim.step());
+  state.counters["steps/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["ns/robot/step"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * side * side, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["N"] = side * side;
+}
+BENCHMARK(BM_SquareSwarm)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+
+}  // namespace

@@ -1,0 +1,67 @@
+// The input terms of one step (MODEL.md, "One step"), one function per equation. Each add_* function
+// adds its term for every robot to `u` (2 x N); the *_term functions give one robot's (or pair's) term.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "sim/formation.h"
+#include "sim/geometry.h"
+#include "sim/neighbour_grid.h"
+#include "sim/scenario.h"
+
+namespace polywall {
+
+// Beyond 6 sigma_c a repulsion term is below exp(-36) ~ 2e-16 of its peak, under one ulp of a position:
+// skipping it keeps the grid sum equal to the exact all-pairs sum (MODEL.md allows ~7 sigma_c).
+inline constexpr double kRepulsionCutoffSigmas = 6.0;
+
+// a_ij of eq. 24: exp(-| dist - d* |) (exponential) or 1 (binary) within S, else 0.
+double formation_weight(double dist, double spacing, const ControlDef& control);
+
+// Eq. 24, consensus formation: u_f = -eps sum_j a_ij (p_i - p_j - d_j) over the grid neighbours.
+void add_formation_input(const Eigen::Matrix2Xd& p, const Lattice& lattice, double spacing,
+                         const ControlDef& control, Eigen::Matrix2Xd& u);
+
+// Section 3.2, goal potential: u_g = (-alpha 2 k_g (x_i - xg_i), 0).
+void add_goal_input(const Eigen::Matrix2Xd& p, const Lattice& lattice, const ControlDef& control,
+                    Eigen::Matrix2Xd& u);
+
+// Section 4.2, robot-robot repulsion of robot i from j, d = p_i - p_j, within S:
+// alpha (2 k_c / sigma_c^2) d exp(-|d|^2 / sigma_c^2).
+Eigen::Vector2d repulsion_pair_term(const Eigen::Vector2d& d, const ControlDef& control);
+// Distance past which pairs are skipped: min(S, kRepulsionCutoffSigmas sigma_c).
+double repulsion_cutoff(const ControlDef& control);
+
+// What the repulsion pass saw of the pairs closer than its search radius, for the metrics.
+struct PairStats {
+  double min_d2 = 0;            // smallest squared distance seen (inf when no pair was near)
+  int min_i = -1, min_j = -1;   // its robots (index = id - 1), min_i < min_j
+  long long collisions = 0;     // pairs closer than the collision distance
+};
+
+// Section 4.2 over all pairs, through `grid` (built from the same positions with a cell of at least
+// max(repulsion_cutoff, collision_distance)). `collided` (N) is set for robots in a collision.
+void add_repulsion_input(const NeighbourGrid& grid, const ControlDef& control, double collision_distance,
+                         Eigen::Matrix2Xd& u, PairStats& stats, std::vector<char>& collided);
+
+// Signed distance of every robot to every obstacle, computed once a step for the wall law and the metrics.
+struct ObstacleDistances {
+  Eigen::MatrixXd s;                  // s_i of robot i to obstacle k (M x N)
+  std::vector<Eigen::Matrix2Xd> n;    // unit normal n_i, one (2 x N) array per obstacle
+};
+void compute_obstacle_distances(const Eigen::Matrix2Xd& p, const std::vector<Obstacle>& obstacles,
+                                ObstacleDistances& out);
+
+// Eq. 26 with the sign of eq. 18-19 (MODEL.md): k_w (H - s) n when s < H, else 0.
+Eigen::Vector2d polygon_wall_term(const SignedDistance& sd, const PolygonWallDef& wall);
+void add_polygon_wall_input(const ObstacleDistances& od, const PolygonWallDef& wall, Eigen::Matrix2Xd& u);
+
+// Eq. 25, the time-varying potential of one obstacle: alpha V (2 (x - p_ox) / a^2, 2 (y - p_oy) / b^2),
+// with sigma and w held fixed in the gradient (MODEL.md).
+Eigen::Vector2d potential_term(const Eigen::Vector2d& p, const Obstacle& obstacle, const PotentialDef& pot,
+                               double alpha, double robot_radius);
+void add_potential_input(const Eigen::Matrix2Xd& p, const std::vector<Obstacle>& obstacles,
+                         const PotentialDef& pot, double alpha, double robot_radius, Eigen::Matrix2Xd& u);
+
+}  // namespace polywall

@@ -1,0 +1,36 @@
+// Signed distance to obstacle boundaries (MODEL.md, "Obstacle, polygon-wall method").
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "sim/scenario.h"
+
+namespace polywall {
+
+// s: positive outside, negative inside. n: unit vector along grad s, pointing away from the obstacle.
+struct SignedDistance {
+  double s = 0;
+  Eigen::Vector2d n{1, 0};
+};
+
+// Exact for any simple polygon, convex or concave, in either vertex order. The nearest point is taken
+// on the whole boundary, so a convex vertex is not counted twice.
+SignedDistance polygon_signed_distance(const std::vector<Eigen::Vector2d>& vertices, const Eigen::Vector2d& p);
+// s = |p - c| - radius.
+SignedDistance circle_signed_distance(const Eigen::Vector2d& center, double radius, const Eigen::Vector2d& p);
+SignedDistance signed_distance(const Obstacle& obstacle, const Eigen::Vector2d& p);
+
+// Even-odd point-in-polygon test.
+bool polygon_contains(const std::vector<Eigen::Vector2d>& vertices, const Eigen::Vector2d& p);
+// Signed area, positive for counter-clockwise vertices.
+double polygon_signed_area(const std::vector<Eigen::Vector2d>& vertices);
+Eigen::Vector2d polygon_area_centroid(const std::vector<Eigen::Vector2d>& vertices);
+// Whether two closed segments share a point.
+bool segments_intersect(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                        const Eigen::Vector2d& d);
+
+// Largest x of an obstacle's boundary.
+double obstacle_max_x(const Obstacle& obstacle);
+
+}  // namespace polywall

@@ -1,0 +1,124 @@
+#include "sim/metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace polywall {
+
+using Eigen::Matrix2Xd;
+
+double formation_rms(const Matrix2Xd& p, const Lattice& l, double spacing) {
+  double sum = 0;
+  long long edges = 0;
+  for (int i = 0; i < p.cols(); ++i)
+    for (int s : {kLeft, kBack}) {  // each edge once: towards row r+1 and column c+1
+      const int j = l.neighbour(s, i);
+      if (j < 0) continue;
+      sum += (p.col(i) - p.col(j) - spacing * kSlotOffset[s]).squaredNorm();
+      edges++;
+    }
+  return edges ? std::sqrt(sum / static_cast<double>(edges)) : 0.0;
+}
+
+int tunable_parameters(const Scenario& sc, Method method) {
+  return method == Method::polygon_wall ? 2 : 4 + 2 * static_cast<int>(sc.obstacles.size());
+}
+
+MetricsRecorder::MetricsRecorder(const Scenario& sc, const Lattice& l, int steps, const Matrix2Xd& start)
+    : sc_(sc), lattice_(l), start_(start) {
+  const int n = static_cast<int>(start.cols());
+  path_length_ = Eigen::VectorXd::Zero(n);
+  wall_collided_.assign(n, 0);
+  pair_collided_.assign(n, 0);
+  // "Past the last obstacle" is past its largest x plus the wall's reach H (or the bare boundary
+  // when the scenario has no polygon_wall method to take H from).
+  const double reach = sc.polygon_wall ? sc.polygon_wall->H : 0.0;
+  clear_x_ = -std::numeric_limits<double>::infinity();
+  for (const auto& o : sc.obstacles) clear_x_ = std::max(clear_x_, obstacle_max_x(o) + reach);
+  m_.has_obstacles = !sc.obstacles.empty();
+  m_.min_pair_distance = m_.min_wall_distance = std::numeric_limits<double>::infinity();
+  series_.min_pair_distance.resize(steps + 1);
+  series_.min_wall_distance.resize(steps + 1);
+  series_.formation_rms.resize(steps + 1);
+  for (int id : sc.tracked) {
+    TrackedSeries t;
+    t.id = id;
+    t.neighbours = neighbour_ids(l, id);
+    t.neighbour_distance.resize(steps + 1, static_cast<Eigen::Index>(t.neighbours.size()));
+    t.wall_distance.resize(steps + 1);
+    tracked_.push_back(std::move(t));
+  }
+}
+
+void MetricsRecorder::record(int step, const Matrix2Xd& p, const PairStats& pairs, const ObstacleDistances& od) {
+  const double inf = std::numeric_limits<double>::infinity();
+  double dmin = std::sqrt(pairs.min_d2);
+  series_.min_pair_distance[step] = dmin;
+  if (dmin < m_.min_pair_distance) {
+    m_.min_pair_distance = dmin;
+    m_.min_pair_step = step;
+    m_.min_pair_ids[0] = pairs.min_i + 1;
+    m_.min_pair_ids[1] = pairs.min_j + 1;
+  }
+  m_.pair_collision_steps += pairs.collisions;
+
+  const double r = sc_.swarm.robot_radius;
+  double wmin = inf;
+  for (int i = 0; i < od.s.cols(); ++i) {
+    Eigen::Index k = 0;
+    const double s = od.s.rows() ? od.s.col(i).minCoeff(&k) : inf;
+    if (s < r) {
+      m_.wall_collision_steps++;
+      wall_collided_[i] = 1;
+    }
+    if (s < wmin) wmin = s;
+    if (s < m_.min_wall_distance) {
+      m_.min_wall_distance = s;
+      m_.min_wall_step = step;
+      m_.min_wall_id = i + 1;
+      m_.min_wall_obstacle = sc_.obstacles[k].name;
+    }
+  }
+  series_.min_wall_distance[step] = wmin;
+
+  const double rms = formation_rms(p, lattice_, sc_.swarm.spacing);
+  series_.formation_rms[step] = rms;
+  m_.formation_rms_max = std::max(m_.formation_rms_max, rms);
+  m_.formation_rms_final = rms;
+
+  for (auto& t : tracked_) {
+    const int i = t.id - 1;
+    for (size_t k = 0; k < t.neighbours.size(); ++k)
+      t.neighbour_distance(step, static_cast<Eigen::Index>(k)) = (p.col(i) - p.col(t.neighbours[k] - 1)).norm();
+    t.wall_distance[step] = od.s.rows() ? od.s.col(i).minCoeff() : inf;
+  }
+
+  if (!m_.cleared_step && p.row(0).minCoeff() > clear_x_) m_.cleared_step = step;
+}
+
+void MetricsRecorder::add_displacement(const Matrix2Xd& u) { path_length_ += u.colwise().norm().transpose(); }
+
+void MetricsRecorder::finish(const Matrix2Xd& final_positions, Method method, RunResult& out) {
+  double sum = 0, worst = 0;
+  int counted = 0;
+  for (int i = 0; i < final_positions.cols(); ++i) {
+    const double straight = (final_positions.col(i) - start_.col(i)).norm();
+    if (straight <= 0) continue;  // a robot that ends where it began has no detour to speak of
+    const double d = path_length_[i] / straight;
+    sum += d;
+    worst = std::max(worst, d);
+    counted++;
+  }
+  m_.detour_mean = counted ? sum / counted : 1.0;
+  m_.detour_max = counted ? worst : 1.0;
+  if (!m_.has_obstacles) m_.min_wall_distance = std::numeric_limits<double>::infinity();
+  m_.pair_collision_robots = static_cast<int>(std::count(pair_collided_.begin(), pair_collided_.end(), 1));
+  m_.wall_collision_robots = static_cast<int>(std::count(wall_collided_.begin(), wall_collided_.end(), 1));
+  m_.tunable_parameters = tunable_parameters(sc_, method);
+  out.metrics = m_;
+  out.series = std::move(series_);
+  out.tracked = std::move(tracked_);
+}
+
+}  // namespace polywall

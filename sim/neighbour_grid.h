@@ -1,0 +1,47 @@
+// A uniform cell grid over the robots, rebuilt every step by counting sort. Visiting a cell and its
+// neighbours finds every pair closer than the cell size, so a repulsion pass costs O(N), not O(N^2).
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace polywall {
+
+struct NeighbourGrid {
+  double cell = 0;                // cell edge, at least the search radius
+  double x0 = 0, y0 = 0;          // lower-left corner of cell (0, 0)
+  int nx = 0, ny = 0;             // cells along x and y
+  std::vector<int> cell_start;    // first slot of each cell in `order`, plus an end marker (nx*ny + 1)
+  std::vector<int> order;         // robot indices sorted by cell (N)
+  Eigen::Matrix2Xd sorted;        // positions in `order`'s order, so a cell's robots are contiguous (2 x N)
+  std::vector<int> cell_of;       // scratch: cell of each robot (N)
+};
+
+// Fills `grid` for positions `p` (2 x N) with cells no smaller than `radius`. Memory is reused across calls.
+void build_neighbour_grid(const Eigen::Matrix2Xd& p, double radius, NeighbourGrid& grid);
+
+// Calls f(a, b) once for every unordered pair of slots a != b in neighbouring cells (a candidate pair;
+// the caller tests the distance). Slots index grid.order / grid.sorted.
+template <class F>
+void for_each_candidate_pair(const NeighbourGrid& g, F&& f) {
+  // Half of the 3x3 stencil (this cell, east, and the three cells above) visits each pair once.
+  static constexpr int kDx[4] = {1, -1, 0, 1}, kDy[4] = {0, 1, 1, 1};
+  for (int cy = 0; cy < g.ny; ++cy)
+    for (int cx = 0; cx < g.nx; ++cx) {
+      const int c = cy * g.nx + cx;
+      const int a0 = g.cell_start[c], a1 = g.cell_start[c + 1];
+      if (a0 == a1) continue;
+      for (int a = a0; a < a1; ++a)
+        for (int b = a + 1; b < a1; ++b) f(a, b);
+      for (int k = 0; k < 4; ++k) {
+        const int qx = cx + kDx[k], qy = cy + kDy[k];
+        if (qx < 0 || qx >= g.nx || qy >= g.ny) continue;
+        const int q = qy * g.nx + qx;
+        const int b0 = g.cell_start[q], b1 = g.cell_start[q + 1];
+        for (int a = a0; a < a1; ++a)
+          for (int b = b0; b < b1; ++b) f(a, b);
+      }
+    }
+}
+
+}  // namespace polywall

@@ -1,0 +1,27 @@
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "sim/scenario.h"
+
+namespace polywall {
+
+const char* method_name(Method m) { return m == Method::potential ? "potential" : "polygon_wall"; }
+
+std::optional<Method> parse_method(const std::string& s) {
+  for (Method m : kAllMethods)
+    if (s == method_name(m)) return m;
+  return std::nullopt;
+}
+
+Scenario load_scenario(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError(fmt::format("{}: cannot open the scenario file", path));
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw ScenarioError(fmt::format("{}: cannot read the scenario file", path));
+  return parse_scenario(text.str(), path);
+}
+
+}  // namespace polywall

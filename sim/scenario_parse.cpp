@@ -1,0 +1,302 @@
+// The scenario boundary: JSON text in, a trusted Scenario out, or one ScenarioError that names the file,
+// the JSON path and what was expected.
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "sim/geometry.h"
+#include "sim/scenario.h"
+#include "sim/text.h"
+
+namespace polywall {
+
+namespace {
+
+using nlohmann::json;
+
+// Robots beyond this make even one state (positions, inputs, grid) outgrow a 32-bit index.
+constexpr long long kMaxRobots = 100'000'000;
+
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const std::string& path, const std::string& what) const {
+    throw ScenarioError(fmt::format("{}: {}: {}", source_, path.empty() ? "(top level)" : path, what));
+  }
+
+  // Rejects keys outside `allowed`, suggesting the nearest valid one.
+  void check_keys(const json& obj, const std::string& path, const std::vector<std::string>& allowed) const {
+    for (const auto& [key, _] : obj.items()) {
+      if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+      std::string near = nearest_word(key, allowed);
+      fail(join(path, key), near.empty() ? fmt::format("unknown key (valid keys: {})", fmt::join(allowed, ", "))
+                                         : fmt::format("unknown key; did you mean \"{}\"?", near));
+    }
+  }
+
+  const json& object(const json& parent, const std::string& path, const std::string& key) const {
+    const json& v = required(parent, path, key);
+    if (!v.is_object()) fail(join(path, key), "expected an object");
+    return v;
+  }
+
+  const json& required(const json& parent, const std::string& path, const std::string& key) const {
+    if (!parent.contains(key)) fail(join(path, key), "missing required key");
+    return parent.at(key);
+  }
+
+  double number(const json& v, const std::string& path) const {
+    if (!v.is_number()) fail(path, "expected a number");
+    double x = v.get<double>();
+    if (!std::isfinite(x)) fail(path, "expected a finite number");
+    return x;
+  }
+  double number(const json& parent, const std::string& path, const std::string& key) const {
+    return number(required(parent, path, key), join(path, key));
+  }
+  double positive(const json& parent, const std::string& path, const std::string& key) const {
+    double x = number(parent, path, key);
+    if (!(x > 0)) fail(join(path, key), fmt::format("expected a positive number, got {}", x));
+    return x;
+  }
+  long long integer(const json& v, const std::string& path, long long lo, long long hi) const {
+    bool whole = v.is_number_integer() || (v.is_number_float() && std::isfinite(v.get<double>()) &&
+                                           std::floor(v.get<double>()) == v.get<double>());
+    if (!whole) fail(path, "expected an integer");
+    double x = v.get<double>();
+    if (x < static_cast<double>(lo) || x > static_cast<double>(hi))
+      fail(path, fmt::format("expected an integer in {}..{}, got {}", lo, hi, x));
+    return static_cast<long long>(x);
+  }
+  std::string string(const json& v, const std::string& path) const {
+    if (!v.is_string()) fail(path, "expected a string");
+    return v.get<std::string>();
+  }
+  Eigen::Vector2d point(const json& v, const std::string& path) const {
+    if (!v.is_array() || v.size() != 2) fail(path, "expected a point [x, y]");
+    return {number(v[0], path + "[0]"), number(v[1], path + "[1]")};
+  }
+  const json& array(const json& v, const std::string& path) const {
+    if (!v.is_array()) fail(path, "expected an array");
+    return v;
+  }
+
+  static std::string join(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+  }
+
+ private:
+  std::string source_;
+};
+
+// JSON syntax errors carry a byte offset; people want a line and a column.
+[[noreturn]] void fail_syntax(const std::string& text, const std::string& source, const json::parse_error& e) {
+  size_t end = std::min<size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
+  int line = 1, col = 1;
+  for (size_t i = 0; i < end; ++i) {
+    if (text[i] == '\n') line++, col = 1;
+    else col++;
+  }
+  std::string what = e.what();
+  if (auto at = what.find("syntax error"); at != std::string::npos) what = what.substr(at);
+  throw ScenarioError(fmt::format("{}:{}:{}: invalid JSON: {}", source, line, col, what));
+}
+
+// A literal such as 1e999 overflows to infinity; the parser stops before any path exists, so the
+// literal's place in the text stands in for it.
+[[noreturn]] void fail_overflow(const std::string& text, const std::string& source, const json::out_of_range& e) {
+  std::string what = e.what();
+  size_t q0 = what.find('\''), q1 = what.rfind('\'');
+  std::string literal = q0 != std::string::npos && q1 > q0 ? what.substr(q0 + 1, q1 - q0 - 1) : "";
+  size_t at = literal.empty() ? std::string::npos : text.find(literal);
+  int line = 1, col = 1;
+  for (size_t i = 0; at != std::string::npos && i < at; ++i) {
+    if (text[i] == '\n') line++, col = 1;
+    else col++;
+  }
+  throw ScenarioError(fmt::format("{}:{}:{}: the number {} is not finite (expected a finite number)", source, line,
+                                  col, literal));
+}
+
+void read_swarm(const Reader& rd, const json& j, SwarmDef& s) {
+  const std::string p = "swarm";
+  rd.check_keys(j, p, {"rows", "cols", "spacing", "front_x", "bottom_y", "robot_radius"});
+  s.rows = static_cast<int>(rd.integer(rd.required(j, p, "rows"), "swarm.rows", 1, kMaxRobots));
+  s.cols = static_cast<int>(rd.integer(rd.required(j, p, "cols"), "swarm.cols", 1, kMaxRobots));
+  if (static_cast<long long>(s.rows) * s.cols > kMaxRobots)
+    rd.fail(p, fmt::format("rows x cols = {} robots; at most {} fit in one simulation",
+                           static_cast<long long>(s.rows) * s.cols, kMaxRobots));
+  s.spacing = rd.positive(j, p, "spacing");
+  s.front_x = rd.number(j, p, "front_x");
+  s.bottom_y = rd.number(j, p, "bottom_y");
+  s.robot_radius = rd.positive(j, p, "robot_radius");
+}
+
+void read_control(const Reader& rd, const json& j, ControlDef& c) {
+  const std::string p = "control";
+  rd.check_keys(j, p, {"alpha", "epsilon", "sensor_range", "weights", "x_goal", "k_g", "k_c", "sigma_c"});
+  c.alpha = rd.number(j, p, "alpha");
+  c.epsilon = rd.number(j, p, "epsilon");
+  c.sensor_range = rd.positive(j, p, "sensor_range");
+  c.x_goal = rd.number(j, p, "x_goal");
+  c.k_g = rd.number(j, p, "k_g");
+  c.k_c = rd.number(j, p, "k_c");
+  c.sigma_c = rd.positive(j, p, "sigma_c");
+  if (j.contains("weights")) {
+    std::string w = rd.string(j["weights"], "control.weights");
+    if (w == "exponential") c.weights = Weights::exponential;
+    else if (w == "binary") c.weights = Weights::binary;
+    else rd.fail("control.weights", fmt::format("expected \"exponential\" or \"binary\", got \"{}\"", w));
+  }
+}
+
+void read_methods(const Reader& rd, const json& j, Scenario& sc) {
+  rd.check_keys(j, "methods", {"potential", "polygon_wall"});
+  if (j.contains("potential")) {
+    const std::string p = "methods.potential";
+    const json& m = rd.object(j, "methods", "potential");
+    rd.check_keys(m, p, {"k_o", "sigma_o", "k_sigma", "k_theta", "theta_s"});
+    PotentialDef d;
+    d.k_o = rd.number(m, p, "k_o");
+    d.sigma_o = rd.positive(m, p, "sigma_o");
+    d.k_sigma = rd.number(m, p, "k_sigma");
+    d.k_theta = rd.number(m, p, "k_theta");
+    if (m.contains("theta_s")) d.theta_s = rd.number(m, p, "theta_s");
+    sc.potential = d;
+  }
+  if (j.contains("polygon_wall")) {
+    const std::string p = "methods.polygon_wall";
+    const json& m = rd.object(j, "methods", "polygon_wall");
+    rd.check_keys(m, p, {"k_w", "H"});
+    sc.polygon_wall = PolygonWallDef{rd.number(m, p, "k_w"), rd.positive(m, p, "H")};
+  }
+  if (!sc.potential && !sc.polygon_wall) rd.fail("methods", "expected at least one of potential and polygon_wall");
+}
+
+void check_polygon(const Reader& rd, const std::vector<Eigen::Vector2d>& v, const std::string& path) {
+  if (v.size() < 3) rd.fail(path, fmt::format("a polygon needs at least 3 vertices, got {}", v.size()));
+  double area = polygon_signed_area(v);
+  double scale = 0;
+  for (const auto& q : v) scale = std::max(scale, (q - v[0]).squaredNorm());
+  if (std::abs(area) <= 1e-12 * scale) rd.fail(path, "the polygon has zero area");
+  const size_t n = v.size();
+  for (size_t i = 0; i < n; ++i)
+    for (size_t k = i + 1; k < n; ++k) {
+      bool adjacent = k == i + 1 || (i == 0 && k == n - 1);
+      const auto &a = v[i], &b = v[(i + 1) % n], &c = v[k], &d = v[(k + 1) % n];
+      if (adjacent) {
+        // Neighbouring edges share a vertex; they may not fold back onto each other.
+        const auto& far = (k == i + 1) ? d : c;
+        const auto& shared = (k == i + 1) ? b : a;
+        const auto& other = (k == i + 1) ? a : b;
+        Eigen::Vector2d e1 = other - shared, e2 = far - shared;
+        if (std::abs(e1.x() * e2.y() - e1.y() * e2.x()) <= 1e-12 * e1.norm() * e2.norm() && e1.dot(e2) > 0)
+          rd.fail(path, fmt::format("edges {} and {} overlap", i, k));
+        if (e1.squaredNorm() == 0 || e2.squaredNorm() == 0)
+          rd.fail(path, fmt::format("edges {} and {} have a repeated vertex", i, k));
+        continue;
+      }
+      if (segments_intersect(a, b, c, d))
+        rd.fail(path, fmt::format("the polygon is self-intersecting: edge {} (vertices {}-{}) crosses edge {} "
+                                  "(vertices {}-{})", i, i, (i + 1) % n, k, k, (k + 1) % n));
+    }
+}
+
+Obstacle read_obstacle(const Reader& rd, const json& j, size_t index) {
+  const std::string p = fmt::format("obstacles[{}]", index);
+  if (!j.is_object()) rd.fail(p, "expected an object");
+  Obstacle o;
+  o.name = j.contains("name") ? rd.string(j["name"], p + ".name") : fmt::format("obstacle-{}", index);
+  std::string type = rd.string(rd.required(j, p, "type"), p + ".type");
+  if (type == "polygon") {
+    rd.check_keys(j, p, {"name", "type", "vertices", "center", "size"});
+    o.type = ObstacleType::polygon;
+    const json& vs = rd.array(rd.required(j, p, "vertices"), p + ".vertices");
+    for (size_t i = 0; i < vs.size(); ++i) o.vertices.push_back(rd.point(vs[i], fmt::format("{}.vertices[{}]", p, i)));
+    check_polygon(rd, o.vertices, p + ".vertices");
+    o.center = j.contains("center") ? rd.point(j["center"], p + ".center") : polygon_area_centroid(o.vertices);
+    if (j.contains("size")) {
+      o.size = rd.positive(j, p, "size");
+    } else {
+      for (const auto& v : o.vertices) o.size += (v - o.center).norm();
+      o.size /= static_cast<double>(o.vertices.size());
+    }
+  } else if (type == "circle") {
+    rd.check_keys(j, p, {"name", "type", "center", "radius", "size"});
+    o.type = ObstacleType::circle;
+    o.center = rd.point(rd.required(j, p, "center"), p + ".center");
+    o.radius = rd.positive(j, p, "radius");
+    o.size = j.contains("size") ? rd.positive(j, p, "size") : o.radius;
+  } else {
+    rd.fail(p + ".type", fmt::format("expected \"polygon\" or \"circle\", got \"{}\"", type));
+  }
+  return o;
+}
+
+std::vector<int> read_int_list(const Reader& rd, const json& j, const std::string& path, long long lo, long long hi) {
+  std::vector<int> out;
+  const json& a = rd.array(j, path);
+  for (size_t i = 0; i < a.size(); ++i)
+    out.push_back(static_cast<int>(rd.integer(a[i], fmt::format("{}[{}]", path, i), lo, hi)));
+  return out;
+}
+
+ViewDef read_view(const Reader& rd, const json& j) {
+  if (!j.is_object()) rd.fail("view", "expected an object {\"x\": [x0, x1], \"y\": [y0, y1]}");
+  rd.check_keys(j, "view", {"x", "y"});
+  Eigen::Vector2d x = rd.point(rd.required(j, "view", "x"), "view.x");
+  Eigen::Vector2d y = rd.point(rd.required(j, "view", "y"), "view.y");
+  if (!(x[0] < x[1])) rd.fail("view.x", "expected [x0, x1] with x0 < x1");
+  if (!(y[0] < y[1])) rd.fail("view.y", "expected [y0, y1] with y0 < y1");
+  return {x[0], x[1], y[0], y[1]};
+}
+
+// FNV-1a over the canonical dump: key order and whitespace of the file do not change the hash.
+std::string hash_of(const json& j) {
+  std::string canon = j.dump();
+  unsigned long long h = 1469598103934665603ull;
+  for (unsigned char c : canon) h = (h ^ c) * 1099511628211ull;
+  return fmt::format("{:016x}", h);
+}
+
+}  // namespace
+
+Scenario parse_scenario(const std::string& text, const std::string& source) {
+  Reader rd(source);
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    fail_syntax(text, source, e);
+  } catch (const json::out_of_range& e) {
+    fail_overflow(text, source, e);
+  }
+  if (!j.is_object()) rd.fail("", "expected a JSON object");
+  rd.check_keys(j, "", {"name", "description", "steps", "swarm", "control", "methods", "obstacles", "tracked",
+                        "snapshots", "view"});
+  Scenario sc;
+  sc.source = source;
+  sc.name = j.contains("name") ? rd.string(j["name"], "name") : std::filesystem::path(source).stem().string();
+  if (sc.name.empty()) rd.fail("name", "expected a non-empty name");
+  if (j.contains("description")) sc.description = rd.string(j["description"], "description");
+  sc.steps = static_cast<int>(rd.integer(rd.required(j, "", "steps"), "steps", 0, std::numeric_limits<int>::max() - 1));
+  read_swarm(rd, rd.object(j, "", "swarm"), sc.swarm);
+  read_control(rd, rd.object(j, "", "control"), sc.control);
+  read_methods(rd, rd.object(j, "", "methods"), sc);
+  const json& obs = rd.array(rd.required(j, "", "obstacles"), "obstacles");
+  for (size_t i = 0; i < obs.size(); ++i) sc.obstacles.push_back(read_obstacle(rd, obs[i], i));
+  if (j.contains("tracked")) sc.tracked = read_int_list(rd, j["tracked"], "tracked", 1, sc.swarm.count());
+  sc.snapshots = j.contains("snapshots") ? read_int_list(rd, j["snapshots"], "snapshots", 0, sc.steps)
+                                         : std::vector<int>{0, sc.steps};
+  std::sort(sc.snapshots.begin(), sc.snapshots.end());
+  sc.snapshots.erase(std::unique(sc.snapshots.begin(), sc.snapshots.end()), sc.snapshots.end());
+  if (j.contains("view")) sc.view = read_view(rd, j["view"]);
+  sc.hash = hash_of(j);
+  return sc;
+}
+
+}  // namespace polywall

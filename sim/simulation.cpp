@@ -1,0 +1,98 @@
+// The synchronous step of MODEL.md (paper eq. 20-21), and runs made of it.
+#include "sim/simulation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <thread>
+
+namespace polywall {
+
+namespace {
+
+// How often the progress callback hears from a run: often enough for a smooth bar, rarely enough to cost nothing.
+constexpr int kProgressEvery = 50;
+
+}  // namespace
+
+Simulation::Simulation(const Scenario& sc, Method method, int steps, int save_every)
+    : sc_(sc),
+      method_(method),
+      steps_(steps),
+      save_every_(std::max(1, save_every)),
+      lattice_(make_lattice(sc.swarm, sc.control)),
+      p_(start_positions(sc.swarm)),
+      u_(2, sc.swarm.count()),
+      recorder_(sc, lattice_, steps, p_) {
+  out_.method = method;
+  out_.steps = steps;
+  out_.save_every = save_every_;
+  out_.trajectory.resize(p_.size(), steps / save_every_ + 1);
+}
+
+bool Simulation::step() {
+  if (k_ > steps_) return false;
+  if (k_ % save_every_ == 0) out_.trajectory.col(k_ / save_every_) = p_.reshaped();
+  const double collision = 2 * sc_.swarm.robot_radius;
+  u_.setZero();
+  add_formation_input(p_, lattice_, sc_.swarm.spacing, sc_.control, u_);
+  add_goal_input(p_, lattice_, sc_.control, u_);
+  build_neighbour_grid(p_, std::max(repulsion_cutoff(sc_.control), collision), grid_);
+  add_repulsion_input(grid_, sc_.control, collision, u_, pairs_, recorder_.pair_collided());
+  compute_obstacle_distances(p_, sc_.obstacles, od_);
+  if (method_ == Method::polygon_wall)
+    add_polygon_wall_input(od_, *sc_.polygon_wall, u_);
+  else
+    add_potential_input(p_, sc_.obstacles, *sc_.potential, sc_.control.alpha, sc_.swarm.robot_radius, u_);
+  recorder_.record(k_, p_, pairs_, od_);
+  if (k_ == steps_) {
+    k_++;  // the last state is measured, not advanced
+    return false;
+  }
+  p_ += u_;
+  recorder_.add_displacement(u_);
+  k_++;
+  return true;
+}
+
+RunResult Simulation::finish() {
+  recorder_.finish(p_, method_, out_);
+  return std::move(out_);
+}
+
+RunResult simulate(const Scenario& sc, Method method, const RunOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const int steps = opt.steps.value_or(sc.steps);
+  Simulation sim(sc, method, steps, opt.save_every);
+  while (sim.step())
+    if (opt.progress && sim.steps_done() % kProgressEvery == 0) opt.progress(method, sim.steps_done(), steps);
+  if (opt.progress) opt.progress(method, steps, steps);
+  RunResult out = sim.finish();
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+std::vector<RunResult> simulate_methods(const Scenario& sc, const std::vector<Method>& methods,
+                                        const RunOptions& opt, int threads) {
+  std::vector<RunResult> results(methods.size());
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (threads == 1 || methods.size() < 2) {
+    for (size_t i = 0; i < methods.size(); ++i) results[i] = simulate(sc, methods[i], opt);
+    return results;
+  }
+  // Each method is its own single-threaded simulation, so its bits never depend on the thread count.
+  std::vector<std::thread> pool;
+  for (size_t i = 0; i < methods.size(); ++i)
+    pool.emplace_back([&, i] { results[i] = simulate(sc, methods[i], opt); });
+  for (auto& t : pool) t.join();
+  return results;
+}
+
+double estimate_run_bytes(const Scenario& sc, int steps, int save_every) {
+  const double n = sc.swarm.count();
+  const double frames = steps / std::max(1, save_every) + 1.0;
+  const double series = (steps + 1.0) * 8 * (3 + 5.0 * static_cast<double>(sc.tracked.size()));
+  // Trajectory, per-step series, and the working state (positions, inputs, grid, distances per obstacle).
+  return frames * n * 2 * 8 + series + n * (160.0 + 24.0 * static_cast<double>(sc.obstacles.size()));
+}
+
+}  // namespace polywall

@@ -1,0 +1,42 @@
+// One method's simulation, stepped by the caller (simulate() in sim/run.h loops it to the end).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "sim/forces.h"
+#include "sim/formation.h"
+#include "sim/metrics.h"
+#include "sim/neighbour_grid.h"
+#include "sim/run.h"
+
+namespace polywall {
+
+class Simulation {
+ public:
+  // `scenario` must outlive the simulation. Runs `steps` steps, keeping every `save_every`-th state.
+  Simulation(const Scenario& scenario, Method method, int steps, int save_every);
+
+  // Measures the state of step k and, before the last step, advances it to k+1 (MODEL.md, "One step":
+  // every input reads the positions of step k and their sum is applied at once). False once done.
+  bool step();
+  int steps_done() const { return k_; }
+  const Eigen::Matrix2Xd& positions() const { return p_; }
+  // The run, once step() has returned false.
+  RunResult finish();
+
+ private:
+  const Scenario& sc_;
+  Method method_;
+  int steps_, save_every_;
+  int k_ = 0;
+  Lattice lattice_;
+  Eigen::Matrix2Xd p_;   // position of robot (2 x N)
+  Eigen::Matrix2Xd u_;   // this step's input, all terms summed (2 x N)
+  NeighbourGrid grid_;
+  ObstacleDistances od_;
+  PairStats pairs_;
+  MetricsRecorder recorder_;
+  RunResult out_;
+};
+
+}  // namespace polywall

@@ -1,0 +1,18 @@
+# Simulation core tests. The paper scenarios end to end are labelled slow too (seconds, not milliseconds),
+# so the sanitizer build can leave them out.
+add_executable(sim_test
+  terms_test.cpp
+  geometry_test.cpp
+  repulsion_grid_test.cpp
+  scenario_test.cpp
+  formation_test.cpp
+)
+target_link_libraries(sim_test PRIVATE polywall_sim nlohmann_json::nlohmann_json fmt::fmt GTest::gtest_main
+                      polywall_warnings)
+target_compile_definitions(sim_test PRIVATE POLYWALL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(sim_test PROPERTIES LABELS sim)
+
+add_executable(sim_paper_test paper_scenarios_test.cpp)
+target_link_libraries(sim_paper_test PRIVATE polywall_sim GTest::gtest_main polywall_warnings)
+target_compile_definitions(sim_paper_test PRIVATE POLYWALL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(sim_paper_test PROPERTIES LABELS "sim;slow")

@@ -1,0 +1,72 @@
+// The paper's two scenarios end to end, with MODEL.md's parameters (scenarios/paper-*.json).
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "sim/run.h"
+
+namespace polywall {
+namespace {
+
+Scenario paper(const char* name) {
+  return load_scenario(std::string(POLYWALL_SOURCE_DIR "/scenarios/") + name + ".json");
+}
+
+// A run's full output as bytes: trajectory, series and tracked distances.
+std::string bytes_of(const RunResult& r) {
+  std::string out(reinterpret_cast<const char*>(r.trajectory.data()), r.trajectory.size() * sizeof(double));
+  for (const Eigen::VectorXd* v : {&r.series.min_pair_distance, &r.series.min_wall_distance, &r.series.formation_rms})
+    out.append(reinterpret_cast<const char*>(v->data()), v->size() * sizeof(double));
+  for (const auto& t : r.tracked)
+    out.append(reinterpret_cast<const char*>(t.neighbour_distance.data()), t.neighbour_distance.size() * sizeof(double));
+  return out;
+}
+
+class PaperScenario : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(PaperScenario, BothMethodsPassWithoutRobotCollisionsAndHugTheWall) {
+  const Scenario sc = paper(GetParam());
+  const std::vector<RunResult> runs = simulate_methods(sc, {Method::potential, Method::polygon_wall}, {}, 2);
+  const double r = sc.swarm.robot_radius;
+  for (const RunResult& run : runs) {
+    SCOPED_TRACE(method_name(run.method));
+    EXPECT_EQ(run.metrics.pair_collision_steps, 0);
+    EXPECT_GT(run.metrics.min_pair_distance, 2 * r);
+    ASSERT_TRUE(run.metrics.cleared_step.has_value());  // every robot got past the obstacles
+    EXPECT_LT(*run.metrics.cleared_step, sc.steps);
+  }
+  // polygon_wall keeps robots within H of the wall (it hugs it) but never reaches it.
+  const Metrics& wall = runs[1].metrics;
+  EXPECT_LT(wall.min_wall_distance, sc.polygon_wall->H);
+  EXPECT_GT(wall.min_wall_distance, 0);
+  // The potential turns wide: its closest approach stays well clear of r.
+  EXPECT_GT(runs[0].metrics.min_wall_distance, r);
+  EXPECT_EQ(runs[0].metrics.wall_collision_steps, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Paper, PaperScenario, ::testing::Values("paper-diamond", "paper-three-obstacles"));
+
+TEST(PaperDiamond, NoRobotObstacleCollisionsAndClearanceBetweenRAndH) {
+  const Scenario sc = paper("paper-diamond");
+  const RunResult run = simulate(sc, Method::polygon_wall, {});
+  EXPECT_EQ(run.metrics.wall_collision_steps, 0);
+  EXPECT_GT(run.metrics.min_wall_distance, sc.swarm.robot_radius);
+  EXPECT_LT(run.metrics.min_wall_distance, sc.polygon_wall->H);
+}
+
+TEST(PaperDiamond, TwoRunsAndAnyThreadCountGiveIdenticalBytes) {
+  const Scenario sc = paper("paper-diamond");
+  RunOptions opt;
+  opt.steps = 600;
+  const auto one = simulate_methods(sc, {Method::potential, Method::polygon_wall}, opt, 1);
+  const auto two = simulate_methods(sc, {Method::potential, Method::polygon_wall}, opt, 2);
+  const auto again = simulate_methods(sc, {Method::potential, Method::polygon_wall}, opt, 2);
+  for (size_t i = 0; i < one.size(); ++i) {
+    EXPECT_EQ(bytes_of(one[i]), bytes_of(two[i]));
+    EXPECT_EQ(bytes_of(two[i]), bytes_of(again[i]));
+  }
+  EXPECT_NE(bytes_of(one[0]), bytes_of(one[1]));  // the methods do differ
+}
+
+}  // namespace
+}  // namespace polywall

@@ -1,0 +1,108 @@
+// The grid repulsion against the exact O(N^2) sum of MODEL.md (section 4.2), which lives here so the
+// product can't share a bug with its reference.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "sim/forces.h"
+#include "sim/formation.h"
+#include "sim/simulation.h"
+
+namespace polywall {
+namespace {
+
+// MODEL.md: the grid's result must match the exact all-pairs sum to within 1e-9 in positions.
+constexpr double kPositionTol = 1e-9;
+// One step's input: a sum of at most a few hundred terms of size <= 0.04, so rounding stays far below this.
+constexpr double kInputTol = 1e-14;
+
+Eigen::Matrix2Xd all_pairs_repulsion(const Eigen::Matrix2Xd& p, const ControlDef& c) {
+  Eigen::Matrix2Xd u = Eigen::Matrix2Xd::Zero(2, p.cols());
+  for (int i = 0; i < p.cols(); ++i)
+    for (int j = 0; j < p.cols(); ++j) {
+      if (i == j) continue;
+      Eigen::Vector2d d = p.col(i) - p.col(j);
+      if (d.squaredNorm() > c.sensor_range * c.sensor_range) continue;
+      u.col(i) += c.alpha * (2 * c.k_c / (c.sigma_c * c.sigma_c)) * d *
+                  std::exp(-d.squaredNorm() / (c.sigma_c * c.sigma_c));
+    }
+  return u;
+}
+
+Eigen::Matrix2Xd grid_repulsion(const Eigen::Matrix2Xd& p, const ControlDef& c) {
+  NeighbourGrid g;
+  build_neighbour_grid(p, repulsion_cutoff(c), g);
+  Eigen::Matrix2Xd u = Eigen::Matrix2Xd::Zero(2, p.cols());
+  PairStats stats;
+  std::vector<char> collided(p.cols(), 0);
+  add_repulsion_input(g, c, 0.2, u, stats, collided);
+  return u;
+}
+
+TEST(RepulsionGrid, MatchesAllPairsOnRandomSwarms) {
+  std::mt19937_64 rng(12345);
+  for (int n : {1, 2, 3, 7, 50, 300, 1200}) {
+    for (double box : {1.0, 10.0, 200.0}) {
+      std::uniform_real_distribution<double> pos(-box, box);
+      Eigen::Matrix2Xd p(2, n);
+      for (int i = 0; i < n; ++i) p.col(i) << pos(rng), pos(rng);
+      ControlDef c;
+      EXPECT_LT((grid_repulsion(p, c) - all_pairs_repulsion(p, c)).cwiseAbs().maxCoeff(), kInputTol)
+          << n << " robots in a box of " << box;
+    }
+  }
+}
+
+TEST(RepulsionGrid, IncludesPairsExactlyAtTheSensorRange) {
+  // A wide kernel (sigma_c = 2) and S = 1.5, so S is the cutoff and pairs at exactly S still count.
+  ControlDef c;
+  c.sigma_c = 2;
+  c.sensor_range = 1.5;
+  Eigen::Matrix2Xd p(2, 5);
+  p << 0, 1.5, 3, 0, 1.5,  //
+      0, 0, 0, 1.5, 1.5;   // neighbours at exactly 1.5 (representable), diagonals beyond S
+  Eigen::Matrix2Xd exact = all_pairs_repulsion(p, c);
+  EXPECT_GT(exact.col(0).norm(), 0);
+  EXPECT_LT((grid_repulsion(p, c) - exact).cwiseAbs().maxCoeff(), kInputTol);
+  // And a lattice of spacing S on random offsets.
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> shift(-100, 100);
+  Eigen::Matrix2Xd q(2, 64);
+  const double ox = std::floor(shift(rng)), oy = std::floor(shift(rng));
+  for (int i = 0; i < 64; ++i) q.col(i) << ox + 1.5 * (i % 8), oy + 1.5 * (i / 8);
+  EXPECT_LT((grid_repulsion(q, c) - all_pairs_repulsion(q, c)).cwiseAbs().maxCoeff(), kInputTol);
+}
+
+TEST(RepulsionGrid, WholeRunMatchesAllPairsWithinTolerance) {
+  // A 12 x 12 swarm through a diamond with the paper's gains, 400 steps: the product's Simulation against
+  // the same step written here with the all-pairs sum.
+  Scenario sc;
+  sc.swarm = SwarmDef{12, 12, 1.0, 40.0, 164.5, 0.1};
+  sc.polygon_wall = PolygonWallDef{};
+  Obstacle o;
+  o.name = "diamond";
+  o.vertices = {{48.5, 170}, {51, 168}, {53.5, 170}, {51, 172}};
+  sc.obstacles = {o};
+  const int steps = 400;
+  Simulation sim(sc, Method::polygon_wall, steps, 1);
+  while (sim.step()) {
+  }
+  RunResult run = sim.finish();
+
+  const Lattice l = make_lattice(sc.swarm, sc.control);
+  Eigen::Matrix2Xd p = start_positions(sc.swarm);
+  ObstacleDistances od;
+  for (int k = 0; k < steps; ++k) {
+    Eigen::Matrix2Xd u = all_pairs_repulsion(p, sc.control);
+    add_formation_input(p, l, 1.0, sc.control, u);
+    add_goal_input(p, l, sc.control, u);
+    compute_obstacle_distances(p, sc.obstacles, od);
+    add_polygon_wall_input(od, *sc.polygon_wall, u);
+    p += u;
+  }
+  EXPECT_GT((p - start_positions(sc.swarm)).cwiseAbs().maxCoeff(), 5.0);  // it did move past the obstacle
+  EXPECT_LT((run.positions_at(steps) - p).cwiseAbs().maxCoeff(), kPositionTol);
+}
+
+}  // namespace
+}  // namespace polywall
