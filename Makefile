@@ -7,7 +7,8 @@ CMAKE_ARGS ?=
 # Debian 12 packages the build, the tests and the report need.
 PACKAGES := cmake g++ make pkg-config libeigen3-dev nlohmann-json3-dev libfmt-dev \
             libgtest-dev libgmock-dev libbenchmark-dev libosmesa6-dev libegl-dev libegl-mesa0 libgl-dev \
-            libgles-dev libcairo2-dev libpango1.0-dev libpng-dev fonts-dejavu-core ffmpeg chromium
+            libgles-dev libcairo2-dev libpango1.0-dev libpng-dev fonts-dejavu-core ffmpeg chromium \
+            python3-numpy
 
 .PHONY: all deps configure build report test test-sanitize bench update-golden clean
 

@@ -64,11 +64,22 @@ void check_resources(const Scenario& sc, int steps, int save_every, size_t metho
   const double mem = 0.75 * available_memory_bytes();
   const double need = estimate_run_bytes(sc, steps, save_every) * static_cast<double>(methods);
   if (need > mem) {
-    int s = fitting_save_every(sc, steps, methods, mem, false);
-    throw cli::InputError(fmt::format(
-        "{}: {} robots x {} steps needs about {} of memory, {} available; {}", sc.source, sc.swarm.count(), steps,
-        gb(need), gb(mem),
-        s ? fmt::format("--save-every {} would fit", s) : std::string("fewer robots are needed to fit")));
+    std::string fix;
+    if (int s = fitting_save_every(sc, steps, methods, mem, false)) {
+      fix = fmt::format("--save-every {} would fit", s);
+    } else {
+      // The per-step series alone are too long: say how many steps would fit.
+      long long lo = 0, hi = steps;
+      while (lo < hi) {
+        long long mid = (lo + hi + 1) / 2;
+        if (estimate_run_bytes(sc, static_cast<int>(mid), steps) * methods <= mem) lo = mid;
+        else hi = mid - 1;
+      }
+      fix = lo > 0 ? fmt::format("at most --steps {} with a large --save-every would fit", lo)
+                   : std::string("even one step does not fit: use fewer robots");
+    }
+    throw cli::InputError(fmt::format("{}: {} robots x {} steps needs about {} of memory, {} available; {}",
+                                      sc.source, sc.swarm.count(), steps, gb(need), gb(mem), fix));
   }
   if (out_dir.empty()) return;
   const double disk = available_disk_bytes(out_dir);

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "sim/fast_exp.h"
+
 namespace polywall {
 
 using Eigen::Matrix2Xd;
@@ -14,17 +16,17 @@ double formation_weight(double dist, double spacing, const ControlDef& c) {
 }
 
 void add_formation_input(const Matrix2Xd& p, const Lattice& l, double spacing, const ControlDef& c, Matrix2Xd& u) {
+  // a_ij = a_ji and d_j flips with the direction, so each edge's term serves both ends with opposite signs.
   const int n = static_cast<int>(p.cols());
-  for (int i = 0; i < n; ++i) {
-    Vector2d sum(0, 0);
-    for (int s = 0; s < kSlots; ++s) {
+  for (int i = 0; i < n; ++i)
+    for (int s : {kLeft, kBack}) {
       const int j = l.neighbour(s, i);
       if (j < 0) continue;
       const Vector2d d = p.col(i) - p.col(j);
-      sum += formation_weight(d.norm(), spacing, c) * (d - spacing * kSlotOffset[s]);
+      const Vector2d e = c.epsilon * formation_weight(d.norm(), spacing, c) * (d - spacing * kSlotOffset[s]);
+      u.col(i) -= e;
+      u.col(j) += e;
     }
-    u.col(i) -= c.epsilon * sum;
-  }
 }
 
 void add_goal_input(const Matrix2Xd& p, const Lattice& l, const ControlDef& c, Matrix2Xd& u) {
@@ -39,39 +41,55 @@ Vector2d repulsion_pair_term(const Vector2d& d, const ControlDef& c) {
 double repulsion_cutoff(const ControlDef& c) { return std::min(c.sensor_range, kRepulsionCutoffSigmas * c.sigma_c); }
 
 void add_repulsion_input(const NeighbourGrid& g, const ControlDef& c, double collision_distance, Matrix2Xd& u,
-                         PairStats& stats, std::vector<char>& collided) {
+                         PairStats& stats, std::vector<char>& collided, PairBuffer& pb) {
   const double cut = repulsion_cutoff(c);
   const double cut2 = cut * cut, col2 = collision_distance * collision_distance;
   const double inv_s2 = 1.0 / (c.sigma_c * c.sigma_c);
   const double gain = c.alpha * 2 * c.k_c * inv_s2;
-  const int n = static_cast<int>(g.order.size());
-  // Accumulate in the grid's order (contiguous per cell), then scatter back once.
-  Matrix2Xd acc = Matrix2Xd::Zero(2, n);
   const double* q = g.sorted.data();
-  double* f = acc.data();
   stats = PairStats{};
   stats.min_d2 = std::numeric_limits<double>::infinity();
+  // Branch-free filtering: every candidate is written, and only those within the cutoff advance the
+  // count. A taken-or-not branch per candidate is a coin toss the predictor loses a third of the time.
+  size_t m = 0;
+  auto ensure = [&](size_t want) {
+    if (want <= pb.a.size()) return;
+    const size_t cap = std::max<size_t>(1024, 2 * want);
+    pb.a.resize(cap), pb.b.resize(cap), pb.dx.resize(cap), pb.dy.resize(cap);
+  };
+  ensure(16 * g.order.size());
   for_each_candidate_pair(g, [&](int a, int b) {
     const double dx = q[2 * a] - q[2 * b], dy = q[2 * a + 1] - q[2 * b + 1];
     const double d2 = dx * dx + dy * dy;
-    if (d2 > cut2 && d2 > col2) return;
-    if (d2 < stats.min_d2) {
+    if (d2 < stats.min_d2) {  // rarely true once a close pair is known
       stats.min_d2 = d2;
       stats.min_i = std::min(g.order[a], g.order[b]);
       stats.min_j = std::max(g.order[a], g.order[b]);
     }
-    if (d2 < col2) {
+    if (d2 < col2) {  // collisions are rare
       stats.collisions++;
       collided[g.order[a]] = collided[g.order[b]] = 1;
     }
-    if (d2 > cut2) return;
-    const double k = gain * std::exp(-d2 * inv_s2);
-    f[2 * a] += k * dx;
-    f[2 * a + 1] += k * dy;
-    f[2 * b] -= k * dx;
-    f[2 * b + 1] -= k * dy;
+    ensure(m + 1);
+    pb.a[m] = a, pb.b[m] = b, pb.dx[m] = dx, pb.dy[m] = dy;
+    m += d2 <= cut2;
   });
-  for (int s = 0; s < n; ++s) u.col(g.order[s]) += acc.col(s);
+  // Candidates beyond both radii never count for the minimum either: they are not "near".
+  if (stats.min_d2 > std::max(cut2, col2)) stats = PairStats{std::numeric_limits<double>::infinity(), -1, -1, 0};
+  pb.k.resize(m);
+  for (size_t i = 0; i < m; ++i)
+    pb.k[i] = gain * exp_nonpositive(-(pb.dx[i] * pb.dx[i] + pb.dy[i] * pb.dy[i]) * inv_s2);
+  // Accumulate in the grid's order, then scatter back once; the pair order is fixed, so is every sum.
+  Matrix2Xd acc = Matrix2Xd::Zero(2, static_cast<Eigen::Index>(g.order.size()));
+  double* f = acc.data();
+  for (size_t i = 0; i < m; ++i) {
+    const int a = pb.a[i], b = pb.b[i];
+    f[2 * a] += pb.k[i] * pb.dx[i];
+    f[2 * a + 1] += pb.k[i] * pb.dy[i];
+    f[2 * b] -= pb.k[i] * pb.dx[i];
+    f[2 * b + 1] -= pb.k[i] * pb.dy[i];
+  }
+  for (size_t s = 0; s < g.order.size(); ++s) u.col(g.order[s]) += acc.col(static_cast<Eigen::Index>(s));
 }
 
 void compute_obstacle_distances(const Matrix2Xd& p, const std::vector<Obstacle>& obstacles, ObstacleDistances& od) {

@@ -40,10 +40,17 @@ struct PairStats {
   long long collisions = 0;     // pairs closer than the collision distance
 };
 
+// The pairs within the cutoff, gathered so the kernel runs as one vectorisable loop (reused across steps).
+struct PairBuffer {
+  std::vector<int> a, b;          // grid slots of the two robots
+  std::vector<double> dx, dy;     // p_a - p_b
+  std::vector<double> k;          // kernel value alpha 2 k_c / sigma_c^2 exp(-|d|^2 / sigma_c^2)
+};
+
 // Section 4.2 over all pairs, through `grid` (built from the same positions with a cell of at least
 // max(repulsion_cutoff, collision_distance)). `collided` (N) is set for robots in a collision.
 void add_repulsion_input(const NeighbourGrid& grid, const ControlDef& control, double collision_distance,
-                         Eigen::Matrix2Xd& u, PairStats& stats, std::vector<char>& collided);
+                         Eigen::Matrix2Xd& u, PairStats& stats, std::vector<char>& collided, PairBuffer& pairs);
 
 // Signed distance of every robot to every obstacle, computed once a step for the wall law and the metrics.
 struct ObstacleDistances {

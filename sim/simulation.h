@@ -35,6 +35,7 @@ class Simulation {
   NeighbourGrid grid_;
   ObstacleDistances od_;
   PairStats pairs_;
+  PairBuffer pair_buffer_;
   MetricsRecorder recorder_;
   RunResult out_;
 };

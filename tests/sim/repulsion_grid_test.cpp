@@ -35,7 +35,8 @@ Eigen::Matrix2Xd grid_repulsion(const Eigen::Matrix2Xd& p, const ControlDef& c) 
   Eigen::Matrix2Xd u = Eigen::Matrix2Xd::Zero(2, p.cols());
   PairStats stats;
   std::vector<char> collided(p.cols(), 0);
-  add_repulsion_input(g, c, 0.2, u, stats, collided);
+  PairBuffer buffer;
+  add_repulsion_input(g, c, 0.2, u, stats, collided, buffer);
   return u;
 }
 

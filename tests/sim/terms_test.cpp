@@ -84,7 +84,8 @@ TEST(Repulsion, ThreeRobotsInALineThroughTheGrid) {
   Eigen::Matrix2Xd u = Eigen::Matrix2Xd::Zero(2, 3);
   PairStats stats;
   std::vector<char> collided(3, 0);
-  add_repulsion_input(g, c, 0.2, u, stats, collided);
+  PairBuffer buffer;
+  add_repulsion_input(g, c, 0.2, u, stats, collided, buffer);
   const double near = 0.0007326255555493671, far = 0.04 * 2 * std::exp(-16.0);
   EXPECT_NEAR(u(0, 0), -(near + far), kTol);
   EXPECT_NEAR(u(0, 1), 0, kTol);
@@ -102,7 +103,8 @@ TEST(Repulsion, CountsCollisionsBelowTwoRadii) {
   Eigen::Matrix2Xd u = Eigen::Matrix2Xd::Zero(2, 4);
   PairStats stats;
   std::vector<char> collided(4, 0);
-  add_repulsion_input(g, c, 0.2, u, stats, collided);
+  PairBuffer buffer;
+  add_repulsion_input(g, c, 0.2, u, stats, collided, buffer);
   EXPECT_EQ(stats.collisions, 1);
   EXPECT_NEAR(std::sqrt(stats.min_d2), 0.15, kTol);
   EXPECT_EQ(stats.min_i, 0);

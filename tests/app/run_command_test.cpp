@@ -1,0 +1,169 @@
+// `polywall run` and `polywall validate` through the real binary.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct Result {
+  int code;
+  std::string out;  // stdout and stderr together
+};
+
+Result sh(const std::string& cmd) {
+  std::string out;
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  char buf[4096];
+  while (size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+Result polywall(const std::string& args) { return sh(fmt::format("{} {}", POLYWALL_EXE, args)); }
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class RunCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / fmt::format("polywall-app-{}-{}", getpid(),
+                                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string small_ = std::string(POLYWALL_TEST_DIR) + "/small.json";
+  fs::path dir_;
+};
+
+TEST_F(RunCommand, WritesEveryOutputInTheDocumentedShapes) {
+  Result r = polywall(fmt::format("run {} --steps 120 --save-every 50 --out {}", small_, dir_.string()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* m : {"potential", "polygon_wall"}) {
+    SCOPED_TRACE(m);
+    // .npy 1.0: magic, version, header with the shape (floor(120/50)+1, 36, 2), 64-byte aligned data.
+    std::string npy = read(dir_ / m / "trajectory.npy");
+    ASSERT_GT(npy.size(), 10u);
+    EXPECT_EQ(npy.substr(0, 8), std::string("\x93NUMPY\x01\x00", 8));
+    const size_t header = 10 + (static_cast<unsigned char>(npy[8]) | static_cast<unsigned char>(npy[9]) << 8);
+    EXPECT_EQ(header % 64, 0u);
+    EXPECT_NE(npy.find("'shape': (3, 36, 2)"), std::string::npos);
+    EXPECT_NE(npy.find("'descr': '<f8'"), std::string::npos);
+    EXPECT_EQ(npy.size(), header + 3 * 36 * 2 * 8);
+    // Row 0 is the start: robot 1 at (front_x, bottom_y) = (40, 167.5).
+    double xy[2];
+    std::memcpy(xy, npy.data() + header, sizeof xy);
+    EXPECT_EQ(xy[0], 40.0);
+    EXPECT_EQ(xy[1], 167.5);
+
+    // tracked.csv: a row per step 0..120, robot 8 (column 2, row 2) has neighbours 2, 7, 9 and 14.
+    std::istringstream csv(read(dir_ / m / "tracked.csv"));
+    std::string line;
+    std::getline(csv, line);
+    EXPECT_EQ(line, "step,d8_2,d8_7,d8_9,d8_14,d8_wall");
+    int rows = 0;
+    while (std::getline(csv, line)) rows++;
+    EXPECT_EQ(rows, 121);
+
+    json metrics = json::parse(read(dir_ / m / "metrics.json"));
+    EXPECT_EQ(metrics["method"], m);
+    EXPECT_EQ(metrics["steps"], 120);
+    EXPECT_EQ(metrics["robot_obstacle"]["min_obstacle"], "diamond");
+    EXPECT_EQ(metrics["tunable_parameters"], std::string(m) == "potential" ? 6 : 2);
+  }
+  json summary = json::parse(read(dir_ / "summary.json"));
+  EXPECT_TRUE(summary["methods"].contains("potential"));
+  EXPECT_TRUE(summary["methods"].contains("polygon_wall"));
+  for (const auto& e : fs::recursive_directory_iterator(dir_))
+    EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << "left behind: " << e.path();
+}
+
+TEST_F(RunCommand, NumpyReadsTheTrajectory) {
+  if (sh("/usr/bin/python3 -c 'import numpy'").code != 0) GTEST_SKIP() << "python3-numpy is not installed";
+  ASSERT_EQ(polywall(fmt::format("run {} --method polygon_wall --steps 10 --out {}", small_, dir_.string())).code, 0);
+  Result r = sh(fmt::format("/usr/bin/python3 -c \"import numpy as np; a = np.load('{}'); "
+                            "print(a.shape, a.dtype, a[0, 0, 0], a[0, 0, 1], a[0, 6, 0])\"",
+                            (dir_ / "polygon_wall" / "trajectory.npy").string()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  // Robot 7 is column 2, row 1: one spacing behind the front.
+  EXPECT_EQ(r.out, "(11, 36, 2) float64 40.0 167.5 39.0\n");
+  EXPECT_FALSE(fs::exists(dir_ / "potential"));  // only the method asked for
+}
+
+TEST_F(RunCommand, SameScenarioSameBytes) {
+  ASSERT_EQ(polywall(fmt::format("run {} --steps 60 --out {}/a --threads 1", small_, dir_.string())).code, 0);
+  ASSERT_EQ(polywall(fmt::format("run {} --steps 60 --out {}/b --threads 2", small_, dir_.string())).code, 0);
+  for (const char* f : {"potential/trajectory.npy", "polygon_wall/trajectory.npy", "polygon_wall/tracked.csv"})
+    EXPECT_EQ(read(dir_ / "a" / f), read(dir_ / "b" / f)) << f;
+}
+
+TEST_F(RunCommand, BadInputExitsTwoWithAMessage) {
+  struct Case {
+    std::string args, words;
+  };
+  const std::vector<Case> cases = {
+      {"run", "expected one SCENARIO"},
+      {"run /nonexistent.json", "/nonexistent.json: cannot open"},
+      {"run " + small_ + " --method potentail", "--method potentail: expected potential, polygon_wall or both"},
+      {"run " + small_ + " --stpes 10", "unknown option --stpes (did you mean --steps?)"},
+      {"run " + small_ + " --save-every 0", "--save-every 0: expected an integer in 1.."},
+      {"run " + small_ + " --out /proc/polywall", "cannot create output folder /proc/polywall"},
+      {"run " + small_ + " --steps 900000000 --out " + dir_.string(), "of memory"},
+      {"rnu", "unknown command 'rnu' (did you mean 'run'?)"},
+  };
+  for (const Case& c : cases) {
+    Result r = polywall(c.args);
+    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.out;
+    EXPECT_NE(r.out.find(c.words), std::string::npos) << c.args << "\n" << r.out;
+  }
+}
+
+TEST_F(RunCommand, ScenarioWithoutTheAskedMethod) {
+  fs::create_directories(dir_);
+  json j = json::parse(read(small_));
+  j["methods"].erase("potential");
+  std::ofstream(dir_ / "wall-only.json") << j.dump();
+  Result r = polywall(fmt::format("run {}/wall-only.json --method potential --out {}", dir_.string(), dir_.string()));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("defines no methods.potential"), std::string::npos) << r.out;
+}
+
+TEST_F(RunCommand, ValidateReportsEachFile) {
+  fs::create_directories(dir_);
+  json j = json::parse(read(small_));
+  j["control"]["sigmac"] = 0.5;
+  std::ofstream(dir_ / "typo.json") << j.dump();
+  Result ok = polywall("validate " + small_);
+  EXPECT_EQ(ok.code, 0) << ok.out;
+  EXPECT_NE(ok.out.find("small.json: ok"), std::string::npos);
+  Result bad = polywall(fmt::format("validate {} {}/typo.json", small_, dir_.string()));
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.out.find("typo.json: control.sigmac: unknown key; did you mean \"sigma_c\"?"), std::string::npos)
+      << bad.out;
+}
+
+TEST_F(RunCommand, HelpDescribesEveryOption) {
+  Result top = polywall("--help");
+  EXPECT_EQ(top.code, 0);
+  for (const char* cmd : {"run", "validate", "render", "report", "diff"}) EXPECT_NE(top.out.find(cmd), std::string::npos);
+  Result run = polywall("run --help");
+  EXPECT_EQ(run.code, 0);
+  for (const char* opt : {"--method", "--steps", "--save-every", "--out", "--threads", "--quiet"})
+    EXPECT_NE(run.out.find(opt), std::string::npos) << opt;
+}
+
+}  // namespace
