@@ -16,3 +16,12 @@ add_executable(sim_paper_test paper_scenarios_test.cpp)
 target_link_libraries(sim_paper_test PRIVATE polywall_sim GTest::gtest_main polywall_warnings)
 target_compile_definitions(sim_paper_test PRIVATE POLYWALL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(sim_paper_test PROPERTIES LABELS "sim;slow")
+
+# The whole step against an independent NumPy implementation of MODEL.md, on the small command-line
+# scenario (36 robots), for each method.
+foreach(method potential polygon_wall)
+  add_test(NAME sim.reference_model.${method}
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reference_model.py
+                   ${PROJECT_SOURCE_DIR}/tests/app/small.json ${method} 200 --compare $<TARGET_FILE:polywall>)
+  set_tests_properties(sim.reference_model.${method} PROPERTIES LABELS sim)
+endforeach()

@@ -46,6 +46,22 @@ TEST_P(PaperScenario, BothMethodsPassWithoutRobotCollisionsAndHugTheWall) {
 
 INSTANTIATE_TEST_SUITE_P(Paper, PaperScenario, ::testing::Values("paper-diamond", "paper-three-obstacles"));
 
+// MODEL.md taken exactly, the three-obstacle polygon_wall run grazes the triangle: robot 168 (column 5,
+// row 8) slides down the triangle's lower-left edge while its formation neighbour 169 passed above it,
+// and the stretched edge pulls it in to s = 0.0973 < r = 0.1 at step 1036 (robots 128 and 168, six
+// robot-steps). The independent NumPy implementation, tests/sim/reference_model.py, gives the same
+// 0.0973291469642848 at the same step for the same robot (a 4-minute run, so it is quoted here).
+constexpr double kReferenceTriangleGraze = 0.0973291469642848;
+
+TEST(PaperThreeObstacles, PolygonWallGrazesTheTriangleAsTheReferenceModelDoes) {
+  const Scenario sc = paper("paper-three-obstacles");
+  const RunResult run = simulate(sc, Method::polygon_wall, {});
+  EXPECT_NEAR(run.metrics.min_wall_distance, kReferenceTriangleGraze, 1e-9);
+  EXPECT_EQ(run.metrics.min_wall_step, 1036);
+  EXPECT_EQ(run.metrics.min_wall_id, 168);
+  EXPECT_EQ(run.metrics.min_wall_obstacle, "triangle");
+}
+
 TEST(PaperDiamond, NoRobotObstacleCollisionsAndClearanceBetweenRAndH) {
   const Scenario sc = paper("paper-diamond");
   const RunResult run = simulate(sc, Method::polygon_wall, {});
