@@ -37,9 +37,10 @@ report: build
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-# The tests again under AddressSanitizer and UndefinedBehaviorSanitizer (Debug, its own build folder).
+# The tests again under AddressSanitizer and UndefinedBehaviorSanitizer, in build-sanitize/. The paper-scale
+# runs (label slow) stay out: under ASan they take minutes and test nothing the small ones do not.
 test-sanitize: deps
-	@cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DPOLYWALL_SANITIZE=ON -DPOLYWALL_BUILD_BENCH=OFF >/dev/null
+	@cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPOLYWALL_SANITIZE=ON -DPOLYWALL_BUILD_BENCH=OFF >/dev/null
 	@cmake --build build-sanitize -j $(JOBS)
 	@cd build-sanitize && ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -j $(JOBS) -LE slow
 

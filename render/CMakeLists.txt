@@ -1,5 +1,26 @@
+pkg_check_modules(POLYWALL_GL REQUIRED IMPORTED_TARGET osmesa egl)
+pkg_check_modules(POLYWALL_TEXT REQUIRED IMPORTED_TARGET cairo pangocairo pangoft2 fontconfig)
+pkg_check_modules(POLYWALL_PNG REQUIRED IMPORTED_TARGET libpng)
+
 add_library(polywall_render
   output_file.cpp
+  png.cpp
+  camera.cpp
+  scene.cpp
+  layout.cpp
+  sidecar.cpp
+  backend.cpp
+  gl_context_osmesa.cpp
+  gl_context_egl.cpp
+  gl_api.cpp
+  gl_programs.cpp
+  gl_painter.cpp
+  overlay.cpp
+  renderer.cpp
+  video.cpp
+  image_diff.cpp
 )
 target_include_directories(polywall_render PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(polywall_render PUBLIC polywall_sim PRIVATE fmt::fmt polywall_warnings)
+target_link_libraries(polywall_render PUBLIC polywall_sim
+                      PRIVATE PkgConfig::POLYWALL_GL PkgConfig::POLYWALL_TEXT PkgConfig::POLYWALL_PNG
+                              nlohmann_json::nlohmann_json fmt::fmt Threads::Threads polywall_warnings)

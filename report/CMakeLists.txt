@@ -1,2 +1,21 @@
-add_library(polywall_report INTERFACE)
-target_link_libraries(polywall_report INTERFACE polywall_render)
+# The report layer: plots (Cairo + Pango) and the HTML comparison report.
+pkg_check_modules(POLYWALL_REPORT_CAIRO REQUIRED IMPORTED_TARGET pangocairo cairo cairo-png cairo-svg)
+
+add_library(polywall_report
+  plot_ticks.cpp
+  plot_layout.cpp
+  plot_text.cpp
+  plot_draw.cpp
+  plot_distance.cpp
+  plot_compare.cpp
+  html_text.cpp
+  html_assets.cpp
+  html_tables.cpp
+  html_verdict.cpp
+  html_page.cpp
+  render_figures.cpp
+  report.cpp
+)
+target_include_directories(polywall_report PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(polywall_report PUBLIC polywall_render polywall_sim
+                      PRIVATE PkgConfig::POLYWALL_REPORT_CAIRO fmt::fmt polywall_warnings)

@@ -15,7 +15,9 @@ gtest_discover_tests(sim_test PROPERTIES LABELS sim)
 add_executable(sim_paper_test paper_scenarios_test.cpp)
 target_link_libraries(sim_paper_test PRIVATE polywall_sim GTest::gtest_main polywall_warnings)
 target_compile_definitions(sim_paper_test PRIVATE POLYWALL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(sim_paper_test PROPERTIES LABELS "sim;slow")
+# One CTest entry for the whole binary: a list-valued LABELS does not survive gtest_discover_tests.
+add_test(NAME sim.paper_scenarios COMMAND sim_paper_test)
+set_tests_properties(sim.paper_scenarios PROPERTIES LABELS "sim;slow")
 
 # The whole step against an independent NumPy implementation of MODEL.md, on the small command-line
 # scenario (36 robots), for each method.

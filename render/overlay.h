@@ -1,0 +1,45 @@
+// Text and axes over the GL image, with Cairo + Pango and the DejaVu fonts of fonts-dejavu-core only,
+// so the same input gives the same pixels on every machine.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "render/camera.h"
+#include "render/gl_painter.h"
+
+namespace polywall::render {
+
+// A short text beside a point (a tracked robot's id), clear of a disc of `radius_px` around it.
+struct PointLabel {
+  std::string text;
+  double x = 0, y = 0;  // pixels
+  double radius_px = 0;
+};
+
+struct PanelText {
+  PixelRect panel;    // the whole panel
+  Camera camera;      // its plot area and transform, for the frame, ticks and scale bar
+  std::string title;  // top left, bold
+  std::vector<PointLabel> labels;
+};
+
+class Overlay {
+ public:
+  // Throws RenderError when the DejaVu fonts are missing.
+  Overlay();
+  ~Overlay();
+  Overlay(const Overlay&) = delete;
+  Overlay& operator=(const Overlay&) = delete;
+
+  // Draws onto B, G, R, A bytes (Cairo ARGB32 on little-endian), width * 4 bytes a row.
+  void draw(std::uint8_t* bgra, int width, int height, const std::vector<PanelText>& panels, double font_px);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace polywall::render

@@ -1,0 +1,231 @@
+// Renderer: turns a Scene into images, panel by panel: GL draws the world, Cairo + Pango the text.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include <fmt/format.h>
+
+#include "render/gl_context.h"
+#include "render/gl_painter.h"
+#include "render/layout.h"
+#include "render/overlay.h"
+#include "render/render.h"
+#include "render/style.h"
+
+namespace polywall::render {
+
+namespace {
+
+void check_step(const RunResult& run, int step) {
+  if (step < 0 || step > run.steps || step % run.save_every != 0 || step / run.save_every >= run.frames())
+    throw RenderError(fmt::format("{} has no saved positions at step {} (steps 0..{} every {})",
+                                  method_name(run.method), step, run.steps, run.save_every));
+}
+
+const RunResult& run_of(const Scene& scene, size_t run) {
+  if (run >= scene.runs.size())
+    throw RenderError(fmt::format("the scene has {} runs, not {}", scene.runs.size(), run + 1));
+  return *scene.runs[run];
+}
+
+// Pixel centres of every robot after `step` steps, as float x, y pairs for the GPU.
+std::vector<float> robot_pixels(const RunResult& run, int step, const Camera& c) {
+  auto p = run.positions_at(step);
+  std::vector<float> out(static_cast<size_t>(p.cols()) * 2);
+  for (Eigen::Index i = 0; i < p.cols(); ++i) {
+    Eigen::Vector2d px = c.to_pixel(p.col(i));
+    out[2 * i] = static_cast<float>(px.x());
+    out[2 * i + 1] = static_cast<float>(px.y());
+  }
+  return out;
+}
+
+bool valid_id(const RunResult& run, int id) { return id >= 1 && id <= run.robots(); }
+
+}  // namespace
+
+struct Renderer::Impl {
+  Backend backend;
+  int width, height;
+  std::unique_ptr<GlContext> context;
+  GlApi gl;
+  std::unique_ptr<GlPainter> painter;
+  Overlay overlay;
+  std::vector<PanelText> texts;
+
+  Impl(Backend b, int w, int h) : backend(b), width(w), height(h) {
+    if (w < 16 || h < 16 || w > 8192 || h > 8192)
+      throw RenderError(fmt::format("image size {}x{} is outside 16x16..8192x8192", w, h));
+    context = make_gl_context(b);
+    gl = load_gl_api(*context);
+    painter = std::make_unique<GlPainter>(gl);
+  }
+
+  double font() const { return font_px_for(width, height); }
+
+  Frame begin(const Scene& scene, const char* kind, int w, int h) {
+    context->make_current();
+    painter->begin(w, h, kBackground);
+    texts.clear();
+    Frame f;
+    f.image = Image(w, h);
+    f.scenario = scene.scenario->name;
+    f.kind = kind;
+    return f;
+  }
+
+  void obstacles(const Scene& scene, const Camera& c) {
+    painter->clip({c.left, c.top, c.width, c.height});
+    for (const Obstacle& o : scene.scenario->obstacles) {
+      if (o.type == ObstacleType::circle) {
+        Eigen::Vector2d px = c.to_pixel(o.center);
+        painter->discs({float(px.x()), float(px.y())}, float(o.radius * c.scale), kObstacleFill, kObstacleOutline,
+                       float(kOutlineWidthPx));
+        continue;
+      }
+      std::vector<float> v;
+      for (const auto& w : o.vertices) {
+        Eigen::Vector2d px = c.to_pixel(w);
+        v.push_back(float(px.x()));
+        v.push_back(float(px.y()));
+      }
+      painter->fill_polygon(v, kObstacleFill);
+      painter->polylines(v, {0}, {int(v.size() / 2)}, float(kOutlineWidthPx), kObstacleOutline, true);
+    }
+  }
+
+  void swarm(const Scene& scene, const RunResult& run, int step, const Camera& c, PanelText& text) {
+    painter->clip({c.left, c.top, c.width, c.height});
+    const double r = scene.scenario->swarm.robot_radius * c.scale;
+    painter->discs(robot_pixels(run, step, c), float(std::max(r, kMinRobotRadiusPx)), kRobot);
+    std::vector<float> tracked;
+    const double tr = std::max(r, kMinTrackedRadiusPx);
+    auto p = run.positions_at(step);
+    for (int id : scene.scenario->tracked) {
+      if (!valid_id(run, id)) continue;
+      Eigen::Vector2d px = c.to_pixel(p.col(id - 1));
+      tracked.push_back(float(px.x()));
+      tracked.push_back(float(px.y()));
+      text.labels.push_back({std::to_string(id), px.x(), px.y(), tr});
+    }
+    painter->discs(tracked, float(tr), kTracked);
+  }
+
+  // Every robot's path, decimated in pixel space; tracked ones again, thick, on top.
+  void paths(const Scene& scene, const RunResult& run, const Camera& c, PanelText& text) {
+    painter->clip({c.left, c.top, c.width, c.height});
+    std::vector<float> v;
+    std::vector<int> firsts, counts;
+    auto add_path = [&](int i) {
+      int first = int(v.size() / 2);
+      double lx = 0, ly = 0;
+      const int frames = run.frames();
+      for (int f = 0; f < frames; ++f) {
+        Eigen::Vector2d px = c.to_pixel({run.trajectory(2 * i, f), run.trajectory(2 * i + 1, f)});
+        bool keep = f == 0 || f == frames - 1 || std::hypot(px.x() - lx, px.y() - ly) >= kPathDecimatePx;
+        if (!keep) continue;
+        v.push_back(float(px.x()));
+        v.push_back(float(px.y()));
+        lx = px.x();
+        ly = px.y();
+      }
+      firsts.push_back(first);
+      counts.push_back(int(v.size() / 2) - first);
+    };
+    for (int i = 0; i < run.robots(); ++i) add_path(i);
+    painter->polylines(v, firsts, counts, float(kPathWidthPx), kPath);
+    v.clear();
+    firsts.clear();
+    counts.clear();
+    auto last = run.positions_at((run.frames() - 1) * run.save_every);
+    for (int id : scene.scenario->tracked) {
+      if (!valid_id(run, id)) continue;
+      add_path(id - 1);
+      Eigen::Vector2d px = c.to_pixel(last.col(id - 1));
+      text.labels.push_back({std::to_string(id), px.x(), px.y(), kTrackedPathWidthPx});
+    }
+    painter->polylines(v, firsts, counts, float(kTrackedPathWidthPx), kTracked);
+  }
+
+  void finish(Frame& f) {
+    painter->read_bgra(f.image.rgba.data());
+    overlay.draw(f.image.rgba.data(), f.image.width, f.image.height, texts, font());
+    // Cairo wants B, G, R, A; PNG and ffmpeg get R, G, B, A. Swap bytes 0 and 2 of each pixel.
+    // Whole pixels as 32-bit words (little-endian) let the compiler vectorise the swap.
+    std::uint8_t* p = f.image.rgba.data();
+    const size_t n = f.image.rgba.size() / 4;
+    for (size_t i = 0; i < n; ++i) {
+      std::uint32_t v;
+      std::memcpy(&v, p + 4 * i, 4);
+      v = (v & 0xff00ff00u) | ((v >> 16) & 0xffu) | ((v & 0xffu) << 16);
+      std::memcpy(p + 4 * i, &v, 4);
+    }
+  }
+
+  void swarm_panel(Frame& f, const Scene& scene, const RunResult& run, int step, const PixelRect& panel,
+                   std::string title) {
+    check_step(run, step);
+    Camera c = panel_camera(scene.view, panel, font());
+    PanelText text{panel, c, std::move(title), {}};
+    obstacles(scene, c);
+    swarm(scene, run, step, c, text);
+    texts.push_back(std::move(text));
+    f.panels.push_back({method_name(run.method), step, c});
+  }
+};
+
+Renderer::Renderer(Backend backend, int width, int height) : impl_(std::make_unique<Impl>(backend, width, height)) {}
+Renderer::~Renderer() = default;
+int Renderer::width() const { return impl_->width; }
+int Renderer::height() const { return impl_->height; }
+Backend Renderer::backend() const { return impl_->backend; }
+
+Frame Renderer::snapshot(const Scene& scene, size_t run, int step) {
+  const RunResult& r = run_of(scene, run);
+  Frame f = impl_->begin(scene, "snapshot", width(), height());
+  impl_->swarm_panel(f, scene, r, step, {0, 0, width(), height()}, fmt::format("{} · step {}", method_name(r.method), step));
+  impl_->finish(f);
+  return f;
+}
+
+Frame Renderer::side_by_side(const Scene& scene, int step) {
+  if (scene.runs.empty()) throw RenderError("a side-by-side frame needs at least one run");
+  Frame f = impl_->begin(scene, "side_by_side", width(), height());
+  auto panels = tile_panels(scene.view, int(scene.runs.size()), width(), height(), impl_->font());
+  for (size_t i = 0; i < scene.runs.size(); ++i) {
+    const RunResult& r = *scene.runs[i];
+    impl_->swarm_panel(f, scene, r, step, panels[i], fmt::format("{} · step {}", method_name(r.method), step));
+  }
+  impl_->finish(f);
+  return f;
+}
+
+Frame Renderer::strip(const Scene& scene, size_t run, const std::vector<int>& steps) {
+  const RunResult& r = run_of(scene, run);
+  if (steps.empty()) throw RenderError("a strip needs at least one step");
+  const double font = impl_->font();
+  int ph = panel_height_for(scene.view, width(), font, int(8 * font), height());
+  Frame f = impl_->begin(scene, "strip", width(), ph * int(steps.size()));
+  for (size_t i = 0; i < steps.size(); ++i)
+    impl_->swarm_panel(f, scene, r, steps[i], {0, int(i) * ph, width(), ph},
+                       fmt::format("{} · step {}", method_name(r.method), steps[i]));
+  impl_->finish(f);
+  return f;
+}
+
+Frame Renderer::trajectories(const Scene& scene, size_t run) {
+  const RunResult& r = run_of(scene, run);
+  Frame f = impl_->begin(scene, "trajectories", width(), height());
+  PixelRect panel{0, 0, width(), height()};
+  Camera c = panel_camera(scene.view, panel, impl_->font());
+  int last = (r.frames() - 1) * r.save_every;
+  PanelText text{panel, c, fmt::format("{} · paths, steps 0–{}", method_name(r.method), last), {}};
+  impl_->paths(scene, r, c, text);
+  impl_->obstacles(scene, c);
+  impl_->texts.push_back(std::move(text));
+  f.panels.push_back({method_name(r.method), last, c});
+  impl_->finish(f);
+  return f;
+}
+
+}  // namespace polywall::render

@@ -1,0 +1,57 @@
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "render/render.h"
+#include "render/style.h"
+
+namespace polywall::render {
+
+WorldBox default_view(const Scenario& scenario, const std::vector<const RunResult*>& runs) {
+  if (scenario.view) return {scenario.view->x0, scenario.view->x1, scenario.view->y0, scenario.view->y1};
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  WorldBox b{inf, -inf, inf, -inf};
+  auto add = [&b](double x, double y) {
+    b.x0 = std::min(b.x0, x);
+    b.x1 = std::max(b.x1, x);
+    b.y0 = std::min(b.y0, y);
+    b.y1 = std::max(b.y1, y);
+  };
+  for (const RunResult* run : runs) {
+    const Eigen::MatrixXd& t = run->trajectory;
+    // Even rows hold x, odd rows y: reduce each half with Eigen's strided views.
+    for (Eigen::Index f = 0; f < t.cols(); ++f) {
+      auto col = t.col(f);
+      Eigen::Map<const Eigen::Matrix2Xd> p(col.data(), 2, t.rows() / 2);
+      if (p.cols() == 0) continue;
+      add(p.row(0).minCoeff(), p.row(1).minCoeff());
+      add(p.row(0).maxCoeff(), p.row(1).maxCoeff());
+    }
+  }
+  for (const Obstacle& o : scenario.obstacles) {
+    if (o.type == ObstacleType::circle) {
+      add(o.center.x() - o.radius, o.center.y() - o.radius);
+      add(o.center.x() + o.radius, o.center.y() + o.radius);
+    } else {
+      for (const auto& v : o.vertices) add(v.x(), v.y());
+    }
+  }
+  if (!(b.x0 <= b.x1)) {
+    // Nothing to frame: the swarm's start area, from the scenario alone.
+    const SwarmDef& s = scenario.swarm;
+    add(s.front_x - (s.cols - 1) * s.spacing, s.bottom_y);
+    add(s.front_x, s.bottom_y + (s.rows - 1) * s.spacing);
+  }
+  double margin = std::max(kViewMarginMin, kViewMargin * std::max(b.width(), b.height()));
+  return {b.x0 - margin, b.x1 + margin, b.y0 - margin, b.y1 + margin};
+}
+
+Scene make_scene(const Scenario& scenario, std::vector<const RunResult*> runs) {
+  Scene s;
+  s.scenario = &scenario;
+  s.view = default_view(scenario, runs);
+  s.runs = std::move(runs);
+  return s;
+}
+
+}  // namespace polywall::render

@@ -1,0 +1,33 @@
+// Colours and sizes of every image, in one place so tests and annotations can rely on them.
+#pragma once
+
+#include "render/image.h"
+
+namespace polywall::render {
+
+inline constexpr Rgba kBackground{255, 255, 255, 255};
+inline constexpr Rgba kRobot{31, 86, 160, 255};           // every robot of a snapshot
+inline constexpr Rgba kTracked{214, 39, 40, 255};         // tracked robots and their paths
+inline constexpr Rgba kObstacleFill{176, 176, 176, 255};
+inline constexpr Rgba kObstacleOutline{64, 64, 64, 255};
+inline constexpr Rgba kPath{178, 196, 222, 255};          // every robot's path, thin and light
+inline constexpr Rgba kFrame{120, 120, 120, 255};         // plot frame and ticks
+inline constexpr Rgba kText{20, 20, 20, 255};
+
+// Robots are discs of their radius r, but never below this many pixels of radius, so a swarm stays
+// visible when zoomed out.
+inline constexpr double kMinRobotRadiusPx = 2.0;
+// Tracked robots are drawn larger so they stand out in a dense swarm.
+inline constexpr double kMinTrackedRadiusPx = 4.0;
+inline constexpr double kPathWidthPx = 1.0;
+inline constexpr double kTrackedPathWidthPx = 3.0;
+inline constexpr double kOutlineWidthPx = 1.5;
+// The default view leaves this share of the swarm's extent (and at least kViewMarginMin world units)
+// free on every side.
+inline constexpr double kViewMargin = 0.04;
+inline constexpr double kViewMarginMin = 1.0;
+// Paths drop vertices closer than this to the last one kept: invisible, and a 3000-step path of a
+// slow robot otherwise costs thousands of sub-pixel segments.
+inline constexpr double kPathDecimatePx = 0.5;
+
+}  // namespace polywall::render

@@ -1,0 +1,132 @@
+#include "report/html_page.h"
+
+#include <fmt/format.h>
+
+#include "report/html_tables.h"
+#include "report/html_text.h"
+#include "report/html_verdict.h"
+
+namespace polywall::report {
+namespace {
+
+constexpr const char* kStyle = R"(
+body { font-family: "DejaVu Sans", "Helvetica Neue", Arial, sans-serif; color: #222; line-height: 1.45;
+       max-width: 1340px; margin: 0 auto; padding: 16px 24px 40px; }
+h1 { font-size: 1.6em; margin-bottom: 0.2em; }
+h2 { font-size: 1.35em; border-bottom: 2px solid #ddd; padding-bottom: 4px; margin-top: 2.2em; }
+h3 { font-size: 1.1em; margin-top: 1.6em; }
+table { border-collapse: collapse; margin: 8px 0 16px; }
+th, td { border: 1px solid #ccc; padding: 4px 10px; text-align: left; vertical-align: top; }
+thead th { background: #f2f2f2; }
+td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
+td.better { font-weight: bold; background: #e7f3ee; }
+.mark { font-size: 0.85em; color: #00664a; }
+td.bad, td.bad .mark { color: #c04a00; }
+td.bad { font-weight: bold; background: #fdece3; }
+.at { color: #666; font-weight: normal; font-size: 0.9em; }
+.m-potential { color: #9a6400; }
+.m-polygon_wall { color: #0072b2; }
+.tables { display: flex; flex-wrap: wrap; gap: 24px; align-items: flex-start; }
+.verdict { border-left: 5px solid #0072b2; background: #f1f6fa; padding: 10px 14px; font-size: 1.05em; }
+.pair { display: grid; grid-template-columns: repeat(2, minmax(0, 1fr)); gap: 16px; }
+figure { margin: 0 0 14px; }
+figure img, video { display: block; max-width: 100%; height: auto; border: 1px solid #e4e4e4; }
+figcaption { font-size: 0.9em; color: #444; margin-top: 4px; }
+.note { color: #c04a00; font-weight: bold; }
+dl.facts { display: grid; grid-template-columns: max-content auto; gap: 2px 12px; }
+dl.facts dt { color: #555; } dl.facts dd { margin: 0; }
+footer { margin-top: 3em; border-top: 1px solid #ddd; padding-top: 8px; color: #555; font-size: 0.9em; }
+)";
+
+std::string figure(const Figure& f) {
+  std::string svg =
+      f.svg_href.empty() ? "" : fmt::format(" (<a href=\"{}\">SVG</a>)", html_escape(f.svg_href));
+  std::string img = fmt::format("<img src=\"{}\" alt=\"{}\" width=\"{}\" height=\"{}\">", html_escape(f.src),
+                                html_escape(f.alt), f.width, f.height);
+  // A file image opens full size on a click, for figures shown shrunk side by side. (Browsers refuse to
+  // open data: URLs as pages, so inlined images get no link.)
+  if (f.src.rfind("data:", 0) != 0) img = fmt::format("<a href=\"{}\">{}</a>", html_escape(f.src), img);
+  return fmt::format("<figure>{}<figcaption>{}{}</figcaption></figure>\n", img, html_escape(f.caption), svg);
+}
+
+std::string figures(const std::vector<Figure>& figs, bool side_by_side) {
+  std::string out = side_by_side ? "<div class=\"pair\">\n" : "<div>\n";
+  for (const Figure& f : figs) out += figure(f);
+  return out + "</div>\n";
+}
+
+std::string anchor(size_t i) { return fmt::format("scenario-{}", i + 1); }
+
+std::string section(const ScenarioSection& s, size_t index) {
+  const Scenario& sc = *s.scenario;
+  std::string out = fmt::format("<section id=\"{}\">\n<h2>{}</h2>\n", anchor(index), html_escape(sc.name));
+  if (!sc.description.empty())
+    out += fmt::format("<p class=\"description\">{}</p>\n", html_escape(sc.description));
+  out += "<dl class=\"facts\">\n";
+  out +=
+      fmt::format("<dt>robots N</dt><dd>{} ({} × {})</dd>\n", sc.swarm.count(), sc.swarm.rows, sc.swarm.cols);
+  const int steps = s.runs.empty() ? sc.steps : s.runs.front()->steps;
+  out += fmt::format("<dt>steps</dt><dd>{}</dd>\n", steps);
+  std::string times;
+  for (const RunResult* r : s.runs)
+    times += fmt::format("{}{} {} s", times.empty() ? "" : ", ", method_name(r->method),
+                         format_number(r->seconds, 3));
+  out += fmt::format("<dt>run time</dt><dd>{}</dd>\n", times);
+  out += fmt::format("<dt>scenario file</dt><dd>{}</dd>\n", html_escape(sc.source));
+  if (!sc.hash.empty())
+    out += fmt::format("<dt>scenario hash</dt><dd><code>{}</code></dd>\n", html_escape(sc.hash));
+  out += "</dl>\n";
+
+  out += fmt::format("<p class=\"verdict\"><strong>Verdict.</strong> {}</p>\n",
+                     html_escape(verdict(s.runs, !sc.obstacles.empty())));
+  for (const std::string& n : s.notes) out += fmt::format("<p class=\"note\">{}</p>\n", html_escape(n));
+
+  out += "<div class=\"tables\">\n<div>\n<h3>Metrics</h3>\n" + metrics_table(sc, s.runs) + "</div>\n";
+  out += "<div>\n<h3>Parameters (the paper's Tables 1 and 2)</h3>\n" + parameter_table(sc);
+  out += "<h3>Method-specific parameters</h3>\n" + method_parameter_table(sc, s.runs) + "</div>\n</div>\n";
+
+  if (!s.strips.empty()) out += "<h3>Snapshots (Fig. 6)</h3>\n" + figures(s.strips, false);
+  if (!s.overlays.empty()) out += "<h3>Trajectories</h3>\n" + figures(s.overlays, true);
+  if (!s.distances.empty()) {
+    out += "<h3>Relative distances of the tracked robots (Figs. 7, 9, 10)</h3>\n";
+    for (const std::vector<Figure>& row : s.distances) out += figures(row, true);
+  }
+  if (!s.comparisons.empty()) out += "<h3>Both methods compared</h3>\n" + figures(s.comparisons, true);
+  if (!s.video_href.empty())
+    out += fmt::format(
+        "<h3>Video, both methods side by side</h3>\n<video controls preload=\"metadata\" "
+        "width=\"{}\" height=\"{}\" src=\"{}\"></video>\n",
+        s.video_width, s.video_height, html_escape(s.video_href));
+  return out + "</section>\n";
+}
+
+}  // namespace
+
+std::string html_page(const std::vector<ScenarioSection>& sections, const PhaseTimes& t) {
+  std::string out =
+      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+      "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+      "<title>polywall report: potential vs polygon_wall</title>\n<style>";
+  out += kStyle;
+  out += "</style>\n</head>\n<body>\n<header>\n<h1>polywall report: potential vs polygon_wall</h1>\n";
+  out +=
+      "<p>Shibahara &amp; Sawada, “Polygonal Obstacle Avoidance Method for Swarm Robots via Fluid Dynamics”: "
+      "the potential method (eq. 25) and the polygon-wall method (eq. 26) run on the same scenarios.</p>\n";
+  out += "<nav><ul>\n";
+  for (size_t i = 0; i < sections.size(); ++i)
+    out +=
+        fmt::format("<li><a href=\"#{}\">{}</a></li>\n", anchor(i), html_escape(sections[i].scenario->name));
+  out += "</ul></nav>\n</header>\n<main>\n";
+  for (size_t i = 0; i < sections.size(); ++i) out += section(sections[i], i);
+  out += "</main>\n<footer>\n";
+  out += fmt::format(
+      "<p>Phase times: simulate {} s, render {} s, plot {} s, encode {} s, write {} s "
+      "(writing this page itself not included).</p>\n",
+      format_number(t.simulate, 3), format_number(t.render, 3), format_number(t.plot, 3),
+      format_number(t.encode, 3), format_number(t.write, 3));
+  out += "<p>Made by polywall report; every number above comes from the simulation's metrics.</p>\n";
+  out += "</footer>\n</body>\n</html>\n";
+  return out;
+}
+
+}  // namespace polywall::report

@@ -1,0 +1,40 @@
+// The report page: every scenario's header, tables, verdict, figures and video, then the phase times.
+// Valid HTML5 with the styles inline; nothing is fetched from the network, so it works from file://.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sim/run.h"
+#include "sim/scenario.h"
+
+namespace polywall::report {
+
+struct Figure {
+  std::string src;            // what <img src> holds: a relative path or a data: URL
+  std::string svg_href;       // the same figure as SVG, "" when there is none
+  std::string alt;            // plain text
+  std::string caption;        // plain text
+  int width = 0, height = 0;  // CSS px, so the page lays out before images load
+};
+
+struct ScenarioSection {
+  const Scenario* scenario = nullptr;
+  std::vector<const RunResult*> runs;          // in column order
+  std::vector<Figure> strips;                  // Fig. 6, one per run, shown one above the other
+  std::vector<Figure> overlays;                // trajectory overlays, side by side
+  std::vector<std::vector<Figure>> distances;  // per tracked robot, one per run, side by side
+  std::vector<Figure> comparisons;             // both methods on one axis
+  std::string video_href;                      // "" without video
+  int video_width = 0, video_height = 0;
+  std::vector<std::string> notes;  // plain-text problems met making the figures (shown in the section)
+};
+
+// Seconds spent in each phase of `polywall report`.
+struct PhaseTimes {
+  double simulate = 0, render = 0, plot = 0, encode = 0, write = 0;
+};
+
+std::string html_page(const std::vector<ScenarioSection>& sections, const PhaseTimes& times);
+
+}  // namespace polywall::report

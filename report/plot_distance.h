@@ -1,0 +1,19 @@
+// The relative-distance plot of one tracked robot under one method (lower parts of the paper's Figs. 7,
+// 9 and 10): distance to each neighbour in N_i, the signed distance to the nearest wall, and dashed
+// lines at the collision distances 2r and r.
+#pragma once
+
+#include <vector>
+
+#include "report/plot_spec.h"
+#include "sim/run.h"
+#include "sim/scenario.h"
+
+namespace polywall::report {
+
+// `share` are the same robot's series under the other methods; the y axis covers them too, so plots
+// placed side by side compare at a glance.
+PlotSpec distance_plot(const Scenario& scenario, Method method, const TrackedSeries& tracked,
+                       const std::vector<const TrackedSeries*>& share = {});
+
+}  // namespace polywall::report

@@ -1,0 +1,23 @@
+// Turning a PlotSpec into pixels or vectors with Cairo + Pango. The same spec always gives the same
+// bytes: fonts are unhinted and sized in absolute pixels, so PNG and SVG lay out identically.
+#pragma once
+
+#include <string>
+
+#include "render/image.h"
+#include "report/plot_spec.h"
+
+namespace polywall::report {
+
+// Draws at `scale` device pixels per CSS pixel (2 for sharp images in HTML), in memory (for tests and
+// the golden-image diff).
+render::Image render_plot(const PlotSpec& spec, double scale = 2);
+// The PNG file's bytes, and the SVG document's text.
+std::string plot_png(const PlotSpec& spec, double scale = 2);
+std::string plot_svg(const PlotSpec& spec);
+
+// Write the file atomically (render/output_file.h). Throw OutputError.
+void write_plot_png(const PlotSpec& spec, const std::string& path, double scale = 2);
+void write_plot_svg(const PlotSpec& spec, const std::string& path);
+
+}  // namespace polywall::report

@@ -1,0 +1,94 @@
+#include "report/render_figures.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+
+#include "render/video.h"
+
+namespace polywall::report {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Renderer images side by side show at half their pixel size, as sharp as the 2x plots beside them;
+// a strip spans the page at its pixel size, or its small print would be unreadable.
+Figure frame_figure(AssetStore& store, const std::string& name, const render::Frame& frame, std::string alt,
+                    std::string caption, int shrink = 2) {
+  Figure f;
+  f.src = store.src_of_written(name, "image/png");
+  f.alt = std::move(alt);
+  f.caption = std::move(caption);
+  f.width = frame.image.width / shrink;
+  f.height = frame.image.height / shrink;
+  return f;
+}
+
+}  // namespace
+
+void add_rendered_figures(render::Renderer& renderer, ScenarioSection& section, AssetStore& store,
+                          const std::string& stem, const VideoPlan& video, PhaseTimes& times) {
+  const Scenario& sc = *section.scenario;
+  auto t0 = Clock::now();
+  const render::Scene scene = render::make_scene(sc, section.runs);
+  times.render += since(t0);
+
+  for (size_t i = 0; i < section.runs.size(); ++i) {
+    const char* method = method_name(section.runs[i]->method);
+    std::vector<int> steps;
+    for (int s : sc.snapshots)
+      if (s <= section.runs[i]->steps) steps.push_back(s);
+    if (!steps.empty()) {
+      t0 = Clock::now();
+      const render::Frame strip = renderer.strip(scene, i, steps);
+      times.render += since(t0);
+      const std::string name = fmt::format("{}-strip-{}.png", stem, method);
+      t0 = Clock::now();
+      render::write_frame(store.path(name), strip);
+      times.write += since(t0);
+      std::string list;
+      for (int s : steps) list += (list.empty() ? "" : ", ") + std::to_string(s);
+      section.strips.push_back(frame_figure(store, name, strip, fmt::format("{} snapshots", method),
+                                            fmt::format("{}: the swarm after steps {}.", method, list), 1));
+    }
+    t0 = Clock::now();
+    const render::Frame paths = renderer.trajectories(scene, i);
+    times.render += since(t0);
+    const std::string name = fmt::format("{}-trajectories-{}.png", stem, method);
+    t0 = Clock::now();
+    render::write_frame(store.path(name), paths);
+    times.write += since(t0);
+    section.overlays.push_back(
+        frame_figure(store, name, paths, fmt::format("{} trajectories", method),
+                     fmt::format("{}: every robot's path, tracked robots highlighted.", method)));
+  }
+
+  if (!video.enabled || section.runs.empty()) return;
+  const std::string name = stem + "-side_by_side.mp4";
+  t0 = Clock::now();
+  render::VideoOptions vo;
+  vo.fps = video.fps;
+  render::VideoEncoder encoder(store.path(name), renderer.width(), renderer.height(), vo);
+  times.encode += since(t0);
+  const int last = section.runs.front()->steps;
+  const long long total = last / video.every_steps + 1;
+  for (int step = 0; step <= last; step += video.every_steps) {
+    if (video.progress) video.progress(step / video.every_steps, total);
+    t0 = Clock::now();
+    render::Frame frame = renderer.side_by_side(scene, step);
+    times.render += since(t0);
+    t0 = Clock::now();
+    encoder.add(std::move(frame.image));
+    times.encode += since(t0);
+  }
+  if (video.progress) video.progress(total, total);
+  t0 = Clock::now();
+  encoder.finish();
+  times.encode += since(t0);
+  section.video_href = AssetStore::href(name);
+  section.video_width = renderer.width();
+  section.video_height = renderer.height();
+}
+
+}  // namespace polywall::report

@@ -1,0 +1,168 @@
+#include "report/report.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <map>
+#include <memory>
+#include <numeric>
+
+#include "render/output_file.h"
+#include "render/render.h"
+#include "report/html_assets.h"
+#include "report/plot_compare.h"
+#include "report/plot_distance.h"
+#include "report/plot_draw.h"
+#include "report/render_figures.h"
+#include "sim/run.h"
+
+namespace polywall::report {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Renderer images: 1280 x 720 px, shown at half size beside each other and full size for the video.
+constexpr int kRenderWidth = 1280;
+constexpr int kRenderHeight = 720;
+
+// Keeping every 5th step is plenty for paths and video at a fifth of the memory; snapshots must land
+// on kept steps, hence the gcd.
+int save_every_for(const Scenario& sc) {
+  int g = 5;
+  for (int s : sc.snapshots) g = std::gcd(g, s);
+  return std::max(g, 1);
+}
+
+// Draws a plot as 2x PNG and as SVG, both under assets/, and returns the figure showing it.
+Figure plot_figure(AssetStore& store, const std::string& name, const PlotSpec& spec,
+                   const std::string& caption, PhaseTimes& t) {
+  auto t0 = Clock::now();
+  const std::string png = plot_png(spec);
+  const std::string svg = plot_svg(spec);
+  t.plot += since(t0);
+  const double written = store.write_seconds();
+  Figure f;
+  f.src = store.add(name + ".png", png, "image/png");
+  store.add(name + ".svg", svg, "image/svg+xml");
+  // A self-contained page must work as a lone file, so it links to no SVG (they stay in assets/).
+  if (!store.inline_images()) f.svg_href = AssetStore::href(name + ".svg");
+  t.write += store.write_seconds() - written;
+  f.alt = spec.title;
+  f.caption = caption;
+  f.width = static_cast<int>(spec.width);
+  f.height = static_cast<int>(spec.height);
+  return f;
+}
+
+void add_plots(ScenarioSection& s, AssetStore& store, const std::string& stem, PhaseTimes& t) {
+  const Scenario& sc = *s.scenario;
+  const size_t tracked = s.runs.empty() ? 0 : s.runs.front()->tracked.size();
+  for (size_t j = 0; j < tracked; ++j) {
+    std::vector<Figure> row;
+    for (const RunResult* run : s.runs) {
+      std::vector<const TrackedSeries*> others;
+      for (const RunResult* o : s.runs)
+        if (o != run) others.push_back(&o->tracked[j]);
+      const TrackedSeries& ts = run->tracked[j];
+      const char* m = method_name(run->method);
+      row.push_back(plot_figure(
+          store, fmt::format("{}-distance-{}-{}", stem, ts.id, m), distance_plot(sc, run->method, ts, others),
+          fmt::format("{}: robot {}'s distance to each neighbour and its signed distance "
+                      "to the nearest wall; dashed: collision distances.",
+                      m, ts.id),
+          t));
+    }
+    s.distances.push_back(std::move(row));
+  }
+  s.comparisons.push_back(plot_figure(store, stem + "-compare-min_pair", min_pair_plot(sc, s.runs),
+                                      "The closest pair of robots in the whole swarm at each step.", t));
+  if (!sc.obstacles.empty())
+    s.comparisons.push_back(plot_figure(store, stem + "-compare-min_wall", min_wall_plot(sc, s.runs),
+                                        "The robot closest to any wall at each step (signed distance).", t));
+  s.comparisons.push_back(plot_figure(store, stem + "-compare-formation_rms", formation_plot(sc, s.runs),
+                                      "How far the swarm is from its lattice formation at each step.", t));
+}
+
+}  // namespace
+
+ReportSummary build_report(const std::vector<Scenario>& scenarios, const ReportOptions& options) {
+  ReportSummary summary;
+  PhaseTimes& t = summary.times;
+  AssetStore store(options.out_dir, options.self_contained);
+
+  std::vector<std::vector<RunResult>> results(scenarios.size());
+  std::vector<ScenarioSection> sections(scenarios.size());
+  std::map<std::string, int> stems_used;
+  std::unique_ptr<render::Renderer> renderer;
+  std::string renderer_error;
+  bool renderer_tried = false;
+
+  for (size_t i = 0; i < scenarios.size(); ++i) {
+    const Scenario& sc = scenarios[i];
+    std::vector<Method> methods;
+    for (Method m : kAllMethods)
+      if (sc.has_method(m)) methods.push_back(m);
+
+    RunOptions ro;
+    ro.save_every = save_every_for(sc);
+    if (options.progress)
+      ro.progress = [&](Method m, int done, int total) {
+        options.progress(fmt::format("{} {}", sc.name, method_name(m)), done, total);
+      };
+    auto t0 = Clock::now();
+    results[i] = simulate_methods(sc, methods, ro, options.threads);
+    t.simulate += since(t0);
+
+    ScenarioSection& s = sections[i];
+    s.scenario = &sc;
+    for (const RunResult& r : results[i]) s.runs.push_back(&r);
+    std::string stem = safe_file_name(sc.name);
+    if (int n = ++stems_used[stem]; n > 1) stem += fmt::format("-{}", n);
+
+    add_plots(s, store, stem, t);
+
+    if (!renderer_tried) {
+      renderer_tried = true;
+      auto r0 = Clock::now();
+      try {
+        renderer = std::make_unique<render::Renderer>(render::kDefaultBackend, kRenderWidth, kRenderHeight);
+      } catch (const std::exception& e) {
+        renderer_error = e.what();
+      }
+      t.render += since(r0);
+    }
+    if (!renderer) {
+      s.notes.push_back("No snapshots, trajectories or video: the renderer could not start (" +
+                        renderer_error + ").");
+      summary.warnings.push_back(sc.name + ": renderer could not start: " + renderer_error);
+      continue;
+    }
+    VideoPlan video;
+    video.enabled = options.video;
+    video.fps = options.video_fps;
+    if (options.progress)
+      video.progress = [&](long long done, long long total) {
+        options.progress(sc.name + " video", done, total);
+      };
+    const int wanted = std::max(1, sc.steps / std::max(options.video_frames, 1));
+    video.every_steps = std::max(ro.save_every, wanted / ro.save_every * ro.save_every);
+    try {
+      add_rendered_figures(*renderer, s, store, stem, video, t);
+    } catch (const OutputError&) {
+      throw;  // an unwritable DIR is the user's to fix, not a missing figure
+    } catch (const std::exception& e) {
+      s.notes.push_back(std::string("Some renderer figures are missing: ") + e.what());
+      summary.warnings.push_back(sc.name + ": renderer failed: " + e.what());
+    }
+  }
+
+  auto t0 = Clock::now();
+  const std::string html = html_page(sections, t);
+  summary.index_path = options.out_dir + "/index.html";
+  write_file_atomic(summary.index_path, html);
+  t.write += since(t0);
+  return summary;
+}
+
+}  // namespace polywall::report

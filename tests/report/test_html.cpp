@@ -1,0 +1,116 @@
+// HTML pieces: escaping, base64, number formats, the verdict and the metrics table's marks.
+#include <gtest/gtest.h>
+
+#include "report/html_page.h"
+#include "report/html_tables.h"
+#include "report/html_text.h"
+#include "report/html_verdict.h"
+
+namespace polywall::report {
+namespace {
+
+TEST(HtmlText, EscapesEverythingMarkupCouldUse) {
+  EXPECT_EQ(html_escape("<script>alert('x') & \"y\"</script>"),
+            "&lt;script&gt;alert(&#39;x&#39;) &amp; &quot;y&quot;&lt;/script&gt;");
+  EXPECT_EQ(html_escape("plain ε text"), "plain ε text");
+}
+
+TEST(HtmlText, Base64MatchesRfc4648Vectors) {
+  EXPECT_EQ(base64(""), "");
+  EXPECT_EQ(base64("f"), "Zg==");
+  EXPECT_EQ(base64("fo"), "Zm8=");
+  EXPECT_EQ(base64("foo"), "Zm9v");
+  EXPECT_EQ(base64("foob"), "Zm9vYg==");
+  EXPECT_EQ(base64("fooba"), "Zm9vYmE=");
+  EXPECT_EQ(base64("foobar"), "Zm9vYmFy");
+  EXPECT_EQ(base64(std::string("\xff\x00\x80", 3)), "/wCA");
+}
+
+TEST(HtmlText, NumbersKeepFourSignificantDigits) {
+  EXPECT_EQ(format_number(0.41234), "0.4123");
+  EXPECT_EQ(format_number(1.0011), "1.001");
+  EXPECT_EQ(format_number(3000), "3000");
+  EXPECT_EQ(format_number(0.5), "0.5");
+  EXPECT_EQ(format_number(0.000251), "0.000251");
+  EXPECT_EQ(format_number(-0.00001, 2), "-0.00001");
+  EXPECT_EQ(format_number(0), "0");
+}
+
+RunResult run_of(Method m, long long pair_collisions, double detour, int params, double wall = 0.5) {
+  RunResult r;
+  r.method = m;
+  r.metrics.pair_collision_steps = pair_collisions;
+  r.metrics.pair_collision_robots = pair_collisions > 0 ? 2 : 0;
+  r.metrics.detour_mean = detour;
+  r.metrics.detour_max = detour;
+  r.metrics.tunable_parameters = params;
+  r.metrics.has_obstacles = true;
+  r.metrics.min_wall_distance = wall;
+  r.metrics.min_pair_distance = 0.3;
+  return r;
+}
+
+TEST(Verdict, ComesFromTheMetrics) {
+  const RunResult a = run_of(Method::potential, 0, 1.0100, 6, 0.7);
+  const RunResult b = run_of(Method::polygon_wall, 0, 1.0060, 2, 0.4);
+  EXPECT_EQ(verdict({&a, &b}, true),
+            "Both methods avoid every collision; polygon_wall's mean detour is 0.4% shorter; it passes "
+            "closer to the "
+            "walls (closest 0.4 against 0.7); it needs 2 tunable parameters against 6.");
+}
+
+TEST(Verdict, NamesTheMethodThatCollides) {
+  const RunResult a = run_of(Method::potential, 12, 1.01, 6);
+  const RunResult b = run_of(Method::polygon_wall, 0, 1.01, 2);
+  const std::string v = verdict({&a, &b}, true);
+  EXPECT_EQ(
+      v.rfind("polygon_wall avoids every collision, while potential has 12 robot–robot collision steps", 0),
+      0u)
+      << v;
+  EXPECT_NE(v.find("equal to within 0.05%"), std::string::npos) << v;
+}
+
+Scenario scenario_with_obstacle() {
+  Scenario sc;
+  sc.name = std::string(
+      "scenario-t");  // constructed, not assigned from a literal: GCC 12 warns falsely (-Wrestrict)
+  sc.potential = PotentialDef{};
+  sc.polygon_wall = PolygonWallDef{};
+  Obstacle o;
+  o.name = "box";
+  sc.obstacles.push_back(o);
+  return sc;
+}
+
+TEST(MetricsTable, MarksTheBetterValueAndCollisionsInRed) {
+  const Scenario sc = scenario_with_obstacle();
+  const RunResult a = run_of(Method::potential, 5, 1.02, 6);
+  const RunResult b = run_of(Method::polygon_wall, 0, 1.01, 2);
+  const std::string t = metrics_table(sc, {&a, &b});
+  // Collision steps: 5 is red, 0 is the better one.
+  EXPECT_NE(t.find("<td class=\"num bad\">5</td>"), std::string::npos) << t;
+  EXPECT_NE(t.find("<td class=\"num better\">0 <span class=\"mark\""), std::string::npos) << t;
+  // Equal values (min pair distance 0.3 both) mark nobody.
+  const size_t row = t.find("closest robot pair");
+  const size_t end = t.find("</tr>", row);
+  EXPECT_EQ(t.substr(row, end - row).find("better"), std::string::npos);
+}
+
+TEST(Page, ScenarioTextIsEscaped) {
+  Scenario sc = scenario_with_obstacle();
+  sc.name = "evil <b>name</b>";
+  sc.description = "<script>alert(1)</script>";
+  const RunResult a = run_of(Method::potential, 0, 1.01, 6);
+  const RunResult b = run_of(Method::polygon_wall, 0, 1.0, 2);
+  ScenarioSection s;
+  s.scenario = &sc;
+  s.runs = {&a, &b};
+  const std::string html = html_page({s}, PhaseTimes{});
+  EXPECT_EQ(html.find("<script>"), std::string::npos);
+  EXPECT_NE(html.find("&lt;script&gt;alert(1)&lt;/script&gt;"), std::string::npos);
+  EXPECT_EQ(html.find("<b>name</b>"), std::string::npos);
+  EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
+}
+
+}  // namespace
+}  // namespace polywall::report
