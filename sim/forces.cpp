@@ -40,6 +40,19 @@ Vector2d repulsion_pair_term(const Vector2d& d, const ControlDef& c) {
 
 double repulsion_cutoff(const ControlDef& c) { return std::min(c.sensor_range, kRepulsionCutoffSigmas * c.sigma_c); }
 
+namespace {
+
+// k_i = gain exp(-|d_i|^2 / sigma_c^2) over the gathered pairs: one vector loop, and on a CPU with AVX2
+// the loader picks a 4-lane build of it. Both builds do the same IEEE operations in the same order (ISO
+// C++ mode contracts no FMA), so the bits do not depend on the CPU.
+__attribute__((target_clones("avx2", "default"))) void repulsion_kernel(const double* dx, const double* dy,
+                                                                        double* k, size_t m, double gain,
+                                                                        double inv_s2) {
+  for (size_t i = 0; i < m; ++i) k[i] = gain * exp_nonpositive(-(dx[i] * dx[i] + dy[i] * dy[i]) * inv_s2);
+}
+
+}  // namespace
+
 void add_repulsion_input(const NeighbourGrid& g, const ControlDef& c, double collision_distance, Matrix2Xd& u,
                          PairStats& stats, std::vector<char>& collided, PairBuffer& pb) {
   const double cut = repulsion_cutoff(c);
@@ -77,8 +90,7 @@ void add_repulsion_input(const NeighbourGrid& g, const ControlDef& c, double col
   // Candidates beyond both radii never count for the minimum either: they are not "near".
   if (stats.min_d2 > std::max(cut2, col2)) stats = PairStats{std::numeric_limits<double>::infinity(), -1, -1, 0};
   pb.k.resize(m);
-  for (size_t i = 0; i < m; ++i)
-    pb.k[i] = gain * exp_nonpositive(-(pb.dx[i] * pb.dx[i] + pb.dy[i] * pb.dy[i]) * inv_s2);
+  repulsion_kernel(pb.dx.data(), pb.dy.data(), pb.k.data(), m, gain, inv_s2);
   // Accumulate in the grid's order, then scatter back once; the pair order is fixed, so is every sum.
   Matrix2Xd acc = Matrix2Xd::Zero(2, static_cast<Eigen::Index>(g.order.size()));
   double* f = acc.data();
@@ -123,11 +135,11 @@ Vector2d potential_term(const Vector2d& p, const Obstacle& o, const PotentialDef
   const double theta_go = std::atan2(std::abs(to_obstacle.y()), to_obstacle.x());
   const double delta = std::abs(pot.theta_s - theta_go);
   const double sigma = (pot.k_sigma * o.size / r) * delta;
-  const double w = std::exp(pot.k_theta * delta);
   const double a = pot.sigma_o + sigma, b = pot.sigma_o - sigma;
   if (std::abs(b) < 1e-12) return Vector2d::Zero();  // the term's limit as b -> 0
   const double dx = p.x() - o.center.x(), dy = p.y() - o.center.y();
-  const double v = pot.k_o * w * std::exp(-(dx / a) * (dx / a) - (dy / b) * (dy / b));
+  // V = k_o w exp(-(dx/a)^2 - (dy/b)^2) with w = exp(k_theta delta), as one exp.
+  const double v = pot.k_o * std::exp(pot.k_theta * delta - (dx / a) * (dx / a) - (dy / b) * (dy / b));
   return alpha * v * Vector2d(2 * dx / (a * a), 2 * dy / (b * b));
 }
 
