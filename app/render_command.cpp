@@ -3,6 +3,7 @@
 #include <numeric>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include "app/cli.h"
@@ -244,9 +245,11 @@ int render_command(int argc, char** argv) {
     progress.finish();
   }
   if (!p.quiet) {
-    fmt::print("{}: wrote {} images under {}", p.scenario.name, written, p.dir);
-    if (p.video) fmt::print(" and {}", *p.video);
-    fmt::print(" ({}x{}, {})\n", p.width, p.height, render::backend_name(p.backend));
+    std::vector<std::string> what;
+    if (written > 0) what.push_back(fmt::format("{} images under {}", written, p.dir));
+    if (p.video) what.push_back(*p.video);
+    fmt::print("{}: wrote {} ({}x{}, {})\n", p.scenario.name, fmt::join(what, " and "), p.width, p.height,
+               render::backend_name(p.backend));
   }
   return cli::kExitOk;
 }

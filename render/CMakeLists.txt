@@ -17,6 +17,7 @@ add_library(polywall_render
   gl_painter.cpp
   overlay.cpp
   renderer.cpp
+  yuv.cpp
   video.cpp
   image_diff.cpp
 )

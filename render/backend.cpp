@@ -2,6 +2,21 @@
 
 namespace polywall::render {
 
+namespace {
+// The context this thread last bound, whichever backend it came from.
+thread_local const GlContext* current_context = nullptr;
+}  // namespace
+
+// Tearing down any context may unbind Mesa's shared dispatch, so whichever comes next binds afresh.
+GlContext::~GlContext() { current_context = nullptr; }
+
+void GlContext::make_current() {
+  if (current_context == this) return;
+  current_context = nullptr;  // unknown until bind() succeeds
+  bind();
+  current_context = this;
+}
+
 const char* backend_name(Backend b) { return b == Backend::egl ? "egl" : "osmesa"; }
 
 std::optional<Backend> parse_backend(const std::string& s) {

@@ -12,11 +12,16 @@ using GlProc = void (*)();
 
 class GlContext {
  public:
-  virtual ~GlContext() = default;
+  virtual ~GlContext();
   // A GL entry point (core or extension) of this context's driver, or nullptr.
   virtual GlProc proc(const char* name) const = 0;
-  // Makes the context current on the calling thread; throws RenderError.
-  virtual void make_current() = 0;
+  // Makes the context current on the calling thread, at no cost when it already is; throws RenderError.
+  void make_current();
+
+ protected:
+  // Binds the context for real. OSMesa and EGL share Mesa's GL dispatch, so either may have displaced
+  // the other even where its own API still reports its context current.
+  virtual void bind() = 0;
 };
 
 // Throw RenderError with what the driver said.

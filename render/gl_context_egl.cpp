@@ -42,8 +42,10 @@ class EglContext final : public GlContext {
 
   GlProc proc(const char* name) const override { return reinterpret_cast<GlProc>(eglGetProcAddress(name)); }
 
-  void make_current() override {
-    // Surfaceless: no default framebuffer at all, which is fine since we draw into our own.
+  void bind() override {
+    // EGL skips binding a context it believes current, so release it first: OSMesa may have taken over
+    // the shared dispatch meanwhile. Surfaceless: no default framebuffer, we draw into our own.
+    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
       throw RenderError(egl_error("cannot make the context current"));
   }

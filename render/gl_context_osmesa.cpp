@@ -24,7 +24,7 @@ class OsmesaContext final : public GlContext {
 
   GlProc proc(const char* name) const override { return reinterpret_cast<GlProc>(OSMesaGetProcAddress(name)); }
 
-  void make_current() override {
+  void bind() override {
     // OSMesa insists on a colour buffer; we draw into our own framebuffer object, so one pixel will do.
     if (!OSMesaMakeCurrent(ctx_, pixel_, GL_UNSIGNED_BYTE, 1, 1))
       throw RenderError("OSMesa could not make its context current");

@@ -22,6 +22,8 @@ constexpr float kLumaR = 0.29889531f, kLumaG = 0.58662247f, kLumaB = 0.11448223f
 // Transparent pixels are composited over white first, as pixelmatch does, so that a fully
 // transparent pixel reads as background whatever its colour channels hold.
 inline float luma_over_white(const std::uint8_t* p) {
+  // Opaque pixels, nearly all of them, skip the blend; it would give back the same values exactly.
+  if (p[3] == 255) return p[0] * kLumaR + p[1] * kLumaG + p[2] * kLumaB;
   const float a = p[3] / 255.0f;
   const float r = 255.0f + (p[0] - 255.0f) * a;
   const float g = 255.0f + (p[1] - 255.0f) * a;
@@ -87,7 +89,7 @@ constexpr int kSsimWindow = 8;
 double mean_ssim(const Plane& a, const Plane& b, int w, int h) {
   const int win = std::min({kSsimWindow, w, h});
   if (win <= 0) return 0;
-  const double n = static_cast<double>(win) * win;
+  const double inv_n = 1.0 / (static_cast<double>(win) * win);  // exact: 8 x 8 is a power of two
   // The luma of the band's rows, kept so each pixel's luma is computed once: row y sits at y % win.
   std::vector<float> la(static_cast<size_t>(win) * w), lb(la.size());
   // Column sums over the current band of `win` rows: x, y, x^2, y^2, xy.
@@ -101,12 +103,16 @@ double mean_ssim(const Plane& a, const Plane& b, int w, int h) {
       sx[x] += va, sy[x] += vb, sxx[x] += va * va, syy[x] += vb * vb, sxy[x] += va * vb;
     }
   };
-  auto remove_row = [&](int row) {
-    const float* ra = &la[static_cast<size_t>(row % win) * w];
-    const float* rb = &lb[static_cast<size_t>(row % win) * w];
+  // Moves the band down a row: `out` leaves it and `in` (its luma stored where out's was) enters.
+  auto slide_row = [&](int out, int in) {
+    float* ra = &la[static_cast<size_t>(out % win) * w];
+    float* rb = &lb[static_cast<size_t>(out % win) * w];
     for (int x = 0; x < w; ++x) {
+      const double oa = ra[x], ob = rb[x];
+      ra[x] = luma_over_white(a.at(x, in)), rb[x] = luma_over_white(b.at(x, in));
       const double va = ra[x], vb = rb[x];
-      sx[x] -= va, sy[x] -= vb, sxx[x] -= va * va, syy[x] -= vb * vb, sxy[x] -= va * vb;
+      sx[x] += va - oa, sy[x] += vb - ob;
+      sxx[x] += va * va - oa * oa, syy[x] += vb * vb - ob * ob, sxy[x] += va * vb - oa * ob;
     }
   };
   // Per band: the window sums slid along the row, then each window's SSIM, then their sum, as separate
@@ -128,8 +134,9 @@ double mean_ssim(const Plane& a, const Plane& b, int w, int h) {
       hxx += sxx[in] - sxx[out], hyy += syy[in] - syy[out], hxy += sxy[in] - sxy[out];
     }
     for (int i = 0; i < windows; ++i) {
-      const double mx = wx[i] / n, my = wy[i] / n;
-      const double vx = wxx[i] / n - mx * mx, vy = wyy[i] / n - my * my, cov = wxy[i] / n - mx * my;
+      const double mx = wx[i] * inv_n, my = wy[i] * inv_n;
+      const double vx = wxx[i] * inv_n - mx * mx, vy = wyy[i] * inv_n - my * my;
+      const double cov = wxy[i] * inv_n - mx * my;
       // The moments need double (variance is a difference of large sums); their ratio does not, and
       // in float the divisions go four at a time.
       const auto fx = static_cast<float>(mx), fy = static_cast<float>(my);
@@ -144,8 +151,7 @@ double mean_ssim(const Plane& a, const Plane& b, int w, int h) {
     for (; i < windows; ++i) part[0] += ssim[i];
     total += (part[0] + part[1]) + (part[2] + part[3]);
     if (top + win >= h) break;
-    remove_row(top);
-    add_row(top + win);
+    slide_row(top, top + win);
   }
   return total / (static_cast<double>(w - win + 1) * (h - win + 1));
 }

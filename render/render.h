@@ -81,6 +81,9 @@ class Renderer {
   int width() const;
   int height() const;
   Backend backend() const;
+  // Multiplies text, and the margins that hold it, for images shown at a fraction of their pixel size
+  // (the report shows trajectory overlays at half width: 2 keeps their labels as large as a plot's).
+  void set_text_scale(double scale);
 
   // scene.runs[run]'s swarm after `step` steps (a multiple of its save_every, at most its steps):
   // robots, tracked robots highlighted and labelled, obstacles, title, axes and a scale bar.

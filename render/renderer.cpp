@@ -16,6 +16,8 @@ namespace polywall::render {
 
 namespace {
 
+constexpr int kMaxStripHeight = 8192;
+
 void check_step(const RunResult& run, int step) {
   if (step < 0 || step > run.steps || step % run.save_every != 0 || step / run.save_every >= run.frames())
     throw RenderError(fmt::format("{} has no saved positions at step {} (steps 0..{} every {})",
@@ -61,7 +63,18 @@ struct Renderer::Impl {
     painter = std::make_unique<GlPainter>(gl);
   }
 
-  double font() const { return font_px_for(width, height); }
+  ~Impl() {
+    // The painter's GL objects belong to this context, which another renderer may have replaced.
+    try {
+      context->make_current();
+      painter.reset();
+    } catch (const RenderError&) {
+      painter.release();  // the context is gone; so are its objects
+    }
+  }
+
+  double text_scale = 1.0;
+  double font() const { return font_px_for(width, height) * text_scale; }
 
   Frame begin(const Scene& scene, const char* kind, int w, int h) {
     context->make_current();
@@ -179,6 +192,7 @@ Renderer::~Renderer() = default;
 int Renderer::width() const { return impl_->width; }
 int Renderer::height() const { return impl_->height; }
 Backend Renderer::backend() const { return impl_->backend; }
+void Renderer::set_text_scale(double scale) { impl_->text_scale = std::clamp(scale, 0.25, 4.0); }
 
 Frame Renderer::snapshot(const Scene& scene, size_t run, int step) {
   const RunResult& r = run_of(scene, run);
@@ -204,7 +218,9 @@ Frame Renderer::strip(const Scene& scene, size_t run, const std::vector<int>& st
   const RunResult& r = run_of(scene, run);
   if (steps.empty()) throw RenderError("a strip needs at least one step");
   const double font = impl_->font();
-  int ph = panel_height_for(scene.view, width(), font, int(8 * font), height());
+  // Panels shrink rather than outgrow what a framebuffer can hold.
+  const int max_panel = std::min(height(), kMaxStripHeight / int(steps.size()));
+  int ph = panel_height_for(scene.view, width(), font, std::min(int(8 * font), max_panel), max_panel);
   Frame f = impl_->begin(scene, "strip", width(), ph * int(steps.size()));
   for (size_t i = 0; i < steps.size(); ++i)
     impl_->swarm_panel(f, scene, r, steps[i], {0, int(i) * ph, width(), ph},

@@ -1,9 +1,11 @@
-// VideoEncoder: a writer thread feeds raw frames to an ffmpeg child, so rendering overlaps encoding.
+// VideoEncoder: frames converted to YUV 4:2:0 go to a writer thread that feeds an ffmpeg child, so
+// rendering the next frame overlaps sending and encoding this one.
 #include "render/video.h"
 
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -24,6 +26,7 @@
 
 #include "render/output_file.h"
 #include "render/render.h"
+#include "render/yuv.h"
 
 extern char** environ;
 
@@ -43,6 +46,8 @@ std::string find_program(const std::string& program) {
 }
 
 namespace {
+
+constexpr int kFfmpegNice = 5;
 
 // The last lines ffmpeg wrote to stderr: where it says what went wrong.
 std::string tail_of(std::FILE* f, size_t max_bytes = 1500) {
@@ -74,7 +79,10 @@ struct VideoEncoder::Impl {
   std::thread writer;
   std::mutex mu;
   std::condition_variable cv;
-  std::optional<Image> pending;  // the frame handed over, not yet taken by the writer
+  // Frames travel as YUV, converted on the caller's thread: the writer then always holds the next frame
+  // ready when ffmpeg asks for it, and the conversion overlaps sending the frame before.
+  std::optional<std::vector<std::uint8_t>> pending;  // converted, not yet taken by the writer
+  std::vector<std::uint8_t> spare;                   // a buffer the writer has finished with, for reuse
   bool closing = false;
   bool write_failed = false;
 
@@ -90,9 +98,10 @@ struct VideoEncoder::Impl {
       throw RenderError(fmt::format("cannot start ffmpeg: {}", std::strerror(errno)));
     sock = fds[0];
     std::vector<std::string> args = {
-        ffmpeg, "-hide_banner", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt", "rgba",
+        ffmpeg, "-hide_banner", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt", "yuv420p", "-color_range", "tv", "-colorspace", "bt709",
         "-s", fmt::format("{}x{}", w, h), "-framerate", std::to_string(o.fps), "-i", "pipe:0", "-an",
-        "-c:v", "libx264", "-preset", o.preset, "-crf", std::to_string(o.crf), "-pix_fmt", "yuv420p",
+        // BT.709, tagged, as browsers assume for HD video (render/yuv.h converts with that matrix).
+        "-colorspace", "bt709", "-color_primaries", "bt709", "-color_trc", "bt709", "-c:v", "libx264", "-preset", o.preset, "-crf", std::to_string(o.crf), "-pix_fmt", "yuv420p",
         "-movflags", "+faststart", "-f", "mp4", "-y", output.temp_path()};
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
@@ -110,6 +119,10 @@ struct VideoEncoder::Impl {
       std::fclose(err);
       throw RenderError(fmt::format("cannot start {}: {}", ffmpeg, std::strerror(rc)));
     }
+    // ffmpeg's x264 threads would otherwise take CPU time evenly with the renderer that feeds them and
+    // starve it; a lower priority lets the short render of each frame run at once, so the encoder is
+    // never left waiting for input.
+    ::setpriority(PRIO_PROCESS, pid, kFfmpegNice);
     writer = std::thread([this] { write_loop(); });
   }
 
@@ -125,17 +138,17 @@ struct VideoEncoder::Impl {
 
   void write_loop() {
     for (;;) {
-      Image frame;
+      std::vector<std::uint8_t> yuv;
       {
         std::unique_lock lock(mu);
         cv.wait(lock, [this] { return pending.has_value() || closing; });
         if (!pending) return;
-        frame = std::move(*pending);
+        yuv = std::move(*pending);
         pending.reset();
       }
       cv.notify_all();
-      const std::uint8_t* p = frame.rgba.data();
-      size_t left = frame.rgba.size();
+      const std::uint8_t* p = yuv.data();
+      size_t left = yuv.size();
       while (left > 0) {
         ssize_t n = ::send(sock, p, left, MSG_NOSIGNAL);
         if (n < 0 && errno == EINTR) continue;
@@ -149,6 +162,8 @@ struct VideoEncoder::Impl {
         p += n;
         left -= size_t(n);
       }
+      std::lock_guard lock(mu);
+      spare = std::move(yuv);
     }
   }
 
@@ -177,16 +192,22 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, const
 VideoEncoder::~VideoEncoder() = default;
 int VideoEncoder::frames() const { return impl_->frames; }
 
-void VideoEncoder::add(Image frame) {
+void VideoEncoder::add(const Image& frame) {
   auto& m = *impl_;
   if (m.pid <= 0) throw RenderError("the video encoder has already finished");
   if (frame.width != m.width || frame.height != m.height)
     throw RenderError(fmt::format("video frame is {}x{}, the video {}x{}", frame.width, frame.height, m.width, m.height));
+  std::vector<std::uint8_t> yuv;
+  {
+    std::lock_guard lock(m.mu);
+    yuv = std::move(m.spare);
+  }
+  rgba_to_yuv420(frame, yuv);
   {
     std::unique_lock lock(m.mu);
     m.cv.wait(lock, [&m] { return !m.pending.has_value() || m.closing; });
     if (!m.write_failed) {
-      m.pending = std::move(frame);
+      m.pending = std::move(yuv);
       ++m.frames;
     }
   }

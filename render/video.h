@@ -1,5 +1,5 @@
-// H.264 video through the ffmpeg command-line tool: raw RGBA frames in on a pipe, yuv420p MP4 out
-// (plays in browsers; +faststart puts the index first so it streams).
+// H.264 video through the ffmpeg command-line tool: raw yuv420p frames (converted from RGBA here) in on
+// a pipe, an MP4 out (plays in browsers; +faststart puts the index first so it streams).
 #pragma once
 
 #include <memory>
@@ -28,10 +28,10 @@ class VideoEncoder {
   VideoEncoder(const VideoEncoder&) = delete;
   VideoEncoder& operator=(const VideoEncoder&) = delete;
 
-  // Hands a frame to the writer thread and returns at once unless the previous frame is still being
-  // written, so rendering the next frame overlaps encoding this one. Throws RenderError with the tail of
-  // ffmpeg's stderr when ffmpeg has failed.
-  void add(Image frame);
+  // Converts the frame to YUV 4:2:0 and hands it to the writer thread; returns at once unless the frame
+  // before is still waiting for ffmpeg, so rendering the next frame overlaps encoding this one. Throws
+  // RenderError with the tail of ffmpeg's stderr when ffmpeg has failed.
+  void add(const Image& frame);
   // Waits for ffmpeg and publishes the file. Throws RenderError with the tail of ffmpeg's stderr.
   void finish();
   int frames() const;

@@ -53,7 +53,9 @@ void add_rendered_figures(render::Renderer& renderer, ScenarioSection& section, 
                                             fmt::format("{}: the swarm after steps {}.", method, list), 1));
     }
     t0 = Clock::now();
+    renderer.set_text_scale(2.0);  // shown at half size beside its twin
     const render::Frame paths = renderer.trajectories(scene, i);
+    renderer.set_text_scale(1.0);
     times.render += since(t0);
     const std::string name = fmt::format("{}-trajectories-{}.png", stem, method);
     t0 = Clock::now();

@@ -12,3 +12,6 @@ add_library(polywall_sim
 target_include_directories(polywall_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(polywall_sim PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json fmt::fmt
                       Threads::Threads polywall_warnings)
+# No fused multiply-add contraction: the AVX2 and the baseline build of the repulsion kernel must round
+# alike, so results do not depend on the CPU (ISO C++ mode already implies it; this states it).
+target_compile_options(polywall_sim PRIVATE -ffp-contract=off)

@@ -117,6 +117,28 @@ TEST_P(Pixels, RejectsAStepThatWasNotSaved) {
   EXPECT_THROW(renderer_->snapshot(scene, 1, 5), RenderError);
 }
 
+TEST(Renderers, TwoBackendsInOneProcessTakeTurns) {
+  ::unsetenv("DISPLAY");
+  Scenario s = small_scenario();
+  RunResult run = small_run(Method::polygon_wall);
+  Scene scene = make_scene(s, {&run});
+  auto a = std::make_unique<Renderer>(Backend::osmesa, 160, 120);
+  Frame first = a->snapshot(scene, 0, 5);
+  std::unique_ptr<Renderer> b;
+  try {
+    b = std::make_unique<Renderer>(Backend::egl, 160, 120);
+  } catch (const RenderError& e) {
+    GTEST_SKIP() << "no EGL context here: " << e.what();
+  }
+  Frame other = b->snapshot(scene, 0, 5);
+  EXPECT_EQ(a->snapshot(scene, 0, 5).image.rgba, first.image.rgba) << "a renderer makes its own context current";
+  a.reset();  // while b's context is the current one
+  EXPECT_EQ(b->snapshot(scene, 0, 5).image.rgba, other.image.rgba);
+  a = std::make_unique<Renderer>(Backend::osmesa, 160, 120);
+  b.reset();  // while a's context is the current one
+  EXPECT_EQ(a->snapshot(scene, 0, 5).image.rgba, first.image.rgba);
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, Pixels, ::testing::Values(Backend::osmesa, Backend::egl), backend_label);
 
 }  // namespace

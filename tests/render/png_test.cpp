@@ -8,11 +8,6 @@
 namespace polywall::render::test {
 namespace {
 
-std::string temp_dir() {
-  auto d = std::filesystem::temp_directory_path() / ("polywall-render-test-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(d);
-  return d.string();
-}
 
 TEST(Png, RoundTripsEveryByteAtBothLevels) {
   Image img(37, 11);  // odd sizes catch row-stride mistakes
@@ -28,11 +23,7 @@ TEST(Png, RoundTripsEveryByteAtBothLevels) {
 }
 
 TEST(Png, WriteFrameLeavesImageAndSidecar) {
-  Frame f;
-  f.image = Image(8, 8);
-  f.scenario = "s";
-  f.kind = "snapshot";
-  f.panels.push_back({"polygon_wall", 0, fit_camera({0, 1, 0, 1}, 0, 0, 8, 8)});
+  Frame f{Image(8, 8), "png-test", "snapshot", {{"polygon_wall", 0, fit_camera({0, 1, 0, 1}, 0, 0, 8, 8)}}};
   std::string path = temp_dir() + "/frame.png";
   write_frame(path, f);
   EXPECT_TRUE(std::filesystem::exists(path));

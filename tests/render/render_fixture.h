@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdlib>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -86,6 +89,22 @@ inline Camera camera_from_json(const nlohmann::json& t) {
 inline Rgba pixel_at(const Image& image, const Camera& c, const Eigen::Vector2d& p) {
   Eigen::Vector2d px = c.to_pixel(p);
   return image.at(static_cast<int>(std::floor(px.x())), static_cast<int>(std::floor(px.y())));
+}
+
+// A folder of this test process's files, removed when the process ends.
+inline const std::string& temp_dir() {
+  struct Dir {
+    std::string path;
+    ~Dir() { std::filesystem::remove_all(path); }
+  };
+  static const Dir d{[] {
+    std::string name = "polywall-render-test-";  // appended, not operator+: GCC 12's -Wrestrict misfires
+    name += std::to_string(::getpid());
+    auto p = std::filesystem::temp_directory_path() / name;
+    std::filesystem::create_directories(p);
+    return p.string();
+  }()};
+  return d.path;
 }
 
 // Both backends; EGL is skipped where it cannot make a context.

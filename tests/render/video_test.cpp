@@ -1,9 +1,11 @@
 // Video through ffmpeg: K frames in, K frames out, the size and yuv420p; ffmpeg's errors reported.
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 
 #include "render/video.h"
+#include "render/yuv.h"
 #include "tests/render/render_fixture.h"
 
 namespace polywall::render::test {
@@ -17,11 +19,6 @@ std::string run_output(const std::string& cmd) {
   return out;
 }
 
-std::string video_dir() {
-  auto d = std::filesystem::temp_directory_path() / ("polywall-video-test-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(d);
-  return d.string();
-}
 
 TEST(Video, FfprobeSeesEveryFrameTheSizeAndYuv420p) {
   if (find_program("ffmpeg").empty() || find_program("ffprobe").empty()) GTEST_SKIP() << "no ffmpeg";
@@ -30,7 +27,7 @@ TEST(Video, FfprobeSeesEveryFrameTheSizeAndYuv420p) {
   RunResult run = small_run(Method::polygon_wall);
   Scene scene = make_scene(s, {&run});
   Renderer renderer(Backend::osmesa, 320, 240);
-  std::string path = video_dir() + "/k.mp4";
+  std::string path = temp_dir() + "/k.mp4";
   {
     VideoEncoder video(path, 320, 240, {.fps = 10});
     for (int k = 0; k < kFrames; ++k) video.add(renderer.snapshot(scene, 0, 5 * (k % 3)).image);
@@ -46,11 +43,32 @@ TEST(Video, FfprobeSeesEveryFrameTheSizeAndYuv420p) {
   EXPECT_EQ(probe, "h264,320,240,yuv420p,12\n");
 }
 
-TEST(Video, OddSizesAreRefused) { EXPECT_THROW(VideoEncoder(video_dir() + "/odd.mp4", 321, 240), RenderError); }
+TEST(Video, Bt709LimitedRangeOfKnownColours) {
+  struct Case {
+    Rgba rgb;
+    int y, cb, cr;
+  } cases[] = {{{255, 255, 255, 255}, 235, 128, 128},
+               {{0, 0, 0, 255}, 16, 128, 128},
+               {{255, 0, 0, 255}, 63, 102, 240},
+               {{0, 0, 255, 255}, 32, 240, 118}};
+  constexpr int kLevels = 1;  // integer coefficients round the exact matrix by up to a level
+  for (const Case& c : cases) {
+    Image img(4, 2);
+    for (int i = 0; i < 8; ++i) std::memcpy(&img.rgba[4 * i], &c.rgb, 4);
+    std::vector<std::uint8_t> yuv;
+    rgba_to_yuv420(img, yuv);
+    ASSERT_EQ(yuv.size(), 8u + 2u + 2u);
+    EXPECT_NEAR(yuv[0], c.y, kLevels) << int(c.rgb.r) << "," << int(c.rgb.g) << "," << int(c.rgb.b);
+    EXPECT_NEAR(yuv[8], c.cb, kLevels);
+    EXPECT_NEAR(yuv[10], c.cr, kLevels);
+  }
+}
+
+TEST(Video, OddSizesAreRefused) { EXPECT_THROW(VideoEncoder(temp_dir() + "/odd.mp4", 321, 240), RenderError); }
 
 TEST(Video, FfmpegErrorsComeWithTheTailOfItsStderr) {
   if (find_program("ffmpeg").empty()) GTEST_SKIP() << "no ffmpeg";
-  std::string path = video_dir() + "/bad.mp4";
+  std::string path = temp_dir() + "/bad.mp4";
   try {
     VideoEncoder video(path, 32, 32, {.fps = 10, .preset = "no-such-preset"});
     video.add(Image(32, 32));
