@@ -76,7 +76,8 @@ Image read_png(const std::string& path) {
   std::vector<png_bytep> rows;
   if (setjmp(state.jump)) {
     png_destroy_read_struct(&png, &info, nullptr);
-    throw ImageError(fmt::format("cannot read {}: {}", path, state.message));
+    // libpng's words for a file that ends early ("Read Error") say little; name the likely cause.
+    throw ImageError(fmt::format("cannot read {}: truncated or damaged PNG (libpng: {})", path, state.message));
   }
   png_init_io(png, file.get());
   png_set_sig_bytes(png, 8);

@@ -1,6 +1,5 @@
 // `polywall run` and `polywall validate` through the real binary.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -10,24 +9,16 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/common/shell.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-struct Result {
-  int code;
-  std::string out;  // stdout and stderr together
-};
+using Result = polywall::testing::ShellResult;
 
-Result sh(const std::string& cmd) {
-  std::string out;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+Result sh(const std::string& cmd) { return polywall::testing::run_shell(cmd); }
 
 Result polywall(const std::string& args) { return sh(fmt::format("{} {}", POLYWALL_EXE, args)); }
 
@@ -52,7 +43,7 @@ class RunCommand : public ::testing::Test {
 
 TEST_F(RunCommand, WritesEveryOutputInTheDocumentedShapes) {
   Result r = polywall(fmt::format("run {} --steps 120 --save-every 50 --out {}", small_, dir_.string()));
-  ASSERT_EQ(r.code, 0) << r.out;
+  ASSERT_EQ(r.code, 0) << r.output;
   for (const char* m : {"potential", "polygon_wall"}) {
     SCOPED_TRACE(m);
     // .npy 1.0: magic, version, header with the shape (floor(120/50)+1, 36, 2), 64-byte aligned data.
@@ -98,9 +89,9 @@ TEST_F(RunCommand, NumpyReadsTheTrajectory) {
   Result r = sh(fmt::format("/usr/bin/python3 -c \"import numpy as np; a = np.load('{}'); "
                             "print(a.shape, a.dtype, a[0, 0, 0], a[0, 0, 1], a[0, 6, 0])\"",
                             (dir_ / "polygon_wall" / "trajectory.npy").string()));
-  ASSERT_EQ(r.code, 0) << r.out;
+  ASSERT_EQ(r.code, 0) << r.output;
   // Robot 7 is column 2, row 1: one spacing behind the front.
-  EXPECT_EQ(r.out, "(11, 36, 2) float64 40.0 167.5 39.0\n");
+  EXPECT_EQ(r.output, "(11, 36, 2) float64 40.0 167.5 39.0\n");
   EXPECT_FALSE(fs::exists(dir_ / "potential"));  // only the method asked for
 }
 
@@ -127,8 +118,8 @@ TEST_F(RunCommand, BadInputExitsTwoWithAMessage) {
   };
   for (const Case& c : cases) {
     Result r = polywall(c.args);
-    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.out;
-    EXPECT_NE(r.out.find(c.words), std::string::npos) << c.args << "\n" << r.out;
+    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.words), std::string::npos) << c.args << "\n" << r.output;
   }
 }
 
@@ -139,7 +130,7 @@ TEST_F(RunCommand, ScenarioWithoutTheAskedMethod) {
   std::ofstream(dir_ / "wall-only.json") << j.dump();
   Result r = polywall(fmt::format("run {}/wall-only.json --method potential --out {}", dir_.string(), dir_.string()));
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.out.find("defines no methods.potential"), std::string::npos) << r.out;
+  EXPECT_NE(r.output.find("defines no methods.potential"), std::string::npos) << r.output;
 }
 
 TEST_F(RunCommand, ValidateReportsEachFile) {
@@ -148,22 +139,22 @@ TEST_F(RunCommand, ValidateReportsEachFile) {
   j["control"]["sigmac"] = 0.5;
   std::ofstream(dir_ / "typo.json") << j.dump();
   Result ok = polywall("validate " + small_);
-  EXPECT_EQ(ok.code, 0) << ok.out;
-  EXPECT_NE(ok.out.find("small.json: ok"), std::string::npos);
+  EXPECT_EQ(ok.code, 0) << ok.output;
+  EXPECT_NE(ok.output.find("small.json: ok"), std::string::npos);
   Result bad = polywall(fmt::format("validate {} {}/typo.json", small_, dir_.string()));
   EXPECT_EQ(bad.code, 2);
-  EXPECT_NE(bad.out.find("typo.json: control.sigmac: unknown key; did you mean \"sigma_c\"?"), std::string::npos)
-      << bad.out;
+  EXPECT_NE(bad.output.find("typo.json: control.sigmac: unknown key; did you mean \"sigma_c\"?"), std::string::npos)
+      << bad.output;
 }
 
 TEST_F(RunCommand, HelpDescribesEveryOption) {
   Result top = polywall("--help");
   EXPECT_EQ(top.code, 0);
-  for (const char* cmd : {"run", "validate", "render", "report", "diff"}) EXPECT_NE(top.out.find(cmd), std::string::npos);
+  for (const char* cmd : {"run", "validate", "render", "report", "diff"}) EXPECT_NE(top.output.find(cmd), std::string::npos);
   Result run = polywall("run --help");
   EXPECT_EQ(run.code, 0);
   for (const char* opt : {"--method", "--steps", "--save-every", "--out", "--threads", "--quiet"})
-    EXPECT_NE(run.out.find(opt), std::string::npos) << opt;
+    EXPECT_NE(run.output.find(opt), std::string::npos) << opt;
 }
 
 }  // namespace

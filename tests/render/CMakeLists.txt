@@ -15,5 +15,6 @@ target_link_libraries(polywall_render_command_tests PRIVATE nlohmann_json::nlohm
                       polywall_warnings)
 target_compile_definitions(polywall_render_command_tests PRIVATE POLYWALL_EXE="$<TARGET_FILE:polywall>"
                                                                  POLYWALL_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_include_directories(polywall_render_command_tests PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(polywall_render_command_tests polywall)
 gtest_discover_tests(polywall_render_command_tests PROPERTIES LABELS render)

@@ -10,24 +10,16 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "tests/common/shell.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code = -1;
-  std::string output;  // stdout and stderr together
-};
+using Result = polywall::testing::ShellResult;
 
 Result run(const std::string& args, const std::string& env = "") {
-  std::string cmd = env + " " POLYWALL_EXE " render " + args + " 2>&1";
-  Result r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  char buf[512];
-  while (p && std::fgets(buf, sizeof buf, p)) r.output += buf;
-  int status = p ? ::pclose(p) : -1;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return polywall::testing::run_shell(env + " " POLYWALL_EXE " render " + args);
 }
 
 const std::string kScenario = POLYWALL_TEST_DIR "/tiny.json";
