@@ -21,6 +21,7 @@ Args::Args(int argc, char** argv, std::vector<std::string> valued, std::vector<s
   for (const auto& f : flags) known.push_back("--" + f);
   for (int i = 0; i < argc; ++i) {
     std::string a = argv[i];
+    if (a == "-h") a = "--help";  // every command takes -h as main does
     if (a.size() < 3 || a.rfind("--", 0) != 0) {
       positionals_.push_back(a);
       continue;

@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
     return cli::kExitInput;
   } catch (const OutputError& e) {
     fmt::print(stderr, "polywall {}: {}\n", name, e.what());
-    return cli::kExitInput;
+    return e.in_the_way() ? cli::kExitInput : cli::kExitRuntime;
   } catch (const std::exception& e) {
     fmt::print(stderr, "polywall {}: failed: {}\n", name, e.what());
     return cli::kExitRuntime;

@@ -30,7 +30,7 @@ options:
   --save-every S   keep every S-th step in trajectory.npy (default 1); metrics use every step
   --out DIR        output folder (default out/<scenario name>)
   --threads T      threads for the methods (default: one per core); results do not depend on it
-  --quiet          no progress bar (it is shown only on a terminal anyway)
+  --quiet          no progress bar (shown only on a terminal anyway) and no summary on stdout
   --help           this text
 
 exit codes: 0 ok, 1 runtime failure, 2 bad input or usage

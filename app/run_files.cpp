@@ -123,11 +123,16 @@ std::optional<RunResult> load_run_trajectory(const std::string& dir, const Scena
     throw cli::InputError(fmt::format("{}: unreadable ({}); delete it or run polywall run again", mpath.string(),
                                       e.what()));
   }
-  if (m.value("scenario_hash", "") != sc.hash) return std::nullopt;  // another scenario's outputs
+  if (!m.is_object() || !m.value("scenario_hash", json()).is_string() || !m.value("steps", json()).is_number_integer() ||
+      !m.value("save_every", json()).is_number_integer())
+    throw cli::InputError(fmt::format("{}: not a polywall metrics.json (scenario_hash, steps and save_every are "
+                                      "missing or of the wrong type); delete it or run polywall run again",
+                                      mpath.string()));
+  if (m["scenario_hash"].get<std::string>() != sc.hash) return std::nullopt;  // another scenario's outputs
   RunResult run;
   run.method = method;
-  run.steps = m.value("steps", -1);
-  run.save_every = m.value("save_every", 1);
+  run.steps = m["steps"].get<int>();
+  run.save_every = m["save_every"].get<int>();
   const int n = sc.swarm.count();
   if (run.steps < 0 || run.save_every < 1)
     throw cli::InputError(fmt::format("{}: steps or save_every missing", mpath.string()));

@@ -13,7 +13,7 @@ namespace polywall {
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   temp_ = fmt::format("{}.tmp-{}", path_, ::getpid());
   file_ = std::fopen(temp_.c_str(), "wb");
-  if (!file_) throw OutputError(fmt::format("cannot write {}: {}", path_, std::strerror(errno)));
+  if (!file_) throw OutputError(fmt::format("cannot write {}: {}", path_, std::strerror(errno)), true);
 }
 
 AtomicFile::~AtomicFile() {
@@ -25,7 +25,7 @@ AtomicFile::~AtomicFile() {
 
 void AtomicFile::write(const void* data, size_t bytes) {
   if (bytes && std::fwrite(data, 1, bytes, file_) != bytes)
-    throw OutputError(fmt::format("cannot write {}: {}", path_, std::strerror(errno)));
+    throw OutputError(fmt::format("cannot write {}: {}", path_, std::strerror(errno)), false);
 }
 
 void AtomicFile::commit() {
@@ -35,7 +35,7 @@ void AtomicFile::commit() {
   if (!ok || std::rename(temp_.c_str(), path_.c_str()) != 0) {
     int err = errno;
     std::remove(temp_.c_str());
-    throw OutputError(fmt::format("cannot write {}: {}", path_, std::strerror(err)));
+    throw OutputError(fmt::format("cannot write {}: {}", path_, std::strerror(err)), false);
   }
 }
 
@@ -48,9 +48,9 @@ void write_file_atomic(const std::string& path, std::string_view bytes) {
 void ensure_directory(const std::string& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (ec) throw OutputError(fmt::format("cannot create output folder {}: {}", dir, ec.message()));
+  if (ec) throw OutputError(fmt::format("cannot create output folder {}: {}", dir, ec.message()), true);
   if (::access(dir.c_str(), W_OK) != 0)
-    throw OutputError(fmt::format("output folder {} is not writable: {}", dir, std::strerror(errno)));
+    throw OutputError(fmt::format("output folder {} is not writable: {}", dir, std::strerror(errno)), true);
 }
 
 }  // namespace polywall

@@ -9,10 +9,16 @@
 
 namespace polywall {
 
-// An output that can't be written (unwritable folder, full disk). what() names the path.
+// An output that can't be written. what() names the path. `in_the_way()` is true when the place itself
+// refuses (a folder that can't be created or written, a file that can't be opened): the user can fix
+// that by choosing another folder (exit 2). Otherwise the write failed midway, e.g. a full disk (exit 1).
 class OutputError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  OutputError(const std::string& what, bool in_the_way) : std::runtime_error(what), in_the_way_(in_the_way) {}
+  bool in_the_way() const { return in_the_way_; }
+
+ private:
+  bool in_the_way_;
 };
 
 // Opens "<path>.tmp-<pid>"; commit() flushes, closes and renames it to `path`.

@@ -37,11 +37,11 @@ void write_png(const std::string& path, const Image& image, int compression) {
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!info) {
     png_destroy_write_struct(&png, nullptr);
-    throw OutputError(fmt::format("cannot write {}: out of memory", path));
+    throw OutputError(fmt::format("cannot write {}: out of memory", path), false);
   }
   if (setjmp(state.jump)) {
     png_destroy_write_struct(&png, &info);
-    throw OutputError(fmt::format("cannot write {}: {}", path, state.message));
+    throw OutputError(fmt::format("cannot write {}: {}", path, state.message), false);
   }
   png_init_io(png, file.handle());
   png_set_compression_level(png, compression);
@@ -57,6 +57,9 @@ void write_png(const std::string& path, const Image& image, int compression) {
   png_destroy_write_struct(&png, &info);
   file.commit();
 }
+
+// Larger than any image polywall makes (the renderer stops at 8192).
+constexpr png_uint_32 kMaxPngSide = 16384;
 
 Image read_png(const std::string& path) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), std::fclose);
@@ -81,6 +84,8 @@ Image read_png(const std::string& path) {
   }
   png_init_io(png, file.get());
   png_set_sig_bytes(png, 8);
+  // A header may claim any size; refuse what no polywall image is before allocating for it.
+  png_set_user_limits(png, kMaxPngSide, kMaxPngSide);
   png_read_info(png, info);
   // Normalise every PNG flavour to 8-bit RGBA.
   png_set_expand(png);

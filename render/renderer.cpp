@@ -17,6 +17,7 @@ namespace polywall::render {
 namespace {
 
 constexpr int kMaxStripHeight = 8192;
+constexpr int kMinStripPanel = 64;  // below this a panel holds no readable swarm
 
 void check_step(const RunResult& run, int step) {
   if (step < 0 || step > run.steps || step % run.save_every != 0 || step / run.save_every >= run.frames())
@@ -220,6 +221,9 @@ Frame Renderer::strip(const Scene& scene, size_t run, const std::vector<int>& st
   const double font = impl_->font();
   // Panels shrink rather than outgrow what a framebuffer can hold.
   const int max_panel = std::min(height(), kMaxStripHeight / int(steps.size()));
+  if (max_panel < kMinStripPanel)
+    throw RenderError(fmt::format("{} snapshots do not fit one strip (at most {})", steps.size(),
+                                  kMaxStripHeight / kMinStripPanel));
   int ph = panel_height_for(scene.view, width(), font, std::min(int(8 * font), max_panel), max_panel);
   Frame f = impl_->begin(scene, "strip", width(), ph * int(steps.size()));
   for (size_t i = 0; i < steps.size(); ++i)

@@ -2,6 +2,8 @@
 // Valid HTML5 with the styles inline; nothing is fetched from the network, so it works from file://.
 #pragma once
 
+#include "report/phase_times.h"
+
 #include <string>
 #include <vector>
 
@@ -28,11 +30,6 @@ struct ScenarioSection {
   std::string video_href;                      // "" without video
   int video_width = 0, video_height = 0;
   std::vector<std::string> notes;  // plain-text problems met making the figures (shown in the section)
-};
-
-// Seconds spent in each phase of `polywall report`.
-struct PhaseTimes {
-  double simulate = 0, render = 0, plot = 0, encode = 0, write = 0;
 };
 
 std::string html_page(const std::vector<ScenarioSection>& sections, const PhaseTimes& times);

@@ -303,12 +303,4 @@ std::string plot_svg(const PlotSpec& spec) {
   return renumber_surfaces(text);
 }
 
-void write_plot_png(const PlotSpec& spec, const std::string& path, double scale) {
-  write_file_atomic(path, plot_png(spec, scale));
-}
-
-void write_plot_svg(const PlotSpec& spec, const std::string& path) {
-  write_file_atomic(path, plot_svg(spec));
-}
-
 }  // namespace polywall::report

@@ -16,8 +16,4 @@ render::Image render_plot(const PlotSpec& spec, double scale = 2);
 std::string plot_png(const PlotSpec& spec, double scale = 2);
 std::string plot_svg(const PlotSpec& spec);
 
-// Write the file atomically (render/output_file.h). Throw OutputError.
-void write_plot_png(const PlotSpec& spec, const std::string& path, double scale = 2);
-void write_plot_svg(const PlotSpec& spec, const std::string& path);
-
 }  // namespace polywall::report

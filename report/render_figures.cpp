@@ -9,8 +9,6 @@
 namespace polywall::report {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // Renderer images side by side show at half their pixel size, as sharp as the 2x plots beside them;
 // a strip spans the page at its pixel size, or its small print would be unreadable.
@@ -53,9 +51,15 @@ void add_rendered_figures(render::Renderer& renderer, ScenarioSection& section, 
                                             fmt::format("{}: the swarm after steps {}.", method, list), 1));
     }
     t0 = Clock::now();
-    renderer.set_text_scale(2.0);  // shown at half size beside its twin
-    const render::Frame paths = renderer.trajectories(scene, i);
-    renderer.set_text_scale(1.0);
+    const render::Frame paths = [&] {
+      // Shown at half size beside its twin; the scale goes back even when drawing throws.
+      struct Restore {
+        render::Renderer& r;
+        ~Restore() { r.set_text_scale(1.0); }
+      } restore{renderer};
+      renderer.set_text_scale(2.0);
+      return renderer.trajectories(scene, i);
+    }();
     times.render += since(t0);
     const std::string name = fmt::format("{}-trajectories-{}.png", stem, method);
     t0 = Clock::now();

@@ -19,8 +19,6 @@
 namespace polywall::report {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // Renderer images: 1280 x 720 px, shown at half size beside each other and full size for the video.
 constexpr int kRenderWidth = 1280;

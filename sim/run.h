@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <functional>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -80,11 +81,19 @@ struct RunOptions {
   std::function<void(Method, int, int)> progress;
 };
 
+// A run that cannot go on: its inputs ran away (gains too large for a stable step), or memory ran out. Thrown at the API boundary only, once the work has stopped; the stepping never throws.
+class SimulationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // Simulates one method. Deterministic: the same scenario and options give the same bits.
+// Throws SimulationError.
 RunResult simulate(const Scenario& scenario, Method method, const RunOptions& options);
 
 // Simulates several methods side by side, one thread each when `threads` > 1 (0: one per core).
-// Results come back in the order of `methods` and are identical whatever the thread count.
+// Results come back in the order of `methods` and are identical whatever the thread count. Throws
+// SimulationError (the first method's failure) after every thread has stopped.
 std::vector<RunResult> simulate_methods(const Scenario& scenario, const std::vector<Method>& methods,
                                         const RunOptions& options, int threads = 0);
 

@@ -63,6 +63,12 @@ class Reader {
     if (!(x > 0)) fail(join(path, key), fmt::format("expected a positive number, got {}", x));
     return x;
   }
+  // Gains: a negative one would turn a push into a pull.
+  double non_negative(const json& parent, const std::string& path, const std::string& key) const {
+    double x = number(parent, path, key);
+    if (x < 0) fail(join(path, key), fmt::format("expected a number >= 0, got {}", x));
+    return x;
+  }
   long long integer(const json& v, const std::string& path, long long lo, long long hi) const {
     bool whole = v.is_number_integer() || (v.is_number_float() && std::isfinite(v.get<double>()) &&
                                            std::floor(v.get<double>()) == v.get<double>());
@@ -139,12 +145,15 @@ void read_swarm(const Reader& rd, const json& j, SwarmDef& s) {
 void read_control(const Reader& rd, const json& j, ControlDef& c) {
   const std::string p = "control";
   rd.check_keys(j, p, {"alpha", "epsilon", "sensor_range", "weights", "x_goal", "k_g", "k_c", "sigma_c"});
-  c.alpha = rd.number(j, p, "alpha");
+  c.alpha = rd.positive(j, p, "alpha");
+  // Section 2.1: the Perron matrix needs 0 < eps < 1; beyond it the consensus step is unstable.
   c.epsilon = rd.number(j, p, "epsilon");
+  if (!(c.epsilon > 0 && c.epsilon < 1))
+    rd.fail("control.epsilon", fmt::format("expected a number in (0, 1) (the paper's 0 < eps < 1), got {}", c.epsilon));
   c.sensor_range = rd.positive(j, p, "sensor_range");
   c.x_goal = rd.number(j, p, "x_goal");
-  c.k_g = rd.number(j, p, "k_g");
-  c.k_c = rd.number(j, p, "k_c");
+  c.k_g = rd.non_negative(j, p, "k_g");
+  c.k_c = rd.non_negative(j, p, "k_c");
   c.sigma_c = rd.positive(j, p, "sigma_c");
   if (j.contains("weights")) {
     std::string w = rd.string(j["weights"], "control.weights");
@@ -161,7 +170,7 @@ void read_methods(const Reader& rd, const json& j, Scenario& sc) {
     const json& m = rd.object(j, "methods", "potential");
     rd.check_keys(m, p, {"k_o", "sigma_o", "k_sigma", "k_theta", "theta_s"});
     PotentialDef d;
-    d.k_o = rd.number(m, p, "k_o");
+    d.k_o = rd.non_negative(m, p, "k_o");
     d.sigma_o = rd.positive(m, p, "sigma_o");
     d.k_sigma = rd.number(m, p, "k_sigma");
     d.k_theta = rd.number(m, p, "k_theta");
@@ -172,7 +181,7 @@ void read_methods(const Reader& rd, const json& j, Scenario& sc) {
     const std::string p = "methods.polygon_wall";
     const json& m = rd.object(j, "methods", "polygon_wall");
     rd.check_keys(m, p, {"k_w", "H"});
-    sc.polygon_wall = PolygonWallDef{rd.number(m, p, "k_w"), rd.positive(m, p, "H")};
+    sc.polygon_wall = PolygonWallDef{rd.non_negative(m, p, "k_w"), rd.positive(m, p, "H")};
   }
   if (!sc.potential && !sc.polygon_wall) rd.fail("methods", "expected at least one of potential and polygon_wall");
 }

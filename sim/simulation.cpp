@@ -3,6 +3,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <exception>
+
+#include <fmt/format.h>
 #include <thread>
 
 namespace polywall {
@@ -11,6 +14,10 @@ namespace {
 
 // How often the progress callback hears from a run: often enough for a smooth bar, rarely enough to cost nothing.
 constexpr int kProgressEvery = 50;
+
+// An input this large means the step is unstable (the paper's world spans a few hundred units): stop
+// before positions overflow, stop resolving a robot's radius, or feed NaN to the grid.
+constexpr double kRunawayDistance = 1e9;
 
 }  // namespace
 
@@ -44,7 +51,8 @@ bool Simulation::step() {
   else
     add_potential_input(p_, sc_.obstacles, *sc_.potential, sc_.control.alpha, sc_.swarm.robot_radius, u_);
   recorder_.record(k_, p_, pairs_, od_);
-  if (k_ == steps_) {
+  if (!(u_.array().abs() < kRunawayDistance).all()) diverged_at_ = k_;  // also catches NaN
+  if (k_ == steps_ || diverged_at_) {
     k_++;  // the last state is measured, not advanced
     return false;
   }
@@ -65,6 +73,10 @@ RunResult simulate(const Scenario& sc, Method method, const RunOptions& opt) {
   Simulation sim(sc, method, steps, opt.save_every);
   while (sim.step())
     if (opt.progress && sim.steps_done() % kProgressEvery == 0) opt.progress(method, sim.steps_done(), steps);
+  if (sim.diverged_at())
+    throw SimulationError(fmt::format("{}: the {} run diverged at step {}: its input ran away "
+                                      "(are the gains too large for a stable step?)",
+                                      sc.name, method_name(method), *sim.diverged_at()));
   if (opt.progress) opt.progress(method, steps, steps);
   RunResult out = sim.finish();
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -80,10 +92,20 @@ std::vector<RunResult> simulate_methods(const Scenario& sc, const std::vector<Me
     return results;
   }
   // Each method is its own single-threaded simulation, so its bits never depend on the thread count.
+  // A failure is carried out of its thread and rethrown here, once every thread has stopped.
+  std::vector<std::exception_ptr> failures(methods.size());
   std::vector<std::thread> pool;
   for (size_t i = 0; i < methods.size(); ++i)
-    pool.emplace_back([&, i] { results[i] = simulate(sc, methods[i], opt); });
+    pool.emplace_back([&, i] {
+      try {
+        results[i] = simulate(sc, methods[i], opt);
+      } catch (...) {
+        failures[i] = std::current_exception();
+      }
+    });
   for (auto& t : pool) t.join();
+  for (const auto& f : failures)
+    if (f) std::rethrow_exception(f);
   return results;
 }
 

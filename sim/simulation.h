@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 
 #include "sim/forces.h"
 #include "sim/formation.h"
@@ -20,6 +21,8 @@ class Simulation {
   // every input reads the positions of step k and their sum is applied at once). False once done.
   bool step();
   int steps_done() const { return k_; }
+  // The step whose input ran away (not finite, or absurdly large), if the run stopped there.
+  std::optional<int> diverged_at() const { return diverged_at_; }
   const Eigen::Matrix2Xd& positions() const { return p_; }
   // The run, once step() has returned false.
   RunResult finish();
@@ -29,6 +32,7 @@ class Simulation {
   Method method_;
   int steps_, save_every_;
   int k_ = 0;
+  std::optional<int> diverged_at_;
   Lattice lattice_;
   Eigen::Matrix2Xd p_;   // position of robot (2 x N)
   Eigen::Matrix2Xd u_;   // this step's input, all terms summed (2 x N)

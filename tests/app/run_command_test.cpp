@@ -133,6 +133,18 @@ TEST_F(RunCommand, ScenarioWithoutTheAskedMethod) {
   EXPECT_NE(r.output.find("defines no methods.potential"), std::string::npos) << r.output;
 }
 
+TEST_F(RunCommand, UnstableGainsStopWithARuntimeFailureAndNoOutputs) {
+  // k_c = 1e300 is a valid gain, but the first repulsion step throws robots 1e296 units apart.
+  fs::create_directories(dir_);
+  json j = json::parse(read(small_));
+  j["control"]["k_c"] = 1e300;
+  std::ofstream(dir_ / "unstable.json") << j.dump();
+  Result r = polywall(fmt::format("run {}/unstable.json --out {}/out", dir_.string(), dir_.string()));
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("diverged at step"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "summary.json"));
+}
+
 TEST_F(RunCommand, ValidateReportsEachFile) {
   fs::create_directories(dir_);
   json j = json::parse(read(small_));

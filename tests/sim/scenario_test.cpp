@@ -176,6 +176,27 @@ TEST(Scenario, QuantitiesThatMustBePositive) {
     }
 }
 
+TEST(Scenario, GainsOutOfRange) {
+  json j = diamond_json();
+  j["control"]["epsilon"] = 1.0;
+  EXPECT_ERROR(j, "control.epsilon", "expected a number in (0, 1)");
+  j = diamond_json();
+  j["control"]["alpha"] = 0;
+  EXPECT_ERROR(j, "control.alpha", "expected a positive number");
+  for (const auto& [obj, key] : std::vector<std::pair<std::string, std::string>>{{"control", "k_g"}, {"control", "k_c"}}) {
+    j = diamond_json();
+    j[obj][key] = -0.1;
+    std::string msg = error_of(j);
+    EXPECT_NE(msg.find(obj + "." + key + ": expected a number >= 0"), std::string::npos) << msg;
+  }
+  j = diamond_json();
+  j["methods"]["polygon_wall"]["k_w"] = -0.4;
+  EXPECT_ERROR(j, "methods.polygon_wall.k_w", ">= 0");
+  j = diamond_json();
+  j["methods"]["potential"]["k_o"] = -800;
+  EXPECT_ERROR(j, "methods.potential.k_o", ">= 0");
+}
+
 TEST(Scenario, CountsAndSteps) {
   json j = diamond_json();
   j["swarm"]["rows"] = 0;
