@@ -31,8 +31,10 @@ TEST(FastExp, ExactAtZeroAndRightAtTheReductionSeams) {
   // Near k ln2 and (k + 1/2) ln2 the reduction switches k; the error must not jump there.
   for (int k = 1; k < 1000; k += 37)
     for (double x : {-k * std::log(2.0), -(k + 0.5) * std::log(2.0)})
-      for (double e : {-1e-12, 0.0, 1e-12})
-        if (x + e >= -700) EXPECT_LE(ulps(exp_nonpositive(x + e), std::exp(x + e)), kMaxUlp) << x + e;
+      for (double e : {-1e-12, 0.0, 1e-12}) {
+        if (x + e < -700) continue;
+        EXPECT_LE(ulps(exp_nonpositive(x + e), std::exp(x + e)), kMaxUlp) << x + e;
+      }
 }
 
 }  // namespace
