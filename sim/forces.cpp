@@ -42,66 +42,81 @@ double repulsion_cutoff(const ControlDef& c) { return std::min(c.sensor_range, k
 
 namespace {
 
-// k_i = gain exp(-|d_i|^2 / sigma_c^2) over the gathered pairs: one vector loop, and on a CPU with AVX2
-// the loader picks a 4-lane build of it. Both builds do the same IEEE operations in the same order (ISO
-// C++ mode contracts no FMA), so the bits do not depend on the CPU.
+// k_i = gain exp(-|d_i|^2 / sigma_c^2) over the listed pairs: one vector loop, and on a CPU with AVX2 the
+// loader picks a 4-lane build of it. Both builds do the same IEEE operations in the same order (no FMA
+// contraction: sim/CMakeLists.txt), so the bits do not depend on the CPU. Listed pairs are within
+// 7 sigma_c, so the argument stays far inside exp_nonpositive's domain.
 __attribute__((target_clones("avx2", "default"))) void repulsion_kernel(const double* dx, const double* dy,
                                                                         double* k, size_t m, double gain,
                                                                         double inv_s2) {
   for (size_t i = 0; i < m; ++i) k[i] = gain * exp_nonpositive(-(dx[i] * dx[i] + dy[i] * dy[i]) * inv_s2);
 }
 
-}  // namespace
-
-void add_repulsion_input(const NeighbourGrid& g, const ControlDef& c, double collision_distance, Matrix2Xd& u,
-                         PairStats& stats, std::vector<char>& collided, PairBuffer& pb) {
-  const double cut = repulsion_cutoff(c);
-  const double cut2 = cut * cut, col2 = collision_distance * collision_distance;
-  const double inv_s2 = 1.0 / (c.sigma_c * c.sigma_c);
-  const double gain = c.alpha * 2 * c.k_c * inv_s2;
+// Every pair closer than `radius`, through the cell grid, in the grid's (deterministic) order.
+void build_pair_list(const Matrix2Xd& p, double radius, PairList& list) {
+  NeighbourGrid& g = list.grid;
+  build_neighbour_grid(p, radius, g);
+  const double r2 = radius * radius;
   const double* q = g.sorted.data();
-  stats = PairStats{};
-  stats.min_d2 = std::numeric_limits<double>::infinity();
-  // Branch-free filtering: every candidate is written, and only those within the cutoff advance the
-  // count. A taken-or-not branch per candidate is a coin toss the predictor loses a third of the time.
-  size_t m = 0;
-  auto ensure = [&](size_t want) {
-    if (want <= pb.a.size()) return;
-    const size_t cap = std::max<size_t>(1024, 2 * want);
-    pb.a.resize(cap), pb.b.resize(cap), pb.dx.resize(cap), pb.dy.resize(cap);
-  };
-  ensure(16 * g.order.size());
+  list.i.clear();
+  list.j.clear();
   for_each_candidate_pair(g, [&](int a, int b) {
     const double dx = q[2 * a] - q[2 * b], dy = q[2 * a + 1] - q[2 * b + 1];
-    const double d2 = dx * dx + dy * dy;
+    if (dx * dx + dy * dy > r2) return;
+    list.i.push_back(g.order[a]);
+    list.j.push_back(g.order[b]);
+  });
+  list.built_at = p;
+  list.radius = radius;
+}
+
+bool pair_list_stale(const Matrix2Xd& p, double radius, double skin, const PairList& list) {
+  if (list.radius != radius || list.built_at.cols() != p.cols()) return true;
+  return (p - list.built_at).colwise().squaredNorm().maxCoeff() > 0.25 * skin * skin;
+}
+
+}  // namespace
+
+void add_repulsion_input(const Matrix2Xd& p, const ControlDef& c, double collision_distance, Matrix2Xd& u,
+                         PairStats& stats, std::vector<char>& collided, PairList& list) {
+  const double cut = repulsion_cutoff(c), skin = kPairListSkinSigmas * c.sigma_c;
+  const double reach = std::max(cut, collision_distance);
+  if (pair_list_stale(p, reach + skin, skin, list)) build_pair_list(p, reach + skin, list);
+  const size_t m = list.i.size();
+  list.dx.resize(m), list.dy.resize(m), list.k.resize(m);
+  for (size_t t = 0; t < m; ++t) {
+    list.dx[t] = p(0, list.i[t]) - p(0, list.j[t]);
+    list.dy[t] = p(1, list.i[t]) - p(1, list.j[t]);
+  }
+  const double inv_s2 = 1.0 / (c.sigma_c * c.sigma_c);
+  repulsion_kernel(list.dx.data(), list.dy.data(), list.k.data(), m, c.alpha * 2 * c.k_c * inv_s2, inv_s2);
+  // Listed pairs between the 6 sigma_c cutoff and 7 sigma_c add terms below exp(-36): the sum only gets
+  // closer to the exact one. Pairs beyond S are another matter: they must not count.
+  const double s2 = c.sensor_range * c.sensor_range, col2 = collision_distance * collision_distance;
+  const bool beyond_s = c.sensor_range < reach + skin;
+  stats = PairStats{};
+  stats.min_d2 = std::numeric_limits<double>::infinity();
+  double* f = u.data();
+  for (size_t t = 0; t < m; ++t) {
+    const double dx = list.dx[t], dy = list.dy[t], d2 = dx * dx + dy * dy;
+    const int a = list.i[t], b = list.j[t];
     if (d2 < stats.min_d2) {  // rarely true once a close pair is known
       stats.min_d2 = d2;
-      stats.min_i = std::min(g.order[a], g.order[b]);
-      stats.min_j = std::max(g.order[a], g.order[b]);
+      stats.min_i = std::min(a, b);
+      stats.min_j = std::max(a, b);
     }
     if (d2 < col2) {  // collisions are rare
       stats.collisions++;
-      collided[g.order[a]] = collided[g.order[b]] = 1;
+      collided[a] = collided[b] = 1;
     }
-    ensure(m + 1);
-    pb.a[m] = a, pb.b[m] = b, pb.dx[m] = dx, pb.dy[m] = dy;
-    m += d2 <= cut2;
-  });
-  // Candidates beyond both radii never count for the minimum either: they are not "near".
-  if (stats.min_d2 > std::max(cut2, col2)) stats = PairStats{std::numeric_limits<double>::infinity(), -1, -1, 0};
-  pb.k.resize(m);
-  repulsion_kernel(pb.dx.data(), pb.dy.data(), pb.k.data(), m, gain, inv_s2);
-  // Accumulate in the grid's order, then scatter back once; the pair order is fixed, so is every sum.
-  Matrix2Xd acc = Matrix2Xd::Zero(2, static_cast<Eigen::Index>(g.order.size()));
-  double* f = acc.data();
-  for (size_t i = 0; i < m; ++i) {
-    const int a = pb.a[i], b = pb.b[i];
-    f[2 * a] += pb.k[i] * pb.dx[i];
-    f[2 * a + 1] += pb.k[i] * pb.dy[i];
-    f[2 * b] -= pb.k[i] * pb.dx[i];
-    f[2 * b + 1] -= pb.k[i] * pb.dy[i];
+    const double k = beyond_s && d2 > s2 ? 0.0 : list.k[t];
+    f[2 * a] += k * dx;
+    f[2 * a + 1] += k * dy;
+    f[2 * b] -= k * dx;
+    f[2 * b + 1] -= k * dy;
   }
-  for (size_t s = 0; s < g.order.size(); ++s) u.col(g.order[s]) += acc.col(static_cast<Eigen::Index>(s));
+  // The list holds every pair within `reach`; a closer pair beyond it cannot exist, a farther one is not "near".
+  if (stats.min_d2 > reach * reach) stats = PairStats{std::numeric_limits<double>::infinity(), -1, -1, 0};
 }
 
 void compute_obstacle_distances(const Matrix2Xd& p, const std::vector<Obstacle>& obstacles, ObstacleDistances& od) {

@@ -40,17 +40,25 @@ struct PairStats {
   long long collisions = 0;     // pairs closer than the collision distance
 };
 
-// The pairs within the cutoff, gathered so the kernel runs as one vectorisable loop (reused across steps).
-struct PairBuffer {
-  std::vector<int> a, b;          // grid slots of the two robots
-  std::vector<double> dx, dy;     // p_a - p_b
-  std::vector<double> k;          // kernel value alpha 2 k_c / sigma_c^2 exp(-|d|^2 / sigma_c^2)
+// Pairs within the cutoff plus a skin, found through the cell grid and kept until some robot has moved
+// half the skin since (a Verlet list): every pair within the cutoff now is still in it, so the sum is
+// the same, and most steps skip the grid and its candidate pairs.
+struct PairList {
+  NeighbourGrid grid;
+  Eigen::Matrix2Xd built_at;        // positions at the last build (2 x N)
+  double radius = -1;               // the list's reach at the last build
+  std::vector<int> i, j;            // robot indices (id - 1) of each listed pair
+  std::vector<double> dx, dy, k;    // this step's p_i - p_j and kernel value of each pair
 };
 
-// Section 4.2 over all pairs, through `grid` (built from the same positions with a cell of at least
-// max(repulsion_cutoff, collision_distance)). `collided` (N) is set for robots in a collision.
-void add_repulsion_input(const NeighbourGrid& grid, const ControlDef& control, double collision_distance,
-                         Eigen::Matrix2Xd& u, PairStats& stats, std::vector<char>& collided, PairBuffer& pairs);
+// The skin, in sigma_c: a rebuild every few steps at the paper's speeds, and a list about 1.4x the
+// pairs within the cutoff.
+inline constexpr double kPairListSkinSigmas = 1.0;
+
+// Section 4.2 over all pairs within S (and the cutoff), through `list`, which it rebuilds when needed.
+// `collided` (N) is set for robots in a collision.
+void add_repulsion_input(const Eigen::Matrix2Xd& p, const ControlDef& control, double collision_distance,
+                         Eigen::Matrix2Xd& u, PairStats& stats, std::vector<char>& collided, PairList& list);
 
 // Signed distance of every robot to every obstacle, computed once a step for the wall law and the metrics.
 struct ObstacleDistances {

@@ -43,8 +43,7 @@ bool Simulation::step() {
   u_.setZero();
   add_formation_input(p_, lattice_, sc_.swarm.spacing, sc_.control, u_);
   add_goal_input(p_, lattice_, sc_.control, u_);
-  build_neighbour_grid(p_, std::max(repulsion_cutoff(sc_.control), collision), grid_);
-  add_repulsion_input(grid_, sc_.control, collision, u_, pairs_, recorder_.pair_collided(), pair_buffer_);
+  add_repulsion_input(p_, sc_.control, collision, u_, pairs_, recorder_.pair_collided(), pair_list_);
   compute_obstacle_distances(p_, sc_.obstacles, od_);
   if (method_ == Method::polygon_wall)
     add_polygon_wall_input(od_, *sc_.polygon_wall, u_);

@@ -36,10 +36,9 @@ class Simulation {
   Lattice lattice_;
   Eigen::Matrix2Xd p_;   // position of robot (2 x N)
   Eigen::Matrix2Xd u_;   // this step's input, all terms summed (2 x N)
-  NeighbourGrid grid_;
   ObstacleDistances od_;
   PairStats pairs_;
-  PairBuffer pair_buffer_;
+  PairList pair_list_;
   MetricsRecorder recorder_;
   RunResult out_;
 };

@@ -30,13 +30,11 @@ Eigen::Matrix2Xd all_pairs_repulsion(const Eigen::Matrix2Xd& p, const ControlDef
 }
 
 Eigen::Matrix2Xd grid_repulsion(const Eigen::Matrix2Xd& p, const ControlDef& c) {
-  NeighbourGrid g;
-  build_neighbour_grid(p, repulsion_cutoff(c), g);
   Eigen::Matrix2Xd u = Eigen::Matrix2Xd::Zero(2, p.cols());
   PairStats stats;
   std::vector<char> collided(p.cols(), 0);
-  PairBuffer buffer;
-  add_repulsion_input(g, c, 0.2, u, stats, collided, buffer);
+  PairList list;
+  add_repulsion_input(p, c, 0.2, u, stats, collided, list);
   return u;
 }
 

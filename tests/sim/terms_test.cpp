@@ -79,13 +79,11 @@ TEST(Repulsion, ThreeRobotsInALineThroughTheGrid) {
   Eigen::Matrix2Xd p(2, 3);
   p << 0, 1, 2, 0, 0, 0;
   ControlDef c = paper_control();
-  NeighbourGrid g;
-  build_neighbour_grid(p, repulsion_cutoff(c), g);
   Eigen::Matrix2Xd u = Eigen::Matrix2Xd::Zero(2, 3);
   PairStats stats;
   std::vector<char> collided(3, 0);
-  PairBuffer buffer;
-  add_repulsion_input(g, c, 0.2, u, stats, collided, buffer);
+  PairList list;
+  add_repulsion_input(p, c, 0.2, u, stats, collided, list);
   const double near = 0.0007326255555493671, far = 0.04 * 2 * std::exp(-16.0);
   EXPECT_NEAR(u(0, 0), -(near + far), kTol);
   EXPECT_NEAR(u(0, 1), 0, kTol);
@@ -98,13 +96,11 @@ TEST(Repulsion, CountsCollisionsBelowTwoRadii) {
   Eigen::Matrix2Xd p(2, 4);
   p << 0, 0.15, 5, 5.3, 0, 0, 0, 0;  // one pair at 0.15 < 0.2, one at 0.3
   ControlDef c = paper_control();
-  NeighbourGrid g;
-  build_neighbour_grid(p, repulsion_cutoff(c), g);
   Eigen::Matrix2Xd u = Eigen::Matrix2Xd::Zero(2, 4);
   PairStats stats;
   std::vector<char> collided(4, 0);
-  PairBuffer buffer;
-  add_repulsion_input(g, c, 0.2, u, stats, collided, buffer);
+  PairList list;
+  add_repulsion_input(p, c, 0.2, u, stats, collided, list);
   EXPECT_EQ(stats.collisions, 1);
   EXPECT_NEAR(std::sqrt(stats.min_d2), 0.15, kTol);
   EXPECT_EQ(stats.min_i, 0);
