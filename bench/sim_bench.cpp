@@ -38,12 +38,15 @@ void BM_SquareSwarm(benchmark::State& state) {
   sc.swarm.rows = sc.swarm.cols = side;
   // Fewer kept steps for big swarms so the series stay small; a run this long is never reached.
   Simulation sim(sc, Method::polygon_wall, 100'000, 100'000);
+  // A few steps first, so the timed ones include pair-list rebuilds at their usual rate, not the first
+  // build's allocations.
+  for (int k = 0; k < 3; ++k) sim.step();
   for (auto _ : state) benchmark::DoNotOptimize(sim.step());
   state.counters["steps/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["ns/robot/step"] = benchmark::Counter(
       static_cast<double>(state.iterations()) * side * side, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["N"] = side * side;
 }
-BENCHMARK(BM_SquareSwarm)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SquareSwarm)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->MinTime(3.0)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -112,8 +112,9 @@ double estimate_run_bytes(const Scenario& sc, int steps, int save_every) {
   const double n = sc.swarm.count();
   const double frames = steps / std::max(1, save_every) + 1.0;
   const double series = (steps + 1.0) * 8 * (3 + 5.0 * static_cast<double>(sc.tracked.size()));
-  // Trajectory, per-step series, and the working state (positions, inputs, grid, distances per obstacle).
-  return frames * n * 2 * 8 + series + n * (160.0 + 24.0 * static_cast<double>(sc.obstacles.size()));
+  // Trajectory, per-step series, and the working state: positions, inputs, grid, distances per obstacle,
+  // and the pair list (about 20 pairs a robot at 32 bytes each in a lattice swarm).
+  return frames * n * 2 * 8 + series + n * (800.0 + 24.0 * static_cast<double>(sc.obstacles.size()));
 }
 
 }  // namespace polywall
