@@ -45,18 +45,12 @@ int fitting_save_every(const Scenario& sc, int steps, size_t methods, double bud
 }  // namespace
 
 std::vector<Method> select_methods(const Scenario& sc, const std::string& choice) {
-  std::vector<Method> out;
-  if (choice == "both") {
-    for (Method m : kAllMethods)
-      if (sc.has_method(m)) out.push_back(m);
-    return out;
-  }
+  if (choice == "both") return sc.methods();
   auto m = parse_method(choice);
   if (!m) throw cli::InputError(fmt::format("--method {}: expected potential, polygon_wall or both", choice));
   if (!sc.has_method(*m))
     throw cli::InputError(fmt::format("--method {}: {} defines no methods.{} parameters", choice, sc.source, choice));
-  out.push_back(*m);
-  return out;
+  return {*m};
 }
 
 void check_resources(const Scenario& sc, int steps, int save_every, size_t methods, const std::string& out_dir) {

@@ -98,9 +98,7 @@ ReportSummary build_report(const std::vector<Scenario>& scenarios, const ReportO
 
   for (size_t i = 0; i < scenarios.size(); ++i) {
     const Scenario& sc = scenarios[i];
-    std::vector<Method> methods;
-    for (Method m : kAllMethods)
-      if (sc.has_method(m)) methods.push_back(m);
+    const std::vector<Method> methods = sc.methods();
 
     RunOptions ro;
     ro.save_every = save_every_for(sc);

@@ -88,6 +88,13 @@ struct Scenario {
   std::optional<ViewDef> view;
 
   bool has_method(Method m) const { return m == Method::potential ? potential.has_value() : polygon_wall.has_value(); }
+  // The methods this scenario defines, in kAllMethods order.
+  std::vector<Method> methods() const {
+    std::vector<Method> out;
+    for (Method m : kAllMethods)
+      if (has_method(m)) out.push_back(m);
+    return out;
+  }
 };
 
 // A scenario that can't be used. what() reads "FILE: JSON.PATH: what was expected".

@@ -83,9 +83,7 @@ int main(int argc, char** argv) {
   }
   try {
     const Scenario scenario = load_scenario(argv[1]);
-    std::vector<Method> methods;
-    for (Method m : kAllMethods)
-      if (scenario.has_method(m)) methods.push_back(m);
+    const std::vector<Method> methods = scenario.methods();
     // One thread: the results are the same bits whatever the count (run.h), and a test stays light.
     const std::vector<RunResult> runs = simulate_methods(scenario, methods, RunOptions{}, 1);
     render::write_png(argv[3], draw(scenario, runs, kind));
