@@ -42,6 +42,9 @@ double repulsion_cutoff(const ControlDef& c) { return std::min(c.sensor_range, k
 
 namespace {
 
+// Pairs per block of the repulsion pass: three scratch arrays of this many doubles fit in L1.
+constexpr int kBlockPairs = 512;
+
 // k_i = gain exp(-|d_i|^2 / sigma_c^2) over the listed pairs: one vector loop, and on a CPU with AVX2 the
 // loader picks a 4-lane build of it. Both builds do the same IEEE operations in the same order (no FMA
 // contraction: sim/CMakeLists.txt), so the bits do not depend on the CPU. Listed pairs are within
@@ -52,20 +55,28 @@ __attribute__((target_clones("avx2", "default"))) void repulsion_kernel(const do
   for (size_t i = 0; i < m; ++i) k[i] = gain * exp_nonpositive(-(dx[i] * dx[i] + dy[i] * dy[i]) * inv_s2);
 }
 
-// Every pair closer than `radius`, through the cell grid, in the grid's (deterministic) order.
+// Every pair closer than `radius`, through the cell grid, filed under its lower robot index by counting
+// sort; within a row the grid's (deterministic) order is kept.
 void build_pair_list(const Matrix2Xd& p, double radius, PairList& list) {
   NeighbourGrid& g = list.grid;
   build_neighbour_grid(p, radius, g);
   const double r2 = radius * radius;
   const double* q = g.sorted.data();
-  list.i.clear();
-  list.j.clear();
+  const int n = static_cast<int>(p.cols());
+  std::vector<int>& found = list.found;
+  found.clear();
   for_each_candidate_pair(g, [&](int a, int b) {
     const double dx = q[2 * a] - q[2 * b], dy = q[2 * a + 1] - q[2 * b + 1];
     if (dx * dx + dy * dy > r2) return;
-    list.i.push_back(g.order[a]);
-    list.j.push_back(g.order[b]);
+    found.push_back(std::min(g.order[a], g.order[b]));
+    found.push_back(std::max(g.order[a], g.order[b]));
   });
+  list.row_start.assign(n + 1, 0);
+  for (size_t t = 0; t < found.size(); t += 2) list.row_start[found[t] + 1]++;
+  for (int a = 0; a < n; ++a) list.row_start[a + 1] += list.row_start[a];
+  list.partner.resize(found.size() / 2);
+  std::vector<int> next(list.row_start.begin(), list.row_start.end() - 1);  // each row's fill position
+  for (size_t t = 0; t < found.size(); t += 2) list.partner[next[found[t]]++] = found[t + 1];
   list.built_at = p;
   list.radius = radius;
 }
@@ -82,55 +93,107 @@ void add_repulsion_input(const Matrix2Xd& p, const ControlDef& c, double collisi
   const double cut = repulsion_cutoff(c), skin = kPairListSkinSigmas * c.sigma_c;
   const double reach = std::max(cut, collision_distance);
   if (pair_list_stale(p, reach + skin, skin, list)) build_pair_list(p, reach + skin, list);
-  const size_t m = list.i.size();
-  list.dx.resize(m), list.dy.resize(m), list.k.resize(m);
-  for (size_t t = 0; t < m; ++t) {
-    list.dx[t] = p(0, list.i[t]) - p(0, list.j[t]);
-    list.dy[t] = p(1, list.i[t]) - p(1, list.j[t]);
-  }
-  const double inv_s2 = 1.0 / (c.sigma_c * c.sigma_c);
-  repulsion_kernel(list.dx.data(), list.dy.data(), list.k.data(), m, c.alpha * 2 * c.k_c * inv_s2, inv_s2);
+  const double inv_s2 = 1.0 / (c.sigma_c * c.sigma_c), gain = c.alpha * 2 * c.k_c * inv_s2;
   // Listed pairs between the 6 sigma_c cutoff and 7 sigma_c add terms below exp(-36): the sum only gets
   // closer to the exact one. Pairs beyond S are another matter: they must not count.
   const double s2 = c.sensor_range * c.sensor_range, col2 = collision_distance * collision_distance;
   const bool beyond_s = c.sensor_range < reach + skin;
   stats = PairStats{};
   stats.min_d2 = std::numeric_limits<double>::infinity();
+  const int n = static_cast<int>(p.cols());
+  const int* start = list.row_start.data();
+  const int* partner = list.partner.data();
+  list.dx.resize(list.partner.size()), list.dy.resize(list.partner.size()), list.k.resize(list.partner.size());
+  double *dx = list.dx.data(), *dy = list.dy.data(), *k = list.k.data();
+  const double* x = p.data();  // x of robot a at 2a, y at 2a + 1
   double* f = u.data();
-  for (size_t t = 0; t < m; ++t) {
-    const double dx = list.dx[t], dy = list.dy[t], d2 = dx * dx + dy * dy;
-    const int a = list.i[t], b = list.j[t];
-    if (d2 < stats.min_d2) {  // rarely true once a close pair is known
-      stats.min_d2 = d2;
-      stats.min_i = std::min(a, b);
-      stats.min_j = std::max(a, b);
+  for (int a0 = 0; a0 < n;) {
+    // A block of whole rows, about kBlockPairs pairs, so that its scratch stays in L1 across the passes.
+    int a1 = a0;
+    while (a1 < n && start[a1] - start[a0] < kBlockPairs) ++a1;
+    for (int a = a0; a < a1; ++a)
+      for (int t = start[a]; t < start[a + 1]; ++t) {
+        dx[t] = x[2 * a] - x[2 * partner[t]];
+        dy[t] = x[2 * a + 1] - x[2 * partner[t] + 1];
+      }
+    repulsion_kernel(dx + start[a0], dy + start[a0], k + start[a0], static_cast<size_t>(start[a1] - start[a0]),
+                     gain, inv_s2);
+    for (int a = a0; a < a1; ++a) {
+      double fx = 0, fy = 0;  // robot a's share, stored once after its row
+      for (int t = start[a]; t < start[a + 1]; ++t) {
+        const int b = partner[t];
+        const double d2 = dx[t] * dx[t] + dy[t] * dy[t];
+        if (d2 < stats.min_d2) {  // rarely true once a close pair is known
+          stats.min_d2 = d2;
+          stats.min_i = a;  // rows hold the lower index
+          stats.min_j = b;
+        }
+        if (d2 < col2) {  // collisions are rare
+          stats.collisions++;
+          collided[a] = collided[b] = 1;
+        }
+        const double kt = beyond_s && d2 > s2 ? 0.0 : k[t];
+        const double ex = kt * dx[t], ey = kt * dy[t];
+        fx += ex;
+        fy += ey;
+        f[2 * b] -= ex;
+        f[2 * b + 1] -= ey;
+      }
+      f[2 * a] += fx;
+      f[2 * a + 1] += fy;
     }
-    if (d2 < col2) {  // collisions are rare
-      stats.collisions++;
-      collided[a] = collided[b] = 1;
-    }
-    const double k = beyond_s && d2 > s2 ? 0.0 : list.k[t];
-    f[2 * a] += k * dx;
-    f[2 * a + 1] += k * dy;
-    f[2 * b] -= k * dx;
-    f[2 * b + 1] -= k * dy;
+    a0 = a1;
   }
   // The list holds every pair within `reach`; a closer pair beyond it cannot exist, a farther one is not "near".
   if (stats.min_d2 > reach * reach) stats = PairStats{std::numeric_limits<double>::infinity(), -1, -1, 0};
 }
 
-void compute_obstacle_distances(const Matrix2Xd& p, const std::vector<Obstacle>& obstacles, ObstacleDistances& od) {
+void compute_obstacle_distances(const Matrix2Xd& p, const std::vector<Obstacle>& obstacles, ObstacleDistances& od,
+                                double exact_below) {
   const int n = static_cast<int>(p.cols()), m = static_cast<int>(obstacles.size());
   od.s.resize(m, n);
   od.n.resize(m);
+  std::vector<BoundingCircle> bounds(m);
   for (int k = 0; k < m; ++k) {
     od.n[k].resize(2, n);
-    for (int i = 0; i < n; ++i) {
-      const SignedDistance sd = signed_distance(obstacles[k], p.col(i));
-      od.s(k, i) = sd.s;
-      od.n[k].col(i) = sd.n;
-    }
+    bounds[k] = bounding_circle(obstacles[k]);
   }
+  const auto exact = [&](int i, int k) {
+    const SignedDistance sd = signed_distance(obstacles[k], p.col(i));
+    od.s(k, i) = sd.s;
+    od.n[k].col(i) = sd.n;
+  };
+  const auto take_if_nearer = [&](int i, int k) {  // ties go to the lowest robot, then the lowest obstacle
+    const double s = od.s(k, i);
+    if (s < od.min_s || (s == od.min_s && (i < od.min_robot || (i == od.min_robot && k < od.min_obstacle))))
+      od.min_s = s, od.min_robot = i, od.min_obstacle = k;
+  };
+  // A polygon's bound: every boundary point is within the bounding radius of its centre. A circle's
+  // exact distance costs no more than a bound, so circles are always exact.
+  const auto bounded = [&](int k, double bound) {
+    return obstacles[k].type == ObstacleType::polygon && bound > 0 && bound >= exact_below;
+  };
+  od.min_s = std::numeric_limits<double>::infinity();
+  od.min_robot = od.min_obstacle = -1;
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < m; ++k) {
+      const double bound = (p.col(i) - bounds[k].center).norm() - bounds[k].radius;
+      if (bounded(k, bound)) {
+        od.s(k, i) = bound;
+        od.n[k].col(i).setZero();
+      } else {
+        exact(i, k);
+        take_if_nearer(i, k);
+      }
+    }
+  // A bound below the exact minimum so far may hide a nearer robot. That happens while the whole swarm
+  // is beyond exact_below, and then for a few robots only: the minimum falls fast.
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < m; ++k)
+      if (bounded(k, od.s(k, i)) && od.s(k, i) <= od.min_s) {
+        exact(i, k);
+        take_if_nearer(i, k);
+      }
 }
 
 Vector2d polygon_wall_term(const SignedDistance& sd, const PolygonWallDef& w) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <vector>
 
 #include "sim/formation.h"
@@ -42,13 +43,17 @@ struct PairStats {
 
 // Pairs within the cutoff plus a skin, found through the cell grid and kept until some robot has moved
 // half the skin since (a Verlet list): every pair within the cutoff now is still in it, so the sum is
-// the same, and most steps skip the grid and its candidate pairs.
+// the same, and most steps skip the grid and its candidate pairs. Each pair is listed once, under one of
+// its robots (rows of a compressed sparse row table), so a robot's share of its row's terms adds up in
+// registers and is stored once.
 struct PairList {
   NeighbourGrid grid;
   Eigen::Matrix2Xd built_at;        // positions at the last build (2 x N)
   double radius = -1;               // the list's reach at the last build
-  std::vector<int> i, j;            // robot indices (id - 1) of each listed pair
-  std::vector<double> dx, dy, k;    // this step's p_i - p_j and kernel value of each pair
+  std::vector<int> row_start;       // robot a's pairs are partner[row_start[a] .. row_start[a + 1]) (N + 1)
+  std::vector<int> partner;         // the other robot (index = id - 1) of each listed pair
+  std::vector<double> dx, dy, k;    // scratch: p_a - p_b and the kernel value of each pair
+  std::vector<int> found;           // scratch for a build: (row, partner) of each pair found
 };
 
 // The skin, in sigma_c: a rebuild every few steps at the paper's speeds, and a list about 1.4x the
@@ -60,13 +65,19 @@ inline constexpr double kPairListSkinSigmas = 1.0;
 void add_repulsion_input(const Eigen::Matrix2Xd& p, const ControlDef& control, double collision_distance,
                          Eigen::Matrix2Xd& u, PairStats& stats, std::vector<char>& collided, PairList& list);
 
-// Signed distance of every robot to every obstacle, computed once a step for the wall law and the metrics.
+// Signed distance of every robot to every obstacle, once a step, for the wall law and the metrics.
+// Only distances below `exact_below` must be exact (the wall's reach H, the collision radius r): where a
+// robot is at least that far from a polygon's bounding circle, s holds that bound instead, which is a
+// lower bound of s and no less than `exact_below`, and n is zero. The step's nearest robot is exact.
 struct ObstacleDistances {
-  Eigen::MatrixXd s;                  // s_i of robot i to obstacle k (M x N)
-  std::vector<Eigen::Matrix2Xd> n;    // unit normal n_i, one (2 x N) array per obstacle
+  Eigen::MatrixXd s;                  // s_i of robot i to obstacle k, or its bound (M x N)
+  std::vector<Eigen::Matrix2Xd> n;    // unit normal n_i, one (2 x N) array per obstacle; zero with a bound
+  double min_s = 0;                   // the step's smallest s (inf without obstacles), exact
+  int min_robot = -1, min_obstacle = -1;  // its robot (index = id - 1) and obstacle, the lowest on a tie
 };
 void compute_obstacle_distances(const Eigen::Matrix2Xd& p, const std::vector<Obstacle>& obstacles,
-                                ObstacleDistances& out);
+                                ObstacleDistances& out,
+                                double exact_below = std::numeric_limits<double>::infinity());
 
 // Eq. 26 with the sign of eq. 18-19 (MODEL.md): k_w (H - s) n when s < H, else 0.
 Eigen::Vector2d polygon_wall_term(const SignedDistance& sd, const PolygonWallDef& wall);

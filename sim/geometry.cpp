@@ -101,6 +101,15 @@ SignedDistance signed_distance(const Obstacle& o, const Vector2d& p) {
                                         : polygon_signed_distance(o.vertices, p);
 }
 
+BoundingCircle bounding_circle(const Obstacle& o) {
+  if (o.type == ObstacleType::circle) return {o.center, o.radius};
+  BoundingCircle b;
+  for (const auto& v : o.vertices) b.center += v;
+  b.center /= static_cast<double>(o.vertices.size());
+  for (const auto& v : o.vertices) b.radius = std::max(b.radius, (v - b.center).norm());
+  return b;
+}
+
 double obstacle_max_x(const Obstacle& o) {
   if (o.type == ObstacleType::circle) return o.center.x() + o.radius;
   double m = -std::numeric_limits<double>::infinity();

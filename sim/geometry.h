@@ -30,6 +30,13 @@ Eigen::Vector2d polygon_area_centroid(const std::vector<Eigen::Vector2d>& vertic
 bool segments_intersect(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
                         const Eigen::Vector2d& d);
 
+// A circle holding the whole obstacle: around a polygon's vertex mean, through its farthest vertex.
+struct BoundingCircle {
+  Eigen::Vector2d center{0, 0};
+  double radius = 0;
+};
+BoundingCircle bounding_circle(const Obstacle& obstacle);
+
 // Largest x of an obstacle's boundary.
 double obstacle_max_x(const Obstacle& obstacle);
 

@@ -63,24 +63,20 @@ void MetricsRecorder::record(int step, const Matrix2Xd& p, const PairStats& pair
   }
   m_.pair_collision_steps += pairs.collisions;
 
+  // od's entries are exact below r, so collisions count right; its minimum is exact too.
   const double r = sc_.swarm.robot_radius;
-  double wmin = inf;
-  for (int i = 0; i < od.s.cols(); ++i) {
-    Eigen::Index k = 0;
-    const double s = od.s.rows() ? od.s.col(i).minCoeff(&k) : inf;
-    if (s < r) {
+  for (int i = 0; i < od.s.cols(); ++i)
+    if (od.s.rows() && od.s.col(i).minCoeff() < r) {
       m_.wall_collision_steps++;
       wall_collided_[i] = 1;
     }
-    if (s < wmin) wmin = s;
-    if (s < m_.min_wall_distance) {
-      m_.min_wall_distance = s;
-      m_.min_wall_step = step;
-      m_.min_wall_id = i + 1;
-      m_.min_wall_obstacle = sc_.obstacles[k].name;
-    }
+  series_.min_wall_distance[step] = od.min_s;
+  if (od.min_s < m_.min_wall_distance) {
+    m_.min_wall_distance = od.min_s;
+    m_.min_wall_step = step;
+    m_.min_wall_id = od.min_robot + 1;
+    m_.min_wall_obstacle = sc_.obstacles[od.min_obstacle].name;
   }
-  series_.min_wall_distance[step] = wmin;
 
   const double rms = formation_rms(p, lattice_, sc_.swarm.spacing);
   series_.formation_rms[step] = rms;
@@ -91,7 +87,10 @@ void MetricsRecorder::record(int step, const Matrix2Xd& p, const PairStats& pair
     const int i = t.id - 1;
     for (size_t k = 0; k < t.neighbours.size(); ++k)
       t.neighbour_distance(step, static_cast<Eigen::Index>(k)) = (p.col(i) - p.col(t.neighbours[k] - 1)).norm();
-    t.wall_distance[step] = od.s.rows() ? od.s.col(i).minCoeff() : inf;
+    // od may hold only a bound for a far robot; a tracked one is plotted, so measure it exactly.
+    double wall = inf;
+    for (const Obstacle& o : sc_.obstacles) wall = std::min(wall, signed_distance(o, p.col(i)).s);
+    t.wall_distance[step] = wall;
   }
 
   if (!m_.cleared_step && p.row(0).minCoeff() > clear_x_) m_.cleared_step = step;

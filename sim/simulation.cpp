@@ -29,6 +29,8 @@ Simulation::Simulation(const Scenario& sc, Method method, int steps, int save_ev
       lattice_(make_lattice(sc.swarm, sc.control)),
       p_(start_positions(sc.swarm)),
       u_(2, sc.swarm.count()),
+      // The wall law reads s below H and the metrics below r: farther distances need not be exact.
+      exact_below_(std::max(sc.swarm.robot_radius, method == Method::polygon_wall ? sc.polygon_wall->H : 0.0)),
       recorder_(sc, lattice_, steps, p_) {
   out_.method = method;
   out_.steps = steps;
@@ -44,7 +46,7 @@ bool Simulation::step() {
   add_formation_input(p_, lattice_, sc_.swarm.spacing, sc_.control, u_);
   add_goal_input(p_, lattice_, sc_.control, u_);
   add_repulsion_input(p_, sc_.control, collision, u_, pairs_, recorder_.pair_collided(), pair_list_);
-  compute_obstacle_distances(p_, sc_.obstacles, od_);
+  compute_obstacle_distances(p_, sc_.obstacles, od_, exact_below_);
   if (method_ == Method::polygon_wall)
     add_polygon_wall_input(od_, *sc_.polygon_wall, u_);
   else

@@ -37,6 +37,7 @@ class Simulation {
   Eigen::Matrix2Xd p_;   // position of robot (2 x N)
   Eigen::Matrix2Xd u_;   // this step's input, all terms summed (2 x N)
   ObstacleDistances od_;
+  double exact_below_;   // obstacle distances below this are exact (sim/forces.h)
   PairStats pairs_;
   PairList pair_list_;
   MetricsRecorder recorder_;
