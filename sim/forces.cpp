@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "sim/fast_exp.h"
 
@@ -221,10 +222,40 @@ Vector2d potential_term(const Vector2d& p, const Obstacle& o, const PotentialDef
   return alpha * v * Vector2d(2 * dx / (a * a), 2 * dy / (b * b));
 }
 
+namespace {
+
+// Where eq. 25's term is negligible, without its atan2 and exp. With sigma in [0, sigma_max], a lies in
+// [sigma_o, a_max] and |b| in [b_min, b_max], so q = (dx/a_max)^2 + (dy/b_max)^2 bounds the exponent from
+// below and |term| <= peak sqrt(q) e^-q. Past skip_q that is under e^-76 (about 1e-33), far below one ulp
+// of any input, so the term is skipped, as the repulsion skips pairs past its cutoff.
+struct PotentialReach {
+  double inv_a2, inv_b2, skip_q;
+};
+
+PotentialReach potential_reach(const Obstacle& o, const PotentialDef& pot, double alpha, double r) {
+  const double delta_max = std::max(std::abs(pot.theta_s), std::abs(pot.theta_s - std::numbers::pi));
+  const double sigma_max = (pot.k_sigma * o.size / r) * delta_max;
+  const double a_max = pot.sigma_o + sigma_max, b_end = pot.sigma_o - sigma_max;  // b runs sigma_o..b_end
+  const double b_max = std::max(pot.sigma_o, std::abs(b_end));
+  const double b_min = b_end > 0 ? b_end : 1e-12;  // below 1e-12 potential_term gives 0
+  const double least = std::min(pot.sigma_o, b_min);
+  const double peak = alpha * pot.k_o * std::exp(pot.k_theta * delta_max) * 2 * std::max(a_max, b_max) / (least * least);
+  // sqrt(q) < e^3.4 for any q up to 80 + ln(DBL_MAX): the 80 leaves e^-76 after it.
+  return {1 / (a_max * a_max), 1 / (b_max * b_max), 80 + std::log(std::max(1.0, peak))};
+}
+
+}  // namespace
+
 void add_potential_input(const Matrix2Xd& p, const std::vector<Obstacle>& obstacles, const PotentialDef& pot,
                          double alpha, double r, Matrix2Xd& u) {
-  for (const Obstacle& o : obstacles)
-    for (int i = 0; i < p.cols(); ++i) u.col(i) += potential_term(p.col(i), o, pot, alpha, r);
+  for (const Obstacle& o : obstacles) {
+    const PotentialReach reach = potential_reach(o, pot, alpha, r);
+    for (int i = 0; i < p.cols(); ++i) {
+      const double dx = p(0, i) - o.center.x(), dy = p(1, i) - o.center.y();
+      if (dx * dx * reach.inv_a2 + dy * dy * reach.inv_b2 > reach.skip_q) continue;
+      u.col(i) += potential_term(p.col(i), o, pot, alpha, r);
+    }
+  }
 }
 
 }  // namespace polywall

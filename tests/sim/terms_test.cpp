@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "sim/forces.h"
 #include "sim/formation.h"
@@ -171,6 +172,32 @@ TEST(Potential, VanishesWhereBIsZero) {
   PotentialDef pot;
   pot.sigma_o = M_PI / 2;  // head on, sigma = pi/2 = sigma_o, so b = 0: the term's limit is 0
   EXPECT_EQ(potential_term({0, 0}, o, pot, 0.005, 0.1).norm(), 0.0);
+}
+
+// add_potential_input skips robot-obstacle pairs whose term its bound puts below ~1e-33. Against the
+// plain sum of potential_term over a wide field, for the paper's gains and for gains where b crosses 0
+// (sigma_o < sigma_max), no skipped term may be anything but negligible.
+TEST(Potential, SkippingFarRobotsLeavesTheSumAsItIs) {
+  Obstacle o;
+  o.center = {59.5, 170};
+  o.size = 4.098076211353316;
+  for (double sigma_o : {2.0, 1.0}) {
+    PotentialDef pot;
+    pot.sigma_o = sigma_o;
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> x(0, 120), y(120, 220);
+    Eigen::Matrix2Xd p(2, 20000);
+    for (int i = 0; i < p.cols(); ++i) p.col(i) << x(rng), y(rng);
+    Eigen::Matrix2Xd u = Eigen::Matrix2Xd::Zero(2, p.cols());
+    add_potential_input(p, {o}, pot, 0.005, 0.1, u);
+    int felt = 0;
+    for (int i = 0; i < p.cols(); ++i) {
+      const Eigen::Vector2d want = potential_term(p.col(i), o, pot, 0.005, 0.1);
+      ASSERT_LE((u.col(i) - want).norm(), 1e-30) << "robot at " << p.col(i).transpose();
+      felt += want.norm() > 1e-12;
+    }
+    EXPECT_GT(felt, 100);  // the field does reach the obstacle's surroundings
+  }
 }
 
 }  // namespace
