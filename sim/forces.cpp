@@ -95,34 +95,44 @@ void add_repulsion_input(const Matrix2Xd& p, const ControlDef& c, double collisi
   const double reach = std::max(cut, collision_distance);
   if (pair_list_stale(p, reach + skin, skin, list)) build_pair_list(p, reach + skin, list);
   const double inv_s2 = 1.0 / (c.sigma_c * c.sigma_c), gain = c.alpha * 2 * c.k_c * inv_s2;
-  // Listed pairs between the 6 sigma_c cutoff and 7 sigma_c add terms below exp(-36): the sum only gets
-  // closer to the exact one. Pairs beyond S are another matter: they must not count.
-  const double s2 = c.sensor_range * c.sensor_range, col2 = collision_distance * collision_distance;
-  const bool beyond_s = c.sensor_range < reach + skin;
+  // Listed pairs past `reach` add terms below exp(-36) and are dropped as each block is gathered (about a
+  // quarter of the list). Pairs beyond S are another matter: they must not count at all.
+  const double reach2 = reach * reach, s2 = c.sensor_range * c.sensor_range;
+  const double col2 = collision_distance * collision_distance;
+  const bool beyond_s = c.sensor_range < reach;
   stats = PairStats{};
   stats.min_d2 = std::numeric_limits<double>::infinity();
   const int n = static_cast<int>(p.cols());
   const int* start = list.row_start.data();
   const int* partner = list.partner.data();
-  list.dx.resize(list.partner.size()), list.dy.resize(list.partner.size()), list.k.resize(list.partner.size());
+  const size_t m = list.partner.size();
+  list.dx.resize(m), list.dy.resize(m), list.k.resize(m), list.kept.resize(m), list.kept_end.resize(n);
   double *dx = list.dx.data(), *dy = list.dy.data(), *k = list.k.data();
+  int *kept = list.kept.data(), *kept_end = list.kept_end.data();
   const double* x = p.data();  // x of robot a at 2a, y at 2a + 1
   double* f = u.data();
   for (int a0 = 0; a0 < n;) {
     // A block of whole rows, about kBlockPairs pairs, so that its scratch stays in L1 across the passes.
+    // Its kept pairs are packed from start[a0] on: packing only moves entries down.
     int a1 = a0;
     while (a1 < n && start[a1] - start[a0] < kBlockPairs) ++a1;
-    for (int a = a0; a < a1; ++a)
-      for (int t = start[a]; t < start[a + 1]; ++t) {
-        dx[t] = x[2 * a] - x[2 * partner[t]];
-        dy[t] = x[2 * a + 1] - x[2 * partner[t] + 1];
-      }
-    repulsion_kernel(dx + start[a0], dy + start[a0], k + start[a0], static_cast<size_t>(start[a1] - start[a0]),
-                     gain, inv_s2);
+    int w = start[a0];
     for (int a = a0; a < a1; ++a) {
-      double fx = 0, fy = 0;  // robot a's share, stored once after its row
       for (int t = start[a]; t < start[a + 1]; ++t) {
         const int b = partner[t];
+        const double ex = x[2 * a] - x[2 * b], ey = x[2 * a + 1] - x[2 * b + 1];
+        dx[w] = ex;
+        dy[w] = ey;
+        kept[w] = b;
+        w += ex * ex + ey * ey <= reach2;  // no branch: which pairs go is unpredictable
+      }
+      kept_end[a] = w;
+    }
+    repulsion_kernel(dx + start[a0], dy + start[a0], k + start[a0], static_cast<size_t>(w - start[a0]), gain, inv_s2);
+    for (int a = a0, t = start[a0]; a < a1; ++a) {
+      double fx = 0, fy = 0;  // robot a's share, stored once after its row
+      for (; t < kept_end[a]; ++t) {
+        const int b = kept[t];
         const double d2 = dx[t] * dx[t] + dy[t] * dy[t];
         if (d2 < stats.min_d2) {  // rarely true once a close pair is known
           stats.min_d2 = d2;
@@ -145,8 +155,8 @@ void add_repulsion_input(const Matrix2Xd& p, const ControlDef& c, double collisi
     }
     a0 = a1;
   }
-  // The list holds every pair within `reach`; a closer pair beyond it cannot exist, a farther one is not "near".
-  if (stats.min_d2 > reach * reach) stats = PairStats{std::numeric_limits<double>::infinity(), -1, -1, 0};
+  // Every pair within `reach` was kept; a farther one is not "near".
+  if (stats.min_d2 > reach2) stats = PairStats{std::numeric_limits<double>::infinity(), -1, -1, 0};
 }
 
 void compute_obstacle_distances(const Matrix2Xd& p, const std::vector<Obstacle>& obstacles, ObstacleDistances& od,
