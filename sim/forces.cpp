@@ -164,10 +164,10 @@ void compute_obstacle_distances(const Matrix2Xd& p, const std::vector<Obstacle>&
   const int n = static_cast<int>(p.cols()), m = static_cast<int>(obstacles.size());
   od.s.resize(m, n);
   od.n.resize(m);
-  std::vector<BoundingCircle> bounds(m);
+  std::vector<ObstacleBounds> bounds(m);
   for (int k = 0; k < m; ++k) {
     od.n[k].resize(2, n);
-    bounds[k] = bounding_circle(obstacles[k]);
+    bounds[k] = obstacle_bounds(obstacles[k]);
   }
   const auto exact = [&](int i, int k) {
     const SignedDistance sd = signed_distance(obstacles[k], p.col(i));
@@ -179,8 +179,7 @@ void compute_obstacle_distances(const Matrix2Xd& p, const std::vector<Obstacle>&
     if (s < od.min_s || (s == od.min_s && (i < od.min_robot || (i == od.min_robot && k < od.min_obstacle))))
       od.min_s = s, od.min_robot = i, od.min_obstacle = k;
   };
-  // A polygon's bound: every boundary point is within the bounding radius of its centre. A circle's
-  // exact distance costs no more than a bound, so circles are always exact.
+  // A circle's exact distance costs no more than a bound, so circles are always exact.
   const auto bounded = [&](int k, double bound) {
     return obstacles[k].type == ObstacleType::polygon && bound > 0 && bound >= exact_below;
   };
@@ -188,7 +187,7 @@ void compute_obstacle_distances(const Matrix2Xd& p, const std::vector<Obstacle>&
   od.min_robot = od.min_obstacle = -1;
   for (int i = 0; i < n; ++i)
     for (int k = 0; k < m; ++k) {
-      const double bound = (p.col(i) - bounds[k].center).norm() - bounds[k].radius;
+      const double bound = distance_lower_bound(bounds[k], p.col(i));
       if (bounded(k, bound)) {
         od.s(k, i) = bound;
         od.n[k].col(i).setZero();
@@ -197,8 +196,14 @@ void compute_obstacle_distances(const Matrix2Xd& p, const std::vector<Obstacle>&
         take_if_nearer(i, k);
       }
     }
-  // A bound below the exact minimum so far may hide a nearer robot. That happens while the whole swarm
-  // is beyond exact_below, and then for a few robots only: the minimum falls fast.
+  // A bound below the exact minimum so far may hide a nearer robot (while the whole swarm is beyond
+  // exact_below). The robot with the smallest bound goes first: it is usually the nearest, and the
+  // minimum it sets leaves few bounds below it.
+  Eigen::Index k0 = 0, i0 = 0;
+  if (m > 0 && n > 0 && od.s.minCoeff(&k0, &i0) < od.min_s && bounded(static_cast<int>(k0), od.s(k0, i0))) {
+    exact(static_cast<int>(i0), static_cast<int>(k0));
+    take_if_nearer(static_cast<int>(i0), static_cast<int>(k0));
+  }
   for (int i = 0; i < n; ++i)
     for (int k = 0; k < m; ++k)
       if (bounded(k, od.s(k, i)) && od.s(k, i) <= od.min_s) {

@@ -68,7 +68,7 @@ void add_repulsion_input(const Eigen::Matrix2Xd& p, const ControlDef& control, d
 
 // Signed distance of every robot to every obstacle, once a step, for the wall law and the metrics.
 // Only distances below `exact_below` must be exact (the wall's reach H, the collision radius r): where a
-// robot is at least that far from a polygon's bounding circle, s holds that bound instead, which is a
+// robot is at least that far from a polygon's bounding shapes, s holds that bound instead, which is a
 // lower bound of s and no less than `exact_below`, and n is zero. The step's nearest robot is exact.
 struct ObstacleDistances {
   Eigen::MatrixXd s;                  // s_i of robot i to obstacle k, or its bound (M x N)

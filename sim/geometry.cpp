@@ -101,13 +101,29 @@ SignedDistance signed_distance(const Obstacle& o, const Vector2d& p) {
                                         : polygon_signed_distance(o.vertices, p);
 }
 
-BoundingCircle bounding_circle(const Obstacle& o) {
-  if (o.type == ObstacleType::circle) return {o.center, o.radius};
-  BoundingCircle b;
-  for (const auto& v : o.vertices) b.center += v;
+ObstacleBounds obstacle_bounds(const Obstacle& o) {
+  ObstacleBounds b;
+  if (o.type == ObstacleType::circle) {
+    b.center = o.center;
+    b.radius = o.radius;
+    b.lo = o.center.array() - o.radius;
+    b.hi = o.center.array() + o.radius;
+    return b;
+  }
+  b.lo = b.hi = o.vertices[0];
+  for (const auto& v : o.vertices) {
+    b.center += v;
+    b.lo = b.lo.cwiseMin(v);
+    b.hi = b.hi.cwiseMax(v);
+  }
   b.center /= static_cast<double>(o.vertices.size());
   for (const auto& v : o.vertices) b.radius = std::max(b.radius, (v - b.center).norm());
   return b;
+}
+
+double distance_lower_bound(const ObstacleBounds& b, const Vector2d& p) {
+  const Vector2d outside = (b.lo - p).cwiseMax(p - b.hi).cwiseMax(0.0);
+  return std::max((p - b.center).norm() - b.radius, outside.norm());
 }
 
 double obstacle_max_x(const Obstacle& o) {

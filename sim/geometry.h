@@ -30,12 +30,16 @@ Eigen::Vector2d polygon_area_centroid(const std::vector<Eigen::Vector2d>& vertic
 bool segments_intersect(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
                         const Eigen::Vector2d& d);
 
-// A circle holding the whole obstacle: around a polygon's vertex mean, through its farthest vertex.
-struct BoundingCircle {
+// Shapes holding the whole obstacle, for a cheap lower bound of s: a circle around a polygon's vertex
+// mean through its farthest vertex, and the axis-aligned box of its vertices.
+struct ObstacleBounds {
   Eigen::Vector2d center{0, 0};
   double radius = 0;
+  Eigen::Vector2d lo{0, 0}, hi{0, 0};
 };
-BoundingCircle bounding_circle(const Obstacle& obstacle);
+ObstacleBounds obstacle_bounds(const Obstacle& obstacle);
+// At most s for a point outside both shapes; it may be 0 or negative (no bound) otherwise.
+double distance_lower_bound(const ObstacleBounds& bounds, const Eigen::Vector2d& p);
 
 // Largest x of an obstacle's boundary.
 double obstacle_max_x(const Obstacle& obstacle);
