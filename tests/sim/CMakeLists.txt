@@ -22,10 +22,15 @@ add_test(NAME sim.paper_scenarios COMMAND sim_paper_test)
 set_tests_properties(sim.paper_scenarios PROPERTIES LABELS "sim;slow")
 
 # The whole step against an independent NumPy implementation of MODEL.md, on the small command-line
-# scenario (36 robots), for each method.
+# scenario (36 robots), for each method; and with a wall law too weak to keep robots out, so that the
+# wall-collision counts and a minimum inside the obstacle are checked as well.
 foreach(method potential polygon_wall)
   add_test(NAME sim.reference_model.${method}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reference_model.py
                    ${PROJECT_SOURCE_DIR}/tests/app/small.json ${method} 200 --compare $<TARGET_FILE:polywall>)
-  set_tests_properties(sim.reference_model.${method} PROPERTIES LABELS sim)
 endforeach()
+add_test(NAME sim.reference_model.wall_contact
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reference_model.py
+                 ${CMAKE_CURRENT_SOURCE_DIR}/wall_contact.json polygon_wall 300 --compare $<TARGET_FILE:polywall>)
+set_tests_properties(sim.reference_model.potential sim.reference_model.polygon_wall sim.reference_model.wall_contact
+                     PROPERTIES LABELS sim)

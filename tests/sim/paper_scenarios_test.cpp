@@ -48,10 +48,12 @@ INSTANTIATE_TEST_SUITE_P(Paper, PaperScenario, ::testing::Values("paper-diamond"
 
 // MODEL.md taken exactly, the three-obstacle polygon_wall run grazes the triangle: robot 168 (column 5,
 // row 8) slides down the triangle's lower-left edge while its formation neighbour 169 passed above it,
-// and the stretched edge pulls it in to s = 0.0973 < r = 0.1 at step 1036 (robots 128 and 168, six
-// robot-steps). The independent NumPy implementation, tests/sim/reference_model.py, gives the same
-// 0.0973291469642848 at the same step for the same robot (a 4-minute run, so it is quoted here).
+// and the stretched edge pulls it in to s = 0.0973 < r = 0.1 at step 1036. The row-8 robots of columns
+// 4 to 8 (128, 168, 208, 248, 288) do the same, 25 steps apart: 6 robot-steps. The independent NumPy
+// implementation, tests/sim/reference_model.py, gives the same 0.0973291469642848 at the same step for
+// the same robot, and the same robot-steps and robots (a run of several minutes, so it is quoted here).
 constexpr double kReferenceTriangleGraze = 0.0973291469642848;
+constexpr int kReferenceGrazeRobotSteps = 6, kReferenceGrazeRobots = 5;
 
 TEST(PaperThreeObstacles, PolygonWallGrazesTheTriangleAsTheReferenceModelDoes) {
   const Scenario sc = paper("paper-three-obstacles");
@@ -60,6 +62,8 @@ TEST(PaperThreeObstacles, PolygonWallGrazesTheTriangleAsTheReferenceModelDoes) {
   EXPECT_EQ(run.metrics.min_wall_step, 1036);
   EXPECT_EQ(run.metrics.min_wall_id, 168);
   EXPECT_EQ(run.metrics.min_wall_obstacle, "triangle");
+  EXPECT_EQ(run.metrics.wall_collision_steps, kReferenceGrazeRobotSteps);
+  EXPECT_EQ(run.metrics.wall_collision_robots, kReferenceGrazeRobots);
 }
 
 TEST(PaperDiamond, NoRobotObstacleCollisionsAndClearanceBetweenRAndH) {

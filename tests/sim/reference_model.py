@@ -91,6 +91,7 @@ def simulate(sc, method, steps):
     J = np.array([e[1] for e in edges], int)
     O = np.array([e[2] for e in edges], float).reshape(-1, 2)
     worst = (np.inf, -1, -1)
+    grazes = []  # (step, robot id) of every robot-step with s < r
     for k in range(steps + 1):
         u = np.zeros_like(p)
         D = p[I] - p[J]
@@ -114,16 +115,18 @@ def simulate(sc, method, steps):
                 u += potential(p, ob, sc["methods"]["potential"], c["alpha"], r)
         if len(sc["obstacles"]) and nearest.min() < worst[0]:
             worst = (nearest.min(), k, int(nearest.argmin()) + 1)
+        grazes += [(k, int(i) + 1) for i in np.flatnonzero(nearest < r)]
         if k == steps:
-            return p, worst
+            return p, worst, grazes
         p = p + u
 
 
 def main():
     scenario, method, steps = sys.argv[1], sys.argv[2], int(sys.argv[3])
     sc = json.load(open(scenario))
-    final, (clearance, step, robot) = simulate(sc, method, steps)
-    print(f"{method}: minimum wall clearance {clearance:.6f} at step {step}, robot {robot}")
+    final, (clearance, step, robot), grazes = simulate(sc, method, steps)
+    print(f"{method}: minimum wall clearance {clearance!r} at step {step}, robot {robot}")
+    print(f"robot-steps closer than r to a wall: {len(grazes)}, robots {sorted({i for _, i in grazes})}")
     if "--compare" in sys.argv:
         exe = sys.argv[sys.argv.index("--compare") + 1]
         with tempfile.TemporaryDirectory() as out:
@@ -137,6 +140,10 @@ def main():
             sys.exit(f"FAIL: positions differ by {gap:.3e} > {POSITION_TOL}")
         if len(sc["obstacles"]) and abs(metrics["robot_obstacle"]["min_distance"] - clearance) > POSITION_TOL:
             sys.exit(f"FAIL: polywall's clearance {metrics['robot_obstacle']['min_distance']} vs {clearance}")
+        counted = (metrics["robot_obstacle"]["collision_robot_steps"], metrics["robot_obstacle"]["collision_robots"])
+        if len(sc["obstacles"]) and counted != (len(grazes), len({i for _, i in grazes})):
+            sys.exit(f"FAIL: polywall counts {counted} wall-collision robot-steps and robots, this model "
+                     f"{len(grazes), len({i for _, i in grazes})}")
         print("ok")
 
 
