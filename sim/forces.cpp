@@ -1,8 +1,10 @@
 #include "sim/forces.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <utility>
 
 #include "sim/fast_exp.h"
 
@@ -48,12 +50,14 @@ constexpr int kBlockPairs = 512;
 
 // k_i = gain exp(-|d_i|^2 / sigma_c^2) over the listed pairs: one vector loop, and on a CPU with AVX2 the
 // loader picks a 4-lane build of it. Both builds do the same IEEE operations in the same order (no FMA
-// contraction: sim/CMakeLists.txt), so the bits do not depend on the CPU. Listed pairs are within
-// 7 sigma_c, so the argument stays far inside exp_nonpositive's domain.
+// contraction: sim/CMakeLists.txt), so the bits do not depend on the CPU. Kept pairs are within
+// max(6 sigma_c, 2r); where 2r is many sigma_c the argument is clamped into exp_nonpositive's domain
+// (exp(-700) ~ 1e-304 stands for 0).
 __attribute__((target_clones("avx2", "default"))) void repulsion_kernel(const double* dx, const double* dy,
                                                                         double* k, size_t m, double gain,
                                                                         double inv_s2) {
-  for (size_t i = 0; i < m; ++i) k[i] = gain * exp_nonpositive(-(dx[i] * dx[i] + dy[i] * dy[i]) * inv_s2);
+  for (size_t i = 0; i < m; ++i)
+    k[i] = gain * exp_nonpositive(std::max(-(dx[i] * dx[i] + dy[i] * dy[i]) * inv_s2, -700.0));
 }
 
 // Every pair closer than `radius`, through the cell grid, filed under its lower robot index by counting
@@ -134,7 +138,9 @@ void add_repulsion_input(const Matrix2Xd& p, const ControlDef& c, double collisi
       for (; t < kept_end[a]; ++t) {
         const int b = kept[t];
         const double d2 = dx[t] * dx[t] + dy[t] * dy[t];
-        if (d2 < stats.min_d2) {  // rarely true once a close pair is known
+        // Rarely true once a close pair is known. Rows come in increasing a, so on a tie the lowest
+        // (a, b) stays.
+        if (d2 < stats.min_d2 || (d2 == stats.min_d2 && a == stats.min_i && b < stats.min_j)) {
           stats.min_d2 = d2;
           stats.min_i = a;  // rows hold the lower index
           stats.min_j = b;
@@ -239,22 +245,32 @@ Vector2d potential_term(const Vector2d& p, const Obstacle& o, const PotentialDef
 
 namespace {
 
-// Where eq. 25's term is negligible, without its atan2 and exp. With sigma in [0, sigma_max], a lies in
-// [sigma_o, a_max] and |b| in [b_min, b_max], so q = (dx/a_max)^2 + (dy/b_max)^2 bounds the exponent from
-// below and |term| <= peak sqrt(q) e^-q. Past skip_q that is under e^-76 (about 1e-33), far below one ulp
-// of any input, so the term is skipped, as the repulsion skips pairs past its cutoff.
+// Where eq. 25's term is negligible, without its atan2 and exp. sigma = (k_sigma R / r) delta runs
+// between 0 and its value at delta_max, which bounds |a| and |b| from both sides; then
+// q = (dx/|a|max)^2 + (dy/|b|max)^2 bounds the exponent from below and |term| <= peak sqrt(q) e^-q. Past
+// skip_q that is under e^-76 (about 1e-33), far below one ulp of any input, so the term is skipped, as
+// the repulsion skips pairs past its cutoff. Where a can reach 0 nothing is skipped.
 struct PotentialReach {
   double inv_a2, inv_b2, skip_q;
 };
 
+// The smallest and largest |v| for v in [lo, hi].
+std::pair<double, double> abs_range(double lo, double hi) {
+  const double least = lo > 0 ? lo : hi < 0 ? -hi : 0.0;
+  return {least, std::max(std::abs(lo), std::abs(hi))};
+}
+
 PotentialReach potential_reach(const Obstacle& o, const PotentialDef& pot, double alpha, double r) {
   const double delta_max = std::max(std::abs(pot.theta_s), std::abs(pot.theta_s - std::numbers::pi));
-  const double sigma_max = (pot.k_sigma * o.size / r) * delta_max;
-  const double a_max = pot.sigma_o + sigma_max, b_end = pot.sigma_o - sigma_max;  // b runs sigma_o..b_end
-  const double b_max = std::max(pot.sigma_o, std::abs(b_end));
-  const double b_min = b_end > 0 ? b_end : 1e-12;  // below 1e-12 potential_term gives 0
-  const double least = std::min(pot.sigma_o, b_min);
-  const double peak = alpha * pot.k_o * std::exp(pot.k_theta * delta_max) * 2 * std::max(a_max, b_max) / (least * least);
+  const double sigma_end = (pot.k_sigma * o.size / r) * delta_max;
+  const double sigma_lo = std::min(0.0, sigma_end), sigma_hi = std::max(0.0, sigma_end);
+  const auto [a_min, a_max] = abs_range(pot.sigma_o + sigma_lo, pot.sigma_o + sigma_hi);
+  auto [b_min, b_max] = abs_range(pot.sigma_o - sigma_hi, pot.sigma_o - sigma_lo);
+  const double inf = std::numeric_limits<double>::infinity();
+  if (!(a_min > 0)) return {0, 0, inf};
+  b_min = std::max(b_min, 1e-12);  // below 1e-12 potential_term gives 0
+  const double least = std::min(a_min, b_min), w_max = std::exp(std::max(0.0, pot.k_theta * delta_max));
+  const double peak = std::abs(alpha * pot.k_o) * w_max * 2 * std::max(a_max, b_max) / (least * least);
   // sqrt(q) < e^3.4 for any q up to 80 + ln(DBL_MAX): the 80 leaves e^-76 after it.
   return {1 / (a_max * a_max), 1 / (b_max * b_max), 80 + std::log(std::max(1.0, peak))};
 }

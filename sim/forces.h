@@ -37,7 +37,7 @@ double repulsion_cutoff(const ControlDef& control);
 // What the repulsion pass saw of the pairs closer than its search radius, for the metrics.
 struct PairStats {
   double min_d2 = 0;            // smallest squared distance seen (inf when no pair was near)
-  int min_i = -1, min_j = -1;   // its robots (index = id - 1), min_i < min_j
+  int min_i = -1, min_j = -1;   // its robots (index = id - 1), min_i < min_j; the lowest pair on a tie
   long long collisions = 0;     // pairs closer than the collision distance
 };
 

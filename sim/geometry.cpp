@@ -123,7 +123,10 @@ ObstacleBounds obstacle_bounds(const Obstacle& o) {
 
 double distance_lower_bound(const ObstacleBounds& b, const Vector2d& p) {
   const Vector2d outside = (b.lo - p).cwiseMax(p - b.hi).cwiseMax(0.0);
-  return std::max((p - b.center).norm() - b.radius, outside.norm());
+  // Less a margin far above the rounding of either side (a few ulps of the coordinates), so that the
+  // bound never exceeds the exact distance as computed.
+  const double slack = 1e-9 * (1 + p.cwiseAbs().maxCoeff() + b.center.cwiseAbs().maxCoeff() + b.radius);
+  return std::max((p - b.center).norm() - b.radius, outside.norm()) - slack;
 }
 
 double obstacle_max_x(const Obstacle& o) {

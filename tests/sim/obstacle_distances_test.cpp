@@ -2,6 +2,7 @@
 // metrics read, compared with the same pass computing every distance exactly.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "sim/forces.h"
@@ -36,7 +37,7 @@ void expect_same_reading(const Eigen::Matrix2Xd& p, const std::vector<Obstacle>&
         ASSERT_EQ(some.n[k].col(i), all.n[k].col(i));
       } else if (some.s(k, i) != all.s(k, i)) {  // a bound: at or past the threshold, and not above s
         ASSERT_GE(some.s(k, i), exact_below);
-        ASSERT_LE(some.s(k, i), all.s(k, i) + 1e-12);
+        ASSERT_LE(some.s(k, i), all.s(k, i));
         ASSERT_TRUE(some.n[k].col(i).isZero());
       }
     }
@@ -71,6 +72,27 @@ TEST(ObstacleDistances, TiesGoToTheLowestRobot) {
   ASSERT_EQ(od.s(0, 0), od.s(0, 1));  // the mirror image is exact in floating point here
   EXPECT_EQ(od.min_robot, 0);
   expect_same_reading(p, obs, 1.0);
+}
+
+TEST(ObstacleDistances, TheBoundNeverExceedsTheDistanceAsComputed) {
+  // Just past a polygon's farthest vertex, along the line from the bounding circle's centre, the circle
+  // bound and the exact distance agree but for rounding: the bound's margin must cover it.
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int it = 0; it < 100000; ++it) {
+    Obstacle o;
+    o.type = ObstacleType::polygon;
+    const Eigen::Vector2d c(60 + 40 * u(rng), 170 + 20 * u(rng));
+    for (int k = 0; k < 3; ++k) {
+      const double a = 2 * M_PI * (k + 0.3 * u(rng)) / 3, radius = 2 + u(rng);
+      o.vertices.push_back(c + radius * Eigen::Vector2d(std::cos(a), std::sin(a)));
+    }
+    const ObstacleBounds b = obstacle_bounds(o);
+    for (const auto& v : o.vertices) {
+      const Eigen::Vector2d p = v + (1 + u(rng)) * (v - b.center).normalized();
+      ASSERT_LE(distance_lower_bound(b, p), signed_distance(o, p).s) << "iteration " << it;
+    }
+  }
 }
 
 }  // namespace

@@ -109,6 +109,40 @@ TEST(Repulsion, CountsCollisionsBelowTwoRadii) {
   EXPECT_EQ(collided, (std::vector<char>{1, 1, 0, 0}));
 }
 
+TEST(Repulsion, ATieGoesToTheLowestPair) {
+  // A 40 x 40 lattice of spacing 1 (exact in binary), ids as in MODEL.md: 3120 pairs share the smallest
+  // distance, and the closest pair reported is the lowest, robots 1 and 2 (indices 0 and 1).
+  const int n = 1600;
+  Eigen::Matrix2Xd p(2, n);
+  for (int i = 0; i < n; ++i) p.col(i) << -(i / 40), i % 40;
+  ControlDef c = paper_control();
+  Eigen::Matrix2Xd u = Eigen::Matrix2Xd::Zero(2, n);
+  PairStats stats;
+  std::vector<char> collided(n, 0);
+  PairList list;
+  add_repulsion_input(p, c, 0.2, u, stats, collided, list);
+  EXPECT_EQ(stats.min_d2, 1.0);
+  EXPECT_EQ(stats.min_i, 0);
+  EXPECT_EQ(stats.min_j, 1);
+}
+
+TEST(Repulsion, RobotsManySigmaApartWithinTheirCollisionReachAddNothing) {
+  // r = 1 and sigma_c = 0.05: a pair 1.5 apart is kept for the collision count (< 2r), and its term,
+  // exp(-900) of the peak, is 0 to double precision; it must come out as (next to) nothing, not garbage.
+  Eigen::Matrix2Xd p(2, 2);
+  p << 0, 1.5, 0, 0;
+  ControlDef c = paper_control();
+  c.sigma_c = 0.05;
+  Eigen::Matrix2Xd u = Eigen::Matrix2Xd::Zero(2, 2);
+  PairStats stats;
+  std::vector<char> collided(2, 0);
+  PairList list;
+  add_repulsion_input(p, c, 2.0, u, stats, collided, list);
+  EXPECT_TRUE(u.allFinite());
+  EXPECT_LT(u.cwiseAbs().maxCoeff(), 1e-290);
+  EXPECT_EQ(stats.collisions, 1);
+}
+
 TEST(PolygonWall, PushesAwayOutsideInsideAndAtAVertex) {
   const PolygonWallDef wall{0.4, 1.0};
   const std::vector<Eigen::Vector2d> square = {{0, 0}, {2, 0}, {2, 2}, {0, 2}};
@@ -175,15 +209,21 @@ TEST(Potential, VanishesWhereBIsZero) {
 }
 
 // add_potential_input skips robot-obstacle pairs whose term its bound puts below ~1e-33. Against the
-// plain sum of potential_term over a wide field, for the paper's gains and for gains where b crosses 0
-// (sigma_o < sigma_max), no skipped term may be anything but negligible.
+// plain sum of potential_term over a wide field, for the paper's gains and for gains of other signs and
+// sizes, no skipped term may be anything but negligible.
 TEST(Potential, SkippingFarRobotsLeavesTheSumAsItIs) {
   Obstacle o;
   o.center = {59.5, 170};
   o.size = 4.098076211353316;
-  for (double sigma_o : {2.0, 1.0}) {
+  struct Gains {
+    double sigma_o, k_sigma, k_theta;
+  };
+  // The paper's; b crossing 0; a negative k_sigma (a shrinks instead of b); a negative k_theta.
+  for (const Gains g : {Gains{2, 0.025, 0.001}, Gains{1, 0.025, 0.001}, Gains{2, -0.025, 0.001}, Gains{2, 0.025, -2}}) {
     PotentialDef pot;
-    pot.sigma_o = sigma_o;
+    pot.sigma_o = g.sigma_o;
+    pot.k_sigma = g.k_sigma;
+    pot.k_theta = g.k_theta;
     std::mt19937_64 rng(5);
     std::uniform_real_distribution<double> x(0, 120), y(120, 220);
     Eigen::Matrix2Xd p(2, 20000);
