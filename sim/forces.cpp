@@ -48,16 +48,14 @@ namespace {
 // Pairs per block of the repulsion pass: three scratch arrays of this many doubles fit in L1.
 constexpr int kBlockPairs = 512;
 
-// k_i = gain exp(-|d_i|^2 / sigma_c^2) over the listed pairs: one vector loop, and on a CPU with AVX2 the
+// k_i = gain exp(-|d_i|^2 / sigma_c^2) over the kept pairs: one vector loop, and on a CPU with AVX2 the
 // loader picks a 4-lane build of it. Both builds do the same IEEE operations in the same order (no FMA
-// contraction: sim/CMakeLists.txt), so the bits do not depend on the CPU. Kept pairs are within
-// max(6 sigma_c, 2r); where 2r is many sigma_c the argument is clamped into exp_nonpositive's domain
-// (exp(-700) ~ 1e-304 stands for 0).
+// contraction: sim/CMakeLists.txt), so the bits do not depend on the CPU. Kept pairs are within the
+// 6 sigma_c cutoff, so the argument stays in [-36, 0], far inside exp_nonpositive's domain.
 __attribute__((target_clones("avx2", "default"))) void repulsion_kernel(const double* dx, const double* dy,
                                                                         double* k, size_t m, double gain,
                                                                         double inv_s2) {
-  for (size_t i = 0; i < m; ++i)
-    k[i] = gain * exp_nonpositive(std::max(-(dx[i] * dx[i] + dy[i] * dy[i]) * inv_s2, -700.0));
+  for (size_t i = 0; i < m; ++i) k[i] = gain * exp_nonpositive(-(dx[i] * dx[i] + dy[i] * dy[i]) * inv_s2);
 }
 
 // Every pair closer than `radius`, through the cell grid, filed under its lower robot index by counting
@@ -99,11 +97,9 @@ void add_repulsion_input(const Matrix2Xd& p, const ControlDef& c, double collisi
   const double reach = std::max(cut, collision_distance);
   if (pair_list_stale(p, reach + skin, skin, list)) build_pair_list(p, reach + skin, list);
   const double inv_s2 = 1.0 / (c.sigma_c * c.sigma_c), gain = c.alpha * 2 * c.k_c * inv_s2;
-  // Listed pairs past `reach` add terms below exp(-36) and are dropped as each block is gathered (about a
-  // quarter of the list). Pairs beyond S are another matter: they must not count at all.
-  const double reach2 = reach * reach, s2 = c.sensor_range * c.sensor_range;
-  const double col2 = collision_distance * collision_distance;
-  const bool beyond_s = c.sensor_range < reach;
+  // Every listed pair is measured for the metrics; only those within the cutoff (so within S) get a term,
+  // and the rest, about a quarter of the list, are dropped as each block is gathered.
+  const double cut2 = cut * cut, col2 = collision_distance * collision_distance;
   stats = PairStats{};
   stats.min_d2 = std::numeric_limits<double>::infinity();
   const int n = static_cast<int>(p.cols());
@@ -124,20 +120,7 @@ void add_repulsion_input(const Matrix2Xd& p, const ControlDef& c, double collisi
     for (int a = a0; a < a1; ++a) {
       for (int t = start[a]; t < start[a + 1]; ++t) {
         const int b = partner[t];
-        const double ex = x[2 * a] - x[2 * b], ey = x[2 * a + 1] - x[2 * b + 1];
-        dx[w] = ex;
-        dy[w] = ey;
-        kept[w] = b;
-        w += ex * ex + ey * ey <= reach2;  // no branch: which pairs go is unpredictable
-      }
-      kept_end[a] = w;
-    }
-    repulsion_kernel(dx + start[a0], dy + start[a0], k + start[a0], static_cast<size_t>(w - start[a0]), gain, inv_s2);
-    for (int a = a0, t = start[a0]; a < a1; ++a) {
-      double fx = 0, fy = 0;  // robot a's share, stored once after its row
-      for (; t < kept_end[a]; ++t) {
-        const int b = kept[t];
-        const double d2 = dx[t] * dx[t] + dy[t] * dy[t];
+        const double ex = x[2 * a] - x[2 * b], ey = x[2 * a + 1] - x[2 * b + 1], d2 = ex * ex + ey * ey;
         // Rarely true once a close pair is known. Rows come in increasing a, so on a tie the lowest
         // (a, b) stays.
         if (d2 < stats.min_d2 || (d2 == stats.min_d2 && a == stats.min_i && b < stats.min_j)) {
@@ -149,8 +132,19 @@ void add_repulsion_input(const Matrix2Xd& p, const ControlDef& c, double collisi
           stats.collisions++;
           collided[a] = collided[b] = 1;
         }
-        const double kt = beyond_s && d2 > s2 ? 0.0 : k[t];
-        const double ex = kt * dx[t], ey = kt * dy[t];
+        dx[w] = ex;
+        dy[w] = ey;
+        kept[w] = b;
+        w += d2 <= cut2;  // no branch: which pairs go is unpredictable
+      }
+      kept_end[a] = w;
+    }
+    repulsion_kernel(dx + start[a0], dy + start[a0], k + start[a0], static_cast<size_t>(w - start[a0]), gain, inv_s2);
+    for (int a = a0, t = start[a0]; a < a1; ++a) {
+      double fx = 0, fy = 0;  // robot a's share, stored once after its row
+      for (; t < kept_end[a]; ++t) {
+        const int b = kept[t];
+        const double ex = k[t] * dx[t], ey = k[t] * dy[t];
         fx += ex;
         fy += ey;
         f[2 * b] -= ex;
@@ -161,8 +155,8 @@ void add_repulsion_input(const Matrix2Xd& p, const ControlDef& c, double collisi
     }
     a0 = a1;
   }
-  // Every pair within `reach` was kept; a farther one is not "near".
-  if (stats.min_d2 > reach2) stats = PairStats{std::numeric_limits<double>::infinity(), -1, -1, 0};
+  // Every pair within `reach` is listed; a farther one is not "near".
+  if (stats.min_d2 > reach * reach) stats = PairStats{std::numeric_limits<double>::infinity(), -1, -1, 0};
 }
 
 void compute_obstacle_distances(const Matrix2Xd& p, const std::vector<Obstacle>& obstacles, ObstacleDistances& od,
