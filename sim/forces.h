@@ -53,7 +53,7 @@ struct PairList {
   std::vector<int> row_start;       // robot a's pairs are partner[row_start[a] .. row_start[a + 1]) (N + 1)
   std::vector<int> partner;         // the other robot (index = id - 1) of each listed pair
   std::vector<double> dx, dy, k;    // scratch: p_a - p_b and the kernel value of each kept pair
-  std::vector<int> kept, kept_end;  // scratch: partners within the cutoff, and where each row's end
+  std::vector<int> kept, kept_end;  // scratch: partners within the cutoff, and where each row of them ends
   std::vector<int> found;           // scratch for a build: (row, partner) of each pair found
 };
 
