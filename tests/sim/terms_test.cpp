@@ -74,17 +74,26 @@ TEST(Repulsion, PairTermAtUnitDistance) {
   EXPECT_EQ(f.y(), 0.0);
 }
 
+// One repulsion pass over `p`, from a fresh pair list.
+struct Repulsed {
+  Eigen::Matrix2Xd u;
+  PairStats stats;
+  std::vector<char> collided;
+};
+Repulsed repulse(const Eigen::Matrix2Xd& p, const ControlDef& c, double collision_distance) {
+  Repulsed r{Eigen::Matrix2Xd::Zero(2, p.cols()), {}, std::vector<char>(p.cols(), 0)};
+  PairList list;
+  add_repulsion_input(p, c, collision_distance, r.u, r.stats, r.collided, list);
+  return r;
+}
+
 TEST(Repulsion, ThreeRobotsInALineThroughTheGrid) {
   // Robots at x = 0, 1, 2: the middle one is pushed equally both ways, the ends outwards, and the
   // far pair adds 0.04 * 2 exp(-16).
   Eigen::Matrix2Xd p(2, 3);
   p << 0, 1, 2, 0, 0, 0;
   ControlDef c = paper_control();
-  Eigen::Matrix2Xd u = Eigen::Matrix2Xd::Zero(2, 3);
-  PairStats stats;
-  std::vector<char> collided(3, 0);
-  PairList list;
-  add_repulsion_input(p, c, 0.2, u, stats, collided, list);
+  const auto [u, stats, collided] = repulse(p, c, 0.2);
   const double near = 0.0007326255555493671, far = 0.04 * 2 * std::exp(-16.0);
   EXPECT_NEAR(u(0, 0), -(near + far), kTol);
   EXPECT_NEAR(u(0, 1), 0, kTol);
@@ -97,11 +106,7 @@ TEST(Repulsion, CountsCollisionsBelowTwoRadii) {
   Eigen::Matrix2Xd p(2, 4);
   p << 0, 0.15, 5, 5.3, 0, 0, 0, 0;  // one pair at 0.15 < 0.2, one at 0.3
   ControlDef c = paper_control();
-  Eigen::Matrix2Xd u = Eigen::Matrix2Xd::Zero(2, 4);
-  PairStats stats;
-  std::vector<char> collided(4, 0);
-  PairList list;
-  add_repulsion_input(p, c, 0.2, u, stats, collided, list);
+  const auto [u, stats, collided] = repulse(p, c, 0.2);
   EXPECT_EQ(stats.collisions, 1);
   EXPECT_NEAR(std::sqrt(stats.min_d2), 0.15, kTol);
   EXPECT_EQ(stats.min_i, 0);
@@ -116,11 +121,7 @@ TEST(Repulsion, ATieGoesToTheLowestPair) {
   Eigen::Matrix2Xd p(2, n);
   for (int i = 0; i < n; ++i) p.col(i) << -(i / 40), i % 40;
   ControlDef c = paper_control();
-  Eigen::Matrix2Xd u = Eigen::Matrix2Xd::Zero(2, n);
-  PairStats stats;
-  std::vector<char> collided(n, 0);
-  PairList list;
-  add_repulsion_input(p, c, 0.2, u, stats, collided, list);
+  const auto [u, stats, collided] = repulse(p, c, 0.2);
   EXPECT_EQ(stats.min_d2, 1.0);
   EXPECT_EQ(stats.min_i, 0);
   EXPECT_EQ(stats.min_j, 1);
@@ -133,11 +134,7 @@ TEST(Repulsion, RobotsManySigmaApartWithinTheirCollisionReachAddNothing) {
   p << 0, 1.5, 0, 0;
   ControlDef c = paper_control();
   c.sigma_c = 0.05;
-  Eigen::Matrix2Xd u = Eigen::Matrix2Xd::Zero(2, 2);
-  PairStats stats;
-  std::vector<char> collided(2, 0);
-  PairList list;
-  add_repulsion_input(p, c, 2.0, u, stats, collided, list);
+  const auto [u, stats, collided] = repulse(p, c, 2.0);
   EXPECT_TRUE(u.allFinite());
   EXPECT_LT(u.cwiseAbs().maxCoeff(), 1e-290);
   EXPECT_EQ(stats.collisions, 1);
