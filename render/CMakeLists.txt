@@ -15,6 +15,7 @@ add_library(polywall_render
   gl_api.cpp
   gl_programs.cpp
   gl_painter.cpp
+  fonts.cpp
   overlay.cpp
   renderer.cpp
   yuv.cpp

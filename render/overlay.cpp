@@ -1,17 +1,15 @@
 #include "render/overlay.h"
 
 #include <cairo.h>
-#include <fontconfig/fontconfig.h>
 #include <pango/pangocairo.h>
-#include <pango/pangofc-fontmap.h>
 
 #include <cmath>
-#include <filesystem>
 #include <map>
 #include <tuple>
 
 #include <fmt/format.h>
 
+#include "render/fonts.h"
 #include "render/layout.h"
 #include "render/render.h"
 #include "render/style.h"
@@ -19,8 +17,6 @@
 namespace polywall::render {
 
 namespace {
-
-constexpr const char* kFontDir = "/usr/share/fonts/truetype/dejavu";  // fonts-dejavu-core
 
 void set_rgb(cairo_t* cr, Rgba c) { cairo_set_source_rgba(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0, c.a / 255.0); }
 
@@ -42,23 +38,7 @@ struct Overlay::Impl {
   std::map<std::tuple<std::string, int, bool>, PangoLayout*> layouts;
 
   Impl() {
-    if (!std::filesystem::exists(std::string(kFontDir) + "/DejaVuSans.ttf"))
-      throw RenderError(fmt::format("the DejaVu fonts are missing from {} (install fonts-dejavu-core)", kFontDir));
-    // A private fontconfig that knows only DejaVu: no system font can change the text's pixels.
-    // The usual cache folders let fontconfig reuse the system's scan of that folder.
-    const std::string xml = fmt::format(
-        "<?xml version=\"1.0\"?><fontconfig><dir>{}</dir><cachedir>/var/cache/fontconfig</cachedir>"
-        "<cachedir prefix=\"xdg\">fontconfig</cachedir></fontconfig>",
-        kFontDir);
-    FcConfig* config = FcConfigCreate();
-    if (!FcConfigParseAndLoadFromMemory(config, reinterpret_cast<const FcChar8*>(xml.c_str()), FcTrue) ||
-        !FcConfigBuildFonts(config)) {
-      FcConfigDestroy(config);
-      throw RenderError(fmt::format("fontconfig cannot load the DejaVu fonts of {}", kFontDir));
-    }
-    font_map = pango_cairo_font_map_new_for_font_type(CAIRO_FONT_TYPE_FT);
-    pango_fc_font_map_set_config(PANGO_FC_FONT_MAP(font_map), config);
-    FcConfigDestroy(config);
+    font_map = make_dejavu_font_map();
     context = pango_font_map_create_context(font_map);
     cairo_font_options_t* options = cairo_font_options_create();
     // Unhinted greyscale glyphs: identical on any machine whatever its hinting defaults.

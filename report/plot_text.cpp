@@ -2,24 +2,35 @@
 
 #include <pango/pangocairo.h>
 
+#include <memory>
+
+#include "render/fonts.h"
 #include "report/plot_style.h"
 
 namespace polywall::report {
 namespace {
 
+// The renderer's DejaVu-only font map (render/fonts.h), one per thread: Pango font maps are not to be
+// shared across threads, and building one costs a fontconfig pass.
+PangoFontMap* font_map() {
+  thread_local const std::unique_ptr<PangoFontMap, void (*)(void*)> map(render::make_dejavu_font_map(), g_object_unref);
+  return map.get();
+}
+
 // A layout with hinting off: glyph positions then do not depend on the surface (image or SVG) or on
 // the scale, which keeps PNG and SVG alike and the bytes reproducible.
 PangoLayout* make_layout(cairo_t* cr, const std::string& text, const TextStyle& style) {
-  PangoLayout* layout = pango_cairo_create_layout(cr);
+  PangoContext* ctx = pango_font_map_create_context(font_map());
+  pango_cairo_update_context(cr, ctx);
   cairo_font_options_t* fo = cairo_font_options_create();
   cairo_font_options_set_hint_style(fo, CAIRO_HINT_STYLE_NONE);
   cairo_font_options_set_hint_metrics(fo, CAIRO_HINT_METRICS_OFF);
   cairo_font_options_set_antialias(fo, CAIRO_ANTIALIAS_GRAY);
-  PangoContext* ctx = pango_layout_get_context(layout);
   pango_cairo_context_set_font_options(ctx, fo);
   pango_context_set_round_glyph_positions(ctx, FALSE);
   cairo_font_options_destroy(fo);
-  pango_layout_context_changed(layout);
+  PangoLayout* layout = pango_layout_new(ctx);  // holds its own reference to ctx
+  g_object_unref(ctx);
 
   PangoFontDescription* fd = pango_font_description_new();
   pango_font_description_set_family(fd, kFontFamily);

@@ -19,13 +19,7 @@ add_dependencies(polywall_golden_render polywall)  # the tests diff through the 
 
 # Everything a golden's pixels depend on besides the code, pinned for the tests and update-golden alike:
 # - llvmpipe, rasterising on the calling thread, so neither the driver nor the core count can vary;
-# - a fontconfig that sees DejaVu alone (fonts.conf.in), so installed fonts and preferences don't matter.
-set(POLYWALL_GOLDEN_FONT_DIR /usr/share/fonts/truetype/dejavu CACHE PATH
-    "Folder of the DejaVu fonts the golden images are drawn with (Debian: fonts-dejavu-core)")
-if(NOT EXISTS ${POLYWALL_GOLDEN_FONT_DIR}/DejaVuSans.ttf)
-  message(WARNING "${POLYWALL_GOLDEN_FONT_DIR}/DejaVuSans.ttf is missing: the golden tests will fail. "
-                  "Install fonts-dejavu-core (make deps) or set POLYWALL_GOLDEN_FONT_DIR.")
-endif()
+# - a fontconfig that knows no fonts (fonts.conf.in): text must not depend on it, and this proves it.
 set(POLYWALL_GOLDEN_FONT_CACHE ${CMAKE_CURRENT_BINARY_DIR}/fontconfig-cache)
 configure_file(fonts.conf.in ${CMAKE_CURRENT_BINARY_DIR}/fonts.conf @ONLY)
 set(POLYWALL_GOLDEN_ENV LP_NUM_THREADS=0 GALLIUM_DRIVER=llvmpipe
