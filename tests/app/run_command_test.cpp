@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/common/files.h"
 #include "tests/common/shell.h"
 
 namespace {
@@ -22,19 +23,12 @@ Result sh(const std::string& cmd) { return polywall::testing::run_shell(cmd); }
 
 Result polywall(const std::string& args) { return sh(fmt::format("{} {}", POLYWALL_EXE, args)); }
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using polywall::testing::read_file;
 
 class RunCommand : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / fmt::format("polywall-app-{}-{}", getpid(),
-                                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
+    dir_ = polywall::testing::fresh_test_dir("polywall-app");
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string small_ = std::string(POLYWALL_TEST_DIR) + "/small.json";
@@ -47,7 +41,7 @@ TEST_F(RunCommand, WritesEveryOutputInTheDocumentedShapes) {
   for (const char* m : {"potential", "polygon_wall"}) {
     SCOPED_TRACE(m);
     // .npy 1.0: magic, version, header with the shape (floor(120/50)+1, 36, 2), 64-byte aligned data.
-    std::string npy = read(dir_ / m / "trajectory.npy");
+    std::string npy = read_file(dir_ / m / "trajectory.npy");
     ASSERT_GT(npy.size(), 10u);
     EXPECT_EQ(npy.substr(0, 8), std::string("\x93NUMPY\x01\x00", 8));
     const size_t header = 10 + (static_cast<unsigned char>(npy[8]) | static_cast<unsigned char>(npy[9]) << 8);
@@ -62,7 +56,7 @@ TEST_F(RunCommand, WritesEveryOutputInTheDocumentedShapes) {
     EXPECT_EQ(xy[1], 167.5);
 
     // tracked.csv: a row per step 0..120, robot 8 (column 2, row 2) has neighbours 2, 7, 9 and 14.
-    std::istringstream csv(read(dir_ / m / "tracked.csv"));
+    std::istringstream csv(read_file(dir_ / m / "tracked.csv"));
     std::string line;
     std::getline(csv, line);
     EXPECT_EQ(line, "step,d8_2,d8_7,d8_9,d8_14,d8_wall");
@@ -70,13 +64,13 @@ TEST_F(RunCommand, WritesEveryOutputInTheDocumentedShapes) {
     while (std::getline(csv, line)) rows++;
     EXPECT_EQ(rows, 121);
 
-    json metrics = json::parse(read(dir_ / m / "metrics.json"));
+    json metrics = json::parse(read_file(dir_ / m / "metrics.json"));
     EXPECT_EQ(metrics["method"], m);
     EXPECT_EQ(metrics["steps"], 120);
     EXPECT_EQ(metrics["robot_obstacle"]["min_obstacle"], "diamond");
     EXPECT_EQ(metrics["tunable_parameters"], std::string(m) == "potential" ? 6 : 2);
   }
-  json summary = json::parse(read(dir_ / "summary.json"));
+  json summary = json::parse(read_file(dir_ / "summary.json"));
   EXPECT_TRUE(summary["methods"].contains("potential"));
   EXPECT_TRUE(summary["methods"].contains("polygon_wall"));
   for (const auto& e : fs::recursive_directory_iterator(dir_))
@@ -99,7 +93,7 @@ TEST_F(RunCommand, SameScenarioSameBytes) {
   ASSERT_EQ(polywall(fmt::format("run {} --steps 60 --out {}/a --threads 1", small_, dir_.string())).code, 0);
   ASSERT_EQ(polywall(fmt::format("run {} --steps 60 --out {}/b --threads 2", small_, dir_.string())).code, 0);
   for (const char* f : {"potential/trajectory.npy", "polygon_wall/trajectory.npy", "polygon_wall/tracked.csv"})
-    EXPECT_EQ(read(dir_ / "a" / f), read(dir_ / "b" / f)) << f;
+    EXPECT_EQ(read_file(dir_ / "a" / f), read_file(dir_ / "b" / f)) << f;
 }
 
 TEST_F(RunCommand, BadInputExitsTwoWithAMessage) {
@@ -125,7 +119,7 @@ TEST_F(RunCommand, BadInputExitsTwoWithAMessage) {
 
 TEST_F(RunCommand, ScenarioWithoutTheAskedMethod) {
   fs::create_directories(dir_);
-  json j = json::parse(read(small_));
+  json j = json::parse(read_file(small_));
   j["methods"].erase("potential");
   std::ofstream(dir_ / "wall-only.json") << j.dump();
   Result r = polywall(fmt::format("run {}/wall-only.json --method potential --out {}", dir_.string(), dir_.string()));
@@ -136,7 +130,7 @@ TEST_F(RunCommand, ScenarioWithoutTheAskedMethod) {
 TEST_F(RunCommand, UnstableGainsStopWithARuntimeFailureAndNoOutputs) {
   // k_c = 1e300 is a valid gain, but the first repulsion step throws robots 1e296 units apart.
   fs::create_directories(dir_);
-  json j = json::parse(read(small_));
+  json j = json::parse(read_file(small_));
   j["control"]["k_c"] = 1e300;
   std::ofstream(dir_ / "unstable.json") << j.dump();
   Result r = polywall(fmt::format("run {}/unstable.json --out {}/out", dir_.string(), dir_.string()));
@@ -147,7 +141,7 @@ TEST_F(RunCommand, UnstableGainsStopWithARuntimeFailureAndNoOutputs) {
 
 TEST_F(RunCommand, ValidateReportsEachFile) {
   fs::create_directories(dir_);
-  json j = json::parse(read(small_));
+  json j = json::parse(read_file(small_));
   j["control"]["sigmac"] = 0.5;
   std::ofstream(dir_ / "typo.json") << j.dump();
   Result ok = polywall("validate " + small_);

@@ -12,6 +12,7 @@
 
 #include "render/image_diff.h"
 #include "render/png.h"
+#include "tests/common/files.h"
 #include "tests/golden/disc_scene.h"
 
 namespace polywall::render {
@@ -24,19 +25,12 @@ struct Outcome {
   std::string out, err;
 };
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using polywall::testing::read_file;
 
 class DiffCommand : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("polywall-diff-" + std::to_string(getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
+    dir_ = polywall::testing::fresh_test_dir("polywall-diff");
     fs::create_directories(dir_);
   }
   void TearDown() override {
@@ -56,7 +50,7 @@ class DiffCommand : public ::testing::Test {
     const int status = std::system(cmd.c_str());
     Outcome o;
     o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    o.out = slurp(out), o.err = slurp(err);
+    o.out = read_file(out), o.err = read_file(err);
     fs::remove(out), fs::remove(err);
     return o;
   }
@@ -115,7 +109,7 @@ TEST_F(DiffCommand, AllowedRatioLetsASmallChangePass) {
 
 TEST_F(DiffCommand, TruncatedPngExitsTwoNamingTheFile) {
   const std::string a = write("a.png", {}), b = write("b.png", {});
-  const std::string bytes = slurp(b);
+  const std::string bytes = read_file(b);
   std::ofstream(b, std::ios::binary | std::ios::trunc)
       .write(bytes.data(), static_cast<std::streamsize>(bytes.size() / 2));
   const Outcome o = run(a + " " + b);
@@ -176,11 +170,11 @@ TEST_F(DiffCommand, UsageErrorsExitTwo) {
 
 TEST_F(DiffCommand, DiffImageNeverOverwritesAnInput) {
   const std::string a = write("a.png", {}), b = write("b.png", moved_scene());
-  const std::string before = slurp(a);
+  const std::string before = read_file(a);
   const Outcome o = run(a + " " + b + " --diff " + a);
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_NE(o.err.find("overwrite"), std::string::npos) << o.err;
-  EXPECT_EQ(slurp(a), before);
+  EXPECT_EQ(read_file(a), before);
 }
 
 TEST_F(DiffCommand, HelpNamesEveryOption) {

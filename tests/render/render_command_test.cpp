@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "tests/common/files.h"
 #include "tests/common/shell.h"
 
 namespace {
@@ -27,10 +28,7 @@ const std::string kScenario = POLYWALL_TEST_DIR "/tiny.json";
 class RenderCommand : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = (fs::temp_directory_path() / ("polywall-render-cmd-" + std::to_string(::getpid()) + "-" +
-                                         ::testing::UnitTest::GetInstance()->current_test_info()->name()))
-               .string();
-    fs::remove_all(dir_);
+    dir_ = polywall::testing::fresh_test_dir("polywall-render-cmd").string();
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string fmt_path(const char* method, const char* name, const char* ext) const {

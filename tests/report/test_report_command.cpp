@@ -15,6 +15,7 @@
 #include <string>
 
 #include "render/png.h"
+#include "tests/common/files.h"
 
 namespace fs = std::filesystem;
 
@@ -22,12 +23,7 @@ namespace {
 
 const fs::path kOut = fs::path(POLYWALL_TEST_OUT) / "chromium";
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using polywall::testing::read_file;
 
 int run(const std::string& cmd) {
   const int rc = std::system(cmd.c_str());
@@ -104,10 +100,10 @@ class ReportInChromium : public ::testing::Test {
 };
 
 TEST_F(ReportInChromium, LoadsCleanly) {
-  ASSERT_EQ(report_rc_, 0) << read(kOut / "report.log");
+  ASSERT_EQ(report_rc_, 0) << read_file(kOut / "report.log");
   ASSERT_EQ(run("command -v chromium > /dev/null"), 0) << "chromium is not installed (make deps installs it)";
   const fs::path index = kOut / "report" / "index.html";
-  std::string html = read(index);
+  std::string html = read_file(index);
   ASSERT_FALSE(html.empty());
 
   // A test copy of the page with the probe; the page itself stays as shipped.
@@ -124,8 +120,8 @@ TEST_F(ReportInChromium, LoadsCleanly) {
                 " --virtual-time-budget=15000 --dump-dom file://" + probe_page.string() + " > " +
                 dom.string() + " 2> " + (kOut / "chromium.log").string()),
             0)
-      << read(kOut / "chromium.log");
-  const std::string dumped = read(dom);
+      << read_file(kOut / "chromium.log");
+  const std::string dumped = read_file(dom);
   const std::string open = "<pre id=\"pw-probe\">", close = "</pre>";
   const size_t a = dumped.find(open);
   ASSERT_NE(a, std::string::npos) << "the probe never reported; DOM: " << dumped.substr(0, 2000);
@@ -152,22 +148,22 @@ TEST_F(ReportInChromium, LoadsCleanly) {
 }
 
 TEST_F(ReportInChromium, Screenshot) {
-  ASSERT_EQ(report_rc_, 0) << read(kOut / "report.log");
+  ASSERT_EQ(report_rc_, 0) << read_file(kOut / "report.log");
   const fs::path shot = kOut / "screenshot.png";
   const TempProfile profile;
   ASSERT_EQ(run("timeout 120 chromium " + chromium_flags(profile) + " --screenshot=" + shot.string() +
                 " --window-size=1400,2000 file://" + (kOut / "report" / "index.html").string() + " > " +
                 (kOut / "screenshot.log").string() + " 2>&1"),
             0)
-      << read(kOut / "screenshot.log");
+      << read_file(kOut / "screenshot.log");
   const polywall::render::Image img = polywall::render::read_png(shot.string());
   EXPECT_EQ(img.width, 1400);
   EXPECT_EQ(img.height, 2000);
 }
 
 TEST_F(ReportInChromium, PageEscapesScenarioText) {
-  ASSERT_EQ(report_rc_, 0) << read(kOut / "report.log");
-  const std::string html = read(kOut / "report" / "index.html");
+  ASSERT_EQ(report_rc_, 0) << read_file(kOut / "report.log");
+  const std::string html = read_file(kOut / "report" / "index.html");
   EXPECT_EQ(html.find("<script>document.title"), std::string::npos);
   EXPECT_NE(html.find("&lt;script&gt;document.title"), std::string::npos);
   // Nothing is fetched from the network: no absolute URL in any src or href.
@@ -181,7 +177,7 @@ TEST_F(ReportInChromium, SelfContainedInlinesImages) {
   ASSERT_EQ(run(std::string(POLYWALL_EXE) + " report " + POLYWALL_SMALL_SCENARIO + " --out " + dir.string() +
                 " --self-contained --no-video --quiet > /dev/null 2>&1"),
             0);
-  const std::string html = read(dir / "index.html");
+  const std::string html = read_file(dir / "index.html");
   EXPECT_EQ(html.find("src=\"assets/"), std::string::npos);
   EXPECT_NE(html.find("src=\"data:image/png;base64,"), std::string::npos);
   EXPECT_EQ(html.find(".svg\""), std::string::npos);  // no links to files beside a lone page
@@ -195,7 +191,7 @@ TEST(ReportCommand, NoScenariosFoundIsAnInputError) {
   const fs::path log = kOut / "empty-cwd.log";
   EXPECT_EQ(
       run("cd " + empty.string() + " && " + POLYWALL_EXE + " report --quiet > " + log.string() + " 2>&1"), 2);
-  EXPECT_NE(read(log).find("no scenarios/paper-*.json"), std::string::npos) << read(log);
+  EXPECT_NE(read_file(log).find("no scenarios/paper-*.json"), std::string::npos) << read_file(log);
   EXPECT_FALSE(fs::exists(empty / "out"));
 }
 
