@@ -1,6 +1,6 @@
-#include <filesystem>
-
 #include <fmt/format.h>
+
+#include <filesystem>
 
 #include "app/cli.h"
 #include "app/commands.h"
@@ -8,6 +8,7 @@
 #include "app/run_files.h"
 #include "app/run_plan.h"
 #include "render/output_file.h"
+#include "sim/metrics_table.h"
 #include "sim/run.h"
 
 namespace polywall::app {
@@ -36,29 +37,17 @@ options:
 exit codes: 0 ok, 1 runtime failure, 2 bad input or usage
 )";
 
-void print_side_by_side(const std::vector<RunResult>& runs) {
-  auto row = [&](const char* label, auto value) {
-    fmt::print("  {:<34}", label);
-    for (const auto& r : runs) fmt::print(" {:>16}", value(r.metrics));
-    fmt::print("\n");
-  };
+// One row per measure of the metrics table, one column per method.
+void print_side_by_side(const Scenario& sc, const std::vector<RunResult>& runs) {
   fmt::print("  {:<34}", "");
-  for (const auto& r : runs) fmt::print(" {:>16}", method_name(r.method));
+  for (const auto& r : runs) fmt::print(" {:>18}", method_name(r.method));
   fmt::print("\n");
-  row("min robot-robot distance", [](const Metrics& m) { return fmt::format("{:.4f}", m.min_pair_distance); });
-  row("robot-robot collisions (pair-steps)", [](const Metrics& m) { return fmt::format("{}", m.pair_collision_steps); });
-  row("min robot-wall distance", [](const Metrics& m) {
-    return m.has_obstacles ? fmt::format("{:.4f}", m.min_wall_distance) : std::string("-");
-  });
-  row("robot-wall collisions (robot-steps)", [](const Metrics& m) { return fmt::format("{}", m.wall_collision_steps); });
-  row("detour mean / max", [](const Metrics& m) { return fmt::format("{:.4f}/{:.3f}", m.detour_mean, m.detour_max); });
-  row("formation RMS final / max", [](const Metrics& m) {
-    return fmt::format("{:.3f}/{:.3f}", m.formation_rms_final, m.formation_rms_max);
-  });
-  row("cleared at step", [](const Metrics& m) {
-    return m.cleared_step ? fmt::format("{}", *m.cleared_step) : std::string("never");
-  });
-  row("tunable parameters", [](const Metrics& m) { return fmt::format("{}", m.tunable_parameters); });
+  for (const MetricDef& def : metric_defs()) {
+    if (def.role == MetricRole::detail || (def.obstacles && sc.obstacles.empty())) continue;
+    fmt::print("  {:<34}", def.text);
+    for (const auto& r : runs) fmt::print(" {:>18}", format_metric(def, metric_value(def, r.metrics)));
+    fmt::print("\n");
+  }
 }
 
 }  // namespace
@@ -88,7 +77,7 @@ int run_command(int argc, char** argv) {
     fmt::print("{}: {} robots, {} steps", sc.name, sc.swarm.count(), *opt.steps);
     for (const auto& r : runs) fmt::print(", {} {:.2f} s", method_name(r.method), r.seconds);
     fmt::print("\n");
-    print_side_by_side(runs);
+    print_side_by_side(sc, runs);
     fmt::print("wrote {}\n", dir);
   }
   return cli::kExitOk;

@@ -1,15 +1,17 @@
 #include "app/run_files.h"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 
-#include <fmt/format.h>
-
 #include "app/cli.h"
 #include "render/output_file.h"
+#include "sim/metrics_table.h"
 
 namespace polywall::app {
 
@@ -18,10 +20,20 @@ using nlohmann::json;
 
 namespace {
 
-json finite_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+json metric_json(const MetricValue& value) {
+  return std::visit(
+      [](const auto& v) -> json {
+        if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::monostate>)
+          return nullptr;
+        else
+          return v;
+      },
+      value);
+}
 
 std::string npy_header(int frames, int robots) {
-  std::string dict = fmt::format("{{'descr': '<f8', 'fortran_order': False, 'shape': ({}, {}, 2), }}", frames, robots);
+  std::string dict =
+      fmt::format("{{'descr': '<f8', 'fortran_order': False, 'shape': ({}, {}, 2), }}", frames, robots);
   // Magic (6) + version (2) + length (2) + dict + '\n' must be a multiple of 64 (the format's alignment).
   size_t total = 10 + dict.size() + 1;
   dict.append((64 - total % 64) % 64, ' ');
@@ -35,7 +47,6 @@ std::string npy_header(int frames, int robots) {
 }  // namespace
 
 json metrics_to_json(const Scenario& sc, const RunResult& run) {
-  const Metrics& m = run.metrics;
   json j;
   j["scenario"] = sc.name;
   j["scenario_hash"] = sc.hash;
@@ -44,22 +55,19 @@ json metrics_to_json(const Scenario& sc, const RunResult& run) {
   j["steps"] = run.steps;
   j["save_every"] = run.save_every;
   j["seconds"] = run.seconds;
-  j["robot_robot"] = {{"min_distance", finite_or_null(m.min_pair_distance)},
-                      {"min_step", m.min_pair_step},
-                      {"min_pair", {m.min_pair_ids[0], m.min_pair_ids[1]}},
-                      {"collision_pair_steps", m.pair_collision_steps},
-                      {"collision_robots", m.pair_collision_robots}};
-  j["robot_obstacle"] = m.has_obstacles ? json{{"min_distance", m.min_wall_distance},
-                                               {"min_step", m.min_wall_step},
-                                               {"min_robot", m.min_wall_id},
-                                               {"min_obstacle", m.min_wall_obstacle},
-                                               {"collision_robot_steps", m.wall_collision_steps},
-                                               {"collision_robots", m.wall_collision_robots}}
-                                        : json(nullptr);
-  j["detour"] = {{"mean", m.detour_mean}, {"max", m.detour_max}};
-  j["formation_rms"] = {{"final", m.formation_rms_final}, {"max", m.formation_rms_max}};
-  j["cleared_step"] = m.cleared_step ? json(*m.cleared_step) : json(nullptr);
-  j["tunable_parameters"] = m.tunable_parameters;
+  for (const MetricDef& def : metric_defs()) {
+    json* slot = &j;  // the key's '.'-separated path, one object per part
+    for (size_t begin = 0, end = 0; end != std::string_view::npos; begin = end + 1) {
+      end = def.key.find('.', begin);
+      slot = &(*slot)[std::string(def.key.substr(begin, end - begin))];
+    }
+    *slot = metric_json(metric_value(def, run.metrics));
+  }
+  // A group none of whose metrics applies (robot_obstacle without obstacles) is null as a whole.
+  for (auto& [key, group] : j.items())
+    if (group.is_object() &&
+        std::all_of(group.begin(), group.end(), [](const json& v) { return v.is_null(); }))
+      group = nullptr;
   return j;
 }
 
@@ -85,8 +93,11 @@ void write_tracked_csv(const std::string& path, const RunResult& run) {
     for (const auto& t : run.tracked) {
       for (Eigen::Index c = 0; c < t.neighbour_distance.cols(); ++c)
         fmt::format_to(std::back_inserter(buf), ",{}", t.neighbour_distance(k, c));
-      if (std::isfinite(t.wall_distance[k])) fmt::format_to(std::back_inserter(buf), ",{}", t.wall_distance[k]);
-      else fmt::format_to(std::back_inserter(buf), ",");  // no obstacle: an empty field, which numpy reads as nan
+      if (std::isfinite(t.wall_distance[k]))
+        fmt::format_to(std::back_inserter(buf), ",{}", t.wall_distance[k]);
+      else
+        fmt::format_to(std::back_inserter(buf),
+                       ",");  // no obstacle: an empty field, which numpy reads as nan
     }
     buf.push_back('\n');
     if (buf.size() > (1 << 20)) f.write(buf.data(), buf.size()), buf.clear();
@@ -120,14 +131,15 @@ std::optional<RunResult> load_run_trajectory(const std::string& dir, const Scena
     std::ifstream in(mpath);
     m = json::parse(in);
   } catch (const std::exception& e) {
-    throw cli::InputError(fmt::format("{}: unreadable ({}); delete it or run polywall run again", mpath.string(),
-                                      e.what()));
+    throw cli::InputError(
+        fmt::format("{}: unreadable ({}); delete it or run polywall run again", mpath.string(), e.what()));
   }
-  if (!m.is_object() || !m.value("scenario_hash", json()).is_string() || !m.value("steps", json()).is_number_integer() ||
-      !m.value("save_every", json()).is_number_integer())
-    throw cli::InputError(fmt::format("{}: not a polywall metrics.json (scenario_hash, steps and save_every are "
-                                      "missing or of the wrong type); delete it or run polywall run again",
-                                      mpath.string()));
+  if (!m.is_object() || !m.value("scenario_hash", json()).is_string() ||
+      !m.value("steps", json()).is_number_integer() || !m.value("save_every", json()).is_number_integer())
+    throw cli::InputError(
+        fmt::format("{}: not a polywall metrics.json (scenario_hash, steps and save_every are "
+                    "missing or of the wrong type); delete it or run polywall run again",
+                    mpath.string()));
   if (m["scenario_hash"].get<std::string>() != sc.hash) return std::nullopt;  // another scenario's outputs
   RunResult run;
   run.method = method;
@@ -142,11 +154,14 @@ std::optional<RunResult> load_run_trajectory(const std::string& dir, const Scena
   std::ifstream in(tpath, std::ios::binary);
   std::string got(header.size(), '\0');
   if (!in.read(got.data(), static_cast<std::streamsize>(got.size())) || got != header)
-    throw cli::InputError(fmt::format("{}: not the (frames={}, N={}, 2) float64 array its metrics.json describes; "
-                                      "delete it or run polywall run again", tpath.string(), frames, n));
+    throw cli::InputError(
+        fmt::format("{}: not the (frames={}, N={}, 2) float64 array its metrics.json describes; "
+                    "delete it or run polywall run again",
+                    tpath.string(), frames, n));
   if (fs::file_size(tpath) != want)
-    throw cli::InputError(fmt::format("{}: truncated or padded ({} bytes, expected {}); run polywall run again",
-                                      tpath.string(), fs::file_size(tpath), want));
+    throw cli::InputError(
+        fmt::format("{}: truncated or padded ({} bytes, expected {}); run polywall run again", tpath.string(),
+                    fs::file_size(tpath), want));
   run.trajectory.resize(2 * static_cast<Eigen::Index>(n), frames);
   in.read(reinterpret_cast<char*>(run.trajectory.data()),
           static_cast<std::streamsize>(run.trajectory.size() * sizeof(double)));

@@ -3,9 +3,10 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <functional>
+#include <span>
 
 #include "report/html_text.h"
+#include "sim/metrics_table.h"
 
 namespace polywall::report {
 namespace {
@@ -101,108 +102,79 @@ std::string method_parameter_table(const Scenario& sc, const std::vector<const R
 
 namespace {
 
-enum class Better { higher, lower, none };
+using Runs = std::vector<const RunResult*>;
 
-struct MetricRow {
-  std::string label;
-  Better better;
-  bool collision;                                              // non-zero is shown in red
-  std::function<std::optional<double>(const Metrics&)> value;  // nullopt: not applicable
-  std::function<std::string(const Metrics&)> text;             // the cell's text
-};
+// A value as a table cell shows it: ids with an en dash, text escaped.
+std::string cell_text(const MetricDef& def, const MetricValue& v) {
+  if (const auto* ids = std::get_if<std::array<int, 2>>(&v))
+    return fmt::format("{}–{}", (*ids)[0], (*ids)[1]);
+  return html_escape(format_metric(def, v));
+}
 
-std::string ids(const int (&p)[2]) { return fmt::format("robots {}–{}", p[0], p[1]); }
+// The details that follow `measure` in the table (where and when it happened), as "(step 12, robots 3–4)".
+std::string details_text(std::span<const MetricDef> table, size_t measure, const Metrics& m) {
+  std::string parts;
+  for (size_t i = measure + 1; i < table.size() && table[i].role == MetricRole::detail; ++i) {
+    const MetricValue v = metric_value(table[i], m);
+    if (std::holds_alternative<std::monostate>(v)) continue;
+    const std::string text = cell_text(table[i], v);
+    parts += (parts.empty() ? "" : ", ") +
+             (table[i].label.empty() ? text : fmt::format("{} {}", table[i].label, text));
+  }
+  return parts.empty() ? "" : fmt::format(" <span class=\"at\">({})</span>", parts);
+}
+
+// The best value of a metric over the runs, when they differ; a tie marks nobody.
+std::optional<double> best_value(const MetricDef& def, const Runs& runs) {
+  std::optional<double> best;
+  bool differ = false;
+  for (const RunResult* r : runs) {
+    const std::optional<double> v = metric_number(metric_value(def, r->metrics));
+    if (!v) continue;
+    if (best && *v != *best) differ = true;
+    if (!best || (def.better == Better::higher ? *v > *best : *v < *best)) best = v;
+  }
+  return differ && def.better != Better::none ? best : std::nullopt;
+}
+
+std::string metric_row(std::span<const MetricDef> table, size_t i, const Runs& runs) {
+  const MetricDef& def = table[i];
+  const std::optional<double> best = best_value(def, runs);
+  std::string out = fmt::format("<tr><th scope=\"row\">{}</th>", def.label);
+  for (const RunResult* r : runs) {
+    const MetricValue value = metric_value(def, r->metrics);
+    const std::optional<double> v = metric_number(value);
+    const bool is_best = best && v && *v == *best;
+    const bool bad = def.role == MetricRole::collision && v && *v > 0;
+    std::string cls = "num";
+    if (is_best) cls += " better";
+    if (bad) cls += " bad";
+    out += fmt::format("<td class=\"{}\">{}{}{}</td>", cls, cell_text(def, value),
+                       details_text(table, i, r->metrics),
+                       is_best ? " <span class=\"mark\" title=\"better\">✓ better</span>" : "");
+  }
+  return out + "</tr>\n";
+}
+
+std::string wall_time_row(const Runs& runs) {
+  std::string out = "<tr><th scope=\"row\">simulation wall time (this machine)</th>";
+  for (const RunResult* r : runs)
+    out += fmt::format("<td class=\"num\">{} s</td>", format_number(r->seconds, 3));
+  return out + "</tr>\n";
+}
 
 }  // namespace
 
-std::string metrics_table(const Scenario& sc, const std::vector<const RunResult*>& runs) {
-  const bool walls = !sc.obstacles.empty();
-  std::vector<MetricRow> rows = {
-      {"closest robot pair, min ‖p<sub>i</sub> − p<sub>j</sub>‖", Better::higher, false,
-       [](const Metrics& m) { return m.min_pair_distance; },
-       [](const Metrics& m) {
-         return fmt::format("{} <span class=\"at\">(step {}, {})</span>", num(m.min_pair_distance),
-                            m.min_pair_step, ids(m.min_pair_ids));
-       }},
-      {"robot–robot collision steps (pair-steps closer than 2r)", Better::lower, true,
-       [](const Metrics& m) { return static_cast<double>(m.pair_collision_steps); },
-       [](const Metrics& m) { return fmt::format("{}", m.pair_collision_steps); }},
-      {"robots ever in a robot–robot collision", Better::lower, true,
-       [](const Metrics& m) { return static_cast<double>(m.pair_collision_robots); },
-       [](const Metrics& m) { return fmt::format("{}", m.pair_collision_robots); }},
-  };
-  if (walls) {
-    rows.push_back({"closest approach to a wall, min s<sub>i</sub>", Better::higher, false,
-                    [](const Metrics& m) { return m.min_wall_distance; },
-                    [](const Metrics& m) {
-                      return fmt::format("{} <span class=\"at\">(step {}, robot {}, {})</span>",
-                                         num(m.min_wall_distance), m.min_wall_step, m.min_wall_id,
-                                         html_escape(m.min_wall_obstacle));
-                    }});
-    rows.push_back({"robot–wall collision steps (robot-steps with s<sub>i</sub> &lt; r)", Better::lower, true,
-                    [](const Metrics& m) { return static_cast<double>(m.wall_collision_steps); },
-                    [](const Metrics& m) { return fmt::format("{}", m.wall_collision_steps); }});
-    rows.push_back({"robots ever in a robot–wall collision", Better::lower, true,
-                    [](const Metrics& m) { return static_cast<double>(m.wall_collision_robots); },
-                    [](const Metrics& m) { return fmt::format("{}", m.wall_collision_robots); }});
-  }
-  rows.push_back({"mean detour (path length / straight distance)", Better::lower, false,
-                  [](const Metrics& m) { return m.detour_mean; },
-                  [](const Metrics& m) { return format_number(m.detour_mean, 5); }});
-  rows.push_back({"largest detour", Better::lower, false, [](const Metrics& m) { return m.detour_max; },
-                  [](const Metrics& m) { return format_number(m.detour_max, 5); }});
-  rows.push_back({"formation RMS error, final", Better::lower, false,
-                  [](const Metrics& m) { return m.formation_rms_final; },
-                  [](const Metrics& m) { return num(m.formation_rms_final); }});
-  rows.push_back({"formation RMS error, largest", Better::lower, false,
-                  [](const Metrics& m) { return m.formation_rms_max; },
-                  [](const Metrics& m) { return num(m.formation_rms_max); }});
-  if (walls)
-    rows.push_back({"step when every robot is past the obstacles", Better::lower, false,
-                    [](const Metrics& m) -> std::optional<double> {
-                      if (!m.cleared_step) return std::nullopt;
-                      return static_cast<double>(*m.cleared_step);
-                    },
-                    [](const Metrics& m) {
-                      return m.cleared_step ? fmt::format("{}", *m.cleared_step)
-                                            : std::string("not within the run");
-                    }});
-  rows.push_back({"tunable parameters", Better::lower, false,
-                  [](const Metrics& m) { return static_cast<double>(m.tunable_parameters); },
-                  [](const Metrics& m) { return fmt::format("{}", m.tunable_parameters); }});
-
+std::string metrics_table(const Scenario& sc, const Runs& runs) {
   std::string out = "<table class=\"metrics\">\n<thead><tr><th scope=\"col\">metric</th>";
   for (const RunResult* r : runs)
     out += fmt::format("<th scope=\"col\" class=\"m-{0}\">{0}</th>", method_name(r->method));
   out += "</tr></thead>\n<tbody>\n";
-  for (const MetricRow& row : rows) {
-    // The best value, when the runs differ in this row; a tie marks nobody.
-    std::optional<double> best;
-    bool differ = false;
-    for (const RunResult* r : runs) {
-      const std::optional<double> v = row.value(r->metrics);
-      if (!v) continue;
-      if (best && *v != *best) differ = true;
-      if (!best || (row.better == Better::higher ? *v > *best : *v < *best)) best = v;
-    }
-    out += fmt::format("<tr><th scope=\"row\">{}</th>", row.label);
-    for (const RunResult* r : runs) {
-      const std::optional<double> v = row.value(r->metrics);
-      const bool is_best = row.better != Better::none && differ && v && *v == *best;
-      const bool bad = row.collision && v && *v > 0;
-      std::string cls = "num";
-      if (is_best) cls += " better";
-      if (bad) cls += " bad";
-      out += fmt::format("<td class=\"{}\">{}{}</td>", cls, row.text(r->metrics),
-                         is_best ? " <span class=\"mark\" title=\"better\">✓ better</span>" : "");
-    }
-    out += "</tr>\n";
-  }
-  out += "<tr><th scope=\"row\">simulation wall time (this machine)</th>";
-  for (const RunResult* r : runs)
-    out += fmt::format("<td class=\"num\">{} s</td>", format_number(r->seconds, 3));
-  out += "</tr>\n</tbody>\n</table>\n";
-  return out;
+  const std::span<const MetricDef> table = metric_defs();
+  for (size_t i = 0; i < table.size(); ++i)
+    if (table[i].role != MetricRole::detail && (!table[i].obstacles || !sc.obstacles.empty()))
+      out += metric_row(table, i, runs);
+  return out + wall_time_row(runs) + "</tbody>\n</table>\n";
 }
 
 }  // namespace polywall::report

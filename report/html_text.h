@@ -4,6 +4,8 @@
 #include <string>
 #include <string_view>
 
+#include "sim/text.h"
+
 namespace polywall::report {
 
 // Escapes & < > " ' so any text (scenario names, descriptions, file names) shows as written.
@@ -12,8 +14,7 @@ std::string html_escape(std::string_view text);
 // RFC 4648 base64, for data: URLs.
 std::string base64(std::string_view bytes);
 
-// A number for a table cell: up to `significant` digits, no trailing zeros, no exponent for the
-// magnitudes polywall shows (1e-4 .. 1e6).
-std::string format_number(double v, int significant = 4);
+// A number for a table cell (sim/text.h).
+using polywall::format_number;
 
 }  // namespace polywall::report

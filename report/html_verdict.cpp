@@ -3,22 +3,41 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <optional>
+#include <string_view>
+#include <utility>
 
 #include "report/html_text.h"
+#include "sim/metrics_table.h"
 
 namespace polywall::report {
 namespace {
 
-long long collisions(const Metrics& m) { return m.pair_collision_steps + m.wall_collision_steps; }
+// A metric of a run as a number, read through the metrics table; nothing where it does not apply.
+std::optional<double> number(const Metrics& m, std::string_view key) {
+  const MetricDef* def = find_metric(key);
+  return def ? metric_number(metric_value(*def, m)) : std::nullopt;
+}
+
+// A run avoids every collision when every collision count of the table is zero.
+bool collides(const Metrics& m) {
+  for (const MetricDef& def : metric_defs())
+    if (def.role == MetricRole::collision && number(m, def.key).value_or(0) > 0) return true;
+  return false;
+}
+
+// The collision counts the verdict names, and what one of each is called.
+constexpr std::pair<std::string_view, std::string_view> kCollisionSteps[] = {
+    {"robot_robot.collision_pair_steps", "robot–robot collision step"},
+    {"robot_obstacle.collision_robot_steps", "robot–wall collision step"},
+};
 
 std::string collision_text(const Metrics& m) {
   std::vector<std::string> parts;
-  if (m.pair_collision_steps > 0)
-    parts.push_back(fmt::format("{} robot–robot collision step{}", m.pair_collision_steps,
-                                m.pair_collision_steps == 1 ? "" : "s"));
-  if (m.wall_collision_steps > 0)
-    parts.push_back(fmt::format("{} robot–wall collision step{}", m.wall_collision_steps,
-                                m.wall_collision_steps == 1 ? "" : "s"));
+  for (const auto& [key, noun] : kCollisionSteps) {
+    const long long n = static_cast<long long>(number(m, key).value_or(0));
+    if (n > 0) parts.push_back(fmt::format("{} {}{}", n, noun, n == 1 ? "" : "s"));
+  }
   return parts.size() == 2 ? parts[0] + " and " + parts[1] : parts.empty() ? "no collision" : parts[0];
 }
 
@@ -45,12 +64,12 @@ std::string verdict(const std::vector<const RunResult*>& runs, bool has_obstacle
   const Metrics& a = pot->metrics;
   const Metrics& b = pw->metrics;
   std::vector<std::string> clauses;
-  if (collisions(a) == 0 && collisions(b) == 0)
+  if (!collides(a) && !collides(b))
     clauses.push_back("Both methods avoid every collision");
-  else if (collisions(b) == 0)
+  else if (!collides(b))
     clauses.push_back(
         fmt::format("polygon_wall avoids every collision, while potential has {}", collision_text(a)));
-  else if (collisions(a) == 0)
+  else if (!collides(a))
     clauses.push_back(
         fmt::format("potential avoids every collision, while polygon_wall has {}", collision_text(b)));
   else
@@ -64,25 +83,27 @@ std::string verdict(const std::vector<const RunResult*>& runs, bool has_obstacle
     about_pw = true;
     return s;
   };
-  const std::string detour = relative(b.detour_mean, a.detour_mean, "shorter", "longer");
+  const std::string detour = relative(number(b, "detour.mean").value_or(NAN),
+                                      number(a, "detour.mean").value_or(NAN), "shorter", "longer");
   if (detour.empty()) {
     clauses.push_back("their mean detours are equal to within 0.05%");
   } else {
     clauses.push_back(fmt::format("polygon_wall's mean detour is {}", detour));
     about_pw = true;
   }
-  if (has_obstacles && std::isfinite(a.min_wall_distance) && std::isfinite(b.min_wall_distance) &&
-      a.min_wall_distance != b.min_wall_distance)
+  const auto wall_a = number(a, "robot_obstacle.min_distance"),
+             wall_b = number(b, "robot_obstacle.min_distance");
+  if (has_obstacles && wall_a && wall_b && *wall_a != *wall_b)
     clauses.push_back(fmt::format("{} passes {} the walls (closest {} against {})", subject(),
-                                  b.min_wall_distance < a.min_wall_distance ? "closer to" : "farther from",
-                                  format_number(b.min_wall_distance, 3),
-                                  format_number(a.min_wall_distance, 3)));
-  if (a.tunable_parameters != b.tunable_parameters)
-    clauses.push_back(fmt::format("{} needs {} tunable parameter{} against {}", subject(),
-                                  b.tunable_parameters, b.tunable_parameters == 1 ? "" : "s",
-                                  a.tunable_parameters));
+                                  *wall_b < *wall_a ? "closer to" : "farther from", format_number(*wall_b, 3),
+                                  format_number(*wall_a, 3)));
+  const int params_a = static_cast<int>(*number(a, "tunable_parameters"));
+  const int params_b = static_cast<int>(*number(b, "tunable_parameters"));
+  if (params_a != params_b)
+    clauses.push_back(fmt::format("{} needs {} tunable parameter{} against {}", subject(), params_b,
+                                  params_b == 1 ? "" : "s", params_a));
   else
-    clauses.push_back(fmt::format("both need {} tunable parameters", b.tunable_parameters));
+    clauses.push_back(fmt::format("both need {} tunable parameters", params_b));
 
   std::string s;
   for (size_t i = 0; i < clauses.size(); ++i) s += (i ? "; " : "") + clauses[i];

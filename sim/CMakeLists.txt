@@ -7,6 +7,7 @@ add_library(polywall_sim
   neighbour_grid.cpp
   forces.cpp
   metrics.cpp
+  metrics_table.cpp
   simulation.cpp
 )
 target_include_directories(polywall_sim PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,6 +1,9 @@
 #include "sim/text.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 namespace polywall {
@@ -29,6 +32,22 @@ std::string nearest_word(const std::string& word, const std::vector<std::string>
   }
   int allowed = std::max<int>(2, static_cast<int>(word.size()) / 3);
   return best_d <= allowed ? best : std::string();
+}
+
+std::string format_number(double v, int significant) {
+  if (std::isnan(v)) return "n/a";
+  if (std::isinf(v)) return v > 0 ? "∞" : "−∞";
+  if (v == 0) return "0";
+  // Fixed notation with enough decimals for `significant` digits, then trailing zeros dropped.
+  const int magnitude = static_cast<int>(std::floor(std::log10(std::abs(v))));
+  const int decimals = std::clamp(significant - 1 - magnitude, 0, 10);
+  std::string s = fmt::format("{:.{}f}", v, decimals);
+  if (s.find('.') != std::string::npos) {
+    s.erase(s.find_last_not_of('0') + 1);
+    if (s.back() == '.') s.pop_back();
+  }
+  if (s == "-0") s = "0";
+  return s;
 }
 
 }  // namespace polywall

@@ -1,4 +1,4 @@
-// Small text helpers shared by the scenario parser and the command line.
+// Small text helpers shared by the scenario parser, the command line and every table of numbers.
 #pragma once
 
 #include <string>
@@ -8,7 +8,12 @@ namespace polywall {
 
 // Levenshtein distance between two words.
 int edit_distance(const std::string& a, const std::string& b);
-// The candidate closest to `word`, or "" when even the closest needs more than a third of its letters changed.
+// The candidate closest to `word`, or "" when even the closest needs more than a third of its letters
+// changed.
 std::string nearest_word(const std::string& word, const std::vector<std::string>& candidates);
+
+// A number for a table cell: up to `significant` digits, no trailing zeros, no exponent for the
+// magnitudes polywall shows (1e-4 .. 1e6); nan is "n/a", infinities "∞" and "−∞".
+std::string format_number(double v, int significant = 4);
 
 }  // namespace polywall
