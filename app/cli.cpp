@@ -1,11 +1,12 @@
 #include "app/cli.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-
-#include <fmt/format.h>
+#include <cstring>
 
 #include "sim/text.h"
 
@@ -15,13 +16,28 @@ std::string nearest(const std::string& word, const std::vector<std::string>& can
   return nearest_word(word, candidates);
 }
 
-Args::Args(int argc, char** argv, std::vector<std::string> valued, std::vector<std::string> flags) {
+bool wants_help(int argc, char** argv) {
+  for (int i = 0; i < argc; ++i)
+    if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) return true;
+  return false;
+}
+
+std::optional<Args> Args::parse(int argc, char** argv, std::vector<std::string> valued,
+                                std::vector<std::string> flags, std::string_view help) {
+  if (wants_help(argc, argv)) {
+    fmt::print("{}", help);
+    return std::nullopt;
+  }
+  return Args(argc, argv, valued, flags);
+}
+
+Args::Args(int argc, char** argv, const std::vector<std::string>& valued,
+           const std::vector<std::string>& flags) {
   std::vector<std::string> known;
   for (const auto& v : valued) known.push_back("--" + v);
   for (const auto& f : flags) known.push_back("--" + f);
   for (int i = 0; i < argc; ++i) {
     std::string a = argv[i];
-    if (a == "-h") a = "--help";  // every command takes -h as main does
     if (a.size() < 3 || a.rfind("--", 0) != 0) {
       positionals_.push_back(a);
       continue;

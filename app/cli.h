@@ -1,31 +1,27 @@
-// The command-line layer's shared pieces: error kinds mapped to exit codes, and a small argument parser.
+// The command-line layer's argument parser. Errors are sim/error.h's; main maps them to exit codes.
 #pragma once
 
 #include <map>
 #include <optional>
-#include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
+
+#include "sim/error.h"
 
 namespace polywall::cli {
 
-// Exit codes of every polywall command.
-inline constexpr int kExitOk = 0;
-inline constexpr int kExitRuntime = 1;  // the work itself failed (a renderer, ffmpeg, the disk)
-inline constexpr int kExitInput = 2;    // bad usage or bad input: the user can fix it
-
-// Bad usage or bad input; main prints "polywall: <what>" and exits 2.
-class InputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+// True when the arguments ask for help (--help or -h anywhere): the one test of it, for main and Args.
+bool wants_help(int argc, char** argv);
 
 // Parses "--name value", "--name=value", "--flag" and positionals, against a declared set of options.
-// Unknown options are an InputError that names the nearest known one.
+// Unknown options are an InputError that names the nearest known one. Every command takes --help and -h.
 class Args {
  public:
-  // `valued` are options that take a value, `flags` are options that do not.
-  Args(int argc, char** argv, std::vector<std::string> valued, std::vector<std::string> flags);
+  // With --help or -h: prints `help` to stdout and returns nothing, and the command exits 0. Otherwise
+  // parses the arguments; `valued` are options that take a value, `flags` are options that do not.
+  static std::optional<Args> parse(int argc, char** argv, std::vector<std::string> valued,
+                                   std::vector<std::string> flags, std::string_view help);
 
   bool flag(const std::string& name) const;
   std::optional<std::string> value(const std::string& name) const;
@@ -36,6 +32,8 @@ class Args {
   const std::vector<std::string>& positionals() const { return positionals_; }
 
  private:
+  Args(int argc, char** argv, const std::vector<std::string>& valued, const std::vector<std::string>& flags);
+
   std::map<std::string, std::string> values_;
   std::map<std::string, bool> flags_;
   std::vector<std::string> positionals_;

@@ -1,5 +1,5 @@
 // The polywall subcommands. Each takes the arguments after its own name and returns an exit code;
-// errors of input surface as cli::InputError, ScenarioError or OutputError and are mapped in main.
+// failures are thrown as sim/error.h's Error and main alone maps them to exit codes.
 #pragma once
 
 namespace polywall::app {

@@ -41,9 +41,9 @@ constexpr double kDefaultMaxDifferingRatio = 0;
 render::Image read_input(const std::string& path, const char* role) {
   try {
     return render::read_png(path);
-  } catch (const render::ImageError& e) {
+  } catch (const InputError& e) {
     // read_png names the path; say which of the two it was, since the exit code alone can't.
-    throw cli::InputError(fmt::format("{} image: {}", role, e.what()));
+    throw InputError(fmt::format("{} image: {}", role, e.what()));
   }
 }
 
@@ -91,14 +91,12 @@ void print_text(const render::ImageDiffResult& r, const std::string& expected, c
 }  // namespace
 
 int diff_command(int argc, char** argv) {
-  for (int i = 0; i < argc; ++i)
-    if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
-      std::fputs(kDiffHelp, stdout);
-      return cli::kExitOk;
-    }
-  cli::Args args(argc, argv, {"diff", "channel-tolerance", "max-differing-ratio"}, {"json"});
+  const auto parsed =
+      cli::Args::parse(argc, argv, {"diff", "channel-tolerance", "max-differing-ratio"}, {"json"}, kDiffHelp);
+  if (!parsed) return kExitOk;
+  const cli::Args& args = *parsed;
   if (args.positionals().size() != 2)
-    throw cli::InputError(
+    throw InputError(
         fmt::format("expected EXPECTED.png ACTUAL.png, got {} file argument(s); see polywall diff --help",
                     args.positionals().size()));
   const std::string& expected_path = args.positionals()[0];
@@ -113,7 +111,7 @@ int diff_command(int argc, char** argv) {
   for (const std::string* input : {&expected_path, &actual_path}) {
     std::error_code ec;
     if (!diff_path.empty() && (diff_path == *input || std::filesystem::equivalent(diff_path, *input, ec)))
-      throw cli::InputError(fmt::format("--diff {} would overwrite an input image", diff_path));
+      throw InputError(fmt::format("--diff {} would overwrite an input image", diff_path));
   }
 
   const render::Image expected = read_input(expected_path, "expected");
@@ -127,7 +125,7 @@ int diff_command(int argc, char** argv) {
     print_json(result, expected_path, actual_path, diff_path, options.channel_tolerance, max_ratio, pass);
   else
     print_text(result, expected_path, actual_path, diff_path, options.channel_tolerance, max_ratio, pass);
-  return pass ? cli::kExitOk : kExitDiffer;
+  return pass ? kExitOk : kExitDiffer;
 }
 
 }  // namespace polywall::app

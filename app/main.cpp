@@ -1,19 +1,18 @@
 // polywall: reproduce and compare the potential and polygon_wall obstacle laws of Shibahara & Sawada.
+#include <fmt/format.h>
+
 #include <cstdio>
-#include <cstring>
 #include <exception>
 #include <string>
 
-#include <fmt/format.h>
-
 #include "app/cli.h"
 #include "app/commands.h"
-#include "render/output_file.h"
-#include "sim/scenario.h"
+#include "sim/error.h"
 
 namespace {
 
-constexpr const char* kHelp = R"(polywall: swarm obstacle avoidance, the potential and polygon_wall methods side by side
+constexpr const char* kHelp =
+    R"(polywall: swarm obstacle avoidance, the potential and polygon_wall methods side by side
 
 usage: polywall COMMAND [OPTIONS]
 
@@ -44,9 +43,9 @@ constexpr Command kCommands[] = {
 
 int main(int argc, char** argv) {
   using namespace polywall;
-  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+  if (argc < 2 || cli::wants_help(1, argv + 1)) {
     std::fputs(kHelp, argc < 2 ? stderr : stdout);
-    return argc < 2 ? cli::kExitInput : cli::kExitOk;
+    return argc < 2 ? kExitInput : kExitOk;
   }
   std::string name = argv[1];
   try {
@@ -55,19 +54,12 @@ int main(int argc, char** argv) {
     std::vector<std::string> names;
     for (const Command& c : kCommands) names.push_back(c.name);
     std::string near = cli::nearest(name, names);
-    throw cli::InputError(fmt::format("unknown command '{}'{}; see polywall --help", name,
-                                      near.empty() ? "" : fmt::format(" (did you mean '{}'?)", near)));
-  } catch (const cli::InputError& e) {
-    fmt::print(stderr, "polywall {}: {}\n", name, e.what());
-    return cli::kExitInput;
-  } catch (const ScenarioError& e) {
-    fmt::print(stderr, "polywall {}: {}\n", name, e.what());
-    return cli::kExitInput;
-  } catch (const OutputError& e) {
-    fmt::print(stderr, "polywall {}: {}\n", name, e.what());
-    return e.in_the_way() ? cli::kExitInput : cli::kExitRuntime;
+    throw InputError(fmt::format("unknown command '{}'{}; see polywall --help", name,
+                                 near.empty() ? "" : fmt::format(" (did you mean '{}'?)", near)));
   } catch (const std::exception& e) {
-    fmt::print(stderr, "polywall {}: failed: {}\n", name, e.what());
-    return cli::kExitRuntime;
+    // The one place an error becomes an exit code (sim/error.h).
+    const int code = exit_code(e);
+    fmt::print(stderr, "polywall {}: {}{}\n", name, code == kExitInput ? "" : "failed: ", e.what());
+    return code;
   }
 }

@@ -1,10 +1,10 @@
 // `polywall render`: snapshots, trajectory overlays, frame sequences and video of a scenario.
-#include <filesystem>
-#include <numeric>
-
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+
+#include <filesystem>
 #include <nlohmann/json.hpp>
+#include <numeric>
 
 #include "app/cli.h"
 #include "app/commands.h"
@@ -68,16 +68,14 @@ struct Plan {
 std::pair<int, int> parse_size(const std::string& s) {
   int w = 0, h = 0;
   char x = 0, rest = 0;
-  if (std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X') || w < 16 || h < 16 ||
-      w > 8192 || h > 8192)
-    throw cli::InputError(fmt::format("--size {}: expected WxH with 16 <= W, H <= 8192, like 1280x720", s));
+  if (std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X') || w < 16 ||
+      h < 16 || w > 8192 || h > 8192)
+    throw InputError(fmt::format("--size {}: expected WxH with 16 <= W, H <= 8192, like 1280x720", s));
   return {w, h};
 }
 
-Plan make_plan(int argc, char** argv) {
-  cli::Args args(argc, argv, {"method", "out", "every", "video", "fps", "size", "gl"},
-                 {"snapshots", "trajectories", "frames", "side-by-side", "quiet", "help"});
-  if (args.positionals().size() != 1) throw cli::InputError("expected one SCENARIO file (see --help)");
+Plan make_plan(const cli::Args& args) {
+  if (args.positionals().size() != 1) throw InputError("expected one SCENARIO file (see --help)");
   Plan p;
   p.snapshots = args.flag("snapshots");
   p.trajectories = args.flag("trajectories");
@@ -86,22 +84,22 @@ Plan make_plan(int argc, char** argv) {
   p.quiet = args.flag("quiet");
   p.video = args.value("video");
   const bool moving = p.frames || p.video;
-  if (args.value("every") && !moving) throw cli::InputError("--every applies to --frames and --video; add one");
-  if (args.value("fps") && !p.video) throw cli::InputError("--fps applies to --video; add it");
-  if (p.side_by_side && !moving) throw cli::InputError("--side-by-side applies to --frames and --video; add one");
+  if (args.value("every") && !moving) throw InputError("--every applies to --frames and --video; add one");
+  if (args.value("fps") && !p.video) throw InputError("--fps applies to --video; add it");
+  if (p.side_by_side && !moving) throw InputError("--side-by-side applies to --frames and --video; add one");
   p.every = static_cast<int>(args.integer("every", 1, 1'000'000'000).value_or(10));
   p.fps = static_cast<int>(args.integer("fps", 1, 240).value_or(30));
   std::tie(p.width, p.height) = parse_size(args.value_or("size", "1280x720"));
   std::string gl = args.value_or("gl", render::backend_name(render::kDefaultBackend));
   auto backend = render::parse_backend(gl);
-  if (!backend) throw cli::InputError(fmt::format("--gl {}: expected osmesa or egl", gl));
+  if (!backend) throw InputError(fmt::format("--gl {}: expected osmesa or egl", gl));
   p.backend = *backend;
   if (p.video) {
     // Before any simulation: a missing encoder must not cost the user a run.
     if (render::find_program("ffmpeg").empty())
-      throw cli::InputError("--video needs the ffmpeg program on PATH (Debian: apt-get install ffmpeg)");
+      throw InputError("--video needs the ffmpeg program on PATH (Debian: apt-get install ffmpeg)");
     if (fs::path(*p.video).extension() != ".mp4")
-      throw cli::InputError(fmt::format("--video {}: the file name must end in .mp4", *p.video));
+      throw InputError(fmt::format("--video {}: the file name must end in .mp4", *p.video));
     p.width -= p.width % 2;  // yuv420p halves chroma: both sides must be even
     p.height -= p.height % 2;
   }
@@ -110,11 +108,11 @@ Plan make_plan(int argc, char** argv) {
   p.scenario = load_scenario(args.positionals()[0]);
   p.methods = select_methods(p.scenario, args.value_or("method", "both"));
   if (p.side_by_side && p.methods.size() < 2)
-    throw cli::InputError("--side-by-side needs both methods (--method both, and a scenario defining both)");
+    throw InputError("--side-by-side needs both methods (--method both, and a scenario defining both)");
   if (p.video && p.methods.size() > 1 && !p.side_by_side)
-    throw cli::InputError("--video makes one film: add --side-by-side, or choose one --method");
+    throw InputError("--video makes one film: add --side-by-side, or choose one --method");
   if (args.flag("snapshots") && p.scenario.snapshots.empty())
-    throw cli::InputError(fmt::format("--snapshots: {} lists no \"snapshots\" steps", p.scenario.source));
+    throw InputError(fmt::format("--snapshots: {} lists no \"snapshots\" steps", p.scenario.source));
   p.dir = args.value_or("out", (fs::path("out") / p.scenario.name).string());
   return p;
 }
@@ -155,7 +153,8 @@ std::vector<RunResult> obtain_runs(const Plan& p, const std::vector<int>& steps)
     for (int s : steps) g = std::gcd(g, s);
     opt.save_every = p.trajectories || g == 0 ? 1 : g;
     check_resources(p.scenario, p.scenario.steps, opt.save_every, missing.size(), "");
-    Progress progress(fmt::format("simulate {}", p.scenario.name), !p.quiet && Progress::stderr_is_terminal());
+    Progress progress(fmt::format("simulate {}", p.scenario.name),
+                      !p.quiet && Progress::stderr_is_terminal());
     opt.progress = [&](Method m, int done, int total) { progress.update(method_name(m), done, total); };
     std::vector<RunResult> fresh = simulate_methods(p.scenario, missing, opt);
     progress.finish();
@@ -175,11 +174,13 @@ std::string frame_name(int step) { return fmt::format("frame-{:06d}.png", step);
 }  // namespace
 
 int render_command(int argc, char** argv) {
-  for (int i = 0; i < argc; ++i)
-    if (std::string(argv[i]) == "--help") return fmt::print("{}", kHelp), cli::kExitOk;
-  const Plan p = make_plan(argc, argv);
+  const auto args = cli::Args::parse(argc, argv, {"method", "out", "every", "video", "fps", "size", "gl"},
+                                     {"snapshots", "trajectories", "frames", "side-by-side", "quiet"}, kHelp);
+  if (!args) return kExitOk;
+  const Plan p = make_plan(*args);
   ensure_directory(p.dir);
-  if (p.video && fs::path(*p.video).has_parent_path()) ensure_directory(fs::path(*p.video).parent_path().string());
+  if (p.video && fs::path(*p.video).has_parent_path())
+    ensure_directory(fs::path(*p.video).parent_path().string());
   const std::vector<int> steps = needed_steps(p);
   const std::vector<RunResult> runs = obtain_runs(p, steps);
   std::vector<const RunResult*> run_ptrs;
@@ -212,13 +213,16 @@ int render_command(int argc, char** argv) {
     std::vector<size_t> panels = p.side_by_side ? std::vector<size_t>{0} : std::vector<size_t>(runs.size());
     std::iota(panels.begin(), panels.end(), 0);
     std::unique_ptr<render::VideoEncoder> video;
-    if (p.video) video = std::make_unique<render::VideoEncoder>(*p.video, p.width, p.height, render::VideoOptions{.fps = p.fps});
+    if (p.video)
+      video = std::make_unique<render::VideoEncoder>(*p.video, p.width, p.height,
+                                                     render::VideoOptions{.fps = p.fps});
     Progress progress(fmt::format("render {}", p.scenario.name), !p.quiet && Progress::stderr_is_terminal());
     long long total = static_cast<long long>(frame_steps.size() * panels.size()), done = 0;
     nlohmann::json first_sidecar;
     for (size_t k : panels) {
       const std::string folder =
-          (fs::path(p.dir) / (p.side_by_side ? "side-by-side" : method_name(runs[k].method)) / "frames").string();
+          (fs::path(p.dir) / (p.side_by_side ? "side-by-side" : method_name(runs[k].method)) / "frames")
+              .string();
       if (p.frames) ensure_directory(folder);
       for (int s : frame_steps) {
         render::Frame f = p.side_by_side ? renderer.side_by_side(scene, s) : renderer.snapshot(scene, k, s);
@@ -251,7 +255,7 @@ int render_command(int argc, char** argv) {
     fmt::print("{}: wrote {} ({}x{}, {})\n", p.scenario.name, fmt::join(what, " and "), p.width, p.height,
                render::backend_name(p.backend));
   }
-  return cli::kExitOk;
+  return kExitOk;
 }
 
 }  // namespace polywall::app

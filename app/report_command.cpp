@@ -43,7 +43,7 @@ std::vector<std::string> default_scenarios() {
       found.push_back(e.path().string());
   }
   if (found.empty())
-    throw cli::InputError(
+    throw InputError(
         fmt::format("no SCENARIO given and no scenarios/paper-*.json under {}; run from the "
                     "repository's root or name the scenario files",
                     fs::current_path().string()));
@@ -54,8 +54,10 @@ std::vector<std::string> default_scenarios() {
 }  // namespace
 
 int report_command(int argc, char** argv) {
-  cli::Args args(argc, argv, {"out", "threads"}, {"self-contained", "no-video", "quiet", "help"});
-  if (args.flag("help")) return fmt::print("{}", kHelp), cli::kExitOk;
+  const auto parsed =
+      cli::Args::parse(argc, argv, {"out", "threads"}, {"self-contained", "no-video", "quiet"}, kHelp);
+  if (!parsed) return kExitOk;
+  const cli::Args& args = *parsed;
   std::vector<std::string> files = args.positionals();
   if (files.empty()) files = default_scenarios();
   // Every scenario is checked before any work starts, so a typo in the last one costs nothing.
@@ -82,7 +84,7 @@ int report_command(int argc, char** argv) {
                t.simulate, t.render, t.plot, t.encode, t.write);
   }
   fmt::print("{}\n", s.index_path);
-  return cli::kExitOk;
+  return kExitOk;
 }
 
 }  // namespace polywall::app

@@ -53,9 +53,11 @@ void print_side_by_side(const Scenario& sc, const std::vector<RunResult>& runs) 
 }  // namespace
 
 int run_command(int argc, char** argv) {
-  cli::Args args(argc, argv, {"method", "steps", "save-every", "out", "threads"}, {"quiet", "help"});
-  if (args.flag("help")) return fmt::print("{}", kHelp), cli::kExitOk;
-  if (args.positionals().size() != 1) throw cli::InputError("expected one SCENARIO file (see --help)");
+  const auto parsed =
+      cli::Args::parse(argc, argv, {"method", "steps", "save-every", "out", "threads"}, {"quiet"}, kHelp);
+  if (!parsed) return kExitOk;
+  const cli::Args& args = *parsed;
+  if (args.positionals().size() != 1) throw InputError("expected one SCENARIO file (see --help)");
   const Scenario sc = load_scenario(args.positionals()[0]);
   const std::vector<Method> methods = select_methods(sc, args.value_or("method", "both"));
   RunOptions opt;
@@ -80,7 +82,7 @@ int run_command(int argc, char** argv) {
     print_side_by_side(sc, runs);
     fmt::print("wrote {}\n", dir);
   }
-  return cli::kExitOk;
+  return kExitOk;
 }
 
 }  // namespace polywall::app

@@ -131,12 +131,12 @@ std::optional<RunResult> load_run_trajectory(const std::string& dir, const Scena
     std::ifstream in(mpath);
     m = json::parse(in);
   } catch (const std::exception& e) {
-    throw cli::InputError(
+    throw InputError(
         fmt::format("{}: unreadable ({}); delete it or run polywall run again", mpath.string(), e.what()));
   }
   if (!m.is_object() || !m.value("scenario_hash", json()).is_string() ||
       !m.value("steps", json()).is_number_integer() || !m.value("save_every", json()).is_number_integer())
-    throw cli::InputError(
+    throw InputError(
         fmt::format("{}: not a polywall metrics.json (scenario_hash, steps and save_every are "
                     "missing or of the wrong type); delete it or run polywall run again",
                     mpath.string()));
@@ -147,25 +147,24 @@ std::optional<RunResult> load_run_trajectory(const std::string& dir, const Scena
   run.save_every = m["save_every"].get<int>();
   const int n = sc.swarm.count();
   if (run.steps < 0 || run.save_every < 1)
-    throw cli::InputError(fmt::format("{}: steps or save_every missing", mpath.string()));
+    throw InputError(fmt::format("{}: steps or save_every missing", mpath.string()));
   const int frames = run.steps / run.save_every + 1;
   const std::string header = npy_header(frames, n);
   const auto want = header.size() + static_cast<uintmax_t>(frames) * n * 2 * sizeof(double);
   std::ifstream in(tpath, std::ios::binary);
   std::string got(header.size(), '\0');
   if (!in.read(got.data(), static_cast<std::streamsize>(got.size())) || got != header)
-    throw cli::InputError(
+    throw InputError(
         fmt::format("{}: not the (frames={}, N={}, 2) float64 array its metrics.json describes; "
                     "delete it or run polywall run again",
                     tpath.string(), frames, n));
   if (fs::file_size(tpath) != want)
-    throw cli::InputError(
-        fmt::format("{}: truncated or padded ({} bytes, expected {}); run polywall run again", tpath.string(),
-                    fs::file_size(tpath), want));
+    throw InputError(fmt::format("{}: truncated or padded ({} bytes, expected {}); run polywall run again",
+                                 tpath.string(), fs::file_size(tpath), want));
   run.trajectory.resize(2 * static_cast<Eigen::Index>(n), frames);
   in.read(reinterpret_cast<char*>(run.trajectory.data()),
           static_cast<std::streamsize>(run.trajectory.size() * sizeof(double)));
-  if (!in) throw cli::InputError(fmt::format("{}: cannot read", tpath.string()));
+  if (!in) throw InputError(fmt::format("{}: cannot read", tpath.string()));
   return run;
 }
 

@@ -2,11 +2,10 @@
 // metrics.json, tracked.csv} and DIR/summary.json.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "sim/run.h"
 #include "sim/scenario.h"
@@ -24,7 +23,7 @@ void write_tracked_csv(const std::string& path, const RunResult& run);
 void write_run_outputs(const std::string& dir, const Scenario& scenario, const std::vector<RunResult>& runs);
 
 // The trajectory a previous `polywall run` left in DIR for this very scenario (same hash), or nothing
-// when there is none or it was made from another scenario. A damaged file is a cli::InputError.
+// when there is none or it was made from another scenario. A damaged file is an InputError.
 std::optional<RunResult> load_run_trajectory(const std::string& dir, const Scenario& scenario, Method method);
 
 }  // namespace polywall::app

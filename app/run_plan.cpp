@@ -1,11 +1,10 @@
 #include "app/run_plan.h"
 
+#include <fmt/format.h>
 #include <sys/statvfs.h>
 #include <unistd.h>
 
 #include <fstream>
-
-#include <fmt/format.h>
 
 #include "app/cli.h"
 #include "sim/run.h"
@@ -47,13 +46,15 @@ int fitting_save_every(const Scenario& sc, int steps, size_t methods, double bud
 std::vector<Method> select_methods(const Scenario& sc, const std::string& choice) {
   if (choice == "both") return sc.methods();
   auto m = parse_method(choice);
-  if (!m) throw cli::InputError(fmt::format("--method {}: expected potential, polygon_wall or both", choice));
+  if (!m) throw InputError(fmt::format("--method {}: expected potential, polygon_wall or both", choice));
   if (!sc.has_method(*m))
-    throw cli::InputError(fmt::format("--method {}: {} defines no methods.{} parameters", choice, sc.source, choice));
+    throw InputError(
+        fmt::format("--method {}: {} defines no methods.{} parameters", choice, sc.source, choice));
   return {*m};
 }
 
-void check_resources(const Scenario& sc, int steps, int save_every, size_t methods, const std::string& out_dir) {
+void check_resources(const Scenario& sc, int steps, int save_every, size_t methods,
+                     const std::string& out_dir) {
   // Keep a quarter of the memory for everything else on the machine.
   const double mem = 0.75 * available_memory_bytes();
   const double need = estimate_run_bytes(sc, steps, save_every) * static_cast<double>(methods);
@@ -66,25 +67,28 @@ void check_resources(const Scenario& sc, int steps, int save_every, size_t metho
       long long lo = 0, hi = steps;
       while (lo < hi) {
         long long mid = (lo + hi + 1) / 2;
-        if (estimate_run_bytes(sc, static_cast<int>(mid), steps) * methods <= mem) lo = mid;
-        else hi = mid - 1;
+        if (estimate_run_bytes(sc, static_cast<int>(mid), steps) * methods <= mem)
+          lo = mid;
+        else
+          hi = mid - 1;
       }
       fix = lo > 0 ? fmt::format("at most --steps {} with a large --save-every would fit", lo)
                    : std::string("even one step does not fit: use fewer robots");
     }
-    throw cli::InputError(fmt::format("{}: {} robots x {} steps needs about {} of memory, {} available; {}",
-                                      sc.source, sc.swarm.count(), steps, gb(need), gb(mem), fix));
+    throw InputError(fmt::format("{}: {} robots x {} steps needs about {} of memory, {} available; {}",
+                                 sc.source, sc.swarm.count(), steps, gb(need), gb(mem), fix));
   }
   if (out_dir.empty()) return;
   const double disk = available_disk_bytes(out_dir);
   const double frames = steps / std::max(1, save_every) + 1.0;
-  const double write = (frames * sc.swarm.count() * 16.0 + (steps + 1.0) * 20 * (1 + 5.0 * sc.tracked.size())) *
-                       static_cast<double>(methods);
+  const double write =
+      (frames * sc.swarm.count() * 16.0 + (steps + 1.0) * 20 * (1 + 5.0 * sc.tracked.size())) *
+      static_cast<double>(methods);
   if (disk >= 0 && write > disk) {
     int s = fitting_save_every(sc, steps, methods, disk, true);
-    throw cli::InputError(fmt::format("{}: the outputs need about {} of disk, {} free in {}; {}", sc.source, gb(write),
-                                      gb(disk), out_dir,
-                                      s ? fmt::format("--save-every {} would fit", s) : std::string("free some space")));
+    throw InputError(fmt::format(
+        "{}: the outputs need about {} of disk, {} free in {}; {}", sc.source, gb(write), gb(disk), out_dir,
+        s ? fmt::format("--save-every {} would fit", s) : std::string("free some space")));
   }
 }
 

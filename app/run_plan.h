@@ -8,11 +8,12 @@
 
 namespace polywall::app {
 
-// "--method potential|polygon_wall|both" against what the scenario defines. cli::InputError otherwise.
+// "--method potential|polygon_wall|both" against what the scenario defines. InputError otherwise.
 std::vector<Method> select_methods(const Scenario& scenario, const std::string& choice);
 
 // Refuses, before any work, a run whose memory (and, when `out_dir` is not empty, disk) needs exceed what
-// the machine has, and says which --save-every would fit. cli::InputError.
-void check_resources(const Scenario& scenario, int steps, int save_every, size_t methods, const std::string& out_dir);
+// the machine has, and says which --save-every would fit. InputError.
+void check_resources(const Scenario& scenario, int steps, int save_every, size_t methods,
+                     const std::string& out_dir);
 
 }  // namespace polywall::app

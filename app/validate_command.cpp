@@ -15,18 +15,19 @@ path and what was expected. Exit code 0 when every file is valid, 2 otherwise.
 }  // namespace
 
 int validate_command(int argc, char** argv) {
-  cli::Args args(argc, argv, {}, {"help"});
-  if (args.flag("help")) return fmt::print("{}", kHelp), cli::kExitOk;
-  if (args.positionals().empty()) throw cli::InputError("expected at least one scenario file (see --help)");
-  int code = cli::kExitOk;
+  const auto parsed = cli::Args::parse(argc, argv, {}, {}, kHelp);
+  if (!parsed) return kExitOk;
+  const cli::Args& args = *parsed;
+  if (args.positionals().empty()) throw InputError("expected at least one scenario file (see --help)");
+  int code = kExitOk;
   for (const auto& file : args.positionals()) {
     try {
       Scenario sc = load_scenario(file);
-      fmt::print("{}: ok ({}, {} robots, {} steps, {} obstacles)\n", file, sc.name, sc.swarm.count(), sc.steps,
-                 sc.obstacles.size());
+      fmt::print("{}: ok ({}, {} robots, {} steps, {} obstacles)\n", file, sc.name, sc.swarm.count(),
+                 sc.steps, sc.obstacles.size());
     } catch (const ScenarioError& e) {
       fmt::print(stderr, "{}\n", e.what());
-      code = cli::kExitInput;
+      code = kExitInput;
     }
   }
   return code;

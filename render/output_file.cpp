@@ -1,19 +1,18 @@
 #include "render/output_file.h"
 
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 
-#include <fmt/format.h>
-
 namespace polywall {
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   temp_ = fmt::format("{}.tmp-{}", path_, ::getpid());
   file_ = std::fopen(temp_.c_str(), "wb");
-  if (!file_) throw OutputError(fmt::format("cannot write {}: {}", path_, std::strerror(errno)), true);
+  if (!file_) throw InputError(fmt::format("cannot write {}: {}", path_, std::strerror(errno)));
 }
 
 AtomicFile::~AtomicFile() {
@@ -25,7 +24,7 @@ AtomicFile::~AtomicFile() {
 
 void AtomicFile::write(const void* data, size_t bytes) {
   if (bytes && std::fwrite(data, 1, bytes, file_) != bytes)
-    throw OutputError(fmt::format("cannot write {}: {}", path_, std::strerror(errno)), false);
+    throw RuntimeError(fmt::format("cannot write {}: {}", path_, std::strerror(errno)));
 }
 
 void AtomicFile::commit() {
@@ -35,7 +34,7 @@ void AtomicFile::commit() {
   if (!ok || std::rename(temp_.c_str(), path_.c_str()) != 0) {
     int err = errno;
     std::remove(temp_.c_str());
-    throw OutputError(fmt::format("cannot write {}: {}", path_, std::strerror(err)), false);
+    throw RuntimeError(fmt::format("cannot write {}: {}", path_, std::strerror(err)));
   }
 }
 
@@ -48,9 +47,9 @@ void write_file_atomic(const std::string& path, std::string_view bytes) {
 void ensure_directory(const std::string& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (ec) throw OutputError(fmt::format("cannot create output folder {}: {}", dir, ec.message()), true);
+  if (ec) throw InputError(fmt::format("cannot create output folder {}: {}", dir, ec.message()));
   if (::access(dir.c_str(), W_OK) != 0)
-    throw OutputError(fmt::format("output folder {} is not writable: {}", dir, std::strerror(errno)), true);
+    throw InputError(fmt::format("output folder {} is not writable: {}", dir, std::strerror(errno)));
 }
 
 }  // namespace polywall

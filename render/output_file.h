@@ -3,23 +3,16 @@
 #pragma once
 
 #include <cstdio>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 
+#include "sim/error.h"
+
 namespace polywall {
 
-// An output that can't be written. what() names the path. `in_the_way()` is true when the place itself
-// refuses (a folder that can't be created or written, a file that can't be opened): the user can fix
-// that by choosing another folder (exit 2). Otherwise the write failed midway, e.g. a full disk (exit 1).
-class OutputError : public std::runtime_error {
- public:
-  OutputError(const std::string& what, bool in_the_way) : std::runtime_error(what), in_the_way_(in_the_way) {}
-  bool in_the_way() const { return in_the_way_; }
-
- private:
-  bool in_the_way_;
-};
+// An output that can't be written names its path. Where the place itself refuses (a folder that can't be
+// created or written, a file that can't be opened) it is an InputError: the user can fix it by choosing
+// another folder (exit 2). A write that fails midway, e.g. on a full disk, is a RuntimeError (exit 1).
 
 // Opens "<path>.tmp-<pid>"; commit() flushes, closes and renames it to `path`.
 // Destroyed without commit(), it removes the temporary file.
@@ -41,10 +34,10 @@ class AtomicFile {
   std::FILE* file_ = nullptr;
 };
 
-// Writes `bytes` to `path` atomically. Throws OutputError.
+// Writes `bytes` to `path` atomically.
 void write_file_atomic(const std::string& path, std::string_view bytes);
 
-// Creates `dir` and its parents; throws OutputError naming it when that fails or it is not writable.
+// Creates `dir` and its parents; an InputError naming it when that fails or it is not writable.
 void ensure_directory(const std::string& dir);
 
 }  // namespace polywall

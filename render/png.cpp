@@ -1,14 +1,14 @@
 #include "render/png.h"
 
+#include <fmt/format.h>
 #include <png.h>
 
 #include <csetjmp>
 #include <cstdio>
 #include <memory>
 
-#include <fmt/format.h>
-
 #include "render/output_file.h"
+#include "sim/error.h"
 
 namespace polywall::render {
 
@@ -37,11 +37,11 @@ void write_png(const std::string& path, const Image& image, int compression) {
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!info) {
     png_destroy_write_struct(&png, nullptr);
-    throw OutputError(fmt::format("cannot write {}: out of memory", path), false);
+    throw RuntimeError(fmt::format("cannot write {}: out of memory", path));
   }
   if (setjmp(state.jump)) {
     png_destroy_write_struct(&png, &info);
-    throw OutputError(fmt::format("cannot write {}: {}", path, state.message), false);
+    throw RuntimeError(fmt::format("cannot write {}: {}", path, state.message));
   }
   png_init_io(png, file.handle());
   png_set_compression_level(png, compression);
@@ -63,16 +63,16 @@ constexpr png_uint_32 kMaxPngSide = 16384;
 
 Image read_png(const std::string& path) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), std::fclose);
-  if (!file) throw ImageError(fmt::format("cannot read {}: no such file or not readable", path));
+  if (!file) throw InputError(fmt::format("cannot read {}: no such file or not readable", path));
   unsigned char signature[8] = {};
   if (std::fread(signature, 1, 8, file.get()) != 8 || png_sig_cmp(signature, 0, 8) != 0)
-    throw ImageError(fmt::format("cannot read {}: not a PNG file", path));
+    throw InputError(fmt::format("cannot read {}: not a PNG file", path));
   PngErrorState state;
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &state, on_png_error, on_png_warning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!info) {
     png_destroy_read_struct(&png, nullptr, nullptr);
-    throw ImageError(fmt::format("cannot read {}: out of memory", path));
+    throw InputError(fmt::format("cannot read {}: out of memory", path));
   }
   // Declared before setjmp so a longjmp never skips their construction.
   Image image;
@@ -80,7 +80,8 @@ Image read_png(const std::string& path) {
   if (setjmp(state.jump)) {
     png_destroy_read_struct(&png, &info, nullptr);
     // libpng's words for a file that ends early ("Read Error") say little; name the likely cause.
-    throw ImageError(fmt::format("cannot read {}: truncated or damaged PNG (libpng: {})", path, state.message));
+    throw InputError(
+        fmt::format("cannot read {}: truncated or damaged PNG (libpng: {})", path, state.message));
   }
   png_init_io(png, file.get());
   png_set_sig_bytes(png, 8);
@@ -98,7 +99,7 @@ Image read_png(const std::string& path) {
   int height = static_cast<int>(png_get_image_height(png, info));
   if (png_get_rowbytes(png, info) != static_cast<size_t>(width) * 4) {
     png_destroy_read_struct(&png, &info, nullptr);
-    throw ImageError(fmt::format("cannot read {}: unsupported PNG layout", path));
+    throw InputError(fmt::format("cannot read {}: unsupported PNG layout", path));
   }
   image = Image(width, height);
   rows.resize(height);

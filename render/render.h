@@ -11,13 +11,13 @@
 
 #include <memory>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "render/camera.h"
 #include "render/image.h"
 #include "render/png.h"
+#include "sim/error.h"
 #include "sim/run.h"
 #include "sim/scenario.h"
 
@@ -26,13 +26,13 @@ namespace polywall::render {
 // How the GL 3.3 core context is made; both draw into the same framebuffer object and read back alike.
 enum class Backend { osmesa, egl };
 inline constexpr Backend kDefaultBackend = Backend::osmesa;  // Debian 12; Mesa >= 25.1 has only egl
-const char* backend_name(Backend b);                          // "osmesa" or "egl"
+const char* backend_name(Backend b);                         // "osmesa" or "egl"
 std::optional<Backend> parse_backend(const std::string& s);
 
 // The GL context or a draw failed (no driver, context refused, shader rejected). A runtime failure.
-class RenderError : public std::runtime_error {
+class RenderError : public RuntimeError {
  public:
-  using std::runtime_error::runtime_error;
+  using RuntimeError::RuntimeError;
 };
 
 // What every image of one scenario is drawn from. Built once, so all frames share one view.
@@ -67,7 +67,7 @@ std::string sidecar_path(const std::string& png_path);
 // "transform"}]}; the top-level method/step/transform are those of the first panel. A transform holds
 // scale, x0, y1, left, top, width, height of render::Camera, whose comment gives the formulas.
 std::string sidecar_json(const Frame& frame);
-// Writes the PNG and its sidecar, each atomically. Throws OutputError.
+// Writes the PNG and its sidecar, each atomically (render/output_file.h).
 void write_frame(const std::string& png_path, const Frame& frame, int compression = kPngSmall);
 
 class Renderer {

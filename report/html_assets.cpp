@@ -27,7 +27,7 @@ std::string AssetStore::src_of_written(const std::string& name, const char* mime
   std::ifstream in(path(name), std::ios::binary);
   std::ostringstream bytes;
   bytes << in.rdbuf();
-  if (!in) throw OutputError(path(name) + ": cannot read back for inlining", false);
+  if (!in) throw RuntimeError(path(name) + ": cannot read back for inlining");
   return std::string("data:") + mime + ";base64," + base64(bytes.str());
 }
 

@@ -10,7 +10,7 @@ namespace polywall::report {
 
 class AssetStore {
  public:
-  // Creates DIR/assets/. Throws OutputError.
+  // Creates DIR/assets/. Throws InputError when it cannot.
   AssetStore(std::string out_dir, bool inline_images);
 
   // Writes `bytes` to DIR/assets/`name` atomically and returns what an <img src> should hold.

@@ -4,16 +4,17 @@
 #include <cairo.h>
 #include <pango/pangocairo.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <map>
-#include <cctype>
-#include <string_view>
 #include <stdexcept>
+#include <string_view>
 
 #include "render/output_file.h"
 #include "report/plot_layout.h"
 #include "report/plot_text.h"
+#include "sim/error.h"
 
 namespace polywall::report {
 namespace {
@@ -229,7 +230,7 @@ cairo_surface_t* draw_image(const PlotSpec& spec, double scale) {
   cairo_surface_flush(surface);
   if (st != CAIRO_STATUS_SUCCESS) {
     cairo_surface_destroy(surface);
-    throw std::runtime_error(std::string("cairo: ") + cairo_status_to_string(st));
+    throw RuntimeError(std::string("cairo: ") + cairo_status_to_string(st));
   }
   return surface;
 }
@@ -282,8 +283,7 @@ std::string plot_png(const PlotSpec& spec, double scale) {
   std::string bytes;
   const cairo_status_t st = cairo_surface_write_to_png_stream(s, append_to_string, &bytes);
   cairo_surface_destroy(s);
-  if (st != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error(std::string("cairo png: ") + cairo_status_to_string(st));
+  if (st != CAIRO_STATUS_SUCCESS) throw RuntimeError(std::string("cairo png: ") + cairo_status_to_string(st));
   return bytes;
 }
 
@@ -298,8 +298,7 @@ std::string plot_svg(const PlotSpec& spec) {
   cairo_destroy(cr);
   cairo_surface_finish(s);
   cairo_surface_destroy(s);
-  if (st != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error(std::string("cairo svg: ") + cairo_status_to_string(st));
+  if (st != CAIRO_STATUS_SUCCESS) throw RuntimeError(std::string("cairo svg: ") + cairo_status_to_string(st));
   return renumber_surfaces(text);
 }
 

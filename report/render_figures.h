@@ -19,8 +19,8 @@ struct VideoPlan {
 };
 
 // Fills section.strips, .overlays and .video_href from `renderer`; adds the seconds spent rendering,
-// encoding and writing to `times`. Throws RenderError or OutputError; the caller decides what a failure
-// means.
+// encoding and writing to `times`. Throws RenderError (the renderer or ffmpeg failed) or another Error (the
+// disk); the caller decides what a failure means.
 void add_rendered_figures(render::Renderer& renderer, ScenarioSection& section, AssetStore& store,
                           const std::string& stem, const VideoPlan& video, PhaseTimes& times);
 

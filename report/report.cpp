@@ -19,7 +19,6 @@
 namespace polywall::report {
 namespace {
 
-
 // Renderer images: 1280 x 720 px, shown at half size beside each other and full size for the video.
 constexpr int kRenderWidth = 1280;
 constexpr int kRenderHeight = 720;
@@ -123,7 +122,7 @@ ReportSummary build_report(const std::vector<Scenario>& scenarios, const ReportO
       auto r0 = Clock::now();
       try {
         renderer = std::make_unique<render::Renderer>(render::kDefaultBackend, kRenderWidth, kRenderHeight);
-      } catch (const std::exception& e) {
+      } catch (const render::RenderError& e) {
         renderer_error = e.what();
       }
       t.render += since(r0);
@@ -145,9 +144,7 @@ ReportSummary build_report(const std::vector<Scenario>& scenarios, const ReportO
     video.every_steps = std::max(ro.save_every, wanted / ro.save_every * ro.save_every);
     try {
       add_rendered_figures(*renderer, s, store, stem, video, t);
-    } catch (const OutputError&) {
-      throw;  // an unwritable DIR is the user's to fix, not a missing figure
-    } catch (const std::exception& e) {
+    } catch (const render::RenderError& e) {  // a disk that refuses is not a missing figure: it goes on up
       s.notes.push_back(std::string("Some renderer figures are missing: ") + e.what());
       summary.warnings.push_back(sc.name + ": renderer failed: " + e.what());
     }

@@ -30,8 +30,8 @@ struct ReportSummary {
   std::vector<std::string> warnings;  // figures that could not be made (the page says so too)
 };
 
-// Throws OutputError when DIR can't be written; a renderer failure is not fatal: the report is written
-// without those figures and the failure is listed in warnings and on the page.
+// Throws InputError when DIR can't be written, RuntimeError when a write fails; a renderer failure is not
+// fatal: the report is written without those figures and the failure is listed in warnings and on the page.
 ReportSummary build_report(const std::vector<Scenario>& scenarios, const ReportOptions& options);
 
 }  // namespace polywall::report

@@ -1,4 +1,5 @@
 add_library(polywall_sim
+  error.cpp
   text.cpp
   scenario.cpp
   scenario_parse.cpp

@@ -9,75 +9,65 @@
 namespace polywall {
 namespace {
 
-using M = const Metrics&;
-
-MetricValue real(double x) { return std::isfinite(x) ? MetricValue(x) : MetricValue(); }
-MetricValue count(long long x) { return x; }
-
 constexpr Better hi = Better::higher, lo = Better::lower, no = Better::none;
 constexpr MetricRole measure = MetricRole::measure, collision = MetricRole::collision,
                      detail = MetricRole::detail;
 constexpr bool walls = true, any = false;
 
-// key, label (HTML), text, unit, better, role, obstacles, digits, missing, reading, value; in table order.
+// key, label (HTML), text, unit, better, role, obstacles, digits, missing, reading, field; in table order.
 const MetricDef kMetrics[] = {
     {"robot_robot.min_distance", "closest robot pair, min ‖p<sub>i</sub> − p<sub>j</sub>‖",
      "min robot-robot distance", "length", hi, measure, any, 4, "",
      "the smallest distance between two robot centres over the run; below 2r they overlap",
-     [](M m) { return real(m.min_pair_distance); }},
+     &Metrics::min_pair_distance},
     {"robot_robot.min_step", "step", "at step", "step", no, detail, any, 0, "",
-     "the step of that closest pair", [](M m) { return count(m.min_pair_step); }},
+     "the step of that closest pair", &Metrics::min_pair_step},
     {"robot_robot.min_pair", "robots", "robots", "", no, detail, any, 0, "", "the ids of that closest pair",
-     [](M m) {
-       return MetricValue(std::array<int, 2>{m.min_pair_ids[0], m.min_pair_ids[1]});
-     }},
+     &Metrics::min_pair_ids},
     {"robot_robot.collision_pair_steps", "robot–robot collision steps (pair-steps closer than 2r)",
      "robot-robot collisions (pair-steps)", "", lo, collision, any, 0, "",
      "pairs closer than 2r, counted once per step they stay so; 0 is collision-free",
-     [](M m) { return count(m.pair_collision_steps); }},
+     &Metrics::pair_collision_steps},
     {"robot_robot.collision_robots", "robots ever in a robot–robot collision",
      "robots in robot-robot collisions", "", lo, collision, any, 0, "",
-     "distinct robots that were ever closer than 2r to another",
-     [](M m) { return count(m.pair_collision_robots); }},
+     "distinct robots that were ever closer than 2r to another", &Metrics::pair_collision_robots},
     {"robot_obstacle.min_distance", "closest approach to a wall, min s<sub>i</sub>",
      "min robot-wall distance", "length", hi, measure, walls, 4, "",
      "the smallest signed distance from a robot centre to an obstacle; below r it touches, below 0 it is "
      "inside",
-     [](M m) { return real(m.min_wall_distance); }},
+     &Metrics::min_wall_distance},
     {"robot_obstacle.min_step", "step", "at step", "step", no, detail, walls, 0, "",
-     "the step of that closest approach", [](M m) { return count(m.min_wall_step); }},
+     "the step of that closest approach", &Metrics::min_wall_step},
     {"robot_obstacle.min_robot", "robot", "robot", "", no, detail, walls, 0, "",
-     "the id of the robot that came closest", [](M m) { return count(m.min_wall_id); }},
+     "the id of the robot that came closest", &Metrics::min_wall_id},
     {"robot_obstacle.min_obstacle", "", "obstacle", "", no, detail, walls, 0, "",
-     "the name of the obstacle it came closest to", [](M m) { return MetricValue(m.min_wall_obstacle); }},
+     "the name of the obstacle it came closest to", &Metrics::min_wall_obstacle},
     {"robot_obstacle.collision_robot_steps",
      "robot–wall collision steps (robot-steps with s<sub>i</sub> &lt; r)",
      "robot-wall collisions (robot-steps)", "", lo, collision, walls, 0, "",
      "robots closer than r to a wall, counted once per step they stay so; 0 is collision-free",
-     [](M m) { return count(m.wall_collision_steps); }},
+     &Metrics::wall_collision_steps},
     {"robot_obstacle.collision_robots", "robots ever in a robot–wall collision",
      "robots in robot-wall collisions", "", lo, collision, walls, 0, "",
-     "distinct robots that were ever closer than r to a wall",
-     [](M m) { return count(m.wall_collision_robots); }},
+     "distinct robots that were ever closer than r to a wall", &Metrics::wall_collision_robots},
     {"detour.mean", "mean detour (path length / straight distance)", "mean detour", "", lo, measure, any, 5,
      "", "path length over the straight start-to-end distance, averaged over robots; 1 is a straight line",
-     [](M m) { return real(m.detour_mean); }},
+     &Metrics::detour_mean},
     {"detour.max", "largest detour", "largest detour", "", lo, measure, any, 5, "",
-     "the largest path length over straight distance of any robot", [](M m) { return real(m.detour_max); }},
+     "the largest path length over straight distance of any robot", &Metrics::detour_max},
     {"formation_rms.final", "formation RMS error, final", "formation RMS error, final", "length", lo, measure,
      any, 4, "",
      "RMS over formation edges of ||p_i - p_j - d_j|| after the last step; 0 is the exact lattice",
-     [](M m) { return real(m.formation_rms_final); }},
+     &Metrics::formation_rms_final},
     {"formation_rms.max", "formation RMS error, largest", "formation RMS error, largest", "length", lo,
-     measure, any, 4, "", "the largest formation RMS error of any step",
-     [](M m) { return real(m.formation_rms_max); }},
+     measure, any, 4, "", "the largest formation RMS error of any step", &Metrics::formation_rms_max},
     {"cleared_step", "step when every robot is past the obstacles", "cleared at step", "step", lo, measure,
      walls, 0, "not within the run", "the first step with every robot past max x + H of the obstacles",
-     [](M m) { return m.cleared_step ? count(*m.cleared_step) : MetricValue(); }},
+     &Metrics::cleared_step},
     {"tunable_parameters", "tunable parameters", "tunable parameters", "", lo, measure, any, 0, "",
      "the method's own parameters a user must choose (potential: k_o, sigma_o, k_sigma, k_theta and each "
      "obstacle's centre and size; polygon_wall: k_w and H)",
-     [](M m) { return count(m.tunable_parameters); }},
+     &Metrics::tunable_parameters},
 };
 
 }  // namespace
@@ -86,7 +76,44 @@ std::span<const MetricDef> metric_defs() { return kMetrics; }
 
 MetricValue metric_value(const MetricDef& def, const Metrics& m) {
   if (def.obstacles && !m.has_obstacles) return {};
-  return def.value(m);
+  struct Read {
+    const Metrics& m;
+    MetricValue operator()(double Metrics::*f) const {
+      return std::isfinite(m.*f) ? MetricValue(m.*f) : MetricValue();
+    }
+    MetricValue operator()(int Metrics::*f) const { return static_cast<long long>(m.*f); }
+    MetricValue operator()(long long Metrics::*f) const { return m.*f; }
+    MetricValue operator()(std::string Metrics::*f) const { return m.*f; }
+    MetricValue operator()(int (Metrics::*f)[2]) const { return std::array<int, 2>{(m.*f)[0], (m.*f)[1]}; }
+    MetricValue operator()(std::optional<int> Metrics::*f) const {
+      return (m.*f) ? MetricValue(static_cast<long long>(*(m.*f))) : MetricValue();
+    }
+  };
+  return std::visit(Read{m}, def.field);
+}
+
+void set_metric(const MetricDef& def, Metrics& m, const MetricValue& v) {
+  struct Write {
+    Metrics& m;
+    const MetricValue& v;
+    long long whole() const { return std::holds_alternative<long long>(v) ? std::get<long long>(v) : 0; }
+    void operator()(double Metrics::*f) const { m.*f = metric_number(v).value_or(std::nan("")); }
+    void operator()(int Metrics::*f) const { m.*f = static_cast<int>(whole()); }
+    void operator()(long long Metrics::*f) const { m.*f = whole(); }
+    void operator()(std::string Metrics::*f) const {
+      m.*f = std::holds_alternative<std::string>(v) ? std::get<std::string>(v) : std::string();
+    }
+    void operator()(int (Metrics::*f)[2]) const {
+      const auto* ids = std::get_if<std::array<int, 2>>(&v);
+      (m.*f)[0] = ids ? (*ids)[0] : 0;
+      (m.*f)[1] = ids ? (*ids)[1] : 0;
+    }
+    void operator()(std::optional<int> Metrics::*f) const {
+      m.*f =
+          std::holds_alternative<long long>(v) ? std::optional<int>(static_cast<int>(whole())) : std::nullopt;
+    }
+  };
+  std::visit(Write{m, v}, def.field);
 }
 
 const MetricDef* find_metric(std::string_view key) {

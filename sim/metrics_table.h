@@ -18,6 +18,11 @@ namespace polywall {
 // real number, a count, a name, or a pair of robot ids.
 using MetricValue = std::variant<std::monostate, double, long long, std::string, std::array<int, 2>>;
 
+// The field of Metrics a metric lives in, so one entry both reads it (metric_value) and writes it back
+// (set_metric, for a run read from its files).
+using MetricField = std::variant<double Metrics::*, int Metrics::*, long long Metrics::*,
+                                 std::string Metrics::*, int (Metrics::*)[2], std::optional<int> Metrics::*>;
+
 enum class Better { higher, lower, none };  // none: a where or a when, not a quality
 
 // What a metric is for the tables that show it.
@@ -38,7 +43,7 @@ struct MetricDef {
   int digits;                // significant digits of a real; 0 for counts, names and ids, shown whole
   std::string_view missing;  // the text of a missing value ("not within the run"), usually ""
   std::string_view reading;  // how to read the value, one sentence
-  MetricValue (*value)(const Metrics&);  // use metric_value(), which knows when it does not apply
+  MetricField field;         // read it with metric_value(), which knows when it does not apply
 };
 
 // The metrics, in the order every table shows them.
@@ -46,6 +51,10 @@ std::span<const MetricDef> metric_defs();
 
 // The value of `def` in a run's metrics; missing (std::monostate) where it does not apply.
 MetricValue metric_value(const MetricDef& def, const Metrics& metrics);
+
+// Stores `value` (as metric_value() gave it) in its field; a missing real becomes NaN, a missing
+// count 0, a missing step std::nullopt.
+void set_metric(const MetricDef& def, Metrics& metrics, const MetricValue& value);
 
 // The entry of `key`; nullptr when there is none.
 const MetricDef* find_metric(std::string_view key);

@@ -4,20 +4,20 @@
 #include <Eigen/Core>
 #include <functional>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "sim/error.h"
 #include "sim/scenario.h"
 
 namespace polywall {
 
 // Distances of one tracked robot, every step (the lower parts of Figs. 7, 9 and 10).
 struct TrackedSeries {
-  int id = 0;                           // 1-based robot id
-  std::vector<int> neighbours;          // ids of N_i, ascending
-  Eigen::MatrixXd neighbour_distance;   // ||p_i - p_j|| (steps+1 x neighbours.size())
-  Eigen::VectorXd wall_distance;        // signed distance s_i to the nearest obstacle (steps+1)
+  int id = 0;                          // 1-based robot id
+  std::vector<int> neighbours;         // ids of N_i, ascending
+  Eigen::MatrixXd neighbour_distance;  // ||p_i - p_j|| (steps+1 x neighbours.size())
+  Eigen::VectorXd wall_distance;       // signed distance s_i to the nearest obstacle (steps+1)
 };
 
 // Per-step swarm-wide figures, for the comparison plots.
@@ -81,10 +81,12 @@ struct RunOptions {
   std::function<void(Method, int, int)> progress;
 };
 
-// A run that cannot go on: its inputs ran away (gains too large for a stable step), or memory ran out. Thrown at the API boundary only, once the work has stopped; the stepping never throws.
-class SimulationError : public std::runtime_error {
+// A run that cannot go on: its inputs ran away (gains too large for a stable step). A runtime failure
+// (exit 1): the scenario passed every check, the dynamics did not hold. Thrown at the API boundary only,
+// once the work has stopped; the stepping never throws.
+class SimulationError : public RuntimeError {
  public:
-  using std::runtime_error::runtime_error;
+  using RuntimeError::RuntimeError;
 };
 
 // Simulates one method. Deterministic: the same scenario and options give the same bits.

@@ -5,16 +5,17 @@
 #include <Eigen/Core>
 #include <array>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "sim/error.h"
 
 namespace polywall {
 
 // The two obstacle laws compared by the paper. The same tokens are used in JSON, the CLI and folders.
 enum class Method { potential, polygon_wall };
 inline constexpr std::array<Method, 2> kAllMethods = {Method::potential, Method::polygon_wall};
-const char* method_name(Method m);                  // "potential" or "polygon_wall"
+const char* method_name(Method m);  // "potential" or "polygon_wall"
 std::optional<Method> parse_method(const std::string& s);
 
 // Adjacency weights a_ij of eq. 24 (MODEL.md, "Formation").
@@ -31,14 +32,14 @@ struct SwarmDef {
 };
 
 struct ControlDef {
-  double alpha = 0.005;          // gain shared by the potential-gradient inputs (goal, repulsion, potential)
-  double epsilon = 0.2;          // eps of the consensus formation input, eq. 24
-  double sensor_range = 50.0;    // S: robots farther apart than S neither weigh nor repel each other
+  double alpha = 0.005;        // gain shared by the potential-gradient inputs (goal, repulsion, potential)
+  double epsilon = 0.2;        // eps of the consensus formation input, eq. 24
+  double sensor_range = 50.0;  // S: robots farther apart than S neither weigh nor repel each other
   Weights weights = Weights::exponential;
-  double x_goal = 500.0;         // target x of column 1; column c aims at x_goal - (c-1) d*
-  double k_g = 0.01;             // goal potential gain
-  double k_c = 1.0;              // robot-robot repulsion gain
-  double sigma_c = 0.5;          // robot-robot repulsion width
+  double x_goal = 500.0;  // target x of column 1; column c aims at x_goal - (c-1) d*
+  double k_g = 0.01;      // goal potential gain
+  double k_c = 1.0;       // robot-robot repulsion gain
+  double sigma_c = 0.5;   // robot-robot repulsion width
 };
 
 // Eq. 25: the time-varying potential of the authors' earlier method.
@@ -87,7 +88,9 @@ struct Scenario {
   std::vector<int> snapshots;  // steps in 0..steps, ascending
   std::optional<ViewDef> view;
 
-  bool has_method(Method m) const { return m == Method::potential ? potential.has_value() : polygon_wall.has_value(); }
+  bool has_method(Method m) const {
+    return m == Method::potential ? potential.has_value() : polygon_wall.has_value();
+  }
   // The methods this scenario defines, in kAllMethods order.
   std::vector<Method> methods() const {
     std::vector<Method> out;
@@ -98,9 +101,9 @@ struct Scenario {
 };
 
 // A scenario that can't be used. what() reads "FILE: JSON.PATH: what was expected".
-class ScenarioError : public std::runtime_error {
+class ScenarioError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 // Reads, parses and validates a scenario file. Throws ScenarioError.

@@ -8,7 +8,6 @@
 namespace polywall::render::test {
 namespace {
 
-
 TEST(Png, RoundTripsEveryByteAtBothLevels) {
   Image img(37, 11);  // odd sizes catch row-stride mistakes
   for (size_t i = 0; i < img.rgba.size(); ++i) img.rgba[i] = static_cast<std::uint8_t>((i * 7919) % 251);
@@ -35,16 +34,16 @@ TEST(Png, ReadErrorsNameTheFile) {
   try {
     read_png(missing);
     FAIL() << "no error";
-  } catch (const ImageError& e) {
+  } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find(missing), std::string::npos);
   }
   std::string text = temp_dir() + "/not.png";
   std::ofstream(text) << "not a png at all";
-  EXPECT_THROW(read_png(text), ImageError);
+  EXPECT_THROW(read_png(text), InputError);
 }
 
-TEST(Png, WriteErrorIsAnOutputError) {
-  EXPECT_THROW(write_png("/nonexistent-dir/x.png", Image(2, 2)), OutputError);
+TEST(Png, AnOutputPlaceThatRefusesIsBadInput) {
+  EXPECT_THROW(write_png("/nonexistent-dir/x.png", Image(2, 2)), InputError);
 }
 
 }  // namespace

@@ -61,6 +61,24 @@ TEST(MetricsTable, ObstacleMetricsAndUnreachedStepsAreMissing) {
   EXPECT_EQ(format_metric(cleared, metric_value(cleared, m)), "2400");
 }
 
+TEST(MetricsTable, EveryValueWrittenBackReadsTheSame) {
+  Metrics m;
+  m.has_obstacles = true;
+  m.min_pair_distance = 0.25, m.min_pair_step = 7, m.min_pair_ids[0] = 3, m.min_pair_ids[1] = 4;
+  m.pair_collision_steps = 11, m.pair_collision_robots = 2;
+  m.min_wall_distance = -0.5, m.min_wall_step = 9, m.min_wall_id = 12, m.min_wall_obstacle = "disc";
+  m.wall_collision_steps = 5, m.wall_collision_robots = 1;
+  m.detour_mean = 1.25, m.detour_max = 1.5, m.formation_rms_final = 0.125, m.formation_rms_max = 0.75;
+  m.cleared_step = 30, m.tunable_parameters = 6;
+  Metrics back;
+  back.has_obstacles = true;
+  for (const MetricDef& def : metric_defs()) set_metric(def, back, metric_value(def, m));
+  for (const MetricDef& def : metric_defs())
+    EXPECT_EQ(metric_value(def, back), metric_value(def, m)) << def.key;
+  EXPECT_EQ(back.min_wall_obstacle, "disc");
+  EXPECT_EQ(back.cleared_step, 30);
+}
+
 TEST(MetricsTable, FormatsWithTheEntrysDigits) {
   Metrics m;
   m.detour_mean = 1.00114;  // 5 significant digits
