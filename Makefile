@@ -10,7 +10,10 @@ PACKAGES := cmake g++ make pkg-config libeigen3-dev nlohmann-json3-dev libfmt-de
             libgles-dev libcairo2-dev libpango1.0-dev libpng-dev fonts-dejavu-core ffmpeg chromium \
             python3-numpy
 
-.PHONY: all deps configure build report test test-sanitize bench update-golden clean
+# clang-format for `make format-check`.
+PACKAGES += clang-format
+
+.PHONY: all deps configure build report test test-sanitize bench update-golden format-check clean
 
 all: build
 
@@ -49,6 +52,11 @@ bench: build
 
 update-golden: build
 	@cmake --build $(BUILD) --target update-golden
+
+# Fails, naming the files and lines, when clang-format (Debian's, .clang-format: 110 columns) would change
+# any tracked C++ file.
+format-check: deps
+	@git ls-files -z '*.cpp' '*.h' | xargs -0 clang-format --dry-run --Werror
 
 clean:
 	rm -rf $(BUILD) build-sanitize

@@ -2,7 +2,6 @@ add_executable(polywall
   main.cpp
   cli.cpp
   progress.cpp
-  run_files.cpp
   run_plan.cpp
   run_command.cpp
   validate_command.cpp
@@ -10,7 +9,7 @@ add_executable(polywall
   report_command.cpp
   diff_command.cpp
 )
-target_link_libraries(polywall PRIVATE polywall_report polywall_render polywall_sim nlohmann_json::nlohmann_json
+target_link_libraries(polywall PRIVATE polywall_report polywall_render polywall_store polywall_sim nlohmann_json::nlohmann_json
                       fmt::fmt Threads::Threads polywall_warnings)
 # The binary's location, for tests that run it as a user would.
 set(POLYWALL_EXE $<TARGET_FILE:polywall> CACHE INTERNAL "")

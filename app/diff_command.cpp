@@ -117,8 +117,7 @@ int diff_command(int argc, char** argv) {
   const render::Image expected = read_input(expected_path, "expected");
   const render::Image actual = read_input(actual_path, "actual");
   const render::ImageDiffResult result = render::compare_images(expected, actual, options);
-  if (!diff_path.empty())
-    render::write_png(diff_path, result.diff_image);  // atomic, via render/output_file.h
+  if (!diff_path.empty()) render::write_png(diff_path, result.diff_image);  // atomic, via store/output_file.h
 
   const bool pass = render::diff_passes(result, max_ratio);
   if (args.flag("json"))

@@ -9,12 +9,12 @@
 #include "app/cli.h"
 #include "app/commands.h"
 #include "app/progress.h"
-#include "app/run_files.h"
 #include "app/run_plan.h"
-#include "render/output_file.h"
 #include "render/render.h"
 #include "render/video.h"
 #include "sim/run.h"
+#include "store/output_file.h"
+#include "store/store.h"
 
 namespace polywall::app {
 
@@ -44,7 +44,7 @@ options:
   --every N          steps between frames of --frames and --video (default 10)
   --fps F            frames per second of --video (default 30)
   --side-by-side     --frames and --video show both methods in one labelled frame; frames then go to
-                     DIR/side-by-side/frames/
+                     DIR/side_by_side/frames/
   --size WxH         image size in pixels (default 1280x720); --video rounds it down to even numbers
   --gl B             osmesa (default) or egl (EGL surfaceless, OSMesa's successor in Mesa >= 25.1)
   --quiet            no progress bar and no summary (the bar is shown only on a terminal anyway)
@@ -128,45 +128,18 @@ std::vector<int> needed_steps(const Plan& p) {
   return steps;
 }
 
-bool usable(const RunResult& run, const Plan& p, const std::vector<int>& steps) {
-  if (run.steps != p.scenario.steps) return false;
-  if (p.trajectories && run.save_every != 1) return false;  // paths want every step
-  for (int s : steps)
-    if (s % run.save_every) return false;
-  return true;
-}
-
-// Runs left by `polywall run` when they fit, else a fresh simulation of the methods missing.
+// Runs left by `polywall run` when they hold every step drawn, else a fresh simulation of the methods
+// missing.
 std::vector<RunResult> obtain_runs(const Plan& p, const std::vector<int>& steps) {
-  std::vector<std::optional<RunResult>> found;
-  std::vector<Method> missing;
-  for (Method m : p.methods) {
-    auto run = load_run_trajectory(p.dir, p.scenario, m);
-    if (run && !usable(*run, p, steps)) run.reset();
-    if (!run) missing.push_back(m);
-    found.push_back(std::move(run));
-  }
-  if (!missing.empty()) {
-    RunOptions opt;
-    // Keep only what is drawn: the gcd of the steps wanted, or every step for the paths.
-    int g = 0;
-    for (int s : steps) g = std::gcd(g, s);
-    opt.save_every = p.trajectories || g == 0 ? 1 : g;
-    check_resources(p.scenario, p.scenario.steps, opt.save_every, missing.size(), "");
-    Progress progress(fmt::format("simulate {}", p.scenario.name),
-                      !p.quiet && Progress::stderr_is_terminal());
-    opt.progress = [&](Method m, int done, int total) { progress.update(method_name(m), done, total); };
-    std::vector<RunResult> fresh = simulate_methods(p.scenario, missing, opt);
-    progress.finish();
-    size_t k = 0;
-    for (auto& f : found)
-      if (!f) f = std::move(fresh[k++]);
-  } else if (!p.quiet) {
-    fmt::print("using the trajectories in {}\n", p.dir);
-  }
-  std::vector<RunResult> runs;
-  for (auto& f : found) runs.push_back(std::move(*f));
-  return runs;
+  // Keep only what is drawn: the gcd of the steps wanted, or every step for the paths.
+  const int save_every = store::save_every_for(steps, p.trajectories ? 1 : 0);
+  Progress progress(fmt::format("simulate {}", p.scenario.name), !p.quiet && Progress::stderr_is_terminal());
+  RunOptions opt;
+  opt.progress = [&](Method m, int done, int total) { progress.update(method_name(m), done, total); };
+  store::ObtainedRuns got = store::reuse_or_simulate(p.dir, p.scenario, p.methods, save_every, opt, 0);
+  progress.finish();
+  if (got.reused.size() == p.methods.size() && !p.quiet) fmt::print("using the trajectories in {}\n", p.dir);
+  return std::move(got.runs);
 }
 
 std::string frame_name(int step) { return fmt::format("frame-{:06d}.png", step); }
@@ -210,41 +183,34 @@ int render_command(int argc, char** argv) {
     std::vector<int> frame_steps;
     for (int s = 0; s <= p.scenario.steps; s += p.every) frame_steps.push_back(s);
     // One film; frame folders per method, or one for side-by-side frames.
-    std::vector<size_t> panels = p.side_by_side ? std::vector<size_t>{0} : std::vector<size_t>(runs.size());
+    std::vector<size_t> panels =
+        p.side_by_side || p.video ? std::vector<size_t>{0} : std::vector<size_t>(runs.size());
     std::iota(panels.begin(), panels.end(), 0);
-    std::unique_ptr<render::VideoEncoder> video;
-    if (p.video)
-      video = std::make_unique<render::VideoEncoder>(*p.video, p.width, p.height,
-                                                     render::VideoOptions{.fps = p.fps});
     Progress progress(fmt::format("render {}", p.scenario.name), !p.quiet && Progress::stderr_is_terminal());
-    long long total = static_cast<long long>(frame_steps.size() * panels.size()), done = 0;
-    nlohmann::json first_sidecar;
+    const long long total = static_cast<long long>(frame_steps.size() * panels.size());
+    long long done = 0;
     for (size_t k : panels) {
       const std::string folder =
-          (fs::path(p.dir) / (p.side_by_side ? "side-by-side" : method_name(runs[k].method)) / "frames")
+          (fs::path(p.dir) / (p.side_by_side ? "side_by_side" : method_name(runs[k].method)) / "frames")
               .string();
       if (p.frames) ensure_directory(folder);
-      for (int s : frame_steps) {
-        render::Frame f = p.side_by_side ? renderer.side_by_side(scene, s) : renderer.snapshot(scene, k, s);
-        if (first_sidecar.is_null()) first_sidecar = nlohmann::json::parse(render::sidecar_json(f));
+      auto draw = [&](int s) {
+        return p.side_by_side ? renderer.side_by_side(scene, s) : renderer.snapshot(scene, k, s);
+      };
+      auto keep = [&](const render::Frame& f, int s) {
         if (p.frames) {
           render::write_frame(folder + "/" + frame_name(s), f, render::kPngFast);
           ++written;
         }
-        if (video) video->add(std::move(f.image));
         progress.update("frames", ++done, total);
+      };
+      if (p.video) {
+        render::write_video(
+            {*p.video, p.width, p.height, frame_steps, p.every, render::VideoOptions{.fps = p.fps}}, draw,
+            keep);
+      } else {
+        for (int s : frame_steps) keep(draw(s), s);
       }
-    }
-    if (video) {
-      video->finish();
-      // The video's sidecar: the transform is the same in every frame.
-      first_sidecar["kind"] = "video";
-      first_sidecar["fps"] = p.fps;
-      first_sidecar["frames"] = video->frames();
-      first_sidecar["every"] = p.every;
-      first_sidecar.erase("step");
-      for (auto& panel : first_sidecar["panels"]) panel.erase("step");
-      write_file_atomic(fs::path(*p.video).replace_extension(".json").string(), first_sidecar.dump(2) + "\n");
     }
     progress.finish();
   }

@@ -15,13 +15,15 @@ namespace {
 
 constexpr const char* kHelp = R"(usage: polywall report [SCENARIO ...] [options]
 
-Simulates each scenario with both obstacle methods and writes a comparison report: DIR/index.html with
+Simulates each scenario with both obstacle methods, or reuses the runs `polywall run` left in
+RUNS/<scenario name>/ for the very same scenario, and writes a comparison report: DIR/index.html with
 the parameter and metrics tables, a verdict drawn from the metrics, snapshot strips, trajectory overlays,
 relative-distance and comparison plots (PNG at 2x and SVG) under DIR/assets/, and a side-by-side video.
 With no SCENARIO it reports scenarios/paper-*.json, found from the current folder.
 
 options:
   --out DIR          output folder (default out/report)
+  --runs RUNS        where to look for runs to reuse (default out, where `polywall run` writes them)
   --self-contained   put the images inside index.html (base64), one file to send; the video stays a
                      file in DIR/assets/ (which still holds every figure)
   --no-video         skip the side-by-side videos (the slowest part)
@@ -54,8 +56,8 @@ std::vector<std::string> default_scenarios() {
 }  // namespace
 
 int report_command(int argc, char** argv) {
-  const auto parsed =
-      cli::Args::parse(argc, argv, {"out", "threads"}, {"self-contained", "no-video", "quiet"}, kHelp);
+  const auto parsed = cli::Args::parse(argc, argv, {"out", "runs", "threads"},
+                                       {"self-contained", "no-video", "quiet"}, kHelp);
   if (!parsed) return kExitOk;
   const cli::Args& args = *parsed;
   std::vector<std::string> files = args.positionals();
@@ -66,6 +68,7 @@ int report_command(int argc, char** argv) {
 
   report::ReportOptions opt;
   opt.out_dir = args.value_or("out", "out/report");
+  opt.runs_dir = args.value_or("runs", "out");
   opt.self_contained = args.flag("self-contained");
   opt.video = !args.flag("no-video");
   opt.threads = static_cast<int>(args.integer("threads", 0, 1024).value_or(0));
@@ -79,6 +82,7 @@ int report_command(int argc, char** argv) {
   progress.finish();
   for (const std::string& w : s.warnings) fmt::print(stderr, "polywall report: warning: {}\n", w);
   if (!quiet) {
+    for (const std::string& r : s.reused) fmt::print("{}\n", r);
     const report::PhaseTimes& t = s.times;
     fmt::print("phases: simulate {:.2f} s, render {:.2f} s, plot {:.2f} s, encode {:.2f} s, write {:.2f} s\n",
                t.simulate, t.render, t.plot, t.encode, t.write);

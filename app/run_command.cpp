@@ -5,11 +5,11 @@
 #include "app/cli.h"
 #include "app/commands.h"
 #include "app/progress.h"
-#include "app/run_files.h"
 #include "app/run_plan.h"
-#include "render/output_file.h"
 #include "sim/metrics_table.h"
 #include "sim/run.h"
+#include "store/output_file.h"
+#include "store/store.h"
 
 namespace polywall::app {
 
@@ -67,14 +67,14 @@ int run_command(int argc, char** argv) {
   const std::string dir = args.value_or("out", (std::filesystem::path("out") / sc.name).string());
 
   ensure_directory(dir);
-  check_resources(sc, *opt.steps, opt.save_every, methods.size(), dir);
+  store::check_resources(sc, *opt.steps, opt.save_every, methods.size(), dir);
 
   Progress progress(fmt::format("run {}", sc.name), !args.flag("quiet") && Progress::stderr_is_terminal());
   opt.progress = [&](Method m, int done, int total) { progress.update(method_name(m), done, total); };
   std::vector<RunResult> runs = simulate_methods(sc, methods, opt, threads);
   progress.finish();
 
-  write_run_outputs(dir, sc, runs);
+  store::write_runs(dir, sc, runs);
   if (!args.flag("quiet")) {
     fmt::print("{}: {} robots, {} steps", sc.name, sc.swarm.count(), *opt.steps);
     for (const auto& r : runs) fmt::print(", {} {:.2f} s", method_name(r.method), r.seconds);

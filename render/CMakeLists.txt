@@ -3,7 +3,6 @@ pkg_check_modules(POLYWALL_TEXT REQUIRED IMPORTED_TARGET cairo pangocairo pangof
 pkg_check_modules(POLYWALL_PNG REQUIRED IMPORTED_TARGET libpng)
 
 add_library(polywall_render
-  output_file.cpp
   png.cpp
   camera.cpp
   scene.cpp
@@ -20,9 +19,10 @@ add_library(polywall_render
   renderer.cpp
   yuv.cpp
   video.cpp
+  video_file.cpp
   image_diff.cpp
 )
 target_include_directories(polywall_render PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(polywall_render PUBLIC polywall_sim
+target_link_libraries(polywall_render PUBLIC polywall_store polywall_sim
                       PRIVATE PkgConfig::POLYWALL_GL PkgConfig::POLYWALL_TEXT PkgConfig::POLYWALL_PNG
                               nlohmann_json::nlohmann_json fmt::fmt Threads::Threads polywall_warnings)

@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <memory>
 
-#include "render/output_file.h"
 #include "sim/error.h"
+#include "store/output_file.h"
 
 namespace polywall::render {
 

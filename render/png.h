@@ -1,4 +1,4 @@
-// PNG files of RGBA8 images (libpng), written atomically through render/output_file.h.
+// PNG files of RGBA8 images (libpng), written atomically through store/output_file.h.
 #pragma once
 
 #include <string>

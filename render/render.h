@@ -67,7 +67,7 @@ std::string sidecar_path(const std::string& png_path);
 // "transform"}]}; the top-level method/step/transform are those of the first panel. A transform holds
 // scale, x0, y1, left, top, width, height of render::Camera, whose comment gives the formulas.
 std::string sidecar_json(const Frame& frame);
-// Writes the PNG and its sidecar, each atomically (render/output_file.h).
+// Writes the PNG and its sidecar, each atomically (store/output_file.h).
 void write_frame(const std::string& png_path, const Frame& frame, int compression = kPngSmall);
 
 class Renderer {

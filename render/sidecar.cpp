@@ -1,17 +1,24 @@
 // The sidecar JSON beside every image: how to go from world units to its pixels and back.
 #include <nlohmann/json.hpp>
 
-#include "render/output_file.h"
 #include "render/render.h"
+#include "store/output_file.h"
 
 namespace polywall::render {
 
 namespace {
 
 nlohmann::json transform_json(const Camera& c) {
-  return {{"scale", c.scale}, {"x0", c.x0},   {"y1", c.y1},         {"left", c.left},
-          {"top", c.top},     {"width", c.width}, {"height", c.height},
-          {"pixel", "px = left + (x - x0) * scale, py = top + (y1 - y) * scale; pixel (i, j) spans [i, i+1) x [j, j+1)"}};
+  return {
+      {"scale", c.scale},
+      {"x0", c.x0},
+      {"y1", c.y1},
+      {"left", c.left},
+      {"top", c.top},
+      {"width", c.width},
+      {"height", c.height},
+      {"pixel",
+       "px = left + (x - x0) * scale, py = top + (y1 - y) * scale; pixel (i, j) spans [i, i+1) x [j, j+1)"}};
 }
 
 }  // namespace

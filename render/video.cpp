@@ -3,6 +3,7 @@
 #include "render/video.h"
 
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/resource.h>
@@ -22,11 +23,9 @@
 #include <thread>
 #include <vector>
 
-#include <fmt/format.h>
-
-#include "render/output_file.h"
 #include "render/render.h"
 #include "render/yuv.h"
+#include "store/output_file.h"
 
 extern char** environ;
 
@@ -70,9 +69,9 @@ std::string tail_of(std::FILE* f, size_t max_bytes = 1500) {
 struct VideoEncoder::Impl {
   std::string path;
   int width, height;
-  AtomicFile output;             // ffmpeg writes its temporary file; commit() publishes it
-  std::FILE* err = nullptr;      // ffmpeg's stderr, kept for the message on failure
-  int sock = -1;                 // our end of ffmpeg's stdin
+  AtomicFile output;         // ffmpeg writes its temporary file; commit() publishes it
+  std::FILE* err = nullptr;  // ffmpeg's stderr, kept for the message on failure
+  int sock = -1;             // our end of ffmpeg's stdin
   pid_t pid = -1;
   int frames = 0;
 
@@ -98,11 +97,13 @@ struct VideoEncoder::Impl {
       throw RenderError(fmt::format("cannot start ffmpeg: {}", std::strerror(errno)));
     sock = fds[0];
     std::vector<std::string> args = {
-        ffmpeg, "-hide_banner", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt", "yuv420p", "-color_range", "tv", "-colorspace", "bt709",
-        "-s", fmt::format("{}x{}", w, h), "-framerate", std::to_string(o.fps), "-i", "pipe:0", "-an",
+        ffmpeg, "-hide_banner", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt", "yuv420p", "-color_range",
+        "tv", "-colorspace", "bt709", "-s", fmt::format("{}x{}", w, h), "-framerate", std::to_string(o.fps),
+        "-i", "pipe:0", "-an",
         // BT.709, tagged, as browsers assume for HD video (render/yuv.h converts with that matrix).
-        "-colorspace", "bt709", "-color_primaries", "bt709", "-color_trc", "bt709", "-c:v", "libx264", "-preset", o.preset, "-crf", std::to_string(o.crf), "-pix_fmt", "yuv420p",
-        "-movflags", "+faststart", "-f", "mp4", "-y", output.temp_path()};
+        "-colorspace", "bt709", "-color_primaries", "bt709", "-color_trc", "bt709", "-c:v", "libx264",
+        "-preset", o.preset, "-crf", std::to_string(o.crf), "-pix_fmt", "yuv420p", "-movflags", "+faststart",
+        "-f", "mp4", "-y", output.temp_path()};
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -196,7 +197,8 @@ void VideoEncoder::add(const Image& frame) {
   auto& m = *impl_;
   if (m.pid <= 0) throw RenderError("the video encoder has already finished");
   if (frame.width != m.width || frame.height != m.height)
-    throw RenderError(fmt::format("video frame is {}x{}, the video {}x{}", frame.width, frame.height, m.width, m.height));
+    throw RenderError(
+        fmt::format("video frame is {}x{}, the video {}x{}", frame.width, frame.height, m.width, m.height));
   std::vector<std::uint8_t> yuv;
   {
     std::lock_guard lock(m.mu);

@@ -2,10 +2,13 @@
 // a pipe, an MP4 out (plays in browsers; +faststart puts the index first so it streams).
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "render/image.h"
+#include "render/render.h"
 
 namespace polywall::render {
 
@@ -40,5 +43,25 @@ class VideoEncoder {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// One film of drawn frames, for write_video.
+struct VideoSpec {
+  std::string path;  // FILE.mp4; its sidecar is FILE.json
+  int width = 0;     // even (yuv420p halves chroma), as the frames drawn
+  int height = 0;
+  std::vector<int> steps;  // the step each frame shows, in order
+  int every = 0;           // steps between frames, recorded in the sidecar
+  VideoOptions options;
+};
+
+// FILE.json for FILE.mp4.
+std::string video_sidecar_path(const std::string& mp4_path);
+
+// Encodes draw(step) for each of spec.steps into spec.path, hands each frame to `each` once it is queued
+// (to save it as a PNG as well, or to count progress), and writes the video's sidecar: the first frame's
+// (the transform is the same in every frame) with kind "video", fps, frames and every, and no step.
+// Returns the number of frames. Throws RenderError (ffmpeg), InputError or RuntimeError (the disk).
+int write_video(const VideoSpec& spec, const std::function<Frame(int step)>& draw,
+                const std::function<void(const Frame& frame, int step)>& each = {});
 
 }  // namespace polywall::render

@@ -17,5 +17,5 @@ add_library(polywall_report
   report.cpp
 )
 target_include_directories(polywall_report PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(polywall_report PUBLIC polywall_render polywall_sim
+target_link_libraries(polywall_report PUBLIC polywall_render polywall_store polywall_sim
                       PRIVATE PkgConfig::POLYWALL_REPORT_CAIRO fmt::fmt polywall_warnings)

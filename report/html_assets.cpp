@@ -4,8 +4,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "render/output_file.h"
 #include "report/html_text.h"
+#include "store/output_file.h"
 
 namespace polywall::report {
 

@@ -11,10 +11,10 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "render/output_file.h"
 #include "report/plot_layout.h"
 #include "report/plot_text.h"
 #include "sim/error.h"
+#include "store/output_file.h"
 
 namespace polywall::report {
 namespace {
@@ -92,13 +92,9 @@ Layout lay_out(cairo_t* cr, const PlotSpec& spec, double headroom) {
   return out;
 }
 
-void draw_plot(cairo_t* cr, const PlotSpec& spec) {
-  const TextStyle &tick = kTick, &title = kTitle, &axis_title = kAxisTitle;
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
-
-  // The legend goes inside where no data is; failing that, the y axis grows a band of free space above
-  // the data for it; failing that too (data crowding the top), the legend moves out to the right.
+// The legend goes inside where no data is; failing that, the y axis grows a band of free space above
+// the data for it; failing that too (data crowding the top), the legend moves out to the right.
+Layout choose_layout(cairo_t* cr, const PlotSpec& spec) {
   Layout lay = lay_out(cr, spec, 0);
   if (lay.legend.spot == LegendSpot::outside_right && !spec.series.empty()) {
     const double band = (lay.legend.legend.h + 2 * kInset + 4) / lay.frame.plot.h;
@@ -107,11 +103,11 @@ void draw_plot(cairo_t* cr, const PlotSpec& spec) {
       if (roomy.legend.spot != LegendSpot::outside_right) lay = roomy;
     }
   }
-  const Frame& f = lay.frame;
-  const LegendPlacement& lp = lay.legend;
-  const double line_h = lay.line_h;
+  return lay;
+}
 
-  // Grid and ticks.
+// Grid lines, tick labels, axis titles and the plot's title.
+void draw_grid(cairo_t* cr, const PlotSpec& spec, const Frame& f) {
   cairo_set_line_width(cr, 1);
   set_colour(cr, kGrid);
   for (double v : f.y.ticks.values) {
@@ -128,23 +124,21 @@ void draw_plot(cairo_t* cr, const PlotSpec& spec) {
   set_colour(cr, kAxisInk);
   for (size_t i = 0; i < f.y.ticks.values.size(); ++i) {
     const double y = f.to_px(f.x.lo, f.y.ticks.values[i]).y;
-    draw_text(cr, f.y.ticks.labels[i], tick, f.plot.x - 6, y, 1.0, 0.5);
+    draw_text(cr, f.y.ticks.labels[i], kTick, f.plot.x - 6, y, 1.0, 0.5);
   }
   for (size_t i = 0; i < f.x.ticks.values.size(); ++i) {
     const double x = f.to_px(f.x.ticks.values[i], f.y.lo).x;
-    draw_text(cr, f.x.ticks.labels[i], tick, x, f.plot.bottom() + 4, 0.5, 0.0);
+    draw_text(cr, f.x.ticks.labels[i], kTick, x, f.plot.bottom() + 4, 0.5, 0.0);
   }
-  draw_text(cr, spec.x_label, axis_title, f.plot.x + f.plot.w / 2, spec.height - 6, 0.5, 1.0);
+  draw_text(cr, spec.x_label, kAxisTitle, f.plot.x + f.plot.w / 2, spec.height - 6, 0.5, 1.0);
   // A log axis says so in its title: its ticks alone are easy to misread as linear.
   const std::string y_label = f.y.log && !spec.y_label.empty() ? spec.y_label + ", log scale" : spec.y_label;
-  draw_text(cr, y_label, axis_title, 10, f.plot.y + f.plot.h / 2, 0.5, 0.0, -M_PI / 2);
-  draw_text(cr, spec.title, title, f.plot.x + f.plot.w / 2, 10, 0.5, 0.0);
+  draw_text(cr, y_label, kAxisTitle, 10, f.plot.y + f.plot.h / 2, 0.5, 0.0, -M_PI / 2);
+  draw_text(cr, spec.title, kTitle, f.plot.x + f.plot.w / 2, 10, 0.5, 0.0);
+}
 
-  // Data, clipped to the plot area.
-  cairo_save(cr);
-  cairo_rectangle(cr, f.plot.x, f.plot.y, f.plot.w, f.plot.h);
-  cairo_clip(cr);
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+// The horizontal reference lines (collision distances), under the data.
+void draw_reference_lines(cairo_t* cr, const PlotSpec& spec, const Frame& f) {
   for (const RefLine& r : spec.refs) {
     const double y = f.to_px(f.x.lo, r.y).y;
     set_colour(cr, r.colour);
@@ -154,6 +148,10 @@ void draw_plot(cairo_t* cr, const PlotSpec& spec) {
     cairo_line_to(cr, f.plot.right(), y);
     cairo_stroke(cr);
   }
+}
+
+// Each series as one polyline, lifting the pen over non-finite points.
+void draw_series(cairo_t* cr, const PlotSpec& spec, const Frame& f) {
   for (const Series& s : spec.series) {
     set_colour(cr, s.colour);
     set_dash(cr, s.dash);
@@ -173,43 +171,66 @@ void draw_plot(cairo_t* cr, const PlotSpec& spec) {
     }
     cairo_stroke(cr);
   }
-  cairo_restore(cr);
-  set_dash(cr, Dash::solid);
-  // Labels over the lines: where one must cover data, the text at least stays readable.
+}
+
+// Labels over the lines: where one must cover data, the text at least stays readable.
+void draw_reference_labels(cairo_t* cr, const PlotSpec& spec, const Layout& lay) {
   for (size_t i = 0; i < spec.refs.size(); ++i) {
     set_colour(cr, spec.refs[i].colour);
-    draw_text(cr, spec.refs[i].label, tick, lay.ref_labels[i].x, lay.ref_labels[i].y, 0, 0);
+    draw_text(cr, spec.refs[i].label, kTick, lay.ref_labels[i].x, lay.ref_labels[i].y, 0, 0);
   }
+}
 
-  // Frame over the data's ends.
+// The frame, over the data's ends.
+void draw_frame(cairo_t* cr, const Frame& f) {
   set_colour(cr, kAxisInk);
   cairo_set_line_width(cr, 1);
   cairo_rectangle(cr, std::round(f.plot.x) + 0.5, std::round(f.plot.y) + 0.5, std::round(f.plot.w),
                   std::round(f.plot.h));
   cairo_stroke(cr);
+}
 
-  // Legend.
-  if (!spec.series.empty()) {
-    const Rect& L = lp.legend;
-    cairo_rectangle(cr, L.x, L.y, L.w, L.h);
-    cairo_set_source_rgb(cr, 1, 1, 1);
-    cairo_fill_preserve(cr);
-    set_colour(cr, Rgb{0.7, 0.7, 0.7});
+void draw_legend(cairo_t* cr, const PlotSpec& spec, const Layout& lay) {
+  if (spec.series.empty()) return;
+  const Rect& L = lay.legend.legend;
+  cairo_rectangle(cr, L.x, L.y, L.w, L.h);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_fill_preserve(cr);
+  set_colour(cr, Rgb{0.7, 0.7, 0.7});
+  cairo_stroke(cr);
+  double y = L.y + 5 + (lay.line_h + 3) / 2;
+  for (const Series& s : spec.series) {
+    set_colour(cr, s.colour);
+    set_dash(cr, s.dash);
+    cairo_set_line_width(cr, std::max(s.width, 2.0));
+    cairo_move_to(cr, L.x + 7, y);
+    cairo_line_to(cr, L.x + 7 + kSwatch, y);
     cairo_stroke(cr);
-    double y = L.y + 5 + (line_h + 3) / 2;
-    for (const Series& s : spec.series) {
-      set_colour(cr, s.colour);
-      set_dash(cr, s.dash);
-      cairo_set_line_width(cr, std::max(s.width, 2.0));
-      cairo_move_to(cr, L.x + 7, y);
-      cairo_line_to(cr, L.x + 7 + kSwatch, y);
-      cairo_stroke(cr);
-      set_dash(cr, Dash::solid);
-      set_colour(cr, kAxisInk);
-      draw_text(cr, s.label, tick, L.x + 7 + kSwatch + 6, y, 0.0, 0.5);
-      y += line_h + 3;
-    }
+    set_dash(cr, Dash::solid);
+    set_colour(cr, kAxisInk);
+    draw_text(cr, s.label, kTick, L.x + 7 + kSwatch + 6, y, 0.0, 0.5);
+    y += lay.line_h + 3;
   }
+}
+
+void draw_plot(cairo_t* cr, const PlotSpec& spec) {
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  const Layout lay = choose_layout(cr, spec);
+  const Frame& f = lay.frame;
+  draw_grid(cr, spec, f);
+  // Data, clipped to the plot area.
+  cairo_save(cr);
+  cairo_rectangle(cr, f.plot.x, f.plot.y, f.plot.w, f.plot.h);
+  cairo_clip(cr);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  draw_reference_lines(cr, spec, f);
+  draw_series(cr, spec, f);
+  cairo_restore(cr);
+  set_dash(cr, Dash::solid);
+  draw_reference_labels(cr, spec, lay);
+  draw_frame(cr, f);
+  draw_legend(cr, spec, lay);
 }
 
 cairo_status_t append_to_string(void* closure, const unsigned char* data, unsigned int length) {

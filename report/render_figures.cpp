@@ -9,7 +9,6 @@
 namespace polywall::report {
 namespace {
 
-
 // Renderer images side by side show at half their pixel size, as sharp as the 2x plots beside them;
 // a strip spans the page at its pixel size, or its small print would be unreadable.
 Figure frame_figure(AssetStore& store, const std::string& name, const render::Frame& frame, std::string alt,
@@ -72,26 +71,27 @@ void add_rendered_figures(render::Renderer& renderer, ScenarioSection& section, 
 
   if (!video.enabled || section.runs.empty()) return;
   const std::string name = stem + "-side_by_side.mp4";
+  render::VideoSpec spec{store.path(name), renderer.width(), renderer.height(), {}, video.every_steps, {}};
+  spec.options.fps = video.fps;
+  for (int step = 0; step <= section.runs.front()->steps; step += video.every_steps)
+    spec.steps.push_back(step);
+  const long long total = static_cast<long long>(spec.steps.size());
+  long long done = 0;
+  double drawing = 0;
   t0 = Clock::now();
-  render::VideoOptions vo;
-  vo.fps = video.fps;
-  render::VideoEncoder encoder(store.path(name), renderer.width(), renderer.height(), vo);
-  times.encode += since(t0);
-  const int last = section.runs.front()->steps;
-  const long long total = last / video.every_steps + 1;
-  for (int step = 0; step <= last; step += video.every_steps) {
-    if (video.progress) video.progress(step / video.every_steps, total);
-    t0 = Clock::now();
-    render::Frame frame = renderer.side_by_side(scene, step);
-    times.render += since(t0);
-    t0 = Clock::now();
-    encoder.add(std::move(frame.image));
-    times.encode += since(t0);
-  }
-  if (video.progress) video.progress(total, total);
-  t0 = Clock::now();
-  encoder.finish();
-  times.encode += since(t0);
+  render::write_video(
+      spec,
+      [&](int step) {
+        const auto t1 = Clock::now();
+        render::Frame frame = renderer.side_by_side(scene, step);
+        drawing += since(t1);
+        return frame;
+      },
+      [&](const render::Frame&, int) {
+        if (video.progress) video.progress(++done, total);
+      });
+  times.render += drawing;
+  times.encode += since(t0) - drawing;
   section.video_href = AssetStore::href(name);
   section.video_width = renderer.width();
   section.video_height = renderer.height();

@@ -3,11 +3,11 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <numeric>
 
-#include "render/output_file.h"
 #include "render/render.h"
 #include "report/html_assets.h"
 #include "report/plot_compare.h"
@@ -15,6 +15,8 @@
 #include "report/plot_draw.h"
 #include "report/render_figures.h"
 #include "sim/run.h"
+#include "store/output_file.h"
+#include "store/store.h"
 
 namespace polywall::report {
 namespace {
@@ -24,12 +26,8 @@ constexpr int kRenderWidth = 1280;
 constexpr int kRenderHeight = 720;
 
 // Keeping every 5th step is plenty for paths and video at a fifth of the memory; snapshots must land
-// on kept steps, hence the gcd.
-int save_every_for(const Scenario& sc) {
-  int g = 5;
-  for (int s : sc.snapshots) g = std::gcd(g, s);
-  return std::max(g, 1);
-}
+// on kept steps (store::save_every_for).
+constexpr int kSaveEveryAtMost = 5;
 
 // Draws a plot as 2x PNG and as SVG, both under assets/, and returns the figure showing it.
 Figure plot_figure(AssetStore& store, const std::string& name, const PlotSpec& spec,
@@ -88,6 +86,11 @@ ReportSummary build_report(const std::vector<Scenario>& scenarios, const ReportO
   PhaseTimes& t = summary.times;
   AssetStore store(options.out_dir, options.self_contained);
 
+  // Before any work, as `polywall run` does: every scenario's runs must fit in memory.
+  for (const Scenario& sc : scenarios)
+    store::check_resources(sc, sc.steps, store::save_every_for(sc.snapshots, kSaveEveryAtMost),
+                           sc.methods().size(), "");
+
   std::vector<std::vector<RunResult>> results(scenarios.size());
   std::vector<ScenarioSection> sections(scenarios.size());
   std::map<std::string, int> stems_used;
@@ -99,15 +102,24 @@ ReportSummary build_report(const std::vector<Scenario>& scenarios, const ReportO
     const Scenario& sc = scenarios[i];
     const std::vector<Method> methods = sc.methods();
 
+    const int save_every = store::save_every_for(sc.snapshots, kSaveEveryAtMost);
     RunOptions ro;
-    ro.save_every = save_every_for(sc);
     if (options.progress)
       ro.progress = [&](Method m, int done, int total) {
         options.progress(fmt::format("{} {}", sc.name, method_name(m)), done, total);
       };
     auto t0 = Clock::now();
-    results[i] = simulate_methods(sc, methods, ro, options.threads);
+    const std::string runs_dir = (std::filesystem::path(options.runs_dir) / sc.name).string();
+    store::ObtainedRuns got =
+        store::reuse_or_simulate(runs_dir, sc, methods, save_every, ro, options.threads);
+    results[i] = std::move(got.runs);
     t.simulate += since(t0);
+    if (!got.reused.empty()) {
+      std::string names;
+      for (Method m : got.reused) names += fmt::format("{}{}", names.empty() ? "" : " and ", method_name(m));
+      summary.reused.push_back(fmt::format("{}: reused the {} run{} in {}", sc.name, names,
+                                           got.reused.size() == 1 ? "" : "s", runs_dir));
+    }
 
     ScenarioSection& s = sections[i];
     s.scenario = &sc;
@@ -141,7 +153,7 @@ ReportSummary build_report(const std::vector<Scenario>& scenarios, const ReportO
         options.progress(sc.name + " video", done, total);
       };
     const int wanted = std::max(1, sc.steps / std::max(options.video_frames, 1));
-    video.every_steps = std::max(ro.save_every, wanted / ro.save_every * ro.save_every);
+    video.every_steps = std::max(save_every, wanted / save_every * save_every);
     try {
       add_rendered_figures(*renderer, s, store, stem, video, t);
     } catch (const render::RenderError& e) {  // a disk that refuses is not a missing figure: it goes on up

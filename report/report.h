@@ -1,4 +1,5 @@
-// `polywall report` as a library call: simulate every scenario with each of its methods, draw the
+// `polywall report` as a library call: simulate every scenario with each of its methods (or reuse the
+// runs `polywall run` left, through the run store), draw the
 // figures (renderer) and plots (Cairo), and write DIR/index.html with its assets.
 #pragma once
 
@@ -20,6 +21,9 @@ struct ReportOptions {
   int video_frames = 200;
   int video_fps = 25;
   int threads = 0;  // for the simulation: 0 is one per core
+  // Where `polywall run` left runs to reuse: a scenario's are in RUNS/<name>/ (run's default folder is
+  // out/<name>). Runs of the same scenario (same hash) that hold every step drawn are not simulated again.
+  std::string runs_dir = "out";
   // Called now and then with (part, done, total), e.g. ("paper-diamond potential", 1200, 3000).
   std::function<void(const std::string&, long long, long long)> progress;
 };
@@ -28,6 +32,7 @@ struct ReportSummary {
   std::string index_path;             // DIR/index.html
   PhaseTimes times;                   // writing index.html included
   std::vector<std::string> warnings;  // figures that could not be made (the page says so too)
+  std::vector<std::string> reused;    // "NAME: reused the potential and polygon_wall runs in DIR"
 };
 
 // Throws InputError when DIR can't be written, RuntimeError when a write fails; a renderer failure is not

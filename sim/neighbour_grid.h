@@ -1,5 +1,6 @@
-// A uniform cell grid over the robots, rebuilt every step by counting sort. Visiting a cell and its
-// neighbours finds every pair closer than the cell size, so a repulsion pass costs O(N), not O(N^2).
+// A uniform cell grid over the robots, built by counting sort each time the repulsion's pair list is
+// rebuilt (sim/forces.h). Visiting a cell and its neighbours finds every pair closer than the cell size, so
+// listing the pairs costs O(N), not O(N^2).
 #pragma once
 
 #include <Eigen/Core>

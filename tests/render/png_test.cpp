@@ -2,7 +2,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "render/output_file.h"
+#include "store/output_file.h"
 #include "tests/render/render_fixture.h"
 
 namespace polywall::render::test {

@@ -27,9 +27,7 @@ const std::string kScenario = POLYWALL_TEST_DIR "/tiny.json";
 
 class RenderCommand : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = polywall::testing::fresh_test_dir("polywall-render-cmd").string();
-  }
+  void SetUp() override { dir_ = polywall::testing::fresh_test_dir("polywall-render-cmd").string(); }
   void TearDown() override { fs::remove_all(dir_); }
   std::string fmt_path(const char* method, const char* name, const char* ext) const {
     return dir_ + "/" + method + "/" + name + ext;
@@ -57,7 +55,7 @@ TEST_F(RenderCommand, SideBySideFramesGoToTheirOwnFolder) {
   Result r = run(kScenario + " --out " + dir_ + " --frames --every 20 --side-by-side --size 320x180 --quiet");
   ASSERT_EQ(r.code, 0) << r.output;
   for (const char* f : {"frame-000000", "frame-000020", "frame-000040"})
-    EXPECT_TRUE(fs::exists(dir_ + "/side-by-side/frames/" + f + ".png")) << f;
+    EXPECT_TRUE(fs::exists(dir_ + "/side_by_side/frames/" + f + ".png")) << f;
   EXPECT_FALSE(fs::exists(dir_ + "/polygon_wall/snapshot-0.png")) << "only what was asked for";
 }
 
@@ -67,9 +65,13 @@ TEST_F(RenderCommand, VideoHasOneFramePerEveryStepsAndASidecar) {
                  " --every 10 --fps 5 --size 321x181 --quiet");
   ASSERT_EQ(r.code, 0) << r.output;
   FILE* p = ::popen(("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-                     "stream=nb_read_frames,width,height,pix_fmt -of csv=p=0 " + video).c_str(), "r");
+                     "stream=nb_read_frames,width,height,pix_fmt -of csv=p=0 " +
+                     video)
+                        .c_str(),
+                    "r");
   char buf[256] = "";
-  if (p && std::fgets(buf, sizeof buf, p)) {}
+  if (p && std::fgets(buf, sizeof buf, p)) {
+  }
   if (p) ::pclose(p);
   EXPECT_EQ(std::string(buf), "320,180,yuv420p,5\n") << "steps 0, 10, .., 40; size forced even";
   nlohmann::json side = nlohmann::json::parse(std::ifstream(dir_ + "/v.json"));
@@ -78,7 +80,8 @@ TEST_F(RenderCommand, VideoHasOneFramePerEveryStepsAndASidecar) {
 }
 
 TEST_F(RenderCommand, VideoWithoutFfmpegFailsAtOnceBeforeAnyWork) {
-  Result r = run(kScenario + " --out " + dir_ + " --video " + dir_ + "/v.mp4 --method polygon_wall", "PATH=/nonexistent");
+  Result r = run(kScenario + " --out " + dir_ + " --video " + dir_ + "/v.mp4 --method polygon_wall",
+                 "PATH=/nonexistent");
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("ffmpeg"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir_)) << "nothing simulated, nothing written";
@@ -119,8 +122,8 @@ TEST_F(RenderCommand, UsesTheTrajectoriesOfAnEarlierRunOfTheSameScenario) {
 TEST_F(RenderCommand, HelpListsEveryOption) {
   Result r = run("--help");
   EXPECT_EQ(r.code, 0);
-  for (const char* o : {"--method", "--out", "--snapshots", "--trajectories", "--frames", "--every", "--video",
-                        "--fps", "--side-by-side", "--size", "--gl", "--quiet", "--help"})
+  for (const char* o : {"--method", "--out", "--snapshots", "--trajectories", "--frames", "--every",
+                        "--video", "--fps", "--side-by-side", "--size", "--gl", "--quiet", "--help"})
     EXPECT_NE(r.output.find(o), std::string::npos) << o;
 }
 

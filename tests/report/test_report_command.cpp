@@ -195,4 +195,29 @@ TEST(ReportCommand, NoScenariosFoundIsAnInputError) {
   EXPECT_FALSE(fs::exists(empty / "out"));
 }
 
+TEST(ReportCommand, ReusesTheRunsOfPolywallRun) {
+  // `polywall run` into RUNS/<name>, then a report that looks there: it must read those runs, not simulate.
+  const fs::path dir = kOut / "reuse";
+  fs::remove_all(dir);
+  const fs::path runs = dir / "runs";
+  const std::string exe = POLYWALL_EXE;
+  ASSERT_EQ(
+      run(exe + " run " + POLYWALL_SMALL_SCENARIO + " --quiet --out " + (runs / "small-report").string()), 0);
+  // A mark only the file can carry: a parameter count no simulation gives.
+  const fs::path metrics = runs / "small-report" / "polygon_wall" / "metrics.json";
+  nlohmann::json m = nlohmann::json::parse(read_file(metrics));
+  m["tunable_parameters"] = 97;
+  std::ofstream(metrics) << m.dump(2);
+  const fs::path log = dir / "report.log";
+  ASSERT_EQ(run(exe + " report " + POLYWALL_SMALL_SCENARIO + " --no-video --runs " + runs.string() +
+                " --out " + (dir / "report").string() + " > " + log.string() + " 2>&1"),
+            0)
+      << read_file(log);
+  EXPECT_NE(read_file(log).find("small-report: reused the potential and polygon_wall runs in " +
+                                (runs / "small-report").string()),
+            std::string::npos)
+      << read_file(log);
+  EXPECT_NE(read_file(dir / "report" / "index.html").find("<td class=\"num\">97</td>"), std::string::npos);
+}
+
 }  // namespace

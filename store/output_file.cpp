@@ -1,4 +1,4 @@
-#include "render/output_file.h"
+#include "store/output_file.h"
 
 #include <fmt/format.h>
 #include <unistd.h>

@@ -1,0 +1,290 @@
+#include "store/run_files.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "sim/metrics_table.h"
+#include "store/output_file.h"
+
+namespace polywall::store {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+constexpr const char* kRunAgain = "delete it or run polywall run again";
+
+json metric_json(const MetricValue& value) {
+  return std::visit(
+      [](const auto& v) -> json {
+        if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::monostate>)
+          return nullptr;
+        else
+          return v;
+      },
+      value);
+}
+
+MetricValue metric_from_json(const json& j) {
+  if (j.is_number_integer()) return j.get<long long>();
+  if (j.is_number()) return j.get<double>();
+  if (j.is_string()) return j.get<std::string>();
+  if (j.is_array() && j.size() == 2 && j[0].is_number_integer() && j[1].is_number_integer())
+    return std::array<int, 2>{j[0].get<int>(), j[1].get<int>()};
+  return {};
+}
+
+// The slot of a '.'-separated key in `j`, one object per part.
+json* slot_of(json& j, std::string_view key) {
+  json* slot = &j;
+  for (size_t begin = 0, end = 0; end != std::string_view::npos; begin = end + 1) {
+    end = key.find('.', begin);
+    slot = &(*slot)[std::string(key.substr(begin, end - begin))];
+  }
+  return slot;
+}
+
+const json* find_slot(const json& j, std::string_view key) {
+  const json* slot = &j;
+  for (size_t begin = 0, end = 0; end != std::string_view::npos; begin = end + 1) {
+    end = key.find('.', begin);
+    if (!slot->is_object()) return nullptr;
+    auto it = slot->find(std::string(key.substr(begin, end - begin)));
+    if (it == slot->end()) return nullptr;
+    slot = &*it;
+  }
+  return slot;
+}
+
+std::string npy_header(int frames, int robots) {
+  std::string dict =
+      fmt::format("{{'descr': '<f8', 'fortran_order': False, 'shape': ({}, {}, 2), }}", frames, robots);
+  // Magic (6) + version (2) + length (2) + dict + '\n' must be a multiple of 64 (the format's alignment).
+  size_t total = 10 + dict.size() + 1;
+  dict.append((64 - total % 64) % 64, ' ');
+  dict += '\n';
+  std::string h("\x93NUMPY\x01\x00", 8);
+  h += static_cast<char>(dict.size() & 0xff);
+  h += static_cast<char>(dict.size() >> 8);
+  return h + dict;
+}
+
+// Writes a CSV of `rows` rows: `header`, then the step and row(k)'s fields after it.
+template <class Row>
+void write_csv(const std::string& path, const std::string& header, int rows, Row row) {
+  AtomicFile f(path);
+  fmt::memory_buffer buf;
+  fmt::format_to(std::back_inserter(buf), "{}\n", header);
+  for (int k = 0; k < rows; ++k) {
+    fmt::format_to(std::back_inserter(buf), "{}", k);
+    row(k, buf);
+    buf.push_back('\n');
+    if (buf.size() > (1 << 20)) f.write(buf.data(), buf.size()), buf.clear();
+  }
+  f.write(buf.data(), buf.size());
+  f.commit();
+}
+
+// A distance field: the shortest text that reads back exactly, or empty for one that does not exist.
+void put(fmt::memory_buffer& buf, double x) {
+  if (std::isfinite(x))
+    fmt::format_to(std::back_inserter(buf), ",{}", x);
+  else
+    buf.push_back(',');  // numpy reads an empty field as nan
+}
+
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> columns;  // after the step column; an empty field is +inf
+};
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> fields;
+  std::stringstream s(line);
+  std::string f;
+  while (std::getline(s, f, ',')) fields.push_back(f);
+  if (!line.empty() && line.back() == ',') fields.emplace_back();
+  return fields;
+}
+
+Csv read_csv(const std::string& path, int rows) {
+  std::ifstream in(path);
+  std::string line;
+  if (!std::getline(in, line)) throw InputError(fmt::format("{}: cannot read; {}", path, kRunAgain));
+  Csv csv;
+  csv.header = split(line);
+  csv.columns.assign(csv.header.size() - 1, std::vector<double>(static_cast<size_t>(rows)));
+  for (int k = 0; k < rows; ++k) {
+    if (!std::getline(in, line))
+      throw InputError(fmt::format("{}: truncated ({} of {} rows); {}", path, k, rows, kRunAgain));
+    const std::vector<std::string> fields = split(line);
+    if (fields.size() != csv.header.size())
+      throw InputError(fmt::format("{}: row {} has {} fields, expected {}; {}", path, k + 1, fields.size(),
+                                   csv.header.size(), kRunAgain));
+    for (size_t c = 1; c < fields.size(); ++c) {
+      char* end = nullptr;
+      const double x =
+          fields[c].empty() ? std::numeric_limits<double>::infinity() : std::strtod(fields[c].c_str(), &end);
+      if (!fields[c].empty() && *end != '\0')
+        throw InputError(
+            fmt::format("{}: row {}: '{}' is not a number; {}", path, k + 1, fields[c], kRunAgain));
+      csv.columns[c - 1][static_cast<size_t>(k)] = x;
+    }
+  }
+  return csv;
+}
+
+Eigen::VectorXd vec(const std::vector<double>& v) {
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+}  // namespace
+
+json metrics_to_json(const Scenario& sc, const RunResult& run) {
+  json j;
+  j["scenario"] = sc.name;
+  j["scenario_hash"] = sc.hash;
+  j["method"] = method_name(run.method);
+  j["robots"] = sc.swarm.count();
+  j["steps"] = run.steps;
+  j["save_every"] = run.save_every;
+  j["seconds"] = run.seconds;
+  for (const MetricDef& def : metric_defs())
+    *slot_of(j, def.key) = metric_json(metric_value(def, run.metrics));
+  // A group none of whose metrics applies (robot_obstacle without obstacles) is null as a whole.
+  for (auto& [key, group] : j.items())
+    if (group.is_object() &&
+        std::all_of(group.begin(), group.end(), [](const json& v) { return v.is_null(); }))
+      group = nullptr;
+  return j;
+}
+
+void write_trajectory_npy(const std::string& path, const RunResult& run) {
+  AtomicFile f(path);
+  f.write(npy_header(run.frames(), run.robots()));
+  static_assert(std::endian::native == std::endian::little, ".npy is written as '<f8'");
+  f.write(run.trajectory.data(), static_cast<size_t>(run.trajectory.size()) * sizeof(double));
+  f.commit();
+}
+
+void write_tracked_csv(const std::string& path, const RunResult& run) {
+  std::string header = "step";
+  for (const auto& t : run.tracked) {
+    for (int j : t.neighbours) header += fmt::format(",d{}_{}", t.id, j);
+    header += fmt::format(",d{}_wall", t.id);
+  }
+  write_csv(path, header, run.steps + 1, [&](int k, fmt::memory_buffer& buf) {
+    for (const auto& t : run.tracked) {
+      for (Eigen::Index c = 0; c < t.neighbour_distance.cols(); ++c) put(buf, t.neighbour_distance(k, c));
+      put(buf, t.wall_distance[k]);
+    }
+  });
+}
+
+void write_series_csv(const std::string& path, const RunResult& run) {
+  const StepSeries& s = run.series;
+  write_csv(path, "step,min_pair_distance,min_wall_distance,formation_rms", run.steps + 1,
+            [&](int k, fmt::memory_buffer& buf) {
+              put(buf, s.min_pair_distance[k]);
+              put(buf, s.min_wall_distance[k]);
+              put(buf, s.formation_rms[k]);
+            });
+}
+
+std::optional<RunResult> read_run_header(const std::string& path, const Scenario& sc, Method method) {
+  json m;
+  try {
+    std::ifstream in(path);
+    m = json::parse(in);
+  } catch (const std::exception& e) {
+    throw InputError(fmt::format("{}: unreadable ({}); {}", path, e.what(), kRunAgain));
+  }
+  if (!m.is_object() || !m.value("scenario_hash", json()).is_string() ||
+      !m.value("steps", json()).is_number_integer() || !m.value("save_every", json()).is_number_integer())
+    throw InputError(
+        fmt::format("{}: not a polywall metrics.json (scenario_hash, steps and save_every are "
+                    "missing or of the wrong type); {}",
+                    path, kRunAgain));
+  if (m["scenario_hash"].get<std::string>() != sc.hash) return std::nullopt;  // another scenario's outputs
+  RunResult run;
+  run.method = method;
+  run.steps = m["steps"].get<int>();
+  run.save_every = m["save_every"].get<int>();
+  run.seconds = m.value("seconds", 0.0);
+  if (run.steps < 0 || run.save_every < 1)
+    throw InputError(fmt::format("{}: steps or save_every out of range; {}", path, kRunAgain));
+  run.metrics.has_obstacles = !sc.obstacles.empty();
+  for (const MetricDef& def : metric_defs()) {
+    const json* v = find_slot(m, def.key);
+    set_metric(def, run.metrics, v ? metric_from_json(*v) : MetricValue());
+  }
+  return run;
+}
+
+void read_trajectory_npy(const std::string& path, const Scenario& sc, RunResult& run) {
+  const int n = sc.swarm.count();
+  const int frames = run.steps / run.save_every + 1;
+  const std::string header = npy_header(frames, n);
+  const auto want = header.size() + static_cast<uintmax_t>(frames) * n * 2 * sizeof(double);
+  std::ifstream in(path, std::ios::binary);
+  std::string got(header.size(), '\0');
+  if (!in.read(got.data(), static_cast<std::streamsize>(got.size())) || got != header)
+    throw InputError(
+        fmt::format("{}: not the (frames={}, N={}, 2) float64 array its metrics.json describes; {}", path,
+                    frames, n, kRunAgain));
+  if (fs::file_size(path) != want)
+    throw InputError(fmt::format("{}: truncated or padded ({} bytes, expected {}); run polywall run again",
+                                 path, fs::file_size(path), want));
+  run.trajectory.resize(2 * static_cast<Eigen::Index>(n), frames);
+  in.read(reinterpret_cast<char*>(run.trajectory.data()),
+          static_cast<std::streamsize>(run.trajectory.size() * sizeof(double)));
+  if (!in) throw InputError(fmt::format("{}: cannot read", path));
+}
+
+void read_tracked_csv(const std::string& path, RunResult& run) {
+  const Csv csv = read_csv(path, run.steps + 1);
+  run.tracked.clear();
+  // The header names the columns: d<id>_<neighbour> for each neighbour, then d<id>_wall.
+  for (size_t c = 1; c < csv.header.size(); ++c) {
+    int id = 0, other = 0;
+    char rest = 0;
+    const std::string& h = csv.header[c];
+    if (std::sscanf(h.c_str(), "d%d_wall%c", &id, &rest) == 1 && h.ends_with("_wall")) {
+      if (run.tracked.empty() || run.tracked.back().id != id) run.tracked.push_back({id, {}, {}, {}});
+      TrackedSeries& t = run.tracked.back();
+      t.wall_distance = vec(csv.columns[c - 1]);
+      t.neighbour_distance.resize(run.steps + 1, static_cast<Eigen::Index>(t.neighbours.size()));
+      for (size_t j = 0; j < t.neighbours.size(); ++j)
+        t.neighbour_distance.col(static_cast<Eigen::Index>(j)) =
+            vec(csv.columns[c - 1 - t.neighbours.size() + j]);
+    } else if (std::sscanf(h.c_str(), "d%d_%d%c", &id, &other, &rest) == 2) {
+      if (run.tracked.empty() || run.tracked.back().id != id || run.tracked.back().wall_distance.size() > 0)
+        run.tracked.push_back({id, {}, {}, {}});
+      run.tracked.back().neighbours.push_back(other);
+    } else {
+      throw InputError(fmt::format("{}: unexpected column '{}'; {}", path, h, kRunAgain));
+    }
+  }
+}
+
+void read_series_csv(const std::string& path, RunResult& run) {
+  const Csv csv = read_csv(path, run.steps + 1);
+  if (csv.header !=
+      std::vector<std::string>{"step", "min_pair_distance", "min_wall_distance", "formation_rms"})
+    throw InputError(fmt::format("{}: not a polywall series.csv; {}", path, kRunAgain));
+  run.series.min_pair_distance = vec(csv.columns[0]);
+  run.series.min_wall_distance = vec(csv.columns[1]);
+  run.series.formation_rms = vec(csv.columns[2]);
+}
+
+}  // namespace polywall::store

@@ -1,0 +1,97 @@
+#include "store/store.h"
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <numeric>
+
+#include "store/output_file.h"
+#include "store/run_files.h"
+
+namespace polywall::store {
+
+namespace fs = std::filesystem;
+
+std::string method_dir(const std::string& dir, Method method) {
+  return (fs::path(dir) / method_name(method)).string();
+}
+
+void write_runs(const std::string& dir, const Scenario& sc, const std::vector<RunResult>& runs) {
+  nlohmann::json summary;
+  summary["scenario"] = sc.name;
+  summary["scenario_hash"] = sc.hash;
+  for (const RunResult& run : runs) {
+    const std::string sub = method_dir(dir, run.method);
+    ensure_directory(sub);
+    write_trajectory_npy(sub + "/trajectory.npy", run);
+    write_tracked_csv(sub + "/tracked.csv", run);
+    write_series_csv(sub + "/series.csv", run);
+    const nlohmann::json m = metrics_to_json(sc, run);
+    write_file_atomic(sub + "/metrics.json", m.dump(2) + "\n");
+    summary["methods"][method_name(run.method)] = m;
+  }
+  write_file_atomic((fs::path(dir) / "summary.json").string(), summary.dump(2) + "\n");
+}
+
+std::optional<RunResult> find_run(const std::string& dir, const Scenario& sc, Method method) {
+  const std::string sub = method_dir(dir, method);
+  const std::string metrics = sub + "/metrics.json";
+  for (const char* name : {"/metrics.json", "/trajectory.npy", "/tracked.csv", "/series.csv"})
+    if (!fs::exists(sub + name)) return std::nullopt;
+  std::optional<RunResult> run = read_run_header(metrics, sc, method);
+  if (!run) return std::nullopt;  // another scenario's run
+  read_trajectory_npy(sub + "/trajectory.npy", sc, *run);
+  read_tracked_csv(sub + "/tracked.csv", *run);
+  read_series_csv(sub + "/series.csv", *run);
+  return run;
+}
+
+namespace {
+
+// Keeps every `save_every`-th step of a run kept at a finer stride, so that a reused run draws exactly as
+// a fresh one would.
+void thin(RunResult& run, int save_every) {
+  if (run.save_every == save_every) return;
+  const int keep = save_every / run.save_every;
+  const Eigen::Index frames = (run.trajectory.cols() - 1) / keep + 1;
+  Eigen::MatrixXd thinned(run.trajectory.rows(), frames);
+  for (Eigen::Index f = 0; f < frames; ++f) thinned.col(f) = run.trajectory.col(f * keep);
+  run.trajectory = std::move(thinned);
+  run.save_every = save_every;
+}
+
+}  // namespace
+
+int save_every_for(const std::vector<int>& drawn, int at_most) {
+  int g = at_most;
+  for (int s : drawn) g = std::gcd(g, s);
+  return std::max(g, 1);
+}
+
+ObtainedRuns reuse_or_simulate(const std::string& dir, const Scenario& sc, const std::vector<Method>& methods,
+                               int save_every, RunOptions options, int threads) {
+  ObtainedRuns out;
+  out.runs.resize(methods.size());
+  std::vector<Method> missing;
+  std::vector<size_t> missing_at;
+  for (size_t i = 0; i < methods.size(); ++i) {
+    std::optional<RunResult> run = find_run(dir, sc, methods[i]);
+    // A run of the whole scenario whose kept steps include every step wanted.
+    if (run && run->steps == sc.steps && save_every % run->save_every == 0) {
+      out.runs[i] = std::move(*run);
+      thin(out.runs[i], save_every);
+      out.reused.push_back(methods[i]);
+    } else {
+      missing.push_back(methods[i]);
+      missing_at.push_back(i);
+    }
+  }
+  if (missing.empty()) return out;
+  options.steps = sc.steps;
+  options.save_every = save_every;
+  check_resources(sc, sc.steps, save_every, missing.size(), "");
+  std::vector<RunResult> fresh = simulate_methods(sc, missing, options, threads);
+  for (size_t k = 0; k < fresh.size(); ++k) out.runs[missing_at[k]] = std::move(fresh[k]);
+  return out;
+}
+
+}  // namespace polywall::store

@@ -1,0 +1,57 @@
+// The run store: what a run leaves in its folder, finding it again, and the one policy for how much of a
+// trajectory to keep. `polywall run` writes through it; render, report and sweep reuse runs through it,
+// so a run made once is found the same way by every command.
+//
+//   DIR/<method>/trajectory.npy  float64 (floor(K/S)+1, N, 2), C order: positions after 0, S, 2S, ... steps
+//   DIR/<method>/tracked.csv     per step: each tracked robot's distance to its neighbours and to a wall
+//   DIR/<method>/series.csv      per step: the closest pair, the closest wall, the formation RMS error
+//   DIR/<method>/metrics.json    the metrics table (sim/metrics_table.h) with the run's scenario hash
+//   DIR/summary.json             every method's metrics.json, written last
+//
+// Every file is written atomically (store/output_file.h). A run is matched to a scenario by its hash.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/run.h"
+#include "sim/scenario.h"
+
+namespace polywall::store {
+
+// DIR/<method>.
+std::string method_dir(const std::string& dir, Method method);
+
+// Writes every file of every run, each atomically, and DIR/summary.json last. Throws InputError (DIR
+// can't be written) or RuntimeError (a write failed midway).
+void write_runs(const std::string& dir, const Scenario& scenario, const std::vector<RunResult>& runs);
+
+// The run of `method` that `polywall run` left in DIR for this very scenario (same hash), with its
+// trajectory, tracked and per-step series and metrics; nothing when there is none, or it was made from
+// another scenario. A damaged or truncated file is an InputError that names it.
+std::optional<RunResult> find_run(const std::string& dir, const Scenario& scenario, Method method);
+
+// The one trajectory stride policy: the largest S dividing every step in `drawn` and `at_most`
+// (0: no limit), at least 1. Drawing whole paths at full resolution is at_most = 1.
+int save_every_for(const std::vector<int>& drawn, int at_most);
+
+// Refuses, before any work, a run whose memory (and, when `out_dir` is not empty, disk) needs exceed what
+// the machine has, and says which --save-every or --steps would fit. InputError.
+void check_resources(const Scenario& scenario, int steps, int save_every, size_t methods,
+                     const std::string& out_dir);
+
+struct ObtainedRuns {
+  std::vector<RunResult> runs;  // in the order of the methods asked for
+  std::vector<Method> reused;   // those found in DIR; the others were simulated
+};
+
+// Each method's run of the whole scenario at a stride dividing `save_every`: the one in DIR when there
+// is one (find_run; its trajectory thinned to `save_every`, so it draws as a fresh run would), else simulated
+// with `options` (its save_every set to `save_every`) on `threads`, after check_resources. Fresh runs are not
+// written.
+ObtainedRuns reuse_or_simulate(const std::string& dir, const Scenario& scenario,
+                               const std::vector<Method>& methods, int save_every, RunOptions options,
+                               int threads = 0);
+
+}  // namespace polywall::store

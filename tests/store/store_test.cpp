@@ -1,0 +1,102 @@
+// The run store: a run written and found again is the run that was written, bit for bit; another
+// scenario's run is not found; a damaged file is bad input that names it.
+#include "store/store.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "sim/metrics_table.h"
+#include "store/run_files.h"
+#include "tests/common/files.h"
+
+namespace polywall::store {
+namespace {
+
+namespace fs = std::filesystem;
+
+class RunStore : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = polywall::testing::fresh_test_dir("polywall-store").string();
+    sc_ = load_scenario(POLYWALL_SOURCE_DIR "/tests/app/small.json");
+    RunOptions opt;
+    opt.steps = 60;
+    opt.save_every = 3;
+    runs_ = simulate_methods(sc_, sc_.methods(), opt, 1);
+    sc_.steps = 60;  // the runs are of the whole (shortened) scenario
+    write_runs(dir_, sc_, runs_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string dir_;
+  Scenario sc_;
+  std::vector<RunResult> runs_;
+};
+
+TEST_F(RunStore, FindsTheRunItWroteBitForBit) {
+  for (const RunResult& written : runs_) {
+    const std::optional<RunResult> found = find_run(dir_, sc_, written.method);
+    ASSERT_TRUE(found) << method_name(written.method);
+    EXPECT_EQ(found->steps, written.steps);
+    EXPECT_EQ(found->save_every, 3);
+    EXPECT_EQ(found->trajectory, written.trajectory);
+    EXPECT_EQ(found->series.min_pair_distance, written.series.min_pair_distance);
+    EXPECT_EQ(found->series.min_wall_distance, written.series.min_wall_distance);
+    EXPECT_EQ(found->series.formation_rms, written.series.formation_rms);
+    ASSERT_EQ(found->tracked.size(), written.tracked.size());
+    for (size_t i = 0; i < written.tracked.size(); ++i) {
+      EXPECT_EQ(found->tracked[i].id, written.tracked[i].id);
+      EXPECT_EQ(found->tracked[i].neighbours, written.tracked[i].neighbours);
+      EXPECT_EQ(found->tracked[i].neighbour_distance, written.tracked[i].neighbour_distance);
+      EXPECT_EQ(found->tracked[i].wall_distance, written.tracked[i].wall_distance);
+    }
+    for (const MetricDef& def : metric_defs())
+      EXPECT_EQ(metric_value(def, found->metrics), metric_value(def, written.metrics)) << def.key;
+  }
+}
+
+TEST_F(RunStore, AnotherScenariosRunIsNotFound) {
+  Scenario other = sc_;
+  other.hash = "another";
+  EXPECT_FALSE(find_run(dir_, other, Method::potential));
+  EXPECT_FALSE(find_run(dir_ + "/nowhere", sc_, Method::potential));
+}
+
+TEST_F(RunStore, ReusesWhatHoldsTheStepsAndSimulatesTheRest) {
+  // Stride 6 is kept by a stride-3 run, thinned to what a fresh stride-6 run keeps; stride 2 is not, so
+  // that run is simulated again.
+  ObtainedRuns six = reuse_or_simulate(dir_, sc_, sc_.methods(), 6, {});
+  EXPECT_EQ(six.reused, sc_.methods());
+  RunOptions opt;
+  opt.save_every = 6;
+  const RunResult fresh = simulate(sc_, sc_.methods()[0], opt);
+  EXPECT_EQ(six.runs[0].save_every, 6);
+  EXPECT_EQ(six.runs[0].trajectory, fresh.trajectory);
+  ObtainedRuns two = reuse_or_simulate(dir_, sc_, sc_.methods(), 2, {});
+  EXPECT_TRUE(two.reused.empty());
+  EXPECT_EQ(two.runs[0].save_every, 2);
+}
+
+TEST_F(RunStore, ATruncatedTrajectoryIsBadInputNamingIt) {
+  const std::string npy = method_dir(dir_, Method::polygon_wall) + "/trajectory.npy";
+  fs::resize_file(npy, fs::file_size(npy) - 8);
+  try {
+    find_run(dir_, sc_, Method::polygon_wall);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(npy), std::string::npos) << e.what();
+  }
+}
+
+TEST(SaveEvery, TheGcdOfTheStepsDrawnAndTheLimit) {
+  EXPECT_EQ(save_every_for({0, 600, 1200}, 5), 5);
+  EXPECT_EQ(save_every_for({0, 600, 1202}, 5), 1);
+  EXPECT_EQ(save_every_for({0, 600, 1200}, 0), 600);
+  EXPECT_EQ(save_every_for({0, 600}, 1), 1);
+  EXPECT_EQ(save_every_for({0}, 0), 1);
+  EXPECT_EQ(save_every_for({}, 0), 1);
+}
+
+}  // namespace
+}  // namespace polywall::store
