@@ -7,21 +7,30 @@
 #include "app/commands.h"
 #include "app/progress.h"
 #include "report/report.h"
+#include "report/sweep_data.h"
 #include "sim/scenario.h"
 
 namespace polywall::app {
 
 namespace {
 
-constexpr const char* kHelp = R"(usage: polywall report [SCENARIO ...] [options]
+constexpr const char* kHelp = R"(usage: polywall report [SCENARIO ...] [--sweep SWEEP_DIR] [options]
 
 Simulates each scenario with both obstacle methods and writes a comparison report: DIR/index.html with
 the parameter and metrics tables, a verdict drawn from the metrics, snapshot strips, trajectory overlays,
 relative-distance and comparison plots (PNG at 2x and SVG) under DIR/assets/, and a side-by-side video.
-With no SCENARIO it reports scenarios/paper-*.json, found from the current folder.
+With no SCENARIO and no --sweep it reports scenarios/paper-*.json, found from the current folder.
+
+--sweep SWEEP_DIR adds a robustness section from a folder `polywall sweep` wrote (its plan.json and
+results.csv; nothing is simulated again): per study a headline table (collision-free share of the grid,
+share within 1% of the best mean detour, the best run), heat maps of min wall distance, robot-wall
+collision robot-steps, min pair distance and mean detour for two-axis studies (line plots for one axis),
+and a sentence comparing the two methods' collision-free shares. With --sweep alone, the report holds only
+that section and DIR defaults to SWEEP_DIR/report.
 
 options:
-  --out DIR          output folder (default out/report)
+  --out DIR          output folder (default out/report, or SWEEP_DIR/report with --sweep alone)
+  --sweep SWEEP_DIR  a sweep's folder, as above
   --self-contained   put the images inside index.html (base64), one file to send; the video stays a
                      file in DIR/assets/ (which still holds every figure)
   --no-video         skip the side-by-side videos (the slowest part)
@@ -54,16 +63,18 @@ std::vector<std::string> default_scenarios() {
 }  // namespace
 
 int report_command(int argc, char** argv) {
-  cli::Args args(argc, argv, {"out", "threads"}, {"self-contained", "no-video", "quiet", "help"});
+  cli::Args args(argc, argv, {"out", "threads", "sweep"}, {"self-contained", "no-video", "quiet", "help"});
   if (args.flag("help")) return fmt::print("{}", kHelp), cli::kExitOk;
   std::vector<std::string> files = args.positionals();
-  if (files.empty()) files = default_scenarios();
+  const std::optional<std::string> sweep = args.value("sweep");
+  if (files.empty() && !sweep) files = default_scenarios();
   // Every scenario is checked before any work starts, so a typo in the last one costs nothing.
   std::vector<Scenario> scenarios;
   for (const std::string& f : files) scenarios.push_back(load_scenario(f));
 
   report::ReportOptions opt;
-  opt.out_dir = args.value_or("out", "out/report");
+  opt.out_dir = args.value_or("out", files.empty() ? *sweep + "/report" : "out/report");
+  if (sweep) opt.sweep_dirs = {*sweep};
   opt.self_contained = args.flag("self-contained");
   opt.video = !args.flag("no-video");
   opt.threads = static_cast<int>(args.integer("threads", 0, 1024).value_or(0));
@@ -73,7 +84,12 @@ int report_command(int argc, char** argv) {
     progress.update(part, done, total);
   };
 
-  const report::ReportSummary s = report::build_report(scenarios, opt);
+  report::ReportSummary s;
+  try {
+    s = report::build_report(scenarios, opt);
+  } catch (const report::SweepDataError& e) {
+    throw cli::InputError(e.what());
+  }
   progress.finish();
   for (const std::string& w : s.warnings) fmt::print(stderr, "polywall report: warning: {}\n", w);
   if (!quiet) {

@@ -5,7 +5,10 @@ add_library(polywall_report
   plot_ticks.cpp
   plot_layout.cpp
   plot_text.cpp
+  plot_surface.cpp
   plot_draw.cpp
+  plot_heatmap.cpp
+  colour_map.cpp
   plot_distance.cpp
   plot_compare.cpp
   html_text.cpp
@@ -14,8 +17,12 @@ add_library(polywall_report
   html_verdict.cpp
   html_page.cpp
   render_figures.cpp
+  sweep_data.cpp
+  sweep_summary.cpp
+  sweep_figures.cpp
+  sweep_section.cpp
   report.cpp
 )
 target_include_directories(polywall_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(polywall_report PUBLIC polywall_render polywall_sim
-                      PRIVATE PkgConfig::POLYWALL_REPORT_CAIRO fmt::fmt polywall_warnings)
+                      PRIVATE PkgConfig::POLYWALL_REPORT_CAIRO fmt::fmt nlohmann_json::nlohmann_json polywall_warnings)

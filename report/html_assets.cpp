@@ -31,6 +31,17 @@ std::string AssetStore::src_of_written(const std::string& name, const char* mime
   return std::string("data:") + mime + ";base64," + base64(bytes.str());
 }
 
+Figure add_figure(AssetStore& store, const std::string& name, std::string_view png, std::string_view svg,
+                  double width, double height) {
+  Figure f;
+  f.src = store.add(name + ".png", png, "image/png");
+  store.add(name + ".svg", svg, "image/svg+xml");
+  if (!store.inline_images()) f.svg_href = AssetStore::href(name + ".svg");
+  f.width = static_cast<int>(width);
+  f.height = static_cast<int>(height);
+  return f;
+}
+
 std::string safe_file_name(const std::string& name) {
   std::string out;
   for (char c : name) {

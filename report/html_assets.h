@@ -6,6 +6,8 @@
 #include <string>
 #include <string_view>
 
+#include "report/html_page.h"
+
 namespace polywall::report {
 
 class AssetStore {
@@ -28,6 +30,12 @@ class AssetStore {
   bool inline_;
   double write_seconds_ = 0;
 };
+
+// Writes a figure drawn as `png` (2x) and `svg` under assets/ as NAME.png and NAME.svg, and returns the
+// Figure showing it at `width` x `height` CSS px; the caller adds alt text and caption. A self-contained
+// page links to no SVG (they stay in assets/), as it must work as a lone file.
+Figure add_figure(AssetStore& store, const std::string& name, std::string_view png, std::string_view svg,
+                  double width, double height);
 
 // A file name made of [A-Za-z0-9._-] from any scenario name, so a hostile name can't leave DIR/assets/.
 std::string safe_file_name(const std::string& name);

@@ -38,20 +38,9 @@ dl.facts dt { color: #555; } dl.facts dd { margin: 0; }
 footer { margin-top: 3em; border-top: 1px solid #ddd; padding-top: 8px; color: #555; font-size: 0.9em; }
 )";
 
-std::string figure(const Figure& f) {
-  std::string svg =
-      f.svg_href.empty() ? "" : fmt::format(" (<a href=\"{}\">SVG</a>)", html_escape(f.svg_href));
-  std::string img = fmt::format("<img src=\"{}\" alt=\"{}\" width=\"{}\" height=\"{}\">", html_escape(f.src),
-                                html_escape(f.alt), f.width, f.height);
-  // A file image opens full size on a click, for figures shown shrunk side by side. (Browsers refuse to
-  // open data: URLs as pages, so inlined images get no link.)
-  if (f.src.rfind("data:", 0) != 0) img = fmt::format("<a href=\"{}\">{}</a>", html_escape(f.src), img);
-  return fmt::format("<figure>{}<figcaption>{}{}</figcaption></figure>\n", img, html_escape(f.caption), svg);
-}
-
 std::string figures(const std::vector<Figure>& figs, bool side_by_side) {
   std::string out = side_by_side ? "<div class=\"pair\">\n" : "<div>\n";
-  for (const Figure& f : figs) out += figure(f);
+  for (const Figure& f : figs) out += figure_html(f);
   return out + "</div>\n";
 }
 
@@ -102,7 +91,19 @@ std::string section(const ScenarioSection& s, size_t index) {
 
 }  // namespace
 
-std::string html_page(const std::vector<ScenarioSection>& sections, const PhaseTimes& t) {
+std::string figure_html(const Figure& f) {
+  std::string svg =
+      f.svg_href.empty() ? "" : fmt::format(" (<a href=\"{}\">SVG</a>)", html_escape(f.svg_href));
+  std::string img = fmt::format("<img src=\"{}\" alt=\"{}\" width=\"{}\" height=\"{}\">", html_escape(f.src),
+                                html_escape(f.alt), f.width, f.height);
+  // A file image opens full size on a click, for figures shown shrunk side by side. (Browsers refuse to
+  // open data: URLs as pages, so inlined images get no link.)
+  if (f.src.rfind("data:", 0) != 0) img = fmt::format("<a href=\"{}\">{}</a>", html_escape(f.src), img);
+  return fmt::format("<figure>{}<figcaption>{}{}</figcaption></figure>\n", img, html_escape(f.caption), svg);
+}
+
+std::string html_page(const std::vector<ScenarioSection>& sections, const PhaseTimes& t,
+                      const std::vector<RawSection>& more) {
   std::string out =
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
@@ -116,8 +117,11 @@ std::string html_page(const std::vector<ScenarioSection>& sections, const PhaseT
   for (size_t i = 0; i < sections.size(); ++i)
     out +=
         fmt::format("<li><a href=\"#{}\">{}</a></li>\n", anchor(i), html_escape(sections[i].scenario->name));
+  for (const RawSection& m : more)
+    out += fmt::format("<li><a href=\"#{}\">{}</a></li>\n", html_escape(m.id), html_escape(m.title));
   out += "</ul></nav>\n</header>\n<main>\n";
   for (size_t i = 0; i < sections.size(); ++i) out += section(sections[i], i);
+  for (const RawSection& m : more) out += m.html;
   out += "</main>\n<footer>\n";
   out += fmt::format(
       "<p>Phase times: simulate {} s, render {} s, plot {} s, encode {} s, write {} s "

@@ -2,11 +2,10 @@
 // Valid HTML5 with the styles inline; nothing is fetched from the network, so it works from file://.
 #pragma once
 
-#include "report/phase_times.h"
-
 #include <string>
 #include <vector>
 
+#include "report/phase_times.h"
 #include "sim/run.h"
 #include "sim/scenario.h"
 
@@ -32,6 +31,17 @@ struct ScenarioSection {
   std::vector<std::string> notes;  // plain-text problems met making the figures (shown in the section)
 };
 
-std::string html_page(const std::vector<ScenarioSection>& sections, const PhaseTimes& times);
+// A section made elsewhere, such as a sweep's robustness section: its anchor, its entry in the page's
+// contents, and its HTML (a whole <section>).
+struct RawSection {
+  std::string id, title, html;
+};
+
+// One <figure>: the image (a link to itself when it is a file), its caption and its SVG link.
+std::string figure_html(const Figure& f);
+
+// `more` follows the scenarios' sections.
+std::string html_page(const std::vector<ScenarioSection>& sections, const PhaseTimes& times,
+                      const std::vector<RawSection>& more = {});
 
 }  // namespace polywall::report

@@ -4,15 +4,16 @@
 #include <cairo.h>
 #include <pango/pangocairo.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <map>
-#include <cctype>
-#include <string_view>
 #include <stdexcept>
+#include <string_view>
 
 #include "render/output_file.h"
 #include "report/plot_layout.h"
+#include "report/plot_surface.h"
 #include "report/plot_text.h"
 
 namespace polywall::report {
@@ -29,6 +30,34 @@ void set_dash(cairo_t* cr, Dash d) {
     cairo_set_dash(cr, dotted, 2, 0);
   else
     cairo_set_dash(cr, nullptr, 0, 0);
+}
+
+// A series' marker at p, in its colour: a dot, a cross that stays readable over a line, or a ring around
+// a point of another series.
+void draw_marker(cairo_t* cr, const Series& s, Point p) {
+  if (s.marker == Marker::none) return;
+  set_dash(cr, Dash::solid);
+  set_colour(cr, s.colour);
+  if (s.marker == Marker::dot) {
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, p.x, p.y, 2.6, 0, 2 * M_PI);
+    cairo_fill(cr);
+    return;
+  }
+  constexpr double r = 4.5;
+  if (s.marker == Marker::ring) {
+    cairo_set_line_width(cr, 1.6);
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, p.x, p.y, r + 2, 0, 2 * M_PI);
+    cairo_stroke(cr);
+    return;
+  }
+  cairo_set_line_width(cr, 2.2);
+  cairo_move_to(cr, p.x - r, p.y - r);
+  cairo_line_to(cr, p.x + r, p.y + r);
+  cairo_move_to(cr, p.x + r, p.y - r);
+  cairo_line_to(cr, p.x - r, p.y + r);
+  cairo_stroke(cr);
 }
 
 constexpr Rgb kGrid{0.88, 0.88, 0.88};
@@ -157,6 +186,7 @@ void draw_plot(cairo_t* cr, const PlotSpec& spec) {
     set_colour(cr, s.colour);
     set_dash(cr, s.dash);
     cairo_set_line_width(cr, s.width);
+    if (s.width <= 0) cairo_new_path(cr);
     bool pen_down = false;
     for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
       if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
@@ -170,7 +200,10 @@ void draw_plot(cairo_t* cr, const PlotSpec& spec) {
         cairo_move_to(cr, p.x, p.y);
       pen_down = true;
     }
-    cairo_stroke(cr);
+    if (s.width > 0) cairo_stroke(cr);
+    cairo_new_path(cr);
+    for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i)
+      if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) draw_marker(cr, s, f.to_px(s.x[i], s.y[i]));
   }
   cairo_restore(cr);
   set_dash(cr, Dash::solid);
@@ -202,7 +235,9 @@ void draw_plot(cairo_t* cr, const PlotSpec& spec) {
       cairo_set_line_width(cr, std::max(s.width, 2.0));
       cairo_move_to(cr, L.x + 7, y);
       cairo_line_to(cr, L.x + 7 + kSwatch, y);
-      cairo_stroke(cr);
+      if (s.width > 0) cairo_stroke(cr);
+      cairo_new_path(cr);
+      draw_marker(cr, s, {L.x + 7 + kSwatch / 2, y});
       set_dash(cr, Dash::solid);
       set_colour(cr, kAxisInk);
       draw_text(cr, s.label, tick, L.x + 7 + kSwatch + 6, y, 0.0, 0.5);
@@ -211,96 +246,18 @@ void draw_plot(cairo_t* cr, const PlotSpec& spec) {
   }
 }
 
-cairo_status_t append_to_string(void* closure, const unsigned char* data, unsigned int length) {
-  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
-  return CAIRO_STATUS_SUCCESS;
-}
-
-// An image surface holding the drawn plot; the caller destroys it.
-cairo_surface_t* draw_image(const PlotSpec& spec, double scale) {
-  const int w = static_cast<int>(std::lround(spec.width * scale));
-  const int h = static_cast<int>(std::lround(spec.height * scale));
-  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
-  cairo_t* cr = cairo_create(surface);
-  cairo_scale(cr, scale, scale);
-  draw_plot(cr, spec);
-  const cairo_status_t st = cairo_status(cr);
-  cairo_destroy(cr);
-  cairo_surface_flush(surface);
-  if (st != CAIRO_STATUS_SUCCESS) {
-    cairo_surface_destroy(surface);
-    throw std::runtime_error(std::string("cairo: ") + cairo_status_to_string(st));
-  }
-  return surface;
-}
-
-// Cairo names SVG groups "surfaceN" from a process-wide counter; numbering them by first appearance
-// makes the document depend on the spec alone.
-std::string renumber_surfaces(const std::string& svg) {
-  static constexpr std::string_view kWord = "surface";
-  std::map<std::string, int> ids;
-  std::string out;
-  size_t last = 0;
-  for (size_t at = svg.find(kWord); at != std::string::npos; at = svg.find(kWord, at + 1)) {
-    size_t end = at + kWord.size();
-    while (end < svg.size() && std::isdigit(static_cast<unsigned char>(svg[end]))) ++end;
-    if (end == at + kWord.size()) continue;  // "surface" without a number is text, not an id
-    out.append(svg, last, at - last);
-    auto [pos, added] = ids.emplace(svg.substr(at, end - at), static_cast<int>(ids.size()) + 1);
-    out += "surface" + std::to_string(pos->second);
-    last = end;
-    at = end - 1;
-  }
-  out.append(svg, last, std::string::npos);
-  return out;
-}
-
 }  // namespace
 
 render::Image render_plot(const PlotSpec& spec, double scale) {
-  cairo_surface_t* s = draw_image(spec, scale);
-  render::Image img(cairo_image_surface_get_width(s), cairo_image_surface_get_height(s));
-  const int stride = cairo_image_surface_get_stride(s);
-  const unsigned char* data = cairo_image_surface_get_data(s);
-  for (int y = 0; y < img.height; ++y)
-    for (int x = 0; x < img.width; ++x) {
-      // ARGB32 is a native-endian uint32; the background is opaque, so premultiplication is moot.
-      std::uint32_t px;
-      std::memcpy(&px, data + static_cast<size_t>(y) * stride + static_cast<size_t>(x) * 4, 4);
-      std::uint8_t* o = &img.rgba[(static_cast<size_t>(y) * img.width + x) * 4];
-      o[0] = (px >> 16) & 0xff;
-      o[1] = (px >> 8) & 0xff;
-      o[2] = px & 0xff;
-      o[3] = (px >> 24) & 0xff;
-    }
-  cairo_surface_destroy(s);
-  return img;
+  return draw_to_image(spec.width, spec.height, scale, [&](cairo_t* cr) { draw_plot(cr, spec); });
 }
 
 std::string plot_png(const PlotSpec& spec, double scale) {
-  cairo_surface_t* s = draw_image(spec, scale);
-  std::string bytes;
-  const cairo_status_t st = cairo_surface_write_to_png_stream(s, append_to_string, &bytes);
-  cairo_surface_destroy(s);
-  if (st != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error(std::string("cairo png: ") + cairo_status_to_string(st));
-  return bytes;
+  return draw_to_png(spec.width, spec.height, scale, [&](cairo_t* cr) { draw_plot(cr, spec); });
 }
 
 std::string plot_svg(const PlotSpec& spec) {
-  std::string text;
-  cairo_surface_t* s = cairo_svg_surface_create_for_stream(append_to_string, &text, spec.width, spec.height);
-  // Pixels, not points, so the SVG shows at the same size as the PNG's CSS size.
-  cairo_svg_surface_set_document_unit(s, CAIRO_SVG_UNIT_PX);
-  cairo_t* cr = cairo_create(s);
-  draw_plot(cr, spec);
-  const cairo_status_t st = cairo_status(cr);
-  cairo_destroy(cr);
-  cairo_surface_finish(s);
-  cairo_surface_destroy(s);
-  if (st != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error(std::string("cairo svg: ") + cairo_status_to_string(st));
-  return renumber_surfaces(text);
+  return draw_to_svg(spec.width, spec.height, [&](cairo_t* cr) { draw_plot(cr, spec); });
 }
 
 }  // namespace polywall::report

@@ -21,7 +21,9 @@ Axis make_x_axis(const PlotSpec& spec) {
       if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
   if (!std::isfinite(lo)) lo = 0, hi = 1;
   Axis a;
-  a.ticks = linear_ticks(lo, hi, 7);
+  a.log = spec.x_log && lo > 0 && hi > lo;
+  // On a log axis a little air at both ends, so the end points do not sit on the frame.
+  a.ticks = a.log ? log_ticks(lo / 1.08, hi * 1.08) : linear_ticks(lo, hi, 7);
   a.lo = a.ticks.lo;
   a.hi = a.ticks.hi;
   return a;

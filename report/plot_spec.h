@@ -10,12 +10,14 @@
 namespace polywall::report {
 
 enum class Dash { solid, dashed, dotted };
+enum class Marker { none, dot, cross, ring };  // drawn at every finite point of a series
 
 struct Series {
   std::string label;  // legend text
   Rgb colour;
   Dash dash = Dash::solid;
-  double width = 1.6;     // line width in CSS px
+  double width = 1.6;  // line width in CSS px; 0 draws the markers alone
+  Marker marker = Marker::none;
   std::vector<double> x;  // same length as y
   std::vector<double> y;  // non-finite values break the line
 };
@@ -42,6 +44,7 @@ struct PlotSpec {
   std::vector<Series> series;
   std::vector<RefLine> refs;
   YScale y_scale = YScale::automatic;
+  bool x_log = false;  // a log x axis, for x that are all positive (a log-spaced sweep axis)
   bool y_from_zero = false;
   std::vector<double> y_include;  // values the y range must cover though nothing is drawn there, so plots
                                   // shown side by side can share one axis  // linear axes: include 0, for

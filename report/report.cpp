@@ -14,11 +14,12 @@
 #include "report/plot_distance.h"
 #include "report/plot_draw.h"
 #include "report/render_figures.h"
+#include "report/sweep_data.h"
+#include "report/sweep_section.h"
 #include "sim/run.h"
 
 namespace polywall::report {
 namespace {
-
 
 // Renderer images: 1280 x 720 px, shown at half size beside each other and full size for the video.
 constexpr int kRenderWidth = 1280;
@@ -40,16 +41,10 @@ Figure plot_figure(AssetStore& store, const std::string& name, const PlotSpec& s
   const std::string svg = plot_svg(spec);
   t.plot += since(t0);
   const double written = store.write_seconds();
-  Figure f;
-  f.src = store.add(name + ".png", png, "image/png");
-  store.add(name + ".svg", svg, "image/svg+xml");
-  // A self-contained page must work as a lone file, so it links to no SVG (they stay in assets/).
-  if (!store.inline_images()) f.svg_href = AssetStore::href(name + ".svg");
+  Figure f = add_figure(store, name, png, svg, spec.width, spec.height);
   t.write += store.write_seconds() - written;
   f.alt = spec.title;
   f.caption = caption;
-  f.width = static_cast<int>(spec.width);
-  f.height = static_cast<int>(spec.height);
   return f;
 }
 
@@ -87,6 +82,9 @@ void add_plots(ScenarioSection& s, AssetStore& store, const std::string& stem, P
 ReportSummary build_report(const std::vector<Scenario>& scenarios, const ReportOptions& options) {
   ReportSummary summary;
   PhaseTimes& t = summary.times;
+  // Sweep folders are read first: a bad one fails before any minute is spent simulating.
+  std::vector<SweepData> sweeps;
+  for (const std::string& dir : options.sweep_dirs) sweeps.push_back(load_sweep(dir));
   AssetStore store(options.out_dir, options.self_contained);
 
   std::vector<std::vector<RunResult>> results(scenarios.size());
@@ -153,12 +151,22 @@ ReportSummary build_report(const std::vector<Scenario>& scenarios, const ReportO
     }
   }
 
+  std::vector<RawSection> more;
+  for (size_t i = 0; i < sweeps.size(); ++i)
+    more.push_back(sweep_section(sweeps[i], store, fmt::format("sweep-{}", i + 1), t));
+
   auto t0 = Clock::now();
-  const std::string html = html_page(sections, t);
+  const std::string html = html_page(sections, t, more);
   summary.index_path = options.out_dir + "/index.html";
   write_file_atomic(summary.index_path, html);
   t.write += since(t0);
   return summary;
+}
+
+ReportSummary build_sweep_report(const std::string& sweep_dir, const ReportOptions& options) {
+  ReportOptions o = options;
+  o.sweep_dirs = {sweep_dir};
+  return build_report({}, o);
 }
 
 }  // namespace polywall::report

@@ -20,6 +20,8 @@ struct ReportOptions {
   int video_frames = 200;
   int video_fps = 25;
   int threads = 0;  // for the simulation: 0 is one per core
+  // Folders written by `polywall sweep`: a robustness section each, after the scenarios' sections.
+  std::vector<std::string> sweep_dirs;
   // Called now and then with (part, done, total), e.g. ("paper-diamond potential", 1200, 3000).
   std::function<void(const std::string&, long long, long long)> progress;
 };
@@ -30,8 +32,13 @@ struct ReportSummary {
   std::vector<std::string> warnings;  // figures that could not be made (the page says so too)
 };
 
-// Throws OutputError when DIR can't be written; a renderer failure is not fatal: the report is written
-// without those figures and the failure is listed in warnings and on the page.
+// Throws OutputError when DIR can't be written, and SweepDataError (report/sweep_data.h) for a sweep folder
+// that can't be read, before any simulation starts. A renderer failure is not fatal: the report is
+// written without those figures and the failure is listed in warnings and on the page.
 ReportSummary build_report(const std::vector<Scenario>& scenarios, const ReportOptions& options);
+
+// The report of one sweep alone, for `polywall sweep --report`: DIR/plan.json and DIR/results.csv as a
+// robustness section, written to options.out_dir (options.sweep_dirs is ignored). Nothing is simulated.
+ReportSummary build_sweep_report(const std::string& sweep_dir, const ReportOptions& options);
 
 }  // namespace polywall::report

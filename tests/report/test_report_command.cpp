@@ -15,6 +15,7 @@
 #include <string>
 
 #include "render/png.h"
+#include "tests/common/chromium.h"
 #include "tests/common/files.h"
 
 namespace fs = std::filesystem;
@@ -25,64 +26,10 @@ const fs::path kOut = fs::path(POLYWALL_TEST_OUT) / "chromium";
 
 using polywall::testing::read_file;
 
-int run(const std::string& cmd) {
-  const int rc = std::system(cmd.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
+using polywall::testing::chromium_screenshot;
+using polywall::testing::probe_in_chromium;
 
-// A fresh Chromium profile in /tmp, removed when the test is done with it.
-struct TempProfile {
-  fs::path dir;
-  TempProfile() {
-    char templ[] = "/tmp/polywall-chromium-XXXXXX";
-    dir = mkdtemp(templ) ? fs::path(templ) : fs::temp_directory_path() / "polywall-chromium";
-  }
-  ~TempProfile() {
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
-};
-
-std::string chromium_flags(const TempProfile& profile) {
-  return "--headless --no-sandbox --disable-gpu --disable-background-networking --no-first-run "
-         "--hide-scrollbars --user-data-dir=" +
-         profile.dir.string();
-}
-
-// Collects load errors and console errors from the first moment, and once everything (video metadata
-// included) has loaded, writes what it found into the DOM for --dump-dom to carry out.
-constexpr const char* kProbeHead = R"(<script>
-window.__pw = {errors: []};
-window.addEventListener('error', function (e) {
-  __pw.errors.push('error: ' + (e.message || (e.target && (e.target.src || e.target.currentSrc)) || 'unknown'));
-}, true);
-(function () { var orig = console.error; console.error = function () {
-  __pw.errors.push('console.error: ' + Array.prototype.join.call(arguments, ' ')); orig.apply(console, arguments); }; })();
-</script>
-)";
-constexpr const char* kProbeTail = R"(<script>
-window.addEventListener('load', function () {
-  var vids = Array.prototype.slice.call(document.querySelectorAll('video'));
-  Promise.all(vids.map(function (v) {
-    return v.readyState >= 1 ? null : new Promise(function (r) {
-      v.addEventListener('loadedmetadata', r); v.addEventListener('error', r); });
-  })).then(function () {
-    var imgs = Array.prototype.slice.call(document.images);
-    var out = {
-      title: document.title,
-      images: imgs.map(function (i) { return {src: i.getAttribute('src').slice(0, 60), w: i.naturalWidth}; }),
-      videos: vids.map(function (v) { return {duration: v.duration, error: v.error ? v.error.code : 0}; }),
-      errors: __pw.errors,
-      description: (document.querySelector('.description') || {}).textContent || ''
-    };
-    var pre = document.createElement('pre');
-    pre.id = 'pw-probe';
-    pre.textContent = JSON.stringify(out);
-    document.body.appendChild(pre);
-  });
-});
-</script>
-)";
+int run(const std::string& cmd) { return polywall::testing::run_command(cmd); }
 
 class ReportInChromium : public ::testing::Test {
  protected:
@@ -101,39 +48,9 @@ class ReportInChromium : public ::testing::Test {
 
 TEST_F(ReportInChromium, LoadsCleanly) {
   ASSERT_EQ(report_rc_, 0) << read_file(kOut / "report.log");
-  ASSERT_EQ(run("command -v chromium > /dev/null"), 0) << "chromium is not installed (make deps installs it)";
-  const fs::path index = kOut / "report" / "index.html";
-  std::string html = read_file(index);
-  ASSERT_FALSE(html.empty());
-
-  // A test copy of the page with the probe; the page itself stays as shipped.
-  std::string probe = html;
-  probe.insert(probe.find("<head>") + 6, kProbeHead);
-  probe.insert(probe.rfind("</body>"), kProbeTail);
-  const fs::path probe_page = kOut / "report" / "probe.html";
-  std::ofstream(probe_page) << probe;
-
-  // Virtual time lets Chromium run the page's timers and loads to the end before dumping the DOM.
-  const fs::path dom = kOut / "dom.html";
-  const TempProfile profile;
-  ASSERT_EQ(run("timeout 120 chromium " + chromium_flags(profile) +
-                " --virtual-time-budget=15000 --dump-dom file://" + probe_page.string() + " > " +
-                dom.string() + " 2> " + (kOut / "chromium.log").string()),
-            0)
-      << read_file(kOut / "chromium.log");
-  const std::string dumped = read_file(dom);
-  const std::string open = "<pre id=\"pw-probe\">", close = "</pre>";
-  const size_t a = dumped.find(open);
-  ASSERT_NE(a, std::string::npos) << "the probe never reported; DOM: " << dumped.substr(0, 2000);
-  const size_t b = dumped.find(close, a);
-  std::string text = dumped.substr(a + open.size(), b - a - open.size());
-  // The DOM dump escapes the JSON's text; undo the three escapes it uses.
-  for (auto [from, to] :
-       {std::pair{"&quot;", "\""}, std::pair{"&lt;", "<"}, std::pair{"&gt;", ">"}, std::pair{"&amp;", "&"}}) {
-    for (size_t p = text.find(from); p != std::string::npos; p = text.find(from, p + 1))
-      text.replace(p, strlen(from), to);
-  }
-  const nlohmann::json r = nlohmann::json::parse(text);
+  const polywall::testing::ChromiumProbe probe = probe_in_chromium(kOut / "report" / "index.html", kOut);
+  ASSERT_EQ(probe.failure, "");
+  const nlohmann::json& r = probe.report;
 
   EXPECT_TRUE(r["errors"].empty()) << r["errors"].dump(2);
   ASSERT_FALSE(r["images"].empty());
@@ -150,11 +67,7 @@ TEST_F(ReportInChromium, LoadsCleanly) {
 TEST_F(ReportInChromium, Screenshot) {
   ASSERT_EQ(report_rc_, 0) << read_file(kOut / "report.log");
   const fs::path shot = kOut / "screenshot.png";
-  const TempProfile profile;
-  ASSERT_EQ(run("timeout 120 chromium " + chromium_flags(profile) + " --screenshot=" + shot.string() +
-                " --window-size=1400,2000 file://" + (kOut / "report" / "index.html").string() + " > " +
-                (kOut / "screenshot.log").string() + " 2>&1"),
-            0)
+  ASSERT_EQ(chromium_screenshot(kOut / "report" / "index.html", shot, kOut / "screenshot.log"), 0)
       << read_file(kOut / "screenshot.log");
   const polywall::render::Image img = polywall::render::read_png(shot.string());
   EXPECT_EQ(img.width, 1400);

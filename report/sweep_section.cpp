@@ -1,0 +1,177 @@
+#include "report/sweep_section.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "report/html_text.h"
+#include "report/plot_draw.h"
+#include "report/sweep_figures.h"
+#include "report/sweep_summary.h"
+
+namespace polywall::report {
+namespace {
+
+std::string percent(double f) { return format_number(100 * f, 3) + "%"; }
+
+std::string axes_list(const SweepStudy& s) {
+  std::string out;
+  for (const SweepAxis& a : s.axes)
+    out +=
+        fmt::format("{}<code>{}</code> ({})", out.empty() ? "" : ", ", html_escape(a.path), a.values.size());
+  return out;
+}
+
+std::string headline_row(const StudySummary& s) {
+  const SweepStudy& st = *s.study;
+  std::string best = "none collision-free";
+  if (s.best)
+    best = fmt::format("{}; mean detour {}", html_escape(cell_text(st, *s.best)),
+                       format_number(s.best->get(kColDetourMean), 5));
+  const char* m = method_name(st.method);
+  return fmt::format(
+      "<tr><th scope=\"row\">{}</th><td class=\"m-{}\">{}</td><td>{}</td><td>{}</td><td class=\"num\">{}</td>"
+      "<td class=\"num\">{}</td><td class=\"num\">{} ({})</td><td class=\"num\">{} "
+      "({})</td><td>{}</td></tr>\n",
+      html_escape(st.name), m, m, html_escape(st.scenario), axes_list(st), s.rows.size(), s.diverged,
+      percent(s.free_fraction()), s.collision_free, percent(s.near_best_fraction()), s.near_best, best);
+}
+
+// What a study with more than two varying axes needs before it can be drawn.
+std::string fix_axes_note(const SweepStudy& s, const std::vector<size_t>& varying) {
+  std::string rest;
+  for (size_t i = 2; i < varying.size(); ++i)
+    rest += fmt::format("{}<code>{}</code>", rest.empty() ? "" : ", ", html_escape(s.axes[varying[i]].path));
+  return fmt::format(
+      "<p class=\"note\">Study {} varies {} axes; a map shows two. Fix {} (give it a single value in the "
+      "sweep "
+      "file, or split the study into one per value) to get its heat maps; its runs are in the headline table "
+      "above and in results.csv.</p>\n",
+      html_escape(s.name), varying.size(), rest);
+}
+
+Figure draw_figure(const StudySummary& s, const SweepMetric& metric, double lo, double hi, AssetStore& store,
+                   const std::string& stem, PhaseTimes& t) {
+  const std::vector<size_t> varying = varying_axes(*s.study);
+  const std::string base = stem + "-" + safe_file_name(s.study->name);
+  auto t0 = Clock::now();
+  std::string png, svg, name, title;
+  double w = 0, h = 0;
+  if (varying.size() == 2) {
+    const HeatmapSpec spec = study_heatmap(s, metric, lo, hi);
+    png = heatmap_png(spec);
+    svg = heatmap_svg(spec);
+    name = base + "-heatmap-" + metric.file;
+    title = spec.title, w = spec.width, h = spec.height;
+  } else {
+    const PlotSpec spec = study_line_plot(s, metric, lo, hi);
+    png = plot_png(spec);
+    svg = plot_svg(spec);
+    name = base + "-line-" + metric.file;
+    title = spec.title, w = spec.width, h = spec.height;
+  }
+  t.plot += since(t0);
+  const double written = store.write_seconds();
+  Figure f = add_figure(store, name, png, svg, w, h);
+  t.write += store.write_seconds() - written;
+  f.alt = title;
+  f.caption = varying.size() == 2 ? "Each cell is one run. Crossed: a collision (robot-robot or robot-wall); "
+                                    "grey: diverged; ringed: the "
+                                    "base scenario's values."
+                                  : "Each dot is one run; a cross marks a collision (robot-robot or "
+                                    "robot-wall), a gap a diverged run.";
+  return f;
+}
+
+// The figures of one or two compared studies, a row per metric, and the notes of studies that get none.
+std::string compared_figures(const std::vector<const StudySummary*>& group, AssetStore& store,
+                             const std::string& stem, PhaseTimes& t) {
+  std::string out;
+  std::vector<const StudySummary*> drawn;
+  for (const StudySummary* s : group) {
+    const std::vector<size_t> v = varying_axes(*s->study);
+    if (v.size() == 1 || v.size() == 2)
+      drawn.push_back(s);
+    else if (v.size() > 2)
+      out += fix_axes_note(*s->study, v);
+    else
+      out += fmt::format("<p class=\"note\">Study {} has a single run: nothing to map.</p>\n",
+                         html_escape(s->study->name));
+  }
+  if (drawn.empty()) return out;
+  for (const SweepMetric& m : kSweepMetrics) {
+    const auto [lo, hi] = metric_range(drawn, m);
+    bool any = false;
+    for (const StudySummary* s : drawn)
+      for (const SweepRow* r : s->rows) any = any || std::isfinite(r->get(m.column));
+    if (!any) {
+      out += fmt::format("<p>{}: no run has a value (no obstacles?).</p>\n", m.title);
+      continue;
+    }
+    out += "<div class=\"pair\">\n";
+    for (const StudySummary* s : drawn) {
+      const Figure f = draw_figure(*s, m, lo, hi, store, stem, t);
+      out += figure_html(f);
+    }
+    out += "</div>\n";
+  }
+  if (drawn.size() == 2) out += "<p>The two figures of a row share one colour scale (or y range).</p>\n";
+  return out;
+}
+
+}  // namespace
+
+std::string sweep_headline_table(const SweepData& sweep) {
+  std::string out =
+      "<table class=\"sweep-headline\">\n<thead><tr><th scope=\"col\">study</th><th scope=\"col\">method</th>"
+      "<th scope=\"col\">scenario</th><th scope=\"col\">axes (values)</th><th scope=\"col\">runs</th>"
+      "<th scope=\"col\">diverged</th><th scope=\"col\">collision-free</th>"
+      "<th scope=\"col\">collision-free, mean detour within 1% of the best</th>"
+      "<th scope=\"col\">best run (collision-free, least mean detour)</th></tr></thead>\n<tbody>\n";
+  for (const SweepStudy& s : sweep.studies) out += headline_row(summarise(sweep, s));
+  return out + "</tbody>\n</table>\n";
+}
+
+RawSection sweep_section(const SweepData& sweep, AssetStore& store, const std::string& id, PhaseTimes& t) {
+  RawSection sec;
+  sec.id = id;
+  sec.title = "Robustness: " + sweep.name;
+  std::string& out = sec.html;
+  out = fmt::format("<section id=\"{}\">\n<h2>Robustness: {}</h2>\n", id, html_escape(sweep.name));
+  if (!sweep.description.empty())
+    out += fmt::format("<p class=\"description\">{}</p>\n", html_escape(sweep.description));
+  size_t diverged = 0;
+  for (const SweepRow& r : sweep.rows) diverged += r.diverged;
+  out += fmt::format(
+      "<dl class=\"facts\">\n<dt>sweep folder</dt><dd>{}</dd>\n<dt>runs</dt><dd>{} in {} studies, {} "
+      "diverged</dd>\n</dl>\n",
+      html_escape(sweep.dir), sweep.rows.size(), sweep.studies.size(), diverged);
+
+  std::vector<StudySummary> sums;
+  for (const SweepStudy& s : sweep.studies) sums.push_back(summarise(sweep, s));
+  const auto pairs = pair_studies(sweep.studies);
+  for (const auto& [a, b] : pairs)
+    if (b != kNoStudy)
+      out += fmt::format("<p class=\"verdict\"><strong>Easier to design?</strong> {}</p>\n",
+                         html_escape(comparison_sentence(sums[a], sums[b])));
+  out +=
+      "<p>A run is collision-free when no two robots come closer than 2r and no robot closer than r to a "
+      "wall. The fractions depend on the ranges the sweep file gives each axis: they compare methods fairly "
+      "when both grids span like factors around the base values.</p>\n";
+  out += "<h3>Headline</h3>\n" + sweep_headline_table(sweep);
+
+  const std::string stem = safe_file_name(sweep.name);
+  for (const auto& [a, b] : pairs) {
+    std::vector<const StudySummary*> group = {&sums[a]};
+    std::string title = html_escape(sweep.studies[a].name);
+    if (b != kNoStudy) {
+      group.push_back(&sums[b]);
+      title += " and " + html_escape(sweep.studies[b].name);
+    }
+    out += fmt::format("<h3>{}: {}</h3>\n", html_escape(sweep.studies[a].scenario), title);
+    out += compared_figures(group, store, stem, t);
+  }
+  return sec;
+}
+
+}  // namespace polywall::report
