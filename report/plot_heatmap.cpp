@@ -61,8 +61,9 @@ LegendLayout lay_out_legend(cairo_t* cr, const std::vector<LegendEntry>& entries
 }
 
 // The colour bar's ticks: nice values within [lo, hi].
-Ticks bar_ticks(double lo, double hi) {
-  Ticks t = linear_ticks(lo, hi, 5), in;
+Ticks bar_ticks(const HeatmapSpec& s) {
+  const double lo = s.lo, hi = s.hi;
+  Ticks t = s.log ? log_ticks(lo, hi) : linear_ticks(lo, hi, 5), in;
   const double eps = (hi - lo) * 1e-9;
   for (size_t i = 0; i < t.values.size(); ++i)
     if (t.values[i] >= lo - eps && t.values[i] <= hi + eps) {
@@ -86,7 +87,7 @@ struct Layout {
 Layout lay_out(cairo_t* cr, const HeatmapSpec& s) {
   Layout L;
   L.line_h = measure(cr, "0", kTick).h;
-  L.bar = bar_ticks(s.lo, s.hi);
+  L.bar = bar_ticks(s);
   double ytick_w = 0, bar_tick_w = 0;
   for (const std::string& t : s.y.labels) ytick_w = std::max(ytick_w, measure(cr, t, kTick).w);
   for (const std::string& t : L.bar.labels) bar_tick_w = std::max(bar_tick_w, measure(cr, t, kTick).w);
@@ -144,7 +145,7 @@ double ring_radius(double cell_w, double cell_h) {
 Rgb cell_colour(const HeatmapSpec& s, size_t i) {
   if (s.marks[i] == CellMark::diverged) return kDivergedGrey;
   if (std::isnan(s.values[i])) return {1, 1, 1};
-  return viridis(s.hi > s.lo ? (s.values[i] - s.lo) / (s.hi - s.lo) : 0.5);
+  return viridis(colour_fraction(s, s.values[i]));
 }
 
 void draw_cells(cairo_t* cr, const HeatmapSpec& s, const Layout& L) {
@@ -206,7 +207,7 @@ void draw_colour_bar(cairo_t* cr, const HeatmapSpec& s, const Layout& L) {
   cairo_stroke(cr);
   double label_w = 0;
   for (size_t i = 0; i < L.bar.values.size(); ++i) {
-    const double f = s.hi > s.lo ? (L.bar.values[i] - s.lo) / (s.hi - s.lo) : 0.5;
+    const double f = colour_fraction(s, L.bar.values[i]);
     const double y = L.cy + L.ch * (1 - f);
     cairo_move_to(cr, L.bar_x + kBarWidth, y);
     cairo_line_to(cr, L.bar_x + kBarWidth + 3, y);
@@ -262,6 +263,13 @@ void draw_heatmap(cairo_t* cr, const HeatmapSpec& s) {
 }
 
 }  // namespace
+
+double colour_fraction(const HeatmapSpec& s, double v) {
+  if (!(s.hi > s.lo)) return 0.5;
+  if (s.log && s.lo > 0)
+    return std::clamp(std::log(std::max(v, s.lo) / s.lo) / std::log(s.hi / s.lo), 0.0, 1.0);
+  return std::clamp((v - s.lo) / (s.hi - s.lo), 0.0, 1.0);
+}
 
 render::Image render_heatmap(const HeatmapSpec& spec, double scale) {
   return draw_to_image(spec.width, spec.height, scale, [&](cairo_t* cr) { draw_heatmap(cr, spec); });

@@ -30,6 +30,7 @@ struct HeatmapSpec {
   std::vector<double> values;   // x.labels.size() * y.labels.size(), at iy * nx + ix; NaN: no value
   std::vector<CellMark> marks;  // the same shape
   double lo = 0, hi = 1;        // the colour scale's ends
+  bool log = false;             // a log colour scale (lo > 0), for values spread over decades
   std::string colour_title;     // the quantity, with its unit
   std::string base_label;       // the ring's legend text, e.g. "base scenario: k_w = 0.4, H = 1"
   double width = kPlotWidth;
@@ -38,6 +39,9 @@ struct HeatmapSpec {
 
 // The grey of a diverged run: no viridis colour is this close to neutral.
 inline constexpr Rgb kDivergedGrey{0.62, 0.62, 0.62};
+
+// Where `v` falls on the spec's colour scale, 0 at lo and 1 at hi (clamped).
+double colour_fraction(const HeatmapSpec& spec, double v);
 
 render::Image render_heatmap(const HeatmapSpec& spec, double scale = 2);
 std::string heatmap_png(const HeatmapSpec& spec, double scale = 2);

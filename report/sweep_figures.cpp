@@ -93,11 +93,17 @@ HeatmapSpec study_heatmap(const StudySummary& study, const SweepMetric& metric, 
     h.values[i] = r->get(metric.column);
     h.marks[i] = r->diverged ? CellMark::diverged : collided(*r) ? CellMark::collision : CellMark::none;
   }
+  h.colour_title = metric.unit;
+  if (metric.log && lo - metric.offset > 0) {
+    for (double& v : h.values) v -= metric.offset;
+    lo -= metric.offset, hi -= metric.offset;
+    h.log = hi > lo;
+    h.colour_title = metric.log_unit;
+  }
   // A scale of one value still needs two ends.
   if (!(hi > lo)) lo -= 0.5 * std::max(std::abs(lo), 1.0), hi = lo + std::max(std::abs(lo), 1.0);
   h.lo = lo;
   h.hi = hi;
-  h.colour_title = metric.unit;
   h.base_label = base_label(s, axes);
   return h;
 }

@@ -73,6 +73,8 @@ polywall_golden_test(trajectories_polygon_wall SCENARIO golden-diamond.json KIND
 polywall_golden_test(side_by_side SCENARIO golden-diamond.json KIND side_by_side)
 polywall_golden_test(distance_polygon_wall SCENARIO golden-diamond.json KIND distance_polygon_wall)
 polywall_golden_test(compare_min_wall SCENARIO golden-diamond.json KIND compare_min_wall)
+# The robustness section's heat map, from the report tests' hand-made sweep folder (no simulation).
+polywall_golden_test(heatmap_min_wall SCENARIO ../report/sweep KIND heatmap_min_wall)
 
 # The helper's own failure path: a golden of the other method must fail, print the figures and name the
 # actual and diff images it left behind.

@@ -2,8 +2,11 @@
 // make, so a golden test sees what users see without depending on any command's file layout.
 //
 //   polywall_golden_render SCENARIO.json KIND OUT.png
+//   polywall_golden_render SWEEP_DIR heatmap_min_wall OUT.png
 //
-// KIND is one of the kinds listed in kKinds. Exit 0 on success, 2 on bad usage or input, 1 otherwise.
+// KIND is one of the kinds listed in kKinds; heatmap_min_wall draws the robustness section's heat map of
+// the sweep's first study, on the colour scale it shares with its partner study. Exit 0 on success, 2 on
+// bad usage or input, 1 otherwise.
 #include <fmt/format.h>
 
 #include <cstdio>
@@ -16,6 +19,8 @@
 #include "report/plot_compare.h"
 #include "report/plot_distance.h"
 #include "report/plot_draw.h"
+#include "report/plot_heatmap.h"
+#include "report/sweep_figures.h"
 #include "sim/run.h"
 #include "sim/scenario.h"
 
@@ -30,7 +35,8 @@ constexpr int kFrameHeight = 540;
 constexpr double kPlotScale = 2;
 
 const char* const kKinds[] = {"snapshot_potential", "snapshot_polygon_wall", "trajectories_polygon_wall",
-                              "side_by_side",       "distance_polygon_wall", "compare_min_wall"};
+                              "side_by_side",       "distance_polygon_wall", "compare_min_wall",
+                              "heatmap_min_wall"};
 
 const RunResult& run_of(const std::vector<RunResult>& runs, Method m) {
   for (const RunResult& r : runs)
@@ -65,6 +71,17 @@ render::Image draw(const Scenario& scenario, const std::vector<RunResult>& runs,
   throw std::invalid_argument(kind);
 }
 
+// The first study's min-wall heat map, on the scale shared with the study it is compared with.
+render::Image draw_heatmap(const std::string& sweep_dir) {
+  const report::SweepData sweep = report::load_sweep(sweep_dir);
+  const auto [first, partner] = report::pair_studies(sweep.studies).at(0);
+  std::vector<report::StudySummary> group = {report::summarise(sweep, sweep.studies[first])};
+  if (partner != report::kNoStudy) group.push_back(report::summarise(sweep, sweep.studies[partner]));
+  const report::SweepMetric& metric = report::kSweepMetrics[0];
+  const auto [lo, hi] = report::metric_range({&group[0], &group.back()}, metric);
+  return report::render_heatmap(report::study_heatmap(group[0], metric, lo, hi), kPlotScale);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -82,6 +99,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
+    if (kind == "heatmap_min_wall") {
+      render::write_png(argv[3], draw_heatmap(argv[1]));
+      return 0;
+    }
     const Scenario scenario = load_scenario(argv[1]);
     const std::vector<Method> methods = scenario.methods();
     // One thread: the results are the same bits whatever the count (run.h), and a test stays light.
@@ -89,6 +110,9 @@ int main(int argc, char** argv) {
     render::write_png(argv[3], draw(scenario, runs, kind));
     return 0;
   } catch (const ScenarioError& e) {
+    fmt::print(stderr, "polywall_golden_render: {}\n", e.what());
+    return 2;
+  } catch (const report::SweepDataError& e) {
     fmt::print(stderr, "polywall_golden_render: {}\n", e.what());
     return 2;
   } catch (const std::exception& e) {

@@ -105,6 +105,17 @@ TEST(Heatmap, CellsShowTheirValueCrossOrGrey) {
   EXPECT_EQ(corner.r + corner.g + corner.b, 3);
 }
 
+TEST(Heatmap, LogColourScaleSpacesDecadesEvenly) {
+  HeatmapSpec s;
+  s.lo = 0.001;
+  s.hi = 0.1;
+  s.log = true;
+  EXPECT_NEAR(colour_fraction(s, 0.01), 0.5, 1e-12);  // one decade of two
+  EXPECT_EQ(colour_fraction(s, 0.0005), 0);           // below the scale: its low end
+  s.log = false;
+  EXPECT_NEAR(colour_fraction(s, 0.0505), 0.5, 1e-12);
+}
+
 TEST(Heatmap, MismatchedCellsAreRefused) {
   HeatmapSpec s;
   s.x = {"x", {"a", "b"}, std::nullopt};

@@ -123,6 +123,19 @@ TEST(SweepFigures, HeatmapCellsMarksAndBase) {
   EXPECT_EQ(h.hi, 0.2);
 }
 
+TEST(SweepFigures, DetourMapsColourTheExcessOnALogScale) {
+  const StudySummary w = summarise(tiny(), tiny().studies[0]), p = summarise(tiny(), tiny().studies[1]);
+  const SweepMetric& detour = kSweepMetrics[3];
+  ASSERT_STREQ(detour.column, kColDetourMean);
+  const auto [lo, hi] = metric_range({&w, &p}, detour);  // 1.001 (pot) .. 1.01 (wall)
+  const HeatmapSpec h = study_heatmap(w, detour, lo, hi);
+  EXPECT_TRUE(h.log);
+  EXPECT_NEAR(h.lo, 0.001, 1e-12);
+  EXPECT_NEAR(h.hi, 0.01, 1e-12);
+  EXPECT_NEAR(h.values[0], 0.01, 1e-12);  // run 0's detour 1.01
+  EXPECT_THAT(h.colour_title, HasSubstr("log scale"));
+}
+
 TEST(SweepFigures, BaseOnALogAxisIsPlacedInLogSpace) {
   // 0.4 * sqrt(2) is halfway between 0.4 and 0.8 in log space.
   std::string plan = fixture::plan();
