@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "report/html_text.h"
+#include "sim/metrics_table.h"
 
 namespace polywall::report {
 namespace {
@@ -55,6 +56,17 @@ std::string base_label(const SweepStudy& s, const std::vector<size_t>& axes) {
 
 }  // namespace
 
+std::string metric_text(const SweepMetric& metric) {
+  const MetricDef* def = find_metric(metric.column);
+  return def ? std::string(def->text) : metric.column;
+}
+
+std::string metric_axis_title(const SweepMetric& metric) {
+  const MetricDef* def = find_metric(metric.column);
+  const std::string unit = def ? std::string(def->unit) : "";
+  return metric_text(metric) + (unit.empty() ? "" : unit == "length" ? " (length units)" : " (" + unit + ")");
+}
+
 std::vector<size_t> varying_axes(const SweepStudy& study) {
   std::vector<size_t> out;
   for (size_t k = 0; k < study.axes.size(); ++k)
@@ -82,7 +94,7 @@ HeatmapSpec study_heatmap(const StudySummary& study, const SweepMetric& metric, 
   const std::vector<size_t> axes = varying_axes(s);
   const SweepAxis &ax = s.axes.at(axes.at(0)), &ay = s.axes.at(axes.at(1));
   HeatmapSpec h;
-  h.title = fmt::format("{}: {} ({})", metric.title, s.name, method_name(s.method));
+  h.title = fmt::format("{}: {} ({})", metric_text(metric), s.name, method_name(s.method));
   h.x = {axis_title(ax), value_labels(ax), base_position(ax)};
   h.y = {axis_title(ay), value_labels(ay), base_position(ay)};
   const size_t nx = ax.values.size();
@@ -93,12 +105,12 @@ HeatmapSpec study_heatmap(const StudySummary& study, const SweepMetric& metric, 
     h.values[i] = r->get(metric.column);
     h.marks[i] = r->diverged ? CellMark::diverged : collided(*r) ? CellMark::collision : CellMark::none;
   }
-  h.colour_title = metric.unit;
+  h.colour_title = metric_axis_title(metric);
   if (metric.log && lo - metric.offset > 0) {
     for (double& v : h.values) v -= metric.offset;
     lo -= metric.offset, hi -= metric.offset;
     h.log = hi > lo;
-    h.colour_title = metric.log_unit;
+    h.colour_title = fmt::format("{} - {}, log scale", metric_text(metric), metric.offset);
   }
   // A scale of one value still needs two ends.
   if (!(hi > lo)) lo -= 0.5 * std::max(std::abs(lo), 1.0), hi = lo + std::max(std::abs(lo), 1.0);
@@ -113,9 +125,9 @@ PlotSpec study_line_plot(const StudySummary& study, const SweepMetric& metric, d
   const size_t k = varying_axes(s).at(0);
   const SweepAxis& a = s.axes[k];
   PlotSpec p;
-  p.title = fmt::format("{}: {} ({})", metric.title, s.name, method_name(s.method));
+  p.title = fmt::format("{}: {} ({})", metric_text(metric), s.name, method_name(s.method));
   p.x_label = axis_title(a);
-  p.y_label = metric.unit;
+  p.y_label = metric_axis_title(metric);
   p.x_log = a.scale == AxisScale::log;
   p.y_scale = YScale::linear;
   p.y_include = {lo, hi};

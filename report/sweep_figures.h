@@ -13,25 +13,25 @@
 namespace polywall::report {
 
 struct SweepMetric {
-  const char* column;  // in results.csv
+  const char* column;  // in results.csv, a key of sim/metrics_table.h (which gives its text and unit)
   const char* file;    // in asset names: <sweep>-<study>-heatmap-<file>.png
-  const char* title;   // plain text, for titles
-  const char* unit;    // the colour bar's or y axis's title: the quantity and its unit
   // Heat maps colour `value - offset` on a log scale when `log` (and every such value is positive): a
   // detour's excess over a straight line spans decades that a linear scale would crush into one colour.
   double offset = 0;
   bool log = false;
-  const char* log_unit = "";  // the colour bar's title then
 };
 
 // The metrics the section maps, in the order shown.
 inline constexpr SweepMetric kSweepMetrics[] = {
-    {kColMinWall, "min_wall", "Closest robot to a wall", "min s_i, signed (length units)"},
-    {kColWallSteps, "wall_collision_steps", "Robot-wall collisions", "robot-steps with s_i < r"},
-    {kColMinPair, "min_pair", "Closest robot pair", "min ||p_i - p_j|| (length units)"},
-    {kColDetourMean, "detour_mean", "Mean detour", "path length / straight distance", 1, true,
-     "mean detour - 1 (path over straight, less 1), log scale"},
+    {kColMinWall, "min_wall"},
+    {kColWallSteps, "wall_collision_steps"},
+    {kColMinPair, "min_pair"},
+    {kColDetourMean, "detour_mean", 1, true},
 };
+
+// The metric's plain text ("min robot-wall distance"), and with its unit, for an axis or colour bar.
+std::string metric_text(const SweepMetric& metric);
+std::string metric_axis_title(const SweepMetric& metric);
 
 // The axes of a study that take more than one value: the ones a figure can show.
 std::vector<size_t> varying_axes(const SweepStudy& study);

@@ -105,7 +105,7 @@ std::string compared_figures(const std::vector<const StudySummary*>& group, Asse
     for (const StudySummary* s : drawn)
       for (const SweepRow* r : s->rows) any = any || std::isfinite(r->get(m.column));
     if (!any) {
-      out += fmt::format("<p>{}: no run has a value (no obstacles?).</p>\n", m.title);
+      out += fmt::format("<p>{}: no run has a value (no obstacles?).</p>\n", metric_text(m));
       continue;
     }
     out += "<div class=\"pair\">\n";
