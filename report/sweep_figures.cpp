@@ -79,7 +79,7 @@ std::pair<double, double> metric_range(const std::vector<const StudySummary*>& s
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const StudySummary* s : studies)
     for (const SweepRow* r : s->rows)
-      if (const double v = r->get(metric.column); std::isfinite(v))
+      if (const double v = r->get(metric.column); !r->diverged && std::isfinite(v))
         lo = std::min(lo, v), hi = std::max(hi, v);
   if (!std::isfinite(lo)) return {0, 1};
   return {lo, hi};
@@ -102,7 +102,7 @@ HeatmapSpec study_heatmap(const StudySummary& study, const SweepMetric& metric, 
   h.marks.assign(h.values.size(), CellMark::none);
   for (const SweepRow* r : study.rows) {
     const size_t i = r->cell[axes[1]] * nx + r->cell[axes[0]];
-    h.values[i] = r->get(metric.column);
+    h.values[i] = r->diverged ? std::numeric_limits<double>::quiet_NaN() : r->get(metric.column);
     h.marks[i] = r->diverged ? CellMark::diverged : collided(*r) ? CellMark::collision : CellMark::none;
   }
   h.colour_title = metric_axis_title(metric);
@@ -146,7 +146,8 @@ PlotSpec study_line_plot(const StudySummary& study, const SweepMetric& metric, d
     return a.values[p->cell[k]] < a.values[q->cell[k]];
   });
   for (const SweepRow* r : rows) {
-    const double x = a.values[r->cell[k]], y = r->get(metric.column);  // NaN for a diverged run: a gap
+    // A diverged run leaves a gap, whatever its metrics held when it stopped.
+    const double x = a.values[r->cell[k]], y = r->diverged ? nan : r->get(metric.column);
     line.x.push_back(x);
     line.y.push_back(y);
     crossed.x.push_back(x);
