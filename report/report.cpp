@@ -152,8 +152,14 @@ ReportSummary build_report(const std::vector<Scenario>& scenarios, const ReportO
   }
 
   std::vector<RawSection> more;
-  for (size_t i = 0; i < sweeps.size(); ++i)
-    more.push_back(sweep_section(sweeps[i], store, fmt::format("sweep-{}", i + 1), t));
+  for (size_t i = 0; i < sweeps.size(); ++i) {
+    SweepProgress progress;
+    if (options.progress)
+      progress = [&](long long done, long long total) {
+        options.progress(sweeps[i].name + " figures", done, total);
+      };
+    more.push_back(sweep_section(sweeps[i], store, fmt::format("sweep-{}", i + 1), t, progress));
+  }
 
   auto t0 = Clock::now();
   const std::string html = html_page(sections, t, more);

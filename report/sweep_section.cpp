@@ -83,14 +83,29 @@ Figure draw_figure(const StudySummary& s, const SweepMetric& metric, double lo, 
   return f;
 }
 
+bool drawable(const SweepStudy& s) {
+  const size_t n = varying_axes(s).size();
+  return n == 1 || n == 2;
+}
+
+// Figures drawn so far of how many, for the progress callback.
+struct FigureCount {
+  long long done = 0, total = 0;
+  const SweepProgress& report;
+  void add(long long n) {
+    done += n;
+    if (report) report(done, total);
+  }
+};
+
 // The figures of one or two compared studies, a row per metric, and the notes of studies that get none.
 std::string compared_figures(const std::vector<const StudySummary*>& group, AssetStore& store,
-                             const std::string& stem, PhaseTimes& t) {
+                             const std::string& stem, PhaseTimes& t, FigureCount& count) {
   std::string out;
   std::vector<const StudySummary*> drawn;
   for (const StudySummary* s : group) {
     const std::vector<size_t> v = varying_axes(*s->study);
-    if (v.size() == 1 || v.size() == 2)
+    if (drawable(*s->study))
       drawn.push_back(s);
     else if (v.size() > 2)
       out += fix_axes_note(*s->study, v);
@@ -106,12 +121,13 @@ std::string compared_figures(const std::vector<const StudySummary*>& group, Asse
       for (const SweepRow* r : s->rows) any = any || std::isfinite(r->get(m.column));
     if (!any) {
       out += fmt::format("<p>{}: no run has a value (no obstacles?).</p>\n", metric_text(m));
+      count.add(static_cast<long long>(drawn.size()));
       continue;
     }
     out += "<div class=\"pair\">\n";
     for (const StudySummary* s : drawn) {
-      const Figure f = draw_figure(*s, m, lo, hi, store, stem, t);
-      out += figure_html(f);
+      out += figure_html(draw_figure(*s, m, lo, hi, store, stem, t));
+      count.add(1);
     }
     out += "</div>\n";
   }
@@ -132,7 +148,8 @@ std::string sweep_headline_table(const SweepData& sweep) {
   return out + "</tbody>\n</table>\n";
 }
 
-RawSection sweep_section(const SweepData& sweep, AssetStore& store, const std::string& id, PhaseTimes& t) {
+RawSection sweep_section(const SweepData& sweep, AssetStore& store, const std::string& id, PhaseTimes& t,
+                         const SweepProgress& progress) {
   RawSection sec;
   sec.id = id;
   sec.title = "Robustness: " + sweep.name;
@@ -161,6 +178,9 @@ RawSection sweep_section(const SweepData& sweep, AssetStore& store, const std::s
   out += "<h3>Headline</h3>\n" + sweep_headline_table(sweep);
 
   const std::string stem = safe_file_name(sweep.name);
+  FigureCount count{0, 0, progress};
+  for (const SweepStudy& st : sweep.studies)
+    count.total += drawable(st) ? static_cast<long long>(std::size(kSweepMetrics)) : 0;
   for (const auto& [a, b] : pairs) {
     std::vector<const StudySummary*> group = {&sums[a]};
     std::string title = html_escape(sweep.studies[a].name);
@@ -169,7 +189,7 @@ RawSection sweep_section(const SweepData& sweep, AssetStore& store, const std::s
       title += " and " + html_escape(sweep.studies[b].name);
     }
     out += fmt::format("<h3>{}: {}</h3>\n", html_escape(sweep.studies[a].scenario), title);
-    out += compared_figures(group, store, stem, t);
+    out += compared_figures(group, store, stem, t, count);
   }
   return sec;
 }

@@ -2,6 +2,7 @@
 // pair of compared studies, a headline table, and per study heat maps (two axes) or line plots (one).
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "report/html_assets.h"
@@ -13,7 +14,10 @@ namespace polywall::report {
 
 // Draws the section's figures into `store` (as <sweep>-<study>-heatmap-<metric>.png and .svg, or
 // -line-<metric> for one-axis studies) and returns the section; `id` is its HTML anchor.
-RawSection sweep_section(const SweepData& sweep, AssetStore& store, const std::string& id, PhaseTimes& times);
+// `progress`, when set, is called with (figures drawn, figures in all) after each figure.
+using SweepProgress = std::function<void(long long, long long)>;
+RawSection sweep_section(const SweepData& sweep, AssetStore& store, const std::string& id, PhaseTimes& times,
+                         const SweepProgress& progress = {});
 
 // The headline table: one row per study (plain HTML, every text from the files escaped).
 std::string sweep_headline_table(const SweepData& sweep);
