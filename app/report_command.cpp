@@ -7,7 +7,6 @@
 #include "app/commands.h"
 #include "app/progress.h"
 #include "report/report.h"
-#include "report/sweep_data.h"
 #include "sim/scenario.h"
 
 namespace polywall::app {
@@ -52,7 +51,7 @@ std::vector<std::string> default_scenarios() {
       found.push_back(e.path().string());
   }
   if (found.empty())
-    throw cli::InputError(
+    throw InputError(
         fmt::format("no SCENARIO given and no scenarios/paper-*.json under {}; run from the "
                     "repository's root or name the scenario files",
                     fs::current_path().string()));
@@ -63,8 +62,10 @@ std::vector<std::string> default_scenarios() {
 }  // namespace
 
 int report_command(int argc, char** argv) {
-  cli::Args args(argc, argv, {"out", "threads", "sweep"}, {"self-contained", "no-video", "quiet", "help"});
-  if (args.flag("help")) return fmt::print("{}", kHelp), cli::kExitOk;
+  const auto parsed = cli::Args::parse(argc, argv, {"out", "threads", "sweep"},
+                                       {"self-contained", "no-video", "quiet"}, kHelp);
+  if (!parsed) return kExitOk;
+  const cli::Args& args = *parsed;
   std::vector<std::string> files = args.positionals();
   const std::optional<std::string> sweep = args.value("sweep");
   if (files.empty() && !sweep) files = default_scenarios();
@@ -84,12 +85,7 @@ int report_command(int argc, char** argv) {
     progress.update(part, done, total);
   };
 
-  report::ReportSummary s;
-  try {
-    s = report::build_report(scenarios, opt);
-  } catch (const report::SweepDataError& e) {
-    throw cli::InputError(e.what());
-  }
+  const report::ReportSummary s = report::build_report(scenarios, opt);
   progress.finish();
   for (const std::string& w : s.warnings) fmt::print(stderr, "polywall report: warning: {}\n", w);
   if (!quiet) {
@@ -98,7 +94,7 @@ int report_command(int argc, char** argv) {
                t.simulate, t.render, t.plot, t.encode, t.write);
   }
   fmt::print("{}\n", s.index_path);
-  return cli::kExitOk;
+  return kExitOk;
 }
 
 }  // namespace polywall::app

@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "sim/error.h"
+
 namespace polywall::report {
 namespace {
 
@@ -31,7 +33,7 @@ cairo_surface_t* draw_image(double width, double height, double scale, const Dra
   cairo_surface_flush(surface);
   if (st != CAIRO_STATUS_SUCCESS) {
     cairo_surface_destroy(surface);
-    throw std::runtime_error(std::string("cairo: ") + cairo_status_to_string(st));
+    throw RuntimeError(std::string("cairo: ") + cairo_status_to_string(st));
   }
   return surface;
 }
@@ -84,8 +86,7 @@ std::string draw_to_png(double width, double height, double scale, const DrawFn&
   std::string bytes;
   const cairo_status_t st = cairo_surface_write_to_png_stream(s, append_to_string, &bytes);
   cairo_surface_destroy(s);
-  if (st != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error(std::string("cairo png: ") + cairo_status_to_string(st));
+  if (st != CAIRO_STATUS_SUCCESS) throw RuntimeError(std::string("cairo png: ") + cairo_status_to_string(st));
   return bytes;
 }
 
@@ -100,8 +101,7 @@ std::string draw_to_svg(double width, double height, const DrawFn& draw) {
   cairo_destroy(cr);
   cairo_surface_finish(s);
   cairo_surface_destroy(s);
-  if (st != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error(std::string("cairo svg: ") + cairo_status_to_string(st));
+  if (st != CAIRO_STATUS_SUCCESS) throw RuntimeError(std::string("cairo svg: ") + cairo_status_to_string(st));
   return renumber_surfaces(text);
 }
 

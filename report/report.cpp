@@ -121,7 +121,7 @@ ReportSummary build_report(const std::vector<Scenario>& scenarios, const ReportO
       auto r0 = Clock::now();
       try {
         renderer = std::make_unique<render::Renderer>(render::kDefaultBackend, kRenderWidth, kRenderHeight);
-      } catch (const std::exception& e) {
+      } catch (const render::RenderError& e) {
         renderer_error = e.what();
       }
       t.render += since(r0);
@@ -143,9 +143,7 @@ ReportSummary build_report(const std::vector<Scenario>& scenarios, const ReportO
     video.every_steps = std::max(ro.save_every, wanted / ro.save_every * ro.save_every);
     try {
       add_rendered_figures(*renderer, s, store, stem, video, t);
-    } catch (const OutputError&) {
-      throw;  // an unwritable DIR is the user's to fix, not a missing figure
-    } catch (const std::exception& e) {
+    } catch (const render::RenderError& e) {  // a disk that refuses is not a missing figure: it goes on up
       s.notes.push_back(std::string("Some renderer figures are missing: ") + e.what());
       summary.warnings.push_back(sc.name + ": renderer failed: " + e.what());
     }

@@ -32,8 +32,8 @@ struct ReportSummary {
   std::vector<std::string> warnings;  // figures that could not be made (the page says so too)
 };
 
-// Throws OutputError when DIR can't be written, and SweepDataError (report/sweep_data.h) for a sweep folder
-// that can't be read, before any simulation starts. A renderer failure is not fatal: the report is
+// Throws InputError when DIR can't be written or a sweep folder can't be read (SweepDataError, before any
+// simulation starts), RuntimeError when a write fails; a renderer failure is not fatal: the report is
 // written without those figures and the failure is listed in warnings and on the page.
 ReportSummary build_report(const std::vector<Scenario>& scenarios, const ReportOptions& options);
 

@@ -5,19 +5,19 @@
 
 #include <map>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "sim/error.h"
 #include "sim/scenario.h"
 
 namespace polywall::report {
 
-// A sweep folder that can't be read. what() reads "FILE: where: what was expected"; the command maps
-// it to exit code 2.
-class SweepDataError : public std::runtime_error {
+// A sweep folder that can't be read: bad input (exit code 2). what() reads "FILE: where: what was
+// expected".
+class SweepDataError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 enum class AxisScale { linear, log, list };
