@@ -24,6 +24,8 @@ struct ReportOptions {
   // Where `polywall run` left runs to reuse: a scenario's are in RUNS/<name>/ (run's default folder is
   // out/<name>). Runs of the same scenario (same hash) that hold every step drawn are not simulated again.
   std::string runs_dir = "out";
+  // Folders written by `polywall sweep`: a robustness section each, after the scenarios' sections.
+  std::vector<std::string> sweep_dirs;
   // Called now and then with (part, done, total), e.g. ("paper-diamond potential", 1200, 3000).
   std::function<void(const std::string&, long long, long long)> progress;
 };
@@ -35,8 +37,13 @@ struct ReportSummary {
   std::vector<std::string> reused;    // "NAME: reused the potential and polygon_wall runs in DIR"
 };
 
-// Throws InputError when DIR can't be written, RuntimeError when a write fails; a renderer failure is not
-// fatal: the report is written without those figures and the failure is listed in warnings and on the page.
+// Throws InputError when DIR can't be written or a sweep folder can't be read (SweepDataError, before any
+// simulation starts), RuntimeError when a write fails; a renderer failure is not fatal: the report is
+// written without those figures and the failure is listed in warnings and on the page.
 ReportSummary build_report(const std::vector<Scenario>& scenarios, const ReportOptions& options);
+
+// The report of one sweep alone, for `polywall sweep --report`: DIR/plan.json and DIR/results.csv as a
+// robustness section, written to options.out_dir (options.sweep_dirs is ignored). Nothing is simulated.
+ReportSummary build_sweep_report(const std::string& sweep_dir, const ReportOptions& options);
 
 }  // namespace polywall::report
