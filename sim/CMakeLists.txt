@@ -2,6 +2,7 @@ add_library(polywall_sim
   text.cpp
   scenario.cpp
   scenario_parse.cpp
+  scenario_paths.cpp
   geometry.cpp
   formation.cpp
   neighbour_grid.cpp
@@ -15,3 +16,5 @@ target_link_libraries(polywall_sim PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::n
 # No fused multiply-add contraction: the AVX2 and the baseline build of the repulsion kernel must round
 # alike, so results do not depend on the CPU (ISO C++ mode already implies it; this states it).
 target_compile_options(polywall_sim PRIVATE -ffp-contract=off)
+# sim/scenario_paths.h takes and returns nlohmann::json: its users need the header too.
+target_link_libraries(polywall_sim PUBLIC nlohmann_json::nlohmann_json)
