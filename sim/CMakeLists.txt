@@ -3,6 +3,7 @@ add_library(polywall_sim
   scenario.cpp
   scenario_parse.cpp
   scenario_paths.cpp
+  json_text.cpp
   geometry.cpp
   formation.cpp
   neighbour_grid.cpp

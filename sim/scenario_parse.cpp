@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/geometry.h"
+#include "sim/json_text.h"
 #include "sim/scenario.h"
 #include "sim/text.h"
 
@@ -98,35 +99,6 @@ class Reader {
  private:
   std::string source_;
 };
-
-// JSON syntax errors carry a byte offset; people want a line and a column.
-[[noreturn]] void fail_syntax(const std::string& text, const std::string& source, const json::parse_error& e) {
-  size_t end = std::min<size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
-  int line = 1, col = 1;
-  for (size_t i = 0; i < end; ++i) {
-    if (text[i] == '\n') line++, col = 1;
-    else col++;
-  }
-  std::string what = e.what();
-  if (auto at = what.find("syntax error"); at != std::string::npos) what = what.substr(at);
-  throw ScenarioError(fmt::format("{}:{}:{}: invalid JSON: {}", source, line, col, what));
-}
-
-// A literal such as 1e999 overflows to infinity; the parser stops before any path exists, so the
-// literal's place in the text stands in for it.
-[[noreturn]] void fail_overflow(const std::string& text, const std::string& source, const json::out_of_range& e) {
-  std::string what = e.what();
-  size_t q0 = what.find('\''), q1 = what.rfind('\'');
-  std::string literal = q0 != std::string::npos && q1 > q0 ? what.substr(q0 + 1, q1 - q0 - 1) : "";
-  size_t at = literal.empty() ? std::string::npos : text.find(literal);
-  int line = 1, col = 1;
-  for (size_t i = 0; at != std::string::npos && i < at; ++i) {
-    if (text[i] == '\n') line++, col = 1;
-    else col++;
-  }
-  throw ScenarioError(fmt::format("{}:{}:{}: the number {} is not finite (expected a finite number)", source, line,
-                                  col, literal));
-}
 
 void read_swarm(const Reader& rd, const json& j, SwarmDef& s) {
   const std::string p = "swarm";
@@ -276,14 +248,7 @@ std::string hash_of(const json& j) {
 
 Scenario parse_scenario(const std::string& text, const std::string& source) {
   Reader rd(source);
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    fail_syntax(text, source, e);
-  } catch (const json::out_of_range& e) {
-    fail_overflow(text, source, e);
-  }
+  const json j = parse_json_text(text, source);
   if (!j.is_object()) rd.fail("", "expected a JSON object");
   rd.check_keys(j, "", {"name", "description", "steps", "swarm", "control", "methods", "obstacles", "tracked",
                         "snapshots", "view"});
