@@ -9,8 +9,9 @@ add_executable(polywall
   render_command.cpp
   report_command.cpp
   diff_command.cpp
+  sweep_command.cpp
 )
-target_link_libraries(polywall PRIVATE polywall_report polywall_render polywall_sim nlohmann_json::nlohmann_json
+target_link_libraries(polywall PRIVATE polywall_sweep polywall_report polywall_render polywall_sim nlohmann_json::nlohmann_json
                       fmt::fmt Threads::Threads polywall_warnings)
 # The binary's location, for tests that run it as a user would.
 set(POLYWALL_EXE $<TARGET_FILE:polywall> CACHE INTERNAL "")

@@ -26,6 +26,12 @@ void Progress::update(const std::string& part, long long done, long long total) 
   draw();
 }
 
+void Progress::note(std::string text) {
+  if (!enabled_) return;
+  std::lock_guard lock(mu_);
+  note_ = std::move(text);
+}
+
 void Progress::draw() {
   long long done = 0, total = 0;
   for (const auto& [_, p] : parts_) done += p.first, total += p.second;
@@ -37,7 +43,8 @@ void Progress::draw() {
   int filled = static_cast<int>(frac * kWidth);
   std::string bar(filled, '#');
   bar.resize(kWidth, '.');
-  fmt::print(stderr, "\r{} [{}] {:3.0f}%  {:.0f}/s  ETA {:.0f}s   ", label_, bar, 100 * frac, rate, eta);
+  fmt::print(stderr, "\r{} [{}] {:3.0f}%  {:.0f}/s  ETA {:.0f}s{}{}   ", label_, bar, 100 * frac, rate, eta,
+             note_.empty() ? "" : "  ", note_);
   std::fflush(stderr);
   drawn_ = true;
 }

@@ -15,6 +15,8 @@ class Progress {
   ~Progress();
   // Reports `done` of `total` units for one named part of the work (e.g. a method); thread-safe.
   void update(const std::string& part, long long done, long long total);
+  // Text shown after the bar (e.g. "2 failed"); thread-safe.
+  void note(std::string text);
   // Clears the bar's line.
   void finish();
 
@@ -26,6 +28,7 @@ class Progress {
   bool enabled_;
   std::mutex mu_;
   std::map<std::string, std::pair<long long, long long>> parts_;
+  std::string note_;
   std::chrono::steady_clock::time_point start_, last_draw_;
   bool drawn_ = false;
 };

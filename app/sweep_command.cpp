@@ -1,0 +1,139 @@
+// `polywall sweep`: the command line over the sweep engine (sweep/sweep.h, sweep/slurm.h).
+#include <fmt/format.h>
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "app/cli.h"
+#include "app/commands.h"
+#include "app/progress.h"
+#include "sweep/slurm.h"
+#include "sweep/sweep.h"
+
+namespace polywall::app {
+
+namespace {
+
+constexpr const char* kHelp = R"(usage: polywall sweep SWEEP.json [options]
+
+Runs every scenario variant a sweep file plans: for each study, the cartesian product of its axes (the
+first axis varies slowest), each resolved scenario validated before any run starts. Writes under DIR:
+  plan.json            the ordered runs: index, study, method, axis values, run id
+  runs/<id>/           metrics.json (the metrics of `polywall run`, status ok or diverged, seconds) and
+                       scenario.json (the resolved scenario: `polywall run` reproduces the run from it)
+  results.csv          one row per run in plan order: index,study,method,run_id,status, one column per
+                       axis path, then every metric; it depends on nothing but the inputs
+  timings.csv          the seconds each run took
+Runs already done (their metrics.json exists) are not simulated again, so an interrupted sweep resumes.
+
+options:
+  --out DIR          output folder (default out/sweeps/<name>)
+  --jobs J           simulations at once (default: one per core); results do not depend on it
+  --force            simulate again runs that are already done
+  --shard K/N        only the runs with index % N == K, and no results.csv; shards may share DIR over a
+                     shared file system (runs are claimed, never simulated twice at once)
+  --merge            write results.csv from runs/ once every run is there (exit 1 naming what is missing)
+  --slurm N          write DIR/sweep.sbatch: a Slurm job array of N shards and a merge job after them;
+                     `bash DIR/sweep.sbatch` submits both
+  --partition P      the Slurm partition (with --slurm)
+  --time T           the Slurm time limit per task, e.g. 30, 2:00:00, 1-12 (with --slurm)
+  --cpus C           CPUs per Slurm task, each running --jobs C (with --slurm; default 1)
+  --submit           with --slurm: submit the script with sbatch and print both job ids
+  --report           then build the report's robustness section (polywall report --sweep DIR)
+  --quiet            no progress bar and no summary lines
+  --help             this text
+
+exit codes: 0 ok (diverged runs included: they are results), 1 runtime failure (runs that failed, runs
+missing at --merge, sbatch failing), 2 bad input or usage (also --submit without Slurm)
+)";
+
+std::string counts_note(const sweep::SweepProgress& c) {
+  return fmt::format("{}/{} runs, {} failed, {} diverged", c.simulated + c.failed, c.to_simulate, c.failed,
+                     c.diverged);
+}
+
+int slurm(const cli::Args& args, const sweep::SweepOptions& opt) {
+  sweep::SlurmOptions s;
+  s.shards = static_cast<int>(*args.integer("slurm", 1, 1'000'000));
+  s.partition = args.value_or("partition", "");
+  s.time = args.value_or("time", "");
+  s.cpus = static_cast<int>(args.integer("cpus", 1, 4096).value_or(1));
+  const std::string script = sweep::write_slurm_script(opt, s);
+  fmt::print("wrote {}\n", script);
+  if (!args.flag("submit")) {
+    fmt::print("submit it with: bash {}\n", sweep::shell_quote(script));
+    return cli::kExitOk;
+  }
+  const sweep::SubmittedJobs jobs = sweep::submit_slurm(script);
+  fmt::print("submitted array job {} ({} tasks) and merge job {}\n", jobs.array_job, s.shards,
+             jobs.merge_job);
+  return cli::kExitOk;
+}
+
+int report(const std::string& dir) {
+  std::vector<std::string> words = {"--sweep", dir};
+  std::vector<char*> argv;
+  for (std::string& w : words) argv.push_back(w.data());
+  return report_command(static_cast<int>(argv.size()), argv.data());
+}
+
+}  // namespace
+
+int sweep_command(int argc, char** argv) {
+  cli::Args args(argc, argv, {"out", "jobs", "shard", "slurm", "partition", "time", "cpus"},
+                 {"force", "merge", "submit", "report", "quiet", "help"});
+  if (args.flag("help")) return fmt::print("{}", kHelp), cli::kExitOk;
+  if (args.positionals().size() != 1) throw cli::InputError("expected one SWEEP.json file (see --help)");
+  sweep::SweepOptions opt;
+  opt.sweep_file = args.positionals()[0];
+  opt.out_dir = args.value_or("out", "");
+  opt.jobs = static_cast<int>(args.integer("jobs", 0, 4096).value_or(0));
+  opt.force = args.flag("force");
+  if (auto shard = args.value("shard")) opt.shard = sweep::parse_shard(*shard);
+  const bool quiet = args.flag("quiet");
+  const int modes =
+      args.flag("merge") + static_cast<int>(args.value("slurm").has_value()) + opt.shard.has_value();
+  if (modes > 1) throw cli::InputError("--merge, --slurm and --shard are separate steps; give one of them");
+  for (const char* o : {"partition", "time", "cpus"})
+    if (args.value(o) && !args.value("slurm"))
+      throw cli::InputError(fmt::format("--{} goes with --slurm N", o));
+  if (args.flag("submit") && !args.value("slurm")) throw cli::InputError("--submit goes with --slurm N");
+  if (args.flag("report") && (opt.shard || args.value("slurm")))
+    throw cli::InputError(
+        "--report needs the whole sweep: use it without --shard and --slurm, or with --merge");
+  if (args.value("slurm")) return slurm(args, opt);
+
+  sweep::SweepSummary summary;
+  const auto t0 = std::chrono::steady_clock::now();
+  if (args.flag("merge")) {
+    summary = sweep::merge_sweep(opt);
+  } else {
+    Progress progress("sweep", !quiet && Progress::stderr_is_terminal());
+    summary = sweep::run_sweep(opt, [&](sweep::SweepEvent event, const sweep::SweepProgress& c) {
+      if (event == sweep::SweepEvent::planned && !quiet)
+        fmt::print(
+            "{} runs planned{}: {} to simulate, {} found done\n", c.planned,
+            opt.shard ? fmt::format(", {} in shard {}/{}", c.share, opt.shard->index, opt.shard->count) : "",
+            c.to_simulate, c.found_done);
+      progress.note(counts_note(c));
+      progress.update("runs", c.simulated + c.failed, c.to_simulate);
+    });
+    progress.finish();
+    if (!quiet) {
+      const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      fmt::print("simulated {} runs ({} diverged) in {:.1f} s{}\n", summary.counts.simulated,
+                 summary.counts.diverged, secs,
+                 summary.counts.elsewhere
+                     ? fmt::format("; {} held by other processes", summary.counts.elsewhere)
+                     : "");
+    }
+  }
+  if (!summary.results_csv.empty())
+    fmt::print("{}\n", summary.results_csv);
+  else if (!quiet)
+    fmt::print("shard done; `polywall sweep {} --merge` writes results.csv once all are\n", opt.sweep_file);
+  return args.flag("report") ? report(summary.dir) : cli::kExitOk;
+}
+
+}  // namespace polywall::app

@@ -1,0 +1,200 @@
+#include "sweep/sweep_file.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "sim/json_text.h"
+#include "sim/scenario_paths.h"
+#include "sim/text.h"
+
+namespace polywall::sweep {
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using ojson = nlohmann::ordered_json;
+
+std::string read_text(const std::string& path, const char* what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError(fmt::format("{}: cannot open the {} file", path, what));
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw ScenarioError(fmt::format("{}: cannot read the {} file", path, what));
+  return text.str();
+}
+
+// A key that is itself a path reads as overrides["swarm.rows"] in messages.
+std::string key_path(const std::string& parent, const std::string& key) {
+  return fmt::format("{}[\"{}\"]", parent, key);
+}
+
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const std::string& path, const std::string& what) const {
+    throw ScenarioError(fmt::format("{}: {}: {}", file_, path.empty() ? "(top level)" : path, what));
+  }
+  void check_keys(const ojson& obj, const std::string& path, const std::vector<std::string>& allowed) const {
+    for (const auto& [key, _] : obj.items()) {
+      if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+      const std::string near = nearest_word(key, allowed);
+      fail(path.empty() ? key : path + "." + key,
+           near.empty() ? fmt::format("unknown key (valid keys: {})", fmt::join(allowed, ", "))
+                        : fmt::format("unknown key; did you mean \"{}\"?", near));
+    }
+  }
+  std::string string(const ojson& v, const std::string& path) const {
+    if (!v.is_string()) fail(path, "expected a string");
+    return v.get<std::string>();
+  }
+  std::string plain_name(const ojson& v, const std::string& path) const {
+    std::string s = string(v, path);
+    if (!is_plain_name(s))
+      fail(path, fmt::format("\"{}\": expected a name of letters, digits, '.', '_' and '-' (it names folders "
+                             "and jobs)",
+                             s));
+    return s;
+  }
+  double number(const ojson& v, const std::string& path) const {
+    if (!v.is_number()) fail(path, "expected a number");
+    return v.get<double>();
+  }
+  const ojson& required(const ojson& obj, const std::string& path, const std::string& key) const {
+    if (!obj.contains(key)) fail(path.empty() ? key : path + "." + key, "missing required key");
+    return obj.at(key);
+  }
+
+ private:
+  std::string file_;
+};
+
+Axis read_axis(const Reader& rd, const std::string& path, const std::string& key, const ojson& v) {
+  const std::string p = key_path(path, key);
+  Axis axis;
+  axis.path = key;
+  try {
+    parse_json_path(key);
+  } catch (const JsonPathError& e) {
+    rd.fail(p, fmt::format("not a scenario path: {}", e.what()));
+  }
+  if (v.is_array()) {
+    if (v.empty()) rd.fail(p, "expected at least one value");
+    for (const auto& x : v) axis.values.push_back(json::parse(x.dump()));
+    return axis;
+  }
+  if (!v.is_object()) rd.fail(p, "expected a list of values or {\"from\", \"to\", \"num\", \"scale\"}");
+  rd.check_keys(v, p, {"from", "to", "num", "scale"});
+  const double from = rd.number(rd.required(v, p, "from"), p + ".from");
+  const double to = rd.number(rd.required(v, p, "to"), p + ".to");
+  const ojson& n = rd.required(v, p, "num");
+  if (!n.is_number_integer() || n.get<long long>() < 2 || n.get<long long>() > 100000)
+    rd.fail(p + ".num", "expected an integer from 2 to 100000 (both ends are included)");
+  axis.scale = AxisScale::linear;
+  if (v.contains("scale")) {
+    const std::string s = rd.string(v["scale"], p + ".scale");
+    if (s == "log")
+      axis.scale = AxisScale::log;
+    else if (s != "linear")
+      rd.fail(p + ".scale", fmt::format("expected \"linear\" or \"log\", got \"{}\"", s));
+  }
+  if (axis.scale == AxisScale::log && !(from > 0 && to > 0))
+    rd.fail(p, fmt::format("a log axis needs from > 0 and to > 0, got from {} and to {}", from, to));
+  for (double x : expand_range(from, to, static_cast<int>(n.get<long long>()), axis.scale))
+    axis.values.push_back(x);
+  return axis;
+}
+
+// The scenario file's JSON, with the sweep's overrides applied. The scenario is checked whole later,
+// run by run, so here only the JSON and the override paths must hold.
+json read_base(const Reader& rd, const std::string& path, const std::string& file, const ojson& overrides) {
+  json base = parse_json_text(read_text(file, "scenario"), file);
+  if (!base.is_object()) rd.fail(path, fmt::format("{} is not a scenario (expected a JSON object)", file));
+  for (const auto& [key, value] : overrides.items()) {
+    try {
+      set_json_path(base, key, json::parse(value.dump()), PathMode::new_last_key);
+    } catch (const JsonPathError& e) {
+      rd.fail(key_path("overrides", key), fmt::format("in {}: {}", file, e.what()));
+    }
+  }
+  return base;
+}
+
+Study read_study(const Reader& rd, const ojson& j, size_t index, const fs::path& dir, const ojson& top) {
+  const std::string p = fmt::format("studies[{}]", index);
+  if (!j.is_object()) rd.fail(p, "expected an object {\"name\", \"method\", \"axes\"}");
+  rd.check_keys(j, p, {"name", "method", "base", "axes"});
+  Study st;
+  st.name = rd.plain_name(rd.required(j, p, "name"), p + ".name");
+  const std::string m = rd.string(rd.required(j, p, "method"), p + ".method");
+  if (auto method = parse_method(m))
+    st.method = *method;
+  else
+    rd.fail(p + ".method", fmt::format("expected \"potential\" or \"polygon_wall\", got \"{}\"", m));
+  const ojson* base = j.contains("base") ? &j["base"] : top.contains("base") ? &top["base"] : nullptr;
+  if (!base) rd.fail(p + ".base", "missing: give a base scenario here or at the top level");
+  const std::string base_path = j.contains("base") ? p + ".base" : "base";
+  st.base_file = fs::weakly_canonical(dir / rd.string(*base, base_path)).string();
+  st.base = read_base(rd, base_path, st.base_file, top.value("overrides", ojson::object()));
+  st.scenario = st.base.contains("name") && st.base["name"].is_string()
+                    ? st.base["name"].get<std::string>()
+                    : fs::path(st.base_file).stem().string();
+  const ojson& axes = rd.required(j, p, "axes");
+  if (!axes.is_object() || axes.empty())
+    rd.fail(p + ".axes", "expected an object of one or more axes {path: values}");
+  const std::string other =
+      std::string("methods.") +
+      method_name(st.method == Method::potential ? Method::polygon_wall : Method::potential);
+  for (const auto& [key, value] : axes.items()) {
+    Axis axis = read_axis(rd, p + ".axes", key, value);
+    if (key == other || key.rfind(other + ".", 0) == 0 || key.rfind(other + "[", 0) == 0)
+      rd.fail(key_path(p + ".axes", key),
+              fmt::format("the study runs {} only; this axis would change nothing", m));
+    if (const json* at = find_json_path(st.base, key)) axis.base_value = *at;
+    st.axes.push_back(std::move(axis));
+  }
+  return st;
+}
+
+}  // namespace
+
+bool is_plain_name(const std::string& name) {
+  if (name.empty() || name.size() > 100 || name[0] == '-' || name[0] == '.') return false;
+  for (unsigned char c : name)
+    if (!std::isalnum(c) && c != '.' && c != '_' && c != '-') return false;
+  return true;
+}
+
+SweepDef load_sweep(const std::string& path) {
+  SweepDef def;
+  def.file = fs::weakly_canonical(fs::absolute(path)).string();
+  const Reader rd(path);
+  const ojson j = parse_ordered_json_text(read_text(path, "sweep"), path);
+  if (!j.is_object()) rd.fail("", "expected a JSON object {\"name\", \"base\", \"studies\"}");
+  rd.check_keys(j, "", {"name", "description", "base", "overrides", "studies"});
+  def.name = j.contains("name") ? rd.plain_name(j["name"], "name") : fs::path(path).stem().string();
+  if (!is_plain_name(def.name))
+    rd.fail("name", fmt::format("missing, and the file's stem \"{}\" is no plain name", def.name));
+  if (j.contains("description")) def.description = rd.string(j["description"], "description");
+  if (j.contains("base")) rd.string(j["base"], "base");
+  if (j.contains("overrides") && !j["overrides"].is_object())
+    rd.fail("overrides", "expected an object {path: value}");
+  const ojson& studies = rd.required(j, "", "studies");
+  if (!studies.is_array() || studies.empty()) rd.fail("studies", "expected a list of one or more studies");
+  const fs::path dir = fs::path(def.file).parent_path();
+  for (size_t i = 0; i < studies.size(); ++i) {
+    def.studies.push_back(read_study(rd, studies[i], i, dir, j));
+    for (size_t k = 0; k + 1 < def.studies.size(); ++k)
+      if (def.studies[k].name == def.studies.back().name)
+        rd.fail(fmt::format("studies[{}].name", i),
+                fmt::format("\"{}\" is already the name of studies[{}]", def.studies.back().name, k));
+  }
+  return def;
+}
+
+}  // namespace polywall::sweep
