@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "sim/metrics_table.h"
+
 namespace polywall::sweep {
 
 namespace {
@@ -49,18 +51,11 @@ std::optional<json> read_run_metrics(const std::string& dir, const std::string& 
 }
 
 std::vector<std::string> metric_columns() {
-  return {"robot_robot.min_distance",
-          "robot_robot.collision_pair_steps",
-          "robot_robot.collision_robots",
-          "robot_obstacle.min_distance",
-          "robot_obstacle.collision_robot_steps",
-          "robot_obstacle.collision_robots",
-          "detour.mean",
-          "detour.max",
-          "formation_rms.final",
-          "formation_rms.max",
-          "cleared_step",
-          "tunable_parameters"};
+  // The measures of the metrics table (sim/metrics_table.h), not the where-and-when details beside them.
+  std::vector<std::string> out;
+  for (const MetricDef& def : metric_defs())
+    if (def.role != MetricRole::detail) out.emplace_back(def.key);
+  return out;
 }
 
 std::string csv_cell(const json& v) {

@@ -1,8 +1,9 @@
 #include "sweep/run_one.h"
 
+#include <algorithm>
 #include <chrono>
-#include <cmath>
 
+#include "sim/metrics_table.h"
 #include "sim/simulation.h"
 
 namespace polywall::sweep {
@@ -11,11 +12,19 @@ namespace {
 
 using nlohmann::json;
 
-json finite_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+json metric_json(const MetricValue& value) {
+  return std::visit(
+      [](const auto& v) -> json {
+        if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::monostate>)
+          return nullptr;
+        else
+          return v;
+      },
+      value);
+}
 
-// metrics.json of `polywall run` for one method.
+// metrics.json of `polywall run` for one method, from the metrics table.
 json metrics_json(const Scenario& sc, const RunResult& run) {
-  const Metrics& m = run.metrics;
   json j;
   j["scenario"] = sc.name;
   j["scenario_hash"] = sc.hash;
@@ -23,22 +32,15 @@ json metrics_json(const Scenario& sc, const RunResult& run) {
   j["robots"] = sc.swarm.count();
   j["steps"] = run.steps;
   j["save_every"] = run.save_every;
-  j["robot_robot"] = {{"min_distance", finite_or_null(m.min_pair_distance)},
-                      {"min_step", m.min_pair_step},
-                      {"min_pair", {m.min_pair_ids[0], m.min_pair_ids[1]}},
-                      {"collision_pair_steps", m.pair_collision_steps},
-                      {"collision_robots", m.pair_collision_robots}};
-  j["robot_obstacle"] = m.has_obstacles ? json{{"min_distance", m.min_wall_distance},
-                                               {"min_step", m.min_wall_step},
-                                               {"min_robot", m.min_wall_id},
-                                               {"min_obstacle", m.min_wall_obstacle},
-                                               {"collision_robot_steps", m.wall_collision_steps},
-                                               {"collision_robots", m.wall_collision_robots}}
-                                        : json(nullptr);
-  j["detour"] = {{"mean", m.detour_mean}, {"max", m.detour_max}};
-  j["formation_rms"] = {{"final", m.formation_rms_final}, {"max", m.formation_rms_max}};
-  j["cleared_step"] = m.cleared_step ? json(*m.cleared_step) : json(nullptr);
-  j["tunable_parameters"] = m.tunable_parameters;
+  for (const MetricDef& def : metric_defs()) {
+    std::string pointer = "/" + std::string(def.key);
+    std::replace(pointer.begin(), pointer.end(), '.', '/');
+    j[json::json_pointer(pointer)] = metric_json(metric_value(def, run.metrics));
+  }
+  for (auto& [key, group] : j.items())
+    if (group.is_object() &&
+        std::all_of(group.begin(), group.end(), [](const json& v) { return v.is_null(); }))
+      group = nullptr;
   return j;
 }
 
