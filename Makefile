@@ -9,6 +9,8 @@ PACKAGES := cmake g++ make pkg-config libeigen3-dev nlohmann-json3-dev libfmt-de
             libgtest-dev libgmock-dev libbenchmark-dev libosmesa6-dev libegl-dev libegl-mesa0 libgl-dev \
             libgles-dev libcairo2-dev libpango1.0-dev libpng-dev fonts-dejavu-core ffmpeg chromium \
             python3-numpy
+# polywall sweep's Slurm test: a private single-node cluster (munged, slurmctld, slurmd, sbatch).
+PACKAGES += slurmd slurmctld slurm-client munge
 
 .PHONY: all deps configure build report test test-sanitize bench update-golden clean
 

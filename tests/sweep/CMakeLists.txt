@@ -13,3 +13,11 @@ target_compile_definitions(sweep_command_test PRIVATE POLYWALL_EXE="$<TARGET_FIL
                                                       POLYWALL_SWEEP_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_dependencies(sweep_command_test polywall)
 gtest_discover_tests(sweep_command_test PROPERTIES LABELS "sweep")
+
+# A private single-node Slurm (munged, slurmctld, slurmd from Debian) runs the generated sweep.sbatch: 12
+# runs in 3 shards and the merge job; its results.csv must equal a local run's. Never skipped: daemons
+# that cannot start fail it with their logs.
+add_test(NAME sweep.slurm_cluster
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/slurm_cluster_test.py $<TARGET_FILE:polywall>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/tiny-sweep.json)
+set_tests_properties(sweep.slurm_cluster PROPERTIES LABELS "sweep;slurm" TIMEOUT 400)
