@@ -12,7 +12,7 @@ PACKAGES := cmake g++ make pkg-config libeigen3-dev nlohmann-json3-dev libfmt-de
 # polywall sweep's Slurm test: a private single-node cluster (munged, slurmctld, slurmd, sbatch).
 PACKAGES += slurmd slurmctld slurm-client munge
 
-.PHONY: all deps configure build report test test-sanitize bench update-golden clean
+.PHONY: all deps configure build report sweep test test-sanitize bench update-golden clean
 
 all: build
 
@@ -35,6 +35,10 @@ build: configure
 
 report: build
 	@./$(BUILD)/app/polywall report --out out/report
+
+# The shipped robustness study (sweeps/paper-robustness.json: 220 runs) and its report; prints index.html's path.
+sweep: build
+	@./$(BUILD)/app/polywall sweep sweeps/paper-robustness.json --report
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

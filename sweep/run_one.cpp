@@ -46,12 +46,11 @@ json metrics_json(const Scenario& sc, const RunResult& run) {
 
 }  // namespace
 
-json simulate_run(const PlannedRun& run, bool keep_trajectory, const std::string& run_folder) {
-  (void)run_folder;
+json simulate_run(const PlannedRun& run) {
   const auto t0 = std::chrono::steady_clock::now();
   const Scenario& sc = run.scenario;
-  // Without --keep-trajectories only the first and last states are kept: the metrics use every step.
-  Simulation sim(sc, run.method, sc.steps, keep_trajectory ? 1 : std::max(1, sc.steps));
+  // Only the first and last states are kept: the metrics use every step, and a sweep keeps no trajectory.
+  Simulation sim(sc, run.method, sc.steps, std::max(1, sc.steps));
   while (sim.step()) {
   }
   const std::optional<int> diverged = sim.diverged_at();

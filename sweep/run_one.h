@@ -9,8 +9,7 @@ namespace polywall::sweep {
 
 // Simulates `run` (single-threaded, so its bits never depend on how many run at once) and returns its
 // metrics.json: the metrics of `polywall run` plus "status" ("ok", or "diverged" with
-// "diverged_step" and no metrics) and "seconds". With `keep_trajectory` the run also writes
-// trajectory.npy into `run_folder`.
-nlohmann::json simulate_run(const PlannedRun& run, bool keep_trajectory, const std::string& run_folder);
+// "diverged_step" and no metrics) and "seconds".
+nlohmann::json simulate_run(const PlannedRun& run);
 
 }  // namespace polywall::sweep

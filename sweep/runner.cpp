@@ -95,7 +95,7 @@ class Pool {
       }
       try {
         write_file_atomic(run_dir(dir_, r.run_id) + "/scenario.json", r.resolved.dump(2) + "\n");
-        const json record = simulate_run(r, opt_.keep_trajectories, run_dir(dir_, r.run_id));
+        const json record = simulate_run(r);
         write_file_atomic(metrics_path(dir_, r.run_id), record.dump(2) + "\n");
         std::lock_guard lock(mu_);
         counts_.simulated++;

@@ -21,12 +21,11 @@ struct Shard {
 Shard parse_shard(const std::string& text);
 
 struct SweepOptions {
-  std::string sweep_file;          // the sweep's JSON file
-  std::string out_dir;             // "" for out/sweeps/<name>
-  int jobs = 0;                    // simulations at once; 0: one per core
-  std::optional<Shard> shard;      // only this shard's runs, and no results.csv
-  bool force = false;              // simulate again runs that are already done
-  bool keep_trajectories = false;  // also write runs/<id>/trajectory.npy
+  std::string sweep_file;      // the sweep's JSON file
+  std::string out_dir;         // "" for out/sweeps/<name>
+  int jobs = 0;                // simulations at once; 0: one per core
+  std::optional<Shard> shard;  // only this shard's runs, and no results.csv
+  bool force = false;          // simulate again runs that are already done
 };
 
 // Where a sweep stands, as the progress callback hears it.
