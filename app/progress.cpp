@@ -43,7 +43,9 @@ void Progress::draw() {
   int filled = static_cast<int>(frac * kWidth);
   std::string bar(filled, '#');
   bar.resize(kWidth, '.');
-  fmt::print(stderr, "\r{} [{}] {:3.0f}%  {:.0f}/s  ETA {:.0f}s{}{}   ", label_, bar, 100 * frac, rate, eta,
+  // Slow units (a sweep's runs) need digits after the point to show a rate at all.
+  const std::string per_s = rate < 10 ? fmt::format("{:.2g}/s", rate) : fmt::format("{:.0f}/s", rate);
+  fmt::print(stderr, "\r{} [{}] {:3.0f}%  {}  ETA {:.0f}s{}{}   ", label_, bar, 100 * frac, per_s, eta,
              note_.empty() ? "" : "  ", note_);
   std::fflush(stderr);
   drawn_ = true;
@@ -52,7 +54,7 @@ void Progress::draw() {
 void Progress::finish() {
   if (!enabled_ || !drawn_) return;
   std::lock_guard lock(mu_);
-  fmt::print(stderr, "\r{:80}\r", "");
+  fmt::print(stderr, "\r{:120}\r", "");
   std::fflush(stderr);
   drawn_ = false;
 }
