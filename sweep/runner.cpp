@@ -77,23 +77,23 @@ class Pool {
   void work(const std::vector<const PlannedRun*>& todo) {
     for (size_t i; (i = next_++) < todo.size();) {
       const PlannedRun& r = *todo[i];
-      std::error_code ec;
-      fs::create_directories(run_dir(dir_, r.run_id), ec);
-      std::optional<Claim> claim = Claim::acquire(claim_path(dir_, r.run_id));
-      if (!claim) {
-        std::lock_guard lock(mu_);
-        held_.push_back(&r);
-        continue;
-      }
-      // Another process may have finished it between the plan's look and the claim.
-      if (!opt_.force && read_run_metrics(dir_, r.run_id)) {
-        std::lock_guard lock(mu_);
-        counts_.found_done++;
-        counts_.to_simulate--;
-        if (progress_) progress_(SweepEvent::run_finished, counts_);
-        continue;
-      }
+      // Nothing may escape a worker thread: a run that fails is counted and named, and the others go on.
       try {
+        ensure_directory(run_dir(dir_, r.run_id));
+        std::optional<Claim> claim = Claim::acquire(claim_path(dir_, r.run_id));
+        if (!claim) {
+          std::lock_guard lock(mu_);
+          held_.push_back(&r);
+          continue;
+        }
+        // Another process may have finished it between the plan's look and the claim.
+        if (!opt_.force && read_run_metrics(dir_, r.run_id)) {
+          std::lock_guard lock(mu_);
+          counts_.found_done++;
+          counts_.to_simulate--;
+          if (progress_) progress_(SweepEvent::run_finished, counts_);
+          continue;
+        }
         write_file_atomic(run_dir(dir_, r.run_id) + "/scenario.json", r.resolved.dump(2) + "\n");
         const json record = simulate_run(r);
         write_file_atomic(metrics_path(dir_, r.run_id), record.dump(2) + "\n");
@@ -168,10 +168,15 @@ SweepSummary run_sweep(const SweepOptions& opt, const SweepProgressFn& progress)
   counts.planned = static_cast<int>(p.plan.runs.size());
   for (const PlannedRun* r : share_of(p.plan, opt.shard)) {
     counts.share++;
-    if (!opt.force && read_run_metrics(p.dir, r->run_id))
+    if (!opt.force && read_run_metrics(p.dir, r->run_id)) {
       counts.found_done++;
-    else
+      // A process killed between writing a run and releasing it left its claim: taking a dead claim
+      // over and releasing it at once clears it (a live holder's stays).
+      const std::string claim = claim_path(p.dir, r->run_id);
+      if (std::error_code ec; fs::exists(claim, ec)) Claim::acquire(claim);
+    } else {
       todo.push_back(r);
+    }
   }
   counts.to_simulate = static_cast<int>(todo.size());
   if (progress) progress(SweepEvent::planned, counts);

@@ -193,6 +193,25 @@ TEST_F(SweepCommand, ASweepKilledMidwayCompletesWhenRunAgain) {
     EXPECT_EQ(e.path().filename().string().find("claim"), std::string::npos) << "left behind: " << e.path();
 }
 
+TEST_F(SweepCommand, ADivergedRunIsAResultNotAFailure) {
+  // A wall gain of 1e12 pushes a robot within H of the diamond by far more than the runaway bound at once.
+  const std::string wild =
+      polywall::testing::write_text(dir_, "wild.json", R"({"name": "w", "base": "tiny.json",
+    "studies": [{"name": "g", "method": "polygon_wall", "axes": {"methods.polygon_wall.k_w": [0.4, 1e12]}}]})");
+  ShellResult r = polywall_cmd(fmt::format("sweep {} --out {} --quiet", wild, (dir_ / "w").string()));
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto rows = csv_rows(read_file(dir_ / "w" / "results.csv"));
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[1][4], "ok");
+  EXPECT_EQ(rows[2][4], "diverged");
+  EXPECT_EQ(std::strtod(rows[2][5].c_str(), nullptr), 1e12);
+  ASSERT_EQ(rows[2].size(), rows[0].size());
+  for (size_t c = 6; c < rows[2].size(); ++c) EXPECT_EQ(rows[2][c], "") << rows[0][c] << ": no metrics";
+  const json rec = json::parse(read_file(dir_ / "w" / "runs" / rows[2][3] / "metrics.json"));
+  EXPECT_EQ(rec["status"], "diverged");
+  EXPECT_TRUE(rec["diverged_step"].is_number_integer());
+}
+
 TEST_F(SweepCommand, BadInputExitsTwoAndNamesIt) {
   const std::string bad =
       polywall::testing::write_text(dir_, "bad.json", R"({"name": "b", "base": "tiny.json",
