@@ -2,12 +2,15 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "app/cli.h"
 #include "app/commands.h"
 #include "app/progress.h"
+#include "report/report.h"
+#include "report/sweep_data.h"
 #include "sweep/slurm.h"
 #include "sweep/sweep.h"
 
@@ -40,7 +43,8 @@ options:
   --time T           the Slurm time limit per task, e.g. 30, 2:00:00, 1-12 (with --slurm)
   --cpus C           CPUs per Slurm task, each running --jobs C (with --slurm; default 1)
   --submit           with --slurm: submit the script with sbatch and print both job ids
-  --report           then build the report's robustness section (polywall report --sweep DIR)
+  --report           then write the report's robustness section to DIR/report/index.html (as
+                     polywall report --sweep DIR does)
   --quiet            no progress bar and no summary lines
   --help             this text
 
@@ -71,11 +75,19 @@ int slurm(const cli::Args& args, const sweep::SweepOptions& opt) {
   return cli::kExitOk;
 }
 
+// The report's robustness section for this sweep alone, in DIR/report/ (report/report.h).
 int report(const std::string& dir) {
-  std::vector<std::string> words = {"--sweep", dir};
-  std::vector<char*> argv;
-  for (std::string& w : words) argv.push_back(w.data());
-  return report_command(static_cast<int>(argv.size()), argv.data());
+  report::ReportOptions opt;
+  opt.out_dir = (std::filesystem::path(dir) / "report").string();
+  report::ReportSummary s;
+  try {
+    s = report::build_sweep_report(dir, opt);
+  } catch (const report::SweepDataError& e) {
+    throw cli::InputError(e.what());
+  }
+  for (const std::string& w : s.warnings) fmt::print(stderr, "polywall sweep: warning: {}\n", w);
+  fmt::print("{}\n", s.index_path);
+  return cli::kExitOk;
 }
 
 }  // namespace

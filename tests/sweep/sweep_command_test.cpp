@@ -212,6 +212,16 @@ TEST_F(SweepCommand, ADivergedRunIsAResultNotAFailure) {
   EXPECT_TRUE(rec["diverged_step"].is_number_integer());
 }
 
+TEST_F(SweepCommand, ReportWritesTheRobustnessSection) {
+  ShellResult r = sweep("s", "--quiet --report");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const fs::path index = dir_ / "s" / "report" / "index.html";
+  EXPECT_NE(r.output.find(index.string()), std::string::npos) << r.output;
+  const std::string html = read_file(index);
+  EXPECT_NE(html.find("Twelve short runs"), std::string::npos) << "the sweep's description heads the section";
+  EXPECT_TRUE(fs::exists(dir_ / "s" / "report" / "assets" / "tiny-wall-gains-heatmap-min_wall.png"));
+}
+
 TEST_F(SweepCommand, BadInputExitsTwoAndNamesIt) {
   const std::string bad =
       polywall::testing::write_text(dir_, "bad.json", R"({"name": "b", "base": "tiny.json",
