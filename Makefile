@@ -9,11 +9,13 @@ PACKAGES := cmake g++ make pkg-config libeigen3-dev nlohmann-json3-dev libfmt-de
             libgtest-dev libgmock-dev libbenchmark-dev libosmesa6-dev libegl-dev libegl-mesa0 libgl-dev \
             libgles-dev libcairo2-dev libpango1.0-dev libpng-dev fonts-dejavu-core ffmpeg chromium \
             python3-numpy
+# polywall sweep's Slurm test: a private single-node cluster (munged, slurmctld, slurmd, sbatch).
+PACKAGES += slurmd slurmctld slurm-client munge
 
 # clang-format for `make format-check`.
 PACKAGES += clang-format
 
-.PHONY: all deps configure build report test test-sanitize bench update-golden format-check clean
+.PHONY: all deps configure build report sweep test test-sanitize bench update-golden format-check clean
 
 all: build
 
@@ -36,6 +38,10 @@ build: configure
 
 report: build
 	@./$(BUILD)/app/polywall report --out out/report
+
+# The shipped robustness study (sweeps/paper-robustness.json: 220 runs) and its report; prints index.html's path.
+sweep: build
+	@./$(BUILD)/app/polywall sweep sweeps/paper-robustness.json --report
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

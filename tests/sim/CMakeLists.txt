@@ -8,6 +8,7 @@ add_executable(sim_test
   formation_test.cpp
   fast_exp_test.cpp
   obstacle_distances_test.cpp
+  scenario_paths_test.cpp
   metrics_table_test.cpp
   error_test.cpp
 )

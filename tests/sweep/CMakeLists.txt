@@ -1,0 +1,23 @@
+# Sweep tests: the engine's pieces (axes, sweep files, run ids, claims, CSV cells, the job script), the
+# command through the real binary, and a private Slurm cluster running the generated job script.
+add_executable(sweep_test axes_test.cpp sweep_file_test.cpp claims_test.cpp results_test.cpp)
+target_link_libraries(sweep_test PRIVATE polywall_sweep fmt::fmt GTest::gtest_main polywall_warnings)
+target_compile_definitions(sweep_test PRIVATE POLYWALL_SWEEP_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+gtest_discover_tests(sweep_test PROPERTIES LABELS sweep)
+
+add_executable(sweep_command_test sweep_command_test.cpp)
+target_link_libraries(sweep_command_test PRIVATE nlohmann_json::nlohmann_json fmt::fmt GTest::gtest_main
+                      polywall_warnings)
+target_include_directories(sweep_command_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(sweep_command_test PRIVATE POLYWALL_EXE="$<TARGET_FILE:polywall>"
+                                                      POLYWALL_SWEEP_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+add_dependencies(sweep_command_test polywall)
+gtest_discover_tests(sweep_command_test PROPERTIES LABELS "sweep")
+
+# A private single-node Slurm (munged, slurmctld, slurmd from Debian) runs the generated sweep.sbatch: 12
+# runs in 3 shards and the merge job; its results.csv must equal a local run's. Never skipped: daemons
+# that cannot start fail it with their logs.
+add_test(NAME sweep.slurm_cluster
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/slurm_cluster_test.py $<TARGET_FILE:polywall>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/tiny-sweep.json)
+set_tests_properties(sweep.slurm_cluster PROPERTIES LABELS "sweep;slurm" TIMEOUT 400)
