@@ -1,10 +1,10 @@
 # Report tests: ticks, legend placement, plots, HTML pieces; and the report opened in headless Chromium.
 add_executable(polywall_report_tests
-  test_ticks.cpp
-  test_legend.cpp
-  test_plot.cpp
-  test_html.cpp
-  test_figures.cpp
+  ticks_test.cpp
+  legend_test.cpp
+  plot_test.cpp
+  html_test.cpp
+  figures_test.cpp
 )
 target_link_libraries(polywall_report_tests PRIVATE polywall_report GTest::gtest_main polywall_warnings)
 gtest_discover_tests(polywall_report_tests PROPERTIES LABELS report)
@@ -12,7 +12,7 @@ gtest_discover_tests(polywall_report_tests PROPERTIES LABELS report)
 # Runs the polywall binary, and Chromium on its report; the output folder (screenshot included) stays in
 # the build tree: build-*/tests/report/chromium/.
 if(TARGET polywall)
-  add_executable(polywall_report_command_tests test_report_command.cpp)
+  add_executable(polywall_report_command_tests report_command_test.cpp)
   target_link_libraries(polywall_report_command_tests PRIVATE polywall_render nlohmann_json::nlohmann_json
                         GTest::gtest_main polywall_warnings)
   target_compile_definitions(polywall_report_command_tests PRIVATE
