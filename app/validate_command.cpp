@@ -3,27 +3,38 @@
 #include "app/cli.h"
 #include "app/commands.h"
 #include "sim/scenario.h"
+#include "sim/scenario_json.h"
 
 namespace polywall::app {
 
 namespace {
 constexpr const char* kHelp = R"(usage: polywall validate FILE...
+       polywall validate --print FILE
 
 Parses and checks each scenario file. Prints "FILE: ok" or the first error of each file, naming the JSON
 path and what was expected. Exit code 0 when every file is valid, 2 otherwise.
+
+  --print   print the resolved scenario of FILE as JSON on stdout instead: obstacle transforms applied,
+            every default filled in (centres, sizes R, theta_s, weights, snapshots). It is itself a
+            valid scenario file.
 )";
 }  // namespace
 
 int validate_command(int argc, char** argv) {
-  cli::Args args(argc, argv, {}, {"help"});
+  cli::Args args(argc, argv, {}, {"help", "print"});
   if (args.flag("help")) return fmt::print("{}", kHelp), cli::kExitOk;
   if (args.positionals().empty()) throw cli::InputError("expected at least one scenario file (see --help)");
+  if (args.flag("print")) {
+    if (args.positionals().size() != 1) throw cli::InputError("--print takes exactly one scenario file");
+    fmt::print("{}", pretty_json(scenario_to_json(load_scenario(args.positionals()[0]))));
+    return cli::kExitOk;
+  }
   int code = cli::kExitOk;
   for (const auto& file : args.positionals()) {
     try {
       Scenario sc = load_scenario(file);
-      fmt::print("{}: ok ({}, {} robots, {} steps, {} obstacles)\n", file, sc.name, sc.swarm.count(), sc.steps,
-                 sc.obstacles.size());
+      fmt::print("{}: ok ({}, {} robots, {} steps, {} obstacles)\n", file, sc.name, sc.swarm.count(),
+                 sc.steps, sc.obstacles.size());
     } catch (const ScenarioError& e) {
       fmt::print(stderr, "{}\n", e.what());
       code = cli::kExitInput;

@@ -2,6 +2,8 @@ add_library(polywall_sim
   text.cpp
   scenario.cpp
   scenario_parse.cpp
+  obstacle_transform.cpp
+  scenario_json.cpp
   geometry.cpp
   formation.cpp
   neighbour_grid.cpp

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/geometry.h"
+#include "sim/obstacle_transform.h"
 #include "sim/scenario.h"
 #include "sim/text.h"
 
@@ -215,6 +216,29 @@ void check_polygon(const Reader& rd, const std::vector<Eigen::Vector2d>& v, cons
     }
 }
 
+ObstacleTransform read_transform(const Reader& rd, const json& j, const std::string& p) {
+  if (!j.is_object()) rd.fail(p, "expected an object {\"scale\": s, \"rotate_deg\": a, \"translate\": [dx, dy]}");
+  rd.check_keys(j, p, {"scale", "rotate_deg", "translate"});
+  ObstacleTransform t;
+  if (j.contains("scale")) t.scale = rd.positive(j, p, "scale");
+  if (j.contains("rotate_deg")) t.rotate_deg = rd.number(j, p, "rotate_deg");
+  if (j.contains("translate")) t.translate = rd.point(j["translate"], p + ".translate");
+  return t;
+}
+
+// The transform, applied once the centre and size are resolved; the result must be a valid obstacle too.
+void transform_obstacle(const Reader& rd, const json& j, const std::string& p, Obstacle& o) {
+  if (!j.contains("transform")) return;
+  const std::string tp = p + ".transform";
+  apply_transform(read_transform(rd, j["transform"], tp), o);
+  bool finite = std::isfinite(o.center.x()) && std::isfinite(o.center.y()) && std::isfinite(o.radius) &&
+                std::isfinite(o.size) && o.radius >= 0 && o.size > 0;
+  for (const auto& v : o.vertices) finite = finite && v.allFinite();
+  if (!finite) rd.fail(tp, "the transformed obstacle has non-finite or zero coordinates or sizes");
+  if (o.type == ObstacleType::polygon) check_polygon(rd, o.vertices, tp);
+  if (o.type == ObstacleType::circle && !(o.radius > 0)) rd.fail(tp, "the transformed circle has zero radius");
+}
+
 Obstacle read_obstacle(const Reader& rd, const json& j, size_t index) {
   const std::string p = fmt::format("obstacles[{}]", index);
   if (!j.is_object()) rd.fail(p, "expected an object");
@@ -222,7 +246,7 @@ Obstacle read_obstacle(const Reader& rd, const json& j, size_t index) {
   o.name = j.contains("name") ? rd.string(j["name"], p + ".name") : fmt::format("obstacle-{}", index);
   std::string type = rd.string(rd.required(j, p, "type"), p + ".type");
   if (type == "polygon") {
-    rd.check_keys(j, p, {"name", "type", "vertices", "center", "size"});
+    rd.check_keys(j, p, {"name", "type", "vertices", "center", "size", "transform"});
     o.type = ObstacleType::polygon;
     const json& vs = rd.array(rd.required(j, p, "vertices"), p + ".vertices");
     for (size_t i = 0; i < vs.size(); ++i) o.vertices.push_back(rd.point(vs[i], fmt::format("{}.vertices[{}]", p, i)));
@@ -235,7 +259,7 @@ Obstacle read_obstacle(const Reader& rd, const json& j, size_t index) {
       o.size /= static_cast<double>(o.vertices.size());
     }
   } else if (type == "circle") {
-    rd.check_keys(j, p, {"name", "type", "center", "radius", "size"});
+    rd.check_keys(j, p, {"name", "type", "center", "radius", "size", "transform"});
     o.type = ObstacleType::circle;
     o.center = rd.point(rd.required(j, p, "center"), p + ".center");
     o.radius = rd.positive(j, p, "radius");
@@ -243,6 +267,7 @@ Obstacle read_obstacle(const Reader& rd, const json& j, size_t index) {
   } else {
     rd.fail(p + ".type", fmt::format("expected \"polygon\" or \"circle\", got \"{}\"", type));
   }
+  transform_obstacle(rd, j, p, o);
   return o;
 }
 
