@@ -9,6 +9,7 @@ add_executable(polywall
   render_command.cpp
   report_command.cpp
   diff_command.cpp
+  generate_command.cpp
 )
 target_link_libraries(polywall PRIVATE polywall_report polywall_render polywall_sim nlohmann_json::nlohmann_json
                       fmt::fmt Threads::Threads polywall_warnings)

@@ -9,5 +9,6 @@ int validate_command(int argc, char** argv);  // app/validate_command.cpp
 int render_command(int argc, char** argv);    // app/render_command.cpp
 int report_command(int argc, char** argv);    // app/report_command.cpp
 int diff_command(int argc, char** argv);      // app/diff_command.cpp
+int generate_command(int argc, char** argv);  // app/generate_command.cpp
 
 }  // namespace polywall::app

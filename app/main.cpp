@@ -23,6 +23,7 @@ commands:
   render SCENARIO    draw snapshots, trajectory overlays, frame sequences and video
   report [SCENARIO...]  build the HTML comparison report (default: scenarios/paper-*.json)
   diff EXPECTED ACTUAL  compare two PNG images
+  generate field ...    write a scenario with random obstacles, deterministic by seed
 
 Run `polywall COMMAND --help` for a command's options.
 
@@ -37,7 +38,7 @@ struct Command {
 constexpr Command kCommands[] = {
     {"run", polywall::app::run_command},       {"validate", polywall::app::validate_command},
     {"render", polywall::app::render_command}, {"report", polywall::app::report_command},
-    {"diff", polywall::app::diff_command},
+    {"diff", polywall::app::diff_command},     {"generate", polywall::app::generate_command},
 };
 
 }  // namespace

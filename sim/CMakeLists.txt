@@ -4,6 +4,7 @@ add_library(polywall_sim
   scenario_parse.cpp
   obstacle_transform.cpp
   scenario_json.cpp
+  field_generator.cpp
   geometry.cpp
   formation.cpp
   neighbour_grid.cpp
