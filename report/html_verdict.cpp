@@ -19,18 +19,32 @@ std::optional<double> number(const Metrics& m, std::string_view key) {
   return def ? metric_number(metric_value(*def, m)) : std::nullopt;
 }
 
-// A run avoids every collision when every collision count of the table is zero.
-bool collides(const Metrics& m) {
-  for (const MetricDef& def : metric_defs())
-    if (def.role == MetricRole::collision && number(m, def.key).value_or(0) > 0) return true;
-  return false;
-}
-
 // The collision counts the verdict names, and what one of each is called.
 constexpr std::pair<std::string_view, std::string_view> kCollisionSteps[] = {
     {"robot_robot.collision_pair_steps", "robot–robot collision step"},
     {"robot_obstacle.collision_robot_steps", "robot–wall collision step"},
 };
+
+// A run avoids every collision when its collision counts are zero (stuck robots are a failure of
+// another kind, named in a clause of their own).
+bool collides(const Metrics& m) {
+  for (const auto& [key, noun] : kCollisionSteps)
+    if (number(m, key).value_or(0) > 0) return true;
+  return false;
+}
+
+// "9 potential robots are stuck before the obstacles (the first is robot 1)", one per method with any.
+std::vector<std::string> stuck_clauses(const std::vector<const RunResult*>& runs) {
+  std::vector<std::string> parts;
+  for (const RunResult* r : runs) {
+    const long long n = static_cast<long long>(number(r->metrics, "stuck.robots").value_or(0));
+    if (n > 0)
+      parts.push_back(fmt::format("{} {} robot{} stuck before the obstacles (the first is robot {})", n,
+                                  method_name(r->method), n == 1 ? " is" : "s are",
+                                  r->metrics.stuck_first_id));
+  }
+  return parts;
+}
 
 std::string collision_text(const Metrics& m) {
   std::vector<std::string> parts;
@@ -59,6 +73,7 @@ std::string verdict(const std::vector<const RunResult*>& runs, bool has_obstacle
     for (const RunResult* r : runs)
       s += fmt::format("{}{} has {}.", s.empty() ? "" : " ", method_name(r->method),
                        collision_text(r->metrics));
+    for (const auto& c : stuck_clauses(runs)) s += " " + c + ".";
     return s.empty() ? "No method was run." : s;
   }
   const Metrics& a = pot->metrics;
@@ -75,6 +90,8 @@ std::string verdict(const std::vector<const RunResult*>& runs, bool has_obstacle
   else
     clauses.push_back(fmt::format("Both methods collide: potential has {}, polygon_wall {}",
                                   collision_text(a), collision_text(b)));
+
+  for (auto& c : stuck_clauses(runs)) clauses.push_back(std::move(c));
 
   // "it" stands for polygon_wall only right after a clause about polygon_wall.
   bool about_pw = false;

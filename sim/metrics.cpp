@@ -36,6 +36,7 @@ MetricsRecorder::MetricsRecorder(const Scenario& sc, const Lattice& l, int steps
   const double reach = sc.polygon_wall ? sc.polygon_wall->H : 0.0;
   clear_x_ = -std::numeric_limits<double>::infinity();
   for (const auto& o : sc.obstacles) clear_x_ = std::max(clear_x_, obstacle_max_x(o) + reach);
+  stuck_from_ = steps - std::max(1, steps / 10);
   m_.has_obstacles = !sc.obstacles.empty();
   m_.min_pair_distance = m_.min_wall_distance = std::numeric_limits<double>::infinity();
   series_.min_pair_distance.resize(steps + 1);
@@ -51,7 +52,8 @@ MetricsRecorder::MetricsRecorder(const Scenario& sc, const Lattice& l, int steps
   }
 }
 
-void MetricsRecorder::record(int step, const Matrix2Xd& p, const PairStats& pairs, const ObstacleDistances& od) {
+void MetricsRecorder::record(int step, const Matrix2Xd& p, const PairStats& pairs,
+                             const ObstacleDistances& od) {
   const double inf = std::numeric_limits<double>::infinity();
   double dmin = std::sqrt(pairs.min_d2);
   series_.min_pair_distance[step] = dmin;
@@ -86,7 +88,8 @@ void MetricsRecorder::record(int step, const Matrix2Xd& p, const PairStats& pair
   for (auto& t : tracked_) {
     const int i = t.id - 1;
     for (size_t k = 0; k < t.neighbours.size(); ++k)
-      t.neighbour_distance(step, static_cast<Eigen::Index>(k)) = (p.col(i) - p.col(t.neighbours[k] - 1)).norm();
+      t.neighbour_distance(step, static_cast<Eigen::Index>(k)) =
+          (p.col(i) - p.col(t.neighbours[k] - 1)).norm();
     // od may hold only a bound for a far robot; a tracked one is plotted, so measure it exactly.
     double wall = inf;
     for (const Obstacle& o : sc_.obstacles) wall = std::min(wall, signed_distance(o, p.col(i)).s);
@@ -94,6 +97,19 @@ void MetricsRecorder::record(int step, const Matrix2Xd& p, const PairStats& pair
   }
 
   if (!m_.cleared_step && p.row(0).minCoeff() > clear_x_) m_.cleared_step = step;
+  if (step == stuck_from_) stuck_start_ = p;
+}
+
+void MetricsRecorder::count_stuck(const Matrix2Xd& final_positions) {
+  if (stuck_start_.cols() != final_positions.cols()) return;  // a run of no steps has no last 10%
+  // The goal input acts along x only, so every robot's straight start-to-goal distance is the front's.
+  const double least_move = 0.01 * std::abs(sc_.control.x_goal - sc_.swarm.front_x);
+  for (int i = 0; i < final_positions.cols(); ++i) {
+    if (final_positions(0, i) > clear_x_ ||
+        (final_positions.col(i) - stuck_start_.col(i)).norm() >= least_move)
+      continue;
+    if (m_.stuck_robots++ == 0) m_.stuck_first_id = i + 1;
+  }
 }
 
 void MetricsRecorder::add_displacement(const Matrix2Xd& u) { path_length_ += u.colwise().norm().transpose(); }
@@ -115,6 +131,7 @@ void MetricsRecorder::finish(const Matrix2Xd& final_positions, Method method, Ru
   m_.pair_collision_robots = static_cast<int>(std::count(pair_collided_.begin(), pair_collided_.end(), 1));
   m_.wall_collision_robots = static_cast<int>(std::count(wall_collided_.begin(), wall_collided_.end(), 1));
   m_.tunable_parameters = tunable_parameters(sc_, method);
+  if (m_.has_obstacles) count_stuck(final_positions);
   out.metrics = m_;
   out.series = std::move(series_);
   out.tracked = std::move(tracked_);

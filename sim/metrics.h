@@ -29,13 +29,17 @@ class MetricsRecorder {
   void finish(const Eigen::Matrix2Xd& final_positions, Method method, RunResult& out);
 
  private:
+  void count_stuck(const Eigen::Matrix2Xd& final_positions);
+
   const Scenario& sc_;
   const Lattice& lattice_;
   Eigen::Matrix2Xd start_;
-  Eigen::VectorXd path_length_;       // (N)
-  std::vector<char> wall_collided_;   // (N)
-  std::vector<char> pair_collided_;   // (N)
-  double clear_x_;                    // x every robot must pass for the run to count as cleared
+  Eigen::VectorXd path_length_;      // (N)
+  std::vector<char> wall_collided_;  // (N)
+  std::vector<char> pair_collided_;  // (N)
+  double clear_x_;                   // x every robot must pass for the run to count as cleared
+  int stuck_from_ = 0;               // the step that opens the last 10% of the run, for `stuck`
+  Eigen::Matrix2Xd stuck_start_;     // positions at that step (2 x N)
   Metrics m_;
   StepSeries series_;
   std::vector<TrackedSeries> tracked_;

@@ -74,6 +74,13 @@ const MetricDef kMetrics[] = {
     {"cleared_step", "step when every robot is past the obstacles", "cleared at step", "step", lo, measure,
      walls, 0, "not within the run", "the first step with every robot past max x + H of the obstacles",
      [](M m) { return m.cleared_step ? count(*m.cleared_step) : MetricValue(); }},
+    {"stuck.robots", "robots stuck before the obstacles", "stuck robots", "", lo, collision, walls, 0, "",
+     "robots that end not past the obstacles (x <= max x + H) and moved less than 1% of their start-to-goal "
+     "distance over the last 10% of the steps; 0 is every robot through or on its way",
+     [](M m) { return count(m.stuck_robots); }},
+    {"stuck.first_robot", "first", "first stuck robot", "", no, detail, walls, 0, "",
+     "the lowest id of a stuck robot",
+     [](M m) { return m.stuck_first_id ? count(m.stuck_first_id) : MetricValue(); }},
     {"tunable_parameters", "tunable parameters", "tunable parameters", "", lo, measure, any, 0, "",
      "the method's own parameters a user must choose (potential: k_o, sigma_o, k_sigma, k_theta and each "
      "obstacle's centre and size; polygon_wall: k_w and H)",

@@ -50,6 +50,10 @@ struct Metrics {
   double formation_rms_max = 0;
 
   std::optional<int> cleared_step;  // first step with every robot past max x + H of the obstacles
+  // Robots that end not past the obstacles (x <= max x + H) and moved less than 1% of their start-to-goal
+  // distance over the last 10% of the steps: a trap holds them. The lowest such id, 0 when none.
+  int stuck_robots = 0;
+  int stuck_first_id = 0;
 
   int tunable_parameters = 0;  // the paper's headline comparison
 };

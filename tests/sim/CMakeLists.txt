@@ -9,6 +9,7 @@ add_executable(sim_test
   fast_exp_test.cpp
   obstacle_distances_test.cpp
   obstacle_transform_test.cpp
+  stuck_test.cpp
   metrics_table_test.cpp
 )
 target_link_libraries(sim_test PRIVATE polywall_sim nlohmann_json::nlohmann_json fmt::fmt GTest::gtest_main

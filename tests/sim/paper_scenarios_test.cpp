@@ -33,6 +33,7 @@ TEST_P(PaperScenario, BothMethodsPassWithoutRobotCollisionsAndHugTheWall) {
     EXPECT_EQ(run.metrics.pair_collision_steps, 0);
     EXPECT_GT(run.metrics.min_pair_distance, 2 * r);
     ASSERT_TRUE(run.metrics.cleared_step.has_value());  // every robot got past the obstacles
+    EXPECT_EQ(run.metrics.stuck_robots, 0);
     EXPECT_LT(*run.metrics.cleared_step, sc.steps);
   }
   // polygon_wall keeps robots within H of the wall (it hugs it) but never reaches it.
