@@ -6,3 +6,18 @@ target_compile_definitions(app_test PRIVATE POLYWALL_EXE="$<TARGET_FILE:polywall
 target_include_directories(app_test PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(app_test polywall)
 gtest_discover_tests(app_test PROPERTIES LABELS app)
+
+# Every scenario of scenarios/suite/ validates and runs both methods. A short run is enough to show that
+# (the full runs are `make suite`); the 10,000-robot one is labelled slow.
+file(GLOB suite_files ${PROJECT_SOURCE_DIR}/scenarios/suite/*.json)
+foreach(file ${suite_files})
+  get_filename_component(name ${file} NAME_WE)
+  add_test(NAME suite.${name}
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/suite_file_check.sh $<TARGET_FILE:polywall> ${file} 50
+                   ${CMAKE_CURRENT_BINARY_DIR}/suite-${name})
+  if(name STREQUAL "big-swarm")
+    set_tests_properties(suite.${name} PROPERTIES LABELS "app;suite;slow")
+  else()
+    set_tests_properties(suite.${name} PROPERTIES LABELS "app;suite")
+  endif()
+endforeach()
