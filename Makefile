@@ -10,7 +10,7 @@ PACKAGES := cmake g++ make pkg-config libeigen3-dev nlohmann-json3-dev libfmt-de
             libgles-dev libcairo2-dev libpango1.0-dev libpng-dev fonts-dejavu-core ffmpeg chromium \
             python3-numpy
 
-.PHONY: all deps configure build report test test-sanitize bench update-golden clean
+.PHONY: all deps configure build report suite test test-sanitize bench update-golden clean
 
 all: build
 
@@ -33,6 +33,11 @@ build: configure
 
 report: build
 	@./$(BUILD)/app/polywall report --out out/report
+
+# The scenario suite (scenarios/suite/, README "The scenario suite"): one report with the summary across
+# scenarios, without videos (eleven of them would triple the time). Prints the path of index.html.
+suite: build
+	@./$(BUILD)/app/polywall report --no-video --out out/suite scenarios/suite/*.json
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

@@ -13,9 +13,10 @@ add_library(polywall_report
   html_tables.cpp
   html_verdict.cpp
   html_page.cpp
+  html_summary.cpp
   render_figures.cpp
   report.cpp
 )
 target_include_directories(polywall_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(polywall_report PUBLIC polywall_render polywall_sim
-                      PRIVATE PkgConfig::POLYWALL_REPORT_CAIRO fmt::fmt polywall_warnings)
+                      PRIVATE PkgConfig::POLYWALL_REPORT_CAIRO fmt::fmt nlohmann_json::nlohmann_json polywall_warnings)

@@ -2,11 +2,15 @@
 
 #include <fmt/format.h>
 
+#include "report/html_summary.h"
 #include "report/html_tables.h"
 #include "report/html_text.h"
 #include "report/html_verdict.h"
 
 namespace polywall::report {
+
+std::string section_anchor(size_t i) { return fmt::format("scenario-{}", i + 1); }
+
 namespace {
 
 constexpr const char* kStyle = R"(
@@ -35,6 +39,10 @@ figcaption { font-size: 0.9em; color: #444; margin-top: 4px; }
 .note { color: #c04a00; font-weight: bold; }
 dl.facts { display: grid; grid-template-columns: max-content auto; gap: 2px 12px; }
 dl.facts dt { color: #555; } dl.facts dd { margin: 0; }
+table.summary th, table.summary td { padding: 3px 6px; }
+table.summary tbody th { font-weight: normal; white-space: nowrap; }
+a.thumbs { display: flex; gap: 3px; margin-top: 3px; }
+a.thumbs img { border: 1px solid #e4e4e4; }
 footer { margin-top: 3em; border-top: 1px solid #ddd; padding-top: 8px; color: #555; font-size: 0.9em; }
 )";
 
@@ -55,11 +63,9 @@ std::string figures(const std::vector<Figure>& figs, bool side_by_side) {
   return out + "</div>\n";
 }
 
-std::string anchor(size_t i) { return fmt::format("scenario-{}", i + 1); }
-
 std::string section(const ScenarioSection& s, size_t index) {
   const Scenario& sc = *s.scenario;
-  std::string out = fmt::format("<section id=\"{}\">\n<h2>{}</h2>\n", anchor(index), html_escape(sc.name));
+  std::string out = fmt::format("<section id=\"{}\">\n<h2>{}</h2>\n", section_anchor(index), html_escape(sc.name));
   if (!sc.description.empty())
     out += fmt::format("<p class=\"description\">{}</p>\n", html_escape(sc.description));
   out += "<dl class=\"facts\">\n";
@@ -115,8 +121,13 @@ std::string html_page(const std::vector<ScenarioSection>& sections, const PhaseT
   out += "<nav><ul>\n";
   for (size_t i = 0; i < sections.size(); ++i)
     out +=
-        fmt::format("<li><a href=\"#{}\">{}</a></li>\n", anchor(i), html_escape(sections[i].scenario->name));
+        fmt::format("<li><a href=\"#{}\">{}</a></li>\n", section_anchor(i), html_escape(sections[i].scenario->name));
   out += "</ul></nav>\n</header>\n<main>\n";
+  if (sections.size() > 1)
+    out += "<section id=\"summary\">\n<h2>Summary across scenarios</h2>\n" + summary_table(sections) +
+           "<p>Each method in its own column; red: collisions or stuck robots; ✓: the better value. "
+           "\"never\": some robot was not past the obstacles by the last step. A row's pictures lead to its "
+           "section. The same figures are in <a href=\"report.json\">report.json</a>.</p>\n</section>\n";
   for (size_t i = 0; i < sections.size(); ++i) out += section(sections[i], i);
   out += "</main>\n<footer>\n";
   out += fmt::format(

@@ -32,6 +32,10 @@ struct ScenarioSection {
   std::vector<std::string> notes;  // plain-text problems met making the figures (shown in the section)
 };
 
+// The id of the i-th (0-based) scenario's section: "scenario-1", ...
+std::string section_anchor(size_t index);
+
+// With more than one scenario, the page opens with the summary table (report/html_summary.h).
 std::string html_page(const std::vector<ScenarioSection>& sections, const PhaseTimes& times);
 
 }  // namespace polywall::report

@@ -100,6 +100,18 @@ std::string method_parameter_table(const Scenario& sc, const std::vector<const R
   return out;
 }
 
+std::optional<double> best_value(const MetricDef& def, const std::vector<const RunResult*>& runs) {
+  std::optional<double> best;
+  bool differ = false;
+  for (const RunResult* r : runs) {
+    const std::optional<double> v = metric_number(metric_value(def, r->metrics));
+    if (!v) continue;
+    if (best && *v != *best) differ = true;
+    if (!best || (def.better == Better::higher ? *v > *best : *v < *best)) best = v;
+  }
+  return differ && def.better != Better::none ? best : std::nullopt;
+}
+
 namespace {
 
 using Runs = std::vector<const RunResult*>;
@@ -124,18 +136,6 @@ std::string details_text(std::span<const MetricDef> table, size_t measure, const
   return parts.empty() ? "" : fmt::format(" <span class=\"at\">({})</span>", parts);
 }
 
-// The best value of a metric over the runs, when they differ; a tie marks nobody.
-std::optional<double> best_value(const MetricDef& def, const Runs& runs) {
-  std::optional<double> best;
-  bool differ = false;
-  for (const RunResult* r : runs) {
-    const std::optional<double> v = metric_number(metric_value(def, r->metrics));
-    if (!v) continue;
-    if (best && *v != *best) differ = true;
-    if (!best || (def.better == Better::higher ? *v > *best : *v < *best)) best = v;
-  }
-  return differ && def.better != Better::none ? best : std::nullopt;
-}
 
 std::string metric_row(std::span<const MetricDef> table, size_t i, const Runs& runs) {
   const MetricDef& def = table[i];

@@ -5,6 +5,9 @@
 #include <string>
 #include <vector>
 
+#include <optional>
+
+#include "sim/metrics_table.h"
 #include "sim/run.h"
 #include "sim/scenario.h"
 
@@ -19,5 +22,8 @@ std::string method_parameter_table(const Scenario& scenario, const std::vector<c
 // One row per metric, one column per run. The better value of a row is marked (bold, with a check mark,
 // not by colour alone); a non-zero collision count is shown in red.
 std::string metrics_table(const Scenario& scenario, const std::vector<const RunResult*>& runs);
+
+// The better value of a metric over the runs (MetricDef::better), when they differ; a tie marks nobody.
+std::optional<double> best_value(const MetricDef& def, const std::vector<const RunResult*>& runs);
 
 }  // namespace polywall::report

@@ -10,6 +10,7 @@
 #include "render/output_file.h"
 #include "render/render.h"
 #include "report/html_assets.h"
+#include "report/html_summary.h"
 #include "report/plot_compare.h"
 #include "report/plot_distance.h"
 #include "report/plot_draw.h"
@@ -157,6 +158,7 @@ ReportSummary build_report(const std::vector<Scenario>& scenarios, const ReportO
   const std::string html = html_page(sections, t);
   summary.index_path = options.out_dir + "/index.html";
   write_file_atomic(summary.index_path, html);
+  write_file_atomic(options.out_dir + "/report.json", report_json(sections));
   t.write += since(t0);
   return summary;
 }

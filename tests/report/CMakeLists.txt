@@ -5,8 +5,10 @@ add_executable(polywall_report_tests
   test_plot.cpp
   test_html.cpp
   test_figures.cpp
+  test_summary.cpp
 )
-target_link_libraries(polywall_report_tests PRIVATE polywall_report GTest::gtest_main polywall_warnings)
+target_link_libraries(polywall_report_tests PRIVATE polywall_report nlohmann_json::nlohmann_json GTest::gtest_main
+                      polywall_warnings)
 gtest_discover_tests(polywall_report_tests PROPERTIES LABELS report)
 
 # Runs the polywall binary, and Chromium on its report; the output folder (screenshot included) stays in

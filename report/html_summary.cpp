@@ -1,0 +1,120 @@
+#include "report/html_summary.h"
+
+#include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
+
+#include "report/html_tables.h"
+#include "report/html_text.h"
+#include "sim/metrics_table.h"
+
+namespace polywall::report {
+
+const std::vector<SummaryColumn> kSummaryColumns = {
+    {"robot_robot.collision_pair_steps", "robot–robot collisions"},
+    {"robot_obstacle.collision_robot_steps", "robot–wall collisions"},
+    {"robot_obstacle.min_distance", "closest wall"},
+    {"robot_robot.min_distance", "closest pair"},
+    {"detour.mean", "mean detour"},
+    {"cleared_step", "cleared at step"},
+    {"stuck.robots", "stuck robots"},
+};
+
+namespace {
+
+using Runs = std::vector<const RunResult*>;
+
+// The overlays as small pictures, the whole linking to the scenario's section.
+std::string thumbnails(const ScenarioSection& s, const std::string& anchor) {
+  std::string imgs;
+  for (const Figure& f : s.overlays) {
+    const int w = 150, h = f.width > 0 ? f.height * w / f.width : 84;
+    imgs += fmt::format("<img src=\"{}\" alt=\"{}\" width=\"{}\" height=\"{}\">", html_escape(f.src),
+                        html_escape(f.alt), w, h);
+  }
+  return fmt::format("<a class=\"thumbs\" href=\"#{}\">{}</a>", html_escape(anchor), imgs);
+}
+
+std::string cell(const MetricDef& def, const RunResult* run, const Runs& runs) {
+  if (!run) return "<td class=\"num\">–</td>";
+  const MetricValue value = metric_value(def, run->metrics);
+  const std::optional<double> v = metric_number(value), best = best_value(def, runs);
+  const bool is_best = best && v && *v == *best;
+  const bool bad = def.role == MetricRole::collision && v && *v > 0;
+  // A run that never cleared the obstacles says so in one word; other missing values do not apply.
+  std::string text = std::holds_alternative<std::monostate>(value)
+                         ? (def.key == "cleared_step" ? "never" : "–")
+                         : html_escape(format_metric(def, value));
+  std::string cls = "num";
+  if (is_best) cls += " better";
+  if (bad) cls += " bad";
+  return fmt::format("<td class=\"{}\">{}{}</td>", cls, text,
+                     is_best ? " <span class=\"mark\" title=\"better\">✓</span>" : "");
+}
+
+const RunResult* run_of(const Runs& runs, Method m) {
+  for (const RunResult* r : runs)
+    if (r->method == m) return r;
+  return nullptr;
+}
+
+nlohmann::ordered_json value_json(const MetricValue& v) {
+  struct Json {
+    nlohmann::ordered_json operator()(std::monostate) const { return nullptr; }
+    nlohmann::ordered_json operator()(double x) const { return x; }
+    nlohmann::ordered_json operator()(long long n) const { return n; }
+    nlohmann::ordered_json operator()(const std::string& s) const { return s; }
+    nlohmann::ordered_json operator()(const std::array<int, 2>& ids) const { return {ids[0], ids[1]}; }
+  };
+  return std::visit(Json{}, v);
+}
+
+}  // namespace
+
+std::string summary_table(const std::vector<ScenarioSection>& sections) {
+  std::string head1 = "<tr><th scope=\"col\" rowspan=\"2\">scenario</th>", head2 = "<tr>";
+  for (const SummaryColumn& c : kSummaryColumns) {
+    head1 += fmt::format("<th scope=\"colgroup\" colspan=\"{}\">{}</th>", kAllMethods.size(),
+                         html_escape(c.heading));
+    for (Method m : kAllMethods)
+      head2 += fmt::format("<th scope=\"col\" class=\"m-{0}\">{0}</th>", method_name(m));
+  }
+  std::string out =
+      "<table class=\"summary\">\n<thead>\n" + head1 + "</tr>\n" + head2 + "</tr>\n</thead>\n<tbody>\n";
+  for (size_t i = 0; i < sections.size(); ++i) {
+    const ScenarioSection& s = sections[i];
+    out +=
+        fmt::format("<tr><th scope=\"row\"><a href=\"#{}\">{}</a><br>{}</th>", html_escape(section_anchor(i)),
+                    html_escape(s.scenario->name), thumbnails(s, section_anchor(i)));
+    for (const SummaryColumn& c : kSummaryColumns) {
+      const MetricDef* def = find_metric(c.key);
+      for (Method m : kAllMethods) out += cell(*def, run_of(s.runs, m), s.runs);
+    }
+    out += "</tr>\n";
+  }
+  return out + "</tbody>\n</table>\n";
+}
+
+std::string report_json(const std::vector<ScenarioSection>& sections) {
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (size_t i = 0; i < sections.size(); ++i) {
+    const ScenarioSection& s = sections[i];
+    nlohmann::ordered_json j;
+    j["name"] = s.scenario->name;
+    j["file"] = s.scenario->source;
+    j["hash"] = s.scenario->hash;
+    j["section"] = "index.html#" + section_anchor(i);
+    j["methods"] = nlohmann::ordered_json::object();
+    for (const RunResult* r : s.runs) {
+      nlohmann::ordered_json m;
+      m["steps"] = r->steps;
+      for (const MetricDef& def : metric_defs())
+        m[std::string(def.key)] = value_json(metric_value(def, r->metrics));
+      j["methods"][method_name(r->method)] = m;
+    }
+    list.push_back(j);
+  }
+  return nlohmann::ordered_json{{"scenarios", list}}.dump(2) + "\n";
+}
+
+}  // namespace polywall::report
