@@ -8,6 +8,7 @@ add_library(polywall_render
   camera.cpp
   scene.cpp
   layout.cpp
+  ticks.cpp
   sidecar.cpp
   backend.cpp
   gl_context_osmesa.cpp

@@ -1,5 +1,7 @@
 #include "render/layout.h"
 
+#include "render/ticks.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -46,12 +48,6 @@ int panel_height_for(const WorldBox& view, int width, double font_px, int min_he
   return std::clamp(h, min_height, max_height);
 }
 
-double nice_step(double range, double target) {
-  double raw = range / std::max(target, 1.0);
-  if (!(raw > 0) || !std::isfinite(raw)) return 1;
-  double p = std::pow(10.0, std::floor(std::log10(raw)));
-  double f = raw / p;
-  return (f < 1.5 ? 1 : f < 3.5 ? 2 : f < 7.5 ? 5 : 10) * p;
-}
+double nice_step(double range, double target) { return nice_number(range / std::max(target, 1.0), true); }
 
 }  // namespace polywall::render

@@ -22,7 +22,8 @@ std::vector<PixelRect> tile_panels(const WorldBox& view, int count, int width, i
 // A panel height for `width` that fits `view`'s aspect, clamped to [min_height, max_height].
 int panel_height_for(const WorldBox& view, int width, double font_px, int min_height, int max_height);
 
-// A round tick spacing (1, 2 or 5 times a power of ten) giving about `target` intervals over `range`.
+// A round tick spacing (1, 2 or 5 times a power of ten) giving about `target` intervals over `range`:
+// render/ticks.h's nice number nearest range / target.
 double nice_step(double range, double target);
 
 }  // namespace polywall::render

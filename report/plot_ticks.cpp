@@ -7,18 +7,6 @@
 
 namespace polywall::report {
 
-double nice_number(double x, bool round) {
-  const double e = std::floor(std::log10(x));
-  const double p = std::pow(10.0, e);
-  const double f = x / p;  // in [1, 10)
-  double nf;
-  if (round)
-    nf = f < 1.5 ? 1 : f < 3 ? 2 : f < 7 ? 5 : 10;
-  else
-    nf = f <= 1 ? 1 : f <= 2 ? 2 : f <= 5 ? 5 : 10;
-  return nf * p;
-}
-
 std::string format_tick(double v, int decimals) {
   std::string s = fmt::format("{:.{}f}", v, std::max(decimals, 0));
   if (s.find_first_not_of("-0.") == std::string::npos)

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "render/ticks.h"
+
 namespace polywall::report {
 
 struct Ticks {
@@ -14,9 +16,8 @@ struct Ticks {
   std::vector<std::string> labels;  // one per value, with just enough decimals to tell them apart
 };
 
-// Heckbert's nice number near x > 0: 1, 2, 5 or 10 times a power of ten; rounded to the nearest one
-// when `round`, else the smallest one not below x.
-double nice_number(double x, bool round);
+// Steps are Heckbert's nice numbers, render/ticks.h: the renderer's axes use the same rounding.
+using render::nice_number;
 
 // About `target` ticks covering [lo, hi]. A range of zero width is widened around its value first, so a
 // constant series still gets an axis.

@@ -84,6 +84,11 @@ TEST(Layout, NiceStepsAreOneTwoFive) {
   EXPECT_DOUBLE_EQ(nice_step(100, 10), 10);
   EXPECT_DOUBLE_EQ(nice_step(100, 5), 20);
   EXPECT_DOUBLE_EQ(nice_step(1, 2), 0.5);
+  // One rounding with the report's plots (render/ticks.h): a raw step of 3.2 rounds to 5 and one of 7.2 to
+  // 10, as Heckbert's thresholds 3 and 7 say.
+  EXPECT_DOUBLE_EQ(nice_step(32, 10), 5);
+  EXPECT_DOUBLE_EQ(nice_step(72, 10), 10);
+  EXPECT_DOUBLE_EQ(nice_step(0, 10), 1);  // no range: a unit step rather than a division by zero
 }
 
 }  // namespace
