@@ -39,7 +39,8 @@ figcaption { font-size: 0.9em; color: #444; margin-top: 4px; }
 .note { color: #c04a00; font-weight: bold; }
 dl.facts { display: grid; grid-template-columns: max-content auto; gap: 2px 12px; }
 dl.facts dt { color: #555; } dl.facts dd { margin: 0; }
-table.summary th, table.summary td { padding: 3px 6px; }
+table.summary { font-size: 0.74em; }
+table.summary th, table.summary td { padding: 2px 3px; }
 table.summary tbody th { font-weight: normal; white-space: nowrap; }
 a.thumbs { display: flex; gap: 3px; margin-top: 3px; }
 a.thumbs img { border: 1px solid #e4e4e4; }

@@ -28,7 +28,7 @@ using Runs = std::vector<const RunResult*>;
 std::string thumbnails(const ScenarioSection& s, const std::string& anchor) {
   std::string imgs;
   for (const Figure& f : s.overlays) {
-    const int w = 150, h = f.width > 0 ? f.height * w / f.width : 84;
+    const int w = 64, h = f.width > 0 ? f.height * w / f.width : 36;
     imgs += fmt::format("<img src=\"{}\" alt=\"{}\" width=\"{}\" height=\"{}\">", html_escape(f.src),
                         html_escape(f.alt), w, h);
   }

@@ -80,7 +80,7 @@ TEST(Summary, EscapesNamesAndLinksThumbnailsToSections) {
   EXPECT_NE(row.find("<a class=\"thumbs\" href=\"#scenario-1\"><img src=\"assets/plain-potential.png\""),
             std::string::npos)
       << row;
-  EXPECT_NE(row.find("width=\"150\" height=\"84\""), std::string::npos) << row;  // 1280 x 720 shrunk
+  EXPECT_NE(row.find("width=\"64\" height=\"36\""), std::string::npos) << row;  // 1280 x 720 shrunk
   EXPECT_NE(body_row(t, 1).find("href=\"#scenario-2\""), std::string::npos);
 }
 
