@@ -1,9 +1,9 @@
 #include "render/layout.h"
 
-#include "render/ticks.h"
-
 #include <algorithm>
 #include <cmath>
+
+#include "render/ticks.h"
 
 namespace polywall::render {
 

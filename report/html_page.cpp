@@ -66,7 +66,8 @@ std::string figures(const std::vector<Figure>& figs, bool side_by_side) {
 
 std::string section(const ScenarioSection& s, size_t index) {
   const Scenario& sc = *s.scenario;
-  std::string out = fmt::format("<section id=\"{}\">\n<h2>{}</h2>\n", section_anchor(index), html_escape(sc.name));
+  std::string out =
+      fmt::format("<section id=\"{}\">\n<h2>{}</h2>\n", section_anchor(index), html_escape(sc.name));
   if (!sc.description.empty())
     out += fmt::format("<p class=\"description\">{}</p>\n", html_escape(sc.description));
   out += "<dl class=\"facts\">\n";
@@ -121,8 +122,8 @@ std::string html_page(const std::vector<ScenarioSection>& sections, const PhaseT
       "the potential method (eq. 25) and the polygon-wall method (eq. 26) run on the same scenarios.</p>\n";
   out += "<nav><ul>\n";
   for (size_t i = 0; i < sections.size(); ++i)
-    out +=
-        fmt::format("<li><a href=\"#{}\">{}</a></li>\n", section_anchor(i), html_escape(sections[i].scenario->name));
+    out += fmt::format("<li><a href=\"#{}\">{}</a></li>\n", section_anchor(i),
+                       html_escape(sections[i].scenario->name));
   out += "</ul></nav>\n</header>\n<main>\n";
   if (sections.size() > 1)
     out += "<section id=\"summary\">\n<h2>Summary across scenarios</h2>\n" + summary_table(sections) +

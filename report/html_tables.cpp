@@ -136,7 +136,6 @@ std::string details_text(std::span<const MetricDef> table, size_t measure, const
   return parts.empty() ? "" : fmt::format(" <span class=\"at\">({})</span>", parts);
 }
 
-
 std::string metric_row(std::span<const MetricDef> table, size_t i, const Runs& runs) {
   const MetricDef& def = table[i];
   const std::optional<double> best = best_value(def, runs);

@@ -2,10 +2,9 @@
 // parameters, and the metrics of every method in adjacent columns.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
-
-#include <optional>
 
 #include "sim/metrics_table.h"
 #include "sim/run.h"

@@ -217,7 +217,8 @@ void check_polygon(const Reader& rd, const std::vector<Eigen::Vector2d>& v, cons
 }
 
 ObstacleTransform read_transform(const Reader& rd, const json& j, const std::string& p) {
-  if (!j.is_object()) rd.fail(p, "expected an object {\"scale\": s, \"rotate_deg\": a, \"translate\": [dx, dy]}");
+  if (!j.is_object())
+    rd.fail(p, "expected an object {\"scale\": s, \"rotate_deg\": a, \"translate\": [dx, dy]}");
   rd.check_keys(j, p, {"scale", "rotate_deg", "translate"});
   ObstacleTransform t;
   if (j.contains("scale")) t.scale = rd.positive(j, p, "scale");
@@ -236,7 +237,8 @@ void transform_obstacle(const Reader& rd, const json& j, const std::string& p, O
   for (const auto& v : o.vertices) finite = finite && v.allFinite();
   if (!finite) rd.fail(tp, "the transformed obstacle has non-finite or zero coordinates or sizes");
   if (o.type == ObstacleType::polygon) check_polygon(rd, o.vertices, tp);
-  if (o.type == ObstacleType::circle && !(o.radius > 0)) rd.fail(tp, "the transformed circle has zero radius");
+  if (o.type == ObstacleType::circle && !(o.radius > 0))
+    rd.fail(tp, "the transformed circle has zero radius");
 }
 
 Obstacle read_obstacle(const Reader& rd, const json& j, size_t index) {
