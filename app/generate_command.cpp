@@ -8,6 +8,7 @@
 #include "app/cli.h"
 #include "app/commands.h"
 #include "render/output_file.h"
+#include "sim/error.h"
 #include "sim/field_generator.h"
 #include "sim/scenario.h"
 #include "sim/scenario_json.h"
@@ -43,7 +44,7 @@ std::vector<std::string> join_size_range(int argc, char** argv) {
   for (int i = 0; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--size-range") {
-      if (i + 2 >= argc) throw cli::InputError("option --size-range needs two values, A B");
+      if (i + 2 >= argc) throw InputError("option --size-range needs two values, A B");
       a += fmt::format("={} {}", argv[i + 1], argv[i + 2]);
       i += 2;
     }
@@ -56,9 +57,9 @@ std::pair<double, double> size_range(const std::string& v) {
   double lo = 0, hi = 0;
   char tail = 0;
   if (std::sscanf(v.c_str(), "%lf %lf %c", &lo, &hi, &tail) != 2 || !std::isfinite(lo) || !std::isfinite(hi))
-    throw cli::InputError(fmt::format("--size-range: expected two numbers A B, got \"{}\"", v));
+    throw InputError(fmt::format("--size-range: expected two numbers A B, got \"{}\"", v));
   if (!(lo > 0 && lo <= hi))
-    throw cli::InputError(fmt::format("--size-range: expected 0 < A <= B, got {} {}", lo, hi));
+    throw InputError(fmt::format("--size-range: expected 0 < A <= B, got {} {}", lo, hi));
   return {lo, hi};
 }
 
@@ -109,14 +110,15 @@ int generate_command(int argc, char** argv) {
   const std::vector<std::string> joined = join_size_range(argc, argv);
   std::vector<char*> ptrs;
   for (const auto& s : joined) ptrs.push_back(const_cast<char*>(s.c_str()));
-  cli::Args args(static_cast<int>(ptrs.size()), ptrs.data(),
-                 {"seed", "count", "base", "gap", "size-range", "length", "out"}, {"help"});
-  if (args.flag("help")) return fmt::print("{}", kHelp), cli::kExitOk;
+  const auto parsed = cli::Args::parse(static_cast<int>(ptrs.size()), ptrs.data(),
+                                       {"seed", "count", "base", "gap", "size-range", "length", "out"}, {}, kHelp);
+  if (!parsed) return kExitOk;
+  const cli::Args& args = *parsed;
   if (args.positionals() != std::vector<std::string>{"field"})
-    throw cli::InputError(
+    throw InputError(
         "expected the kind of scenario to generate: `polywall generate field ...` (see --help)");
   if (!args.value("seed") || !args.value("count"))
-    throw cli::InputError("--seed and --count are required (see --help)");
+    throw InputError("--seed and --count are required (see --help)");
 
   const Scenario base = base_scenario(args.value("base"));
   FieldSpec spec;
@@ -127,13 +129,13 @@ int generate_command(int argc, char** argv) {
   const Band tall = field_band(base.swarm, spec);
   spec.length = args.number("length", 0, 1e9).value_or(40.0);
   if (!(spec.length >= 2 * spec.size_hi) || tall.y1 - tall.y0 < 2 * spec.size_hi)
-    throw cli::InputError(
+    throw InputError(
         fmt::format("the band ({:g} x {:g}) is too small for obstacles of size {:g}; lengthen it "
                     "with --length or lower --size-range",
                     spec.length, tall.y1 - tall.y0, spec.size_hi));
 
   const FieldResult field = generate_field(base.swarm, spec);
-  if (!field.error.empty()) throw cli::InputError(field.error);
+  if (!field.error.empty()) throw InputError(field.error);
 
   nlohmann::ordered_json j = scenario_to_json(base);
   j["name"] = fmt::format("field-{}", spec.seed);
@@ -147,7 +149,7 @@ int generate_command(int argc, char** argv) {
     write_file_atomic(*out, text);
   else
     fmt::print("{}", text);
-  return cli::kExitOk;
+  return kExitOk;
 }
 
 }  // namespace polywall::app

@@ -21,15 +21,16 @@ path and what was expected. Exit code 0 when every file is valid, 2 otherwise.
 }  // namespace
 
 int validate_command(int argc, char** argv) {
-  cli::Args args(argc, argv, {}, {"help", "print"});
-  if (args.flag("help")) return fmt::print("{}", kHelp), cli::kExitOk;
-  if (args.positionals().empty()) throw cli::InputError("expected at least one scenario file (see --help)");
+  const auto parsed = cli::Args::parse(argc, argv, {}, {"print"}, kHelp);
+  if (!parsed) return kExitOk;
+  const cli::Args& args = *parsed;
+  if (args.positionals().empty()) throw InputError("expected at least one scenario file (see --help)");
   if (args.flag("print")) {
-    if (args.positionals().size() != 1) throw cli::InputError("--print takes exactly one scenario file");
+    if (args.positionals().size() != 1) throw InputError("--print takes exactly one scenario file");
     fmt::print("{}", pretty_json(scenario_to_json(load_scenario(args.positionals()[0]))));
-    return cli::kExitOk;
+    return kExitOk;
   }
-  int code = cli::kExitOk;
+  int code = kExitOk;
   for (const auto& file : args.positionals()) {
     try {
       Scenario sc = load_scenario(file);
@@ -37,7 +38,7 @@ int validate_command(int argc, char** argv) {
                  sc.steps, sc.obstacles.size());
     } catch (const ScenarioError& e) {
       fmt::print(stderr, "{}\n", e.what());
-      code = cli::kExitInput;
+      code = kExitInput;
     }
   }
   return code;

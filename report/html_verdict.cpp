@@ -41,7 +41,7 @@ std::vector<std::string> stuck_clauses(const std::vector<const RunResult*>& runs
     if (n > 0)
       parts.push_back(fmt::format("{} {} robot{} stuck before the obstacles (the first is robot {})", n,
                                   method_name(r->method), n == 1 ? " is" : "s are",
-                                  r->metrics.stuck_first_id));
+                                  r->metrics.stuck_first_id.value_or(0)));
   }
   return parts;
 }

@@ -108,7 +108,7 @@ void MetricsRecorder::count_stuck(const Matrix2Xd& final_positions) {
     if (final_positions(0, i) > clear_x_ ||
         (final_positions.col(i) - stuck_start_.col(i)).norm() >= least_move)
       continue;
-    if (m_.stuck_robots++ == 0) m_.stuck_first_id = i + 1;
+    if (m_.stuck_robots++ == 0) m_.stuck_first_id = i + 1;  // ids are 1-based
   }
 }
 

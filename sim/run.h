@@ -4,20 +4,20 @@
 #include <Eigen/Core>
 #include <functional>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "sim/error.h"
 #include "sim/scenario.h"
 
 namespace polywall {
 
 // Distances of one tracked robot, every step (the lower parts of Figs. 7, 9 and 10).
 struct TrackedSeries {
-  int id = 0;                           // 1-based robot id
-  std::vector<int> neighbours;          // ids of N_i, ascending
-  Eigen::MatrixXd neighbour_distance;   // ||p_i - p_j|| (steps+1 x neighbours.size())
-  Eigen::VectorXd wall_distance;        // signed distance s_i to the nearest obstacle (steps+1)
+  int id = 0;                          // 1-based robot id
+  std::vector<int> neighbours;         // ids of N_i, ascending
+  Eigen::MatrixXd neighbour_distance;  // ||p_i - p_j|| (steps+1 x neighbours.size())
+  Eigen::VectorXd wall_distance;       // signed distance s_i to the nearest obstacle (steps+1)
 };
 
 // Per-step swarm-wide figures, for the comparison plots.
@@ -51,9 +51,9 @@ struct Metrics {
 
   std::optional<int> cleared_step;  // first step with every robot past max x + H of the obstacles
   // Robots that end not past the obstacles (x <= max x + H) and moved less than 1% of their start-to-goal
-  // distance over the last 10% of the steps: a trap holds them. The lowest such id, 0 when none.
+  // distance over the last 10% of the steps: a trap holds them. The lowest such id, none when none.
   int stuck_robots = 0;
-  int stuck_first_id = 0;
+  std::optional<int> stuck_first_id;
 
   int tunable_parameters = 0;  // the paper's headline comparison
 };
@@ -85,10 +85,12 @@ struct RunOptions {
   std::function<void(Method, int, int)> progress;
 };
 
-// A run that cannot go on: its inputs ran away (gains too large for a stable step), or memory ran out. Thrown at the API boundary only, once the work has stopped; the stepping never throws.
-class SimulationError : public std::runtime_error {
+// A run that cannot go on: its inputs ran away (gains too large for a stable step). A runtime failure
+// (exit 1): the scenario passed every check, the dynamics did not hold. Thrown at the API boundary only,
+// once the work has stopped; the stepping never throws.
+class SimulationError : public RuntimeError {
  public:
-  using std::runtime_error::runtime_error;
+  using RuntimeError::RuntimeError;
 };
 
 // Simulates one method. Deterministic: the same scenario and options give the same bits.

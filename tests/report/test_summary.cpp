@@ -19,7 +19,7 @@ RunResult run_of(Method m, long long wall_collisions, std::optional<int> cleared
   r.metrics.wall_collision_steps = wall_collisions;
   r.metrics.cleared_step = cleared;
   r.metrics.stuck_robots = stuck;
-  r.metrics.stuck_first_id = stuck ? 41 : 0;
+  if (stuck) r.metrics.stuck_first_id = 41;
   r.metrics.detour_mean = detour;
   return r;
 }

@@ -60,7 +60,7 @@ TEST(Stuck, RobotsOnTheirWayAreNotStuck) {
       {"name", "wall"}, {"type", "polygon"}, {"vertices", {{300, 100}, {302, 100}, {302, 240}, {300, 240}}}};
   const RunResult run = simulate(three_by_three(wall, 2000), Method::polygon_wall, {});
   EXPECT_EQ(run.metrics.stuck_robots, 0);
-  EXPECT_EQ(run.metrics.stuck_first_id, 0);
+  EXPECT_FALSE(run.metrics.stuck_first_id.has_value());
   EXPECT_TRUE(
       std::holds_alternative<std::monostate>(metric_value(*find_metric("stuck.first_robot"), run.metrics)));
 }
