@@ -15,7 +15,7 @@ PACKAGES += slurmd slurmctld slurm-client munge
 # clang-format for `make format-check`.
 PACKAGES += clang-format
 
-.PHONY: all deps configure build report sweep test test-sanitize bench update-golden format-check clean
+.PHONY: all deps configure build report sweep suite test test-sanitize bench update-golden format-check clean
 
 all: build
 
@@ -42,6 +42,11 @@ report: build
 # The shipped robustness study (sweeps/paper-robustness.json: 220 runs) and its report; prints index.html's path.
 sweep: build
 	@./$(BUILD)/app/polywall sweep sweeps/paper-robustness.json --report
+
+# The scenario suite (scenarios/suite/, README "The scenario suite"): one report with the summary across
+# scenarios, without videos (eleven of them would triple the time). Prints the path of index.html.
+suite: build
+	@./$(BUILD)/app/polywall report --no-video --out out/suite scenarios/suite/*.json
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

@@ -9,6 +9,7 @@ add_executable(polywall
   report_command.cpp
   diff_command.cpp
   sweep_command.cpp
+  generate_command.cpp
 )
 target_link_libraries(polywall PRIVATE polywall_sweep polywall_report polywall_render polywall_store polywall_sim
                       nlohmann_json::nlohmann_json

@@ -23,6 +23,7 @@ commands:
   report [SCENARIO...]  build the HTML comparison report (default: scenarios/paper-*.json)
   diff EXPECTED ACTUAL  compare two PNG images
   sweep SWEEP.json   run many scenario variants (parameter studies), locally or on Slurm
+  generate field ...    write a scenario with random obstacles, deterministic by seed
 
 Run `polywall COMMAND --help` for a command's options.
 
@@ -38,6 +39,7 @@ constexpr Command kCommands[] = {
     {"run", polywall::app::run_command},       {"validate", polywall::app::validate_command},
     {"render", polywall::app::render_command}, {"report", polywall::app::report_command},
     {"diff", polywall::app::diff_command},     {"sweep", polywall::app::sweep_command},
+    {"diff", polywall::app::diff_command},     {"generate", polywall::app::generate_command},
 };
 
 }  // namespace

@@ -16,6 +16,7 @@ add_library(polywall_report
   html_tables.cpp
   html_verdict.cpp
   html_page.cpp
+  html_summary.cpp
   render_figures.cpp
   sweep_data.cpp
   sweep_summary.cpp

@@ -40,7 +40,11 @@ struct RawSection {
 // One <figure>: the image (a link to itself when it is a file), its caption and its SVG link.
 std::string figure_html(const Figure& f);
 
-// `more` follows the scenarios' sections.
+// The id of the i-th (0-based) scenario's section: "scenario-1", ...
+std::string section_anchor(size_t index);
+
+// With more than one scenario, the page opens with the summary table (report/html_summary.h). `more`
+// follows the scenarios' sections.
 std::string html_page(const std::vector<ScenarioSection>& sections, const PhaseTimes& times,
                       const std::vector<RawSection>& more = {});
 

@@ -5,6 +5,9 @@ add_library(polywall_sim
   scenario_parse.cpp
   scenario_paths.cpp
   json_text.cpp
+  obstacle_transform.cpp
+  scenario_json.cpp
+  field_generator.cpp
   geometry.cpp
   formation.cpp
   neighbour_grid.cpp

@@ -5,11 +5,13 @@ add_executable(polywall_report_tests
   plot_test.cpp
   html_test.cpp
   figures_test.cpp
+  summary_test.cpp
   sweep_data_test.cpp
   sweep_summary_test.cpp
   heatmap_test.cpp
 )
-target_link_libraries(polywall_report_tests PRIVATE polywall_report GTest::gmock GTest::gtest_main polywall_warnings)
+target_link_libraries(polywall_report_tests PRIVATE polywall_report nlohmann_json::nlohmann_json GTest::gmock
+                      GTest::gtest_main polywall_warnings)
 gtest_discover_tests(polywall_report_tests PROPERTIES LABELS report)
 
 # Runs the polywall binary, and Chromium on its report; the output folder (screenshot included) stays in

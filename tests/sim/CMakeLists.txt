@@ -9,6 +9,8 @@ add_executable(sim_test
   fast_exp_test.cpp
   obstacle_distances_test.cpp
   scenario_paths_test.cpp
+  obstacle_transform_test.cpp
+  stuck_test.cpp
   metrics_table_test.cpp
   error_test.cpp
 )
