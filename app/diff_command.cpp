@@ -1,6 +1,7 @@
 // `polywall diff`: compares two PNGs the way the golden tests do, for people and for CI.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <nlohmann/json.hpp>
@@ -8,6 +9,7 @@
 
 #include "app/cli.h"
 #include "app/commands.h"
+#include "app/run_plan.h"
 #include "render/image_diff.h"
 #include "render/png.h"
 
@@ -32,15 +34,21 @@ options:
   --json                     print the figures as one JSON object instead of text
 
 exit codes: 0 the images match (same size, differing ratio <= R), 1 they differ,
-            2 bad usage or a file that is missing, unreadable or not a whole PNG
+            2 bad usage or a file that is missing, unreadable or not a whole PNG, or whose header
+              claims a side over 16384 pixels or more pixels than fit in the memory available
 )";
 
 constexpr int kExitDiffer = 1;  // as diff(1) and cmp(1): the comparison worked, the inputs differ
 constexpr double kDefaultMaxDifferingRatio = 0;
 
+// The two inputs, the diff image and SSIM's buffers each hold about one image's RGBA bytes.
+constexpr double kImagesInMemory = 4;
+
 render::Image read_input(const std::string& path, const char* role) {
   try {
-    return render::read_png(path);
+    const double budget = memory_budget_bytes() / kImagesInMemory;
+    return render::read_png(
+        path, static_cast<size_t>(std::min(budget, 4.0 * render::kMaxPngSide * render::kMaxPngSide)));
   } catch (const render::ImageError& e) {
     // read_png names the path; say which of the two it was, since the exit code alone can't.
     throw cli::InputError(fmt::format("{} image: {}", role, e.what()));

@@ -44,6 +44,8 @@ int fitting_save_every(const Scenario& sc, int steps, size_t methods, double bud
 
 }  // namespace
 
+double memory_budget_bytes() { return 0.75 * available_memory_bytes(); }
+
 std::vector<Method> select_methods(const Scenario& sc, const std::string& choice) {
   if (choice == "both") return sc.methods();
   auto m = parse_method(choice);
@@ -54,8 +56,7 @@ std::vector<Method> select_methods(const Scenario& sc, const std::string& choice
 }
 
 void check_resources(const Scenario& sc, int steps, int save_every, size_t methods, const std::string& out_dir) {
-  // Keep a quarter of the memory for everything else on the machine.
-  const double mem = 0.75 * available_memory_bytes();
+  const double mem = memory_budget_bytes();
   const double need = estimate_run_bytes(sc, steps, save_every) * static_cast<double>(methods);
   if (need > mem) {
     std::string fix;

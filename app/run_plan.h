@@ -11,6 +11,10 @@ namespace polywall::app {
 // "--method potential|polygon_wall|both" against what the scenario defines. cli::InputError otherwise.
 std::vector<Method> select_methods(const Scenario& scenario, const std::string& choice);
 
+// The memory a command may plan to use: three quarters of what the machine has available, keeping a
+// quarter for everything else on it. Sizes read from files are checked against it too.
+double memory_budget_bytes();
+
 // Refuses, before any work, a run whose memory (and, when `out_dir` is not empty, disk) needs exceed what
 // the machine has, and says which --save-every would fit. cli::InputError.
 void check_resources(const Scenario& scenario, int steps, int save_every, size_t methods, const std::string& out_dir);

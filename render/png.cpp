@@ -58,10 +58,18 @@ void write_png(const std::string& path, const Image& image, int compression) {
   file.commit();
 }
 
-// Larger than any image polywall makes (the renderer stops at 8192).
-constexpr png_uint_32 kMaxPngSide = 16384;
+// A header may claim any size. Refuses, before anything is allocated for the pixels, a side larger than
+// any image polywall makes or an RGBA copy larger than `max_bytes`.
+void check_png_size(const std::string& path, png_uint_32 width, png_uint_32 height, size_t max_bytes) {
+  const double bytes = 4.0 * width * height;
+  if (width <= kMaxPngSide && height <= kMaxPngSide && bytes <= static_cast<double>(max_bytes)) return;
+  throw ImageError(
+      fmt::format("cannot read {}: its header claims {}x{} pixels ({:.1f} GB as RGBA); "
+                  "at most {}x{} and {:.1f} GB are read",
+                  path, width, height, bytes / 1e9, kMaxPngSide, kMaxPngSide, max_bytes / 1e9));
+}
 
-Image read_png(const std::string& path) {
+Image read_png(const std::string& path, size_t max_bytes) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), std::fclose);
   if (!file) throw ImageError(fmt::format("cannot read {}: no such file or not readable", path));
   unsigned char signature[8] = {};
@@ -84,9 +92,10 @@ Image read_png(const std::string& path) {
   }
   png_init_io(png, file.get());
   png_set_sig_bytes(png, 8);
-  // A header may claim any size; refuse what no polywall image is before allocating for it.
-  png_set_user_limits(png, kMaxPngSide, kMaxPngSide);
+  // libpng's own side limit would call a large header "damaged"; check_png_size says what it claims.
+  png_set_user_limits(png, PNG_UINT_31_MAX, PNG_UINT_31_MAX);
   png_read_info(png, info);
+  check_png_size(path, png_get_image_width(png, info), png_get_image_height(png, info), max_bytes);
   // Normalise every PNG flavour to 8-bit RGBA.
   png_set_expand(png);
   png_set_strip_16(png);

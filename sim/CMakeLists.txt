@@ -1,5 +1,6 @@
 add_library(polywall_sim
   text.cpp
+  names.cpp
   scenario.cpp
   scenario_parse.cpp
   geometry.cpp

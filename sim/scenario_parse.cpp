@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/geometry.h"
+#include "sim/names.h"
 #include "sim/scenario.h"
 #include "sim/text.h"
 
@@ -289,8 +290,13 @@ Scenario parse_scenario(const std::string& text, const std::string& source) {
                         "snapshots", "view"});
   Scenario sc;
   sc.source = source;
-  sc.name = j.contains("name") ? rd.string(j["name"], "name") : std::filesystem::path(source).stem().string();
-  if (sc.name.empty()) rd.fail("name", "expected a non-empty name");
+  // The name becomes the output folder: a file's own name must keep to the rule, a stem is made to.
+  if (j.contains("name")) {
+    sc.name = rd.string(j["name"], "name");
+    if (std::string problem = path_name_problem(sc.name); !problem.empty()) rd.fail("name", problem);
+  } else {
+    sc.name = sanitized_path_name(std::filesystem::path(source).stem().string());
+  }
   if (j.contains("description")) sc.description = rd.string(j["description"], "description");
   sc.steps = static_cast<int>(rd.integer(rd.required(j, "", "steps"), "steps", 0, std::numeric_limits<int>::max() - 1));
   read_swarm(rd, rd.object(j, "", "swarm"), sc.swarm);

@@ -270,6 +270,21 @@ TEST(Scenario, View) {
   EXPECT_ERROR(j, "view.y", "missing");
 }
 
+// The name becomes the output folder (sim/names.h): a file's own name is checked, its stem made to fit.
+TEST(Scenario, NamesThatWouldLeaveTheOutputFolder) {
+  json j = diamond_json();
+  for (const char* bad : {"../../escaped", "a/b", "/tmp/absolute", "..", "-rf", ""}) {
+    SCOPED_TRACE(bad);
+    j["name"] = bad;
+    EXPECT_ERROR(j, "name", "a name holds only ASCII letters, digits, '.', '_' and '-'");
+  }
+  j["name"] = "../../escaped";
+  EXPECT_ERROR(j, "name", "'/' (character 3) is not allowed");
+  j.erase("name");
+  EXPECT_EQ(parse_scenario(j.dump(), "dir/my scenario.json").name, "my_scenario");
+  EXPECT_EQ(parse_scenario(j.dump(), "dir/-x.json").name, "_x");
+}
+
 TEST(Scenario, HashIgnoresLayoutButNotValues) {
   json j = diamond_json();
   const std::string a = parse_scenario(j.dump(), "a").hash, b = parse_scenario(j.dump(4), "b").hash;

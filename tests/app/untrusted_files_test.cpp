@@ -1,0 +1,128 @@
+// Files from someone else, through the real binary: a scenario name that would leave the output folder
+// is refused before anything is written, and an image header claiming more than fits is refused before
+// it is allocated.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "tests/common/claimed_png.h"
+#include "tests/common/files.h"
+#include "tests/common/shell.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using polywall::testing::read_file;
+using polywall::testing::run_shell;
+
+// Caps what one polywall process may allocate, so that a reader allocating what a header claims fails
+// (exit 1 or a crash) instead of passing: under ASan through its own allocation limit, since ASan's
+// shadow memory does not fit in a `ulimit -v`; otherwise through the address-space limit.
+std::string with_memory_cap(const std::string& command) {
+#ifdef __SANITIZE_ADDRESS__
+  return "ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}max_allocation_size_mb=512:allocator_may_return_null="
+         "0\" " +
+         command;
+#else
+  return "ulimit -v 2000000 && " + command;  // KiB: about 2 GB of address space
+#endif
+}
+
+class UntrustedFiles : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = polywall::testing::fresh_test_dir("polywall-untrusted");
+    cwd_ = root_ / "w" / "x" / "y";
+    fs::create_directories(cwd_);
+    fs::create_directories(root_ / "in");
+  }
+  void TearDown() override { fs::remove_all(root_); }
+
+  // Every path under the test's folder, relative to it.
+  std::set<std::string> tree() const {
+    std::set<std::string> out;
+    for (const auto& e : fs::recursive_directory_iterator(root_))
+      out.insert(fs::relative(e.path(), root_).string());
+    return out;
+  }
+
+  std::string scenario_named(const std::string& name) const {
+    json j = json::parse(read_file(fs::path(POLYWALL_TEST_DIR) / "small.json"));
+    j["name"] = name;
+    const fs::path p = root_ / "in" / "evil.json";
+    std::ofstream(p) << j.dump(2);
+    return p.string();
+  }
+
+  polywall::testing::ShellResult polywall_in_cwd(const std::string& args) const {
+    return run_shell(fmt::format("cd '{}' && {} {}", cwd_.string(), POLYWALL_EXE, args));
+  }
+
+  fs::path root_, cwd_;
+};
+
+// Exit 2 with the file, the JSON path and the rule in the message.
+void expect_refused(const polywall::testing::ShellResult& r, const std::string& file) {
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(file + ": name: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("a name holds only ASCII letters, digits, '.', '_' and '-'"), std::string::npos)
+      << r.output;
+}
+
+TEST_F(UntrustedFiles, NamesThatLeaveTheOutputFolderAreRefusedAndNothingIsWritten) {
+  const std::string file = scenario_named("../../escaped");
+  const std::set<std::string> before = tree();
+  // From w/x/y, out/../../escaped is w/x/escaped, and the absolute name is inside the test's folder too:
+  // whatever escaped would show in the tree.
+  const std::vector<std::string> names = {"../../escaped", "a/b", (root_ / "absolute").string(), ".."};
+  for (const std::string& name : names) {
+    SCOPED_TRACE(name);
+    scenario_named(name);
+    expect_refused(polywall_in_cwd(fmt::format("run {} --steps 5", file)), file);
+    expect_refused(polywall_in_cwd(fmt::format("run {} --steps 5 --out o", file)), file);
+    EXPECT_EQ(tree(), before);
+  }
+  // The other commands that make folders from the name stop at the same check.
+  for (const char* command : {"render {}", "report {} --no-video", "validate {}"}) {
+    SCOPED_TRACE(command);
+    expect_refused(polywall_in_cwd(fmt::format(fmt::runtime(command), file)), file);
+  }
+  EXPECT_EQ(tree(), before);
+}
+
+TEST_F(UntrustedFiles, TheFileStemIsSanitisedNotRefused) {
+  json j = json::parse(read_file(fs::path(POLYWALL_TEST_DIR) / "small.json"));
+  j.erase("name");
+  const fs::path file = root_ / "in" / "-my run (v2).json";
+  std::ofstream(file) << j.dump(2);
+  const auto r = polywall_in_cwd(fmt::format("run '{}' --steps 5 --quiet", file.string()));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(cwd_ / "out" / "_my_run_v2_" / "summary.json"));
+  EXPECT_EQ(json::parse(read_file(cwd_ / "out" / "_my_run_v2_" / "summary.json"))["scenario"], "_my_run_v2_");
+}
+
+TEST_F(UntrustedFiles, DiffRefusesAPngHeaderOf100000x100000BeforeAllocating) {
+  const fs::path big = root_ / "in" / "big.png";
+  std::ofstream(big, std::ios::binary) << polywall::testing::png_claiming(100000, 100000);
+  const std::string golden = std::string(POLYWALL_TEST_DIR) + "/../golden/snapshot_potential.png";
+  // The cap lets an ordinary diff through...
+  const auto ok = run_shell(with_memory_cap(fmt::format("{} diff {} {}", POLYWALL_EXE, golden, golden)));
+  EXPECT_EQ(ok.code, 0) << ok.output;
+  // ...and the 40 GB header is refused by what it claims, whichever side it is on.
+  for (const std::string& args :
+       {fmt::format("{} {}", big.string(), golden), fmt::format("{} {}", golden, big.string())}) {
+    const auto r = run_shell(with_memory_cap(fmt::format("{} diff {}", POLYWALL_EXE, args)));
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find(big.string() + ": its header claims 100000x100000 pixels"), std::string::npos)
+        << r.output;
+  }
+}
+
+}  // namespace
