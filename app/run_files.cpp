@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "app/cli.h"
+#include "app/run_plan.h"
 #include "render/output_file.h"
 
 namespace polywall::app {
@@ -30,6 +31,16 @@ std::string npy_header(int frames, int robots) {
   h += static_cast<char>(dict.size() & 0xff);
   h += static_cast<char>(dict.size() >> 8);
   return h + dict;
+}
+
+// A header may claim any shape. Refuses, before anything is allocated for it, an array whose float64
+// elements would not fit in what a command may use (run_plan.h's memory budget).
+void check_npy_size(const std::string& path, double elements, double max_bytes) {
+  const double bytes = elements * sizeof(double);
+  if (bytes <= max_bytes) return;
+  throw cli::InputError(fmt::format("{}: its header claims {:.0f} float64 elements ({:.1f} GB), more than the "
+                                    "{:.1f} GB of memory polywall may use; delete it or run polywall run again",
+                                    path, elements, bytes / 1e9, max_bytes / 1e9));
 }
 
 }  // namespace
@@ -144,6 +155,7 @@ std::optional<RunResult> load_run_trajectory(const std::string& dir, const Scena
   if (!in.read(got.data(), static_cast<std::streamsize>(got.size())) || got != header)
     throw cli::InputError(fmt::format("{}: not the (frames={}, N={}, 2) float64 array its metrics.json describes; "
                                       "delete it or run polywall run again", tpath.string(), frames, n));
+  check_npy_size(tpath.string(), 2.0 * frames * n, memory_budget_bytes());
   if (fs::file_size(tpath) != want)
     throw cli::InputError(fmt::format("{}: truncated or padded ({} bytes, expected {}); run polywall run again",
                                       tpath.string(), fs::file_size(tpath), want));

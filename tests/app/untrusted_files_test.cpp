@@ -125,4 +125,40 @@ TEST_F(UntrustedFiles, DiffRefusesAPngHeaderOf100000x100000BeforeAllocating) {
   }
 }
 
+// NumPy format 1.0's header for a float64 C-order array of `shape` (the format's own rule: the dict,
+// padded with spaces and a newline so that the data starts at a multiple of 64).
+std::string npy_header(const std::string& shape) {
+  std::string dict = "{'descr': '<f8', 'fortran_order': False, 'shape': " + shape + ", }";
+  dict.append((64 - (10 + dict.size() + 1) % 64) % 64, ' ');
+  dict += '\n';
+  return std::string("\x93NUMPY\x01\x00", 8) + static_cast<char>(dict.size() & 0xff) +
+         static_cast<char>(dict.size() >> 8) + dict;
+}
+
+TEST_F(UntrustedFiles, ReusedTrajectoryClaiming10To12ElementsIsRefusedBeforeAllocating) {
+  // 400 robots: 1.25e9 frames x 400 x 2 is 10^12 float64 values (8 TB), with steps still an int.
+  json j = json::parse(read_file(fs::path(POLYWALL_TEST_DIR) / "small.json"));
+  j["swarm"]["rows"] = 20, j["swarm"]["cols"] = 20;
+  const fs::path file = root_ / "in" / "claim.json", out = root_ / "o";
+  std::ofstream(file) << j.dump(2);
+  const auto run = run_shell(fmt::format("{} run {} --steps 1 --method polygon_wall --quiet --out {}",
+                                         POLYWALL_EXE, file.string(), out.string()));
+  ASSERT_EQ(run.code, 0) << run.output;
+  // The same scenario's run, as a file from elsewhere might describe it: metrics.json and the array's
+  // header agree on 1.25e9 frames, and the data is not there.
+  const fs::path metrics = out / "polygon_wall" / "metrics.json",
+                 npy = out / "polygon_wall" / "trajectory.npy";
+  json m = json::parse(read_file(metrics));
+  m["steps"] = 1'249'999'999, m["save_every"] = 1;
+  std::ofstream(metrics) << m.dump(2);
+  std::ofstream(npy, std::ios::binary) << npy_header("(1250000000, 400, 2)") << std::string(64, '\0');
+
+  const auto r = run_shell(with_memory_cap(fmt::format("{} render {} --method polygon_wall --quiet --out {}",
+                                                       POLYWALL_EXE, file.string(), out.string())));
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(npy.string() + ": its header claims 1000000000000 float64 elements (8000.0 GB)"),
+            std::string::npos)
+      << r.output;
+}
+
 }  // namespace

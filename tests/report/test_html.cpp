@@ -100,6 +100,7 @@ TEST(Page, ScenarioTextIsEscaped) {
   Scenario sc = scenario_with_obstacle();
   sc.name = "evil <b>name</b>";
   sc.description = "<script>alert(1)</script>";
+  sc.obstacles[0].name = "\" onerror=\"alert(2)";  // would close an attribute if one held it unescaped
   const RunResult a = run_of(Method::potential, 0, 1.01, 6);
   const RunResult b = run_of(Method::polygon_wall, 0, 1.0, 2);
   ScenarioSection s;
@@ -109,6 +110,8 @@ TEST(Page, ScenarioTextIsEscaped) {
   EXPECT_EQ(html.find("<script>"), std::string::npos);
   EXPECT_NE(html.find("&lt;script&gt;alert(1)&lt;/script&gt;"), std::string::npos);
   EXPECT_EQ(html.find("<b>name</b>"), std::string::npos);
+  EXPECT_EQ(html.find("\" onerror="), std::string::npos);
+  EXPECT_NE(html.find("&quot; onerror=&quot;alert(2)"), std::string::npos);
   EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
 }
 
