@@ -12,6 +12,7 @@
 #include "app/run_files.h"
 #include "app/run_plan.h"
 #include "render/output_file.h"
+#include "render/output_path.h"
 #include "render/render.h"
 #include "render/video.h"
 #include "sim/run.h"
@@ -115,7 +116,7 @@ Plan make_plan(int argc, char** argv) {
     throw cli::InputError("--video makes one film: add --side-by-side, or choose one --method");
   if (args.flag("snapshots") && p.scenario.snapshots.empty())
     throw cli::InputError(fmt::format("--snapshots: {} lists no \"snapshots\" steps", p.scenario.source));
-  p.dir = args.value_or("out", (fs::path("out") / p.scenario.name).string());
+  p.dir = args.value_or("out", path_inside("out", p.scenario.name));
   return p;
 }
 

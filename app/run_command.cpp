@@ -8,6 +8,7 @@
 #include "app/run_files.h"
 #include "app/run_plan.h"
 #include "render/output_file.h"
+#include "render/output_path.h"
 #include "sim/metrics_table.h"
 #include "sim/run.h"
 
@@ -62,7 +63,7 @@ int run_command(int argc, char** argv) {
   opt.steps = static_cast<int>(args.integer("steps", 0, 1'000'000'000).value_or(sc.steps));
   opt.save_every = static_cast<int>(args.integer("save-every", 1, 1'000'000'000).value_or(1));
   const int threads = static_cast<int>(args.integer("threads", 0, 1024).value_or(0));
-  const std::string dir = args.value_or("out", (std::filesystem::path("out") / sc.name).string());
+  const std::string dir = args.value_or("out", path_inside("out", sc.name));
 
   ensure_directory(dir);
   check_resources(sc, *opt.steps, opt.save_every, methods.size(), dir);

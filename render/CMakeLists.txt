@@ -4,6 +4,7 @@ pkg_check_modules(POLYWALL_PNG REQUIRED IMPORTED_TARGET libpng)
 
 add_library(polywall_render
   output_file.cpp
+  output_path.cpp
   png.cpp
   camera.cpp
   scene.cpp

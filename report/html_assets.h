@@ -6,6 +6,8 @@
 #include <string>
 #include <string_view>
 
+#include "render/output_path.h"
+
 namespace polywall::report {
 
 class AssetStore {
@@ -18,7 +20,8 @@ class AssetStore {
   // For a file some other writer has already put at path(name): the src that shows it.
   std::string src_of_written(const std::string& name, const char* mime);
 
-  std::string path(const std::string& name) const { return dir_ + "/assets/" + name; }
+  // DIR/assets/`name`, checked to stay inside DIR/assets (render/output_path.h).
+  std::string path(const std::string& name) const { return path_inside(dir_ + "/assets", name); }
   static std::string href(const std::string& name) { return "assets/" + name; }
   bool inline_images() const { return inline_; }
   double write_seconds() const { return write_seconds_; }  // time spent writing asset files

@@ -2,6 +2,7 @@ add_executable(polywall_render_tests
   camera_test.cpp
   pixels_test.cpp
   png_test.cpp
+  output_path_test.cpp
   video_test.cpp
 )
 target_link_libraries(polywall_render_tests PRIVATE polywall_render polywall_sim nlohmann_json::nlohmann_json
