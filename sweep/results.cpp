@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "render/output_path.h"
+
 namespace polywall::sweep {
 
 namespace {
@@ -31,7 +33,7 @@ std::string status_of(const json& record) { return record.value("status", std::s
 }  // namespace
 
 std::string run_dir(const std::string& dir, const std::string& id) {
-  return (fs::path(dir) / "runs" / id).string();
+  return path_inside((fs::path(dir) / "runs").string(), id);
 }
 std::string metrics_path(const std::string& dir, const std::string& id) {
   return run_dir(dir, id) + "/metrics.json";

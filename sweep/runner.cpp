@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "render/output_file.h"
+#include "render/output_path.h"
 #include "sweep/claims.h"
 #include "sweep/results.h"
 #include "sweep/run_one.h"
@@ -158,7 +159,7 @@ Shard parse_shard(const std::string& text) {
   return s;
 }
 
-std::string default_out_dir(const SweepDef& def) { return (fs::path("out") / "sweeps" / def.name).string(); }
+std::string default_out_dir(const SweepDef& def) { return path_inside("out/sweeps", def.name); }
 
 SweepSummary run_sweep(const SweepOptions& opt, const SweepProgressFn& progress) {
   Prepared p = prepare(opt);

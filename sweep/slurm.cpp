@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "render/output_file.h"
+#include "sim/names.h"
 
 namespace polywall::sweep {
 
@@ -64,7 +65,8 @@ std::string slurm_script(const SweepDef& def, const std::string& dir, const std:
                          const SlurmOptions& s) {
   check_slurm_options(s);
   // The name was checked as plain at the boundary (sweep/sweep_file.h); check it again where it matters.
-  if (!is_plain_name(def.name)) throw ScenarioError(fmt::format("{}: name: not a plain name", def.file));
+  if (std::string problem = path_name_problem(def.name); !problem.empty())
+    throw ScenarioError(fmt::format("{}: name: {}", def.file, problem));
   const std::string exe = s.polywall_exe.empty() ? own_executable() : s.polywall_exe;
   std::string out =
       fmt::format(R"(#!/bin/bash

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "sim/json_text.h"
+#include "sim/names.h"
 #include "sim/scenario_paths.h"
 #include "sim/text.h"
 
@@ -53,12 +54,10 @@ class Reader {
     if (!v.is_string()) fail(path, "expected a string");
     return v.get<std::string>();
   }
+  // Sweep and study names name folders and jobs: the scenario name's rule (sim/names.h).
   std::string plain_name(const ojson& v, const std::string& path) const {
     std::string s = string(v, path);
-    if (!is_plain_name(s))
-      fail(path, fmt::format("\"{}\": expected a name of letters, digits, '.', '_' and '-' (it names folders "
-                             "and jobs)",
-                             s));
+    if (std::string problem = path_name_problem(s); !problem.empty()) fail(path, problem);
     return s;
   }
   double number(const ojson& v, const std::string& path) const {
@@ -163,13 +162,6 @@ Study read_study(const Reader& rd, const ojson& j, size_t index, const fs::path&
 
 }  // namespace
 
-bool is_plain_name(const std::string& name) {
-  if (name.empty() || name.size() > 100 || name[0] == '-' || name[0] == '.') return false;
-  for (unsigned char c : name)
-    if (!std::isalnum(c) && c != '.' && c != '_' && c != '-') return false;
-  return true;
-}
-
 SweepDef load_sweep(const std::string& path) {
   SweepDef def;
   def.file = fs::weakly_canonical(fs::absolute(path)).string();
@@ -177,9 +169,8 @@ SweepDef load_sweep(const std::string& path) {
   const ojson j = parse_ordered_json_text(read_text(path, "sweep"), path);
   if (!j.is_object()) rd.fail("", "expected a JSON object {\"name\", \"base\", \"studies\"}");
   rd.check_keys(j, "", {"name", "description", "base", "overrides", "studies"});
-  def.name = j.contains("name") ? rd.plain_name(j["name"], "name") : fs::path(path).stem().string();
-  if (!is_plain_name(def.name))
-    rd.fail("name", fmt::format("missing, and the file's stem \"{}\" is no plain name", def.name));
+  def.name = j.contains("name") ? rd.plain_name(j["name"], "name")
+                                : sanitized_path_name(fs::path(path).stem().string());
   if (j.contains("description")) def.description = rd.string(j["description"], "description");
   if (j.contains("base")) rd.string(j["base"], "base");
   if (j.contains("overrides") && !j["overrides"].is_object())

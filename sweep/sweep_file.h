@@ -12,7 +12,7 @@
 namespace polywall::sweep {
 
 struct Study {
-  std::string name;  // [A-Za-z0-9._-]+, unique in the sweep
+  std::string name;  // sim/names.h's rule, unique in the sweep
   Method method = Method::polygon_wall;
   std::string base_file;   // absolute path of the study's scenario file
   nlohmann::json base;     // that scenario's JSON with the sweep's overrides applied
@@ -21,7 +21,7 @@ struct Study {
 };
 
 struct SweepDef {
-  std::string name;  // [A-Za-z0-9._-]+: names the default folder out/sweeps/<name>
+  std::string name;  // sim/names.h's rule: names the default folder out/sweeps/<name>
   std::string description;
   std::string file;  // absolute path of the sweep file
   std::vector<Study> studies;
@@ -29,8 +29,5 @@ struct SweepDef {
 
 // Reads and checks a sweep file and the scenario files it names. Throws ScenarioError.
 SweepDef load_sweep(const std::string& path);
-
-// True for a name that is safe as a folder name, a CSV cell and a Slurm job name unquoted.
-bool is_plain_name(const std::string& name);
 
 }  // namespace polywall::sweep

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -159,6 +160,88 @@ TEST_F(UntrustedFiles, ReusedTrajectoryClaiming10To12ElementsIsRefusedBeforeAllo
   EXPECT_NE(r.output.find(npy.string() + ": its header claims 1000000000000 float64 elements (8000.0 GB)"),
             std::string::npos)
       << r.output;
+}
+
+// A sweep of the sweep tests' tiny scenario, copied beside it into `dir`.
+fs::path write_sweep(const fs::path& dir, const json& sweep, const std::string& file = "sweep.json") {
+  fs::create_directories(dir);
+  fs::copy_file(fs::path(POLYWALL_TEST_DIR) / "../sweep/tiny.json", dir / "tiny.json");
+  std::ofstream(dir / file) << sweep.dump(2);
+  return dir / file;
+}
+
+json tiny_sweep(const std::string& name, const std::string& study) {
+  return {{"name", name},
+          {"base", "tiny.json"},
+          {"overrides", {{"steps", 10}}},
+          {"studies",
+           {{{"name", study},
+             {"method", "polygon_wall"},
+             {"axes", {{"methods.polygon_wall.k_w", {0.2, 0.4}}}}}}}};
+}
+
+TEST_F(UntrustedFiles, SweepAndStudyNamesKeepToTheNameRule) {
+  const fs::path file = write_sweep(root_ / "in" / "s", tiny_sweep("../escaped", "ok"));
+  const std::set<std::string> before = tree();
+  auto r = polywall_in_cwd(fmt::format("sweep {} --quiet", file.string()));
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(file.string() + ": name: '/' (character 3) is not allowed"), std::string::npos)
+      << r.output;
+  std::ofstream(file) << tiny_sweep("ok", "a/b").dump(2);
+  r = polywall_in_cwd(fmt::format("sweep {} --quiet --slurm 1", file.string()));
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(file.string() + ": studies[0].name: '/' (character 2) is not allowed"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(tree(), before);
+  // Without a name, the stem is made to fit: "-my sweep" becomes "_my_sweep".
+  json unnamed = tiny_sweep("x", "ok");
+  unnamed.erase("name");
+  const fs::path stem = write_sweep(root_ / "in" / "t", unnamed, "-my sweep.json");
+  r = polywall_in_cwd(fmt::format("sweep '{}' --quiet --slurm 1", stem.string()));
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(cwd_ / "out" / "sweeps" / "_my_sweep" / "sweep.sbatch"));
+}
+
+// Text that a shell would run if it ever reached one unquoted: command substitution both ways, a quote
+// that would end single quoting, and a command after ';'.
+constexpr const char* kInjection =
+    "x $(touch pwned-1) `touch pwned-2` '; touch pwned-3; rm -f canary; \"$(touch pwned-4)\"";
+
+TEST_F(UntrustedFiles, TheSlurmScriptNeverLetsFileTextReachTheShell) {
+  // The sweep file, its scenario and the output folder all live in folders named with the injection,
+  // and the description holds it too.
+  json sweep = tiny_sweep("inject", "study");
+  sweep["description"] = kInjection;
+  const fs::path file = write_sweep(root_ / "in" / kInjection, sweep);
+  const fs::path out = root_ / (std::string("out ") + kInjection);
+  auto r = polywall_in_cwd(fmt::format("sweep {} --quiet --slurm 1 --out {}",
+                                       polywall::testing::shell_quote(file.string()),
+                                       polywall::testing::shell_quote(out.string())));
+  ASSERT_EQ(r.code, 0) << r.output;
+  const fs::path script = out / "sweep.sbatch";
+  const std::string text = read_file(script);
+  ASSERT_FALSE(text.empty());
+  // #SBATCH lines cannot be quoted: they hold only validated option values.
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);)
+    if (line.rfind("#SBATCH", 0) == 0)
+      EXPECT_EQ(line.find_first_not_of("#SBATCH abcdefghijklmnopqrstuvwxyz0123456789=-_.:,"),
+                std::string::npos)
+          << line;
+
+  // One shard, as Slurm would start it, then the merge: both must work on these paths, and run nothing.
+  std::ofstream(cwd_ / "canary") << "still here";
+  const std::string q = polywall::testing::shell_quote(script.string());
+  r = run_shell(
+      fmt::format("cd '{}' && SLURM_ARRAY_TASK_ID=0 SLURM_CPUS_PER_TASK=1 bash {} shard", cwd_.string(), q));
+  EXPECT_EQ(r.code, 0) << r.output;
+  r = run_shell(fmt::format("cd '{}' && bash {} merge", cwd_.string(), q));
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(out / "results.csv"));
+  EXPECT_TRUE(fs::exists(cwd_ / "canary"));
+  for (const std::string& p : tree())
+    EXPECT_EQ(fs::path(p).filename().string().rfind("pwned", 0), std::string::npos) << p;
 }
 
 }  // namespace

@@ -14,6 +14,13 @@ struct ShellResult {
   std::string output;  // stdout and stderr together
 };
 
+// `text` in single quotes for the shell, each ' written as '\''.
+inline std::string shell_quote(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
 inline ShellResult run_shell(const std::string& command) {
   ShellResult r;
   FILE* p = ::popen((command + " 2>&1").c_str(), "r");
