@@ -69,7 +69,8 @@ TEST_F(SweepErrors, BadValuesSayWhatWasExpected) {
   EXPECT_HAS(error_of(R"({"base": "nowhere.json", "studies": [{"name": "a", "method": "potential",
     "axes": {"steps": [1]}}]})"),
              "nowhere.json: cannot open the scenario file");
-  EXPECT_HAS(error_of(R"({"name": "a b", "base": "tiny.json", "studies": []})"), "s.json: name: \"a b\"");
+  EXPECT_HAS(error_of(R"({"name": "a b", "base": "tiny.json", "studies": []})"),
+             "s.json: name: a space (character 2) is not allowed");
   EXPECT_HAS(error_of("{\"name\": \"t\",\n \"studies\": [}"), "s.json:2:14: invalid JSON");
 }
 
