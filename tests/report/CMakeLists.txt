@@ -7,6 +7,7 @@ add_executable(polywall_report_tests
   test_figures.cpp
   sweep_data_test.cpp
   sweep_summary_test.cpp
+  sweep_escaping_test.cpp
   heatmap_test.cpp
 )
 target_link_libraries(polywall_report_tests PRIVATE polywall_report GTest::gmock GTest::gtest_main polywall_warnings)
