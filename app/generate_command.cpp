@@ -7,7 +7,7 @@
 
 #include "app/cli.h"
 #include "app/commands.h"
-#include "render/output_file.h"
+#include "store/output_file.h"
 #include "sim/error.h"
 #include "sim/field_generator.h"
 #include "sim/scenario.h"

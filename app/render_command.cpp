@@ -10,6 +10,7 @@
 #include "app/commands.h"
 #include "app/progress.h"
 #include "app/run_plan.h"
+#include "store/output_path.h"
 #include "render/render.h"
 #include "render/video.h"
 #include "sim/run.h"
@@ -113,7 +114,7 @@ Plan make_plan(const cli::Args& args) {
     throw InputError("--video makes one film: add --side-by-side, or choose one --method");
   if (args.flag("snapshots") && p.scenario.snapshots.empty())
     throw InputError(fmt::format("--snapshots: {} lists no \"snapshots\" steps", p.scenario.source));
-  p.dir = args.value_or("out", (fs::path("out") / p.scenario.name).string());
+  p.dir = args.value_or("out", path_inside("out", p.scenario.name));
   return p;
 }
 

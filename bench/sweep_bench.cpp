@@ -6,7 +6,7 @@
 #include <chrono>
 #include <filesystem>
 
-#include "render/output_file.h"
+#include "store/output_file.h"
 #include "sweep/claims.h"
 #include "sweep/plan.h"
 #include "sweep/results.h"

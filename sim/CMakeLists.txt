@@ -1,6 +1,7 @@
 add_library(polywall_sim
   error.cpp
   text.cpp
+  names.cpp
   scenario.cpp
   scenario_parse.cpp
   scenario_paths.cpp

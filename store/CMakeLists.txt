@@ -1,6 +1,7 @@
 # The run store: run files written and read back, atomic output files, finding runs again.
 add_library(polywall_store
   output_file.cpp
+  output_path.cpp
   run_files.cpp
   resources.cpp
   store.cpp

@@ -36,6 +36,10 @@ std::optional<RunResult> find_run(const std::string& dir, const Scenario& scenar
 // (0: no limit), at least 1. Drawing whole paths at full resolution is at_most = 1.
 int save_every_for(const std::vector<int>& drawn, int at_most);
 
+// The memory a command may plan to use: three quarters of what the machine has available, keeping a
+// quarter for everything else on it. Sizes read from files are checked against it too.
+double memory_budget_bytes();
+
 // Refuses, before any work, a run whose memory (and, when `out_dir` is not empty, disk) needs exceed what
 // the machine has, and says which --save-every or --steps would fit. InputError.
 void check_resources(const Scenario& scenario, int steps, int save_every, size_t methods,

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "store/output_path.h"
 #include "sim/metrics_table.h"
 
 namespace polywall::sweep {
@@ -33,7 +34,7 @@ std::string status_of(const json& record) { return record.value("status", std::s
 }  // namespace
 
 std::string run_dir(const std::string& dir, const std::string& id) {
-  return (fs::path(dir) / "runs" / id).string();
+  return path_inside((fs::path(dir) / "runs").string(), id);
 }
 std::string metrics_path(const std::string& dir, const std::string& id) {
   return run_dir(dir, id) + "/metrics.json";

@@ -8,6 +8,7 @@ add_executable(polywall_report_tests
   summary_test.cpp
   sweep_data_test.cpp
   sweep_summary_test.cpp
+  sweep_escaping_test.cpp
   heatmap_test.cpp
 )
 target_link_libraries(polywall_report_tests PRIVATE polywall_report nlohmann_json::nlohmann_json GTest::gmock
