@@ -11,7 +11,7 @@
 
 #include "app/cli.h"
 #include "render/output_file.h"
-#include "sim/metrics_table.h"
+#include "sim/metrics_json.h"
 
 namespace polywall::app {
 
@@ -19,17 +19,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-json metric_json(const MetricValue& value) {
-  return std::visit(
-      [](const auto& v) -> json {
-        if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::monostate>)
-          return nullptr;
-        else
-          return v;
-      },
-      value);
-}
 
 std::string npy_header(int frames, int robots) {
   std::string dict =
@@ -45,31 +34,6 @@ std::string npy_header(int frames, int robots) {
 }
 
 }  // namespace
-
-json metrics_to_json(const Scenario& sc, const RunResult& run) {
-  json j;
-  j["scenario"] = sc.name;
-  j["scenario_hash"] = sc.hash;
-  j["method"] = method_name(run.method);
-  j["robots"] = sc.swarm.count();
-  j["steps"] = run.steps;
-  j["save_every"] = run.save_every;
-  j["seconds"] = run.seconds;
-  for (const MetricDef& def : metric_defs()) {
-    json* slot = &j;  // the key's '.'-separated path, one object per part
-    for (size_t begin = 0, end = 0; end != std::string_view::npos; begin = end + 1) {
-      end = def.key.find('.', begin);
-      slot = &(*slot)[std::string(def.key.substr(begin, end - begin))];
-    }
-    *slot = metric_json(metric_value(def, run.metrics));
-  }
-  // A group none of whose metrics applies (robot_obstacle without obstacles) is null as a whole.
-  for (auto& [key, group] : j.items())
-    if (group.is_object() &&
-        std::all_of(group.begin(), group.end(), [](const json& v) { return v.is_null(); }))
-      group = nullptr;
-  return j;
-}
 
 void write_trajectory_npy(const std::string& path, const RunResult& run) {
   AtomicFile f(path);

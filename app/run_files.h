@@ -13,9 +13,6 @@
 
 namespace polywall::app {
 
-// metrics.json's object for one run (ids 1-based; a missing quantity is null).
-nlohmann::json metrics_to_json(const Scenario& scenario, const RunResult& run);
-
 // NumPy .npy 1.0, float64, C order, shape (frames, N, 2).
 void write_trajectory_npy(const std::string& path, const RunResult& run);
 // One row per step: step, then d<id>_<neighbour> for each neighbour and d<id>_wall per tracked robot.

@@ -10,6 +10,7 @@ add_library(polywall_sim
   forces.cpp
   metrics.cpp
   metrics_table.cpp
+  metrics_json.cpp
   simulation.cpp
 )
 target_include_directories(polywall_sim PUBLIC ${PROJECT_SOURCE_DIR})
