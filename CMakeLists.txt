@@ -12,6 +12,11 @@ endif()
 option(POLYWALL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(POLYWALL_BUILD_TESTS "Build the tests" ON)
 option(POLYWALL_BUILD_BENCH "Build the benchmarks" ON)
+# The Python module stays out of the sanitizer build: /usr/bin/python3 would have to preload the sanitizer
+# runtime, and the module runs the same sim/ code the sanitized tests already cover.
+include(CMakeDependentOption)
+cmake_dependent_option(POLYWALL_BUILD_PYTHON "Build the polywall Python module" ON "NOT POLYWALL_SANITIZE"
+                       OFF)
 
 # Warnings stay on for every polywall target (STYLE.md, Build).
 add_library(polywall_warnings INTERFACE)
@@ -37,6 +42,11 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/report/CMakeLists.txt)
   add_subdirectory(report)
 endif()
 add_subdirectory(app)
+if(POLYWALL_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+# The build tree's share/polywall, the install rules, the man page and the .deb.
+add_subdirectory(packaging)
 
 if(POLYWALL_BUILD_TESTS)
   enable_testing()

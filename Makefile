@@ -10,6 +10,9 @@ PACKAGES := cmake g++ make pkg-config libeigen3-dev nlohmann-json3-dev libfmt-de
             libgles-dev libcairo2-dev libpango1.0-dev libpng-dev fonts-dejavu-core ffmpeg chromium \
             python3-numpy
 
+# The Python module and its tests; dpkg-shlibdeps (dpkg-dev) for the .deb's Depends.
+PACKAGES += pybind11-dev python3-dev python3-pytest dpkg-dev
+
 .PHONY: all deps configure build report test test-sanitize bench update-golden clean
 
 all: build
@@ -43,6 +46,11 @@ test-sanitize: deps
 	@cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPOLYWALL_SANITIZE=ON -DPOLYWALL_BUILD_BENCH=OFF >/dev/null
 	@cmake --build build-sanitize -j $(JOBS)
 	@cd build-sanitize && ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -j $(JOBS) -LE slow
+
+# A .deb of polywall for /usr (CPack), in $(BUILD)/deb/; its Depends are the runtime packages.
+.PHONY: deb
+deb: build
+	@cd $(BUILD) && cpack -G DEB > /dev/null && ls "$$PWD"/deb/polywall_*.deb
 
 bench: build
 	@./$(BUILD)/bench/polywall_bench

@@ -21,7 +21,7 @@ commands:
   run SCENARIO       simulate and write trajectory.npy, tracked.csv, metrics.json per method
   validate FILE...   check scenario files; exit 0 when all are valid, 2 otherwise
   render SCENARIO    draw snapshots, trajectory overlays, frame sequences and video
-  report [SCENARIO...]  build the HTML comparison report (default: scenarios/paper-*.json)
+  report [SCENARIO...]  build the HTML comparison report (default: the paper's scenarios)
   diff EXPECTED ACTUAL  compare two PNG images
   sweep SWEEP.json   run many scenario variants (parameter studies), locally or on Slurm
 

@@ -6,6 +6,7 @@
 #include "app/cli.h"
 #include "app/commands.h"
 #include "app/progress.h"
+#include "render/data_dir.h"
 #include "report/report.h"
 #include "sim/scenario.h"
 
@@ -18,7 +19,8 @@ constexpr const char* kHelp = R"(usage: polywall report [SCENARIO ...] [options]
 Simulates each scenario with both obstacle methods and writes a comparison report: DIR/index.html with
 the parameter and metrics tables, a verdict drawn from the metrics, snapshot strips, trajectory overlays,
 relative-distance and comparison plots (PNG at 2x and SVG) under DIR/assets/, and a side-by-side video.
-With no SCENARIO it reports scenarios/paper-*.json, found from the current folder.
+With no SCENARIO it reports the paper's two scenarios installed with polywall
+(PREFIX/share/polywall/scenarios/paper-*.json), from whatever folder it runs in.
 
 options:
   --out DIR          output folder (default out/report)
@@ -32,21 +34,21 @@ options:
 exit codes: 0 ok, 1 runtime failure, 2 bad input or usage
 )";
 
-// scenarios/paper-*.json under the current folder, in name order.
+// The paper scenarios shipped with polywall (share/polywall/scenarios/paper-*.json), in name order.
 std::vector<std::string> default_scenarios() {
   namespace fs = std::filesystem;
+  const fs::path dir = render::data_dir() / "scenarios";
   std::vector<std::string> found;
   std::error_code ec;
-  for (const fs::directory_entry& e : fs::directory_iterator("scenarios", ec)) {
+  for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
     const std::string name = e.path().filename().string();
     if (e.is_regular_file() && name.rfind("paper-", 0) == 0 && e.path().extension() == ".json")
       found.push_back(e.path().string());
   }
   if (found.empty())
-    throw cli::InputError(
-        fmt::format("no SCENARIO given and no scenarios/paper-*.json under {}; run from the "
-                    "repository's root or name the scenario files",
-                    fs::current_path().string()));
+    throw cli::InputError(fmt::format("no SCENARIO given and no paper-*.json in {}, where polywall installs "
+                                      "them; name the scenario files",
+                                      dir.string()));
   std::sort(found.begin(), found.end());
   return found;
 }

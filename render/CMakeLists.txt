@@ -15,6 +15,7 @@ add_library(polywall_render
   gl_api.cpp
   gl_programs.cpp
   gl_painter.cpp
+  data_dir.cpp
   fonts.cpp
   overlay.cpp
   renderer.cpp
@@ -25,4 +26,5 @@ add_library(polywall_render
 target_include_directories(polywall_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(polywall_render PUBLIC polywall_sim
                       PRIVATE PkgConfig::POLYWALL_GL PkgConfig::POLYWALL_TEXT PkgConfig::POLYWALL_PNG
-                              nlohmann_json::nlohmann_json fmt::fmt Threads::Threads polywall_warnings)
+                              nlohmann_json::nlohmann_json fmt::fmt Threads::Threads ${CMAKE_DL_LIBS}
+                              polywall_warnings)

@@ -15,13 +15,15 @@ std::optional<Method> parse_method(const std::string& s) {
   return std::nullopt;
 }
 
-Scenario load_scenario(const std::string& path) {
+std::string read_scenario_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ScenarioError(fmt::format("{}: cannot open the scenario file", path));
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw ScenarioError(fmt::format("{}: cannot read the scenario file", path));
-  return parse_scenario(text.str(), path);
+  return text.str();
 }
+
+Scenario load_scenario(const std::string& path) { return parse_scenario(read_scenario_text(path), path); }
 
 }  // namespace polywall

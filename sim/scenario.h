@@ -105,6 +105,8 @@ class ScenarioError : public std::runtime_error {
 
 // Reads, parses and validates a scenario file. Throws ScenarioError.
 Scenario load_scenario(const std::string& path);
+// The file's text, unparsed, for callers that edit it before parsing. Throws ScenarioError.
+std::string read_scenario_text(const std::string& path);
 // Same, from text already in memory; `source` names it in messages.
 Scenario parse_scenario(const std::string& text, const std::string& source);
 

@@ -185,14 +185,22 @@ TEST_F(ReportInChromium, SelfContainedInlinesImages) {
 }
 
 TEST(ReportCommand, NoScenariosFoundIsAnInputError) {
-  // From a folder without scenarios/, the default scenario list is empty: exit 2, with a message saying why.
-  const fs::path empty = kOut / "empty-cwd";
-  fs::create_directories(empty);
-  const fs::path log = kOut / "empty-cwd.log";
-  EXPECT_EQ(
-      run("cd " + empty.string() + " && " + POLYWALL_EXE + " report --quiet > " + log.string() + " 2>&1"), 2);
-  EXPECT_NE(read_file(log).find("no scenarios/paper-*.json"), std::string::npos) << read_file(log);
-  EXPECT_FALSE(fs::exists(empty / "out"));
+  // The default scenarios come from the installation's share/polywall/scenarios, whatever the current
+  // folder: a copy of the binary whose share/polywall holds no scenarios has nothing to report (exit 2,
+  // saying where it looked).
+  const fs::path prefix = kOut / "no-scenarios";
+  fs::remove_all(prefix);
+  fs::create_directories(prefix / "bin");
+  fs::create_directories(prefix / "share/polywall");
+  fs::copy_file(POLYWALL_EXE, prefix / "bin/polywall");
+  fs::copy_file(fs::path(POLYWALL_EXE).parent_path().parent_path() / "share/polywall/fonts.conf",
+                prefix / "share/polywall/fonts.conf");
+  const fs::path log = kOut / "no-scenarios.log";
+  EXPECT_EQ(run("cd " + prefix.string() + " && bin/polywall report --quiet > " + log.string() + " 2>&1"), 2);
+  EXPECT_NE(read_file(log).find("no paper-*.json in " + (prefix / "share/polywall/scenarios").string()),
+            std::string::npos)
+      << read_file(log);
+  EXPECT_FALSE(fs::exists(prefix / "out"));
 }
 
 }  // namespace
