@@ -46,9 +46,9 @@ std::vector<std::string> default_scenarios() {
       found.push_back(e.path().string());
   }
   if (found.empty())
-    throw cli::InputError(fmt::format("no SCENARIO given and no paper-*.json in {}, where polywall installs "
-                                      "them; name the scenario files",
-                                      dir.string()));
+    throw InputError(fmt::format("no SCENARIO given and no paper-*.json in {}, where polywall installs them; "
+                                 "name the scenario files",
+                                 dir.string()));
   std::sort(found.begin(), found.end());
   return found;
 }
@@ -56,8 +56,10 @@ std::vector<std::string> default_scenarios() {
 }  // namespace
 
 int report_command(int argc, char** argv) {
-  cli::Args args(argc, argv, {"out", "threads"}, {"self-contained", "no-video", "quiet", "help"});
-  if (args.flag("help")) return fmt::print("{}", kHelp), cli::kExitOk;
+  const auto parsed =
+      cli::Args::parse(argc, argv, {"out", "threads"}, {"self-contained", "no-video", "quiet"}, kHelp);
+  if (!parsed) return kExitOk;
+  const cli::Args& args = *parsed;
   std::vector<std::string> files = args.positionals();
   if (files.empty()) files = default_scenarios();
   // Every scenario is checked before any work starts, so a typo in the last one costs nothing.
@@ -84,7 +86,7 @@ int report_command(int argc, char** argv) {
                t.simulate, t.render, t.plot, t.encode, t.write);
   }
   fmt::print("{}\n", s.index_path);
-  return cli::kExitOk;
+  return kExitOk;
 }
 
 }  // namespace polywall::app

@@ -1,20 +1,22 @@
 #include <pybind11/pybind11.h>
 
 #include "python/bindings.h"
-#include "sim/run.h"
-#include "sim/scenario.h"
+#include "sim/error.h"
 
 namespace py = pybind11;
 
 namespace polywall::python {
 
 void add_errors(py::module_& m) {
-  // The C++ exceptions become these as they leave any binding, message unchanged.
-  py::register_exception<ScenarioError>(m, "ScenarioError", PyExc_ValueError).doc() =
-      "Bad input: a scenario that does not parse or validate, an unknown value path or method. The "
-      "message is the command line's: 'FILE: JSON.PATH: what was expected'.";
-  py::register_exception<SimulationError>(m, "SimulationError", PyExc_RuntimeError).doc() =
-      "A run that cannot go on, e.g. one whose inputs ran away (gains too large for a stable step).";
+  // polywall's two kinds of error (sim/error.h) become these as they leave any binding, message unchanged:
+  // what the command line would exit 2 with is a ScenarioError, what it would exit 1 with a SimulationError.
+  py::register_exception<InputError>(m, "ScenarioError", PyExc_ValueError).doc() =
+      "Bad input: a scenario or sweep file that does not parse or validate, an unknown value path or "
+      "method, an unwritable output folder. The message is the command line's: 'FILE: JSON.PATH: what "
+      "was expected'.";
+  py::register_exception<RuntimeError>(m, "SimulationError", PyExc_RuntimeError).doc() =
+      "The work itself failed: a run whose inputs ran away (gains too large for a stable step), runs of "
+      "a sweep that failed, a disk that filled up.";
 }
 
 }  // namespace polywall::python

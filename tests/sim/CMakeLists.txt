@@ -10,6 +10,7 @@ add_executable(sim_test
   obstacle_distances_test.cpp
   scenario_paths_test.cpp
   metrics_table_test.cpp
+  error_test.cpp
 )
 target_link_libraries(sim_test PRIVATE polywall_sim nlohmann_json::nlohmann_json fmt::fmt GTest::gtest_main
                       polywall_warnings)
