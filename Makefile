@@ -14,8 +14,10 @@ PACKAGES += slurmd slurmctld slurm-client munge
 
 # clang-format for `make format-check`.
 PACKAGES += clang-format
+# The Python module and its tests; dpkg-shlibdeps (dpkg-dev) for the .deb's Depends.
+PACKAGES += pybind11-dev python3-dev python3-pytest dpkg-dev
 
-.PHONY: all deps configure build report sweep suite test test-sanitize bench update-golden format-check clean
+.PHONY: all deps configure build report sweep suite test test-sanitize bench update-golden format-check deb clean
 
 all: build
 
@@ -57,6 +59,11 @@ test-sanitize: deps
 	@cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPOLYWALL_SANITIZE=ON -DPOLYWALL_BUILD_BENCH=OFF >/dev/null
 	@cmake --build build-sanitize -j $(JOBS)
 	@cd build-sanitize && ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -j $(JOBS) -LE slow
+
+# A .deb of polywall for /usr (CPack), in $(BUILD)/deb/; its Depends are the runtime packages.
+.PHONY: deb
+deb: build
+	@cd $(BUILD) && cpack -G DEB > /dev/null && ls "$$PWD"/deb/polywall_*.deb
 
 bench: build
 	@./$(BUILD)/bench/polywall_bench
