@@ -12,6 +12,8 @@ endif()
 option(POLYWALL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(POLYWALL_BUILD_TESTS "Build the tests" ON)
 option(POLYWALL_BUILD_BENCH "Build the benchmarks" ON)
+# libFuzzer targets (tests/fuzz) with ASan and UBSan; needs clang: CC=clang CXX=clang++, its own build folder.
+option(POLYWALL_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 
 # Warnings stay on for every polywall target (STYLE.md, Build).
 add_library(polywall_warnings INTERFACE)
@@ -20,6 +22,16 @@ if(POLYWALL_SANITIZE)
   target_compile_options(polywall_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                      -fno-sanitize-recover=undefined)
   target_link_options(polywall_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+if(POLYWALL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "POLYWALL_FUZZ needs clang (configure with CC=clang CXX=clang++)")
+  endif()
+  # Coverage instrumentation and the sanitizers on every file, so the fuzzer is guided by polywall's code.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -41,6 +53,8 @@ if(POLYWALL_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+elseif(POLYWALL_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(POLYWALL_BUILD_BENCH)
   find_package(benchmark REQUIRED)

@@ -10,7 +10,7 @@ PACKAGES := cmake g++ make pkg-config libeigen3-dev nlohmann-json3-dev libfmt-de
             libgles-dev libcairo2-dev libpango1.0-dev libpng-dev fonts-dejavu-core ffmpeg chromium \
             python3-numpy
 
-.PHONY: all deps configure build report test test-sanitize bench update-golden clean
+.PHONY: all deps configure build report test test-sanitize fuzz bench update-golden clean
 
 all: build
 
@@ -44,6 +44,17 @@ test-sanitize: deps
 	@cmake --build build-sanitize -j $(JOBS)
 	@cd build-sanitize && ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -j $(JOBS) -LE slow
 
+# Every libFuzzer target (tests/fuzz) for FUZZ_SECONDS each, built with clang, ASan and UBSan in build-fuzz/;
+# prints each target's executions, coverage and findings, and fails on a finding.
+PACKAGES += clang libfuzzer-14-dev libclang-rt-14-dev
+FUZZ_SECONDS ?= 600
+fuzz: deps
+	@CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPOLYWALL_FUZZ=ON -DPOLYWALL_BUILD_TESTS=OFF -DPOLYWALL_BUILD_BENCH=OFF \
+	  >/dev/null
+	@cmake --build build-fuzz -j $(JOBS) --target polywall_fuzzers
+	@tests/fuzz/run_fuzzers.sh build-fuzz $(FUZZ_SECONDS)
+
 bench: build
 	@./$(BUILD)/bench/polywall_bench
 
@@ -51,4 +62,4 @@ update-golden: build
 	@cmake --build $(BUILD) --target update-golden
 
 clean:
-	rm -rf $(BUILD) build-sanitize
+	rm -rf $(BUILD) build-sanitize build-fuzz

@@ -1,7 +1,7 @@
 include(GoogleTest)
 
 # One test executable per layer folder; each folder's CMakeLists declares its tests and labels.
-foreach(layer sim app render report golden)
+foreach(layer sim app render report golden fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

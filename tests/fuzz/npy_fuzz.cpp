@@ -1,0 +1,71 @@
+// Fuzz target: reading back a run that `polywall run` left (metrics.json and trajectory.npy), as render
+// and report do to reuse it. The input is metrics.json's text, a NUL byte, then trajectory.npy's bytes.
+// Any input must give nothing (another scenario's run), an InputError, or a run of the described shape.
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "app/cli.h"
+#include "app/run_files.h"
+#include "tests/fuzz/fuzz_check.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const polywall::Scenario& scenario() {
+  static const polywall::Scenario sc = polywall::load_scenario(POLYWALL_FUZZ_NPY_SCENARIO);
+  return sc;
+}
+
+// One folder per fuzzing process, in memory where the system has /dev/shm, removed at exit.
+struct RunDir {
+  fs::path path;
+  RunDir() {
+    fs::path base = fs::exists("/dev/shm") ? fs::path("/dev/shm") : fs::temp_directory_path();
+    path = base / ("polywall-fuzz-npy-" + std::to_string(::getpid()));
+    fs::create_directories(path / "polygon_wall");
+  }
+  ~RunDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
+const fs::path& run_dir() {
+  static const RunDir dir;
+  return dir.path;
+}
+
+void put(const fs::path& path, const char* data, std::size_t size) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(data, static_cast<std::streamsize>(size));
+  FUZZ_CHECK(out.good());
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const char* bytes = reinterpret_cast<const char*>(data);
+  const char* split = std::find(bytes, bytes + size, '\0');
+  const std::size_t metrics_size = static_cast<std::size_t>(split - bytes);
+  const fs::path sub = run_dir() / "polygon_wall";
+  put(sub / "metrics.json", bytes, metrics_size);
+  const std::size_t npy_at = std::min(size, metrics_size + 1);
+  put(sub / "trajectory.npy", bytes + npy_at, size - npy_at);
+  std::optional<polywall::RunResult> run;
+  try {
+    run = polywall::app::load_run_trajectory(run_dir().string(), scenario(), polywall::Method::polygon_wall);
+  } catch (const polywall::cli::InputError&) {
+    return 0;
+  }
+  if (!run) return 0;
+  FUZZ_CHECK(run->robots() == scenario().swarm.count());
+  FUZZ_CHECK(run->save_every >= 1 && run->frames() == run->steps / run->save_every + 1);
+  FUZZ_CHECK(static_cast<std::size_t>(run->trajectory.size()) * sizeof(double) <= size);
+  return 0;
+}
