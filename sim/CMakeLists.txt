@@ -8,6 +8,7 @@ add_library(polywall_sim
   forces.cpp
   metrics.cpp
   simulation.cpp
+  runaway.cpp
 )
 target_include_directories(polywall_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(polywall_sim PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json fmt::fmt

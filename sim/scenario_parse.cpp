@@ -172,8 +172,10 @@ void read_methods(const Reader& rd, const json& j, Scenario& sc) {
     PotentialDef d;
     d.k_o = rd.non_negative(m, p, "k_o");
     d.sigma_o = rd.positive(m, p, "sigma_o");
-    d.k_sigma = rd.number(m, p, "k_sigma");
-    d.k_theta = rd.number(m, p, "k_theta");
+    // MODEL.md: the gains of sigma's width and w's weight. A negative k_sigma can make a = sigma_o + sigma
+    // zero, which eq. 25 divides by.
+    d.k_sigma = rd.positive(m, p, "k_sigma");
+    d.k_theta = rd.positive(m, p, "k_theta");
     if (m.contains("theta_s")) d.theta_s = rd.number(m, p, "theta_s");
     sc.potential = d;
   }
@@ -264,6 +266,35 @@ ViewDef read_view(const Reader& rd, const json& j) {
   return {x[0], x[1], y[0], y[1]};
 }
 
+// The largest magnitude of any number in a scenario. A double keeps about 16 digits: at 1e12 a position
+// still resolves 1e-4, a thousandth of the paper's robot radius, and no gain of the model comes near it.
+constexpr double kMaxMagnitude = 1e12;
+
+// Every number of the file, wherever it is, within kMaxMagnitude: beyond it a step is meaningless, and
+// what would fail later (a divergence at step 0, a grid of absurd size) is named here with its path.
+void check_magnitudes(const Reader& rd, const json& j, const std::string& path) {
+  if (j.is_object()) {
+    for (const auto& [key, value] : j.items()) check_magnitudes(rd, value, Reader::join(path, key));
+  } else if (j.is_array()) {
+    for (size_t i = 0; i < j.size(); ++i) check_magnitudes(rd, j[i], fmt::format("{}[{}]", path, i));
+  } else if (j.is_number() && !(std::abs(j.get<double>()) <= kMaxMagnitude)) {
+    rd.fail(path, fmt::format("expected a number of magnitude at most {:g}, got {:g} (beyond it a double "
+                              "no longer holds the digits a step needs)", kMaxMagnitude, j.get<double>()));
+  }
+}
+
+// Each number may be in range while the formation's far corner or its goal is not.
+void check_swarm_extent(const Reader& rd, const Scenario& sc) {
+  const SwarmDef& s = sc.swarm;
+  const double back_x = s.front_x - (s.cols - 1) * s.spacing, top_y = s.bottom_y + (s.rows - 1) * s.spacing;
+  const double back_goal = sc.control.x_goal - (s.cols - 1) * s.spacing;
+  for (double v : {back_x, top_y, back_goal})
+    if (!(std::abs(v) <= kMaxMagnitude))
+      rd.fail("swarm", fmt::format("the formation reaches x = {:g}..{:g} (goal {:g}), y = {:g}..{:g}: beyond "
+                                   "the largest magnitude, {:g}; use a smaller spacing or fewer robots",
+                                   back_x, s.front_x, back_goal, s.bottom_y, top_y, kMaxMagnitude));
+}
+
 // FNV-1a over the canonical dump: key order and whitespace of the file do not change the hash.
 std::string hash_of(const json& j) {
   std::string canon = j.dump();
@@ -285,6 +316,7 @@ Scenario parse_scenario(const std::string& text, const std::string& source) {
     fail_overflow(text, source, e);
   }
   if (!j.is_object()) rd.fail("", "expected a JSON object");
+  check_magnitudes(rd, j, "");  // first: a huge vertex would otherwise fail as a polygon of zero area
   rd.check_keys(j, "", {"name", "description", "steps", "swarm", "control", "methods", "obstacles", "tracked",
                         "snapshots", "view"});
   Scenario sc;
@@ -304,6 +336,7 @@ Scenario parse_scenario(const std::string& text, const std::string& source) {
   std::sort(sc.snapshots.begin(), sc.snapshots.end());
   sc.snapshots.erase(std::unique(sc.snapshots.begin(), sc.snapshots.end()), sc.snapshots.end());
   if (j.contains("view")) sc.view = read_view(rd, j["view"]);
+  check_swarm_extent(rd, sc);
   sc.hash = hash_of(j);
   return sc;
 }

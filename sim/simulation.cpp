@@ -15,10 +15,6 @@ namespace {
 // How often the progress callback hears from a run: often enough for a smooth bar, rarely enough to cost nothing.
 constexpr int kProgressEvery = 50;
 
-// An input this large means the step is unstable (the paper's world spans a few hundred units): stop
-// before positions overflow, stop resolving a robot's radius, or feed NaN to the grid.
-constexpr double kRunawayDistance = 1e9;
-
 }  // namespace
 
 Simulation::Simulation(const Scenario& sc, Method method, int steps, int save_every)
@@ -52,8 +48,10 @@ bool Simulation::step() {
   else
     add_potential_input(p_, sc_.obstacles, *sc_.potential, sc_.control.alpha, sc_.swarm.robot_radius, u_);
   recorder_.record(k_, p_, pairs_, od_);
-  if (!(u_.array().abs() < kRunawayDistance).all()) diverged_at_ = k_;  // also catches NaN
-  if (k_ == steps_ || diverged_at_) {
+  if (!(u_.array().abs() < kRunawayDistance).all()) {  // also catches NaN
+    runaway_ = find_runaway(sc_, method_, lattice_, p_, k_);
+  }
+  if (k_ == steps_ || runaway_) {
     k_++;  // the last state is measured, not advanced
     return false;
   }
@@ -74,10 +72,7 @@ RunResult simulate(const Scenario& sc, Method method, const RunOptions& opt) {
   Simulation sim(sc, method, steps, opt.save_every);
   while (sim.step())
     if (opt.progress && sim.steps_done() % kProgressEvery == 0) opt.progress(method, sim.steps_done(), steps);
-  if (sim.diverged_at())
-    throw SimulationError(fmt::format("{}: the {} run diverged at step {}: its input ran away "
-                                      "(are the gains too large for a stable step?)",
-                                      sc.name, method_name(method), *sim.diverged_at()));
+  if (sim.runaway()) throw SimulationError(describe_runaway(sc, method, *sim.runaway()));
   if (opt.progress) opt.progress(method, steps, steps);
   RunResult out = sim.finish();
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -9,6 +9,7 @@
 #include "sim/metrics.h"
 #include "sim/neighbour_grid.h"
 #include "sim/run.h"
+#include "sim/runaway.h"
 
 namespace polywall {
 
@@ -21,8 +22,9 @@ class Simulation {
   // every input reads the positions of step k and their sum is applied at once). False once done.
   bool step();
   int steps_done() const { return k_; }
-  // The step whose input ran away (not finite, or absurdly large), if the run stopped there.
-  std::optional<int> diverged_at() const { return diverged_at_; }
+  // Set when a step's input ran away (not finite, or absurdly large) and the run stopped there: the step,
+  // the robot, the input term and its size.
+  const std::optional<Runaway>& runaway() const { return runaway_; }
   const Eigen::Matrix2Xd& positions() const { return p_; }
   // The run, once step() has returned false.
   RunResult finish();
@@ -32,7 +34,7 @@ class Simulation {
   Method method_;
   int steps_, save_every_;
   int k_ = 0;
-  std::optional<int> diverged_at_;
+  std::optional<Runaway> runaway_;
   Lattice lattice_;
   Eigen::Matrix2Xd p_;   // position of robot (2 x N)
   Eigen::Matrix2Xd u_;   // this step's input, all terms summed (2 x N)

@@ -127,16 +127,34 @@ TEST_F(RunCommand, ScenarioWithoutTheAskedMethod) {
   EXPECT_NE(r.output.find("defines no methods.potential"), std::string::npos) << r.output;
 }
 
-TEST_F(RunCommand, UnstableGainsStopWithARuntimeFailureAndNoOutputs) {
-  // k_c = 1e300 is a valid gain, but the first repulsion step throws robots 1e296 units apart.
+TEST_F(RunCommand, UnstableGainsStopWithARuntimeFailureThatNamesTheInputAndNoOutputs) {
+  // k_g = 1e9 is within range, but every robot starts 460 short of its goal, so the goal input of step 0
+  // is alpha 2 k_g 460 = 4.6e9 for all of them: robot 1, the lowest id, is named.
   fs::create_directories(dir_);
   json j = json::parse(read_file(small_));
-  j["control"]["k_c"] = 1e300;
+  j["control"]["k_g"] = 1e9;
   std::ofstream(dir_ / "unstable.json") << j.dump();
   Result r = polywall(fmt::format("run {}/unstable.json --out {}/out", dir_.string(), dir_.string()));
   EXPECT_EQ(r.code, 1) << r.output;
-  EXPECT_NE(r.output.find("diverged at step"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("diverged at step 0: robot 1 at (40, 167.5) got a goal input (section 3.2) "
+                          "of size 4.6e+09"),
+            std::string::npos)
+      << r.output;
   EXPECT_FALSE(fs::exists(dir_ / "out" / "summary.json"));
+}
+
+TEST_F(RunCommand, AStartFarOutIsABadInputNamedWhereItIs) {
+  // The case: x = 1e300 once failed as a divergence blamed on the gains.
+  fs::create_directories(dir_);
+  json j = json::parse(read_file(small_));
+  j["swarm"]["front_x"] = 1e300;
+  std::ofstream(dir_ / "far.json") << j.dump();
+  Result r = polywall(fmt::format("run {}/far.json --out {}/out", dir_.string(), dir_.string()));
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("far.json: swarm.front_x: expected a number of magnitude at most 1e+12, "
+                          "got 1e+300"),
+            std::string::npos)
+      << r.output;
 }
 
 TEST_F(RunCommand, ValidateReportsEachFile) {

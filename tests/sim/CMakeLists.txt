@@ -5,6 +5,7 @@ add_executable(sim_test
   geometry_test.cpp
   repulsion_grid_test.cpp
   scenario_test.cpp
+  scenario_numbers_test.cpp
   formation_test.cpp
   fast_exp_test.cpp
   obstacle_distances_test.cpp

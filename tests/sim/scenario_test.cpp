@@ -7,42 +7,10 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/scenario.h"
+#include "tests/sim/scenario_errors.h"
 
 namespace polywall {
 namespace {
-
-using nlohmann::json;
-
-json diamond_json() {
-  std::ifstream in(POLYWALL_SOURCE_DIR "/scenarios/paper-diamond.json");
-  return json::parse(in);
-}
-
-// The ScenarioError message for `j`, or "" when it parses.
-std::string error_of(const json& j) {
-  try {
-    parse_scenario(j.dump(), "test.json");
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-std::string error_of_text(const std::string& text) {
-  try {
-    parse_scenario(text, "test.json");
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-#define EXPECT_ERROR(j, path, words)                                        \
-  do {                                                                      \
-    std::string msg = error_of(j);                                          \
-    EXPECT_NE(msg.find("test.json: " path ":"), std::string::npos) << msg; \
-    EXPECT_NE(msg.find(words), std::string::npos) << msg;                   \
-  } while (0)
 
 TEST(Scenario, PaperFilesParseAsMODELGivesThem) {
   Scenario d = load_scenario(POLYWALL_SOURCE_DIR "/scenarios/paper-diamond.json");
