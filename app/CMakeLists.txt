@@ -3,6 +3,7 @@ add_executable(polywall
   cli.cpp
   progress.cpp
   run_files.cpp
+  output_folder.cpp
   run_plan.cpp
   run_command.cpp
   validate_command.cpp

@@ -1,4 +1,5 @@
 // polywall: reproduce and compare the potential and polygon_wall obstacle laws of Shibahara & Sawada.
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -8,6 +9,7 @@
 
 #include "app/cli.h"
 #include "app/commands.h"
+#include "app/output_folder.h"
 #include "render/output_file.h"
 #include "sim/scenario.h"
 
@@ -49,9 +51,22 @@ int main(int argc, char** argv) {
     return argc < 2 ? cli::kExitInput : cli::kExitOk;
   }
   std::string name = argv[1];
+  app::set_command_line(argc, argv);
+  // A file-size limit (ulimit -f) then fails the write with EFBIG, which names the file, instead of
+  // killing the process with a half-written temporary.
+  std::signal(SIGXFSZ, SIG_IGN);
+  // Each handler's exit status goes into status.json of every folder the command claimed, last.
+  auto failed = [](int code, const std::exception& e) {
+    app::write_statuses(code, e.what());
+    return code;
+  };
   try {
     for (const Command& c : kCommands)
-      if (name == c.name) return c.fn(argc - 2, argv + 2);
+      if (name == c.name) {
+        const int code = c.fn(argc - 2, argv + 2);
+        app::write_statuses(code, "");
+        return code;
+      }
     std::vector<std::string> names;
     for (const Command& c : kCommands) names.push_back(c.name);
     std::string near = cli::nearest(name, names);
@@ -59,15 +74,15 @@ int main(int argc, char** argv) {
                                       near.empty() ? "" : fmt::format(" (did you mean '{}'?)", near)));
   } catch (const cli::InputError& e) {
     fmt::print(stderr, "polywall {}: {}\n", name, e.what());
-    return cli::kExitInput;
+    return failed(cli::kExitInput, e);
   } catch (const ScenarioError& e) {
     fmt::print(stderr, "polywall {}: {}\n", name, e.what());
-    return cli::kExitInput;
+    return failed(cli::kExitInput, e);
   } catch (const OutputError& e) {
     fmt::print(stderr, "polywall {}: {}\n", name, e.what());
-    return e.in_the_way() ? cli::kExitInput : cli::kExitRuntime;
+    return failed(e.in_the_way() ? cli::kExitInput : cli::kExitRuntime, e);
   } catch (const std::exception& e) {
     fmt::print(stderr, "polywall {}: failed: {}\n", name, e.what());
-    return cli::kExitRuntime;
+    return failed(cli::kExitRuntime, e);
   }
 }

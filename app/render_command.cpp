@@ -8,6 +8,7 @@
 
 #include "app/cli.h"
 #include "app/commands.h"
+#include "app/output_folder.h"
 #include "app/progress.h"
 #include "app/run_files.h"
 #include "app/run_plan.h"
@@ -178,7 +179,8 @@ int render_command(int argc, char** argv) {
   for (int i = 0; i < argc; ++i)
     if (std::string(argv[i]) == "--help") return fmt::print("{}", kHelp), cli::kExitOk;
   const Plan p = make_plan(argc, argv);
-  ensure_directory(p.dir);
+  claim_output_folder(p.dir);
+  note_scenario(p.scenario);
   if (p.video && fs::path(*p.video).has_parent_path()) ensure_directory(fs::path(*p.video).parent_path().string());
   const std::vector<int> steps = needed_steps(p);
   const std::vector<RunResult> runs = obtain_runs(p, steps);
@@ -233,6 +235,7 @@ int render_command(int argc, char** argv) {
     }
     if (video) {
       video->finish();
+      note_output(*p.video);
       // The video's sidecar: the transform is the same in every frame.
       first_sidecar["kind"] = "video";
       first_sidecar["fps"] = p.fps;

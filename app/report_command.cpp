@@ -5,6 +5,7 @@
 
 #include "app/cli.h"
 #include "app/commands.h"
+#include "app/output_folder.h"
 #include "app/progress.h"
 #include "report/report.h"
 #include "sim/scenario.h"
@@ -64,6 +65,8 @@ int report_command(int argc, char** argv) {
 
   report::ReportOptions opt;
   opt.out_dir = args.value_or("out", "out/report");
+  claim_output_folder(opt.out_dir);
+  for (const Scenario& sc : scenarios) note_scenario(sc);
   opt.self_contained = args.flag("self-contained");
   opt.video = !args.flag("no-video");
   opt.threads = static_cast<int>(args.integer("threads", 0, 1024).value_or(0));

@@ -4,6 +4,7 @@
 
 #include "app/cli.h"
 #include "app/commands.h"
+#include "app/output_folder.h"
 #include "app/progress.h"
 #include "app/run_files.h"
 #include "app/run_plan.h"
@@ -75,7 +76,8 @@ int run_command(int argc, char** argv) {
   const int threads = static_cast<int>(args.integer("threads", 0, 1024).value_or(0));
   const std::string dir = args.value_or("out", (std::filesystem::path("out") / sc.name).string());
 
-  ensure_directory(dir);
+  claim_output_folder(dir);
+  note_scenario(sc);
   check_resources(sc, *opt.steps, opt.save_every, methods.size(), dir);
 
   Progress progress(fmt::format("run {}", sc.name), !args.flag("quiet") && Progress::stderr_is_terminal());

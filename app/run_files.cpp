@@ -5,10 +5,12 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include <fmt/format.h>
 
 #include "app/cli.h"
+#include "app/output_folder.h"
 #include "render/output_file.h"
 
 namespace polywall::app {
@@ -115,6 +117,11 @@ std::optional<RunResult> load_run_trajectory(const std::string& dir, const Scena
   const fs::path sub = fs::path(dir) / method_name(method);
   const fs::path mpath = sub / "metrics.json", tpath = sub / "trajectory.npy";
   if (!fs::exists(mpath) || !fs::exists(tpath)) return std::nullopt;
+  if (std::string why; !folder_finished(dir, &why)) {
+    static std::set<std::string> told;  // once a folder, not once a method
+    if (told.insert(dir).second) fmt::print(stderr, "polywall: not reusing the runs in {}: {}\n", dir, why);
+    return std::nullopt;
+  }
   json m;
   try {
     std::ifstream in(mpath);

@@ -1,0 +1,51 @@
+// A command's hold on its output folder, and the status.json it leaves there last.
+//
+// Every command that writes into a folder claims it first:
+//   - the folder is created, and a file is created in it, so an unwritable folder fails before any work;
+//   - it is locked (flock on DIR/.polywall.lock), so a second command aimed at it fails at once;
+//   - temporary files left there by processes that no longer exist are removed;
+//   - its status.json is removed: until the command ends, the folder is an unfinished run.
+// When the command ends, main() writes status.json into every folder it claimed: the command, the
+// scenarios, the outputs (every complete file under the folder), and the exit status. A folder without
+// one, or whose status is not 0, was left by a command that was killed or failed.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/scenario.h"
+
+namespace polywall::app {
+
+// The command line, for status.json and for the message another command gets while this one runs.
+void set_command_line(int argc, char** argv);
+
+// Exclusive for a command that owns the folder; shared for writers that coordinate among themselves
+// (sweep shards claiming single runs of one sweep folder), which still keeps an exclusive writer out.
+enum class Sharing { exclusive, shared };
+
+// Claims `dir` as above for the rest of the process (the lock goes with the process, even on SIGKILL).
+// Throws OutputError (exit 2) when the folder can't be created or written, or is in use: "DIR is in use
+// by pid N (polywall run ...)".
+void claim_output_folder(const std::string& dir, Sharing sharing = Sharing::exclusive);
+
+// Recorded in the status of every folder claimed.
+void note_scenario(const Scenario& scenario);
+// An output outside the claimed folders (a --video FILE elsewhere), listed by its path.
+void note_output(const std::string& path);
+
+// Writes status.json into every claimed folder; `error` is empty on success. Never throws: a status
+// that can't be written leaves the folder unfinished, which is what a reader should conclude.
+void write_statuses(int exit_status, const std::string& error);
+
+// Whether `dir` holds the outputs of a command that finished with exit status 0, as its status.json
+// said when this process claimed it (or says now, when it did not). Otherwise `why` says what it found.
+bool folder_finished(const std::string& dir, std::string* why = nullptr);
+
+// Removes "<name>.tmp-<pid>" files under `dir` (recursively) whose process no longer exists.
+// Returns how many it removed.
+int remove_stale_temp_files(const std::string& dir);
+
+}  // namespace polywall::app

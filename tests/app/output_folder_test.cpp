@@ -1,0 +1,183 @@
+// What a command does to its output folder: one writer at a time, stale temporaries removed, status.json
+// last, an unwritable folder found before any work, and a write that fails on a file-size limit.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <thread>
+
+#include "tests/common/files.h"
+#include "tests/common/shell.h"
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using polywall::testing::read_file;
+using polywall::testing::run_shell;
+
+class OutputFolder : public ::testing::Test {
+ protected:
+  void SetUp() override { dir_ = polywall::testing::fresh_test_dir("polywall-folder"); }
+  void TearDown() override { fs::remove_all(dir_); }
+  polywall::testing::ShellResult polywall(const std::string& args) {
+    return run_shell(fmt::format("{} {}", POLYWALL_EXE, args));
+  }
+  std::string small_ = std::string(POLYWALL_TEST_DIR) + "/small.json";
+  fs::path dir_;
+};
+
+// Starts polywall with `args`, its output thrown away; returns its pid.
+pid_t spawn_polywall(std::vector<std::string> args) {
+  args.insert(args.begin(), POLYWALL_EXE);
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = -1;
+  EXPECT_EQ(::posix_spawn(&pid, POLYWALL_EXE, &actions, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
+  return pid;
+}
+
+int exit_code_of(pid_t pid) {
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Every file under `dir` but the lock and status.json, as status.json lists them.
+std::set<std::string> outputs_in(const fs::path& dir) {
+  std::set<std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (e.is_regular_file() && name != ".polywall.lock" && name != "status.json")
+      out.insert(fs::relative(e.path(), dir).string());
+  }
+  return out;
+}
+
+TEST_F(OutputFolder, ASecondRunIntoTheSameFolderFailsAtOnceNamingTheFirstOnesPid) {
+  const std::string out = (dir_ / "out").string();
+  const pid_t first = spawn_polywall({"run", small_, "--out", out, "--steps", "20000", "--quiet"});
+  // The first one writes its pid into the lock once it holds it.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (read_file(dir_ / "out" / ".polywall.lock").rfind(fmt::format("{}\n", first), 0) != 0 &&
+         std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  const auto second = polywall(fmt::format("run {} --out {} --quiet", small_, out));
+  EXPECT_EQ(second.code, 2) << second.output;
+  EXPECT_NE(second.output.find(fmt::format("{} is in use by pid {} (polywall run {}", out, first, small_)),
+            std::string::npos)
+      << second.output;
+  EXPECT_EQ(exit_code_of(first), 0);
+  EXPECT_EQ(json::parse(read_file(dir_ / "out" / "status.json"))["exit_status"], 0);
+}
+
+TEST_F(OutputFolder, TemporariesOfProcessesThatNoLongerExistAreRemoved) {
+  const pid_t gone = spawn_polywall({"--help"});
+  exit_code_of(gone);  // reaped: its pid names no process now
+  fs::create_directories(dir_ / "potential");
+  const fs::path stale = dir_ / "potential" / fmt::format("trajectory.npy.tmp-{}", gone);
+  const fs::path live = dir_ / fmt::format("summary.json.tmp-{}", ::getpid());  // this test is alive
+  std::ofstream(stale) << "half a trajectory";
+  std::ofstream(live) << "someone else's write in progress";
+  const auto r = polywall(fmt::format("run {} --steps 20 --out {} --quiet", small_, dir_.string()));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_FALSE(fs::exists(stale));
+  EXPECT_TRUE(fs::exists(live));
+}
+
+TEST_F(OutputFolder, StatusJsonSaysWhatTheCommandWroteAndHowItEnded) {
+  const auto r = polywall(fmt::format("run {} --steps 20 --out {} --quiet", small_, dir_.string()));
+  ASSERT_EQ(r.code, 0) << r.output;
+  const json st = json::parse(read_file(dir_ / "status.json"));
+  EXPECT_EQ(st["command"], "run");
+  EXPECT_EQ(st["exit_status"], 0);
+  EXPECT_EQ(st["scenarios"][0]["hash"],
+            json::parse(read_file(dir_ / "potential" / "metrics.json"))["scenario_hash"]);
+  EXPECT_EQ(st["outputs"].get<std::set<std::string>>(), outputs_in(dir_));
+  EXPECT_EQ(st["outputs"].size(), 7u);  // 3 files per method and summary.json
+
+  // A run that fails says so, and lists no output it did not write.
+  json j = json::parse(read_file(small_));
+  j["control"]["k_g"] = 1e9;  // diverges at step 0
+  std::ofstream(dir_ / "unstable.json") << j.dump();
+  const fs::path failed = dir_ / "failed";
+  const auto f =
+      polywall(fmt::format("run {} --out {} --quiet", (dir_ / "unstable.json").string(), failed.string()));
+  ASSERT_EQ(f.code, 1) << f.output;
+  const json fst = json::parse(read_file(failed / "status.json"));
+  EXPECT_EQ(fst["exit_status"], 1);
+  EXPECT_NE(fst["error"].get<std::string>().find("diverged at step 0"), std::string::npos) << fst.dump();
+  EXPECT_TRUE(fst["outputs"].empty()) << fst.dump();
+}
+
+TEST_F(OutputFolder, RenderDoesNotReuseTheRunsOfAFolderLeftUnfinished) {
+  const std::string tiny = std::string(POLYWALL_TEST_DIR) + "/../render/tiny.json";
+  ASSERT_EQ(polywall(fmt::format("run {} --out {} --quiet", tiny, dir_.string())).code, 0);
+  const auto reused =
+      polywall(fmt::format("render {} --trajectories --size 64x48 --out {}", tiny, dir_.string()));
+  ASSERT_EQ(reused.code, 0) << reused.output;
+  EXPECT_NE(reused.output.find("using the trajectories in"), std::string::npos) << reused.output;
+  fs::remove(dir_ / "status.json");  // as a kill mid-run leaves it
+  const auto refused =
+      polywall(fmt::format("render {} --trajectories --size 64x48 --out {}", tiny, dir_.string()));
+  ASSERT_EQ(refused.code, 0) << refused.output;
+  EXPECT_NE(refused.output.find(fmt::format("not reusing the runs in {}: {} has no status.json",
+                                            dir_.string(), dir_.string())),
+            std::string::npos)
+      << refused.output;
+  EXPECT_EQ(refused.output.find("using the trajectories in"), std::string::npos) << refused.output;
+}
+
+TEST_F(OutputFolder, AWriteStoppedByAFileSizeLimitExits1NamingTheFileAndLeavesNoPartialFile) {
+  // 20 KiB: the first trajectory (2001 frames x 36 robots x 16 bytes = 1.15 MB) cannot fit.
+  const auto r = run_shell(fmt::format("bash -c 'ulimit -f 20; exec {} run {} --steps 2000 --out {} --quiet'",
+                                       POLYWALL_EXE, small_, dir_.string()));
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(
+      r.output.find(fmt::format("cannot write {}/potential/trajectory.npy: File too large", dir_.string())),
+      std::string::npos)
+      << r.output;
+  for (const auto& e : fs::recursive_directory_iterator(dir_)) {
+    const std::string name = e.path().filename().string();
+    EXPECT_EQ(name.find(".tmp-"), std::string::npos) << e.path();
+    EXPECT_NE(name, "trajectory.npy") << e.path();
+  }
+}
+
+TEST_F(OutputFolder, AReadOnlyFolderIsABadInputFoundBeforeSimulating) {
+  // Root writes anywhere a mode allows nothing, so as root the command runs as nobody.
+  fs::create_directories(dir_ / "ro");
+  fs::permissions(dir_, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                            fs::perms::others_read | fs::perms::others_exec);
+  fs::permissions(dir_ / "ro", fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
+                                   fs::perms::group_exec | fs::perms::others_read | fs::perms::others_exec);
+  const std::string as_user = ::geteuid() == 0 ? "setpriv --reuid=65534 --regid=65534 --clear-groups " : "";
+  // Five million steps would simulate for minutes: finishing within `timeout` shows nothing was simulated.
+  const auto r =
+      run_shell(fmt::format("timeout 120 {}{} run {} --steps 5000000 --save-every 1000000 --out {} --quiet",
+                            as_user, POLYWALL_EXE, small_, (dir_ / "ro").string()));
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(
+                fmt::format("output folder {} is not writable: Permission denied", (dir_ / "ro").string())),
+            std::string::npos)
+      << r.output;
+  fs::permissions(dir_ / "ro", fs::perms::owner_all);
+}
+
+}  // namespace
