@@ -14,7 +14,8 @@ set(fuzz_scenario_libs polywall_sim)
 set(fuzz_png_sources png_fuzz.cpp ${PROJECT_SOURCE_DIR}/render/png.cpp ${PROJECT_SOURCE_DIR}/render/output_file.cpp
                      ${PROJECT_SOURCE_DIR}/render/image_diff.cpp)
 set(fuzz_png_libs polywall_sim PkgConfig::POLYWALL_FUZZ_PNG)
-set(fuzz_npy_sources npy_fuzz.cpp ${PROJECT_SOURCE_DIR}/app/run_files.cpp ${PROJECT_SOURCE_DIR}/render/output_file.cpp)
+set(fuzz_npy_sources npy_fuzz.cpp ${PROJECT_SOURCE_DIR}/app/run_files.cpp ${PROJECT_SOURCE_DIR}/app/output_folder.cpp
+                     ${PROJECT_SOURCE_DIR}/render/output_file.cpp)
 set(fuzz_npy_libs polywall_sim)
 
 set(POLYWALL_FUZZ_TARGETS scenario png npy CACHE INTERNAL "")

@@ -29,6 +29,8 @@ struct RunDir {
     fs::path base = fs::exists("/dev/shm") ? fs::path("/dev/shm") : fs::temp_directory_path();
     path = base / ("polywall-fuzz-npy-" + std::to_string(::getpid()));
     fs::create_directories(path / "polygon_wall");
+    // A finished run, as far as its status goes: the reader's own checks are what is fuzzed.
+    std::ofstream(path / "status.json") << R"({"command": "run", "exit_status": 0})";
   }
   ~RunDir() {
     std::error_code ec;
