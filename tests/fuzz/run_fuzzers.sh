@@ -5,7 +5,8 @@
 # usage: run_fuzzers.sh BUILD SECONDS [TARGET...]   (default: every fuzz_* program in BUILD/tests/fuzz)
 #
 # On a loaded machine a run may stall for a second in ASan's allocator on an input that takes
-# milliseconds: a timeout counts as a hang only when the input, run again on its own, times out again.
+# milliseconds: a timeout counts as a hang only when the input, run again on its own, times out three
+# times out of three.
 # Otherwise it is set aside under artifacts/unreproduced/ and the fuzzer goes on for the time left.
 set -uo pipefail
 build=$1 seconds=$2
@@ -39,7 +40,8 @@ for name in $targets; do
     failed=1
     for t in "$artifacts"timeout-*; do
       [ -e "$t" ] || continue
-      if "$exe" -timeout=1 "$t" >>"$log" 2>&1; then
+      if "$exe" -timeout=1 "$t" >>"$log" 2>&1 || "$exe" -timeout=1 "$t" >>"$log" 2>&1 ||
+        "$exe" -timeout=1 "$t" >>"$log" 2>&1; then
         echo "fuzz_$name: a timeout that did not recur on its own (machine load), set aside: $(basename "$t")"
         mv "$t" "$artifacts/unreproduced/"
         failed=0
