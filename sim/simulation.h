@@ -25,6 +25,7 @@ class Simulation {
   // Set when a step's input ran away (not finite, or absurdly large) and the run stopped there: the step,
   // the robot, the input term and its size.
   const std::optional<Runaway>& runaway() const { return runaway_; }
+  std::optional<int> diverged_at() const { return runaway_ ? std::optional<int>(runaway_->step) : std::nullopt; }
   const Eigen::Matrix2Xd& positions() const { return p_; }
   // The run, once step() has returned false.
   RunResult finish();
