@@ -29,6 +29,7 @@ constexpr const char* kStatusName = "status.json";
 
 struct Claim {
   std::string dir;
+  Sharing sharing = Sharing::exclusive;
   int lock_fd = -1;
   std::optional<json> previous_status;  // status.json as found at the claim
 };
@@ -94,7 +95,7 @@ int lock_folder(const fs::path& dir, Sharing sharing) {
     if (err == EWOULDBLOCK) throw OutputError(fmt::format("{} is in use by {}", dir.string(), holder), true);
     throw OutputError(fmt::format("cannot lock {}: {}", path.string(), std::strerror(err)), true);
   }
-  if (sharing == Sharing::exclusive) {
+  {  // a shared holder writes itself too: whoever is named last is one of the folder's users
     const std::string me = fmt::format("{}\n{}\n", ::getpid(), joined_command());
     if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, me.data(), me.size(), 0) != static_cast<ssize_t>(me.size()))
       throw OutputError(fmt::format("cannot write {}: {}", path.string(), std::strerror(errno)), false);
@@ -160,7 +161,7 @@ void claim_output_folder(const std::string& dir, Sharing sharing) {
   fs::create_directories(dir, ec);
   if (ec) throw OutputError(fmt::format("cannot create output folder {}: {}", dir, ec.message()), true);
   check_writable(dir);
-  Claim claim{dir, lock_folder(dir, sharing), std::nullopt};
+  Claim claim{dir, sharing, lock_folder(dir, sharing), std::nullopt};
   remove_stale_temp_files(dir);
   if (sharing == Sharing::exclusive) {
     claim.previous_status = read_status(dir);
@@ -175,6 +176,7 @@ void note_output(const std::string& path) { outside_outputs.push_back(path); }
 
 void write_statuses(int exit_status, const std::string& error) {
   for (const Claim& c : claims()) {
+    if (c.sharing == Sharing::shared) continue;  // one sharer's end is not the folder's
     json st;
     st["command"] = command_line.size() > 1 ? command_line[1] : "";
     st["arguments"] = command_line.size() > 2

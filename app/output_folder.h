@@ -36,7 +36,8 @@ void note_scenario(const Scenario& scenario);
 // An output outside the claimed folders (a --video FILE elsewhere), listed by its path.
 void note_output(const std::string& path);
 
-// Writes status.json into every claimed folder; `error` is empty on success. Never throws: a status
+// Writes status.json into every folder claimed exclusively; `error` is empty on success. (Shared folders
+// have their own account of what is done: a sweep's claims and results.) Never throws: a status
 // that can't be written leaves the folder unfinished, which is what a reader should conclude.
 void write_statuses(int exit_status, const std::string& error);
 

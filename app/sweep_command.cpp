@@ -7,6 +7,7 @@
 
 #include "app/cli.h"
 #include "app/commands.h"
+#include "app/output_folder.h"
 #include "app/progress.h"
 #include "sweep/slurm.h"
 #include "sweep/sweep.h"
@@ -102,6 +103,9 @@ int sweep_command(int argc, char** argv) {
   if (args.flag("report") && (opt.shard || args.value("slurm")))
     throw cli::InputError(
         "--report needs the whole sweep: use it without --shard and --slurm, or with --merge");
+  // Locked like any output folder, except that shards share it: each of them claims single runs.
+  claim_output_folder(opt.out_dir.empty() ? sweep::default_out_dir(sweep::load_sweep(opt.sweep_file)) : opt.out_dir,
+                      opt.shard ? Sharing::shared : Sharing::exclusive);
   if (args.value("slurm")) return slurm(args, opt);
 
   sweep::SweepSummary summary;

@@ -7,12 +7,16 @@ target_include_directories(app_test PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(app_test polywall)
 gtest_discover_tests(app_test PROPERTIES LABELS app)
 
-# SIGKILL at 10 seeded random moments (the seed is printed) during run, render --video and report, on a
-# 3 x 3 swarm; and an ffmpeg killed mid-video. Labelled slow: tens of seconds, and the sanitizers would add
-# nothing that the kills test.
-foreach(kind run render report ffmpeg)
+# SIGKILL at 10 seeded random moments (the seed is printed) during run, render --video, report and sweep,
+# on a 3 x 3 swarm (the sweep: its tests' twelve short runs); and an ffmpeg killed mid-video. Labelled
+# slow: tens of seconds, and the sanitizers would add nothing that the kills test.
+foreach(kind run render report ffmpeg sweep)
+  set(input ${CMAKE_CURRENT_SOURCE_DIR}/kill_tiny.json)
+  if(kind STREQUAL "sweep")
+    set(input ${PROJECT_SOURCE_DIR}/tests/sweep/tiny-sweep.json)
+  endif()
   add_test(NAME app.kill.${kind}
-           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/kill_test.py $<TARGET_FILE:polywall>
-                   ${CMAKE_CURRENT_SOURCE_DIR}/kill_tiny.json ${CMAKE_CURRENT_BINARY_DIR}/kill-${kind} ${kind})
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/kill_test.py $<TARGET_FILE:polywall> ${input}
+                   ${CMAKE_CURRENT_BINARY_DIR}/kill-${kind} ${kind})
   set_tests_properties(app.kill.${kind} PROPERTIES LABELS "app;slow")
 endforeach()

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """A polywall command killed with SIGKILL at random moments leaves nothing that looks finished.
 
-usage: kill_test.py POLYWALL SCENARIO WORKDIR run|render|report [--seed S] [--kills K]
+usage: kill_test.py POLYWALL SCENARIO WORKDIR run|render|report|sweep [--seed S] [--kills K]
        kill_test.py POLYWALL SCENARIO WORKDIR ffmpeg
 
 ffmpeg: `polywall render --video` whose ffmpeg child is killed mid-video exits 1, says how ffmpeg ended,
@@ -15,7 +15,8 @@ a real folder would). After each kill:
   - the folder has no status.json claiming success, unless the command had already finished or had not yet
     claimed the folder (then the folder is the previous run's, byte for byte);
   - rerunning the same command succeeds and gives the reference's bytes. The only parts compared loosely
-    are wall times ("seconds" in JSON, "N s" in HTML), which no two runs share.
+    are wall times ("seconds" in JSON and CSV, "N s" in HTML), which no two runs share. (For sweep,
+    SCENARIO is the sweep file.)
 """
 import argparse
 import json
@@ -40,6 +41,8 @@ def command(polywall, scenario, kind):
     if kind == "render":
         return [polywall, "render", scenario, *out, "--snapshots", "--video", "out/video.mp4", "--side-by-side",
                 "--every", "2", "--size", "160x120", "--quiet"]
+    if kind == "sweep":
+        return [polywall, "sweep", scenario, *out, "--jobs", "2", "--quiet"]
     return [polywall, "report", scenario, *out, "--no-video", "--quiet"]
 
 
@@ -96,6 +99,12 @@ def without_times(path, data):
         return json.dumps(strip(json.loads(data)), sort_keys=True).encode()
     if path.endswith(".html"):
         return re.sub(rb"[0-9.e-]+ s\b", b"N s", data)
+    if path.endswith(".csv"):
+        rows = [r.split(b",") for r in data.splitlines()]
+        if rows and b"seconds" in rows[0]:
+            at = rows[0].index(b"seconds")
+            rows = [r[:at] + r[at + 1:] for r in rows]
+        return b"\n".join(b",".join(r) for r in rows)
     return data
 
 
@@ -159,7 +168,7 @@ def main():
     ap.add_argument("polywall")
     ap.add_argument("scenario")
     ap.add_argument("workdir")
-    ap.add_argument("kind", choices=["run", "render", "report", "ffmpeg"])
+    ap.add_argument("kind", choices=["run", "render", "report", "sweep", "ffmpeg"])
     ap.add_argument("--seed", type=int, default=None)
     ap.add_argument("--kills", type=int, default=10)
     a = ap.parse_args()

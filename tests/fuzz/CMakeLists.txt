@@ -18,7 +18,11 @@ set(fuzz_npy_sources npy_fuzz.cpp ${PROJECT_SOURCE_DIR}/app/run_files.cpp ${PROJ
                      ${PROJECT_SOURCE_DIR}/render/output_file.cpp)
 set(fuzz_npy_libs polywall_sim)
 
-set(POLYWALL_FUZZ_TARGETS scenario png npy CACHE INTERNAL "")
+set(fuzz_sweep_sources sweep_fuzz.cpp ${PROJECT_SOURCE_DIR}/sweep/sweep_file.cpp ${PROJECT_SOURCE_DIR}/sweep/axes.cpp
+                       ${PROJECT_SOURCE_DIR}/sweep/plan.cpp)
+set(fuzz_sweep_libs polywall_sim)
+
+set(POLYWALL_FUZZ_TARGETS scenario png npy sweep CACHE INTERNAL "")
 add_custom_target(polywall_fuzzers)
 foreach(name ${POLYWALL_FUZZ_TARGETS})
   if(POLYWALL_FUZZ)
@@ -32,7 +36,8 @@ foreach(name ${POLYWALL_FUZZ_TARGETS})
                         polywall_warnings)
   target_include_directories(${exe} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${exe} PRIVATE
-                             POLYWALL_FUZZ_NPY_SCENARIO="${CMAKE_CURRENT_SOURCE_DIR}/npy_scenario.json")
+                             POLYWALL_FUZZ_NPY_SCENARIO="${CMAKE_CURRENT_SOURCE_DIR}/npy_scenario.json"
+                             POLYWALL_FUZZ_SWEEP_BASE="${PROJECT_SOURCE_DIR}/tests/sweep/tiny.json")
   if(POLYWALL_FUZZ)
     target_link_options(${exe} PRIVATE -fsanitize=fuzzer)
     add_dependencies(polywall_fuzzers ${exe})

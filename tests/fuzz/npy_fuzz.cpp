@@ -1,8 +1,6 @@
 // Fuzz target: reading back a run that `polywall run` left (metrics.json and trajectory.npy), as render
 // and report do to reuse it. The input is metrics.json's text, a NUL byte, then trajectory.npy's bytes.
 // Any input must give nothing (another scenario's run), an InputError, or a run of the described shape.
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdint>
 #include <filesystem>
@@ -12,6 +10,7 @@
 #include "app/cli.h"
 #include "app/run_files.h"
 #include "tests/fuzz/fuzz_check.h"
+#include "tests/fuzz/scratch_dir.h"
 
 namespace {
 
@@ -22,24 +21,15 @@ const polywall::Scenario& scenario() {
   return sc;
 }
 
-// One folder per fuzzing process, in memory where the system has /dev/shm, removed at exit.
-struct RunDir {
-  fs::path path;
-  RunDir() {
-    fs::path base = fs::exists("/dev/shm") ? fs::path("/dev/shm") : fs::temp_directory_path();
-    path = base / ("polywall-fuzz-npy-" + std::to_string(::getpid()));
-    fs::create_directories(path / "polygon_wall");
-    // A finished run, as far as its status goes: the reader's own checks are what is fuzzed.
-    std::ofstream(path / "status.json") << R"({"command": "run", "exit_status": 0})";
-  }
-  ~RunDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
+// The run folder: a finished run as far as its status goes, since the reader's own checks are what
+// is fuzzed.
 const fs::path& run_dir() {
-  static const RunDir dir;
+  static const ScratchDir dir("npy");
+  static const bool ready = [] {
+    fs::create_directories(dir.path / "polygon_wall");
+    return bool(std::ofstream(dir.path / "status.json") << R"({"command": "run", "exit_status": 0})");
+  }();
+  FUZZ_CHECK(ready);
   return dir.path;
 }
 
