@@ -140,7 +140,7 @@ void set_command_line(int argc, char** argv) {
 }
 
 int remove_stale_temp_files(const std::string& dir) {
-  static const std::regex temp(R"(.*\.tmp-([0-9]+)$)");
+  static const std::regex temp(R"(.*\.tmp-([0-9]{1,10})$)");  // a pid: 10 digits fit a long
   std::vector<fs::path> stale;
   std::error_code ec;
   for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
