@@ -17,7 +17,7 @@ PACKAGES += clang-format
 # The Python module and its tests; dpkg-shlibdeps (dpkg-dev) for the .deb's Depends.
 PACKAGES += pybind11-dev python3-dev python3-pytest dpkg-dev
 
-.PHONY: all deps configure build report sweep suite test test-sanitize bench update-golden format-check deb clean
+.PHONY: all deps configure build report sweep suite test test-sanitize bench update-golden format-check deb fuzz clean
 
 all: build
 
@@ -65,6 +65,17 @@ test-sanitize: deps
 deb: build
 	@cd $(BUILD) && cpack -G DEB > /dev/null && ls "$$PWD"/deb/polywall_*.deb
 
+# Every libFuzzer target (tests/fuzz) for FUZZ_SECONDS each, built with clang, ASan and UBSan in build-fuzz/;
+# prints each target's executions, coverage and findings, and fails on a finding.
+PACKAGES += clang libfuzzer-14-dev libclang-rt-14-dev
+FUZZ_SECONDS ?= 600
+fuzz: deps
+	@CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPOLYWALL_FUZZ=ON -DPOLYWALL_BUILD_TESTS=OFF -DPOLYWALL_BUILD_BENCH=OFF \
+	  >/dev/null
+	@cmake --build build-fuzz -j $(JOBS) --target polywall_fuzzers
+	@tests/fuzz/run_fuzzers.sh build-fuzz $(FUZZ_SECONDS)
+
 bench: build
 	@./$(BUILD)/bench/polywall_bench
 
@@ -77,4 +88,4 @@ format-check: deps
 	@git ls-files -z '*.cpp' '*.h' | xargs -0 clang-format --dry-run --Werror
 
 clean:
-	rm -rf $(BUILD) build-sanitize
+	rm -rf $(BUILD) build-sanitize build-fuzz

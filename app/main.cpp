@@ -1,6 +1,7 @@
 // polywall: reproduce and compare the potential and polygon_wall obstacle laws of Shibahara & Sawada.
 #include <fmt/format.h>
 
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -8,6 +9,7 @@
 #include "app/cli.h"
 #include "app/commands.h"
 #include "sim/error.h"
+#include "store/output_folder.h"
 
 namespace {
 
@@ -51,18 +53,27 @@ int main(int argc, char** argv) {
     return argc < 2 ? kExitInput : kExitOk;
   }
   std::string name = argv[1];
+  store::set_command_line(argc, argv);
+  // A file-size limit (ulimit -f) then fails the write with EFBIG, which names the file, instead of
+  // killing the process with a half-written temporary.
+  std::signal(SIGXFSZ, SIG_IGN);
   try {
     for (const Command& c : kCommands)
-      if (name == c.name) return c.fn(argc - 2, argv + 2);
+      if (name == c.name) {
+        const int code = c.fn(argc - 2, argv + 2);
+        store::write_statuses(code, "");
+        return code;
+      }
     std::vector<std::string> names;
     for (const Command& c : kCommands) names.push_back(c.name);
     std::string near = cli::nearest(name, names);
     throw InputError(fmt::format("unknown command '{}'{}; see polywall --help", name,
                                  near.empty() ? "" : fmt::format(" (did you mean '{}'?)", near)));
   } catch (const std::exception& e) {
-    // The one place an error becomes an exit code (sim/error.h).
+    // The one place an error becomes an exit code (sim/error.h); it goes into status.json too.
     const int code = exit_code(e);
     fmt::print(stderr, "polywall {}: {}{}\n", name, code == kExitInput ? "" : "failed: ", e.what());
+    store::write_statuses(code, e.what());
     return code;
   }
 }

@@ -15,6 +15,7 @@
 #include "render/video.h"
 #include "sim/run.h"
 #include "store/output_file.h"
+#include "store/output_folder.h"
 #include "store/store.h"
 
 namespace polywall::app {
@@ -152,7 +153,8 @@ int render_command(int argc, char** argv) {
                                      {"snapshots", "trajectories", "frames", "side-by-side", "quiet"}, kHelp);
   if (!args) return kExitOk;
   const Plan p = make_plan(*args);
-  ensure_directory(p.dir);
+  store::claim_output_folder(p.dir);
+  store::note_scenario(p.scenario);
   if (p.video && fs::path(*p.video).has_parent_path())
     ensure_directory(fs::path(*p.video).parent_path().string());
   const std::vector<int> steps = needed_steps(p);
@@ -209,6 +211,7 @@ int render_command(int argc, char** argv) {
         render::write_video(
             {*p.video, p.width, p.height, frame_steps, p.every, render::VideoOptions{.fps = p.fps}}, draw,
             keep);
+        store::note_output(*p.video);
       } else {
         for (int s : frame_steps) keep(draw(s), s);
       }

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "app/cli.h"
+#include "store/output_folder.h"
 #include "app/commands.h"
 #include "app/progress.h"
 #include "render/data_dir.h"
@@ -81,6 +82,8 @@ int report_command(int argc, char** argv) {
   opt.runs_dir = args.value_or("runs", "out");
   opt.out_dir = args.value_or("out", files.empty() ? *sweep + "/report" : "out/report");
   if (sweep) opt.sweep_dirs = {*sweep};
+  store::claim_output_folder(opt.out_dir);
+  for (const Scenario& sc : scenarios) store::note_scenario(sc);
   opt.self_contained = args.flag("self-contained");
   opt.video = !args.flag("no-video");
   opt.threads = static_cast<int>(args.integer("threads", 0, 1024).value_or(0));

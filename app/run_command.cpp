@@ -10,6 +10,7 @@
 #include "sim/metrics_table.h"
 #include "sim/run.h"
 #include "store/output_file.h"
+#include "store/output_folder.h"
 #include "store/store.h"
 
 namespace polywall::app {
@@ -67,7 +68,8 @@ int run_command(int argc, char** argv) {
   const int threads = static_cast<int>(args.integer("threads", 0, 1024).value_or(0));
   const std::string dir = args.value_or("out", path_inside("out", sc.name));
 
-  ensure_directory(dir);
+  store::claim_output_folder(dir);
+  store::note_scenario(sc);
   store::check_resources(sc, *opt.steps, opt.save_every, methods.size(), dir);
 
   Progress progress(fmt::format("run {}", sc.name), !args.flag("quiet") && Progress::stderr_is_terminal());

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/cli.h"
+#include "store/output_folder.h"
 #include "app/commands.h"
 #include "app/progress.h"
 #include "report/report.h"
@@ -110,6 +111,9 @@ int sweep_command(int argc, char** argv) {
   if (args.flag("report") && (opt.shard || args.value("slurm")))
     throw InputError(
         "--report needs the whole sweep: use it without --shard and --slurm, or with --merge");
+  // Locked like any output folder, except that shards share it: each of them claims single runs.
+  store::claim_output_folder(opt.out_dir.empty() ? sweep::default_out_dir(sweep::load_sweep(opt.sweep_file)) : opt.out_dir,
+                      opt.shard ? store::Sharing::shared : store::Sharing::exclusive);
   if (args.value("slurm")) return slurm(args, opt);
 
   sweep::SweepSummary summary;

@@ -16,6 +16,7 @@ add_library(polywall_sim
   metrics.cpp
   metrics_table.cpp
   simulation.cpp
+  runaway.cpp
 )
 target_include_directories(polywall_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(polywall_sim PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json fmt::fmt

@@ -2,6 +2,7 @@
 add_library(polywall_store
   output_file.cpp
   output_path.cpp
+  output_folder.cpp
   run_files.cpp
   resources.cpp
   store.cpp

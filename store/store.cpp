@@ -1,10 +1,14 @@
 #include "store/store.h"
 
+#include <fmt/format.h>
+
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <numeric>
+#include <set>
 
 #include "store/output_file.h"
+#include "store/output_folder.h"
 #include "store/run_files.h"
 
 namespace polywall::store {
@@ -37,6 +41,12 @@ std::optional<RunResult> find_run(const std::string& dir, const Scenario& sc, Me
   const std::string metrics = sub + "/metrics.json";
   for (const char* name : {"/metrics.json", "/trajectory.npy", "/tracked.csv", "/series.csv"})
     if (!fs::exists(sub + name)) return std::nullopt;
+  // A folder whose command was killed or failed holds no run to trust, whatever its files look like.
+  if (std::string why; !folder_finished(dir, &why)) {
+    static std::set<std::string> told;  // once a folder, not once a method
+    if (told.insert(dir).second) fmt::print(stderr, "polywall: not reusing the runs in {}: {}\n", dir, why);
+    return std::nullopt;
+  }
   std::optional<RunResult> run = read_run_header(metrics, sc, method);
   if (!run) return std::nullopt;  // another scenario's run
   read_trajectory_npy(sub + "/trajectory.npy", sc, *run);

@@ -30,7 +30,7 @@ class PathInside : public ::testing::Test {
     try {
       path_inside(out_.string(), relative);
     } catch (const InputError& e) {
-      EXPECT_TRUE(e.in_the_way());  // exit 2: the name is at fault, not the disk
+      EXPECT_EQ(exit_code(e), kExitInput);  // exit 2: the name is at fault, not the disk
       return e.what();
     }
     return "";
