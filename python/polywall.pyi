@@ -88,7 +88,7 @@ def simulate(scenario: Scenario, method: Optional[Sequence[MethodName]] = None, 
     """
 
 def sweep(path: str, *, out: Optional[str] = None, jobs: int = 0, force: bool = False,
-          keep_trajectories: bool = False, progress: Optional[Progress] = None) -> dict[str, object]:
+          progress: Optional[Progress] = None) -> dict[str, object]:
     """Runs a sweep file with the engine of `polywall sweep` (the same results.csv bytes), the GIL released.
 
     Returns {'dir', 'results_csv', 'planned', 'found_done', 'simulated', 'diverged'}. An exception raised

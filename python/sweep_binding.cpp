@@ -54,14 +54,13 @@ py::dict summary_dict(const sweep::SweepSummary& s) {
 }
 
 py::dict run(const std::string& path, const std::optional<std::string>& out, int jobs, bool force,
-             bool keep_trajectories, const py::object& progress) {
+             const py::object& progress) {
   if (jobs < 0) throw ScenarioError(fmt::format("jobs={}: expected 0 (one per core) or more", jobs));
   sweep::SweepOptions opt;
   opt.sweep_file = path;
   opt.out_dir = out.value_or("");
   opt.jobs = jobs;
   opt.force = force;
-  opt.keep_trajectories = keep_trajectories;
   SweepRelay relay(progress);
   sweep::SweepSummary summary;
   {
@@ -77,7 +76,7 @@ py::dict run(const std::string& path, const std::optional<std::string>& out, int
 
 void add_sweep(py::module_& m) {
   m.def("sweep", &run, py::arg("path"), py::kw_only(), py::arg("out") = py::none(), py::arg("jobs") = 0,
-        py::arg("force") = false, py::arg("keep_trajectories") = false, py::arg("progress") = py::none(),
+        py::arg("force") = false, py::arg("progress") = py::none(),
         R"(Runs a sweep file with the engine of `polywall sweep`, and returns where its tables are.
 
 path: the sweep's JSON file (see `polywall sweep --help`).
@@ -85,7 +84,6 @@ out: its folder (default out/sweeps/<name>): plan.json, runs/<id>/, results.csv,
     same files, and the same results.csv bytes, as `polywall sweep PATH --out OUT`.
 jobs: simulations at once (0: one per core); the results do not depend on it.
 force: simulate again the runs already done (by default a sweep resumes where it stopped).
-keep_trajectories: also write runs/<id>/trajectory.npy.
 progress: a callable receiving (runs done, runs to simulate) as runs finish. The engine cannot be
     interrupted: an exception raised in it is raised once the sweep has finished, and the callback is
     not called again. A stopped process leaves a sweep that resumes.

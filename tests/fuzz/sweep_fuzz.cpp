@@ -7,6 +7,7 @@
 #include <fstream>
 #include <string>
 
+#include "sim/names.h"
 #include "sweep/plan.h"
 #include "sweep/sweep_file.h"
 #include "tests/fuzz/fuzz_check.h"
@@ -44,7 +45,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const polywall::ScenarioError&) {
     return 0;
   }
-  FUZZ_CHECK(!def.studies.empty() && polywall::sweep::is_plain_name(def.name));
+  FUZZ_CHECK(!def.studies.empty() && polywall::path_name_problem(def.name).empty());
   std::size_t expected = 0;
   for (const auto& st : def.studies) {
     std::size_t runs = 1;
