@@ -9,6 +9,7 @@
 #include "app/progress.h"
 #include "render/data_dir.h"
 #include "report/report.h"
+#include "report/sweep_data.h"
 #include "sim/scenario.h"
 
 namespace polywall::app {
@@ -82,6 +83,8 @@ int report_command(int argc, char** argv) {
   opt.runs_dir = args.value_or("runs", "out");
   opt.out_dir = args.value_or("out", files.empty() ? *sweep + "/report" : "out/report");
   if (sweep) opt.sweep_dirs = {*sweep};
+  // A sweep folder that can't be read is bad input: say so before anything is written.
+  if (sweep) report::load_sweep(*sweep);
   store::claim_output_folder(opt.out_dir);
   for (const Scenario& sc : scenarios) store::note_scenario(sc);
   opt.self_contained = args.flag("self-contained");

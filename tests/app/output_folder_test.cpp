@@ -110,7 +110,8 @@ TEST_F(OutputFolder, StatusJsonSaysWhatTheCommandWroteAndHowItEnded) {
   EXPECT_EQ(st["scenarios"][0]["hash"],
             json::parse(read_file(dir_ / "potential" / "metrics.json"))["scenario_hash"]);
   EXPECT_EQ(st["outputs"].get<std::set<std::string>>(), outputs_in(dir_));
-  EXPECT_EQ(st["outputs"].size(), 7u);  // 3 files per method and summary.json
+  // trajectory.npy, tracked.csv, series.csv and metrics.json per method (store/store.h), and summary.json
+  EXPECT_EQ(st["outputs"].size(), 9u);
 
   // A run that fails says so, and lists no output it did not write.
   json j = json::parse(read_file(small_));

@@ -135,8 +135,8 @@ TEST(ObstacleTransform, Validation) {
   expect_error(rectangle(json::array()), "obstacles[0].transform", "expected an object");
   // A scale this small collapses every vertex onto the centre: the result is no polygon.
   expect_error(rectangle({{"scale", 1e-300}}), "obstacles[0].transform", "zero area");
-  // One this large overflows the coordinates.
-  expect_error(rectangle({{"scale", 1e308}}), "obstacles[0].transform", "non-finite");
+  // One this large would overflow the coordinates: the magnitude rule refuses it first.
+  expect_error(rectangle({{"scale", 1e308}}), "obstacles[0].transform.scale", "magnitude at most 1e+12");
 }
 
 TEST(ObstacleTransform, QuarterTurnsAreExact) {

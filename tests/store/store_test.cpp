@@ -27,6 +27,9 @@ class RunStore : public ::testing::Test {
     runs_ = simulate_methods(sc_, sc_.methods(), opt, 1);
     sc_.steps = 60;  // the runs are of the whole (shortened) scenario
     write_runs(dir_, sc_, runs_);
+    // What main() writes last after a command that succeeded (store/output_folder.h): the folder is then
+    // one whose runs may be reused.
+    std::ofstream(dir_ + "/status.json") << R"({"command": "run", "exit_status": 0})";
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string dir_;

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
@@ -85,7 +86,9 @@ TEST_F(SweepCommand, ARowEqualsTheMetricsOfPolywallRun) {
       }
       compared++;
     }
-    EXPECT_EQ(compared, 12) << "every metric column";
+    const auto metric_columns = std::count_if(header.begin() + 5, header.end(),
+                                              [](const std::string& h) { return h.find("methods.") != 0; });
+    EXPECT_EQ(compared, metric_columns) << "every metric column is one of metrics.json's values";
     EXPECT_EQ(row[4], "ok");
   }
   // The run-id folder's metrics carry status and seconds too.
@@ -179,8 +182,11 @@ TEST_F(SweepCommand, ASweepKilledMidwayCompletesWhenRunAgain) {
   const int done = count_metrics(out / "runs");
   ASSERT_LT(done, 24);
   // Whatever the kill left, every metrics.json there is whole.
-  for (const auto& e : fs::recursive_directory_iterator(out / "runs"))
-    if (e.path().filename() == "metrics.json") EXPECT_NO_THROW(json::parse(read_file(e.path()))) << e.path();
+  for (const auto& e : fs::recursive_directory_iterator(out / "runs")) {
+    if (e.path().filename() == "metrics.json") {
+      EXPECT_NO_THROW(json::parse(read_file(e.path()))) << e.path();
+    }
+  }
   ShellResult again = polywall_cmd(fmt::format("sweep {} --out {} --jobs 2", slow, out.string()));
   ASSERT_EQ(again.code, 0) << again.output;
   EXPECT_NE(again.output.find(fmt::format("{} to simulate, {} found done", 24 - done, done)),
