@@ -35,9 +35,7 @@ class Reader {
   void check_keys(const json& obj, const std::string& path, const std::vector<std::string>& allowed) const {
     for (const auto& [key, _] : obj.items()) {
       if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-      std::string near = nearest_word(key, allowed);
-      fail(join(path, key), near.empty() ? fmt::format("unknown key (valid keys: {})", fmt::join(allowed, ", "))
-                                         : fmt::format("unknown key; did you mean \"{}\"?", near));
+      fail(join(path, key), unknown_key_message(key, allowed));
     }
   }
 

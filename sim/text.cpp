@@ -1,6 +1,7 @@
 #include "sim/text.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -48,6 +49,12 @@ std::string format_number(double v, int significant) {
   }
   if (s == "-0") s = "0";
   return s;
+}
+
+std::string unknown_key_message(const std::string& key, const std::vector<std::string>& allowed) {
+  const std::string near = nearest_word(key, allowed);
+  return near.empty() ? fmt::format("unknown key (valid keys: {})", fmt::join(allowed, ", "))
+                      : fmt::format("unknown key; did you mean \"{}\"?", near);
 }
 
 }  // namespace polywall

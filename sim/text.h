@@ -11,6 +11,8 @@ int edit_distance(const std::string& a, const std::string& b);
 // The candidate closest to `word`, or "" when even the closest needs more than a third of its letters
 // changed.
 std::string nearest_word(const std::string& word, const std::vector<std::string>& candidates);
+// What every file reader says of a key outside `allowed`: the nearest valid key, or the valid keys.
+std::string unknown_key_message(const std::string& key, const std::vector<std::string>& allowed);
 
 // A number for a table cell: up to `significant` digits, no trailing zeros, no exponent for the
 // magnitudes polywall shows (1e-4 .. 1e6); nan is "n/a", infinities "∞" and "−∞".

@@ -44,10 +44,7 @@ class Reader {
   void check_keys(const ojson& obj, const std::string& path, const std::vector<std::string>& allowed) const {
     for (const auto& [key, _] : obj.items()) {
       if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-      const std::string near = nearest_word(key, allowed);
-      fail(path.empty() ? key : path + "." + key,
-           near.empty() ? fmt::format("unknown key (valid keys: {})", fmt::join(allowed, ", "))
-                        : fmt::format("unknown key; did you mean \"{}\"?", near));
+      fail(path.empty() ? key : path + "." + key, unknown_key_message(key, allowed));
     }
   }
   std::string string(const ojson& v, const std::string& path) const {
