@@ -10,9 +10,9 @@
 #include "app/cli.h"
 #include "app/commands.h"
 #include "app/run_plan.h"
-#include "store/store.h"
 #include "render/image_diff.h"
 #include "render/png.h"
+#include "store/store.h"
 
 namespace polywall::app {
 namespace {

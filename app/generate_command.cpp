@@ -7,11 +7,11 @@
 
 #include "app/cli.h"
 #include "app/commands.h"
-#include "store/output_file.h"
 #include "sim/error.h"
 #include "sim/field_generator.h"
 #include "sim/scenario.h"
 #include "sim/scenario_json.h"
+#include "store/output_file.h"
 
 namespace polywall::app {
 
@@ -110,13 +110,13 @@ int generate_command(int argc, char** argv) {
   const std::vector<std::string> joined = join_size_range(argc, argv);
   std::vector<char*> ptrs;
   for (const auto& s : joined) ptrs.push_back(const_cast<char*>(s.c_str()));
-  const auto parsed = cli::Args::parse(static_cast<int>(ptrs.size()), ptrs.data(),
-                                       {"seed", "count", "base", "gap", "size-range", "length", "out"}, {}, kHelp);
+  const auto parsed =
+      cli::Args::parse(static_cast<int>(ptrs.size()), ptrs.data(),
+                       {"seed", "count", "base", "gap", "size-range", "length", "out"}, {}, kHelp);
   if (!parsed) return kExitOk;
   const cli::Args& args = *parsed;
   if (args.positionals() != std::vector<std::string>{"field"})
-    throw InputError(
-        "expected the kind of scenario to generate: `polywall generate field ...` (see --help)");
+    throw InputError("expected the kind of scenario to generate: `polywall generate field ...` (see --help)");
   if (!args.value("seed") || !args.value("count"))
     throw InputError("--seed and --count are required (see --help)");
 

@@ -4,13 +4,13 @@
 #include <filesystem>
 
 #include "app/cli.h"
-#include "store/output_folder.h"
 #include "app/commands.h"
 #include "app/progress.h"
 #include "render/data_dir.h"
 #include "report/report.h"
 #include "report/sweep_data.h"
 #include "sim/scenario.h"
+#include "store/output_folder.h"
 
 namespace polywall::app {
 
@@ -58,9 +58,10 @@ std::vector<std::string> default_scenarios() {
       found.push_back(e.path().string());
   }
   if (found.empty())
-    throw InputError(fmt::format("no SCENARIO given and no paper-*.json in {}, where polywall installs them; "
-                                 "name the scenario files",
-                                 dir.string()));
+    throw InputError(
+        fmt::format("no SCENARIO given and no paper-*.json in {}, where polywall installs them; "
+                    "name the scenario files",
+                    dir.string()));
   std::sort(found.begin(), found.end());
   return found;
 }

@@ -6,11 +6,11 @@
 #include "app/commands.h"
 #include "app/progress.h"
 #include "app/run_plan.h"
-#include "store/output_path.h"
 #include "sim/metrics_table.h"
 #include "sim/run.h"
 #include "store/output_file.h"
 #include "store/output_folder.h"
+#include "store/output_path.h"
 #include "store/store.h"
 
 namespace polywall::app {

@@ -7,11 +7,11 @@
 #include <vector>
 
 #include "app/cli.h"
-#include "store/output_folder.h"
 #include "app/commands.h"
 #include "app/progress.h"
 #include "report/report.h"
 #include "report/sweep_data.h"
+#include "store/output_folder.h"
 #include "sweep/slurm.h"
 #include "sweep/sweep.h"
 
@@ -89,8 +89,9 @@ int report(const std::string& dir) {
 }  // namespace
 
 int sweep_command(int argc, char** argv) {
-  const auto parsed = cli::Args::parse(argc, argv, {"out", "jobs", "shard", "slurm", "partition", "time", "cpus"},
-                                       {"force", "merge", "submit", "report", "quiet"}, kHelp);
+  const auto parsed =
+      cli::Args::parse(argc, argv, {"out", "jobs", "shard", "slurm", "partition", "time", "cpus"},
+                       {"force", "merge", "submit", "report", "quiet"}, kHelp);
   if (!parsed) return kExitOk;
   const cli::Args& args = *parsed;
   if (args.positionals().size() != 1) throw InputError("expected one SWEEP.json file (see --help)");
@@ -105,15 +106,14 @@ int sweep_command(int argc, char** argv) {
       args.flag("merge") + static_cast<int>(args.value("slurm").has_value()) + opt.shard.has_value();
   if (modes > 1) throw InputError("--merge, --slurm and --shard are separate steps; give one of them");
   for (const char* o : {"partition", "time", "cpus"})
-    if (args.value(o) && !args.value("slurm"))
-      throw InputError(fmt::format("--{} goes with --slurm N", o));
+    if (args.value(o) && !args.value("slurm")) throw InputError(fmt::format("--{} goes with --slurm N", o));
   if (args.flag("submit") && !args.value("slurm")) throw InputError("--submit goes with --slurm N");
   if (args.flag("report") && (opt.shard || args.value("slurm")))
-    throw InputError(
-        "--report needs the whole sweep: use it without --shard and --slurm, or with --merge");
+    throw InputError("--report needs the whole sweep: use it without --shard and --slurm, or with --merge");
   // Locked like any output folder, except that shards share it: each of them claims single runs.
-  store::claim_output_folder(opt.out_dir.empty() ? sweep::default_out_dir(sweep::load_sweep(opt.sweep_file)) : opt.out_dir,
-                      opt.shard ? store::Sharing::shared : store::Sharing::exclusive);
+  store::claim_output_folder(
+      opt.out_dir.empty() ? sweep::default_out_dir(sweep::load_sweep(opt.sweep_file)) : opt.out_dir,
+      opt.shard ? store::Sharing::shared : store::Sharing::exclusive);
   if (args.value("slurm")) return slurm(args, opt);
 
   sweep::SweepSummary summary;

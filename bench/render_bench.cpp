@@ -29,7 +29,8 @@ constexpr int kSaveEvery = 10;  // 301 saved frames over the scenario's 3000 ste
 // Simulated once for every benchmark of this file.
 struct Diamond {
   Scenario scenario = load_scenario(POLYWALL_SOURCE_DIR "/scenarios/paper-diamond.json");
-  RunResult run = simulate(scenario, Method::polygon_wall, RunOptions{.steps = {}, .save_every = kSaveEvery, .progress = {}});
+  RunResult run = simulate(scenario, Method::polygon_wall,
+                           RunOptions{.steps = {}, .save_every = kSaveEvery, .progress = {}});
   render::Scene scene = render::make_scene(scenario, {&run});
   int step(long long i) const { return static_cast<int>(i % run.frames()) * kSaveEvery; }
 };
@@ -45,13 +46,16 @@ render::Renderer& renderer() {
 }
 
 std::string temp_path(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("polywall-bench-" + std::to_string(::getpid()) + "-" + name)).string();
+  return (std::filesystem::temp_directory_path() /
+          ("polywall-bench-" + std::to_string(::getpid()) + "-" + name))
+      .string();
 }
 
 void BM_RenderReadback(benchmark::State& state) {
   const Diamond& d = diamond();
   long long i = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(renderer().snapshot(d.scene, 0, d.step(i++)).image.rgba.data());
+  for (auto _ : state)
+    benchmark::DoNotOptimize(renderer().snapshot(d.scene, 0, d.step(i++)).image.rgba.data());
   state.counters["frames/s"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_RenderReadback)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
@@ -60,7 +64,8 @@ void BM_RenderPng(benchmark::State& state) {
   const Diamond& d = diamond();
   const std::string path = temp_path("frame.png");
   long long i = 0;
-  for (auto _ : state) render::write_png(path, renderer().snapshot(d.scene, 0, d.step(i++)).image, render::kPngFast);
+  for (auto _ : state)
+    render::write_png(path, renderer().snapshot(d.scene, 0, d.step(i++)).image, render::kPngFast);
   std::filesystem::remove(path);
   state.counters["frames/s"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
 }
@@ -83,12 +88,16 @@ void BM_Video300VsFfmpegAlone(benchmark::State& state) {
     std::fclose(f);
   }
   const std::string ffmpeg_cmd = fmt::format(
-      "nice -n 5 ffmpeg -hide_banner -loglevel error -f rawvideo -pix_fmt rgba -s {}x{} -framerate 30 -i {} -an "
-      "-vf scale=out_color_matrix=bt709:out_range=tv -colorspace bt709 -color_primaries bt709 -color_trc bt709 "
+      "nice -n 5 ffmpeg -hide_banner -loglevel error -f rawvideo -pix_fmt rgba -s {}x{} -framerate 30 -i {} "
+      "-an "
+      "-vf scale=out_color_matrix=bt709:out_range=tv -colorspace bt709 -color_primaries bt709 -color_trc "
+      "bt709 "
       "-c:v libx264 -preset veryfast -crf 20 -pix_fmt yuv420p -movflags +faststart -f mp4 -y {}",
       kWidth, kHeight, raw, path);
   using clock = std::chrono::steady_clock;
-  auto seconds = [](clock::time_point t0) { return std::chrono::duration<double>(clock::now() - t0).count(); };
+  auto seconds = [](clock::time_point t0) {
+    return std::chrono::duration<double>(clock::now() - t0).count();
+  };
   double video_s = 1e9, ffmpeg_s = 1e9, encode_s = 1e9;
   for (auto _ : state) {
     for (int round = 0; round < 3; ++round) {

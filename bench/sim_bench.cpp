@@ -21,7 +21,8 @@ void step_loop(benchmark::State& state, const Scenario& sc, Method method) {
   constexpr int kSteps = 1'000'000;
   Simulation sim(sc, method, kSteps, kSteps);
   for (auto _ : state) benchmark::DoNotOptimize(sim.step());
-  state.counters["steps/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["steps/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["N"] = sc.swarm.count();
 }
 
@@ -42,11 +43,18 @@ void BM_SquareSwarm(benchmark::State& state) {
   // build's allocations.
   for (int k = 0; k < 3; ++k) sim.step();
   for (auto _ : state) benchmark::DoNotOptimize(sim.step());
-  state.counters["steps/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
-  state.counters["ns/robot/step"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * side * side, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["steps/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["ns/robot/step"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * side * side,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["N"] = side * side;
 }
-BENCHMARK(BM_SquareSwarm)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->MinTime(3.0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SquareSwarm)
+    ->Arg(10'000)
+    ->Arg(100'000)
+    ->Arg(1'000'000)
+    ->MinTime(3.0)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -66,7 +66,8 @@ py::dict series(const py::object& self) {
 
 py::object make_result(const Scenario& scenario, RunResult run) {
   // metrics.json's own text, read back by Python's json: the same keys, values and order as the file.
-  py::object metrics = py::module_::import("json").attr("loads")(store::metrics_to_json(scenario, run).dump());
+  py::object metrics =
+      py::module_::import("json").attr("loads")(store::metrics_to_json(scenario, run).dump());
   return py::cast(PyResult{std::move(run), std::move(metrics)});
 }
 

@@ -18,9 +18,9 @@ struct WorldBox {
 //   px = left + (x - x0) * scale
 //   py = top  + (y1 - y) * scale
 struct Camera {
-  double scale = 1;        // pixels per world unit, the same along x and y
-  double x0 = 0, y1 = 1;   // world x at the viewport's left edge, world y at its top edge
-  int left = 0, top = 0;   // the viewport's offset in the image (px)
+  double scale = 1;           // pixels per world unit, the same along x and y
+  double x0 = 0, y1 = 1;      // world x at the viewport's left edge, world y at its top edge
+  int left = 0, top = 0;      // the viewport's offset in the image (px)
   int width = 1, height = 1;  // the viewport's size (px); drawing is clipped to it
 
   Eigen::Vector2d to_pixel(const Eigen::Vector2d& world) const {

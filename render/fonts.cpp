@@ -20,7 +20,8 @@ constexpr const char* kFontDir = "/usr/share/fonts/truetype/dejavu";  // fonts-d
 
 PangoFontMap* make_dejavu_font_map() {
   if (!std::filesystem::exists(std::string(kFontDir) + "/DejaVuSans.ttf"))
-    throw RenderError(fmt::format("the DejaVu fonts are missing from {} (install fonts-dejavu-core)", kFontDir));
+    throw RenderError(
+        fmt::format("the DejaVu fonts are missing from {} (install fonts-dejavu-core)", kFontDir));
   // A private fontconfig that knows only DejaVu (render/fonts.conf, installed beside the scenarios).
   const std::string file = (data_dir() / "fonts.conf").string();
   FcConfig* config = FcConfigCreate();

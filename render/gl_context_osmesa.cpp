@@ -12,9 +12,18 @@ namespace {
 class OsmesaContext final : public GlContext {
  public:
   OsmesaContext() {
-    const int attribs[] = {OSMESA_FORMAT,       OSMESA_RGBA, OSMESA_DEPTH_BITS,    0,
-                           OSMESA_STENCIL_BITS, 0,           OSMESA_PROFILE,       OSMESA_CORE_PROFILE,
-                           OSMESA_CONTEXT_MAJOR_VERSION, 3,  OSMESA_CONTEXT_MINOR_VERSION, 3,
+    const int attribs[] = {OSMESA_FORMAT,
+                           OSMESA_RGBA,
+                           OSMESA_DEPTH_BITS,
+                           0,
+                           OSMESA_STENCIL_BITS,
+                           0,
+                           OSMESA_PROFILE,
+                           OSMESA_CORE_PROFILE,
+                           OSMESA_CONTEXT_MAJOR_VERSION,
+                           3,
+                           OSMESA_CONTEXT_MINOR_VERSION,
+                           3,
                            0};
     ctx_ = OSMesaCreateContextAttribs(attribs, nullptr);
     if (!ctx_) throw RenderError("OSMesa refused a GL 3.3 core context (is libosmesa6 installed?)");
@@ -22,7 +31,9 @@ class OsmesaContext final : public GlContext {
   }
   ~OsmesaContext() override { OSMesaDestroyContext(ctx_); }
 
-  GlProc proc(const char* name) const override { return reinterpret_cast<GlProc>(OSMesaGetProcAddress(name)); }
+  GlProc proc(const char* name) const override {
+    return reinterpret_cast<GlProc>(OSMesaGetProcAddress(name));
+  }
 
   void bind() override {
     // OSMesa insists on a colour buffer; we draw into our own framebuffer object, so one pixel will do.

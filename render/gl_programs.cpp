@@ -118,7 +118,8 @@ GLuint compile(const GlApi& gl, GLenum type, const char* source, const char* nam
 
 GLuint link(const GlApi& gl, const char* name, const char* vs, const char* gs, const char* fs) {
   GLuint p = gl.CreateProgram();
-  GLuint shaders[3] = {compile(gl, GL_VERTEX_SHADER, vs, name), gs ? compile(gl, GL_GEOMETRY_SHADER, gs, name) : 0,
+  GLuint shaders[3] = {compile(gl, GL_VERTEX_SHADER, vs, name),
+                       gs ? compile(gl, GL_GEOMETRY_SHADER, gs, name) : 0,
                        compile(gl, GL_FRAGMENT_SHADER, fs, name)};
   for (GLuint s : shaders)
     if (s) gl.AttachShader(p, s);

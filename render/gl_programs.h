@@ -6,9 +6,9 @@
 namespace polywall::render {
 
 struct GlPrograms {
-  GLuint disc = 0;     // instanced quads cut to anti-aliased discs with an optional outline ring
-  GLuint line = 0;     // a geometry shader widens each segment into an anti-aliased quad
-  GLuint flat = 0;     // one colour, for stencil polygon fills
+  GLuint disc = 0;  // instanced quads cut to anti-aliased discs with an optional outline ring
+  GLuint line = 0;  // a geometry shader widens each segment into an anti-aliased quad
+  GLuint flat = 0;  // one colour, for stencil polygon fills
 };
 
 // Throws RenderError with the driver's log when a shader does not compile or link.

@@ -17,8 +17,10 @@ double font_px_for(int width, int height) {
 }
 
 PixelRect plot_area(const PixelRect& p, double font_px) {
-  int l = static_cast<int>(std::lround(kLeftEm * font_px)), t = static_cast<int>(std::lround(kTopEm * font_px));
-  int r = static_cast<int>(std::lround(kRightEm * font_px)), b = static_cast<int>(std::lround(kBottomEm * font_px));
+  int l = static_cast<int>(std::lround(kLeftEm * font_px)),
+      t = static_cast<int>(std::lround(kTopEm * font_px));
+  int r = static_cast<int>(std::lround(kRightEm * font_px)),
+      b = static_cast<int>(std::lround(kBottomEm * font_px));
   return {p.left + l, p.top + t, std::max(p.width - l - r, 1), std::max(p.height - t - b, 1)};
 }
 

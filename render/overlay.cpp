@@ -18,7 +18,9 @@ namespace polywall::render {
 
 namespace {
 
-void set_rgb(cairo_t* cr, Rgba c) { cairo_set_source_rgba(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0, c.a / 255.0); }
+void set_rgb(cairo_t* cr, Rgba c) {
+  cairo_set_source_rgba(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0, c.a / 255.0);
+}
 
 std::string tick_label(double v, double step) {
   int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
@@ -148,8 +150,10 @@ struct Overlay::Impl {
 Overlay::Overlay() : impl_(std::make_unique<Impl>()) {}
 Overlay::~Overlay() = default;
 
-void Overlay::draw(std::uint8_t* bgra, int width, int height, const std::vector<PanelText>& panels, double f) {
-  cairo_surface_t* surface = cairo_image_surface_create_for_data(bgra, CAIRO_FORMAT_ARGB32, width, height, width * 4);
+void Overlay::draw(std::uint8_t* bgra, int width, int height, const std::vector<PanelText>& panels,
+                   double f) {
+  cairo_surface_t* surface =
+      cairo_image_surface_create_for_data(bgra, CAIRO_FORMAT_ARGB32, width, height, width * 4);
   cairo_t* cr = cairo_create(surface);
   impl_->cr = cr;
   pango_cairo_update_context(cr, impl_->context);

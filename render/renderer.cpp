@@ -93,8 +93,8 @@ struct Renderer::Impl {
     for (const Obstacle& o : scene.scenario->obstacles) {
       if (o.type == ObstacleType::circle) {
         Eigen::Vector2d px = c.to_pixel(o.center);
-        painter->discs({float(px.x()), float(px.y())}, float(o.radius * c.scale), kObstacleFill, kObstacleOutline,
-                       float(kOutlineWidthPx));
+        painter->discs({float(px.x()), float(px.y())}, float(o.radius * c.scale), kObstacleFill,
+                       kObstacleOutline, float(kOutlineWidthPx));
         continue;
       }
       std::vector<float> v;
@@ -188,7 +188,8 @@ struct Renderer::Impl {
   }
 };
 
-Renderer::Renderer(Backend backend, int width, int height) : impl_(std::make_unique<Impl>(backend, width, height)) {}
+Renderer::Renderer(Backend backend, int width, int height)
+    : impl_(std::make_unique<Impl>(backend, width, height)) {}
 Renderer::~Renderer() = default;
 int Renderer::width() const { return impl_->width; }
 int Renderer::height() const { return impl_->height; }
@@ -198,7 +199,8 @@ void Renderer::set_text_scale(double scale) { impl_->text_scale = std::clamp(sca
 Frame Renderer::snapshot(const Scene& scene, size_t run, int step) {
   const RunResult& r = run_of(scene, run);
   Frame f = impl_->begin(scene, "snapshot", width(), height());
-  impl_->swarm_panel(f, scene, r, step, {0, 0, width(), height()}, fmt::format("{} · step {}", method_name(r.method), step));
+  impl_->swarm_panel(f, scene, r, step, {0, 0, width(), height()},
+                     fmt::format("{} · step {}", method_name(r.method), step));
   impl_->finish(f);
   return f;
 }
@@ -209,7 +211,8 @@ Frame Renderer::side_by_side(const Scene& scene, int step) {
   auto panels = tile_panels(scene.view, int(scene.runs.size()), width(), height(), impl_->font());
   for (size_t i = 0; i < scene.runs.size(); ++i) {
     const RunResult& r = *scene.runs[i];
-    impl_->swarm_panel(f, scene, r, step, panels[i], fmt::format("{} · step {}", method_name(r.method), step));
+    impl_->swarm_panel(f, scene, r, step, panels[i],
+                       fmt::format("{} · step {}", method_name(r.method), step));
   }
   impl_->finish(f);
   return f;

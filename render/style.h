@@ -6,12 +6,12 @@
 namespace polywall::render {
 
 inline constexpr Rgba kBackground{255, 255, 255, 255};
-inline constexpr Rgba kRobot{31, 86, 160, 255};           // every robot of a snapshot
-inline constexpr Rgba kTracked{214, 39, 40, 255};         // tracked robots and their paths
+inline constexpr Rgba kRobot{31, 86, 160, 255};    // every robot of a snapshot
+inline constexpr Rgba kTracked{214, 39, 40, 255};  // tracked robots and their paths
 inline constexpr Rgba kObstacleFill{176, 176, 176, 255};
 inline constexpr Rgba kObstacleOutline{64, 64, 64, 255};
-inline constexpr Rgba kPath{178, 196, 222, 255};          // every robot's path, thin and light
-inline constexpr Rgba kFrame{120, 120, 120, 255};         // plot frame and ticks
+inline constexpr Rgba kPath{178, 196, 222, 255};   // every robot's path, thin and light
+inline constexpr Rgba kFrame{120, 120, 120, 255};  // plot frame and ticks
 inline constexpr Rgba kText{20, 20, 20, 255};
 
 // Robots are discs of their radius r, but never below this many pixels of radius, so a swarm stays

@@ -66,8 +66,9 @@ std::string tail_of(std::FILE* f, size_t max_bytes = 1500) {
 
 // "killed by signal 9" says more than "exited early" when something outside stopped ffmpeg.
 std::string how_it_ended(int status) {
-  if (WIFSIGNALED(status)) return fmt::format("ffmpeg was killed by signal {} ({})", WTERMSIG(status),
-                                              ::strsignal(WTERMSIG(status)));
+  if (WIFSIGNALED(status))
+    return fmt::format("ffmpeg was killed by signal {} ({})", WTERMSIG(status),
+                       ::strsignal(WTERMSIG(status)));
   return fmt::format("ffmpeg exited with status {}", WIFEXITED(status) ? WEXITSTATUS(status) : -1);
 }
 
@@ -191,7 +192,8 @@ struct VideoEncoder::Impl {
     int status = 0;
     ::waitpid(pid, &status, 0);
     pid = -1;
-    throw RenderError(fmt::format("{} ({}: {}); ffmpeg said:\n{}", what, path, how_it_ended(status), tail_of(err)));
+    throw RenderError(
+        fmt::format("{} ({}: {}); ffmpeg said:\n{}", what, path, how_it_ended(status), tail_of(err)));
   }
 };
 
@@ -238,8 +240,8 @@ void VideoEncoder::finish() {
   ::waitpid(m.pid, &status, 0);
   m.pid = -1;
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw RenderError(fmt::format("ffmpeg failed to encode {} ({}); ffmpeg said:\n{}", m.path, how_it_ended(status),
-                                  tail_of(m.err)));
+    throw RenderError(fmt::format("ffmpeg failed to encode {} ({}); ffmpeg said:\n{}", m.path,
+                                  how_it_ended(status), tail_of(m.err)));
   m.output.commit();
 }
 

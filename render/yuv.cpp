@@ -15,7 +15,8 @@ void rgba_to_yuv420(const Image& image, std::vector<std::uint8_t>& out) {
   for (int row = 0; row < h; ++row) {
     const std::uint8_t* p = px + static_cast<size_t>(row) * w * 4;
     std::uint8_t* y = y_plane + static_cast<size_t>(row) * w;
-    for (int x = 0; x < w; ++x, p += 4) y[x] = static_cast<std::uint8_t>(16 + ((47 * p[0] + 157 * p[1] + 16 * p[2] + 128) >> 8));
+    for (int x = 0; x < w; ++x, p += 4)
+      y[x] = static_cast<std::uint8_t>(16 + ((47 * p[0] + 157 * p[1] + 16 * p[2] + 128) >> 8));
   }
   for (int row = 0; row < h / 2; ++row) {
     const std::uint8_t* a = px + static_cast<size_t>(2 * row) * w * 4;

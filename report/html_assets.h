@@ -6,8 +6,8 @@
 #include <string>
 #include <string_view>
 
-#include "store/output_path.h"
 #include "report/html_page.h"
+#include "store/output_path.h"
 
 namespace polywall::report {
 

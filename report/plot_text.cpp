@@ -13,7 +13,8 @@ namespace {
 // The renderer's DejaVu-only font map (render/fonts.h), one per thread: Pango font maps are not to be
 // shared across threads, and building one costs a fontconfig pass.
 PangoFontMap* font_map() {
-  thread_local const std::unique_ptr<PangoFontMap, void (*)(void*)> map(render::make_dejavu_font_map(), g_object_unref);
+  thread_local const std::unique_ptr<PangoFontMap, void (*)(void*)> map(render::make_dejavu_font_map(),
+                                                                        g_object_unref);
   return map.get();
 }
 

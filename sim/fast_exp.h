@@ -22,10 +22,12 @@ inline double exp_nonpositive(double x) {
   const double r2 = r * r, r4 = r2 * r2, r8 = r4 * r4;
   const double q0 = 1.0 + r, q1 = 0.5 + r * (1.0 / 6.0), q2 = 1.0 / 24.0 + r * (1.0 / 120.0),
                q3 = 1.0 / 720.0 + r * (1.0 / 5040.0), q4 = 1.0 / 40320.0 + r * (1.0 / 362880.0),
-               q5 = 1.0 / 3628800.0 + r * (1.0 / 39916800.0), q6 = 1.0 / 479001600.0 + r * (1.0 / 6227020800.0);
+               q5 = 1.0 / 3628800.0 + r * (1.0 / 39916800.0),
+               q6 = 1.0 / 479001600.0 + r * (1.0 / 6227020800.0);
   const double p = (q0 + q1 * r2) + (q2 + q3 * r2) * r4 + ((q4 + q5 * r2) + q6 * r4) * r8;
   // The low bits of kr hold k (two's complement); shift it into the exponent field of 2^k.
-  const std::int64_t ki = static_cast<std::int64_t>(std::bit_cast<std::uint64_t>(kr) - std::bit_cast<std::uint64_t>(kRound));
+  const std::int64_t ki =
+      static_cast<std::int64_t>(std::bit_cast<std::uint64_t>(kr) - std::bit_cast<std::uint64_t>(kRound));
   const double scale = std::bit_cast<double>(static_cast<std::uint64_t>(ki + 1023) << 52);
   return p * scale;
 }

@@ -18,7 +18,8 @@ double formation_weight(double dist, double spacing, const ControlDef& c) {
   return c.weights == Weights::binary ? 1.0 : std::exp(-std::abs(dist - spacing));
 }
 
-void add_formation_input(const Matrix2Xd& p, const Lattice& l, double spacing, const ControlDef& c, Matrix2Xd& u) {
+void add_formation_input(const Matrix2Xd& p, const Lattice& l, double spacing, const ControlDef& c,
+                         Matrix2Xd& u) {
   // a_ij = a_ji and d_j flips with the direction, so each edge's term serves both ends with opposite signs.
   const int n = static_cast<int>(p.cols());
   for (int i = 0; i < n; ++i)
@@ -41,7 +42,9 @@ Vector2d repulsion_pair_term(const Vector2d& d, const ControlDef& c) {
   return c.alpha * 2 * c.k_c * inv_s2 * std::exp(-d.squaredNorm() * inv_s2) * d;
 }
 
-double repulsion_cutoff(const ControlDef& c) { return std::min(c.sensor_range, kRepulsionCutoffSigmas * c.sigma_c); }
+double repulsion_cutoff(const ControlDef& c) {
+  return std::min(c.sensor_range, kRepulsionCutoffSigmas * c.sigma_c);
+}
 
 namespace {
 
@@ -139,7 +142,8 @@ void add_repulsion_input(const Matrix2Xd& p, const ControlDef& c, double collisi
       }
       kept_end[a] = w;
     }
-    repulsion_kernel(dx + start[a0], dy + start[a0], k + start[a0], static_cast<size_t>(w - start[a0]), gain, inv_s2);
+    repulsion_kernel(dx + start[a0], dy + start[a0], k + start[a0], static_cast<size_t>(w - start[a0]), gain,
+                     inv_s2);
     for (int a = a0, t = start[a0]; a < a1; ++a) {
       double fx = 0, fy = 0;  // robot a's share, stored once after its row
       for (; t < kept_end[a]; ++t) {
@@ -159,8 +163,8 @@ void add_repulsion_input(const Matrix2Xd& p, const ControlDef& c, double collisi
   if (stats.min_d2 > reach * reach) stats = PairStats{std::numeric_limits<double>::infinity(), -1, -1, 0};
 }
 
-void compute_obstacle_distances(const Matrix2Xd& p, const std::vector<Obstacle>& obstacles, ObstacleDistances& od,
-                                double exact_below) {
+void compute_obstacle_distances(const Matrix2Xd& p, const std::vector<Obstacle>& obstacles,
+                                ObstacleDistances& od, double exact_below) {
   const int n = static_cast<int>(p.cols()), m = static_cast<int>(obstacles.size());
   od.s.resize(m, n);
   od.n.resize(m);
@@ -223,7 +227,8 @@ void add_polygon_wall_input(const ObstacleDistances& od, const PolygonWallDef& w
       if (od.s(k, i) < w.H) u.col(i) += polygon_wall_term({od.s(k, i), od.n[k].col(i)}, w);
 }
 
-Vector2d potential_term(const Vector2d& p, const Obstacle& o, const PotentialDef& pot, double alpha, double r) {
+Vector2d potential_term(const Vector2d& p, const Obstacle& o, const PotentialDef& pot, double alpha,
+                        double r) {
   const Vector2d to_obstacle = o.center - p;
   // Unsigned angle in [0, pi] between the heading (+x) and the robot->obstacle vector (MODEL.md).
   const double theta_go = std::atan2(std::abs(to_obstacle.y()), to_obstacle.x());

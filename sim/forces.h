@@ -36,9 +36,9 @@ double repulsion_cutoff(const ControlDef& control);
 
 // What the repulsion pass saw of the pairs closer than its search radius, for the metrics.
 struct PairStats {
-  double min_d2 = 0;            // smallest squared distance seen (inf when no pair was near)
-  int min_i = -1, min_j = -1;   // its robots (index = id - 1), min_i < min_j; the lowest pair on a tie
-  long long collisions = 0;     // pairs closer than the collision distance
+  double min_d2 = 0;           // smallest squared distance seen (inf when no pair was near)
+  int min_i = -1, min_j = -1;  // its robots (index = id - 1), min_i < min_j; the lowest pair on a tie
+  long long collisions = 0;    // pairs closer than the collision distance
 };
 
 // Pairs within the cutoff plus a skin, found through the cell grid and kept until some robot has moved
@@ -71,9 +71,9 @@ void add_repulsion_input(const Eigen::Matrix2Xd& p, const ControlDef& control, d
 // robot is at least that far from a polygon's bounding shapes, s holds that bound instead, which is a
 // lower bound of s and no less than `exact_below`, and n is zero. The step's nearest robot is exact.
 struct ObstacleDistances {
-  Eigen::MatrixXd s;                  // s_i of robot i to obstacle k, or its bound (M x N)
-  std::vector<Eigen::Matrix2Xd> n;    // unit normal n_i, one (2 x N) array per obstacle; zero with a bound
-  double min_s = 0;                   // the step's smallest s (inf without obstacles), exact
+  Eigen::MatrixXd s;                // s_i of robot i to obstacle k, or its bound (M x N)
+  std::vector<Eigen::Matrix2Xd> n;  // unit normal n_i, one (2 x N) array per obstacle; zero with a bound
+  double min_s = 0;                 // the step's smallest s (inf without obstacles), exact
   int min_robot = -1, min_obstacle = -1;  // its robot (index = id - 1) and obstacle, the lowest on a tie
 };
 void compute_obstacle_distances(const Eigen::Matrix2Xd& p, const std::vector<Obstacle>& obstacles,

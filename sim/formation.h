@@ -11,7 +11,8 @@ namespace polywall {
 // Neighbour slots of eq. 24, in this order: R (row r-1), L (row r+1), F (column c-1), B (column c+1).
 enum NeighbourSlot { kRight = 0, kLeft = 1, kFront = 2, kBack = 3, kSlots = 4 };
 
-// Unit offsets d_j of each slot, to be scaled by d*: d_R = (0, d*), d_L = (0, -d*), d_F = (-d*, 0), d_B = (d*, 0).
+// Unit offsets d_j of each slot, to be scaled by d*: d_R = (0, d*), d_L = (0, -d*), d_F = (-d*, 0), d_B =
+// (d*, 0).
 inline const std::array<Eigen::Vector2d, kSlots> kSlotOffset = {
     Eigen::Vector2d(0, 1), Eigen::Vector2d(0, -1), Eigen::Vector2d(-1, 0), Eigen::Vector2d(1, 0)};
 

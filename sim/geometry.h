@@ -16,7 +16,8 @@ struct SignedDistance {
 
 // Exact for any simple polygon, convex or concave, in either vertex order. The nearest point is taken
 // on the whole boundary, so a convex vertex is not counted twice.
-SignedDistance polygon_signed_distance(const std::vector<Eigen::Vector2d>& vertices, const Eigen::Vector2d& p);
+SignedDistance polygon_signed_distance(const std::vector<Eigen::Vector2d>& vertices,
+                                       const Eigen::Vector2d& p);
 // s = |p - c| - radius.
 SignedDistance circle_signed_distance(const Eigen::Vector2d& center, double radius, const Eigen::Vector2d& p);
 SignedDistance signed_distance(const Obstacle& obstacle, const Eigen::Vector2d& p);

@@ -9,13 +9,13 @@
 namespace polywall {
 
 struct NeighbourGrid {
-  double cell = 0;                // cell edge, at least the search radius
-  double x0 = 0, y0 = 0;          // lower-left corner of cell (0, 0)
-  int nx = 0, ny = 0;             // cells along x and y
-  std::vector<int> cell_start;    // first slot of each cell in `order`, plus an end marker (nx*ny + 1)
-  std::vector<int> order;         // robot indices sorted by cell (N)
-  Eigen::Matrix2Xd sorted;        // positions in `order`'s order, so a cell's robots are contiguous (2 x N)
-  std::vector<int> cell_of;       // scratch: cell of each robot (N)
+  double cell = 0;              // cell edge, at least the search radius
+  double x0 = 0, y0 = 0;        // lower-left corner of cell (0, 0)
+  int nx = 0, ny = 0;           // cells along x and y
+  std::vector<int> cell_start;  // first slot of each cell in `order`, plus an end marker (nx*ny + 1)
+  std::vector<int> order;       // robot indices sorted by cell (N)
+  Eigen::Matrix2Xd sorted;      // positions in `order`'s order, so a cell's robots are contiguous (2 x N)
+  std::vector<int> cell_of;     // scratch: cell of each robot (N)
 };
 
 // Fills `grid` for positions `p` (2 x N) with cells no smaller than `radius`. Memory is reused across calls.

@@ -9,8 +9,8 @@
 
 #include "sim/geometry.h"
 #include "sim/json_text.h"
-#include "sim/obstacle_transform.h"
 #include "sim/names.h"
+#include "sim/obstacle_transform.h"
 #include "sim/scenario.h"
 #include "sim/text.h"
 
@@ -121,7 +121,8 @@ void read_control(const Reader& rd, const json& j, ControlDef& c) {
   // Section 2.1: the Perron matrix needs 0 < eps < 1; beyond it the consensus step is unstable.
   c.epsilon = rd.number(j, p, "epsilon");
   if (!(c.epsilon > 0 && c.epsilon < 1))
-    rd.fail("control.epsilon", fmt::format("expected a number in (0, 1) (the paper's 0 < eps < 1), got {}", c.epsilon));
+    rd.fail("control.epsilon",
+            fmt::format("expected a number in (0, 1) (the paper's 0 < eps < 1), got {}", c.epsilon));
   c.sensor_range = rd.positive(j, p, "sensor_range");
   c.x_goal = rd.number(j, p, "x_goal");
   c.k_g = rd.non_negative(j, p, "k_g");
@@ -129,9 +130,12 @@ void read_control(const Reader& rd, const json& j, ControlDef& c) {
   c.sigma_c = rd.positive(j, p, "sigma_c");
   if (j.contains("weights")) {
     std::string w = rd.string(j["weights"], "control.weights");
-    if (w == "exponential") c.weights = Weights::exponential;
-    else if (w == "binary") c.weights = Weights::binary;
-    else rd.fail("control.weights", fmt::format("expected \"exponential\" or \"binary\", got \"{}\"", w));
+    if (w == "exponential")
+      c.weights = Weights::exponential;
+    else if (w == "binary")
+      c.weights = Weights::binary;
+    else
+      rd.fail("control.weights", fmt::format("expected \"exponential\" or \"binary\", got \"{}\"", w));
   }
 }
 
@@ -157,7 +161,8 @@ void read_methods(const Reader& rd, const json& j, Scenario& sc) {
     rd.check_keys(m, p, {"k_w", "H"});
     sc.polygon_wall = PolygonWallDef{rd.non_negative(m, p, "k_w"), rd.positive(m, p, "H")};
   }
-  if (!sc.potential && !sc.polygon_wall) rd.fail("methods", "expected at least one of potential and polygon_wall");
+  if (!sc.potential && !sc.polygon_wall)
+    rd.fail("methods", "expected at least one of potential and polygon_wall");
 }
 
 void check_polygon(const Reader& rd, const std::vector<Eigen::Vector2d>& v, const std::string& path) {
@@ -184,8 +189,10 @@ void check_polygon(const Reader& rd, const std::vector<Eigen::Vector2d>& v, cons
         continue;
       }
       if (segments_intersect(a, b, c, d))
-        rd.fail(path, fmt::format("the polygon is self-intersecting: edge {} (vertices {}-{}) crosses edge {} "
-                                  "(vertices {}-{})", i, i, (i + 1) % n, k, k, (k + 1) % n));
+        rd.fail(path,
+                fmt::format("the polygon is self-intersecting: edge {} (vertices {}-{}) crosses edge {} "
+                            "(vertices {}-{})",
+                            i, i, (i + 1) % n, k, k, (k + 1) % n));
     }
 }
 
@@ -224,9 +231,11 @@ Obstacle read_obstacle(const Reader& rd, const json& j, size_t index) {
     rd.check_keys(j, p, {"name", "type", "vertices", "center", "size", "transform"});
     o.type = ObstacleType::polygon;
     const json& vs = rd.array(rd.required(j, p, "vertices"), p + ".vertices");
-    for (size_t i = 0; i < vs.size(); ++i) o.vertices.push_back(rd.point(vs[i], fmt::format("{}.vertices[{}]", p, i)));
+    for (size_t i = 0; i < vs.size(); ++i)
+      o.vertices.push_back(rd.point(vs[i], fmt::format("{}.vertices[{}]", p, i)));
     check_polygon(rd, o.vertices, p + ".vertices");
-    o.center = j.contains("center") ? rd.point(j["center"], p + ".center") : polygon_area_centroid(o.vertices);
+    o.center =
+        j.contains("center") ? rd.point(j["center"], p + ".center") : polygon_area_centroid(o.vertices);
     if (j.contains("size")) {
       o.size = rd.positive(j, p, "size");
     } else {
@@ -246,7 +255,8 @@ Obstacle read_obstacle(const Reader& rd, const json& j, size_t index) {
   return o;
 }
 
-std::vector<int> read_int_list(const Reader& rd, const json& j, const std::string& path, long long lo, long long hi) {
+std::vector<int> read_int_list(const Reader& rd, const json& j, const std::string& path, long long lo,
+                               long long hi) {
   std::vector<int> out;
   const json& a = rd.array(j, path);
   for (size_t i = 0; i < a.size(); ++i)
@@ -277,7 +287,8 @@ void check_magnitudes(const Reader& rd, const json& j, const std::string& path) 
     for (size_t i = 0; i < j.size(); ++i) check_magnitudes(rd, j[i], fmt::format("{}[{}]", path, i));
   } else if (j.is_number() && !(std::abs(j.get<double>()) <= kMaxMagnitude)) {
     rd.fail(path, fmt::format("expected a number of magnitude at most {:g}, got {:g} (beyond it a double "
-                              "no longer holds the digits a step needs)", kMaxMagnitude, j.get<double>()));
+                              "no longer holds the digits a step needs)",
+                              kMaxMagnitude, j.get<double>()));
   }
 }
 
@@ -308,8 +319,9 @@ Scenario parse_scenario(const std::string& text, const std::string& source) {
   const json j = parse_json_text(text, source);
   if (!j.is_object()) rd.fail("", "expected a JSON object");
   check_magnitudes(rd, j, "");  // first: a huge vertex would otherwise fail as a polygon of zero area
-  rd.check_keys(j, "", {"name", "description", "steps", "swarm", "control", "methods", "obstacles", "tracked",
-                        "snapshots", "view"});
+  rd.check_keys(j, "",
+                {"name", "description", "steps", "swarm", "control", "methods", "obstacles", "tracked",
+                 "snapshots", "view"});
   Scenario sc;
   sc.source = source;
   // The name becomes the output folder: a file's own name must keep to the rule, a stem is made to.
@@ -320,7 +332,8 @@ Scenario parse_scenario(const std::string& text, const std::string& source) {
     sc.name = sanitized_path_name(std::filesystem::path(source).stem().string());
   }
   if (j.contains("description")) sc.description = rd.string(j["description"], "description");
-  sc.steps = static_cast<int>(rd.integer(rd.required(j, "", "steps"), "steps", 0, std::numeric_limits<int>::max() - 1));
+  sc.steps = static_cast<int>(
+      rd.integer(rd.required(j, "", "steps"), "steps", 0, std::numeric_limits<int>::max() - 1));
   read_swarm(rd, rd.object(j, "", "swarm"), sc.swarm);
   read_control(rd, rd.object(j, "", "control"), sc.control);
   read_methods(rd, rd.object(j, "", "methods"), sc);

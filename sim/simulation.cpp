@@ -12,7 +12,8 @@ namespace polywall {
 
 namespace {
 
-// How often the progress callback hears from a run: often enough for a smooth bar, rarely enough to cost nothing.
+// How often the progress callback hears from a run: often enough for a smooth bar, rarely enough to cost
+// nothing.
 constexpr int kProgressEvery = 50;
 
 }  // namespace
@@ -26,7 +27,8 @@ Simulation::Simulation(const Scenario& sc, Method method, int steps, int save_ev
       p_(start_positions(sc.swarm)),
       u_(2, sc.swarm.count()),
       // The wall law reads s below H and the metrics below r: farther distances need not be exact.
-      exact_below_(std::max(sc.swarm.robot_radius, method == Method::polygon_wall ? sc.polygon_wall->H : 0.0)),
+      exact_below_(
+          std::max(sc.swarm.robot_radius, method == Method::polygon_wall ? sc.polygon_wall->H : 0.0)),
       recorder_(sc, lattice_, steps, p_) {
   out_.method = method;
   out_.steps = steps;

@@ -25,7 +25,9 @@ class Simulation {
   // Set when a step's input ran away (not finite, or absurdly large) and the run stopped there: the step,
   // the robot, the input term and its size.
   const std::optional<Runaway>& runaway() const { return runaway_; }
-  std::optional<int> diverged_at() const { return runaway_ ? std::optional<int>(runaway_->step) : std::nullopt; }
+  std::optional<int> diverged_at() const {
+    return runaway_ ? std::optional<int>(runaway_->step) : std::nullopt;
+  }
   const Eigen::Matrix2Xd& positions() const { return p_; }
   // The run, once step() has returned false.
   RunResult finish();
@@ -37,10 +39,10 @@ class Simulation {
   int k_ = 0;
   std::optional<Runaway> runaway_;
   Lattice lattice_;
-  Eigen::Matrix2Xd p_;   // position of robot (2 x N)
-  Eigen::Matrix2Xd u_;   // this step's input, all terms summed (2 x N)
+  Eigen::Matrix2Xd p_;  // position of robot (2 x N)
+  Eigen::Matrix2Xd u_;  // this step's input, all terms summed (2 x N)
   ObstacleDistances od_;
-  double exact_below_;   // obstacle distances below this are exact (sim/forces.h)
+  double exact_below_;  // obstacle distances below this are exact (sim/forces.h)
   PairStats pairs_;
   PairList pair_list_;
   MetricsRecorder recorder_;

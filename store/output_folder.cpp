@@ -109,7 +109,8 @@ bool same_folder(const fs::path& a, const fs::path& b) {
 
 bool inside(const fs::path& file, const fs::path& dir) {
   std::error_code ec;
-  const std::string f = fs::weakly_canonical(file, ec).string(), d = fs::weakly_canonical(dir, ec).string() + "/";
+  const std::string f = fs::weakly_canonical(file, ec).string(),
+                    d = fs::weakly_canonical(dir, ec).string() + "/";
   return f.rfind(d, 0) == 0;
 }
 

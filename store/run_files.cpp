@@ -238,9 +238,10 @@ void read_trajectory_npy(const std::string& path, const Scenario& sc, RunResult&
   // A file from elsewhere may claim any shape: refuse one that would not fit before allocating for it.
   const double elements = 2.0 * frames * n, max_bytes = memory_budget_bytes();
   if (elements * sizeof(double) > max_bytes)
-    throw InputError(fmt::format("{}: its header claims {:.0f} float64 elements ({:.1f} GB), more than the "
-                                 "{:.1f} GB of memory polywall may use; delete it or run polywall run again",
-                                 path, elements, elements * sizeof(double) / 1e9, max_bytes / 1e9));
+    throw InputError(
+        fmt::format("{}: its header claims {:.0f} float64 elements ({:.1f} GB), more than the "
+                    "{:.1f} GB of memory polywall may use; delete it or run polywall run again",
+                    path, elements, elements * sizeof(double) / 1e9, max_bytes / 1e9));
   const std::string header = npy_header(frames, n);
   const auto want = header.size() + static_cast<uintmax_t>(frames) * n * 2 * sizeof(double);
   std::ifstream in(path, std::ios::binary);

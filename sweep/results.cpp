@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "store/output_path.h"
 #include "sim/metrics_table.h"
+#include "store/output_path.h"
 
 namespace polywall::sweep {
 

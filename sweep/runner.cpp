@@ -195,15 +195,14 @@ SweepSummary run_sweep(const SweepOptions& opt, const SweepProgressFn& progress)
   counts.elsewhere = static_cast<int>(held.size());
   if (progress) progress(SweepEvent::finished, counts);
   if (counts.failed > 0)
-    throw RuntimeError(fmt::format("{} of {} runs failed; the first: {}", counts.failed,
-                                         counts.to_simulate, pool.first_failure()));
+    throw RuntimeError(fmt::format("{} of {} runs failed; the first: {}", counts.failed, counts.to_simulate,
+                                   pool.first_failure()));
   SweepSummary summary{p.dir, "", counts};
   if (opt.shard) return summary;
   std::vector<int> missing;
   const std::vector<json> records = read_records(p.dir, p.plan, missing);
   if (!missing.empty())
-    throw RuntimeError(
-        fmt::format("{} runs vanished from {} while the sweep ran", missing.size(), p.dir));
+    throw RuntimeError(fmt::format("{} runs vanished from {} while the sweep ran", missing.size(), p.dir));
   summary.results_csv = write_tables(p, records);
   return summary;
 }

@@ -1,8 +1,8 @@
 // What a command does to its output folder: one writer at a time, stale temporaries removed, status.json
 // last, an unwritable folder found before any work, and a write that fails on a file-size limit.
+#include <fcntl.h>
 #include <fmt/format.h>
 #include <gtest/gtest.h>
-#include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>

@@ -27,9 +27,7 @@ using polywall::testing::read_file;
 
 class RunCommand : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = polywall::testing::fresh_test_dir("polywall-app");
-  }
+  void SetUp() override { dir_ = polywall::testing::fresh_test_dir("polywall-app"); }
   void TearDown() override { fs::remove_all(dir_); }
   std::string small_ = std::string(POLYWALL_TEST_DIR) + "/small.json";
   fs::path dir_;
@@ -79,10 +77,13 @@ TEST_F(RunCommand, WritesEveryOutputInTheDocumentedShapes) {
 
 TEST_F(RunCommand, NumpyReadsTheTrajectory) {
   if (sh("/usr/bin/python3 -c 'import numpy'").code != 0) GTEST_SKIP() << "python3-numpy is not installed";
-  ASSERT_EQ(polywall(fmt::format("run {} --method polygon_wall --steps 10 --out {}", small_, dir_.string())).code, 0);
-  Result r = sh(fmt::format("/usr/bin/python3 -c \"import numpy as np; a = np.load('{}'); "
-                            "print(a.shape, a.dtype, a[0, 0, 0], a[0, 0, 1], a[0, 6, 0])\"",
-                            (dir_ / "polygon_wall" / "trajectory.npy").string()));
+  ASSERT_EQ(
+      polywall(fmt::format("run {} --method polygon_wall --steps 10 --out {}", small_, dir_.string())).code,
+      0);
+  Result r =
+      sh(fmt::format("/usr/bin/python3 -c \"import numpy as np; a = np.load('{}'); "
+                     "print(a.shape, a.dtype, a[0, 0, 0], a[0, 0, 1], a[0, 6, 0])\"",
+                     (dir_ / "polygon_wall" / "trajectory.npy").string()));
   ASSERT_EQ(r.code, 0) << r.output;
   // Robot 7 is column 2, row 1: one spacing behind the front.
   EXPECT_EQ(r.output, "(11, 36, 2) float64 40.0 167.5 39.0\n");
@@ -92,7 +93,8 @@ TEST_F(RunCommand, NumpyReadsTheTrajectory) {
 TEST_F(RunCommand, SameScenarioSameBytes) {
   ASSERT_EQ(polywall(fmt::format("run {} --steps 60 --out {}/a --threads 1", small_, dir_.string())).code, 0);
   ASSERT_EQ(polywall(fmt::format("run {} --steps 60 --out {}/b --threads 2", small_, dir_.string())).code, 0);
-  for (const char* f : {"potential/trajectory.npy", "polygon_wall/trajectory.npy", "polygon_wall/tracked.csv"})
+  for (const char* f :
+       {"potential/trajectory.npy", "polygon_wall/trajectory.npy", "polygon_wall/tracked.csv"})
     EXPECT_EQ(read_file(dir_ / "a" / f), read_file(dir_ / "b" / f)) << f;
 }
 
@@ -103,7 +105,8 @@ TEST_F(RunCommand, BadInputExitsTwoWithAMessage) {
   const std::vector<Case> cases = {
       {"run", "expected one SCENARIO"},
       {"run /nonexistent.json", "/nonexistent.json: cannot open"},
-      {"run " + small_ + " --method potentail", "--method potentail: expected potential, polygon_wall or both"},
+      {"run " + small_ + " --method potentail",
+       "--method potentail: expected potential, polygon_wall or both"},
       {"run " + small_ + " --stpes 10", "unknown option --stpes (did you mean --steps?)"},
       {"run " + small_ + " --save-every 0", "--save-every 0: expected an integer in 1.."},
       {"run " + small_ + " --out /proc/polywall", "cannot create output folder /proc/polywall"},
@@ -122,7 +125,8 @@ TEST_F(RunCommand, ScenarioWithoutTheAskedMethod) {
   json j = json::parse(read_file(small_));
   j["methods"].erase("potential");
   std::ofstream(dir_ / "wall-only.json") << j.dump();
-  Result r = polywall(fmt::format("run {}/wall-only.json --method potential --out {}", dir_.string(), dir_.string()));
+  Result r = polywall(
+      fmt::format("run {}/wall-only.json --method potential --out {}", dir_.string(), dir_.string()));
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("defines no methods.potential"), std::string::npos) << r.output;
 }
@@ -167,14 +171,16 @@ TEST_F(RunCommand, ValidateReportsEachFile) {
   EXPECT_NE(ok.output.find("small.json: ok"), std::string::npos);
   Result bad = polywall(fmt::format("validate {} {}/typo.json", small_, dir_.string()));
   EXPECT_EQ(bad.code, 2);
-  EXPECT_NE(bad.output.find("typo.json: control.sigmac: unknown key; did you mean \"sigma_c\"?"), std::string::npos)
+  EXPECT_NE(bad.output.find("typo.json: control.sigmac: unknown key; did you mean \"sigma_c\"?"),
+            std::string::npos)
       << bad.output;
 }
 
 TEST_F(RunCommand, HelpDescribesEveryOption) {
   Result top = polywall("--help");
   EXPECT_EQ(top.code, 0);
-  for (const char* cmd : {"run", "validate", "render", "report", "diff"}) EXPECT_NE(top.output.find(cmd), std::string::npos);
+  for (const char* cmd : {"run", "validate", "render", "report", "diff"})
+    EXPECT_NE(top.output.find(cmd), std::string::npos);
   Result run = polywall("run --help");
   EXPECT_EQ(run.code, 0);
   for (const char* opt : {"--method", "--steps", "--save-every", "--out", "--threads", "--quiet"})

@@ -22,7 +22,8 @@ inline std::string read_file(const std::filesystem::path& p) {
 // <temp>/<prefix>-<pid>-<test name>, emptied and not yet created: parallel tests and runs never meet.
 inline std::filesystem::path fresh_test_dir(const std::string& prefix) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-      (prefix + "-" + std::to_string(::getpid()) + "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+                                    (prefix + "-" + std::to_string(::getpid()) + "-" +
+                                     ::testing::UnitTest::GetInstance()->current_test_info()->name());
   std::filesystem::remove_all(dir);
   return dir;
 }

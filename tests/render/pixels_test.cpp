@@ -31,7 +31,8 @@ TEST_P(Pixels, SnapshotShowsRobotsObstaclesTrackedAndBackground) {
   // Inside the square, near each corner and at its centre; the circle's centre and near its rim.
   for (Eigen::Vector2d q : {Eigen::Vector2d(6, 1), Eigen::Vector2d(5.3, 0.3), Eigen::Vector2d(6.7, 1.7),
                             Eigen::Vector2d(6, 5), Eigen::Vector2d(6.7, 5), Eigen::Vector2d(6, 4.3)})
-    EXPECT_TRUE(colour_near(pixel_at(f.image, c, q), kObstacleFill)) << "inside obstacle at " << q.transpose();
+    EXPECT_TRUE(colour_near(pixel_at(f.image, c, q), kObstacleFill))
+        << "inside obstacle at " << q.transpose();
   EXPECT_TRUE(colour_near(pixel_at(f.image, c, {2.5, 5.5}), kBackground)) << "far from everything";
 }
 
@@ -46,7 +47,8 @@ TEST_P(Pixels, MinimumRadiusKeepsAZoomedOutSwarmVisible) {
   EXPECT_TRUE(colour_near(f.image.at(x, y), kBackground));
   Eigen::Vector2d robot = c.to_pixel(run.positions_at(0).col(0));
   // A pixel 1.5 px from the centre lies within the 2 px minimum radius.
-  EXPECT_FALSE(colour_near(f.image.at(int(std::floor(robot.x() - 1.5)), int(std::floor(robot.y()))), kBackground));
+  EXPECT_FALSE(
+      colour_near(f.image.at(int(std::floor(robot.x() - 1.5)), int(std::floor(robot.y()))), kBackground));
 }
 
 TEST_P(Pixels, SameInputGivesSameBytes) {
@@ -131,7 +133,8 @@ TEST(Renderers, TwoBackendsInOneProcessTakeTurns) {
     GTEST_SKIP() << "no EGL context here: " << e.what();
   }
   Frame other = b->snapshot(scene, 0, 5);
-  EXPECT_EQ(a->snapshot(scene, 0, 5).image.rgba, first.image.rgba) << "a renderer makes its own context current";
+  EXPECT_EQ(a->snapshot(scene, 0, 5).image.rgba, first.image.rgba)
+      << "a renderer makes its own context current";
   a.reset();  // while b's context is the current one
   EXPECT_EQ(b->snapshot(scene, 0, 5).image.rgba, other.image.rgba);
   a = std::make_unique<Renderer>(Backend::osmesa, 160, 120);

@@ -24,10 +24,10 @@ inline ::testing::AssertionResult colour_near(Rgba actual, Rgba expected, int to
   if (d(actual.r, expected.r) <= tol && d(actual.g, expected.g) <= tol && d(actual.b, expected.b) <= tol &&
       d(actual.a, expected.a) <= tol)
     return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "colour (" << int(actual.r) << ", " << int(actual.g) << ", "
-                                       << int(actual.b) << ", " << int(actual.a) << ") is not ("
-                                       << int(expected.r) << ", " << int(expected.g) << ", " << int(expected.b)
-                                       << ", " << int(expected.a) << ") within " << tol;
+  return ::testing::AssertionFailure()
+         << "colour (" << int(actual.r) << ", " << int(actual.g) << ", " << int(actual.b) << ", "
+         << int(actual.a) << ") is not (" << int(expected.r) << ", " << int(expected.g) << ", "
+         << int(expected.b) << ", " << int(expected.a) << ") within " << tol;
 }
 
 inline Scenario small_scenario() {
@@ -124,6 +124,8 @@ class BackendTest : public ::testing::TestWithParam<Backend> {
   std::unique_ptr<Renderer> renderer_;
 };
 
-inline std::string backend_label(const ::testing::TestParamInfo<Backend>& info) { return backend_name(info.param); }
+inline std::string backend_label(const ::testing::TestParamInfo<Backend>& info) {
+  return backend_name(info.param);
+}
 
 }  // namespace polywall::render::test

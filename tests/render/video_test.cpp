@@ -19,7 +19,6 @@ std::string run_output(const std::string& cmd) {
   return out;
 }
 
-
 TEST(Video, FfprobeSeesEveryFrameTheSizeAndYuv420p) {
   if (find_program("ffmpeg").empty() || find_program("ffprobe").empty()) GTEST_SKIP() << "no ffmpeg";
   constexpr int kFrames = 12;
@@ -35,8 +34,9 @@ TEST(Video, FfprobeSeesEveryFrameTheSizeAndYuv420p) {
     video.finish();
     EXPECT_EQ(video.frames(), kFrames);
   }
-  std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-                    "stream=nb_read_frames,width,height,pix_fmt,codec_name -of csv=p=0 '";
+  std::string cmd =
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=nb_read_frames,width,height,pix_fmt,codec_name -of csv=p=0 '";
   cmd += path;
   cmd += "'";
   std::string probe = run_output(cmd);
@@ -64,7 +64,9 @@ TEST(Video, Bt709LimitedRangeOfKnownColours) {
   }
 }
 
-TEST(Video, OddSizesAreRefused) { EXPECT_THROW(VideoEncoder(temp_dir() + "/odd.mp4", 321, 240), RenderError); }
+TEST(Video, OddSizesAreRefused) {
+  EXPECT_THROW(VideoEncoder(temp_dir() + "/odd.mp4", 321, 240), RenderError);
+}
 
 TEST(Video, FfmpegErrorsComeWithTheTailOfItsStderr) {
   if (find_program("ffmpeg").empty()) GTEST_SKIP() << "no ffmpeg";

@@ -39,26 +39,26 @@ void expect_cases(const std::vector<V>& poly, const std::vector<Case>& cases) {
 TEST(SignedDistance, ConvexSquare) {
   const double h = std::sqrt(0.5);
   expect_cases(kSquare, {
-                            {{3, 1}, 1, {1, 0}},           // edge region, outside
-                            {{1, -0.5}, 0.5, {0, -1}},     // below the bottom edge
+                            {{3, 1}, 1, {1, 0}},               // edge region, outside
+                            {{1, -0.5}, 0.5, {0, -1}},         // below the bottom edge
                             {{3, 3}, std::sqrt(2.0), {h, h}},  // vertex region: nearest point is the corner
                             {{-1, -2}, std::sqrt(5.0), V(-1, -2) / std::sqrt(5.0)},
-                            {{1.5, 1}, -0.5, {1, 0}},      // inside, nearest edge x = 2
-                            {{1, 0.25}, -0.25, {0, -1}},   // inside, nearest edge y = 0
+                            {{1.5, 1}, -0.5, {1, 0}},     // inside, nearest edge x = 2
+                            {{1, 0.25}, -0.25, {0, -1}},  // inside, nearest edge y = 0
                         });
 }
 
 TEST(SignedDistance, ConcaveLShape) {
   const double h = std::sqrt(0.5);
   expect_cases(kL, {
-                       {{1.8, 1.7}, 0.7, {0, 1}},                  // in the notch, above the edge y = 1
-                       {{1.5, 1.2}, 0.2, {0, 1}},                  // in the notch, just above y = 1
-                       {{1.2, 1.5}, 0.2, {1, 0}},                  // in the notch, right of x = 1
-                       {{0.7, 1.5}, -0.3, {1, 0}},                 // inside the upper arm, nearest x = 1
-                       {{1.5, 0.7}, -0.3, {0, 1}},                 // inside the lower arm, nearest y = 1
-                       {{0.9, 0.9}, -std::sqrt(0.02), {h, h}},     // inside, nearest the reflex vertex (1, 1)
-                       {{-0.5, 1}, 0.5, {-1, 0}},                  // outside the left edge
-                       {{2.3, 1.4}, 0.5, {0.6, 0.8}},              // outside, vertex region of (2, 1)
+                       {{1.8, 1.7}, 0.7, {0, 1}},               // in the notch, above the edge y = 1
+                       {{1.5, 1.2}, 0.2, {0, 1}},               // in the notch, just above y = 1
+                       {{1.2, 1.5}, 0.2, {1, 0}},               // in the notch, right of x = 1
+                       {{0.7, 1.5}, -0.3, {1, 0}},              // inside the upper arm, nearest x = 1
+                       {{1.5, 0.7}, -0.3, {0, 1}},              // inside the lower arm, nearest y = 1
+                       {{0.9, 0.9}, -std::sqrt(0.02), {h, h}},  // inside, nearest the reflex vertex (1, 1)
+                       {{-0.5, 1}, 0.5, {-1, 0}},               // outside the left edge
+                       {{2.3, 1.4}, 0.5, {0.6, 0.8}},           // outside, vertex region of (2, 1)
                    });
 }
 

@@ -15,10 +15,12 @@ Scenario paper(const char* name) {
 // A run's full output as bytes: trajectory, series and tracked distances.
 std::string bytes_of(const RunResult& r) {
   std::string out(reinterpret_cast<const char*>(r.trajectory.data()), r.trajectory.size() * sizeof(double));
-  for (const Eigen::VectorXd* v : {&r.series.min_pair_distance, &r.series.min_wall_distance, &r.series.formation_rms})
+  for (const Eigen::VectorXd* v :
+       {&r.series.min_pair_distance, &r.series.min_wall_distance, &r.series.formation_rms})
     out.append(reinterpret_cast<const char*>(v->data()), v->size() * sizeof(double));
   for (const auto& t : r.tracked)
-    out.append(reinterpret_cast<const char*>(t.neighbour_distance.data()), t.neighbour_distance.size() * sizeof(double));
+    out.append(reinterpret_cast<const char*>(t.neighbour_distance.data()),
+               t.neighbour_distance.size() * sizeof(double));
   return out;
 }
 

@@ -74,7 +74,8 @@ TEST(Scenario, MissingRequiredKeys) {
   for (const char* key : {"alpha", "epsilon", "sensor_range", "x_goal", "k_g", "k_c", "sigma_c"}) {
     json j = diamond_json();
     j["control"].erase(key);
-    EXPECT_NE(error_of(j).find(std::string("control.") + key + ": missing"), std::string::npos) << error_of(j);
+    EXPECT_NE(error_of(j).find(std::string("control.") + key + ": missing"), std::string::npos)
+        << error_of(j);
   }
   json j = diamond_json();
   j["methods"]["potential"].erase("k_theta");
@@ -151,7 +152,8 @@ TEST(Scenario, GainsOutOfRange) {
   j = diamond_json();
   j["control"]["alpha"] = 0;
   EXPECT_ERROR(j, "control.alpha", "expected a positive number");
-  for (const auto& [obj, key] : std::vector<std::pair<std::string, std::string>>{{"control", "k_g"}, {"control", "k_c"}}) {
+  for (const auto& [obj, key] :
+       std::vector<std::pair<std::string, std::string>>{{"control", "k_g"}, {"control", "k_c"}}) {
     j = diamond_json();
     j[obj][key] = -0.1;
     std::string msg = error_of(j);

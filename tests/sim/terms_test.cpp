@@ -11,7 +11,8 @@
 namespace polywall {
 namespace {
 
-constexpr double kTol = 1e-12;  // the terms are a few flops: only rounding separates them from the hand values
+constexpr double kTol =
+    1e-12;  // the terms are a few flops: only rounding separates them from the hand values
 
 ControlDef paper_control() { return ControlDef{}; }  // the defaults are the paper's Table 1 gains
 
@@ -143,7 +144,9 @@ TEST(Repulsion, RobotsManySigmaApartWithinTheirCollisionReachAddNothing) {
 TEST(PolygonWall, PushesAwayOutsideInsideAndAtAVertex) {
   const PolygonWallDef wall{0.4, 1.0};
   const std::vector<Eigen::Vector2d> square = {{0, 0}, {2, 0}, {2, 2}, {0, 2}};
-  auto term = [&](double x, double y) { return polygon_wall_term(polygon_signed_distance(square, {x, y}), wall); };
+  auto term = [&](double x, double y) {
+    return polygon_wall_term(polygon_signed_distance(square, {x, y}), wall);
+  };
   // Outside an edge: s = 0.5, n = +x: 0.4 (1 - 0.5) = 0.2.
   EXPECT_NEAR(term(2.5, 1).x(), 0.2, kTol);
   EXPECT_NEAR(term(2.5, 1).y(), 0, kTol);
@@ -180,7 +183,7 @@ TEST(PolygonWall, SumsOverObstacles) {
 TEST(Potential, HeadOnAndBeside) {
   Obstacle o;
   o.center = {5, 0};
-  o.size = 4;  // k_sigma R / r = 0.025 * 4 / 0.1 = 1
+  o.size = 4;              // k_sigma R / r = 0.025 * 4 / 0.1 = 1
   const PotentialDef pot;  // k_o 800, sigma_o 2, k_sigma 0.025, k_theta 0.001, theta_s pi/2
   // Head on: theta_go = 0, delta = pi/2, a = 2 + pi/2, b = 2 - pi/2, w = exp(0.001 pi/2);
   // u_x = alpha V 2 dx / a^2 with V = 800 w exp(-(5/a)^2) = -0.44227600376760035 (pushed back).
@@ -216,7 +219,8 @@ TEST(Potential, SkippingFarRobotsLeavesTheSumAsItIs) {
     double sigma_o, k_sigma, k_theta;
   };
   // The paper's; b crossing 0; a negative k_sigma (a shrinks instead of b); a negative k_theta.
-  for (const Gains g : {Gains{2, 0.025, 0.001}, Gains{1, 0.025, 0.001}, Gains{2, -0.025, 0.001}, Gains{2, 0.025, -2}}) {
+  for (const Gains g :
+       {Gains{2, 0.025, 0.001}, Gains{1, 0.025, 0.001}, Gains{2, -0.025, 0.001}, Gains{2, 0.025, -2}}) {
     PotentialDef pot;
     pot.sigma_o = g.sigma_o;
     pot.k_sigma = g.k_sigma;
