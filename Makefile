@@ -55,8 +55,10 @@ test: build
 
 # The tests again under AddressSanitizer and UndefinedBehaviorSanitizer, in build-sanitize/. The paper-scale
 # runs (label slow) stay out: under ASan they take minutes and test nothing the small ones do not.
+# -O1 -g1 (line tables only) keeps the reports' file:line and builds in about two thirds of -O2 -g's time.
 test-sanitize: deps
-	@cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPOLYWALL_SANITIZE=ON -DPOLYWALL_BUILD_BENCH=OFF >/dev/null
+	@cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+	  -DPOLYWALL_SANITIZE=ON -DPOLYWALL_BUILD_BENCH=OFF >/dev/null
 	@cmake --build build-sanitize -j $(JOBS)
 	@cd build-sanitize && ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -j $(JOBS) -LE slow
 
