@@ -25,7 +25,8 @@ Runs every scenario variant a sweep file plans: for each study, the cartesian pr
 first axis varies slowest), each resolved scenario validated before any run starts. Writes under DIR:
   plan.json            the ordered runs: index, study, method, axis values, run id
   runs/<id>/           metrics.json (the metrics of `polywall run`, status ok or diverged, seconds) and
-                       scenario.json (the resolved scenario: `polywall run` reproduces the run from it)
+                       scenario.json (the resolved scenario: `polywall run` reproduces the run from it);
+                       no trajectory, unless --keep-trajectories
   results.csv          one row per run in plan order: index,study,method,run_id,status, one column per
                        axis path, then every metric; it depends on nothing but the inputs
   timings.csv          the seconds each run took
@@ -35,18 +36,26 @@ options:
   --out DIR          output folder (default out/sweeps/<name>)
   --jobs J           simulations at once (default: one per core); results do not depend on it
   --force            simulate again runs that are already done
+  --keep-trajectories
+                     also write runs/<id>/trajectory.npy, as `polywall run` does: float64, shape
+                     (floor(steps/S)+1, N, 2), the positions after 0, S, 2S, ... steps (none for a
+                     diverged run); runs done without it are simulated again. Mind the disk: 1600
+                     robots x 3000 steps is 77 MB per run at S = 1
+  --save-every S     the trajectories' stride S (with --keep-trajectories; default 1); metrics use
+                     every step whatever S is
   --shard K/N        only the runs with index % N == K, and no results.csv; shards may share DIR over a
                      shared file system (runs are claimed, never simulated twice at once)
   --merge            write results.csv from runs/ once every run is there (exit 1 naming what is missing)
   --slurm N          write DIR/sweep.sbatch: a Slurm job array of N shards and a merge job after them;
-                     `bash DIR/sweep.sbatch` submits both
+                     `bash DIR/sweep.sbatch` submits both; the shards keep trajectories when
+                     --keep-trajectories is given here
   --partition P      the Slurm partition (with --slurm)
   --time T           the Slurm time limit per task, e.g. 30, 2:00:00, 1-12 (with --slurm)
   --cpus C           CPUs per Slurm task, each running --jobs C (with --slurm; default 1)
   --submit           with --slurm: submit the script with sbatch and print both job ids
   --report           then write the report's robustness section to DIR/report/index.html (as
                      polywall report --sweep DIR does)
-  --quiet            no progress bar and no summary lines
+  --quiet            print nothing but errors: no progress bar, no summary lines, no paths
   --help             this text
 
 exit codes: 0 ok (diverged runs included: they are results), 1 runtime failure (runs that failed, runs
@@ -65,33 +74,35 @@ int slurm(const cli::Args& args, const sweep::SweepOptions& opt) {
   s.time = args.value_or("time", "");
   s.cpus = static_cast<int>(args.integer("cpus", 1, 4096).value_or(1));
   const std::string script = sweep::write_slurm_script(opt, s);
-  fmt::print("wrote {}\n", script);
+  const bool quiet = args.flag("quiet");
+  if (!quiet) fmt::print("wrote {}\n", script);
   if (!args.flag("submit")) {
-    fmt::print("submit it with: bash {}\n", sweep::shell_quote(script));
+    if (!quiet) fmt::print("submit it with: bash {}\n", sweep::shell_quote(script));
     return kExitOk;
   }
   const sweep::SubmittedJobs jobs = sweep::submit_slurm(script);
-  fmt::print("submitted array job {} ({} tasks) and merge job {}\n", jobs.array_job, s.shards,
-             jobs.merge_job);
+  if (!quiet)
+    fmt::print("submitted array job {} ({} tasks) and merge job {}\n", jobs.array_job, s.shards,
+               jobs.merge_job);
   return kExitOk;
 }
 
 // The report's robustness section for this sweep alone, in DIR/report/ (report/report.h).
-int report(const std::string& dir) {
+int report(const std::string& dir, bool quiet) {
   report::ReportOptions opt;
   opt.out_dir = (std::filesystem::path(dir) / "report").string();
   const report::ReportSummary s = report::build_sweep_report(dir, opt);
   for (const std::string& w : s.warnings) fmt::print(stderr, "polywall sweep: warning: {}\n", w);
-  fmt::print("{}\n", s.index_path);
+  if (!quiet) fmt::print("{}\n", s.index_path);
   return kExitOk;
 }
 
 }  // namespace
 
 int sweep_command(int argc, char** argv) {
-  const auto parsed =
-      cli::Args::parse(argc, argv, {"out", "jobs", "shard", "slurm", "partition", "time", "cpus"},
-                       {"force", "merge", "submit", "report", "quiet"}, kHelp);
+  const auto parsed = cli::Args::parse(
+      argc, argv, {"out", "jobs", "shard", "slurm", "partition", "time", "cpus", "save-every"},
+      {"force", "merge", "submit", "report", "quiet", "keep-trajectories"}, kHelp);
   if (!parsed) return kExitOk;
   const cli::Args& args = *parsed;
   if (args.positionals().size() != 1) throw InputError("expected one SWEEP.json file (see --help)");
@@ -100,6 +111,12 @@ int sweep_command(int argc, char** argv) {
   opt.out_dir = args.value_or("out", "");
   opt.jobs = static_cast<int>(args.integer("jobs", 0, 4096).value_or(0));
   opt.force = args.flag("force");
+  opt.keep_trajectories = args.flag("keep-trajectories");
+  opt.save_every = static_cast<int>(args.integer("save-every", 1, 1'000'000'000).value_or(1));
+  if (args.value("save-every") && !opt.keep_trajectories)
+    throw InputError("--save-every applies to --keep-trajectories; add it");
+  if (opt.keep_trajectories && args.flag("merge"))
+    throw InputError("--keep-trajectories applies to the runs, not to --merge: give it to the shards");
   if (auto shard = args.value("shard")) opt.shard = sweep::parse_shard(*shard);
   const bool quiet = args.flag("quiet");
   const int modes =
@@ -141,11 +158,13 @@ int sweep_command(int argc, char** argv) {
                      : "");
     }
   }
-  if (!summary.results_csv.empty())
-    fmt::print("{}\n", summary.results_csv);
-  else if (!quiet)
-    fmt::print("shard done; `polywall sweep {} --merge` writes results.csv once all are\n", opt.sweep_file);
-  return args.flag("report") ? report(summary.dir) : kExitOk;
+  if (!quiet) {
+    if (!summary.results_csv.empty())
+      fmt::print("{}\n", summary.results_csv);
+    else
+      fmt::print("shard done; `polywall sweep {} --merge` writes results.csv once all are\n", opt.sweep_file);
+  }
+  return args.flag("report") ? report(summary.dir, quiet) : kExitOk;
 }
 
 }  // namespace polywall::app

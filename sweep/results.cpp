@@ -40,6 +40,9 @@ std::string metrics_path(const std::string& dir, const std::string& id) {
   return run_dir(dir, id) + "/metrics.json";
 }
 std::string claim_path(const std::string& dir, const std::string& id) { return run_dir(dir, id) + "/claim"; }
+std::string trajectory_path(const std::string& dir, const std::string& id) {
+  return run_dir(dir, id) + "/trajectory.npy";
+}
 
 std::optional<json> read_run_metrics(const std::string& dir, const std::string& id) {
   std::ifstream in(metrics_path(dir, id), std::ios::binary);

@@ -1,5 +1,6 @@
 // What a sweep leaves in its folder, and the tables made from it:
-//   DIR/plan.json, DIR/runs/<id>/{metrics.json, scenario.json}, DIR/results.csv, DIR/timings.csv.
+//   DIR/plan.json, DIR/runs/<id>/{metrics.json, scenario.json, trajectory.npy with --keep-trajectories},
+//   DIR/results.csv, DIR/timings.csv.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -15,6 +16,7 @@ namespace polywall::sweep {
 std::string run_dir(const std::string& dir, const std::string& run_id);
 std::string metrics_path(const std::string& dir, const std::string& run_id);
 std::string claim_path(const std::string& dir, const std::string& run_id);
+std::string trajectory_path(const std::string& dir, const std::string& run_id);
 
 // A finished run's metrics.json, or nothing when it is absent or not a whole polywall sweep record
 // (then the run is not done and is simulated again).

@@ -10,11 +10,11 @@ namespace polywall::sweep {
 
 using nlohmann::json;
 
-json simulate_run(const PlannedRun& run) {
+json simulate_run(const PlannedRun& run, const std::string& trajectory_npy, int save_every) {
   const auto t0 = std::chrono::steady_clock::now();
   const Scenario& sc = run.scenario;
-  // Only the first and last states are kept: the metrics use every step, and a sweep keeps no trajectory.
-  Simulation sim(sc, run.method, sc.steps, std::max(1, sc.steps));
+  // The metrics use every step whatever is kept: without a trajectory, only the first and last states.
+  Simulation sim(sc, run.method, sc.steps, trajectory_npy.empty() ? std::max(1, sc.steps) : save_every);
   while (sim.step()) {
   }
   const std::optional<int> diverged = sim.diverged_at();
@@ -25,6 +25,7 @@ json simulate_run(const PlannedRun& run) {
               {"robots", sc.swarm.count()}, {"steps", sc.steps},        {"diverged_step", *diverged}};
     record["status"] = "diverged";
   } else {
+    if (!trajectory_npy.empty()) store::write_trajectory_npy(trajectory_npy, result);
     record = store::metrics_to_json(sc, result);
     record["status"] = "ok";
   }

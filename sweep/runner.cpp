@@ -10,6 +10,7 @@
 
 #include "store/output_file.h"
 #include "store/output_path.h"
+#include "store/store.h"
 #include "sweep/claims.h"
 #include "sweep/results.h"
 #include "sweep/run_one.h"
@@ -30,6 +31,15 @@ std::optional<int> read_shard_count(const std::string& dir) {
   const json j = json::parse(in, nullptr, false);
   if (j.is_object() && j.contains("count") && j["count"].is_number_integer()) return j["count"].get<int>();
   return std::nullopt;
+}
+
+// A run is done when its metrics.json is whole and, when trajectories are kept, its trajectory.npy is
+// there at the stride asked for (a diverged run keeps none).
+bool is_done(const std::string& dir, const std::string& run_id, const SweepOptions& opt) {
+  const std::optional<json> rec = read_run_metrics(dir, run_id);
+  if (!rec || !opt.keep_trajectories || rec->value("status", "") == "diverged") return rec.has_value();
+  std::error_code ec;
+  return rec->value("save_every", 0) == opt.save_every && fs::exists(trajectory_path(dir, run_id), ec);
 }
 
 struct Prepared {
@@ -88,7 +98,7 @@ class Pool {
           continue;
         }
         // Another process may have finished it between the plan's look and the claim.
-        if (!opt_.force && read_run_metrics(dir_, r.run_id)) {
+        if (!opt_.force && is_done(dir_, r.run_id, opt_)) {
           std::lock_guard lock(mu_);
           counts_.found_done++;
           counts_.to_simulate--;
@@ -96,7 +106,8 @@ class Pool {
           continue;
         }
         write_file_atomic(run_dir(dir_, r.run_id) + "/scenario.json", r.resolved.dump(2) + "\n");
-        const json record = simulate_run(r);
+        const json record = simulate_run(
+            r, opt_.keep_trajectories ? trajectory_path(dir_, r.run_id) : std::string(), opt_.save_every);
         write_file_atomic(metrics_path(dir_, r.run_id), record.dump(2) + "\n");
         std::lock_guard lock(mu_);
         counts_.simulated++;
@@ -121,6 +132,18 @@ class Pool {
   std::vector<const PlannedRun*> held_;
   std::string first_failure_;
 };
+
+// Kept trajectories live in memory until written: refuse, before any run, `jobs` of the largest at once
+// not fitting, and say which --save-every would (store::check_resources).
+void check_memory(const std::vector<const PlannedRun*>& todo, int jobs, int save_every) {
+  if (todo.empty()) return;
+  const PlannedRun* largest = *std::max_element(todo.begin(), todo.end(), [&](auto* a, auto* b) {
+    return estimate_run_bytes(a->scenario, a->scenario.steps, save_every) <
+           estimate_run_bytes(b->scenario, b->scenario.steps, save_every);
+  });
+  store::check_resources(largest->scenario, largest->scenario.steps, save_every,
+                         static_cast<size_t>(std::min<size_t>(jobs, todo.size())), "");
+}
 
 std::vector<json> read_records(const std::string& dir, const Plan& plan, std::vector<int>& missing) {
   std::vector<json> records;
@@ -169,7 +192,7 @@ SweepSummary run_sweep(const SweepOptions& opt, const SweepProgressFn& progress)
   counts.planned = static_cast<int>(p.plan.runs.size());
   for (const PlannedRun* r : share_of(p.plan, opt.shard)) {
     counts.share++;
-    if (!opt.force && read_run_metrics(p.dir, r->run_id)) {
+    if (!opt.force && is_done(p.dir, r->run_id, opt)) {
       counts.found_done++;
       // A process killed between writing a run and releasing it left its claim: taking a dead claim
       // over and releasing it at once clears it (a live holder's stays).
@@ -184,6 +207,7 @@ SweepSummary run_sweep(const SweepOptions& opt, const SweepProgressFn& progress)
 
   const int jobs =
       opt.jobs > 0 ? opt.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (opt.keep_trajectories) check_memory(todo, jobs, opt.save_every);
   Pool pool(p.dir, opt, progress, counts);
   std::vector<const PlannedRun*> held = pool.run(todo, jobs);
   // A whole sweep needs every run: wait for runs other processes hold, taking over any whose holder dies.

@@ -81,7 +81,8 @@ std::string slurm_script(const SweepDef& def, const std::string& dir, const std:
                   fmt::arg("name", def.name), fmt::arg("n", s.shards), fmt::arg("cpus", s.cpus));
   if (!s.time.empty()) out += fmt::format("#SBATCH --time={}\n", s.time);
   if (!s.partition.empty()) out += fmt::format("#SBATCH --partition={}\n", s.partition);
-  out += fmt::format(R"(set -euo pipefail
+  out += fmt::format(
+      R"(set -euo pipefail
 polywall={exe}
 sweep={sweep}
 out={dir}
@@ -90,7 +91,7 @@ shards={n}
 case "${{1:-submit}}" in
   shard)
     exec "$polywall" sweep "$sweep" --out "$out" --shard "$SLURM_ARRAY_TASK_ID/$shards" \
-      --jobs "${{SLURM_CPUS_PER_TASK:-1}}" --quiet ;;
+      --jobs "${{SLURM_CPUS_PER_TASK:-1}}"{keep} --quiet ;;
   merge)
     exec "$polywall" sweep "$sweep" --out "$out" --merge --quiet ;;
   submit)
@@ -107,9 +108,12 @@ case "${{1:-submit}}" in
     exit 2 ;;
 esac
 )",
-                     fmt::arg("exe", shell_quote(exe)), fmt::arg("sweep", shell_quote(def.file)),
-                     fmt::arg("dir", shell_quote(dir)), fmt::arg("script", shell_quote(script_path)),
-                     fmt::arg("n", s.shards), fmt::arg("name", def.name));
+      fmt::arg("exe", shell_quote(exe)), fmt::arg("sweep", shell_quote(def.file)),
+      fmt::arg("dir", shell_quote(dir)), fmt::arg("script", shell_quote(script_path)),
+      fmt::arg("n", s.shards), fmt::arg("name", def.name),
+      fmt::arg("keep", s.keep_trajectories > 0
+                           ? fmt::format(" --keep-trajectories --save-every {}", s.keep_trajectories)
+                           : ""));
   return out;
 }
 
@@ -127,7 +131,9 @@ std::string write_slurm_script(const SweepOptions& opt, const SlurmOptions& slur
   write_file_atomic((fs::path(dir) / "shards.json").string(),
                     fmt::format("{{\"count\":{}}}\n", slurm.shards));
   const std::string script = (fs::path(dir) / "sweep.sbatch").string();
-  write_file_atomic(script, slurm_script(def, dir, script, slurm));
+  SlurmOptions with = slurm;
+  if (opt.keep_trajectories) with.keep_trajectories = opt.save_every;
+  write_file_atomic(script, slurm_script(def, dir, script, with));
   fs::permissions(script, fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
                   fs::perm_options::add);
   return script;

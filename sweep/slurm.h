@@ -10,11 +10,12 @@
 namespace polywall::sweep {
 
 struct SlurmOptions {
-  int shards = 1;            // N: the array's tasks, 0..N-1
-  std::string partition;     // "" for the cluster's default
-  std::string time;          // a Slurm time limit per task (e.g. "30", "2:00:00", "1-12"); "" for default
-  int cpus = 1;              // CPUs per task; each task runs --jobs $SLURM_CPUS_PER_TASK
-  std::string polywall_exe;  // the binary the script calls; "" for this process's own
+  int shards = 1;             // N: the array's tasks, 0..N-1
+  std::string partition;      // "" for the cluster's default
+  std::string time;           // a Slurm time limit per task (e.g. "30", "2:00:00", "1-12"); "" for default
+  int cpus = 1;               // CPUs per task; each task runs --jobs $SLURM_CPUS_PER_TASK
+  std::string polywall_exe;   // the binary the script calls; "" for this process's own
+  int keep_trajectories = 0;  // S > 0: every shard runs with --keep-trajectories --save-every S
 };
 
 // Single-quotes `text` for the shell; every file-derived string in the script goes through it.
@@ -26,7 +27,8 @@ std::string slurm_script(const SweepDef& def, const std::string& dir, const std:
                          const SlurmOptions& slurm);
 
 // Plans and validates the sweep (writing plan.json), then writes DIR/sweep.sbatch (executable) and
-// DIR/slurm/ for the task logs. Returns the script's path.
+// DIR/slurm/ for the task logs. The shards keep trajectories when `options` does. Returns the script's
+// path.
 std::string write_slurm_script(const SweepOptions& options, const SlurmOptions& slurm);
 
 struct SubmittedJobs {

@@ -63,6 +63,7 @@ TEST(SlurmScript, SbatchLinesHoldOnlyCheckedValues) {
   EXPECT_NE(text.find("--array=0-$((shards - 1))"), std::string::npos);
   EXPECT_NE(text.find("shards=3\n"), std::string::npos);
   EXPECT_NE(text.find("--dependency=afterok:\"$array\""), std::string::npos);
+  EXPECT_EQ(text.find("--keep-trajectories"), std::string::npos) << "no trajectories unless asked for";
   for (const char* bad : {"a b", "x\n#SBATCH --uid=0", "p;rm"}) {
     s.partition = bad;
     EXPECT_THROW(slurm_script(def, "/o", "/o/s", s), ScenarioError) << bad;

@@ -219,13 +219,70 @@ TEST_F(SweepCommand, ADivergedRunIsAResultNotAFailure) {
 }
 
 TEST_F(SweepCommand, ReportWritesTheRobustnessSection) {
-  ShellResult r = sweep("s", "--quiet --report");
+  ShellResult r = sweep("s", "--report");
   ASSERT_EQ(r.code, 0) << r.output;
   const fs::path index = dir_ / "s" / "report" / "index.html";
   EXPECT_NE(r.output.find(index.string()), std::string::npos) << r.output;
   const std::string html = read_file(index);
   EXPECT_NE(html.find("Twelve short runs"), std::string::npos) << "the sweep's description heads the section";
   EXPECT_TRUE(fs::exists(dir_ / "s" / "report" / "assets" / "tiny-wall-gains-heatmap-min_wall.png"));
+}
+
+// Every trajectory.npy under `runs`.
+int count_trajectories(const fs::path& runs) {
+  int n = 0;
+  for (const auto& e : fs::recursive_directory_iterator(runs))
+    if (e.path().filename() == "trajectory.npy") n++;
+  return n;
+}
+
+TEST_F(SweepCommand, KeepTrajectoriesWritesEachRunsTrajectory) {
+  ASSERT_EQ(sweep("keep", "--keep-trajectories --save-every 20 --quiet").code, 0);
+  const auto rows = csv_rows(read_file(dir_ / "keep" / "results.csv"));
+  ASSERT_EQ(rows.size(), 13u);
+  EXPECT_EQ(count_trajectories(dir_ / "keep" / "runs"), 12);
+  const std::vector<std::string>& row = rows[3];
+  const fs::path run = dir_ / "keep" / "runs" / row[3];
+  EXPECT_EQ(json::parse(read_file(run / "metrics.json"))["save_every"], 20);
+  // The same run through `polywall run` at the same stride: the sweep kept the very same trajectory.
+  ShellResult again =
+      polywall_cmd(fmt::format("run {} --method {} --save-every 20 --out {} --quiet",
+                               (run / "scenario.json").string(), row[2], (dir_ / "run").string()));
+  ASSERT_EQ(again.code, 0) << again.output;
+  // 60 steps at a stride of 20 keep steps 0, 20, 40 and 60, of the 4 x 4 swarm.
+  const std::string check = polywall::testing::write_text(dir_, "check.py", R"(import sys, numpy as np
+kept, ran = np.load(sys.argv[1]), np.load(sys.argv[2])
+assert kept.shape == (4, 16, 2) and kept.dtype == np.float64, (kept.shape, kept.dtype)
+assert np.array_equal(kept, ran), "differs from polywall run"
+)");
+  ShellResult py = polywall::testing::run_shell(
+      fmt::format("/usr/bin/python3 {} {} {}", check, (run / "trajectory.npy").string(),
+                  (dir_ / "run" / row[2] / "trajectory.npy").string()));
+  EXPECT_EQ(py.code, 0) << py.output;
+}
+
+TEST_F(SweepCommand, WithoutKeepTrajectoriesNoTrajectoryIsWritten) {
+  ShellResult plain = sweep("s", "--quiet");
+  ASSERT_EQ(plain.code, 0) << plain.output;
+  EXPECT_EQ(plain.output, "") << "--quiet prints nothing but errors";
+  EXPECT_EQ(count_trajectories(dir_ / "s" / "runs"), 0);
+  // Runs done without their trajectories are not done for a sweep that keeps them.
+  ShellResult keep = sweep("s", "--keep-trajectories --save-every 30");
+  ASSERT_EQ(keep.code, 0) << keep.output;
+  EXPECT_NE(keep.output.find("12 to simulate, 0 found done"), std::string::npos) << keep.output;
+  EXPECT_EQ(count_trajectories(dir_ / "s" / "runs"), 12);
+  EXPECT_EQ(sweep("s", "--save-every 30").code, 2) << "--save-every without --keep-trajectories";
+}
+
+TEST_F(SweepCommand, QuietSlurmScriptPassesKeepTrajectoriesToTheShards) {
+  ShellResult r = sweep("s", "--slurm 3 --keep-trajectories --save-every 5 --quiet");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output, "") << "--quiet prints nothing but errors";
+  const std::string script = read_file(dir_ / "s" / "sweep.sbatch");
+  const size_t shard = script.find("  shard)"), merge = script.find("  merge)");
+  const size_t flag = script.find("--keep-trajectories --save-every 5");
+  EXPECT_TRUE(shard < flag && flag < merge) << "on the shards' command line:\n" << script;
+  EXPECT_EQ(read_file(dir_ / "s" / "sweep.sbatch").find("--keep-trajectories", flag + 1), std::string::npos);
 }
 
 TEST_F(SweepCommand, BadInputExitsTwoAndNamesIt) {
