@@ -146,6 +146,86 @@ std::vector<RunResult> obtain_runs(const Plan& p, const std::vector<int>& steps)
 
 std::string frame_name(int step) { return fmt::format("frame-{:06d}.png", step); }
 
+// What every output kind draws from: the plan, the loaded runs, their shared camera (the scene) and one
+// renderer; `written` counts the images for the summary.
+struct Drawing {
+  const Plan& p;
+  const std::vector<RunResult>& runs;
+  const render::Scene& scene;
+  render::Renderer& renderer;
+  int written = 0;
+
+  void write(const std::string& path, const render::Frame& frame, int level = render::kPngSmall) {
+    render::write_frame(path, frame, level);
+    ++written;
+  }
+};
+
+// DIR/<method>/snapshot-<step>.png for each of the scenario's snapshot steps, and the stacked strip.
+void write_snapshots(Drawing& d, size_t k, const std::string& sub) {
+  for (int s : d.p.scenario.snapshots)
+    d.write(fmt::format("{}/snapshot-{}.png", sub, s), d.renderer.snapshot(d.scene, k, s));
+  d.write(sub + "/snapshots.png", d.renderer.strip(d.scene, k, d.p.scenario.snapshots));
+}
+
+// DIR/<method>/trajectories.png: the overlay of every path.
+void write_trajectories(Drawing& d, size_t k, const std::string& sub) {
+  d.write(sub + "/trajectories.png", d.renderer.trajectories(d.scene, k));
+}
+
+// Every --every-th step, the frames' and the film's.
+std::vector<int> frame_steps(const Plan& p) {
+  std::vector<int> steps;
+  for (int s = 0; s <= p.scenario.steps; s += p.every) steps.push_back(s);
+  return steps;
+}
+
+// One panel's moving picture: run k's frames (or both methods' side by side), written as PNGs under
+// `folder` when --frames asks and encoded into --video when it is given.
+void write_moving(Drawing& d, size_t k, Progress& progress, long long& done, long long total) {
+  const Plan& p = d.p;
+  const std::vector<int> steps = frame_steps(p);
+  const std::string folder =
+      (fs::path(p.dir) / (p.side_by_side ? "side_by_side" : method_name(d.runs[k].method)) / "frames")
+          .string();
+  if (p.frames) ensure_directory(folder);
+  auto draw = [&](int s) {
+    return p.side_by_side ? d.renderer.side_by_side(d.scene, s) : d.renderer.snapshot(d.scene, k, s);
+  };
+  auto keep = [&](const render::Frame& f, int s) {
+    if (p.frames) d.write(folder + "/" + frame_name(s), f, render::kPngFast);
+    progress.update("frames", ++done, total);
+  };
+  if (p.video) {
+    render::write_video({*p.video, p.width, p.height, steps, p.every, render::VideoOptions{.fps = p.fps}},
+                        draw, keep);
+    store::note_output(*p.video);
+  } else {
+    for (int s : steps) keep(draw(s), s);
+  }
+}
+
+// --frames and --video: one film, and frame folders per method or one for side-by-side frames.
+void write_frames_and_video(Drawing& d) {
+  const Plan& p = d.p;
+  std::vector<size_t> panels =
+      p.side_by_side || p.video ? std::vector<size_t>{0} : std::vector<size_t>(d.runs.size());
+  std::iota(panels.begin(), panels.end(), 0);
+  Progress progress(fmt::format("render {}", p.scenario.name), !p.quiet && Progress::stderr_is_terminal());
+  const long long total = static_cast<long long>(frame_steps(p).size() * panels.size());
+  long long done = 0;
+  for (size_t k : panels) write_moving(d, k, progress, done, total);
+  progress.finish();
+}
+
+void print_summary(const Plan& p, int written) {
+  std::vector<std::string> what;
+  if (written > 0) what.push_back(fmt::format("{} images under {}", written, p.dir));
+  if (p.video) what.push_back(*p.video);
+  fmt::print("{}: wrote {} ({}x{}, {})\n", p.scenario.name, fmt::join(what, " and "), p.width, p.height,
+             render::backend_name(p.backend));
+}
+
 }  // namespace
 
 int render_command(int argc, char** argv) {
@@ -157,74 +237,22 @@ int render_command(int argc, char** argv) {
   store::note_scenario(p.scenario);
   if (p.video && fs::path(*p.video).has_parent_path())
     ensure_directory(fs::path(*p.video).parent_path().string());
-  const std::vector<int> steps = needed_steps(p);
-  const std::vector<RunResult> runs = obtain_runs(p, steps);
+  const std::vector<RunResult> runs = obtain_runs(p, needed_steps(p));
   std::vector<const RunResult*> run_ptrs;
   for (const auto& r : runs) run_ptrs.push_back(&r);
   const render::Scene scene = render::make_scene(p.scenario, run_ptrs);
   render::Renderer renderer(p.backend, p.width, p.height);
 
-  int written = 0;
+  Drawing d{p, runs, scene, renderer};
   for (size_t k = 0; k < runs.size(); ++k) {
     const std::string sub = (fs::path(p.dir) / method_name(runs[k].method)).string();
     ensure_directory(sub);
-    if (p.snapshots && !p.scenario.snapshots.empty()) {  // empty only by default, never when asked for
-      for (int s : p.scenario.snapshots) {
-        render::write_frame(fmt::format("{}/snapshot-{}.png", sub, s), renderer.snapshot(scene, k, s));
-        ++written;
-      }
-      render::write_frame(sub + "/snapshots.png", renderer.strip(scene, k, p.scenario.snapshots));
-      ++written;
-    }
-    if (p.trajectories) {
-      render::write_frame(sub + "/trajectories.png", renderer.trajectories(scene, k));
-      ++written;
-    }
+    // The scenario's snapshots are empty only by default, never when --snapshots asks for them.
+    if (p.snapshots && !p.scenario.snapshots.empty()) write_snapshots(d, k, sub);
+    if (p.trajectories) write_trajectories(d, k, sub);
   }
-
-  if (p.frames || p.video) {
-    std::vector<int> frame_steps;
-    for (int s = 0; s <= p.scenario.steps; s += p.every) frame_steps.push_back(s);
-    // One film; frame folders per method, or one for side-by-side frames.
-    std::vector<size_t> panels =
-        p.side_by_side || p.video ? std::vector<size_t>{0} : std::vector<size_t>(runs.size());
-    std::iota(panels.begin(), panels.end(), 0);
-    Progress progress(fmt::format("render {}", p.scenario.name), !p.quiet && Progress::stderr_is_terminal());
-    const long long total = static_cast<long long>(frame_steps.size() * panels.size());
-    long long done = 0;
-    for (size_t k : panels) {
-      const std::string folder =
-          (fs::path(p.dir) / (p.side_by_side ? "side_by_side" : method_name(runs[k].method)) / "frames")
-              .string();
-      if (p.frames) ensure_directory(folder);
-      auto draw = [&](int s) {
-        return p.side_by_side ? renderer.side_by_side(scene, s) : renderer.snapshot(scene, k, s);
-      };
-      auto keep = [&](const render::Frame& f, int s) {
-        if (p.frames) {
-          render::write_frame(folder + "/" + frame_name(s), f, render::kPngFast);
-          ++written;
-        }
-        progress.update("frames", ++done, total);
-      };
-      if (p.video) {
-        render::write_video(
-            {*p.video, p.width, p.height, frame_steps, p.every, render::VideoOptions{.fps = p.fps}}, draw,
-            keep);
-        store::note_output(*p.video);
-      } else {
-        for (int s : frame_steps) keep(draw(s), s);
-      }
-    }
-    progress.finish();
-  }
-  if (!p.quiet) {
-    std::vector<std::string> what;
-    if (written > 0) what.push_back(fmt::format("{} images under {}", written, p.dir));
-    if (p.video) what.push_back(*p.video);
-    fmt::print("{}: wrote {} ({}x{}, {})\n", p.scenario.name, fmt::join(what, " and "), p.width, p.height,
-               render::backend_name(p.backend));
-  }
+  if (p.frames || p.video) write_frames_and_video(d);
+  if (!p.quiet) print_summary(p, d.written);
   return kExitOk;
 }
 
