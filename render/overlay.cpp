@@ -134,6 +134,17 @@ struct Overlay::Impl {
     }
   }
 
+  // Above and right of its robot; on the other side where that would leave the plot area (a robot at
+  // its right or top edge, e.g. the front of a swarm at the end of its path), so it is never cut off.
+  void point_label(const PointLabel& l, const Camera& c, double f) {
+    const double off = l.radius_px * 0.8 + 2, size = 0.9 * f;
+    int w = 0, h = 0;
+    pango_layout_get_pixel_size(layout_for(l.text, size, true), &w, &h);
+    const bool left = l.x + off + w > c.left + c.width, below = l.y - off - h < c.top;
+    text(l.text, left ? l.x - off : l.x + off, below ? l.y + off : l.y - off, size, true, left ? 1 : 0,
+         below ? 0 : 1, kTracked, true);
+  }
+
   // A bar of round length at the top right, above the plot, so it never hides a robot.
   void scale_bar(const Camera& c, double f) {
     double length = nice_step(c.width / c.scale, 8);
@@ -165,10 +176,7 @@ void Overlay::draw(std::uint8_t* bgra, int width, int height, const std::vector<
     cairo_save(cr);
     cairo_rectangle(cr, p.camera.left, p.camera.top, p.camera.width, p.camera.height);
     cairo_clip(cr);
-    for (const PointLabel& l : p.labels) {
-      double off = l.radius_px * 0.8 + 2;
-      impl_->text(l.text, l.x + off, l.y - off, 0.9 * f, true, 0, 1, kTracked, true);
-    }
+    for (const PointLabel& l : p.labels) impl_->point_label(l, p.camera, f);
     cairo_restore(cr);
   }
   impl_->cr = nullptr;
