@@ -1,5 +1,8 @@
 include(GoogleTest)
 
+# What the tests share (tests/common): starting programs, and scenarios from JSON text.
+add_subdirectory(common)
+
 # One test executable per layer folder; each folder's CMakeLists declares its tests and labels.
 foreach(layer sim store app render report golden sweep python packaging fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)

@@ -1,6 +1,5 @@
 // `polywall generate field` through the real binary. Gaps and containment are checked here with their own
 // geometry (boundaries sampled point by point, a crossing-number inside test), not with the generator's.
-#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,23 +7,25 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/common/files.h"
-#include "tests/common/shell.h"
+#include "tests/common/process.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-using polywall::testing::run_shell;
+using polywall::testing::Args;
+using polywall::testing::run_polywall;
 using Point = std::array<double, 2>;
 
-polywall::testing::ShellResult generate(const std::string& args) {
-  return run_shell(fmt::format("{} generate field {} 2>&1", POLYWALL_EXE, args));
+polywall::testing::ProcessResult generate(Args args) {
+  args.insert(args.begin(), {"generate", "field"});
+  return run_polywall(args);
 }
 
-json generated(const std::string& args) {
-  auto r = run_shell(fmt::format("{} generate field {} 2>/dev/null", POLYWALL_EXE, args));
-  EXPECT_EQ(r.code, 0) << r.output;
-  return json::parse(r.output);
+json generated(const Args& args) {
+  auto r = generate(args);
+  EXPECT_EQ(r.code, 0) << r.output();
+  return json::parse(r.out);
 }
 
 // Points along an obstacle's boundary, at most `h` apart.
@@ -85,24 +86,24 @@ void expect_separated_and_in_band(const json& sc, double gap, double x0, double 
 }
 
 TEST(Generate, SameSeedSameBytesOtherSeedOtherFile) {
-  auto a = generate("--seed 7 --count 10"), b = generate("--seed 7 --count 10"),
-       c = generate("--seed 8 --count 10");
-  ASSERT_EQ(a.code, 0) << a.output;
-  EXPECT_EQ(a.output, b.output);
-  EXPECT_NE(a.output, c.output);
+  auto a = generate({"--seed", "7", "--count", "10"}), b = generate({"--seed", "7", "--count", "10"}),
+       c = generate({"--seed", "8", "--count", "10"});
+  ASSERT_EQ(a.code, 0) << a.output();
+  EXPECT_EQ(a.out, b.out);
+  EXPECT_NE(a.out, c.out);
   // --out writes those same bytes.
   const fs::path dir = polywall::testing::fresh_test_dir("polywall-generate");
   fs::create_directories(dir);
-  auto r = generate(fmt::format("--seed 7 --out {}/f.json --count 10", dir.string()));
-  ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_EQ(polywall::testing::read_file(dir / "f.json"), a.output);
-  r = run_shell(fmt::format("{} validate {}/f.json", POLYWALL_EXE, dir.string()));
-  EXPECT_EQ(r.code, 0) << r.output;
+  auto r = generate({"--seed", "7", "--out", dir / "f.json", "--count", "10"});
+  ASSERT_EQ(r.code, 0) << r.output();
+  EXPECT_EQ(polywall::testing::read_file(dir / "f.json"), a.out);
+  r = run_polywall({"validate", dir / "f.json"});
+  EXPECT_EQ(r.code, 0) << r.output();
   fs::remove_all(dir);
 }
 
 TEST(Generate, DescriptionRecordsTheCommandLine) {
-  const json sc = generated("--seed 3 --count 4 --gap 2.5");
+  const json sc = generated({"--seed", "3", "--count", "4", "--gap", "2.5"});
   EXPECT_EQ(sc["description"],
             "4 random obstacles, made by: polywall generate field --seed 3 --count 4 --gap 2.5");
   EXPECT_EQ(sc["obstacles"].size(), 4u);
@@ -112,11 +113,12 @@ TEST(Generate, ObstaclesKeepTheGapAndStayInTheBand) {
   // The paper's swarm: front x 40, rows y 150.5 .. 189.5. The band: x 50 .. 50 + L, y 145.5 .. 194.5.
   for (int seed : {1, 2, 3}) {
     SCOPED_TRACE(seed);
-    const json sc = generated(fmt::format("--seed {} --count 15", seed));
+    const json sc = generated({"--seed", std::to_string(seed), "--count", "15"});
     ASSERT_EQ(sc["obstacles"].size(), 15u);
     expect_separated_and_in_band(sc, 2.0, 50, 90, 145.5, 194.5);
   }
-  const json sc = generated("--seed 4 --count 8 --gap 4 --size-range 0.5 1.5 --length 20");
+  const json sc = generated(
+      {"--seed", "4", "--count", "8", "--gap", "4", "--size-range", "0.5", "1.5", "--length", "20"});
   expect_separated_and_in_band(sc, 4.0, 50, 70, 145.5, 194.5);
   for (const auto& o : sc["obstacles"]) {
     if (o["type"] == "circle") {
@@ -132,29 +134,29 @@ TEST(Generate, ObstaclesKeepTheGapAndStayInTheBand) {
 
 TEST(Generate, TakesTheSwarmFromABase) {
   // small.json: a 6 x 6 swarm, front x 40, rows y 167.5 .. 172.5: the band is y 162.5 .. 177.5.
-  const json sc =
-      generated(fmt::format("--seed 5 --count 3 --size-range 1 2 --base {}/small.json", POLYWALL_TEST_DIR));
+  const json sc = generated(
+      {"--seed", "5", "--count", "3", "--size-range", "1", "2", "--base", POLYWALL_TEST_DIR "/small.json"});
   EXPECT_EQ(sc["swarm"]["rows"], 6);
   EXPECT_EQ(sc["tracked"], json::parse("[8]"));
   expect_separated_and_in_band(sc, 2.0, 50, 90, 162.5, 177.5);
 }
 
 TEST(Generate, BadArgumentsExitTwoWithAReason) {
-  auto r = generate("--seed 1 --count 60 --size-range 4 4");
+  auto r = generate({"--seed", "1", "--count", "60", "--size-range", "4", "4"});
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find("no room"), std::string::npos) << r.output;
-  r = generate("--count 3");
+  EXPECT_NE(r.output().find("no room"), std::string::npos) << r.output();
+  r = generate({"--count", "3"});
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find("--seed"), std::string::npos) << r.output;
-  r = generate("--seed 1 --count 3 --size-range 4 1");
+  EXPECT_NE(r.output().find("--seed"), std::string::npos) << r.output();
+  r = generate({"--seed", "1", "--count", "3", "--size-range", "4", "1"});
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find("0 < A <= B"), std::string::npos) << r.output;
-  r = generate("--seed 1 --count 3 --length 3");
+  EXPECT_NE(r.output().find("0 < A <= B"), std::string::npos) << r.output();
+  r = generate({"--seed", "1", "--count", "3", "--length", "3"});
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find("too small"), std::string::npos) << r.output;
-  r = generate("--seed 1 --count 3 --base /nonexistent.json");
+  EXPECT_NE(r.output().find("too small"), std::string::npos) << r.output();
+  r = generate({"--seed", "1", "--count", "3", "--base", "/nonexistent.json"});
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find("/nonexistent.json: cannot open"), std::string::npos) << r.output;
+  EXPECT_NE(r.output().find("/nonexistent.json: cannot open"), std::string::npos) << r.output();
 }
 
 }  // namespace

@@ -1,10 +1,8 @@
 // What a command does to its output folder: one writer at a time, stale temporaries removed, status.json
 // last, an unwritable folder found before any work, and a write that fails on a file-size limit.
-#include <fcntl.h>
 #include <fmt/format.h>
 #include <gtest/gtest.h>
-#include <spawn.h>
-#include <sys/wait.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -15,49 +13,23 @@
 #include <thread>
 
 #include "tests/common/files.h"
-#include "tests/common/shell.h"
-
-extern char** environ;
+#include "tests/common/process.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 using polywall::testing::read_file;
-using polywall::testing::run_shell;
+using polywall::testing::run_polywall;
+using polywall::testing::start_polywall;
 
 class OutputFolder : public ::testing::Test {
  protected:
   void SetUp() override { dir_ = polywall::testing::fresh_test_dir("polywall-folder"); }
   void TearDown() override { fs::remove_all(dir_); }
-  polywall::testing::ShellResult polywall(const std::string& args) {
-    return run_shell(fmt::format("{} {}", POLYWALL_EXE, args));
-  }
   std::string small_ = std::string(POLYWALL_TEST_DIR) + "/small.json";
   fs::path dir_;
 };
-
-// Starts polywall with `args`, its output thrown away; returns its pid.
-pid_t spawn_polywall(std::vector<std::string> args) {
-  args.insert(args.begin(), POLYWALL_EXE);
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-  pid_t pid = -1;
-  EXPECT_EQ(::posix_spawn(&pid, POLYWALL_EXE, &actions, nullptr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&actions);
-  return pid;
-}
-
-int exit_code_of(pid_t pid) {
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
 // Every file under `dir` but the lock and status.json, as status.json lists them.
 std::set<std::string> outputs_in(const fs::path& dir) {
@@ -72,38 +44,41 @@ std::set<std::string> outputs_in(const fs::path& dir) {
 
 TEST_F(OutputFolder, ASecondRunIntoTheSameFolderFailsAtOnceNamingTheFirstOnesPid) {
   const std::string out = (dir_ / "out").string();
-  const pid_t first = spawn_polywall({"run", small_, "--out", out, "--steps", "20000", "--quiet"});
+  polywall::testing::Process first =
+      start_polywall({"run", small_, "--out", out, "--steps", "20000", "--quiet"});
   // The first one writes its pid into the lock once it holds it.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-  while (read_file(dir_ / "out" / ".polywall.lock").rfind(fmt::format("{}\n", first), 0) != 0 &&
+  while (read_file(dir_ / "out" / ".polywall.lock").rfind(fmt::format("{}\n", first.pid()), 0) != 0 &&
          std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  const auto second = polywall(fmt::format("run {} --out {} --quiet", small_, out));
-  EXPECT_EQ(second.code, 2) << second.output;
-  EXPECT_NE(second.output.find(fmt::format("{} is in use by pid {} (polywall run {}", out, first, small_)),
-            std::string::npos)
-      << second.output;
-  EXPECT_EQ(exit_code_of(first), 0);
+  const auto second = run_polywall({"run", small_, "--out", out, "--quiet"});
+  EXPECT_EQ(second.code, 2) << second.output();
+  EXPECT_NE(
+      second.output().find(fmt::format("{} is in use by pid {} (polywall run {}", out, first.pid(), small_)),
+      std::string::npos)
+      << second.output();
+  EXPECT_EQ(first.wait().code, 0);
   EXPECT_EQ(json::parse(read_file(dir_ / "out" / "status.json"))["exit_status"], 0);
 }
 
 TEST_F(OutputFolder, TemporariesOfProcessesThatNoLongerExistAreRemoved) {
-  const pid_t gone = spawn_polywall({"--help"});
-  exit_code_of(gone);  // reaped: its pid names no process now
+  polywall::testing::Process exited = start_polywall({"--help"});
+  const pid_t gone = exited.pid();
+  exited.wait();  // reaped: its pid names no process now
   fs::create_directories(dir_ / "potential");
   const fs::path stale = dir_ / "potential" / fmt::format("trajectory.npy.tmp-{}", gone);
   const fs::path live = dir_ / fmt::format("summary.json.tmp-{}", ::getpid());  // this test is alive
   std::ofstream(stale) << "half a trajectory";
   std::ofstream(live) << "someone else's write in progress";
-  const auto r = polywall(fmt::format("run {} --steps 20 --out {} --quiet", small_, dir_.string()));
-  ASSERT_EQ(r.code, 0) << r.output;
+  const auto r = run_polywall({"run", small_, "--steps", "20", "--out", dir_, "--quiet"});
+  ASSERT_EQ(r.code, 0) << r.output();
   EXPECT_FALSE(fs::exists(stale));
   EXPECT_TRUE(fs::exists(live));
 }
 
 TEST_F(OutputFolder, StatusJsonSaysWhatTheCommandWroteAndHowItEnded) {
-  const auto r = polywall(fmt::format("run {} --steps 20 --out {} --quiet", small_, dir_.string()));
-  ASSERT_EQ(r.code, 0) << r.output;
+  const auto r = run_polywall({"run", small_, "--steps", "20", "--out", dir_, "--quiet"});
+  ASSERT_EQ(r.code, 0) << r.output();
   const json st = json::parse(read_file(dir_ / "status.json"));
   EXPECT_EQ(st["command"], "run");
   EXPECT_EQ(st["exit_status"], 0);
@@ -118,9 +93,8 @@ TEST_F(OutputFolder, StatusJsonSaysWhatTheCommandWroteAndHowItEnded) {
   j["control"]["k_g"] = 1e9;  // diverges at step 0
   std::ofstream(dir_ / "unstable.json") << j.dump();
   const fs::path failed = dir_ / "failed";
-  const auto f =
-      polywall(fmt::format("run {} --out {} --quiet", (dir_ / "unstable.json").string(), failed.string()));
-  ASSERT_EQ(f.code, 1) << f.output;
+  const auto f = run_polywall({"run", dir_ / "unstable.json", "--out", failed, "--quiet"});
+  ASSERT_EQ(f.code, 1) << f.output();
   const json fst = json::parse(read_file(failed / "status.json"));
   EXPECT_EQ(fst["exit_status"], 1);
   EXPECT_NE(fst["error"].get<std::string>().find("diverged at step 0"), std::string::npos) << fst.dump();
@@ -129,31 +103,30 @@ TEST_F(OutputFolder, StatusJsonSaysWhatTheCommandWroteAndHowItEnded) {
 
 TEST_F(OutputFolder, RenderDoesNotReuseTheRunsOfAFolderLeftUnfinished) {
   const std::string tiny = std::string(POLYWALL_TEST_DIR) + "/../render/tiny.json";
-  ASSERT_EQ(polywall(fmt::format("run {} --out {} --quiet", tiny, dir_.string())).code, 0);
-  const auto reused =
-      polywall(fmt::format("render {} --trajectories --size 64x48 --out {}", tiny, dir_.string()));
-  ASSERT_EQ(reused.code, 0) << reused.output;
-  EXPECT_NE(reused.output.find("using the trajectories in"), std::string::npos) << reused.output;
+  ASSERT_EQ(run_polywall({"run", tiny, "--out", dir_, "--quiet"}).code, 0);
+  const polywall::testing::Args render = {"render", tiny, "--trajectories", "--size", "64x48", "--out", dir_};
+  const auto reused = run_polywall(render);
+  ASSERT_EQ(reused.code, 0) << reused.output();
+  EXPECT_NE(reused.output().find("using the trajectories in"), std::string::npos) << reused.output();
   fs::remove(dir_ / "status.json");  // as a kill mid-run leaves it
-  const auto refused =
-      polywall(fmt::format("render {} --trajectories --size 64x48 --out {}", tiny, dir_.string()));
-  ASSERT_EQ(refused.code, 0) << refused.output;
-  EXPECT_NE(refused.output.find(fmt::format("not reusing the runs in {}: {} has no status.json",
-                                            dir_.string(), dir_.string())),
+  const auto refused = run_polywall(render);
+  ASSERT_EQ(refused.code, 0) << refused.output();
+  EXPECT_NE(refused.output().find(fmt::format("not reusing the runs in {}: {} has no status.json",
+                                              dir_.string(), dir_.string())),
             std::string::npos)
-      << refused.output;
-  EXPECT_EQ(refused.output.find("using the trajectories in"), std::string::npos) << refused.output;
+      << refused.output();
+  EXPECT_EQ(refused.output().find("using the trajectories in"), std::string::npos) << refused.output();
 }
 
 TEST_F(OutputFolder, AWriteStoppedByAFileSizeLimitExits1NamingTheFileAndLeavesNoPartialFile) {
   // 20 KiB: the first trajectory (2001 frames x 36 robots x 16 bytes = 1.15 MB) cannot fit.
-  const auto r = run_shell(fmt::format("bash -c 'ulimit -f 20; exec {} run {} --steps 2000 --out {} --quiet'",
-                                       POLYWALL_EXE, small_, dir_.string()));
-  EXPECT_EQ(r.code, 1) << r.output;
+  const auto r = run_polywall({"run", small_, "--steps", "2000", "--out", dir_, "--quiet"},
+                              {.limits = {{RLIMIT_FSIZE, 20 * 1024}}});
+  EXPECT_EQ(r.code, 1) << r.output();
   EXPECT_NE(
-      r.output.find(fmt::format("cannot write {}/potential/trajectory.npy: File too large", dir_.string())),
+      r.output().find(fmt::format("cannot write {}/potential/trajectory.npy: File too large", dir_.string())),
       std::string::npos)
-      << r.output;
+      << r.output();
   for (const auto& e : fs::recursive_directory_iterator(dir_)) {
     const std::string name = e.path().filename().string();
     EXPECT_EQ(name.find(".tmp-"), std::string::npos) << e.path();
@@ -168,16 +141,17 @@ TEST_F(OutputFolder, AReadOnlyFolderIsABadInputFoundBeforeSimulating) {
                             fs::perms::others_read | fs::perms::others_exec);
   fs::permissions(dir_ / "ro", fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
                                    fs::perms::group_exec | fs::perms::others_read | fs::perms::others_exec);
-  const std::string as_user = ::geteuid() == 0 ? "setpriv --reuid=65534 --regid=65534 --clear-groups " : "";
-  // Five million steps would simulate for minutes: finishing within `timeout` shows nothing was simulated.
-  const auto r =
-      run_shell(fmt::format("timeout 120 {}{} run {} --steps 5000000 --save-every 1000000 --out {} --quiet",
-                            as_user, POLYWALL_EXE, small_, (dir_ / "ro").string()));
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find(
+  polywall::testing::ProcessOptions as_user{.timeout_seconds = 120};
+  if (::geteuid() == 0) as_user.user = 65534;
+  // Five million steps would simulate for minutes: finishing within the timeout shows nothing was simulated.
+  const auto r = run_polywall(
+      {"run", small_, "--steps", "5000000", "--save-every", "1000000", "--out", dir_ / "ro", "--quiet"},
+      as_user);
+  EXPECT_EQ(r.code, 2) << r.output();
+  EXPECT_NE(r.output().find(
                 fmt::format("output folder {} is not writable: Permission denied", (dir_ / "ro").string())),
             std::string::npos)
-      << r.output;
+      << r.output();
   fs::permissions(dir_ / "ro", fs::perms::owner_all);
 }
 

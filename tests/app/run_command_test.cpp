@@ -1,29 +1,26 @@
 // `polywall run` and `polywall validate` through the real binary.
 #include <gtest/gtest.h>
 
-#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
-#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "tests/common/files.h"
-#include "tests/common/shell.h"
+#include "tests/common/process.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-using Result = polywall::testing::ShellResult;
-
-Result sh(const std::string& cmd) { return polywall::testing::run_shell(cmd); }
-
-Result polywall(const std::string& args) { return sh(fmt::format("{} {}", POLYWALL_EXE, args)); }
-
+using Result = polywall::testing::ProcessResult;
+using polywall::testing::Args;
 using polywall::testing::read_file;
+using polywall::testing::run_polywall;
+using polywall::testing::run_process;
 
 class RunCommand : public ::testing::Test {
  protected:
@@ -34,8 +31,8 @@ class RunCommand : public ::testing::Test {
 };
 
 TEST_F(RunCommand, WritesEveryOutputInTheDocumentedShapes) {
-  Result r = polywall(fmt::format("run {} --steps 120 --save-every 50 --out {}", small_, dir_.string()));
-  ASSERT_EQ(r.code, 0) << r.output;
+  Result r = run_polywall({"run", small_, "--steps", "120", "--save-every", "50", "--out", dir_});
+  ASSERT_EQ(r.code, 0) << r.output();
   for (const char* m : {"potential", "polygon_wall"}) {
     SCOPED_TRACE(m);
     // .npy 1.0: magic, version, header with the shape (floor(120/50)+1, 36, 2), 64-byte aligned data.
@@ -76,23 +73,23 @@ TEST_F(RunCommand, WritesEveryOutputInTheDocumentedShapes) {
 }
 
 TEST_F(RunCommand, NumpyReadsTheTrajectory) {
-  if (sh("/usr/bin/python3 -c 'import numpy'").code != 0) GTEST_SKIP() << "python3-numpy is not installed";
-  ASSERT_EQ(
-      polywall(fmt::format("run {} --method polygon_wall --steps 10 --out {}", small_, dir_.string())).code,
-      0);
-  Result r =
-      sh(fmt::format("/usr/bin/python3 -c \"import numpy as np; a = np.load('{}'); "
-                     "print(a.shape, a.dtype, a[0, 0, 0], a[0, 0, 1], a[0, 6, 0])\"",
-                     (dir_ / "polygon_wall" / "trajectory.npy").string()));
-  ASSERT_EQ(r.code, 0) << r.output;
+  if (run_process({"/usr/bin/python3", "-c", "import numpy"}).code != 0)
+    GTEST_SKIP() << "python3-numpy is not installed";
+  ASSERT_EQ(run_polywall({"run", small_, "--method", "polygon_wall", "--steps", "10", "--out", dir_}).code,
+            0);
+  Result r = run_process({"/usr/bin/python3", "-c",
+                          "import sys, numpy as np; a = np.load(sys.argv[1]); "
+                          "print(a.shape, a.dtype, a[0, 0, 0], a[0, 0, 1], a[0, 6, 0])",
+                          dir_ / "polygon_wall" / "trajectory.npy"});
+  ASSERT_EQ(r.code, 0) << r.output();
   // Robot 7 is column 2, row 1: one spacing behind the front.
-  EXPECT_EQ(r.output, "(11, 36, 2) float64 40.0 167.5 39.0\n");
+  EXPECT_EQ(r.out, "(11, 36, 2) float64 40.0 167.5 39.0\n");
   EXPECT_FALSE(fs::exists(dir_ / "potential"));  // only the method asked for
 }
 
 TEST_F(RunCommand, SameScenarioSameBytes) {
-  ASSERT_EQ(polywall(fmt::format("run {} --steps 60 --out {}/a --threads 1", small_, dir_.string())).code, 0);
-  ASSERT_EQ(polywall(fmt::format("run {} --steps 60 --out {}/b --threads 2", small_, dir_.string())).code, 0);
+  ASSERT_EQ(run_polywall({"run", small_, "--steps", "60", "--out", dir_ / "a", "--threads", "1"}).code, 0);
+  ASSERT_EQ(run_polywall({"run", small_, "--steps", "60", "--out", dir_ / "b", "--threads", "2"}).code, 0);
   for (const char* f :
        {"potential/trajectory.npy", "polygon_wall/trajectory.npy", "polygon_wall/tracked.csv"})
     EXPECT_EQ(read_file(dir_ / "a" / f), read_file(dir_ / "b" / f)) << f;
@@ -100,23 +97,24 @@ TEST_F(RunCommand, SameScenarioSameBytes) {
 
 TEST_F(RunCommand, BadInputExitsTwoWithAMessage) {
   struct Case {
-    std::string args, words;
+    Args args;
+    std::string words;
   };
   const std::vector<Case> cases = {
-      {"run", "expected one SCENARIO"},
-      {"run /nonexistent.json", "/nonexistent.json: cannot open"},
-      {"run " + small_ + " --method potentail",
+      {{"run"}, "expected one SCENARIO"},
+      {{"run", "/nonexistent.json"}, "/nonexistent.json: cannot open"},
+      {{"run", small_, "--method", "potentail"},
        "--method potentail: expected potential, polygon_wall or both"},
-      {"run " + small_ + " --stpes 10", "unknown option --stpes (did you mean --steps?)"},
-      {"run " + small_ + " --save-every 0", "--save-every 0: expected an integer in 1.."},
-      {"run " + small_ + " --out /proc/polywall", "cannot create output folder /proc/polywall"},
-      {"run " + small_ + " --steps 900000000 --out " + dir_.string(), "of memory"},
-      {"rnu", "unknown command 'rnu' (did you mean 'run'?)"},
+      {{"run", small_, "--stpes", "10"}, "unknown option --stpes (did you mean --steps?)"},
+      {{"run", small_, "--save-every", "0"}, "--save-every 0: expected an integer in 1.."},
+      {{"run", small_, "--out", "/proc/polywall"}, "cannot create output folder /proc/polywall"},
+      {{"run", small_, "--steps", "900000000", "--out", dir_}, "of memory"},
+      {{"rnu"}, "unknown command 'rnu' (did you mean 'run'?)"},
   };
   for (const Case& c : cases) {
-    Result r = polywall(c.args);
-    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.output;
-    EXPECT_NE(r.output.find(c.words), std::string::npos) << c.args << "\n" << r.output;
+    Result r = run_polywall(c.args);
+    EXPECT_EQ(r.code, 2) << c.words << "\n" << r.output();
+    EXPECT_NE(r.output().find(c.words), std::string::npos) << r.output();
   }
 }
 
@@ -125,10 +123,9 @@ TEST_F(RunCommand, ScenarioWithoutTheAskedMethod) {
   json j = json::parse(read_file(small_));
   j["methods"].erase("potential");
   std::ofstream(dir_ / "wall-only.json") << j.dump();
-  Result r = polywall(
-      fmt::format("run {}/wall-only.json --method potential --out {}", dir_.string(), dir_.string()));
+  Result r = run_polywall({"run", dir_ / "wall-only.json", "--method", "potential", "--out", dir_});
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find("defines no methods.potential"), std::string::npos) << r.output;
+  EXPECT_NE(r.output().find("defines no methods.potential"), std::string::npos) << r.output();
 }
 
 TEST_F(RunCommand, UnstableGainsStopWithARuntimeFailureThatNamesTheInputAndNoOutputs) {
@@ -138,12 +135,12 @@ TEST_F(RunCommand, UnstableGainsStopWithARuntimeFailureThatNamesTheInputAndNoOut
   json j = json::parse(read_file(small_));
   j["control"]["k_g"] = 1e9;
   std::ofstream(dir_ / "unstable.json") << j.dump();
-  Result r = polywall(fmt::format("run {}/unstable.json --out {}/out", dir_.string(), dir_.string()));
-  EXPECT_EQ(r.code, 1) << r.output;
-  EXPECT_NE(r.output.find("diverged at step 0: robot 1 at (40, 167.5) got a goal input (section 3.2) "
-                          "of size 4.6e+09"),
+  Result r = run_polywall({"run", dir_ / "unstable.json", "--out", dir_ / "out"});
+  EXPECT_EQ(r.code, 1) << r.output();
+  EXPECT_NE(r.output().find("diverged at step 0: robot 1 at (40, 167.5) got a goal input (section 3.2) "
+                            "of size 4.6e+09"),
             std::string::npos)
-      << r.output;
+      << r.output();
   EXPECT_FALSE(fs::exists(dir_ / "out" / "summary.json"));
 }
 
@@ -153,12 +150,12 @@ TEST_F(RunCommand, AStartFarOutIsABadInputNamedWhereItIs) {
   json j = json::parse(read_file(small_));
   j["swarm"]["front_x"] = 1e300;
   std::ofstream(dir_ / "far.json") << j.dump();
-  Result r = polywall(fmt::format("run {}/far.json --out {}/out", dir_.string(), dir_.string()));
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("far.json: swarm.front_x: expected a number of magnitude at most 1e+12, "
-                          "got 1e+300"),
+  Result r = run_polywall({"run", dir_ / "far.json", "--out", dir_ / "out"});
+  EXPECT_EQ(r.code, 2) << r.output();
+  EXPECT_NE(r.output().find("far.json: swarm.front_x: expected a number of magnitude at most 1e+12, "
+                            "got 1e+300"),
             std::string::npos)
-      << r.output;
+      << r.output();
 }
 
 TEST_F(RunCommand, ValidateReportsEachFile) {
@@ -166,25 +163,25 @@ TEST_F(RunCommand, ValidateReportsEachFile) {
   json j = json::parse(read_file(small_));
   j["control"]["sigmac"] = 0.5;
   std::ofstream(dir_ / "typo.json") << j.dump();
-  Result ok = polywall("validate " + small_);
-  EXPECT_EQ(ok.code, 0) << ok.output;
-  EXPECT_NE(ok.output.find("small.json: ok"), std::string::npos);
-  Result bad = polywall(fmt::format("validate {} {}/typo.json", small_, dir_.string()));
+  Result ok = run_polywall({"validate", small_});
+  EXPECT_EQ(ok.code, 0) << ok.output();
+  EXPECT_NE(ok.output().find("small.json: ok"), std::string::npos);
+  Result bad = run_polywall({"validate", small_, dir_ / "typo.json"});
   EXPECT_EQ(bad.code, 2);
-  EXPECT_NE(bad.output.find("typo.json: control.sigmac: unknown key; did you mean \"sigma_c\"?"),
+  EXPECT_NE(bad.output().find("typo.json: control.sigmac: unknown key; did you mean \"sigma_c\"?"),
             std::string::npos)
-      << bad.output;
+      << bad.output();
 }
 
 TEST_F(RunCommand, HelpDescribesEveryOption) {
-  Result top = polywall("--help");
+  Result top = run_polywall({"--help"});
   EXPECT_EQ(top.code, 0);
   for (const char* cmd : {"run", "validate", "render", "report", "diff"})
-    EXPECT_NE(top.output.find(cmd), std::string::npos);
-  Result run = polywall("run --help");
+    EXPECT_NE(top.output().find(cmd), std::string::npos);
+  Result run = run_polywall({"run", "--help"});
   EXPECT_EQ(run.code, 0);
   for (const char* opt : {"--method", "--steps", "--save-every", "--out", "--threads", "--quiet"})
-    EXPECT_NE(run.output.find(opt), std::string::npos) << opt;
+    EXPECT_NE(run.output().find(opt), std::string::npos) << opt;
 }
 
 }  // namespace

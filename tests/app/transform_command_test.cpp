@@ -1,31 +1,27 @@
 // Obstacle transforms as a user meets them: `polywall validate --print` shows the resolved obstacle, and a
 // transformed scenario runs exactly as the same scenario with its vertices written out by hand.
-#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "tests/common/files.h"
-#include "tests/common/shell.h"
+#include "tests/common/process.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 using polywall::testing::read_file;
-using polywall::testing::run_shell;
+using polywall::testing::run_polywall;
 
-const std::string kDir = POLYWALL_TEST_DIR;
-
-polywall::testing::ShellResult polywall_cli(const std::string& args) {
-  return run_shell(fmt::format("{} {}", POLYWALL_EXE, args));
-}
+const fs::path kDir = POLYWALL_TEST_DIR;
 
 TEST(ValidatePrint, ShowsTheTransformAppliedAndTheDefaultsFilledIn) {
-  auto r = run_shell(fmt::format("{} validate --print {}/transformed.json 2>/dev/null", POLYWALL_EXE, kDir));
-  ASSERT_EQ(r.code, 0) << r.output;
-  const json j = json::parse(r.output);  // stdout is JSON and nothing else
+  auto r = run_polywall({"validate", "--print", kDir / "transformed.json"});
+  ASSERT_EQ(r.code, 0) << r.output();
+  const json j = json::parse(r.out);  // stdout is JSON and nothing else
   const json& o = j["obstacles"][0];
   EXPECT_FALSE(o.contains("transform"));
   // Worked by hand in transformed-written-out.json: the 2 x 1 bar about (45, 170), x1.5, a quarter turn, +2
@@ -40,28 +36,28 @@ TEST(ValidatePrint, ShowsTheTransformAppliedAndTheDefaultsFilledIn) {
 TEST(ValidatePrint, ItsOutputIsAValidScenario) {
   const fs::path dir = polywall::testing::fresh_test_dir("polywall-print");
   fs::create_directories(dir);
-  auto r = run_shell(fmt::format("{} validate --print {}/transformed.json > {}/resolved.json", POLYWALL_EXE,
-                                 kDir, dir.string()));
-  ASSERT_EQ(r.code, 0) << r.output;
-  r = polywall_cli(fmt::format("validate {}/resolved.json", dir.string()));
-  EXPECT_EQ(r.code, 0) << r.output;
+  auto r = run_polywall({"validate", "--print", kDir / "transformed.json"});
+  ASSERT_EQ(r.code, 0) << r.output();
+  std::ofstream(dir / "resolved.json") << r.out;
+  r = run_polywall({"validate", dir / "resolved.json"});
+  EXPECT_EQ(r.code, 0) << r.output();
   fs::remove_all(dir);
 }
 
 TEST(ValidatePrint, TakesOneFileAndReportsErrorsLikeValidate) {
-  auto r = polywall_cli(fmt::format("validate --print {0}/transformed.json {0}/small.json", kDir));
+  auto r = run_polywall({"validate", "--print", kDir / "transformed.json", kDir / "small.json"});
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find("exactly one"), std::string::npos) << r.output;
-  r = polywall_cli("validate --print /nonexistent.json");
+  EXPECT_NE(r.output().find("exactly one"), std::string::npos) << r.output();
+  r = run_polywall({"validate", "--print", "/nonexistent.json"});
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find("/nonexistent.json: cannot open"), std::string::npos) << r.output;
+  EXPECT_NE(r.output().find("/nonexistent.json: cannot open"), std::string::npos) << r.output();
 }
 
 TEST(Transform, RunsExactlyAsTheWrittenOutScenario) {
   const fs::path dir = polywall::testing::fresh_test_dir("polywall-transform");
   for (const char* name : {"transformed", "transformed-written-out"}) {
-    auto r = polywall_cli(fmt::format("run {}/{}.json --quiet --out {}/{}", kDir, name, dir.string(), name));
-    ASSERT_EQ(r.code, 0) << r.output;
+    auto r = run_polywall({"run", kDir / (std::string(name) + ".json"), "--quiet", "--out", dir / name});
+    ASSERT_EQ(r.code, 0) << r.output();
   }
   for (const char* m : {"potential", "polygon_wall"}) {
     SCOPED_TRACE(m);

@@ -1,9 +1,10 @@
 // Files from someone else, through the real binary: a scenario name that would leave the output folder
 // is refused before anything is written, and an image header claiming more than fits is refused before
 // it is allocated.
-#include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -14,25 +15,28 @@
 
 #include "tests/common/claimed_png.h"
 #include "tests/common/files.h"
-#include "tests/common/shell.h"
+#include "tests/common/process.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using polywall::testing::Args;
+using polywall::testing::ProcessResult;
 using polywall::testing::read_file;
-using polywall::testing::run_shell;
+using polywall::testing::run_polywall;
+using polywall::testing::run_process;
 
 // Caps what one polywall process may allocate, so that a reader allocating what a header claims fails
 // (exit 1 or a crash) instead of passing: under ASan through its own allocation limit, since ASan's
-// shadow memory does not fit in a `ulimit -v`; otherwise through the address-space limit.
-std::string with_memory_cap(const std::string& command) {
+// shadow memory does not fit in an address-space limit; otherwise through that limit.
+polywall::testing::ProcessOptions memory_cap() {
 #ifdef __SANITIZE_ADDRESS__
-  return "ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}max_allocation_size_mb=512:allocator_may_return_null="
-         "0\" " +
-         command;
+  const char* own = std::getenv("ASAN_OPTIONS");
+  return {.env = {{"ASAN_OPTIONS", std::string(own && *own ? own + std::string(":") : "") +
+                                       "max_allocation_size_mb=512:allocator_may_return_null=0"}}};
 #else
-  return "ulimit -v 2000000 && " + command;  // KiB: about 2 GB of address space
+  return {.limits = {{RLIMIT_AS, 2000000ul * 1024}}};  // about 2 GB of address space
 #endif
 }
 
@@ -62,19 +66,17 @@ class UntrustedFiles : public ::testing::Test {
     return p.string();
   }
 
-  polywall::testing::ShellResult polywall_in_cwd(const std::string& args) const {
-    return run_shell(fmt::format("cd '{}' && {} {}", cwd_.string(), POLYWALL_EXE, args));
-  }
+  ProcessResult polywall_in_cwd(const Args& args) const { return run_polywall(args, {.cwd = cwd_}); }
 
   fs::path root_, cwd_;
 };
 
 // Exit 2 with the file, the JSON path and the rule in the message.
-void expect_refused(const polywall::testing::ShellResult& r, const std::string& file) {
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find(file + ": name: "), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("a name holds only ASCII letters, digits, '.', '_' and '-'"), std::string::npos)
-      << r.output;
+void expect_refused(const ProcessResult& r, const std::string& file) {
+  EXPECT_EQ(r.code, 2) << r.output();
+  EXPECT_NE(r.output().find(file + ": name: "), std::string::npos) << r.output();
+  EXPECT_NE(r.output().find("a name holds only ASCII letters, digits, '.', '_' and '-'"), std::string::npos)
+      << r.output();
 }
 
 TEST_F(UntrustedFiles, NamesThatLeaveTheOutputFolderAreRefusedAndNothingIsWritten) {
@@ -86,14 +88,15 @@ TEST_F(UntrustedFiles, NamesThatLeaveTheOutputFolderAreRefusedAndNothingIsWritte
   for (const std::string& name : names) {
     SCOPED_TRACE(name);
     scenario_named(name);
-    expect_refused(polywall_in_cwd(fmt::format("run {} --steps 5", file)), file);
-    expect_refused(polywall_in_cwd(fmt::format("run {} --steps 5 --out o", file)), file);
+    expect_refused(polywall_in_cwd({"run", file, "--steps", "5"}), file);
+    expect_refused(polywall_in_cwd({"run", file, "--steps", "5", "--out", "o"}), file);
     EXPECT_EQ(tree(), before);
   }
   // The other commands that make folders from the name stop at the same check.
-  for (const char* command : {"render {}", "report {} --no-video", "validate {}"}) {
-    SCOPED_TRACE(command);
-    expect_refused(polywall_in_cwd(fmt::format(fmt::runtime(command), file)), file);
+  for (const Args& command :
+       {Args{"render", file}, Args{"report", file, "--no-video"}, Args{"validate", file}}) {
+    SCOPED_TRACE(command[0].text);
+    expect_refused(polywall_in_cwd(command), file);
   }
   EXPECT_EQ(tree(), before);
 }
@@ -103,8 +106,8 @@ TEST_F(UntrustedFiles, TheFileStemIsSanitisedNotRefused) {
   j.erase("name");
   const fs::path file = root_ / "in" / "-my run (v2).json";
   std::ofstream(file) << j.dump(2);
-  const auto r = polywall_in_cwd(fmt::format("run '{}' --steps 5 --quiet", file.string()));
-  ASSERT_EQ(r.code, 0) << r.output;
+  const auto r = polywall_in_cwd({"run", file, "--steps", "5", "--quiet"});
+  ASSERT_EQ(r.code, 0) << r.output();
   EXPECT_TRUE(fs::exists(cwd_ / "out" / "_my_run_v2_" / "summary.json"));
   EXPECT_EQ(json::parse(read_file(cwd_ / "out" / "_my_run_v2_" / "summary.json"))["scenario"], "_my_run_v2_");
 }
@@ -114,15 +117,14 @@ TEST_F(UntrustedFiles, DiffRefusesAPngHeaderOf100000x100000BeforeAllocating) {
   std::ofstream(big, std::ios::binary) << polywall::testing::png_claiming(100000, 100000);
   const std::string golden = std::string(POLYWALL_TEST_DIR) + "/../golden/snapshot_potential.png";
   // The cap lets an ordinary diff through...
-  const auto ok = run_shell(with_memory_cap(fmt::format("{} diff {} {}", POLYWALL_EXE, golden, golden)));
-  EXPECT_EQ(ok.code, 0) << ok.output;
+  const auto ok = run_polywall({"diff", golden, golden}, memory_cap());
+  EXPECT_EQ(ok.code, 0) << ok.output();
   // ...and the 40 GB header is refused by what it claims, whichever side it is on.
-  for (const std::string& args :
-       {fmt::format("{} {}", big.string(), golden), fmt::format("{} {}", golden, big.string())}) {
-    const auto r = run_shell(with_memory_cap(fmt::format("{} diff {}", POLYWALL_EXE, args)));
-    EXPECT_EQ(r.code, 2) << r.output;
-    EXPECT_NE(r.output.find(big.string() + ": its header claims 100000x100000 pixels"), std::string::npos)
-        << r.output;
+  for (const Args& args : {Args{"diff", big, golden}, Args{"diff", golden, big}}) {
+    const auto r = run_polywall(args, memory_cap());
+    EXPECT_EQ(r.code, 2) << r.output();
+    EXPECT_NE(r.output().find(big.string() + ": its header claims 100000x100000 pixels"), std::string::npos)
+        << r.output();
   }
 }
 
@@ -142,9 +144,9 @@ TEST_F(UntrustedFiles, ReusedTrajectoryClaiming10To12ElementsIsRefusedBeforeAllo
   j["swarm"]["rows"] = 20, j["swarm"]["cols"] = 20;
   const fs::path file = root_ / "in" / "claim.json", out = root_ / "o";
   std::ofstream(file) << j.dump(2);
-  const auto run = run_shell(fmt::format("{} run {} --steps 1 --method polygon_wall --quiet --out {}",
-                                         POLYWALL_EXE, file.string(), out.string()));
-  ASSERT_EQ(run.code, 0) << run.output;
+  const auto run =
+      run_polywall({"run", file, "--steps", "1", "--method", "polygon_wall", "--quiet", "--out", out});
+  ASSERT_EQ(run.code, 0) << run.output();
   // The same scenario's run, as a file from elsewhere might describe it: metrics.json and the array's
   // header agree on 1.25e9 frames, and the data is not there.
   const fs::path metrics = out / "polygon_wall" / "metrics.json",
@@ -154,12 +156,12 @@ TEST_F(UntrustedFiles, ReusedTrajectoryClaiming10To12ElementsIsRefusedBeforeAllo
   std::ofstream(metrics) << m.dump(2);
   std::ofstream(npy, std::ios::binary) << npy_header("(1250000000, 400, 2)") << std::string(64, '\0');
 
-  const auto r = run_shell(with_memory_cap(fmt::format("{} render {} --method polygon_wall --quiet --out {}",
-                                                       POLYWALL_EXE, file.string(), out.string())));
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find(npy.string() + ": its header claims 1000000000000 float64 elements (8000.0 GB)"),
+  const auto r =
+      run_polywall({"render", file, "--method", "polygon_wall", "--quiet", "--out", out}, memory_cap());
+  EXPECT_EQ(r.code, 2) << r.output();
+  EXPECT_NE(r.output().find(npy.string() + ": its header claims 1000000000000 float64 elements (8000.0 GB)"),
             std::string::npos)
-      << r.output;
+      << r.output();
 }
 
 // A sweep of the sweep tests' tiny scenario, copied beside it into `dir`.
@@ -183,23 +185,23 @@ json tiny_sweep(const std::string& name, const std::string& study) {
 TEST_F(UntrustedFiles, SweepAndStudyNamesKeepToTheNameRule) {
   const fs::path file = write_sweep(root_ / "in" / "s", tiny_sweep("../escaped", "ok"));
   const std::set<std::string> before = tree();
-  auto r = polywall_in_cwd(fmt::format("sweep {} --quiet", file.string()));
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find(file.string() + ": name: '/' (character 3) is not allowed"), std::string::npos)
-      << r.output;
+  auto r = polywall_in_cwd({"sweep", file, "--quiet"});
+  EXPECT_EQ(r.code, 2) << r.output();
+  EXPECT_NE(r.output().find(file.string() + ": name: '/' (character 3) is not allowed"), std::string::npos)
+      << r.output();
   std::ofstream(file) << tiny_sweep("ok", "a/b").dump(2);
-  r = polywall_in_cwd(fmt::format("sweep {} --quiet --slurm 1", file.string()));
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find(file.string() + ": studies[0].name: '/' (character 2) is not allowed"),
+  r = polywall_in_cwd({"sweep", file, "--quiet", "--slurm", "1"});
+  EXPECT_EQ(r.code, 2) << r.output();
+  EXPECT_NE(r.output().find(file.string() + ": studies[0].name: '/' (character 2) is not allowed"),
             std::string::npos)
-      << r.output;
+      << r.output();
   EXPECT_EQ(tree(), before);
   // Without a name, the stem is made to fit: "-my sweep" becomes "_my_sweep".
   json unnamed = tiny_sweep("x", "ok");
   unnamed.erase("name");
   const fs::path stem = write_sweep(root_ / "in" / "t", unnamed, "-my sweep.json");
-  r = polywall_in_cwd(fmt::format("sweep '{}' --quiet --slurm 1", stem.string()));
-  EXPECT_EQ(r.code, 0) << r.output;
+  r = polywall_in_cwd({"sweep", stem, "--quiet", "--slurm", "1"});
+  EXPECT_EQ(r.code, 0) << r.output();
   EXPECT_TRUE(fs::exists(cwd_ / "out" / "sweeps" / "_my_sweep" / "sweep.sbatch"));
 }
 
@@ -215,29 +217,28 @@ TEST_F(UntrustedFiles, TheSlurmScriptNeverLetsFileTextReachTheShell) {
   sweep["description"] = kInjection;
   const fs::path file = write_sweep(root_ / "in" / kInjection, sweep);
   const fs::path out = root_ / (std::string("out ") + kInjection);
-  auto r = polywall_in_cwd(fmt::format("sweep {} --quiet --slurm 1 --out {}",
-                                       polywall::testing::shell_quote(file.string()),
-                                       polywall::testing::shell_quote(out.string())));
-  ASSERT_EQ(r.code, 0) << r.output;
+  auto r = polywall_in_cwd({"sweep", file, "--quiet", "--slurm", "1", "--out", out});
+  ASSERT_EQ(r.code, 0) << r.output();
   const fs::path script = out / "sweep.sbatch";
   const std::string text = read_file(script);
   ASSERT_FALSE(text.empty());
   // #SBATCH lines cannot be quoted: they hold only validated option values.
   std::istringstream lines(text);
-  for (std::string line; std::getline(lines, line);)
-    if (line.rfind("#SBATCH", 0) == 0)
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("#SBATCH", 0) == 0) {
       EXPECT_EQ(line.find_first_not_of("#SBATCH abcdefghijklmnopqrstuvwxyz0123456789=-_.:,"),
                 std::string::npos)
           << line;
+    }
+  }
 
   // One shard, as Slurm would start it, then the merge: both must work on these paths, and run nothing.
   std::ofstream(cwd_ / "canary") << "still here";
-  const std::string q = polywall::testing::shell_quote(script.string());
-  r = run_shell(
-      fmt::format("cd '{}' && SLURM_ARRAY_TASK_ID=0 SLURM_CPUS_PER_TASK=1 bash {} shard", cwd_.string(), q));
-  EXPECT_EQ(r.code, 0) << r.output;
-  r = run_shell(fmt::format("cd '{}' && bash {} merge", cwd_.string(), q));
-  EXPECT_EQ(r.code, 0) << r.output;
+  r = run_process({"bash", script, "shard"},
+                  {.cwd = cwd_, .env = {{"SLURM_ARRAY_TASK_ID", "0"}, {"SLURM_CPUS_PER_TASK", "1"}}});
+  EXPECT_EQ(r.code, 0) << r.output();
+  r = run_process({"bash", script, "merge"}, {.cwd = cwd_});
+  EXPECT_EQ(r.code, 0) << r.output();
   EXPECT_TRUE(fs::exists(out / "results.csv"));
   EXPECT_TRUE(fs::exists(cwd_ / "canary"));
   for (const std::string& p : tree())

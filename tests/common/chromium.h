@@ -3,10 +3,8 @@
 // each video's duration. Shared by the command tests of every report section.
 #pragma once
 
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +12,7 @@
 #include <string>
 
 #include "tests/common/files.h"
+#include "tests/common/process.h"
 
 namespace polywall::testing {
 
@@ -31,15 +30,19 @@ struct TempProfile {
   }
 };
 
-inline std::string chromium_flags(const TempProfile& profile) {
-  return "--headless --no-sandbox --disable-gpu --disable-background-networking --no-first-run "
-         "--hide-scrollbars --user-data-dir=" +
-         profile.dir.string();
-}
-
-inline int run_command(const std::string& cmd) {
-  const int rc = std::system(cmd.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+// Chromium with `args` after the flags every run needs, killed if it takes over two minutes.
+inline ProcessResult run_chromium(const Args& args) {
+  const TempProfile profile;
+  Args argv = {"chromium",
+               "--headless",
+               "--no-sandbox",
+               "--disable-gpu",
+               "--disable-background-networking",
+               "--no-first-run",
+               "--hide-scrollbars",
+               "--user-data-dir=" + profile.dir.string()};
+  argv.insert(argv.end(), args.begin(), args.end());
+  return run_process(argv, {.timeout_seconds = 120});
 }
 
 // Collects load errors and console errors from the first moment, and once everything (video metadata
@@ -87,8 +90,6 @@ struct ChromiumProbe {
 inline ChromiumProbe probe_in_chromium(const std::filesystem::path& index,
                                        const std::filesystem::path& work) {
   ChromiumProbe out;
-  if (run_command("command -v chromium > /dev/null") != 0)
-    return out.failure = "chromium is not installed (make deps installs it)", out;
   std::string probe = read_file(index);
   if (probe.empty()) return out.failure = index.string() + " is empty or missing", out;
   probe.insert(probe.find("<head>") + 6, kProbeHead);
@@ -96,13 +97,12 @@ inline ChromiumProbe probe_in_chromium(const std::filesystem::path& index,
   const std::filesystem::path page = index.parent_path() / "probe.html";
   std::ofstream(page) << probe;
   // Virtual time lets Chromium run the page's timers and loads to the end before dumping the DOM.
-  const std::filesystem::path dom = work / "dom.html", log = work / "chromium.log";
-  const TempProfile profile;
-  if (run_command("timeout 120 chromium " + chromium_flags(profile) +
-                  " --virtual-time-budget=15000 --dump-dom file://" + page.string() + " > " + dom.string() +
-                  " 2> " + log.string()) != 0)
-    return out.failure = "chromium failed:\n" + read_file(log), out;
-  const std::string dumped = read_file(dom);
+  const ProcessResult r =
+      run_chromium({"--virtual-time-budget=15000", "--dump-dom", "file://" + page.string()});
+  std::ofstream(work / "chromium.log") << r.err;
+  if (r.code == 127) return out.failure = r.err + "(make deps installs chromium)", out;
+  if (r.code != 0) return out.failure = "chromium failed:\n" + r.err, out;
+  const std::string& dumped = r.out;
   const std::string open = "<pre id=\"pw-probe\">", close = "</pre>";
   const size_t a = dumped.find(open);
   if (a == std::string::npos)
@@ -122,10 +122,11 @@ inline ChromiumProbe probe_in_chromium(const std::filesystem::path& index,
 // A `width` x `height` screenshot of `index` into `shot`; Chromium's exit code (its output goes to `log`).
 inline int chromium_screenshot(const std::filesystem::path& index, const std::filesystem::path& shot,
                                const std::filesystem::path& log, int width = 1400, int height = 2000) {
-  const TempProfile profile;
-  return run_command("timeout 120 chromium " + chromium_flags(profile) + " --screenshot=" + shot.string() +
-                     " --window-size=" + std::to_string(width) + "," + std::to_string(height) + " file://" +
-                     index.string() + " > " + log.string() + " 2>&1");
+  const ProcessResult r = run_chromium(
+      {"--screenshot=" + shot.string(),
+       "--window-size=" + std::to_string(width) + "," + std::to_string(height), "file://" + index.string()});
+  std::ofstream(log) << r.output();
+  return r.code;
 }
 
 }  // namespace polywall::testing

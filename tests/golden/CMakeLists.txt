@@ -3,10 +3,9 @@
 pkg_check_modules(POLYWALL_TEST_CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 add_executable(polywall_diff_tests image_diff_test.cpp diff_command_test.cpp disc_scene.cpp)
-target_link_libraries(polywall_diff_tests PRIVATE polywall_render PkgConfig::POLYWALL_TEST_CAIRO
-                      nlohmann_json::nlohmann_json GTest::gtest_main polywall_warnings)
+target_link_libraries(polywall_diff_tests PRIVATE polywall_render polywall_test_common
+                      PkgConfig::POLYWALL_TEST_CAIRO nlohmann_json::nlohmann_json GTest::gtest_main polywall_warnings)
 # The command tests run the real binary, as a user would.
-target_compile_definitions(polywall_diff_tests PRIVATE POLYWALL_EXE="$<TARGET_FILE:polywall>")
 add_dependencies(polywall_diff_tests polywall)
 gtest_discover_tests(polywall_diff_tests PROPERTIES LABELS render)
 
@@ -28,7 +27,8 @@ set(POLYWALL_GOLDEN_ENV LP_NUM_THREADS=0 GALLIUM_DRIVER=llvmpipe
 # The same on the renderer's own anti-aliasing; it needs a GL context (OSMesa's llvmpipe). Nothing is
 # pinned: each test compares two images drawn in one process, whatever the driver and fonts.
 add_executable(polywall_render_diff_tests render_diff_test.cpp)
-target_link_libraries(polywall_render_diff_tests PRIVATE polywall_render GTest::gtest_main polywall_warnings)
+target_link_libraries(polywall_render_diff_tests PRIVATE polywall_render polywall_test_common fmt::fmt
+                      GTest::gtest_main polywall_warnings)
 gtest_discover_tests(polywall_render_diff_tests PROPERTIES LABELS render)
 
 # Per-golden thresholds default to `polywall diff`'s own (3 levels per channel, no differing pixel), so

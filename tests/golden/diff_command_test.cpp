@@ -1,9 +1,6 @@
 // `polywall diff` run as a user runs it: exit codes, messages, the diff image and the JSON figures.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -13,6 +10,7 @@
 #include "render/image_diff.h"
 #include "render/png.h"
 #include "tests/common/files.h"
+#include "tests/common/process.h"
 #include "tests/golden/disc_scene.h"
 
 namespace polywall::render {
@@ -20,11 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int exit_code = -1;
-  std::string out, err;
-};
-
+using Outcome = polywall::testing::ProcessResult;
 using polywall::testing::read_file;
 
 class DiffCommand : public ::testing::Test {
@@ -43,16 +37,9 @@ class DiffCommand : public ::testing::Test {
     return path;
   }
 
-  Outcome run(const std::string& args) {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string cmd =
-        std::string(POLYWALL_EXE) + " diff " + args + " >" + out.string() + " 2>" + err.string();
-    const int status = std::system(cmd.c_str());
-    Outcome o;
-    o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    o.out = read_file(out), o.err = read_file(err);
-    fs::remove(out), fs::remove(err);
-    return o;
+  Outcome run(polywall::testing::Args args) {
+    args.insert(args.begin(), "diff");
+    return polywall::testing::run_polywall(args);
   }
 
   fs::path dir_;
@@ -67,16 +54,16 @@ test::DiscScene moved_scene() {
 
 TEST_F(DiffCommand, IdenticalImagesExitZero) {
   const std::string a = write("a.png", {}), b = write("b.png", {});
-  const Outcome o = run(a + " " + b);
-  EXPECT_EQ(o.exit_code, 0) << o.out << o.err;
+  const Outcome o = run({a, b});
+  EXPECT_EQ(o.code, 0) << o.out << o.err;
   EXPECT_NE(o.out.find("match"), std::string::npos) << o.out;
 }
 
 TEST_F(DiffCommand, MovedRobotExitsOneAndTheDiffImageMarksIt) {
   const std::string a = write("a.png", {}), b = write("b.png", moved_scene());
   const std::string diff = (dir_ / "diff.png").string();
-  const Outcome o = run(a + " " + b + " --diff " + diff);
-  EXPECT_EQ(o.exit_code, 1) << o.out << o.err;
+  const Outcome o = run({a, b, "--diff", diff});
+  EXPECT_EQ(o.code, 1) << o.out << o.err;
   EXPECT_NE(o.out.find("DIFFER"), std::string::npos) << o.out;
   const Image d = read_png(diff);
   double cx, cy;
@@ -97,14 +84,14 @@ TEST_F(DiffCommand, SubPixelShiftPassesWithDefaults) {
   shifted.shift_x = 0.1;
   shifted.shift_y = 0.1;
   const std::string a = write("a.png", {}), b = write("b.png", shifted);
-  const Outcome o = run(a + " " + b);
-  EXPECT_EQ(o.exit_code, 0) << o.out << o.err;
+  const Outcome o = run({a, b});
+  EXPECT_EQ(o.code, 0) << o.out << o.err;
 }
 
 TEST_F(DiffCommand, AllowedRatioLetsASmallChangePass) {
   const std::string a = write("a.png", {}), b = write("b.png", moved_scene());
-  EXPECT_EQ(run(a + " " + b + " --max-differing-ratio 0.01").exit_code, 0);
-  EXPECT_EQ(run(a + " " + b + " --max-differing-ratio 0").exit_code, 1);
+  EXPECT_EQ(run({a, b, "--max-differing-ratio", "0.01"}).code, 0);
+  EXPECT_EQ(run({a, b, "--max-differing-ratio", "0"}).code, 1);
 }
 
 TEST_F(DiffCommand, TruncatedPngExitsTwoNamingTheFile) {
@@ -112,8 +99,8 @@ TEST_F(DiffCommand, TruncatedPngExitsTwoNamingTheFile) {
   const std::string bytes = read_file(b);
   std::ofstream(b, std::ios::binary | std::ios::trunc)
       .write(bytes.data(), static_cast<std::streamsize>(bytes.size() / 2));
-  const Outcome o = run(a + " " + b);
-  EXPECT_EQ(o.exit_code, 2);
+  const Outcome o = run({a, b});
+  EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.err.find(b), std::string::npos) << o.err;
   EXPECT_NE(o.err.find("actual image"), std::string::npos) << o.err;
   EXPECT_TRUE(o.out.empty()) << o.out;
@@ -122,15 +109,15 @@ TEST_F(DiffCommand, TruncatedPngExitsTwoNamingTheFile) {
 TEST_F(DiffCommand, MissingOrNonPngFileExitsTwo) {
   const std::string a = write("a.png", {});
   const std::string missing = (dir_ / "missing.png").string();
-  Outcome o = run(missing + " " + a);
-  EXPECT_EQ(o.exit_code, 2);
+  Outcome o = run({missing, a});
+  EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.err.find(missing), std::string::npos) << o.err;
   EXPECT_NE(o.err.find("expected image"), std::string::npos) << o.err;
 
   const std::string text = (dir_ / "notes.png").string();
   std::ofstream(text) << "not a picture\n";
-  o = run(a + " " + text);
-  EXPECT_EQ(o.exit_code, 2);
+  o = run({a, text});
+  EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.err.find(text), std::string::npos) << o.err;
 }
 
@@ -138,15 +125,15 @@ TEST_F(DiffCommand, DifferentSizesExitOne) {
   test::DiscScene wider;
   wider.width = 330;
   const std::string a = write("a.png", {}), b = write("b.png", wider);
-  const Outcome o = run(a + " " + b + " --max-differing-ratio 1");
-  EXPECT_EQ(o.exit_code, 1) << o.out << o.err;
+  const Outcome o = run({a, b, "--max-differing-ratio", "1"});
+  EXPECT_EQ(o.code, 1) << o.out << o.err;
   EXPECT_NE(o.out.find("320x240 expected, 330x240 actual"), std::string::npos) << o.out;
 }
 
 TEST_F(DiffCommand, JsonCarriesTheFigures) {
   const std::string a = write("a.png", {}), b = write("b.png", moved_scene());
-  const Outcome o = run(a + " " + b + " --json --channel-tolerance 5");
-  ASSERT_EQ(o.exit_code, 1) << o.err;
+  const Outcome o = run({a, b, "--json", "--channel-tolerance", "5"});
+  ASSERT_EQ(o.code, 1) << o.err;
   const auto j = nlohmann::json::parse(o.out);
   EXPECT_EQ(j["match"], false);
   EXPECT_EQ(j["channel_tolerance"], 5);
@@ -161,25 +148,25 @@ TEST_F(DiffCommand, JsonCarriesTheFigures) {
 
 TEST_F(DiffCommand, UsageErrorsExitTwo) {
   const std::string a = write("a.png", {});
-  EXPECT_EQ(run(a).exit_code, 2);
-  EXPECT_EQ(run(a + " " + a + " --channel-tolerance 300").exit_code, 2);
-  const Outcome o = run(a + " " + a + " --max-diff-ratio 0.1");
-  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_EQ(run({a}).code, 2);
+  EXPECT_EQ(run({a, a, "--channel-tolerance", "300"}).code, 2);
+  const Outcome o = run({a, a, "--max-diff-ratio", "0.1"});
+  EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.err.find("--max-differing-ratio"), std::string::npos) << o.err;  // the suggestion
 }
 
 TEST_F(DiffCommand, DiffImageNeverOverwritesAnInput) {
   const std::string a = write("a.png", {}), b = write("b.png", moved_scene());
   const std::string before = read_file(a);
-  const Outcome o = run(a + " " + b + " --diff " + a);
-  EXPECT_EQ(o.exit_code, 2);
+  const Outcome o = run({a, b, "--diff", a});
+  EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.err.find("overwrite"), std::string::npos) << o.err;
   EXPECT_EQ(read_file(a), before);
 }
 
 TEST_F(DiffCommand, HelpNamesEveryOption) {
-  const Outcome o = run("--help");
-  EXPECT_EQ(o.exit_code, 0);
+  const Outcome o = run({"--help"});
+  EXPECT_EQ(o.code, 0);
   for (const char* opt : {"--diff", "--channel-tolerance", "--max-differing-ratio", "--json"})
     EXPECT_NE(o.out.find(opt), std::string::npos) << opt;
 }

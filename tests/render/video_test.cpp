@@ -1,23 +1,14 @@
 // Video through ffmpeg: K frames in, K frames out, the size and yuv420p; ffmpeg's errors reported.
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <memory>
 
 #include "render/video.h"
 #include "render/yuv.h"
+#include "tests/common/process.h"
 #include "tests/render/render_fixture.h"
 
 namespace polywall::render::test {
 namespace {
-
-std::string run_output(const std::string& cmd) {
-  std::unique_ptr<FILE, int (*)(FILE*)> p(::popen(cmd.c_str(), "r"), ::pclose);
-  std::string out;
-  char buf[256];
-  while (p && std::fgets(buf, sizeof buf, p.get())) out += buf;
-  return out;
-}
 
 TEST(Video, FfprobeSeesEveryFrameTheSizeAndYuv420p) {
   if (find_program("ffmpeg").empty() || find_program("ffprobe").empty()) GTEST_SKIP() << "no ffmpeg";
@@ -34,13 +25,10 @@ TEST(Video, FfprobeSeesEveryFrameTheSizeAndYuv420p) {
     video.finish();
     EXPECT_EQ(video.frames(), kFrames);
   }
-  std::string cmd =
-      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-      "stream=nb_read_frames,width,height,pix_fmt,codec_name -of csv=p=0 '";
-  cmd += path;
-  cmd += "'";
-  std::string probe = run_output(cmd);
-  EXPECT_EQ(probe, "h264,320,240,yuv420p,12\n");
+  const polywall::testing::ProcessResult probe = polywall::testing::run_process(
+      {"ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
+       "stream=nb_read_frames,width,height,pix_fmt,codec_name", "-of", "csv=p=0", path});
+  EXPECT_EQ(probe.out, "h264,320,240,yuv420p,12\n") << probe.err;
 }
 
 TEST(Video, Bt709LimitedRangeOfKnownColours) {

@@ -3,11 +3,7 @@
 // an error, and the scenario's "<script>" description must show as text. A screenshot stays in the test's
 // output folder (build-*/tests/report/chromium/screenshot.png) for people to look at.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -17,6 +13,7 @@
 #include "render/png.h"
 #include "tests/common/chromium.h"
 #include "tests/common/files.h"
+#include "tests/common/process.h"
 
 namespace fs = std::filesystem;
 
@@ -28,8 +25,8 @@ using polywall::testing::read_file;
 
 using polywall::testing::chromium_screenshot;
 using polywall::testing::probe_in_chromium;
-
-int run(const std::string& cmd) { return polywall::testing::run_command(cmd); }
+using polywall::testing::ProcessResult;
+using polywall::testing::run_polywall;
 
 class ReportInChromium : public ::testing::Test {
  protected:
@@ -38,16 +35,13 @@ class ReportInChromium : public ::testing::Test {
     // folder (the screenshot above all) stay for people to look at.
     fs::remove_all(kOut / "report");
     fs::create_directories(kOut);
-    const std::string cmd = std::string(POLYWALL_EXE) + " report " + POLYWALL_SMALL_SCENARIO + " --out " +
-                            (kOut / "report").string() + " --quiet > " + (kOut / "report.log").string() +
-                            " 2>&1";
-    report_rc_ = run(cmd);
+    report_ = run_polywall({"report", POLYWALL_SMALL_SCENARIO, "--out", kOut / "report", "--quiet"});
   }
-  static inline int report_rc_ = -1;
+  static inline ProcessResult report_;
 };
 
 TEST_F(ReportInChromium, LoadsCleanly) {
-  ASSERT_EQ(report_rc_, 0) << read_file(kOut / "report.log");
+  ASSERT_EQ(report_.code, 0) << report_.output();
   const polywall::testing::ChromiumProbe probe = probe_in_chromium(kOut / "report" / "index.html", kOut);
   ASSERT_EQ(probe.failure, "");
   const nlohmann::json& r = probe.report;
@@ -65,7 +59,7 @@ TEST_F(ReportInChromium, LoadsCleanly) {
 }
 
 TEST_F(ReportInChromium, Screenshot) {
-  ASSERT_EQ(report_rc_, 0) << read_file(kOut / "report.log");
+  ASSERT_EQ(report_.code, 0) << report_.output();
   const fs::path shot = kOut / "screenshot.png";
   ASSERT_EQ(chromium_screenshot(kOut / "report" / "index.html", shot, kOut / "screenshot.log"), 0)
       << read_file(kOut / "screenshot.log");
@@ -75,7 +69,7 @@ TEST_F(ReportInChromium, Screenshot) {
 }
 
 TEST_F(ReportInChromium, PageEscapesScenarioText) {
-  ASSERT_EQ(report_rc_, 0) << read_file(kOut / "report.log");
+  ASSERT_EQ(report_.code, 0) << report_.output();
   const std::string html = read_file(kOut / "report" / "index.html");
   EXPECT_EQ(html.find("<script>document.title"), std::string::npos);
   EXPECT_NE(html.find("&lt;script&gt;document.title"), std::string::npos);
@@ -87,9 +81,9 @@ TEST_F(ReportInChromium, PageEscapesScenarioText) {
 
 TEST_F(ReportInChromium, SelfContainedInlinesImages) {
   const fs::path dir = kOut / "self-contained";
-  ASSERT_EQ(run(std::string(POLYWALL_EXE) + " report " + POLYWALL_SMALL_SCENARIO + " --out " + dir.string() +
-                " --self-contained --no-video --quiet > /dev/null 2>&1"),
-            0);
+  const ProcessResult r = run_polywall(
+      {"report", POLYWALL_SMALL_SCENARIO, "--out", dir, "--self-contained", "--no-video", "--quiet"});
+  ASSERT_EQ(r.code, 0) << r.output();
   const std::string html = read_file(dir / "index.html");
   EXPECT_EQ(html.find("src=\"assets/"), std::string::npos);
   EXPECT_NE(html.find("src=\"data:image/png;base64,"), std::string::npos);
@@ -105,14 +99,17 @@ TEST(ReportCommand, NoScenariosFoundIsAnInputError) {
   fs::remove_all(prefix);
   fs::create_directories(prefix / "bin");
   fs::create_directories(prefix / "share/polywall");
-  fs::copy_file(POLYWALL_EXE, prefix / "bin/polywall");
-  fs::copy_file(fs::path(POLYWALL_EXE).parent_path().parent_path() / "share/polywall/fonts.conf",
+  const fs::path exe = polywall::testing::polywall_exe();
+  fs::copy_file(exe, prefix / "bin/polywall");
+  fs::copy_file(exe.parent_path().parent_path() / "share/polywall/fonts.conf",
                 prefix / "share/polywall/fonts.conf");
-  const fs::path log = kOut / "no-scenarios.log";
-  EXPECT_EQ(run("cd " + prefix.string() + " && bin/polywall report --quiet > " + log.string() + " 2>&1"), 2);
-  EXPECT_NE(read_file(log).find("no paper-*.json in " + (prefix / "share/polywall/scenarios").string()),
+  // The copy, run from the prefix as an installed polywall is.
+  const ProcessResult r =
+      polywall::testing::run_process({prefix / "bin/polywall", "report", "--quiet"}, {.cwd = prefix});
+  EXPECT_EQ(r.code, 2) << r.output();
+  EXPECT_NE(r.output().find("no paper-*.json in " + (prefix / "share/polywall/scenarios").string()),
             std::string::npos)
-      << read_file(log);
+      << r.output();
   EXPECT_FALSE(fs::exists(prefix / "out"));
 }
 
@@ -121,23 +118,20 @@ TEST(ReportCommand, ReusesTheRunsOfPolywallRun) {
   const fs::path dir = kOut / "reuse";
   fs::remove_all(dir);
   const fs::path runs = dir / "runs";
-  const std::string exe = POLYWALL_EXE;
-  ASSERT_EQ(
-      run(exe + " run " + POLYWALL_SMALL_SCENARIO + " --quiet --out " + (runs / "small-report").string()), 0);
+  ASSERT_EQ(run_polywall({"run", POLYWALL_SMALL_SCENARIO, "--quiet", "--out", runs / "small-report"}).code,
+            0);
   // A mark only the file can carry: a parameter count no simulation gives.
   const fs::path metrics = runs / "small-report" / "polygon_wall" / "metrics.json";
   nlohmann::json m = nlohmann::json::parse(read_file(metrics));
   m["tunable_parameters"] = 97;
   std::ofstream(metrics) << m.dump(2);
-  const fs::path log = dir / "report.log";
-  ASSERT_EQ(run(exe + " report " + POLYWALL_SMALL_SCENARIO + " --no-video --runs " + runs.string() +
-                " --out " + (dir / "report").string() + " > " + log.string() + " 2>&1"),
-            0)
-      << read_file(log);
-  EXPECT_NE(read_file(log).find("small-report: reused the potential and polygon_wall runs in " +
-                                (runs / "small-report").string()),
+  const ProcessResult r = run_polywall(
+      {"report", POLYWALL_SMALL_SCENARIO, "--no-video", "--runs", runs, "--out", dir / "report"});
+  ASSERT_EQ(r.code, 0) << r.output();
+  EXPECT_NE(r.output().find("small-report: reused the potential and polygon_wall runs in " +
+                            (runs / "small-report").string()),
             std::string::npos)
-      << read_file(log);
+      << r.output();
   EXPECT_NE(read_file(dir / "report" / "index.html").find("<td class=\"num\">97</td>"), std::string::npos);
 }
 

@@ -10,14 +10,14 @@
 #include "render/png.h"
 #include "tests/common/chromium.h"
 #include "tests/common/files.h"
-#include "tests/common/shell.h"
+#include "tests/common/process.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
 using polywall::testing::read_file;
-using polywall::testing::run_shell;
+using polywall::testing::run_polywall;
 
 const fs::path kOut = fs::path(POLYWALL_TEST_OUT) / "chromium-sweep";
 const fs::path kFixture = POLYWALL_SWEEP_FIXTURE;
@@ -29,14 +29,13 @@ class SweepReportInChromium : public ::testing::Test {
   static void SetUpTestSuite() {
     fs::remove_all(kOut / "report");
     fs::create_directories(kOut);
-    result_ = run_shell(std::string(POLYWALL_EXE) + " report --sweep " + kFixture.string() + " --out " +
-                        (kOut / "report").string() + " --quiet");
+    result_ = run_polywall({"report", "--sweep", kFixture, "--out", kOut / "report", "--quiet"});
   }
-  static inline polywall::testing::ShellResult result_;
+  static inline polywall::testing::ProcessResult result_;
 };
 
 TEST_F(SweepReportInChromium, WritesEveryFigure) {
-  ASSERT_EQ(result_.code, 0) << result_.output;
+  ASSERT_EQ(result_.code, 0) << result_.output();
   for (const char* study : {"wall-gains", "potential-gains"})
     for (const char* metric : {"min_wall", "wall_collision_steps", "min_pair", "detour_mean"})
       for (const char* ext : {".png", ".svg"}) {
@@ -54,7 +53,7 @@ TEST_F(SweepReportInChromium, WritesEveryFigure) {
 }
 
 TEST_F(SweepReportInChromium, EveryImageLoads) {
-  ASSERT_EQ(result_.code, 0) << result_.output;
+  ASSERT_EQ(result_.code, 0) << result_.output();
   const polywall::testing::ChromiumProbe probe =
       polywall::testing::probe_in_chromium(kOut / "report" / "index.html", kOut);
   ASSERT_EQ(probe.failure, "");
@@ -70,7 +69,7 @@ TEST_F(SweepReportInChromium, EveryImageLoads) {
 }
 
 TEST_F(SweepReportInChromium, Screenshot) {
-  ASSERT_EQ(result_.code, 0) << result_.output;
+  ASSERT_EQ(result_.code, 0) << result_.output();
   const fs::path shot = kOut / "screenshot.png";
   ASSERT_EQ(
       polywall::testing::chromium_screenshot(kOut / "report" / "index.html", shot, kOut / "screenshot.log"),
@@ -80,7 +79,7 @@ TEST_F(SweepReportInChromium, Screenshot) {
 }
 
 TEST_F(SweepReportInChromium, PageEscapesTheSweepsText) {
-  ASSERT_EQ(result_.code, 0) << result_.output;
+  ASSERT_EQ(result_.code, 0) << result_.output();
   const std::string html = read_file(kOut / "report" / "index.html");
   EXPECT_NE(html.find("<h2>Robustness: robust&lt;ness&gt; &amp; &quot;friends&quot;</h2>"),
             std::string::npos);
@@ -95,10 +94,9 @@ TEST(SweepReportCommand, DefaultsToTheSweepsOwnFolder) {
   const fs::path dir = polywall::testing::fresh_test_dir("polywall-sweep-report");
   fs::create_directories(dir);
   fs::copy(kFixture, dir / "sweep");
-  const auto r =
-      run_shell(std::string(POLYWALL_EXE) + " report --sweep " + (dir / "sweep").string() + " --quiet");
-  EXPECT_EQ(r.code, 0) << r.output;
-  EXPECT_TRUE(fs::exists(dir / "sweep" / "report" / "index.html")) << r.output;
+  const auto r = run_polywall({"report", "--sweep", dir / "sweep", "--quiet"});
+  EXPECT_EQ(r.code, 0) << r.output();
+  EXPECT_TRUE(fs::exists(dir / "sweep" / "report" / "index.html")) << r.output();
   fs::remove_all(dir);
 }
 
@@ -106,11 +104,10 @@ TEST(SweepReportCommand, UnreadableSweepIsAnInputError) {
   const fs::path dir = polywall::testing::fresh_test_dir("polywall-sweep-report");
   fs::create_directories(dir / "sweep");
   fs::copy(kFixture / "plan.json", dir / "sweep" / "plan.json");
-  const auto r = run_shell(std::string(POLYWALL_EXE) + " report --sweep " + (dir / "sweep").string() +
-                           " --out " + (dir / "out").string() + " --quiet");
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find((dir / "sweep" / "results.csv").string() + ": missing"), std::string::npos)
-      << r.output;
+  const auto r = run_polywall({"report", "--sweep", dir / "sweep", "--out", dir / "out", "--quiet"});
+  EXPECT_EQ(r.code, 2) << r.output();
+  EXPECT_NE(r.output().find((dir / "sweep" / "results.csv").string() + ": missing"), std::string::npos)
+      << r.output();
   EXPECT_FALSE(fs::exists(dir / "out")) << "nothing is written before the inputs are read";
   fs::remove_all(dir);
 }

@@ -16,8 +16,8 @@ add_executable(sim_test
   metrics_table_test.cpp
   error_test.cpp
 )
-target_link_libraries(sim_test PRIVATE polywall_sim nlohmann_json::nlohmann_json fmt::fmt GTest::gtest_main
-                      polywall_warnings)
+target_link_libraries(sim_test PRIVATE polywall_sim polywall_test_common nlohmann_json::nlohmann_json fmt::fmt
+                      GTest::gtest_main polywall_warnings)
 target_compile_definitions(sim_test PRIVATE POLYWALL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(sim_test PROPERTIES LABELS sim)
 

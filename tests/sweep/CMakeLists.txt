@@ -1,16 +1,16 @@
 # Sweep tests: the engine's pieces (axes, sweep files, run ids, claims, CSV cells, the job script), the
 # command through the real binary, and a private Slurm cluster running the generated job script.
 add_executable(sweep_test axes_test.cpp sweep_file_test.cpp claims_test.cpp results_test.cpp)
-target_link_libraries(sweep_test PRIVATE polywall_sweep fmt::fmt GTest::gtest_main polywall_warnings)
+target_link_libraries(sweep_test PRIVATE polywall_sweep polywall_test_common fmt::fmt GTest::gtest_main
+                      polywall_warnings)
 target_compile_definitions(sweep_test PRIVATE POLYWALL_SWEEP_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 gtest_discover_tests(sweep_test PROPERTIES LABELS sweep)
 
 add_executable(sweep_command_test sweep_command_test.cpp)
-target_link_libraries(sweep_command_test PRIVATE nlohmann_json::nlohmann_json fmt::fmt GTest::gtest_main
-                      polywall_warnings)
+target_link_libraries(sweep_command_test PRIVATE polywall_test_common nlohmann_json::nlohmann_json fmt::fmt
+                      GTest::gtest_main polywall_warnings)
 target_include_directories(sweep_command_test PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(sweep_command_test PRIVATE POLYWALL_EXE="$<TARGET_FILE:polywall>"
-                                                      POLYWALL_SWEEP_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(sweep_command_test PRIVATE POLYWALL_SWEEP_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_dependencies(sweep_command_test polywall)
 gtest_discover_tests(sweep_command_test PROPERTIES LABELS "sweep")
 

@@ -1,13 +1,12 @@
 // results.csv cells, and the Slurm script's quoting and checks.
 #include "sweep/results.h"
 
-#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 
 #include "sweep/slurm.h"
-#include "tests/common/shell.h"
+#include "tests/common/process.h"
 
 namespace polywall::sweep {
 namespace {
@@ -36,10 +35,9 @@ TEST(CsvCell, TextWithCommasOrQuotesIsQuoted) {
 TEST(ShellQuote, AnyTextComesBackFromTheShellUnchanged) {
   for (std::string text :
        {"plain", "with space", "it's", "$(touch /tmp/x) `id` ${HOME} \\ \" ;|&", "new\nline", "'''", ""}) {
-    const auto r =
-        polywall::testing::run_shell(fmt::format("/bin/bash -c 'printf %s \"$0\"' {}", shell_quote(text)));
-    EXPECT_EQ(r.code, 0);
-    EXPECT_EQ(r.output, text) << shell_quote(text);
+    const auto r = polywall::testing::run_process({"/bin/bash", "-c", "printf %s " + shell_quote(text)});
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.out, text) << shell_quote(text);
   }
 }
 

@@ -3,8 +3,6 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -13,19 +11,17 @@
 #include <sstream>
 #include <thread>
 
-#include "tests/common/shell.h"
+#include "tests/common/process.h"
 #include "tests/sweep/sweep_test_files.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using polywall::testing::Args;
 using polywall::testing::read_file;
-using polywall::testing::ShellResult;
-
-ShellResult polywall_cmd(const std::string& args) {
-  return polywall::testing::run_shell(fmt::format("{} {}", POLYWALL_EXE, args));
-}
+using polywall::testing::run_polywall;
+using Result = polywall::testing::ProcessResult;
 
 std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
   std::vector<std::vector<std::string>> rows;
@@ -48,17 +44,19 @@ class SweepCommand : public ::testing::Test {
         dir_, "tiny-sweep.json", read_file(std::string(POLYWALL_SWEEP_TEST_DIR) + "/tiny-sweep.json"));
   }
   void TearDown() override { fs::remove_all(dir_); }
-  // Runs the sweep into dir_/name and returns the command's result.
-  ShellResult sweep(const std::string& name, const std::string& more = "") {
-    return polywall_cmd(fmt::format("sweep {} --out {} {}", sweep_, (dir_ / name).string(), more));
+  // Runs the sweep into dir_/name, with `more` arguments, and returns the command's result.
+  Result sweep(const std::string& name, const Args& more = {}) {
+    Args args = {"sweep", sweep_, "--out", dir_ / name};
+    args.insert(args.end(), more.begin(), more.end());
+    return run_polywall(args);
   }
   fs::path dir_;
   std::string sweep_;
 };
 
 TEST_F(SweepCommand, ARowEqualsTheMetricsOfPolywallRun) {
-  ShellResult r = sweep("s", "--quiet");
-  ASSERT_EQ(r.code, 0) << r.output;
+  Result r = sweep("s", {"--quiet"});
+  ASSERT_EQ(r.code, 0) << r.output();
   const auto rows = csv_rows(read_file(dir_ / "s" / "results.csv"));
   ASSERT_EQ(rows.size(), 13u) << "a header and twelve runs";
   const std::vector<std::string>& header = rows[0];
@@ -68,9 +66,8 @@ TEST_F(SweepCommand, ARowEqualsTheMetricsOfPolywallRun) {
     SCOPED_TRACE(index);
     // The run's own resolved scenario, through `polywall run`.
     const fs::path scenario = dir_ / "s" / "runs" / row[3] / "scenario.json";
-    ShellResult run = polywall_cmd(fmt::format("run {} --method {} --out {} --quiet", scenario.string(),
-                                               row[2], (dir_ / "run").string()));
-    ASSERT_EQ(run.code, 0) << run.output;
+    Result run = run_polywall({"run", scenario, "--method", row[2], "--out", dir_ / "run", "--quiet"});
+    ASSERT_EQ(run.code, 0) << run.output();
     const json metrics = json::parse(read_file(dir_ / "run" / row[2] / "metrics.json"));
     int compared = 0;
     for (size_t c = 0; c < header.size(); ++c) {
@@ -98,8 +95,8 @@ TEST_F(SweepCommand, ARowEqualsTheMetricsOfPolywallRun) {
 }
 
 TEST_F(SweepCommand, ResultsDoNotDependOnJobs) {
-  ASSERT_EQ(sweep("one", "--jobs 1 --quiet").code, 0);
-  ASSERT_EQ(sweep("two", "--jobs 2 --quiet").code, 0);
+  ASSERT_EQ(sweep("one", {"--jobs", "1", "--quiet"}).code, 0);
+  ASSERT_EQ(sweep("two", {"--jobs", "2", "--quiet"}).code, 0);
   const std::string one = read_file(dir_ / "one" / "results.csv");
   EXPECT_FALSE(one.empty());
   EXPECT_EQ(one, read_file(dir_ / "two" / "results.csv"));
@@ -107,38 +104,38 @@ TEST_F(SweepCommand, ResultsDoNotDependOnJobs) {
 }
 
 TEST_F(SweepCommand, ShardsThenMergeGiveTheSameBytes) {
-  ASSERT_EQ(sweep("whole", "--quiet").code, 0);
+  ASSERT_EQ(sweep("whole", {"--quiet"}).code, 0);
   for (int k = 0; k < 3; ++k) {
-    ShellResult r = sweep("sharded", fmt::format("--shard {}/3 --jobs 1", k));
-    ASSERT_EQ(r.code, 0) << r.output;
-    EXPECT_NE(r.output.find("12 runs planned, 4 in shard"), std::string::npos) << r.output;
+    Result r = sweep("sharded", {"--shard", fmt::format("{}/3", k), "--jobs", "1"});
+    ASSERT_EQ(r.code, 0) << r.output();
+    EXPECT_NE(r.output().find("12 runs planned, 4 in shard"), std::string::npos) << r.output();
     EXPECT_FALSE(fs::exists(dir_ / "sharded" / "results.csv")) << "a shard writes no results.csv";
     if (k == 0) {
-      ShellResult early = sweep("sharded", "--merge");
-      EXPECT_EQ(early.code, 1) << early.output;
-      EXPECT_NE(early.output.find("8 of 12 runs are missing"), std::string::npos) << early.output;
-      EXPECT_NE(early.output.find("shards 1/3, 2/3"), std::string::npos) << early.output;
+      Result early = sweep("sharded", {"--merge"});
+      EXPECT_EQ(early.code, 1) << early.output();
+      EXPECT_NE(early.output().find("8 of 12 runs are missing"), std::string::npos) << early.output();
+      EXPECT_NE(early.output().find("shards 1/3, 2/3"), std::string::npos) << early.output();
     }
   }
-  ShellResult merge = sweep("sharded", "--merge");
-  ASSERT_EQ(merge.code, 0) << merge.output;
+  Result merge = sweep("sharded", {"--merge"});
+  ASSERT_EQ(merge.code, 0) << merge.output();
   EXPECT_EQ(read_file(dir_ / "sharded" / "results.csv"), read_file(dir_ / "whole" / "results.csv"));
 }
 
 TEST_F(SweepCommand, ResumeSimulatesOnlyTheMissingRuns) {
-  ASSERT_EQ(sweep("s", "--quiet").code, 0);
+  ASSERT_EQ(sweep("s", {"--quiet"}).code, 0);
   const std::string before = read_file(dir_ / "s" / "results.csv");
   const auto rows = csv_rows(before);
   fs::remove(dir_ / "s" / "runs" / rows[3][3] / "metrics.json");
   fs::remove(dir_ / "s" / "runs" / rows[8][3] / "metrics.json");
-  ShellResult again = sweep("s");
-  ASSERT_EQ(again.code, 0) << again.output;
-  EXPECT_NE(again.output.find("12 runs planned: 2 to simulate, 10 found done"), std::string::npos)
-      << again.output;
-  EXPECT_NE(again.output.find("simulated 2 runs"), std::string::npos) << again.output;
+  Result again = sweep("s");
+  ASSERT_EQ(again.code, 0) << again.output();
+  EXPECT_NE(again.output().find("12 runs planned: 2 to simulate, 10 found done"), std::string::npos)
+      << again.output();
+  EXPECT_NE(again.output().find("simulated 2 runs"), std::string::npos) << again.output();
   EXPECT_EQ(read_file(dir_ / "s" / "results.csv"), before);
-  ShellResult forced = sweep("s", "--force");
-  EXPECT_NE(forced.output.find("12 to simulate, 0 found done"), std::string::npos) << forced.output;
+  Result forced = sweep("s", {"--force"});
+  EXPECT_NE(forced.output().find("12 to simulate, 0 found done"), std::string::npos) << forced.output();
 }
 
 // Waits up to `seconds` for `done` to hold.
@@ -168,17 +165,11 @@ TEST_F(SweepCommand, ASweepKilledMidwayCompletesWhenRunAgain) {
     "studies": [{"name": "g", "method": "polygon_wall",
                  "axes": {"methods.polygon_wall.k_w": {"from": 0.1, "to": 1, "num": 8}, "methods.polygon_wall.H": [0.5, 1, 2]}}]})");
   const fs::path out = dir_ / "killed";
-  const pid_t child = ::fork();
-  if (child == 0) {
-    ::execl(POLYWALL_EXE, POLYWALL_EXE, "sweep", slow.c_str(), "--out", out.c_str(), "--jobs", "2", "--quiet",
-            static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
+  polywall::testing::Process child =
+      polywall::testing::start_polywall({"sweep", slow, "--out", out, "--jobs", "2", "--quiet"});
   ASSERT_TRUE(wait_for([&] { return count_metrics(out / "runs") >= 3; }, 60)) << "the sweep never got going";
-  ::kill(child, SIGKILL);
-  int status = 0;
-  ::waitpid(child, &status, 0);
-  ASSERT_TRUE(WIFSIGNALED(status)) << "the sweep finished before the kill; make its runs longer";
+  child.kill(SIGKILL);
+  ASSERT_EQ(child.wait().signal, SIGKILL) << "the sweep finished before the kill; make its runs longer";
   const int done = count_metrics(out / "runs");
   ASSERT_LT(done, 24);
   // Whatever the kill left, every metrics.json there is whole.
@@ -187,11 +178,11 @@ TEST_F(SweepCommand, ASweepKilledMidwayCompletesWhenRunAgain) {
       EXPECT_NO_THROW(json::parse(read_file(e.path()))) << e.path();
     }
   }
-  ShellResult again = polywall_cmd(fmt::format("sweep {} --out {} --jobs 2", slow, out.string()));
-  ASSERT_EQ(again.code, 0) << again.output;
-  EXPECT_NE(again.output.find(fmt::format("{} to simulate, {} found done", 24 - done, done)),
+  Result again = run_polywall({"sweep", slow, "--out", out, "--jobs", "2"});
+  ASSERT_EQ(again.code, 0) << again.output();
+  EXPECT_NE(again.output().find(fmt::format("{} to simulate, {} found done", 24 - done, done)),
             std::string::npos)
-      << again.output;
+      << again.output();
   const auto rows = csv_rows(read_file(out / "results.csv"));
   ASSERT_EQ(rows.size(), 25u);
   for (size_t i = 1; i < rows.size(); ++i) EXPECT_EQ(rows[i][4], "ok") << i;
@@ -204,8 +195,8 @@ TEST_F(SweepCommand, ADivergedRunIsAResultNotAFailure) {
   const std::string wild =
       polywall::testing::write_text(dir_, "wild.json", R"({"name": "w", "base": "tiny.json",
     "studies": [{"name": "g", "method": "polygon_wall", "axes": {"methods.polygon_wall.k_w": [0.4, 1e12]}}]})");
-  ShellResult r = polywall_cmd(fmt::format("sweep {} --out {} --quiet", wild, (dir_ / "w").string()));
-  ASSERT_EQ(r.code, 0) << r.output;
+  Result r = run_polywall({"sweep", wild, "--out", dir_ / "w", "--quiet"});
+  ASSERT_EQ(r.code, 0) << r.output();
   const auto rows = csv_rows(read_file(dir_ / "w" / "results.csv"));
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_EQ(rows[1][4], "ok");
@@ -219,10 +210,10 @@ TEST_F(SweepCommand, ADivergedRunIsAResultNotAFailure) {
 }
 
 TEST_F(SweepCommand, ReportWritesTheRobustnessSection) {
-  ShellResult r = sweep("s", "--quiet --report");
-  ASSERT_EQ(r.code, 0) << r.output;
+  Result r = sweep("s", {"--quiet", "--report"});
+  ASSERT_EQ(r.code, 0) << r.output();
   const fs::path index = dir_ / "s" / "report" / "index.html";
-  EXPECT_NE(r.output.find(index.string()), std::string::npos) << r.output;
+  EXPECT_NE(r.output().find(index.string()), std::string::npos) << r.output();
   const std::string html = read_file(index);
   EXPECT_NE(html.find("Twelve short runs"), std::string::npos) << "the sweep's description heads the section";
   EXPECT_TRUE(fs::exists(dir_ / "s" / "report" / "assets" / "tiny-wall-gains-heatmap-min_wall.png"));
@@ -232,24 +223,23 @@ TEST_F(SweepCommand, BadInputExitsTwoAndNamesIt) {
   const std::string bad =
       polywall::testing::write_text(dir_, "bad.json", R"({"name": "b", "base": "tiny.json",
     "studies": [{"name": "g", "method": "polygon_wall", "axes": {"methods.polygon_wall.H": [1, 0]}}]})");
-  ShellResult r = polywall_cmd(fmt::format("sweep {} --out {}", bad, (dir_ / "b").string()));
+  Result r = run_polywall({"sweep", bad, "--out", dir_ / "b"});
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find("study \"g\", axis methods.polygon_wall.H = 0"), std::string::npos) << r.output;
+  EXPECT_NE(r.output().find("study \"g\", axis methods.polygon_wall.H = 0"), std::string::npos) << r.output();
   EXPECT_FALSE(fs::exists(dir_ / "b" / "runs")) << "nothing runs before every scenario is valid";
-  EXPECT_EQ(sweep("s", "--shard 3/3").code, 2);
-  EXPECT_EQ(sweep("s", "--jobs=-1").code, 2);
-  EXPECT_EQ(sweep("s", "--slurm 2 --time 1h").code, 2);
-  EXPECT_EQ(sweep("s", "--slurm 13").code, 2) << "more shards than runs";
+  EXPECT_EQ(sweep("s", {"--shard", "3/3"}).code, 2);
+  EXPECT_EQ(sweep("s", {"--jobs=-1"}).code, 2);
+  EXPECT_EQ(sweep("s", {"--slurm", "2", "--time", "1h"}).code, 2);
+  EXPECT_EQ(sweep("s", {"--slurm", "13"}).code, 2) << "more shards than runs";
 }
 
 TEST_F(SweepCommand, SubmitWithoutSlurmExitsTwo) {
-  ShellResult r =
-      polywall::testing::run_shell(fmt::format("PATH=/nonexistent {} sweep {} --out {} --slurm 3 --submit",
-                                               POLYWALL_EXE, sweep_, (dir_ / "s").string()));
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("sbatch is not on PATH"), std::string::npos) << r.output;
+  Result r = run_polywall({"sweep", sweep_, "--out", dir_ / "s", "--slurm", "3", "--submit"},
+                          {.env = {{"PATH", "/nonexistent"}}});
+  EXPECT_EQ(r.code, 2) << r.output();
+  EXPECT_NE(r.output().find("sbatch is not on PATH"), std::string::npos) << r.output();
   const std::string script = read_file(dir_ / "s" / "sweep.sbatch");
-  EXPECT_NE(script.find(fmt::format("polywall='{}'", POLYWALL_EXE)), std::string::npos)
+  EXPECT_NE(script.find(fmt::format("polywall='{}'", polywall::testing::polywall_exe())), std::string::npos)
       << "the binary that wrote it";
   EXPECT_NE(script.find(fmt::format("sweep='{}'", fs::weakly_canonical(sweep_).string())), std::string::npos);
   EXPECT_NE(script.find("shards=3"), std::string::npos);
