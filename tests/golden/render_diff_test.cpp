@@ -1,5 +1,6 @@
 // The image comparison on the renderer's own anti-aliasing (llvmpipe via OSMesa): a sub-pixel shift of
 // the swarm must pass with the default tolerances, a robot moved by 2 px must not.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,6 +8,7 @@
 #include "render/image_diff.h"
 #include "render/render.h"
 #include "render/style.h"
+#include "tests/common/test_scenario.h"
 
 namespace polywall::render {
 namespace {
@@ -16,22 +18,14 @@ constexpr int kRows = 5, kCols = 8;
 constexpr int kMovedRobot = 17;  // 0-based, inside the block
 
 // A fixed view, so every image shares one camera whatever the robots do.
+// The robot radius, 0.2, is several pixels at this view, so edges are anti-aliased arcs.
 Scenario grid_scenario() {
-  Scenario s;
-  s.name = "diff-test";
-  s.steps = 0;
-  s.swarm.rows = kRows;
-  s.swarm.cols = kCols;
-  s.swarm.robot_radius = 0.2;  // several pixels at this view, so edges are anti-aliased arcs
-  s.polygon_wall = PolygonWallDef{};
-  s.view = ViewDef{0, 16, 0, 9};
-  Obstacle diamond;
-  diamond.name = "diamond";
-  diamond.vertices = {{11, 4.5}, {12.5, 3.5}, {14, 4.5}, {12.5, 5.5}};
-  diamond.center = {12.5, 4.5};
-  diamond.size = 1.25;
-  s.obstacles.push_back(diamond);
-  return s;
+  return polywall::testing::test_scenario(fmt::format(R"({{
+    "name": "diff-test", "steps": 0, "swarm": {{"rows": {}, "cols": {}, "robot_radius": 0.2}},
+    "methods": {{"potential": null}}, "view": {{"x": [0, 16], "y": [0, 9]}}, "snapshots": [],
+    "obstacles": [{{"name": "diamond", "type": "polygon", "vertices": [[11, 4.5], [12.5, 3.5], [14, 4.5],
+                   [12.5, 5.5]], "center": [12.5, 4.5], "size": 1.25}}]}})",
+                                                      kRows, kCols));
 }
 
 // The robots on a lattice, robot `moved` displaced by (dx, dy) world units, all by (sx, sy) more.

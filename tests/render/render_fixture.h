@@ -13,6 +13,7 @@
 
 #include "render/render.h"
 #include "render/style.h"
+#include "tests/common/test_scenario.h"
 
 namespace polywall::render::test {
 
@@ -31,29 +32,13 @@ inline ::testing::AssertionResult colour_near(Rgba actual, Rgba expected, int to
 }
 
 inline Scenario small_scenario() {
-  Scenario s;
-  s.name = "render-test";
-  s.steps = 10;
-  s.swarm.rows = 3;
-  s.swarm.cols = 3;
-  s.swarm.robot_radius = 0.1;
-  s.potential = PotentialDef{};
-  s.polygon_wall = PolygonWallDef{};
-  Obstacle square;
-  square.name = "square";
-  square.vertices = {{5, 0}, {7, 0}, {7, 2}, {5, 2}};
-  square.center = {6, 1};
-  square.size = 1.4;
-  Obstacle circle;
-  circle.name = "circle";
-  circle.type = ObstacleType::circle;
-  circle.center = {6, 5};
-  circle.radius = 1;
-  circle.size = 1;
-  s.obstacles = {square, circle};
-  s.tracked = {5};
-  s.snapshots = {0, 5, 10};
-  return s;
+  return polywall::testing::test_scenario(R"({
+    "name": "render-test", "steps": 10, "swarm": {"rows": 3, "cols": 3, "robot_radius": 0.1},
+    "obstacles": [
+      {"name": "square", "type": "polygon", "vertices": [[5, 0], [7, 0], [7, 2], [5, 2]], "center": [6, 1],
+       "size": 1.4},
+      {"name": "circle", "type": "circle", "center": [6, 5], "radius": 1, "size": 1}],
+    "tracked": [5], "snapshots": [0, 5, 10]})");
 }
 
 // Robot id (1-based) = 3 * column + row + 1 on a unit grid at the origin; each saved frame (every 5

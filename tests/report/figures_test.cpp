@@ -5,17 +5,17 @@
 
 #include "report/plot_compare.h"
 #include "report/plot_distance.h"
+#include "tests/common/test_scenario.h"
 
 namespace polywall::report {
 namespace {
 
 constexpr int kSteps = 50;
 
+// The plots read the robot radius (0.1: contact lines at 2r = 0.2 and r = 0.1) and whether there is a wall.
 Scenario one_obstacle() {
-  Scenario sc;
-  sc.swarm.robot_radius = 0.1;
-  sc.obstacles.push_back(Obstacle{});
-  return sc;
+  return polywall::testing::test_scenario(R"({"swarm": {"robot_radius": 0.1},
+    "obstacles": [{"type": "circle", "center": [60, 170], "radius": 2}]})");
 }
 
 TrackedSeries tracked(double dip) {
@@ -51,8 +51,8 @@ TEST(DistancePlot, SharesItsRangeWithTheOtherMethod) {
 }
 
 TEST(DistancePlot, NoWallWithoutObstacles) {
-  Scenario sc = one_obstacle();
-  sc.obstacles.clear();
+  const Scenario sc =
+      polywall::testing::test_scenario(R"({"swarm": {"robot_radius": 0.1}, "obstacles": []})");
   const PlotSpec p = distance_plot(sc, Method::potential, tracked(0.6));
   EXPECT_EQ(p.series.size(), 4u);
   EXPECT_EQ(p.refs.size(), 1u);

@@ -1,10 +1,13 @@
 // HTML pieces: escaping, base64, number formats, the verdict and the metrics table's marks.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "report/html_page.h"
 #include "report/html_tables.h"
 #include "report/html_text.h"
 #include "report/html_verdict.h"
+#include "tests/common/test_scenario.h"
 
 namespace polywall::report {
 namespace {
@@ -70,16 +73,13 @@ TEST(Verdict, NamesTheMethodThatCollides) {
   EXPECT_NE(v.find("equal to within 0.05%"), std::string::npos) << v;
 }
 
-Scenario scenario_with_obstacle() {
-  Scenario sc;
-  sc.name = std::string(
-      "scenario-t");  // constructed, not assigned from a literal: GCC 12 warns falsely (-Wrestrict)
-  sc.potential = PotentialDef{};
-  sc.polygon_wall = PolygonWallDef{};
-  Obstacle o;
-  o.name = "box";
-  sc.obstacles.push_back(o);
-  return sc;
+// Both methods, and one obstacle.
+Scenario scenario_with_obstacle(const std::string& description = "", const std::string& obstacle = "box") {
+  nlohmann::json j = nlohmann::json::parse(R"({"name": "scenario-t", "obstacles": [{"type": "polygon",
+    "vertices": [[59, 169], [61, 169], [61, 171], [59, 171]]}]})");
+  j["description"] = description;
+  j["obstacles"][0]["name"] = obstacle;
+  return polywall::testing::test_scenario(j.dump());
 }
 
 TEST(MetricsTable, MarksTheBetterValueAndCollisionsInRed) {
@@ -97,10 +97,10 @@ TEST(MetricsTable, MarksTheBetterValueAndCollisionsInRed) {
 }
 
 TEST(Page, ScenarioTextIsEscaped) {
-  Scenario sc = scenario_with_obstacle();
+  // The obstacle's name would close an attribute if one held it unescaped.
+  Scenario sc = scenario_with_obstacle("<script>alert(1)</script>", "\" onerror=\"alert(2)");
+  // The parser refuses such a name (it becomes a folder); the page escapes it even so.
   sc.name = "evil <b>name</b>";
-  sc.description = "<script>alert(1)</script>";
-  sc.obstacles[0].name = "\" onerror=\"alert(2)";  // would close an attribute if one held it unescaped
   const RunResult a = run_of(Method::potential, 0, 1.01, 6);
   const RunResult b = run_of(Method::polygon_wall, 0, 1.0, 2);
   ScenarioSection s;

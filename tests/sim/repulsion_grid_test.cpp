@@ -7,6 +7,7 @@
 #include "sim/forces.h"
 #include "sim/formation.h"
 #include "sim/simulation.h"
+#include "tests/common/test_scenario.h"
 
 namespace polywall {
 namespace {
@@ -75,13 +76,10 @@ TEST(RepulsionGrid, IncludesPairsExactlyAtTheSensorRange) {
 TEST(RepulsionGrid, WholeRunMatchesAllPairsWithinTolerance) {
   // A 12 x 12 swarm through a diamond with the paper's gains, 400 steps: the product's Simulation against
   // the same step written here with the all-pairs sum.
-  Scenario sc;
-  sc.swarm = SwarmDef{12, 12, 1.0, 40.0, 164.5, 0.1};
-  sc.polygon_wall = PolygonWallDef{};
-  Obstacle o;
-  o.name = "diamond";
-  o.vertices = {{48.5, 170}, {51, 168}, {53.5, 170}, {51, 172}};
-  sc.obstacles = {o};
+  const Scenario sc = polywall::testing::test_scenario(R"({
+    "swarm": {"rows": 12, "cols": 12, "bottom_y": 164.5}, "methods": {"potential": null},
+    "obstacles": [{"name": "diamond", "type": "polygon",
+                   "vertices": [[48.5, 170], [51, 168], [53.5, 170], [51, 172]]}]})");
   const int steps = 400;
   Simulation sim(sc, Method::polygon_wall, steps, 1);
   while (sim.step()) {

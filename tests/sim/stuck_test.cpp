@@ -5,33 +5,22 @@
 
 #include "sim/metrics_table.h"
 #include "sim/run.h"
+#include "tests/common/test_scenario.h"
 
 namespace polywall {
 namespace {
 
 using nlohmann::json;
 
-// A 3 x 3 swarm at x 38..40, y 169..171, heading for x_goal = 500, in front of `obstacle`.
-Scenario three_by_three(const json& obstacle, int steps) {
+// A 3 x 3 swarm at x 38..40, y 169..171, heading for x_goal = 500 with the paper's gains, in front of
+// `obstacle`; `more` is merged over the rest (JSON merge patch).
+Scenario three_by_three(const json& obstacle, int steps, const json& more = json::object()) {
   json j = {{"steps", steps},
-            {"swarm",
-             {{"rows", 3},
-              {"cols", 3},
-              {"spacing", 1.0},
-              {"front_x", 40.0},
-              {"bottom_y", 169.0},
-              {"robot_radius", 0.1}}},
-            {"control",
-             {{"alpha", 0.005},
-              {"epsilon", 0.2},
-              {"sensor_range", 50.0},
-              {"x_goal", 500.0},
-              {"k_g", 0.01},
-              {"k_c", 1.0},
-              {"sigma_c", 0.5}}},
-            {"methods", {{"polygon_wall", {{"k_w", 0.4}, {"H", 1.0}}}}},
+            {"swarm", {{"rows", 3}, {"cols", 3}, {"bottom_y", 169.0}}},
+            {"methods", {{"potential", nullptr}}},
             {"obstacles", json::array({obstacle})}};
-  return parse_scenario(j.dump(), "three-by-three.json");
+  j.merge_patch(more);
+  return polywall::testing::test_scenario(j.dump());
 }
 
 TEST(Stuck, ASwarmAgainstAClosedWallIsAllStuckAndNeverClears) {
@@ -69,8 +58,7 @@ TEST(Stuck, RobotsPastTheObstaclesAreNotStuck) {
   // A small square behind the swarm: everyone is past it from the start, however slowly they go.
   const json behind = {
       {"name", "behind"}, {"type", "polygon"}, {"vertices", {{10, 170}, {11, 170}, {11, 171}, {10, 171}}}};
-  Scenario sc = three_by_three(behind, 300);
-  sc.control.k_g = 0;  // no goal: nobody moves
+  const Scenario sc = three_by_three(behind, 300, {{"control", {{"k_g", 0}}}});  // no goal: nobody moves
   EXPECT_EQ(simulate(sc, Method::polygon_wall, {}).metrics.stuck_robots, 0);
 }
 
