@@ -33,6 +33,9 @@ import zlib
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+from polywall_cli import run_polywall  # noqa: E402 (after the path it comes from)
+
 
 def command(polywall, scenario, kind):
     out = ["--out", "out"]
@@ -187,9 +190,9 @@ def main():
     os.chdir(a.workdir)
 
     t0 = time.monotonic()
-    ref = subprocess.run(cmd, capture_output=True, text=True)
+    code, out, err = run_polywall(*cmd)
     duration = time.monotonic() - t0
-    assert ref.returncode == 0, f"the uninterrupted {a.kind} failed:\n{ref.stdout}{ref.stderr}"
+    assert code == 0, f"the uninterrupted {a.kind} failed:\n{out}{err}"
     os.rename("out", "reference")
     expected = snapshot("reference")
     assert finished_ok("reference") and expected, "the reference left no successful status.json"
@@ -214,9 +217,9 @@ def main():
         # claimed the folder (while it loaded its scenario).
         if killed and finished_ok("out") and snapshot("out") != expected:
             failures.append(f"kill {i} at {moment:.3f} s: status.json claims success after the kill")
-        again = subprocess.run(cmd, capture_output=True, text=True)
-        if again.returncode != 0:
-            failures.append(f"kill {i}: the rerun failed ({again.returncode}):\n{again.stderr}")
+        code, _, err = run_polywall(*cmd)
+        if code != 0:
+            failures.append(f"kill {i}: the rerun failed ({code}):\n{err}")
             continue
         got = snapshot("out")
         differ = sorted(k for k in set(got) | set(expected) if got.get(k) != expected.get(k))

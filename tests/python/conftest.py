@@ -3,11 +3,14 @@ compare against) and PYTHONPATH (the built module); tests/CMakeLists.txt says ho
 
 import os
 import pathlib
-import subprocess
+import sys
 
 import pytest
 
 SOURCE = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(SOURCE / "tests" / "common"))
+from polywall_cli import run_polywall  # noqa: E402 (after the path it comes from)
+
 SMALL = SOURCE / "tests" / "app" / "small.json"  # 36 robots past a diamond, 200 steps
 
 
@@ -19,12 +22,6 @@ def exe():
 @pytest.fixture(scope="session")
 def small_path():
     return str(SMALL)
-
-
-def run_cli(exe, *args, cwd=None):
-    """Runs the polywall binary; returns (exit code, stdout, stderr)."""
-    p = subprocess.run([exe, *args], capture_output=True, text=True, cwd=cwd)
-    return p.returncode, p.stdout, p.stderr
 
 
 def cli_message(stderr, command):

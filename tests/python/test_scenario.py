@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import polywall
-from conftest import SMALL, cli_message, run_cli
+from conftest import SMALL, cli_message, run_polywall
 
 
 def test_load_reads_the_file(small_path):
@@ -40,7 +40,7 @@ def test_invalid_file_raises_the_cli_message(tmp_path, exe):
         polywall.load_scenario(str(bad))
     assert isinstance(e.value, ValueError)
     assert "control.sigmac" in str(e.value) and 'did you mean "sigma_c"' in str(e.value)
-    code, _, err = run_cli(exe, "validate", str(bad))
+    code, _, err = run_polywall(exe, "validate", str(bad))
     assert code == 2
     assert str(e.value) in err  # validate lists the message as load_scenario raises it
 
@@ -49,7 +49,7 @@ def test_missing_file_is_a_scenario_error(tmp_path, exe):
     missing = str(tmp_path / "missing.json")
     with pytest.raises(polywall.ScenarioError) as e:
         polywall.load_scenario(missing)
-    code, _, err = run_cli(exe, "run", missing)
+    code, _, err = run_polywall(exe, "run", missing)
     assert code == 2
     assert str(e.value) == cli_message(err, "run")
 

@@ -9,14 +9,14 @@ import numpy as np
 import pytest
 
 import polywall
-from conftest import SMALL, cli_message, run_cli
+from conftest import SMALL, cli_message, run_polywall
 
 
 @pytest.fixture(scope="module")
 def cli_run(tmp_path_factory, exe):
     """`polywall run` of the small scenario, every 5th step kept: its output folder."""
     out = tmp_path_factory.mktemp("cli") / "small"
-    code, _, err = run_cli(exe, "run", str(SMALL), "--save-every", "5", "--out", str(out), "--quiet")
+    code, _, err = run_polywall(exe, "run", str(SMALL), "--save-every", "5", "--out", str(out), "--quiet")
     assert code == 0, err
     return out
 
@@ -104,7 +104,7 @@ def test_divergence_raises_the_cli_message(tmp_path, exe):
     with pytest.raises(polywall.SimulationError) as e:
         polywall.simulate(polywall.load_scenario(str(path)), "polygon_wall", steps=50)
     assert isinstance(e.value, RuntimeError)
-    code, _, err = run_cli(exe, "run", str(path), "--method", "polygon_wall", "--steps", "50", "--quiet",
+    code, _, err = run_polywall(exe, "run", str(path), "--method", "polygon_wall", "--steps", "50", "--quiet",
                            "--out", str(tmp_path / "out"))
     assert code == 1
     assert cli_message(err, "run") == "failed: " + str(e.value)

@@ -3,13 +3,13 @@
 import pytest
 
 import polywall
-from conftest import SOURCE, run_cli
+from conftest import SOURCE, run_polywall
 
 TINY_SWEEP = SOURCE / "tests" / "sweep" / "tiny-sweep.json"  # twelve 60-step runs of a small swarm
 
 
 def test_sweep_gives_the_cli_results_csv(tmp_path, exe):
-    code, _, err = run_cli(exe, "sweep", str(TINY_SWEEP), "--out", str(tmp_path / "cli"), "--jobs", "2",
+    code, _, err = run_polywall(exe, "sweep", str(TINY_SWEEP), "--out", str(tmp_path / "cli"), "--jobs", "2",
                            "--quiet")
     assert code == 0, err
     calls = []

@@ -10,11 +10,13 @@ test, written straight from MODEL.md. Usage:
 """
 import json
 import os
-import subprocess
 import sys
 import tempfile
 
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+from polywall_cli import run_polywall  # noqa: E402 (after the path it comes from)
 
 # MODEL.md: the grid sum must match the exact sum within 1e-9 in positions over a whole run.
 POSITION_TOL = 1e-9
@@ -130,8 +132,10 @@ def main():
     if "--compare" in sys.argv:
         exe = sys.argv[sys.argv.index("--compare") + 1]
         with tempfile.TemporaryDirectory() as out:
-            subprocess.run([exe, "run", scenario, "--method", method, "--steps", str(steps), "--out", out,
-                            "--quiet"], check=True)
+            code, _, err = run_polywall(exe, "run", scenario, "--method", method, "--steps", steps, "--out", out,
+                                        "--quiet")
+            if code != 0:
+                sys.exit(f"FAIL: polywall run exited {code}:\n{err}")
             theirs = np.load(os.path.join(out, method, "trajectory.npy"))[-1]
             metrics = json.load(open(os.path.join(out, method, "metrics.json")))
         gap = np.abs(theirs - final).max()
