@@ -1,5 +1,7 @@
 // Steps per second of the simulation core: the paper's diamond scenario per method, and square swarms
-// of 10k to 1M robots with the paper's gains and no obstacle (cost per step should grow linearly in N).
+// of 4k to 1M robots with the paper's gains and no obstacle (cost per step should grow linearly in N),
+// on one thread and split across two (sim/step_pool.h). Wall-clock rates: a split step's work is on
+// two threads, so the CPU time of one says nothing.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -19,7 +21,7 @@ const Scenario& diamond() {
 // Steps a state forever-ish: enough steps that the benchmark never reaches the end, keeping 2 frames.
 void step_loop(benchmark::State& state, const Scenario& sc, Method method) {
   constexpr int kSteps = 1'000'000;
-  Simulation sim(sc, method, kSteps, kSteps);
+  Simulation sim(sc, method, kSteps, kSteps, static_cast<int>(state.range(0)));
   for (auto _ : state) benchmark::DoNotOptimize(sim.step());
   state.counters["steps/s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
@@ -28,9 +30,21 @@ void step_loop(benchmark::State& state, const Scenario& sc, Method method) {
 
 void BM_DiamondPotential(benchmark::State& s) { step_loop(s, diamond(), Method::potential); }
 void BM_DiamondPolygonWall(benchmark::State& s) { step_loop(s, diamond(), Method::polygon_wall); }
-BENCHMARK(BM_DiamondPotential)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_DiamondPolygonWall)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DiamondPotential)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DiamondPolygonWall)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMicrosecond);
 
+// A square swarm of range(0) robots stepped on range(1) threads, whatever kMinRobotsPerThread says: this
+// is the measurement that sets it.
 void BM_SquareSwarm(benchmark::State& state) {
   Scenario sc = diamond();
   sc.obstacles.clear();
@@ -38,7 +52,7 @@ void BM_SquareSwarm(benchmark::State& state) {
   const int side = static_cast<int>(std::lround(std::sqrt(static_cast<double>(state.range(0)))));
   sc.swarm.rows = sc.swarm.cols = side;
   // Fewer kept steps for big swarms so the series stay small; a run this long is never reached.
-  Simulation sim(sc, Method::polygon_wall, 100'000, 100'000);
+  Simulation sim(sc, Method::polygon_wall, 100'000, 100'000, static_cast<int>(state.range(1)));
   // A few steps first, so the timed ones include pair-list rebuilds at their usual rate, not the first
   // build's allocations.
   for (int k = 0; k < 3; ++k) sim.step();
@@ -51,10 +65,10 @@ void BM_SquareSwarm(benchmark::State& state) {
   state.counters["N"] = side * side;
 }
 BENCHMARK(BM_SquareSwarm)
-    ->Arg(10'000)
-    ->Arg(100'000)
-    ->Arg(1'000'000)
-    ->MinTime(3.0)
+    ->ArgNames({"N", "threads"})
+    ->ArgsProduct({{4'000, 8'000, 16'000, 32'000, 100'000, 1'000'000}, {1, 2}})
+    ->MinTime(2.0)
+    ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

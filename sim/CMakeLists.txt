@@ -15,6 +15,7 @@ add_library(polywall_sim
   forces.cpp
   metrics.cpp
   metrics_table.cpp
+  step_pool.cpp
   simulation.cpp
   runaway.cpp
 )

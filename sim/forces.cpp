@@ -20,21 +20,33 @@ double formation_weight(double dist, double spacing, const ControlDef& c) {
 
 void add_formation_input(const Matrix2Xd& p, const Lattice& l, double spacing, const ControlDef& c,
                          Matrix2Xd& u) {
+  add_formation_input(p, l, spacing, c, u, RobotRange{0, static_cast<int>(p.cols())});
+}
+
+void add_formation_input(const Matrix2Xd& p, const Lattice& l, double spacing, const ControlDef& c,
+                         Matrix2Xd& u, RobotRange range) {
   // a_ij = a_ji and d_j flips with the direction, so each edge's term serves both ends with opposite signs.
-  const int n = static_cast<int>(p.cols());
-  for (int i = 0; i < n; ++i)
+  // A range takes the edges that touch its robots in the same order as the whole loop: an edge's far end
+  // (row r+1 or column c+1) is at most `rows` indices on, so earlier edges cannot reach the range.
+  for (int i = std::max(0, range.lo - l.rows); i < range.hi; ++i)
     for (int s : {kLeft, kBack}) {
       const int j = l.neighbour(s, i);
-      if (j < 0) continue;
+      if (j < 0 || !(range.contains(i) || range.contains(j))) continue;
       const Vector2d d = p.col(i) - p.col(j);
       const Vector2d e = c.epsilon * formation_weight(d.norm(), spacing, c) * (d - spacing * kSlotOffset[s]);
-      u.col(i) -= e;
-      u.col(j) += e;
+      if (range.contains(i)) u.col(i) -= e;
+      if (range.contains(j)) u.col(j) += e;
     }
 }
 
 void add_goal_input(const Matrix2Xd& p, const Lattice& l, const ControlDef& c, Matrix2Xd& u) {
-  u.row(0).array() -= c.alpha * 2 * c.k_g * (p.row(0).transpose() - l.x_goal).array().transpose();
+  add_goal_input(p, l, c, u, RobotRange{0, static_cast<int>(p.cols())});
+}
+
+void add_goal_input(const Matrix2Xd& p, const Lattice& l, const ControlDef& c, Matrix2Xd& u, RobotRange r) {
+  u.row(0).segment(r.lo, r.size()).array() -=
+      c.alpha * 2 * c.k_g *
+      (p.row(0).segment(r.lo, r.size()).transpose() - l.x_goal.segment(r.lo, r.size())).array().transpose();
 }
 
 Vector2d repulsion_pair_term(const Vector2d& d, const ControlDef& c) {
@@ -51,14 +63,20 @@ namespace {
 // Pairs per block of the repulsion pass: three scratch arrays of this many doubles fit in L1.
 constexpr int kBlockPairs = 512;
 
-// k_i = gain exp(-|d_i|^2 / sigma_c^2) over the kept pairs: one vector loop, and on a CPU with AVX2 the
-// loader picks a 4-lane build of it. Both builds do the same IEEE operations in the same order (no FMA
-// contraction: sim/CMakeLists.txt), so the bits do not depend on the CPU. Kept pairs are within the
-// 6 sigma_c cutoff, so the argument stays in [-36, 0], far inside exp_nonpositive's domain.
+// gain exp(-|d|^2 / sigma_c^2) for d = (dx, dy): the one expression every pass uses, so that a pair's
+// term has the same bits wherever it is summed.
+inline double repulsion_weight(double dx, double dy, double gain, double inv_s2) {
+  return gain * exp_nonpositive(-(dx * dx + dy * dy) * inv_s2);
+}
+
+// k_i = repulsion_weight over the kept pairs: one vector loop, and on a CPU with AVX2 the loader picks a
+// 4-lane build of it. Both builds do the same IEEE operations in the same order (no FMA contraction:
+// sim/CMakeLists.txt), so the bits do not depend on the CPU. Kept pairs are within the 6 sigma_c cutoff,
+// so the argument stays in [-36, 0], far inside exp_nonpositive's domain.
 __attribute__((target_clones("avx2", "default"))) void repulsion_kernel(const double* dx, const double* dy,
                                                                         double* k, size_t m, double gain,
                                                                         double inv_s2) {
-  for (size_t i = 0; i < m; ++i) k[i] = gain * exp_nonpositive(-(dx[i] * dx[i] + dy[i] * dy[i]) * inv_s2);
+  for (size_t i = 0; i < m; ++i) k[i] = repulsion_weight(dx[i], dy[i], gain, inv_s2);
 }
 
 // Every pair closer than `radius`, through the cell grid, filed under its lower robot index by counting
@@ -87,6 +105,32 @@ void build_pair_list(const Matrix2Xd& p, double radius, PairList& list) {
   list.radius = radius;
 }
 
+// Parts of near-equal pair counts, and the pairs each part takes from earlier parts' rows.
+void split_pair_list(int parts, PairList& list) {
+  const int n = static_cast<int>(list.row_start.size()) - 1;
+  const long long m = static_cast<long long>(list.partner.size());
+  list.part_start.assign(parts + 1, n);
+  list.part_start[0] = 0;
+  for (int q = 1; q < parts; ++q) {
+    const auto at =
+        std::lower_bound(list.row_start.begin(), list.row_start.end(), static_cast<int>(m * q / parts));
+    list.part_start[q] = std::max(list.part_start[q - 1], static_cast<int>(at - list.row_start.begin()));
+  }
+  list.foreign.assign(parts, {});
+  if (parts == 1) return;
+  for (int q = 0; q < parts; ++q)
+    for (int a = list.part_start[q]; a < list.part_start[q + 1]; ++a)
+      for (int t = list.row_start[a]; t < list.row_start[a + 1]; ++t) {
+        const int b = list.partner[t];
+        if (b < list.part_start[q + 1]) continue;
+        const int owner =
+            static_cast<int>(std::upper_bound(list.part_start.begin(), list.part_start.end(), b) -
+                             list.part_start.begin() - 1);
+        list.foreign[owner].push_back(a);
+        list.foreign[owner].push_back(b);
+      }
+}
+
 bool pair_list_stale(const Matrix2Xd& p, double radius, double skin, const PairList& list) {
   if (list.radius != radius || list.built_at.cols() != p.cols()) return true;
   return (p - list.built_at).colwise().squaredNorm().maxCoeff() > 0.25 * skin * skin;
@@ -94,31 +138,65 @@ bool pair_list_stale(const Matrix2Xd& p, double radius, double skin, const PairL
 
 }  // namespace
 
-void add_repulsion_input(const Matrix2Xd& p, const ControlDef& c, double collision_distance, Matrix2Xd& u,
-                         PairStats& stats, std::vector<char>& collided, PairList& list) {
+void update_pair_list(const Matrix2Xd& p, const ControlDef& c, double collision_distance, int parts,
+                      PairList& list) {
   const double cut = repulsion_cutoff(c), skin = kPairListSkinSigmas * c.sigma_c;
   const double reach = std::max(cut, collision_distance);
-  if (pair_list_stale(p, reach + skin, skin, list)) build_pair_list(p, reach + skin, list);
+  const bool stale = pair_list_stale(p, reach + skin, skin, list);
+  if (stale) build_pair_list(p, reach + skin, list);
+  if (stale || static_cast<int>(list.part_start.size()) != parts + 1) split_pair_list(parts, list);
+  const size_t m = list.partner.size();
+  list.dx.resize(m), list.dy.resize(m), list.k.resize(m), list.kept.resize(m);
+  list.kept_end.resize(p.cols());
+}
+
+void merge_pair_stats(PairStats& into, const PairStats& part) {
+  if (part.min_d2 < into.min_d2 ||
+      (part.min_d2 == into.min_d2 && std::pair(part.min_i, part.min_j) < std::pair(into.min_i, into.min_j)))
+    into.min_d2 = part.min_d2, into.min_i = part.min_i, into.min_j = part.min_j;
+  into.collisions += part.collisions;
+}
+
+void add_repulsion_input(const Matrix2Xd& p, const ControlDef& c, double collision_distance, Matrix2Xd& u,
+                         PairStats& stats, std::vector<char>& collided, PairList& list) {
+  update_pair_list(p, c, collision_distance, 1, list);
+  add_repulsion_input(p, c, collision_distance, u, stats, collided, list, 0);
+}
+
+void add_repulsion_input(const Matrix2Xd& p, const ControlDef& c, double collision_distance, Matrix2Xd& u,
+                         PairStats& stats, std::vector<char>& collided, PairList& list, int part) {
+  const double cut = repulsion_cutoff(c), reach = std::max(cut, collision_distance);
   const double inv_s2 = 1.0 / (c.sigma_c * c.sigma_c), gain = c.alpha * 2 * c.k_c * inv_s2;
   // Every listed pair is measured for the metrics; only those within the cutoff (so within S) get a term,
   // and the rest, about a quarter of the list, are dropped as each block is gathered.
   const double cut2 = cut * cut, col2 = collision_distance * collision_distance;
   stats = PairStats{};
   stats.min_d2 = std::numeric_limits<double>::infinity();
-  const int n = static_cast<int>(p.cols());
+  const int lo = list.part_start[part], hi = list.part_start[part + 1];
   const int* start = list.row_start.data();
   const int* partner = list.partner.data();
-  const size_t m = list.partner.size();
-  list.dx.resize(m), list.dy.resize(m), list.k.resize(m), list.kept.resize(m), list.kept_end.resize(n);
+  // The part's slices of the scratch arrays: parts never share an entry.
   double *dx = list.dx.data(), *dy = list.dy.data(), *k = list.k.data();
   int *kept = list.kept.data(), *kept_end = list.kept_end.data();
   const double* x = p.data();  // x of robot a at 2a, y at 2a + 1
   double* f = u.data();
-  for (int a0 = 0; a0 < n;) {
+  // First the pairs from earlier parts' rows, in row order: the whole pass adds them to this part's
+  // robots before any of this part's rows. Their rows' parts count them for the metrics.
+  const std::vector<int>& foreign = list.foreign[part];
+  for (size_t t = 0; t < foreign.size(); t += 2) {
+    const int a = foreign[t], b = foreign[t + 1];
+    const double ex = x[2 * a] - x[2 * b], ey = x[2 * a + 1] - x[2 * b + 1], d2 = ex * ex + ey * ey;
+    if (d2 < col2) collided[b] = 1;
+    if (d2 > cut2) continue;
+    const double w = repulsion_weight(ex, ey, gain, inv_s2);
+    f[2 * b] -= w * ex;
+    f[2 * b + 1] -= w * ey;
+  }
+  for (int a0 = lo; a0 < hi;) {
     // A block of whole rows, about kBlockPairs pairs, so that its scratch stays in L1 across the passes.
     // Its kept pairs are packed from start[a0] on: packing only moves entries down.
     int a1 = a0;
-    while (a1 < n && start[a1] - start[a0] < kBlockPairs) ++a1;
+    while (a1 < hi && start[a1] - start[a0] < kBlockPairs) ++a1;
     int w = start[a0];
     for (int a = a0; a < a1; ++a) {
       for (int t = start[a]; t < start[a + 1]; ++t) {
@@ -133,7 +211,8 @@ void add_repulsion_input(const Matrix2Xd& p, const ControlDef& c, double collisi
         }
         if (d2 < col2) {  // collisions are rare
           stats.collisions++;
-          collided[a] = collided[b] = 1;
+          collided[a] = 1;
+          if (b < hi) collided[b] = 1;  // else b's part marks it
         }
         dx[w] = ex;
         dy[w] = ey;
@@ -151,6 +230,7 @@ void add_repulsion_input(const Matrix2Xd& p, const ControlDef& c, double collisi
         const double ex = k[t] * dx[t], ey = k[t] * dy[t];
         fx += ex;
         fy += ey;
+        if (b >= hi) continue;  // a later part's robot: that part adds this term itself
         f[2 * b] -= ex;
         f[2 * b + 1] -= ey;
       }
@@ -163,57 +243,105 @@ void add_repulsion_input(const Matrix2Xd& p, const ControlDef& c, double collisi
   if (stats.min_d2 > reach * reach) stats = PairStats{std::numeric_limits<double>::infinity(), -1, -1, 0};
 }
 
-void compute_obstacle_distances(const Matrix2Xd& p, const std::vector<Obstacle>& obstacles,
-                                ObstacleDistances& od, double exact_below) {
-  const int n = static_cast<int>(p.cols()), m = static_cast<int>(obstacles.size());
+namespace {
+
+// Ties go to the lowest robot, then the lowest obstacle.
+void take_if_nearer(double s, int i, int k, ObstacleNearest& best) {
+  if (s < best.s || (s == best.s && std::pair(i, k) < std::pair(best.robot, best.obstacle))) best = {s, i, k};
+}
+
+// A circle's exact distance costs no more than a bound, so circles are always exact.
+bool bounded(const Obstacle& o, double bound, double exact_below) {
+  return o.type == ObstacleType::polygon && bound > 0 && bound >= exact_below;
+}
+
+void exact_distance(const Matrix2Xd& p, const std::vector<Obstacle>& obstacles, int i, int k,
+                    ObstacleDistances& od) {
+  const SignedDistance sd = signed_distance(obstacles[k], p.col(i));
+  od.s(k, i) = sd.s;
+  od.n[k].col(i) = sd.n;
+}
+
+// The bounds in `range` that may hide a robot nearer than `best`, made exact; `best` follows.
+void refine_obstacle_minimum(const Matrix2Xd& p, const std::vector<Obstacle>& obstacles,
+                             ObstacleDistances& od, double exact_below, RobotRange range,
+                             ObstacleNearest& best) {
+  for (int i = range.lo; i < range.hi; ++i)
+    for (int k = 0; k < od.s.rows(); ++k)
+      if (bounded(obstacles[k], od.s(k, i), exact_below) && od.s(k, i) <= best.s) {
+        exact_distance(p, obstacles, i, k, od);
+        take_if_nearer(od.s(k, i), i, k, best);
+      }
+}
+
+}  // namespace
+
+void prepare_obstacle_distances(int n, const std::vector<Obstacle>& obstacles, int parts,
+                                ObstacleDistances& od, ObstacleParts& op) {
+  const int m = static_cast<int>(obstacles.size());
   od.s.resize(m, n);
   od.n.resize(m);
-  std::vector<ObstacleBounds> bounds(m);
+  op.bounds.resize(m);
   for (int k = 0; k < m; ++k) {
     od.n[k].resize(2, n);
-    bounds[k] = obstacle_bounds(obstacles[k]);
+    op.bounds[k] = obstacle_bounds(obstacles[k]);
   }
-  const auto exact = [&](int i, int k) {
-    const SignedDistance sd = signed_distance(obstacles[k], p.col(i));
-    od.s(k, i) = sd.s;
-    od.n[k].col(i) = sd.n;
-  };
-  const auto take_if_nearer = [&](int i, int k) {  // ties go to the lowest robot, then the lowest obstacle
-    const double s = od.s(k, i);
-    if (s < od.min_s || (s == od.min_s && (i < od.min_robot || (i == od.min_robot && k < od.min_obstacle))))
-      od.min_s = s, od.min_robot = i, od.min_obstacle = k;
-  };
-  // A circle's exact distance costs no more than a bound, so circles are always exact.
-  const auto bounded = [&](int k, double bound) {
-    return obstacles[k].type == ObstacleType::polygon && bound > 0 && bound >= exact_below;
-  };
-  od.min_s = std::numeric_limits<double>::infinity();
-  od.min_robot = od.min_obstacle = -1;
-  for (int i = 0; i < n; ++i)
-    for (int k = 0; k < m; ++k) {
-      const double bound = distance_lower_bound(bounds[k], p.col(i));
-      if (bounded(k, bound)) {
+  op.nearest_exact.assign(parts, {});
+  op.least_bound.assign(parts, {});
+}
+
+void measure_obstacle_distances(const Matrix2Xd& p, const std::vector<Obstacle>& obstacles,
+                                ObstacleDistances& od, double exact_below, RobotRange range,
+                                ObstacleParts& op, int part) {
+  ObstacleNearest exact, least;
+  for (int i = range.lo; i < range.hi; ++i)
+    for (int k = 0; k < od.s.rows(); ++k) {
+      const double bound = distance_lower_bound(op.bounds[k], p.col(i));
+      if (bounded(obstacles[k], bound, exact_below)) {
         od.s(k, i) = bound;
         od.n[k].col(i).setZero();
+        take_if_nearer(bound, i, k, least);
       } else {
-        exact(i, k);
-        take_if_nearer(i, k);
+        exact_distance(p, obstacles, i, k, od);
+        take_if_nearer(od.s(k, i), i, k, exact);
       }
     }
+  op.nearest_exact[part] = exact;
+  op.least_bound[part] = least;
+}
+
+void settle_obstacle_minimum(const Matrix2Xd& p, const std::vector<Obstacle>& obstacles,
+                             ObstacleDistances& od, double exact_below, ObstacleParts& op, StepPool* pool) {
+  ObstacleNearest best, least;
+  for (const auto& e : op.nearest_exact) take_if_nearer(e.s, e.robot, e.obstacle, best);
+  for (const auto& b : op.least_bound) take_if_nearer(b.s, b.robot, b.obstacle, least);
   // A bound below the exact minimum so far may hide a nearer robot (while the whole swarm is beyond
   // exact_below). The robot with the smallest bound goes first: it is usually the nearest, and the
   // minimum it sets leaves few bounds below it.
-  Eigen::Index k0 = 0, i0 = 0;
-  if (m > 0 && n > 0 && od.s.minCoeff(&k0, &i0) < od.min_s && bounded(static_cast<int>(k0), od.s(k0, i0))) {
-    exact(static_cast<int>(i0), static_cast<int>(k0));
-    take_if_nearer(static_cast<int>(i0), static_cast<int>(k0));
+  if (least.robot >= 0 && least.s < best.s) {
+    exact_distance(p, obstacles, least.robot, least.obstacle, od);
+    take_if_nearer(od.s(least.obstacle, least.robot), least.robot, least.obstacle, best);
   }
-  for (int i = 0; i < n; ++i)
-    for (int k = 0; k < m; ++k)
-      if (bounded(k, od.s(k, i)) && od.s(k, i) <= od.min_s) {
-        exact(i, k);
-        take_if_nearer(i, k);
-      }
+  // Each part refines from the same minimum; the nearest of their results is the exact minimum, whichever
+  // bounds each part had to make exact on the way.
+  if (least.robot >= 0 && least.s <= best.s) {
+    std::vector<ObstacleNearest> found(pool ? pool->size() : 1, best);
+    for_ranges(pool, static_cast<int>(p.cols()), [&](int q, RobotRange r) {
+      refine_obstacle_minimum(p, obstacles, od, exact_below, r, found[q]);
+    });
+    for (const auto& f : found) take_if_nearer(f.s, f.robot, f.obstacle, best);
+  }
+  od.min_s = best.s;
+  od.min_robot = best.robot;
+  od.min_obstacle = best.obstacle;
+}
+
+void compute_obstacle_distances(const Matrix2Xd& p, const std::vector<Obstacle>& obstacles,
+                                ObstacleDistances& od, double exact_below) {
+  ObstacleParts op;
+  prepare_obstacle_distances(static_cast<int>(p.cols()), obstacles, 1, od, op);
+  measure_obstacle_distances(p, obstacles, od, exact_below, RobotRange{0, static_cast<int>(p.cols())}, op, 0);
+  settle_obstacle_minimum(p, obstacles, od, exact_below, op, nullptr);
 }
 
 Vector2d polygon_wall_term(const SignedDistance& sd, const PolygonWallDef& w) {
@@ -222,8 +350,13 @@ Vector2d polygon_wall_term(const SignedDistance& sd, const PolygonWallDef& w) {
 }
 
 void add_polygon_wall_input(const ObstacleDistances& od, const PolygonWallDef& w, Matrix2Xd& u) {
+  add_polygon_wall_input(od, w, u, RobotRange{0, static_cast<int>(od.s.cols())});
+}
+
+void add_polygon_wall_input(const ObstacleDistances& od, const PolygonWallDef& w, Matrix2Xd& u,
+                            RobotRange r) {
   for (int k = 0; k < od.s.rows(); ++k)
-    for (int i = 0; i < od.s.cols(); ++i)
+    for (int i = r.lo; i < r.hi; ++i)
       if (od.s(k, i) < w.H) u.col(i) += polygon_wall_term({od.s(k, i), od.n[k].col(i)}, w);
 }
 
@@ -278,9 +411,14 @@ PotentialReach potential_reach(const Obstacle& o, const PotentialDef& pot, doubl
 
 void add_potential_input(const Matrix2Xd& p, const std::vector<Obstacle>& obstacles, const PotentialDef& pot,
                          double alpha, double r, Matrix2Xd& u) {
+  add_potential_input(p, obstacles, pot, alpha, r, u, RobotRange{0, static_cast<int>(p.cols())});
+}
+
+void add_potential_input(const Matrix2Xd& p, const std::vector<Obstacle>& obstacles, const PotentialDef& pot,
+                         double alpha, double r, Matrix2Xd& u, RobotRange range) {
   for (const Obstacle& o : obstacles) {
     const PotentialReach reach = potential_reach(o, pot, alpha, r);
-    for (int i = 0; i < p.cols(); ++i) {
+    for (int i = range.lo; i < range.hi; ++i) {
       const double dx = p(0, i) - o.center.x(), dy = p(1, i) - o.center.y();
       if (dx * dx * reach.inv_a2 + dy * dy * reach.inv_b2 > reach.skip_q) continue;
       u.col(i) += potential_term(p.col(i), o, pot, alpha, r);

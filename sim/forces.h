@@ -10,6 +10,7 @@
 #include "sim/geometry.h"
 #include "sim/neighbour_grid.h"
 #include "sim/scenario.h"
+#include "sim/step_pool.h"
 
 namespace polywall {
 
@@ -23,10 +24,15 @@ double formation_weight(double dist, double spacing, const ControlDef& control);
 // Eq. 24, consensus formation: u_f = -eps sum_j a_ij (p_i - p_j - d_j) over the grid neighbours.
 void add_formation_input(const Eigen::Matrix2Xd& p, const Lattice& lattice, double spacing,
                          const ControlDef& control, Eigen::Matrix2Xd& u);
+// The same for the robots of `range` only: the same bits as the whole pass gives them.
+void add_formation_input(const Eigen::Matrix2Xd& p, const Lattice& lattice, double spacing,
+                         const ControlDef& control, Eigen::Matrix2Xd& u, RobotRange range);
 
 // Section 3.2, goal potential: u_g = (-alpha 2 k_g (x_i - xg_i), 0).
 void add_goal_input(const Eigen::Matrix2Xd& p, const Lattice& lattice, const ControlDef& control,
                     Eigen::Matrix2Xd& u);
+void add_goal_input(const Eigen::Matrix2Xd& p, const Lattice& lattice, const ControlDef& control,
+                    Eigen::Matrix2Xd& u, RobotRange range);
 
 // Section 4.2, robot-robot repulsion of robot i from j, d = p_i - p_j, within S:
 // alpha (2 k_c / sigma_c^2) d exp(-|d|^2 / sigma_c^2).
@@ -55,6 +61,12 @@ struct PairList {
   std::vector<double> dx, dy, k;    // scratch: p_a - p_b and the kernel value of each kept pair
   std::vector<int> kept, kept_end;  // scratch: partners within the cutoff, and where each row of them ends
   std::vector<int> found;           // scratch for a build: (row, partner) of each pair found
+  // The split of the rows into parts (sim/step_pool.h), balanced by pairs: part q owns the robots
+  // part_start[q] .. part_start[q + 1] - 1 (parts + 1). A pair whose partner lies in a later part than
+  // its row is also listed, as (row, partner), under the partner's part: that part sums the pair's term
+  // for its robot itself, before its own rows, which is where the one-thread pass adds it too.
+  std::vector<int> part_start;
+  std::vector<std::vector<int>> foreign;  // per part: (row, partner) pairs, rows ascending
 };
 
 // The skin, in sigma_c: a rebuild every few steps at the paper's speeds, and a list about 1.4x the
@@ -65,6 +77,18 @@ inline constexpr double kPairListSkinSigmas = 1.0;
 // `collided` (N) is set for robots in a collision.
 void add_repulsion_input(const Eigen::Matrix2Xd& p, const ControlDef& control, double collision_distance,
                          Eigen::Matrix2Xd& u, PairStats& stats, std::vector<char>& collided, PairList& list);
+
+// The split pass: update_pair_list once (on one thread), then add_repulsion_input for each part at once.
+// Each part writes only its robots' inputs and flags and its rows' scratch, and `stats` holds its rows'
+// pairs; merged in part order (merge_pair_stats) they are what the whole pass gives, and so are the inputs,
+// bit for bit.
+void update_pair_list(const Eigen::Matrix2Xd& p, const ControlDef& control, double collision_distance,
+                      int parts, PairList& list);
+void add_repulsion_input(const Eigen::Matrix2Xd& p, const ControlDef& control, double collision_distance,
+                         Eigen::Matrix2Xd& u, PairStats& stats, std::vector<char>& collided, PairList& list,
+                         int part);
+// Folds a later part's stats into `into` (the lowest pair wins a tie).
+void merge_pair_stats(PairStats& into, const PairStats& part);
 
 // Signed distance of every robot to every obstacle, once a step, for the wall law and the metrics.
 // Only distances below `exact_below` must be exact (the wall's reach H, the collision radius r): where a
@@ -80,9 +104,29 @@ void compute_obstacle_distances(const Eigen::Matrix2Xd& p, const std::vector<Obs
                                 ObstacleDistances& out,
                                 double exact_below = std::numeric_limits<double>::infinity());
 
+// The same split across threads: prepare (one thread), measure each part's range at once, then
+// settle_obstacle_minimum (one thread, with the pool for its last pass) finds the exact minimum.
+struct ObstacleNearest {
+  double s = std::numeric_limits<double>::infinity();
+  int robot = -1, obstacle = -1;
+};
+struct ObstacleParts {
+  std::vector<ObstacleBounds> bounds;                       // per obstacle
+  std::vector<ObstacleNearest> nearest_exact, least_bound;  // per part
+};
+void prepare_obstacle_distances(int robots, const std::vector<Obstacle>& obstacles, int parts,
+                                ObstacleDistances& od, ObstacleParts& parts_out);
+void measure_obstacle_distances(const Eigen::Matrix2Xd& p, const std::vector<Obstacle>& obstacles,
+                                ObstacleDistances& od, double exact_below, RobotRange range,
+                                ObstacleParts& parts, int part);
+void settle_obstacle_minimum(const Eigen::Matrix2Xd& p, const std::vector<Obstacle>& obstacles,
+                             ObstacleDistances& od, double exact_below, ObstacleParts& parts, StepPool* pool);
+
 // Eq. 26 with the sign of eq. 18-19 (MODEL.md): k_w (H - s) n when s < H, else 0.
 Eigen::Vector2d polygon_wall_term(const SignedDistance& sd, const PolygonWallDef& wall);
 void add_polygon_wall_input(const ObstacleDistances& od, const PolygonWallDef& wall, Eigen::Matrix2Xd& u);
+void add_polygon_wall_input(const ObstacleDistances& od, const PolygonWallDef& wall, Eigen::Matrix2Xd& u,
+                            RobotRange range);
 
 // Eq. 25, the time-varying potential of one obstacle: alpha V (2 (x - p_ox) / a^2, 2 (y - p_oy) / b^2),
 // with sigma and w held fixed in the gradient (MODEL.md).
@@ -90,5 +134,8 @@ Eigen::Vector2d potential_term(const Eigen::Vector2d& p, const Obstacle& obstacl
                                double alpha, double robot_radius);
 void add_potential_input(const Eigen::Matrix2Xd& p, const std::vector<Obstacle>& obstacles,
                          const PotentialDef& pot, double alpha, double robot_radius, Eigen::Matrix2Xd& u);
+void add_potential_input(const Eigen::Matrix2Xd& p, const std::vector<Obstacle>& obstacles,
+                         const PotentialDef& pot, double alpha, double robot_radius, Eigen::Matrix2Xd& u,
+                         RobotRange range);
 
 }  // namespace polywall

@@ -8,16 +8,19 @@ namespace polywall {
 
 using Eigen::Matrix2Xd;
 
-double formation_rms(const Matrix2Xd& p, const Lattice& l, double spacing) {
-  double sum = 0;
-  long long edges = 0;
-  for (int i = 0; i < p.cols(); ++i)
-    for (int s : {kLeft, kBack}) {  // each edge once: towards row r+1 and column c+1
-      const int j = l.neighbour(s, i);
-      if (j < 0) continue;
-      sum += (p.col(i) - p.col(j) - spacing * kSlotOffset[s]).squaredNorm();
-      edges++;
-    }
+double formation_rms(const Matrix2Xd& p, const Lattice& l, double spacing, StepPool* pool) {
+  const int n = static_cast<int>(p.cols());
+  const double sum = block_sum(pool, n, [&](RobotRange r) {
+    double part = 0;
+    for (int i = r.lo; i < r.hi; ++i)
+      for (int s : {kLeft, kBack}) {  // each edge once: towards row r+1 and column c+1
+        const int j = l.neighbour(s, i);
+        if (j >= 0) part += (p.col(i) - p.col(j) - spacing * kSlotOffset[s]).squaredNorm();
+      }
+    return part;
+  });
+  const long long edges =
+      (l.neighbour.row(kLeft).array() >= 0).count() + (l.neighbour.row(kBack).array() >= 0).count();
   return edges ? std::sqrt(sum / static_cast<double>(edges)) : 0.0;
 }
 
@@ -53,7 +56,7 @@ MetricsRecorder::MetricsRecorder(const Scenario& sc, const Lattice& l, int steps
 }
 
 void MetricsRecorder::record(int step, const Matrix2Xd& p, const PairStats& pairs,
-                             const ObstacleDistances& od) {
+                             const ObstacleDistances& od, StepPool* pool) {
   const double inf = std::numeric_limits<double>::infinity();
   double dmin = std::sqrt(pairs.min_d2);
   series_.min_pair_distance[step] = dmin;
@@ -67,11 +70,18 @@ void MetricsRecorder::record(int step, const Matrix2Xd& p, const PairStats& pair
 
   // od's entries are exact below r, so collisions count right; its minimum is exact too.
   const double r = sc_.swarm.robot_radius;
-  for (int i = 0; i < od.s.cols(); ++i)
-    if (od.s.rows() && od.s.col(i).minCoeff() < r) {
-      m_.wall_collision_steps++;
-      wall_collided_[i] = 1;
-    }
+  const int n = static_cast<int>(p.cols()), parts = pool ? pool->size() : 1;
+  std::vector<long long> wall_hits(parts, 0);
+  std::vector<double> least_x(parts, inf);
+  for_ranges(pool, n, [&](int q, RobotRange range) {
+    for (int i = range.lo; i < range.hi; ++i)
+      if (od.s.rows() && od.s.col(i).minCoeff() < r) {
+        wall_hits[q]++;
+        wall_collided_[i] = 1;
+      }
+    if (!m_.cleared_step && range.size()) least_x[q] = p.row(0).segment(range.lo, range.size()).minCoeff();
+  });
+  for (long long h : wall_hits) m_.wall_collision_steps += h;
   series_.min_wall_distance[step] = od.min_s;
   if (od.min_s < m_.min_wall_distance) {
     m_.min_wall_distance = od.min_s;
@@ -80,7 +90,7 @@ void MetricsRecorder::record(int step, const Matrix2Xd& p, const PairStats& pair
     m_.min_wall_obstacle = sc_.obstacles[od.min_obstacle].name;
   }
 
-  const double rms = formation_rms(p, lattice_, sc_.swarm.spacing);
+  const double rms = formation_rms(p, lattice_, sc_.swarm.spacing, pool);
   series_.formation_rms[step] = rms;
   m_.formation_rms_max = std::max(m_.formation_rms_max, rms);
   m_.formation_rms_final = rms;
@@ -96,7 +106,8 @@ void MetricsRecorder::record(int step, const Matrix2Xd& p, const PairStats& pair
     t.wall_distance[step] = wall;
   }
 
-  if (!m_.cleared_step && p.row(0).minCoeff() > clear_x_) m_.cleared_step = step;
+  if (!m_.cleared_step && *std::min_element(least_x.begin(), least_x.end()) > clear_x_)
+    m_.cleared_step = step;
   if (step == stuck_from_) stuck_start_ = p;
 }
 
@@ -112,7 +123,11 @@ void MetricsRecorder::count_stuck(const Matrix2Xd& final_positions) {
   }
 }
 
-void MetricsRecorder::add_displacement(const Matrix2Xd& u) { path_length_ += u.colwise().norm().transpose(); }
+void MetricsRecorder::add_displacement(const Matrix2Xd& u, StepPool* pool) {
+  for_ranges(pool, static_cast<int>(u.cols()), [&](int, RobotRange r) {
+    path_length_.segment(r.lo, r.size()) += u.middleCols(r.lo, r.size()).colwise().norm().transpose();
+  });
+}
 
 void MetricsRecorder::finish(const Matrix2Xd& final_positions, Method method, RunResult& out) {
   double sum = 0, worst = 0;

@@ -93,13 +93,15 @@ class SimulationError : public RuntimeError {
   using RuntimeError::RuntimeError;
 };
 
-// Simulates one method. Deterministic: the same scenario and options give the same bits.
-// Throws SimulationError.
-RunResult simulate(const Scenario& scenario, Method method, const RunOptions& options);
+// Simulates one method, its steps split across up to `threads` threads when the swarm is large enough
+// (sim/simulation.h, kMinRobotsPerThread). Deterministic: the same scenario and options give the same
+// bits, whatever the thread count. Throws SimulationError.
+RunResult simulate(const Scenario& scenario, Method method, const RunOptions& options, int threads = 1);
 
-// Simulates several methods side by side, one thread each when `threads` > 1 (0: one per core).
-// Results come back in the order of `methods` and are identical whatever the thread count. Throws
-// SimulationError (the first method's failure) after every thread has stopped.
+// Simulates several methods side by side, one thread each when `threads` > 1 (0: one per core); threads
+// beyond one per method are shared out among the methods and split each one's steps. Results come back
+// in the order of `methods` and are identical whatever the thread count. Throws SimulationError (the
+// first method's failure) after every thread has stopped.
 std::vector<RunResult> simulate_methods(const Scenario& scenario, const std::vector<Method>& methods,
                                         const RunOptions& options, int threads = 0);
 

@@ -18,7 +18,11 @@ constexpr int kProgressEvery = 50;
 
 }  // namespace
 
-Simulation::Simulation(const Scenario& sc, Method method, int steps, int save_every)
+int threads_for_robots(int robots, int threads) {
+  return std::max(1, std::min(threads, robots / kMinRobotsPerThread));
+}
+
+Simulation::Simulation(const Scenario& sc, Method method, int steps, int save_every, int threads)
     : sc_(sc),
       method_(method),
       steps_(steps),
@@ -29,6 +33,9 @@ Simulation::Simulation(const Scenario& sc, Method method, int steps, int save_ev
       // The wall law reads s below H and the metrics below r: farther distances need not be exact.
       exact_below_(
           std::max(sc.swarm.robot_radius, method == Method::polygon_wall ? sc.polygon_wall->H : 0.0)),
+      pool_(std::max(1, threads)),
+      part_pairs_(pool_.size()),
+      part_ran_away_(pool_.size(), 0),
       recorder_(sc, lattice_, steps, p_) {
   out_.method = method;
   out_.steps = steps;
@@ -40,25 +47,39 @@ bool Simulation::step() {
   if (k_ > steps_) return false;
   if (k_ % save_every_ == 0) out_.trajectory.col(k_ / save_every_) = p_.reshaped();
   const double collision = 2 * sc_.swarm.robot_radius;
-  u_.setZero();
-  add_formation_input(p_, lattice_, sc_.swarm.spacing, sc_.control, u_);
-  add_goal_input(p_, lattice_, sc_.control, u_);
-  add_repulsion_input(p_, sc_.control, collision, u_, pairs_, recorder_.pair_collided(), pair_list_);
-  compute_obstacle_distances(p_, sc_.obstacles, od_, exact_below_);
-  if (method_ == Method::polygon_wall)
-    add_polygon_wall_input(od_, *sc_.polygon_wall, u_);
-  else
-    add_potential_input(p_, sc_.obstacles, *sc_.potential, sc_.control.alpha, sc_.swarm.robot_radius, u_);
-  recorder_.record(k_, p_, pairs_, od_);
-  if (!(u_.array().abs() < kRunawayDistance).all()) {  // also catches NaN
+  const int parts = pool_.size();
+  update_pair_list(p_, sc_.control, collision, parts, pair_list_);
+  prepare_obstacle_distances(static_cast<int>(p_.cols()), sc_.obstacles, parts, od_, od_parts_);
+  // Each part sums every input term for its robots, in the order one thread would (sim/step_pool.h).
+  pool_.run([&](int q) {
+    const RobotRange r{pair_list_.part_start[q], pair_list_.part_start[q + 1]};
+    u_.middleCols(r.lo, r.size()).setZero();
+    add_formation_input(p_, lattice_, sc_.swarm.spacing, sc_.control, u_, r);
+    add_goal_input(p_, lattice_, sc_.control, u_, r);
+    add_repulsion_input(p_, sc_.control, collision, u_, part_pairs_[q], recorder_.pair_collided(), pair_list_,
+                        q);
+    measure_obstacle_distances(p_, sc_.obstacles, od_, exact_below_, r, od_parts_, q);
+    if (method_ == Method::polygon_wall)
+      add_polygon_wall_input(od_, *sc_.polygon_wall, u_, r);
+    else
+      add_potential_input(p_, sc_.obstacles, *sc_.potential, sc_.control.alpha, sc_.swarm.robot_radius, u_,
+                          r);
+    // Also catches NaN.
+    part_ran_away_[q] = !(u_.middleCols(r.lo, r.size()).array().abs() < kRunawayDistance).all();
+  });
+  pairs_ = part_pairs_[0];
+  for (int q = 1; q < parts; ++q) merge_pair_stats(pairs_, part_pairs_[q]);
+  settle_obstacle_minimum(p_, sc_.obstacles, od_, exact_below_, od_parts_, &pool_);
+  recorder_.record(k_, p_, pairs_, od_, &pool_);
+  if (std::count(part_ran_away_.begin(), part_ran_away_.end(), 1))
     runaway_ = find_runaway(sc_, method_, lattice_, p_, k_);
-  }
   if (k_ == steps_ || runaway_) {
     k_++;  // the last state is measured, not advanced
     return false;
   }
-  p_ += u_;
-  recorder_.add_displacement(u_);
+  for_ranges(&pool_, static_cast<int>(p_.cols()),
+             [&](int, RobotRange r) { p_.middleCols(r.lo, r.size()) += u_.middleCols(r.lo, r.size()); });
+  recorder_.add_displacement(u_, &pool_);
   k_++;
   return true;
 }
@@ -68,10 +89,10 @@ RunResult Simulation::finish() {
   return std::move(out_);
 }
 
-RunResult simulate(const Scenario& sc, Method method, const RunOptions& opt) {
+RunResult simulate(const Scenario& sc, Method method, const RunOptions& opt, int threads) {
   const auto t0 = std::chrono::steady_clock::now();
   const int steps = opt.steps.value_or(sc.steps);
-  Simulation sim(sc, method, steps, opt.save_every);
+  Simulation sim(sc, method, steps, opt.save_every, threads_for_robots(sc.swarm.count(), threads));
   while (sim.step())
     if (opt.progress && sim.steps_done() % kProgressEvery == 0) opt.progress(method, sim.steps_done(), steps);
   if (sim.runaway()) throw SimulationError(describe_runaway(sc, method, *sim.runaway()));
@@ -85,18 +106,21 @@ std::vector<RunResult> simulate_methods(const Scenario& sc, const std::vector<Me
                                         const RunOptions& opt, int threads) {
   std::vector<RunResult> results(methods.size());
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  if (threads == 1 || methods.size() < 2) {
-    for (size_t i = 0; i < methods.size(); ++i) results[i] = simulate(sc, methods[i], opt);
+  const int count = static_cast<int>(methods.size());
+  // Each method gets an equal share of the threads, the first ones one more when they do not divide;
+  // within a method they split its steps (Simulation), which never changes its bits.
+  const auto share = [&](int i) { return std::max(1, threads / count + (i < threads % count ? 1 : 0)); };
+  if (threads == 1 || count < 2) {
+    for (int i = 0; i < count; ++i) results[i] = simulate(sc, methods[i], opt, threads);
     return results;
   }
-  // Each method is its own single-threaded simulation, so its bits never depend on the thread count.
   // A failure is carried out of its thread and rethrown here, once every thread has stopped.
   std::vector<std::exception_ptr> failures(methods.size());
   std::vector<std::thread> pool;
-  for (size_t i = 0; i < methods.size(); ++i)
+  for (int i = 0; i < count; ++i)
     pool.emplace_back([&, i] {
       try {
-        results[i] = simulate(sc, methods[i], opt);
+        results[i] = simulate(sc, methods[i], opt, share(i));
       } catch (...) {
         failures[i] = std::current_exception();
       }

@@ -10,13 +10,25 @@
 #include "sim/neighbour_grid.h"
 #include "sim/run.h"
 #include "sim/runaway.h"
+#include "sim/step_pool.h"
 
 namespace polywall {
+
+// A step of fewer robots than this per thread is split no further: below it, waking the threads costs
+// more than they gain. Measured with bench/sim_bench.cpp (README, "Threads inside one method").
+inline constexpr int kMinRobotsPerThread = 8'000;
+
+// How many of `threads` one method of `robots` robots uses: at least 1, at most one per
+// kMinRobotsPerThread robots.
+int threads_for_robots(int robots, int threads);
 
 class Simulation {
  public:
   // `scenario` must outlive the simulation. Runs `steps` steps, keeping every `save_every`-th state.
-  Simulation(const Scenario& scenario, Method method, int steps, int save_every);
+  // Its steps are split across `threads` threads (simulate() picks them with threads_for_robots); the
+  // results do not depend on how many.
+  Simulation(const Scenario& scenario, Method method, int steps, int save_every, int threads = 1);
+  int threads() const { return pool_.size(); }
 
   // Measures the state of step k and, before the last step, advances it to k+1 (MODEL.md, "One step":
   // every input reads the positions of step k and their sum is applied at once). False once done.
@@ -45,6 +57,10 @@ class Simulation {
   double exact_below_;  // obstacle distances below this are exact (sim/forces.h)
   PairStats pairs_;
   PairList pair_list_;
+  StepPool pool_;
+  std::vector<PairStats> part_pairs_;  // each part's pair stats (threads)
+  ObstacleParts od_parts_;
+  std::vector<char> part_ran_away_;  // each part: an input not finite or absurdly large (threads)
   MetricsRecorder recorder_;
   RunResult out_;
 };
