@@ -39,7 +39,8 @@ options:
   --self-contained   put the images inside index.html (base64), one file to send; the video stays a
                      file in DIR/assets/ (which still holds every figure)
   --no-video         skip the side-by-side videos (the slowest part)
-  --threads T        threads for the simulation (default: one per core); results do not depend on it
+  --threads T        threads for the simulation (default: one per core), shared as in `polywall run
+                     --help`; results do not depend on it
   --quiet            no progress bar and no phase times
   --help             this text
 

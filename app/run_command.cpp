@@ -32,7 +32,9 @@ options:
   --steps K        simulate K steps instead of the scenario's "steps"
   --save-every S   keep every S-th step in trajectory.npy (default 1); metrics use every step
   --out DIR        output folder (default out/<scenario name>)
-  --threads T      threads for the methods (default: one per core); results do not depend on it
+  --threads T      threads in all (default: one per core); results do not depend on it. Each method
+                   gets its share, side by side; threads beyond one per method split each method's
+                   step, once it has at least 8,000 robots per thread (smaller swarms gain nothing)
   --quiet          no progress bar (shown only on a terminal anyway) and no summary on stdout
   --help           this text
 

@@ -143,8 +143,9 @@ method: 'potential' or 'polygon_wall' returns that method's Result; a list of th
 steps: simulate this many steps instead of the scenario's.
 save_every: S; the trajectory keeps the positions after 0, S, 2S, ... steps. Metrics, tracked and
     series use every step whatever S is.
-threads: threads for the methods (0: one per core). Each method is one single-threaded simulation, so
-    the results are the same bits whatever it says.
+threads: threads in all (0: one per core), shared among the methods; threads beyond one per method
+    split each method's step once it has 8,000 robots a thread. The results are the same bits whatever
+    it says.
 progress: a callable receiving (steps done, steps total), over all methods, now and then. An exception
     raised in it stops the run and comes out of simulate; so does Ctrl-C.
 

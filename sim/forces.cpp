@@ -145,7 +145,12 @@ void update_pair_list(const Matrix2Xd& p, const ControlDef& c, double collision_
   const bool stale = pair_list_stale(p, reach + skin, skin, list);
   if (stale) build_pair_list(p, reach + skin, list);
   if (stale || static_cast<int>(list.part_start.size()) != parts + 1) split_pair_list(parts, list);
+  // The list's length drifts by a few pairs a build: room for a quarter more spares a copy of the scratch
+  // (four arrays of 20 pairs a robot) each time it grows.
   const size_t m = list.partner.size();
+  if (list.dx.capacity() < m)
+    for (auto* v : {&list.dx, &list.dy, &list.k}) v->reserve(m + m / 4);
+  if (list.kept.capacity() < m) list.kept.reserve(m + m / 4);
   list.dx.resize(m), list.dy.resize(m), list.k.resize(m), list.kept.resize(m);
   list.kept_end.resize(p.cols());
 }

@@ -87,6 +87,12 @@ TEST(RepulsionGrid, WholeRunMatchesAllPairsWithinTolerance) {
   while (sim.step()) {
   }
   RunResult run = sim.finish();
+  // The same run split across three threads (sim/step_pool.h), forced below the size simulate() splits at.
+  Simulation split(sc, Method::polygon_wall, steps, 1, 3);
+  ASSERT_EQ(split.threads(), 3);
+  while (split.step()) {
+  }
+  EXPECT_EQ(split.finish().trajectory, run.trajectory);  // bit for bit
 
   const Lattice l = make_lattice(sc.swarm, sc.control);
   Eigen::Matrix2Xd p = start_positions(sc.swarm);
