@@ -79,6 +79,15 @@ fuzz: deps
 bench: build
 	@./$(BUILD)/bench/polywall_bench
 
+# polywall against MODEL.md in NumPy with SciPy's cKDTree (bench/compare_numpy.py), on the paper's diamond,
+# one thread each: prints both steps/s and the ratio. BENCH_STEPS steps each (the NumPy side takes ~20 s).
+PACKAGES += python3-scipy
+BENCH_STEPS ?= 3000
+.PHONY: bench-compare
+bench-compare: build
+	@/usr/bin/python3 bench/compare_numpy.py $(BUILD)/app/polywall scenarios/paper-diamond.json \
+	  --method polygon_wall --steps $(BENCH_STEPS)
+
 update-golden: build
 	@cmake --build $(BUILD) --target update-golden
 
