@@ -11,6 +11,7 @@
 #include "store/output_file.h"
 #include "store/output_folder.h"
 #include "store/output_path.h"
+#include "store/run_writer.h"
 #include "store/store.h"
 
 namespace polywall::app {
@@ -25,7 +26,8 @@ DIR/<method>/:
   tracked.csv     per step: each tracked robot's distance to its neighbours (d59_19, ...) and its
                   signed distance to the nearest obstacle (d59_wall)
   metrics.json    collisions, minimum distances, detour, formation error, cleared step, parameter count
-and DIR/summary.json with both methods' metrics. Every file appears only when complete.
+and DIR/summary.json with both methods' metrics. Frames are written as the run makes them, so memory
+does not grow with the run's length; every file appears only when complete.
 
 options:
   --method M       potential, polygon_wall or both (default both: every method the scenario defines)
@@ -70,14 +72,17 @@ int run_command(int argc, char** argv) {
 
   store::claim_output_folder(dir);
   store::note_scenario(sc);
-  store::check_resources(sc, *opt.steps, opt.save_every, methods.size(), dir);
+  store::check_resources(sc, *opt.steps, opt.save_every, methods.size(), dir, FrameStorage::streamed);
 
+  // Each method's frames go to its trajectory.npy as they are made, under a temporary name until the end.
+  store::RunWriter writer(dir, sc, methods, *opt.steps, opt.save_every);
+  opt.sink = [&](Method m) { return writer.sink(m); };
   Progress progress(fmt::format("run {}", sc.name), !args.flag("quiet") && Progress::stderr_is_terminal());
   opt.progress = [&](Method m, int done, int total) { progress.update(method_name(m), done, total); };
   std::vector<RunResult> runs = simulate_methods(sc, methods, opt, threads);
   progress.finish();
 
-  store::write_runs(dir, sc, runs);
+  writer.commit(runs);
   if (!args.flag("quiet")) {
     fmt::print("{}: {} robots, {} steps", sc.name, sc.swarm.count(), *opt.steps);
     for (const auto& r : runs) fmt::print(", {} {:.2f} s", method_name(r.method), r.seconds);

@@ -31,8 +31,9 @@ py::array vector_view(const py::object& owner, const Eigen::VectorXd& v) {
 py::array trajectory(const py::object& self) {
   const RunResult& r = self.cast<const PyResult&>().run;
   const auto d = static_cast<py::ssize_t>(sizeof(double));
-  // Column f of the (2N x frames) column-major matrix is x1 y1 x2 y2 ... of frame f: C order (frames, N, 2).
-  return view(self, r.trajectory.data(), {r.frames(), r.robots(), 2}, {2 * r.robots() * d, 2 * d, d});
+  // Frame f is x1 y1 x2 y2 ...: C order (frames, N, 2), frame_stride() doubles from one frame to the next.
+  return view(self, r.trajectory.data(), {r.frames(), r.robots(), 2},
+              {static_cast<py::ssize_t>(r.trajectory.frame_stride()) * d, 2 * d, d});
 }
 
 py::dict tracked(const py::object& self) {

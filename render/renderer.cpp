@@ -130,23 +130,36 @@ struct Renderer::Impl {
     painter->clip({c.left, c.top, c.width, c.height});
     std::vector<float> v;
     std::vector<int> firsts, counts;
-    auto add_path = [&](int i) {
-      int first = int(v.size() / 2);
-      double lx = 0, ly = 0;
+    // The paths of robots [first, first + n), in id order. Read frame by frame for a block of robots at a
+    // time, so a trajectory mapped from its file is read in order, a block's share of each frame at once.
+    std::vector<std::vector<float>> block;
+    std::vector<Eigen::Vector2d> last_kept;
+    auto add_paths = [&](int first, int n) {
+      block.assign(static_cast<size_t>(n), {});
+      last_kept.assign(static_cast<size_t>(n), Eigen::Vector2d::Zero());
       const int frames = run.frames();
       for (int f = 0; f < frames; ++f) {
-        Eigen::Vector2d px = c.to_pixel({run.trajectory(2 * i, f), run.trajectory(2 * i + 1, f)});
-        bool keep = f == 0 || f == frames - 1 || std::hypot(px.x() - lx, px.y() - ly) >= kPathDecimatePx;
-        if (!keep) continue;
-        v.push_back(float(px.x()));
-        v.push_back(float(px.y()));
-        lx = px.x();
-        ly = px.y();
+        auto p = run.trajectory.frame(f, first, n);
+        for (int i = 0; i < n; ++i) {
+          Eigen::Vector2d px = c.to_pixel(p.col(i));
+          Eigen::Vector2d& l = last_kept[static_cast<size_t>(i)];
+          bool keep =
+              f == 0 || f == frames - 1 || std::hypot(px.x() - l.x(), px.y() - l.y()) >= kPathDecimatePx;
+          if (!keep) continue;
+          block[static_cast<size_t>(i)].push_back(float(px.x()));
+          block[static_cast<size_t>(i)].push_back(float(px.y()));
+          l = px;
+        }
       }
-      firsts.push_back(first);
-      counts.push_back(int(v.size() / 2) - first);
+      for (const std::vector<float>& path : block) {
+        firsts.push_back(int(v.size() / 2));
+        counts.push_back(int(path.size() / 2));
+        v.insert(v.end(), path.begin(), path.end());
+      }
     };
-    for (int i = 0; i < run.robots(); ++i) add_path(i);
+    constexpr int kBlock = 4096;  // robots: 64 KiB of each frame
+    for (int first = 0; first < run.robots(); first += kBlock)
+      add_paths(first, std::min(kBlock, run.robots() - first));
     painter->polylines(v, firsts, counts, float(kPathWidthPx), kPath);
     v.clear();
     firsts.clear();
@@ -154,7 +167,7 @@ struct Renderer::Impl {
     auto last = run.positions_at((run.frames() - 1) * run.save_every);
     for (int id : scene.scenario->tracked) {
       if (!valid_id(run, id)) continue;
-      add_path(id - 1);
+      add_paths(id - 1, 1);
       Eigen::Vector2d px = c.to_pixel(last.col(id - 1));
       text.labels.push_back({std::to_string(id), px.x(), px.y(), kTrackedPathWidthPx});
     }

@@ -18,11 +18,9 @@ WorldBox default_view(const Scenario& scenario, const std::vector<const RunResul
     b.y1 = std::max(b.y1, y);
   };
   for (const RunResult* run : runs) {
-    const Eigen::MatrixXd& t = run->trajectory;
-    // Even rows hold x, odd rows y: reduce each half with Eigen's strided views.
-    for (Eigen::Index f = 0; f < t.cols(); ++f) {
-      auto col = t.col(f);
-      Eigen::Map<const Eigen::Matrix2Xd> p(col.data(), 2, t.rows() / 2);
+    // Frame by frame, so a trajectory mapped from its file is read once, in order.
+    for (int f = 0; f < run->frames(); ++f) {
+      auto p = run->trajectory.frame(f);
       if (p.cols() == 0) continue;
       add(p.row(0).minCoeff(), p.row(1).minCoeff());
       add(p.row(0).maxCoeff(), p.row(1).maxCoeff());

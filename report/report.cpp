@@ -86,10 +86,14 @@ ReportSummary build_report(const std::vector<Scenario>& scenarios, const ReportO
   for (const std::string& dir : options.sweep_dirs) sweeps.push_back(load_sweep(dir));
   AssetStore store(options.out_dir, options.self_contained);
 
-  // Before any work, as `polywall run` does: every scenario's runs must fit in memory.
-  for (const Scenario& sc : scenarios)
-    store::check_resources(sc, sc.steps, store::save_every_for(sc.snapshots, kSaveEveryAtMost),
-                           sc.methods().size(), "");
+  // Before any work, as `polywall run` does: every run to simulate must fit in memory (reused runs are
+  // read from their files).
+  for (const Scenario& sc : scenarios) {
+    const int save_every = store::save_every_for(sc.snapshots, kSaveEveryAtMost);
+    const std::string dir = (std::filesystem::path(options.runs_dir) / sc.name).string();
+    store::check_fresh_runs(sc, save_every, store::runs_to_simulate(dir, sc, sc.methods(), save_every).size(),
+                            dir);
+  }
 
   std::vector<std::vector<RunResult>> results(scenarios.size());
   std::vector<ScenarioSection> sections(scenarios.size());

@@ -16,6 +16,7 @@ add_library(polywall_sim
   metrics.cpp
   metrics_table.cpp
   simulation.cpp
+  trajectory.cpp
   runaway.cpp
 )
 target_include_directories(polywall_sim PUBLIC ${PROJECT_SOURCE_DIR})

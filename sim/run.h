@@ -9,6 +9,7 @@
 
 #include "sim/error.h"
 #include "sim/scenario.h"
+#include "sim/trajectory.h"
 
 namespace polywall {
 
@@ -62,19 +63,19 @@ struct RunResult {
   Method method = Method::polygon_wall;
   int steps = 0;       // K: steps simulated
   int save_every = 1;  // S: trajectory keeps steps 0, S, 2S, ...
-  // Positions kept every S steps: column f holds x1 y1 x2 y2 ... after f*S steps, so the memory is
-  // already the C-order (frames x N x 2) array that trajectory.npy stores (2N x floor(K/S)+1).
-  Eigen::MatrixXd trajectory;
+  // Positions kept every S steps (frames x N x 2): in memory, or mapped from trajectory.npy. Empty when the
+  // run streamed them to a sink (RunOptions::sink) instead.
+  Trajectory trajectory;
   StepSeries series;
   std::vector<TrackedSeries> tracked;
   Metrics metrics;
   double seconds = 0;  // wall time of the simulation
 
-  int frames() const { return static_cast<int>(trajectory.cols()); }
-  int robots() const { return static_cast<int>(trajectory.rows() / 2); }
+  int frames() const { return trajectory.frames(); }
+  int robots() const { return trajectory.robots(); }
   // Positions after `step` steps (2 x N view); step must be a multiple of save_every.
   Eigen::Map<const Eigen::Matrix2Xd> positions_at(int step) const {
-    return {trajectory.col(step / save_every).data(), 2, robots()};
+    return trajectory.frame(step / save_every);
   }
 };
 
@@ -83,6 +84,9 @@ struct RunOptions {
   int save_every = 1;
   // Called now and then from the simulating thread with (steps done, steps total) of this method.
   std::function<void(Method, int, int)> progress;
+  // Where each method's saved frames go (called once per method, before its run starts; the sink must
+  // outlive the run). Null, or returning null: they are kept in RunResult::trajectory.
+  std::function<FrameSink*(Method)> sink;
 };
 
 // A run that cannot go on: its inputs ran away (gains too large for a stable step). A runtime failure
@@ -103,7 +107,11 @@ RunResult simulate(const Scenario& scenario, Method method, const RunOptions& op
 std::vector<RunResult> simulate_methods(const Scenario& scenario, const std::vector<Method>& methods,
                                         const RunOptions& options, int threads = 0);
 
-// Memory a run would need, in bytes, so callers can refuse a run that will not fit before starting it.
-double estimate_run_bytes(const Scenario& scenario, int steps, int save_every);
+// Where a run's frames are kept while it runs: in memory (RunResult::trajectory), or streamed to a file.
+enum class FrameStorage { memory, streamed };
+
+// Memory one method's run would need, in bytes, so callers can refuse a run that will not fit before
+// starting it: the working state and the per-step series, and the frames when they stay in memory.
+double estimate_run_bytes(const Scenario& scenario, int steps, int save_every, FrameStorage frames);
 
 }  // namespace polywall

@@ -18,7 +18,7 @@ constexpr int kProgressEvery = 50;
 
 }  // namespace
 
-Simulation::Simulation(const Scenario& sc, Method method, int steps, int save_every)
+Simulation::Simulation(const Scenario& sc, Method method, int steps, int save_every, FrameSink* sink)
     : sc_(sc),
       method_(method),
       steps_(steps),
@@ -29,16 +29,17 @@ Simulation::Simulation(const Scenario& sc, Method method, int steps, int save_ev
       // The wall law reads s below H and the metrics below r: farther distances need not be exact.
       exact_below_(
           std::max(sc.swarm.robot_radius, method == Method::polygon_wall ? sc.polygon_wall->H : 0.0)),
-      recorder_(sc, lattice_, steps, p_) {
+      recorder_(sc, lattice_, steps, p_),
+      kept_(sink ? nullptr : std::make_unique<MemoryFrames>(steps / save_every_ + 1, sc.swarm.count())),
+      sink_(sink ? sink : kept_.get()) {
   out_.method = method;
   out_.steps = steps;
   out_.save_every = save_every_;
-  out_.trajectory.resize(p_.size(), steps / save_every_ + 1);
 }
 
 bool Simulation::step() {
   if (k_ > steps_) return false;
-  if (k_ % save_every_ == 0) out_.trajectory.col(k_ / save_every_) = p_.reshaped();
+  if (k_ % save_every_ == 0) sink_->save({k_ / save_every_, k_, &p_});
   const double collision = 2 * sc_.swarm.robot_radius;
   u_.setZero();
   add_formation_input(p_, lattice_, sc_.swarm.spacing, sc_.control, u_);
@@ -65,13 +66,14 @@ bool Simulation::step() {
 
 RunResult Simulation::finish() {
   recorder_.finish(p_, method_, out_);
+  if (kept_) out_.trajectory = kept_->take();
   return std::move(out_);
 }
 
 RunResult simulate(const Scenario& sc, Method method, const RunOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   const int steps = opt.steps.value_or(sc.steps);
-  Simulation sim(sc, method, steps, opt.save_every);
+  Simulation sim(sc, method, steps, opt.save_every, opt.sink ? opt.sink(method) : nullptr);
   while (sim.step())
     if (opt.progress && sim.steps_done() % kProgressEvery == 0) opt.progress(method, sim.steps_done(), steps);
   if (sim.runaway()) throw SimulationError(describe_runaway(sc, method, *sim.runaway()));
@@ -107,13 +109,15 @@ std::vector<RunResult> simulate_methods(const Scenario& sc, const std::vector<Me
   return results;
 }
 
-double estimate_run_bytes(const Scenario& sc, int steps, int save_every) {
+double estimate_run_bytes(const Scenario& sc, int steps, int save_every, FrameStorage storage) {
   const double n = sc.swarm.count();
   const double frames = steps / std::max(1, save_every) + 1.0;
   const double series = (steps + 1.0) * 8 * (3 + 5.0 * static_cast<double>(sc.tracked.size()));
-  // Trajectory, per-step series, and the working state: positions, inputs, grid, distances per obstacle,
-  // and the pair list (about 20 pairs a robot at 32 bytes each in a lattice swarm).
-  return frames * n * 2 * 8 + series + n * (800.0 + 24.0 * static_cast<double>(sc.obstacles.size()));
+  // Frames in memory, the per-step series, and the working state: positions, inputs, grid, distances per
+  // obstacle, and the pair list (about 20 pairs a robot at 32 bytes each in a lattice swarm). A streamed
+  // run holds no frame of its own: the sink writes each one as it comes.
+  const double kept = storage == FrameStorage::memory ? frames * n * 2 * 8 : 0.0;
+  return kept + series + n * (800.0 + 24.0 * static_cast<double>(sc.obstacles.size()));
 }
 
 }  // namespace polywall

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <optional>
 
 #include "sim/forces.h"
@@ -15,8 +16,9 @@ namespace polywall {
 
 class Simulation {
  public:
-  // `scenario` must outlive the simulation. Runs `steps` steps, keeping every `save_every`-th state.
-  Simulation(const Scenario& scenario, Method method, int steps, int save_every);
+  // `scenario` must outlive the simulation. Runs `steps` steps, handing every `save_every`-th state to
+  // `sink` (which must outlive it), or, without one, keeping them for RunResult::trajectory.
+  Simulation(const Scenario& scenario, Method method, int steps, int save_every, FrameSink* sink = nullptr);
 
   // Measures the state of step k and, before the last step, advances it to k+1 (MODEL.md, "One step":
   // every input reads the positions of step k and their sum is applied at once). False once done.
@@ -47,6 +49,8 @@ class Simulation {
   PairList pair_list_;
   MetricsRecorder recorder_;
   RunResult out_;
+  std::unique_ptr<MemoryFrames> kept_;  // the frames, when no sink was given
+  FrameSink* sink_;                     // kept_, or the sink given
 };
 
 }  // namespace polywall

@@ -4,6 +4,8 @@ add_library(polywall_store
   output_path.cpp
   output_folder.cpp
   run_files.cpp
+  npy.cpp
+  run_writer.cpp
   resources.cpp
   store.cpp
 )

@@ -1,5 +1,4 @@
 #include "store/run_files.h"
-#include "store/store.h"
 
 #include <fmt/format.h>
 
@@ -14,6 +13,7 @@
 #include <sstream>
 
 #include "sim/metrics_table.h"
+#include "store/npy.h"
 #include "store/output_file.h"
 
 namespace polywall::store {
@@ -65,19 +65,6 @@ const json* find_slot(const json& j, std::string_view key) {
     slot = &*it;
   }
   return slot;
-}
-
-std::string npy_header(int frames, int robots) {
-  std::string dict =
-      fmt::format("{{'descr': '<f8', 'fortran_order': False, 'shape': ({}, {}, 2), }}", frames, robots);
-  // Magic (6) + version (2) + length (2) + dict + '\n' must be a multiple of 64 (the format's alignment).
-  size_t total = 10 + dict.size() + 1;
-  dict.append((64 - total % 64) % 64, ' ');
-  dict += '\n';
-  std::string h("\x93NUMPY\x01\x00", 8);
-  h += static_cast<char>(dict.size() & 0xff);
-  h += static_cast<char>(dict.size() >> 8);
-  return h + dict;
 }
 
 // Writes a CSV of `rows` rows: `header`, then the step and row(k)'s fields after it.
@@ -170,14 +157,6 @@ json metrics_to_json(const Scenario& sc, const RunResult& run) {
   return j;
 }
 
-void write_trajectory_npy(const std::string& path, const RunResult& run) {
-  AtomicFile f(path);
-  f.write(npy_header(run.frames(), run.robots()));
-  static_assert(std::endian::native == std::endian::little, ".npy is written as '<f8'");
-  f.write(run.trajectory.data(), static_cast<size_t>(run.trajectory.size()) * sizeof(double));
-  f.commit();
-}
-
 void write_tracked_csv(const std::string& path, const RunResult& run) {
   std::string header = "step";
   for (const auto& t : run.tracked) {
@@ -233,30 +212,7 @@ std::optional<RunResult> read_run_header(const std::string& path, const Scenario
 }
 
 void read_trajectory_npy(const std::string& path, const Scenario& sc, RunResult& run) {
-  const int n = sc.swarm.count();
-  const int frames = run.steps / run.save_every + 1;
-  // A file from elsewhere may claim any shape: refuse one that would not fit before allocating for it.
-  const double elements = 2.0 * frames * n, max_bytes = memory_budget_bytes();
-  if (elements * sizeof(double) > max_bytes)
-    throw InputError(
-        fmt::format("{}: its header claims {:.0f} float64 elements ({:.1f} GB), more than the "
-                    "{:.1f} GB of memory polywall may use; delete it or run polywall run again",
-                    path, elements, elements * sizeof(double) / 1e9, max_bytes / 1e9));
-  const std::string header = npy_header(frames, n);
-  const auto want = header.size() + static_cast<uintmax_t>(frames) * n * 2 * sizeof(double);
-  std::ifstream in(path, std::ios::binary);
-  std::string got(header.size(), '\0');
-  if (!in.read(got.data(), static_cast<std::streamsize>(got.size())) || got != header)
-    throw InputError(
-        fmt::format("{}: not the (frames={}, N={}, 2) float64 array its metrics.json describes; {}", path,
-                    frames, n, kRunAgain));
-  if (fs::file_size(path) != want)
-    throw InputError(fmt::format("{}: truncated or padded ({} bytes, expected {}); run polywall run again",
-                                 path, fs::file_size(path), want));
-  run.trajectory.resize(2 * static_cast<Eigen::Index>(n), frames);
-  in.read(reinterpret_cast<char*>(run.trajectory.data()),
-          static_cast<std::streamsize>(run.trajectory.size() * sizeof(double)));
-  if (!in) throw InputError(fmt::format("{}: cannot read", path));
+  run.trajectory = map_trajectory_npy(path, run.steps / run.save_every + 1, sc.swarm.count());
 }
 
 void read_tracked_csv(const std::string& path, RunResult& run) {

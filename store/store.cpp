@@ -10,6 +10,7 @@
 #include "store/output_file.h"
 #include "store/output_folder.h"
 #include "store/run_files.h"
+#include "store/run_writer.h"
 
 namespace polywall::store {
 
@@ -20,20 +21,19 @@ std::string method_dir(const std::string& dir, Method method) {
 }
 
 void write_runs(const std::string& dir, const Scenario& sc, const std::vector<RunResult>& runs) {
-  nlohmann::json summary;
-  summary["scenario"] = sc.name;
-  summary["scenario_hash"] = sc.hash;
+  std::vector<Method> methods;
+  for (const RunResult& run : runs) methods.push_back(run.method);
+  const int steps = runs.empty() ? 0 : runs.front().steps,
+            save_every = runs.empty() ? 1 : runs.front().save_every;
+  RunWriter writer(dir, sc, methods, steps, save_every);
   for (const RunResult& run : runs) {
-    const std::string sub = method_dir(dir, run.method);
-    ensure_directory(sub);
-    write_trajectory_npy(sub + "/trajectory.npy", run);
-    write_tracked_csv(sub + "/tracked.csv", run);
-    write_series_csv(sub + "/series.csv", run);
-    const nlohmann::json m = metrics_to_json(sc, run);
-    write_file_atomic(sub + "/metrics.json", m.dump(2) + "\n");
-    summary["methods"][method_name(run.method)] = m;
+    FrameSink* sink = writer.sink(run.method);
+    for (int f = 0; f < run.frames(); ++f) {
+      const Eigen::Matrix2Xd p = run.trajectory.frame(f);
+      sink->save({f, f * run.save_every, &p});
+    }
   }
-  write_file_atomic((fs::path(dir) / "summary.json").string(), summary.dump(2) + "\n");
+  writer.commit(runs);
 }
 
 std::optional<RunResult> find_run(const std::string& dir, const Scenario& sc, Method method) {
@@ -58,14 +58,9 @@ std::optional<RunResult> find_run(const std::string& dir, const Scenario& sc, Me
 namespace {
 
 // Keeps every `save_every`-th step of a run kept at a finer stride, so that a reused run draws exactly as
-// a fresh one would.
+// a fresh one would. A view: nothing is copied.
 void thin(RunResult& run, int save_every) {
-  if (run.save_every == save_every) return;
-  const int keep = save_every / run.save_every;
-  const Eigen::Index frames = (run.trajectory.cols() - 1) / keep + 1;
-  Eigen::MatrixXd thinned(run.trajectory.rows(), frames);
-  for (Eigen::Index f = 0; f < frames; ++f) thinned.col(f) = run.trajectory.col(f * keep);
-  run.trajectory = std::move(thinned);
+  run.trajectory = run.trajectory.every(save_every / run.save_every);
   run.save_every = save_every;
 }
 
@@ -77,6 +72,23 @@ int save_every_for(const std::vector<int>& drawn, int at_most) {
   return std::max(g, 1);
 }
 
+namespace {
+
+// A run of the whole scenario whose kept steps include every step wanted.
+bool usable(const std::optional<RunResult>& run, const Scenario& sc, int save_every) {
+  return run && run->steps == sc.steps && save_every % run->save_every == 0;
+}
+
+}  // namespace
+
+std::vector<Method> runs_to_simulate(const std::string& dir, const Scenario& sc,
+                                     const std::vector<Method>& methods, int save_every) {
+  std::vector<Method> missing;
+  for (Method m : methods)
+    if (!usable(find_run(dir, sc, m), sc, save_every)) missing.push_back(m);
+  return missing;
+}
+
 ObtainedRuns reuse_or_simulate(const std::string& dir, const Scenario& sc, const std::vector<Method>& methods,
                                int save_every, RunOptions options, int threads) {
   ObtainedRuns out;
@@ -85,8 +97,7 @@ ObtainedRuns reuse_or_simulate(const std::string& dir, const Scenario& sc, const
   std::vector<size_t> missing_at;
   for (size_t i = 0; i < methods.size(); ++i) {
     std::optional<RunResult> run = find_run(dir, sc, methods[i]);
-    // A run of the whole scenario whose kept steps include every step wanted.
-    if (run && run->steps == sc.steps && save_every % run->save_every == 0) {
+    if (usable(run, sc, save_every)) {
       out.runs[i] = std::move(*run);
       thin(out.runs[i], save_every);
       out.reused.push_back(methods[i]);
@@ -98,7 +109,8 @@ ObtainedRuns reuse_or_simulate(const std::string& dir, const Scenario& sc, const
   if (missing.empty()) return out;
   options.steps = sc.steps;
   options.save_every = save_every;
-  check_resources(sc, sc.steps, save_every, missing.size(), "");
+  options.sink = nullptr;
+  check_fresh_runs(sc, save_every, missing.size(), dir);
   std::vector<RunResult> fresh = simulate_methods(sc, missing, options, threads);
   for (size_t k = 0; k < fresh.size(); ++k) out.runs[missing_at[k]] = std::move(fresh[k]);
   return out;

@@ -23,13 +23,16 @@ namespace polywall::store {
 // DIR/<method>.
 std::string method_dir(const std::string& dir, Method method);
 
-// Writes every file of every run, each atomically, and DIR/summary.json last. Throws InputError (DIR
-// can't be written) or RuntimeError (a write failed midway).
+// Writes every file of every run (runs of one scenario with the same steps and save_every, their frames
+// in memory), each atomically, and DIR/summary.json last, through RunWriter (store/run_writer.h), which
+// `polywall run` uses to stream its frames instead. Throws InputError (DIR can't be written) or
+// RuntimeError (a write failed midway).
 void write_runs(const std::string& dir, const Scenario& scenario, const std::vector<RunResult>& runs);
 
 // The run of `method` that `polywall run` left in DIR for this very scenario (same hash), with its
-// trajectory, tracked and per-step series and metrics; nothing when there is none, or it was made from
-// another scenario. A damaged or truncated file is an InputError that names it.
+// trajectory (mapped from trajectory.npy, not read in: store/npy.h), tracked and per-step series and
+// metrics; nothing when there is none, or it was made from another scenario. A damaged or truncated file
+// is an InputError that names it.
 std::optional<RunResult> find_run(const std::string& dir, const Scenario& scenario, Method method);
 
 // The one trajectory stride policy: the largest S dividing every step in `drawn` and `at_most`
@@ -41,9 +44,16 @@ int save_every_for(const std::vector<int>& drawn, int at_most);
 double memory_budget_bytes();
 
 // Refuses, before any work, a run whose memory (and, when `out_dir` is not empty, disk) needs exceed what
-// the machine has, and says which --save-every or --steps would fit. InputError.
+// the machine has, and says which --save-every or --steps would fit. `frames` says where the run keeps
+// its frames (estimate_run_bytes). InputError.
 void check_resources(const Scenario& scenario, int steps, int save_every, size_t methods,
-                     const std::string& out_dir);
+                     const std::string& out_dir, FrameStorage frames);
+
+// Refuses, before any work, simulating `methods` runs of the whole scenario in this command with their
+// frames in memory at `save_every`, as reuse_or_simulate does for the runs not in DIR; the message names
+// the `polywall run ... --save-every` into DIR that would fit instead (its frames go to files, read back
+// from there). InputError.
+void check_fresh_runs(const Scenario& scenario, int save_every, size_t methods, const std::string& dir);
 
 struct ObtainedRuns {
   std::vector<RunResult> runs;  // in the order of the methods asked for
@@ -51,9 +61,13 @@ struct ObtainedRuns {
 };
 
 // Each method's run of the whole scenario at a stride dividing `save_every`: the one in DIR when there
-// is one (find_run; its trajectory thinned to `save_every`, so it draws as a fresh run would), else simulated
-// with `options` (its save_every set to `save_every`) on `threads`, after check_resources. Fresh runs are not
-// written.
+// is one (find_run; its trajectory a view of every `save_every`-th step, so it draws as a fresh run
+// would), else simulated in memory with `options` (its save_every set to `save_every`) on `threads`, after
+// check_fresh_runs. Fresh runs are not written.
+// The methods of `methods` that reuse_or_simulate would simulate: those without a run in DIR it can use.
+std::vector<Method> runs_to_simulate(const std::string& dir, const Scenario& scenario,
+                                     const std::vector<Method>& methods, int save_every);
+
 ObtainedRuns reuse_or_simulate(const std::string& dir, const Scenario& scenario,
                                const std::vector<Method>& methods, int save_every, RunOptions options,
                                int threads = 0);

@@ -24,9 +24,10 @@ foreach(file ${suite_files})
 endforeach()
 
 # SIGKILL at 10 seeded random moments (the seed is printed) during run, render --video, report and sweep,
-# on a 3 x 3 swarm (the sweep: its tests' twelve short runs); and an ffmpeg killed mid-video. Labelled
-# slow: tens of seconds, and the sanitizers would add nothing that the kills test.
-foreach(kind run render report ffmpeg sweep)
+# on a 3 x 3 swarm (the sweep: its tests' twelve short runs); an ffmpeg killed mid-video; and a run killed
+# while it streams its frames. Labelled slow: tens of seconds, and the sanitizers would add nothing that
+# the kills test.
+foreach(kind run render report ffmpeg sweep stream)
   set(input ${CMAKE_CURRENT_SOURCE_DIR}/kill_tiny.json)
   if(kind STREQUAL "sweep")
     set(input ${PROJECT_SOURCE_DIR}/tests/sweep/tiny-sweep.json)
@@ -36,3 +37,13 @@ foreach(kind run render report ffmpeg sweep)
                    ${CMAKE_CURRENT_BINARY_DIR}/kill-${kind} ${kind})
   set_tests_properties(app.kill.${kind} PROPERTIES LABELS "app;slow")
 endforeach()
+
+# `polywall run`'s streamed trajectory.npy read back by NumPy against a Simulation stepped in the test, and
+# the memory estimate of streamed and kept frames.
+add_executable(stream_test stream_test.cpp)
+target_link_libraries(stream_test PRIVATE polywall_sim fmt::fmt GTest::gtest_main polywall_warnings)
+target_compile_definitions(stream_test PRIVATE POLYWALL_EXE="$<TARGET_FILE:polywall>"
+                                               POLYWALL_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_include_directories(stream_test PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(stream_test polywall)
+gtest_discover_tests(stream_test PROPERTIES LABELS app)

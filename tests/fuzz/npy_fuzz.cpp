@@ -61,6 +61,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!run) return 0;
   FUZZ_CHECK(run->robots() == scenario().swarm.count());
   FUZZ_CHECK(run->save_every >= 1 && run->frames() == run->steps / run->save_every + 1);
-  FUZZ_CHECK(static_cast<std::size_t>(run->trajectory.size()) * sizeof(double) <= size);
+  FUZZ_CHECK(static_cast<std::size_t>(run->frames()) * static_cast<std::size_t>(run->robots()) * 2 *
+                 sizeof(double) <=
+             size);
   return 0;
 }

@@ -39,11 +39,12 @@ RunResult grid_run(double sx, double sy, int moved = -1, double dx = 0) {
   RunResult run;
   run.method = Method::polygon_wall;
   run.steps = 0;
-  run.trajectory.resize(2 * kRows * kCols, 1);
+  Eigen::MatrixXd frame(2 * kRows * kCols, 1);
   for (int i = 0; i < kRows * kCols; ++i) {
-    run.trajectory(2 * i, 0) = 2 + (i / kRows) * 1.0 + sx + (i == moved ? dx : 0);
-    run.trajectory(2 * i + 1, 0) = 2.5 + (i % kRows) * 1.0 + sy;
+    frame(2 * i, 0) = 2 + (i / kRows) * 1.0 + sx + (i == moved ? dx : 0);
+    frame(2 * i + 1, 0) = 2.5 + (i % kRows) * 1.0 + sy;
   }
+  run.trajectory = Trajectory(std::move(frame));
   return run;
 }
 

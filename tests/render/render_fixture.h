@@ -63,12 +63,13 @@ inline RunResult small_run(Method method, double shift = 0.5) {
   r.method = method;
   r.steps = 10;
   r.save_every = 5;
-  r.trajectory.resize(18, 3);
+  Eigen::MatrixXd frames(18, 3);
   for (int f = 0; f < 3; ++f)
     for (int i = 0; i < 9; ++i) {
-      r.trajectory(2 * i, f) = (i / 3) + f * shift;
-      r.trajectory(2 * i + 1, f) = i % 3;
+      frames(2 * i, f) = (i / 3) + f * shift;
+      frames(2 * i + 1, f) = i % 3;
     }
+  r.trajectory = Trajectory(std::move(frames));
   return r;
 }
 

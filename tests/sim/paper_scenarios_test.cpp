@@ -14,7 +14,11 @@ Scenario paper(const char* name) {
 
 // A run's full output as bytes: trajectory, series and tracked distances.
 std::string bytes_of(const RunResult& r) {
-  std::string out(reinterpret_cast<const char*>(r.trajectory.data()), r.trajectory.size() * sizeof(double));
+  std::string out;
+  for (int f = 0; f < r.frames(); ++f) {
+    const auto p = r.trajectory.frame(f);
+    out.append(reinterpret_cast<const char*>(p.data()), static_cast<size_t>(p.size()) * sizeof(double));
+  }
   for (const Eigen::VectorXd* v :
        {&r.series.min_pair_distance, &r.series.min_wall_distance, &r.series.formation_rms})
     out.append(reinterpret_cast<const char*>(v->data()), v->size() * sizeof(double));

@@ -1,0 +1,37 @@
+// NumPy .npy 1.0 arrays of float64 in C order, written as their rows come and read back by mapping.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "sim/trajectory.h"
+#include "store/output_file.h"
+
+namespace polywall::store {
+
+// The header of a float64 C-order array of `shape`, padded so that the data starts at a multiple of 64.
+std::string npy_header(const std::vector<long long>& shape);
+
+// An array written as it is produced: its shape is known up front, so the header goes first and each
+// append() adds the next values. It keeps its temporary name (store/output_file.h) until commit(), which
+// renames it once every value has come; destroyed before that, it leaves no file.
+class NpyWriter {
+ public:
+  NpyWriter(const std::string& path, std::vector<long long> shape);
+  void append(const double* values, std::size_t count);  // RuntimeError when the write fails
+  void commit();                                         // RuntimeError when values are missing
+  const std::string& temp_path() const { return file_.temp_path(); }
+
+ private:
+  AtomicFile file_;
+  std::string path_;
+  std::size_t expected_ = 1, written_ = 0;
+};
+
+// The (frames, robots, 2) array at `path`, mapped read-only rather than read in: its pages come from the
+// file as frames are read and leave again (TrajectoryStorage::release). InputError when the file is not
+// exactly that array: its header differs, or its size is not the header's claim (checked before mapping).
+Trajectory map_trajectory_npy(const std::string& path, int frames, int robots);
+
+}  // namespace polywall::store

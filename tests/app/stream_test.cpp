@@ -1,0 +1,108 @@
+// `polywall run` streams each saved frame to trajectory.npy: what NumPy reads back is the positions of a
+// Simulation stepped here, frame for frame; the memory estimate follows where the frames are kept.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <fmt/format.h>
+
+#include "sim/simulation.h"
+#include "tests/common/files.h"
+#include "tests/common/shell.h"
+
+namespace polywall {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run_shell;
+
+class Streamed : public ::testing::Test {
+ protected:
+  void SetUp() override { dir_ = testing::fresh_test_dir("polywall-stream"); }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string small_ = std::string(POLYWALL_TEST_DIR) + "/small.json";
+  fs::path dir_;
+};
+
+// The positions after 0, S, 2S, ... steps of `method`, read from a Simulation stepped here (its positions,
+// not its saved frames), written raw: frames x N x 2 little-endian doubles.
+int write_stepped_positions(const Scenario& sc, Method method, int steps, int save_every,
+                            const fs::path& raw) {
+  Simulation sim(sc, method, steps, 1);
+  std::ofstream out(raw, std::ios::binary);
+  auto keep = [&] {
+    const Eigen::Matrix2Xd& p = sim.positions();
+    out.write(reinterpret_cast<const char*>(p.data()),
+              static_cast<std::streamsize>(p.size() * sizeof(double)));
+  };
+  int frames = 1;
+  keep();  // step 0
+  while (sim.step())
+    if (sim.steps_done() % save_every == 0) keep(), ++frames;
+  return frames;
+}
+
+TEST_F(Streamed, TrajectoryReadByNumpyEqualsTheSteppedPositions) {
+  const Scenario sc = load_scenario(small_);
+  // Every frame, and a stride that does not divide the steps (the last kept frame is step 28).
+  for (auto [steps, save_every] : {std::pair{30, 1}, std::pair{31, 4}}) {
+    SCOPED_TRACE(fmt::format("--steps {} --save-every {}", steps, save_every));
+    const fs::path out = dir_ / fmt::format("s{}", save_every);
+    const auto r = run_shell(fmt::format("{} run {} --steps {} --save-every {} --out {} --quiet",
+                                         POLYWALL_EXE, small_, steps, save_every, out.string()));
+    ASSERT_EQ(r.code, 0) << r.output;
+    for (Method m : sc.methods()) {
+      SCOPED_TRACE(method_name(m));
+      const fs::path raw = dir_ / fmt::format("{}-{}.raw", method_name(m), save_every);
+      const int frames = write_stepped_positions(sc, m, steps, save_every, raw);
+      EXPECT_EQ(frames, steps / save_every + 1);
+      const std::string check = fmt::format(
+          "import numpy as np, sys; a = np.load(sys.argv[1]); "
+          "b = np.fromfile(sys.argv[2], dtype='<f8').reshape({}, {}, 2); "
+          "print(a.shape, a.dtype); sys.exit(0 if a.shape == b.shape and a.dtype == np.float64 and "
+          "np.array_equal(a, b) else 1)",
+          frames, sc.swarm.count());
+      const auto py =
+          run_shell(fmt::format("/usr/bin/python3 -c {} {} {}", testing::shell_quote(check),
+                                (out / method_name(m) / "trajectory.npy").string(), raw.string()));
+      EXPECT_EQ(py.code, 0) << py.output;
+    }
+  }
+}
+
+TEST(MemoryEstimate, StreamedFramesCostNoMemoryAndKeptFramesTheirBytes) {
+  const Scenario sc = load_scenario(std::string(POLYWALL_TEST_DIR) + "/small.json");
+  const double streamed = estimate_run_bytes(sc, 1000, 1, FrameStorage::streamed);
+  EXPECT_EQ(estimate_run_bytes(sc, 1000, 7, FrameStorage::streamed), streamed);
+  // The (floor(K/S)+1, N, 2) float64 array of trajectory.npy, and nothing else, is what keeping them adds.
+  EXPECT_DOUBLE_EQ(estimate_run_bytes(sc, 1000, 7, FrameStorage::memory) - streamed,
+                   (1000 / 7 + 1) * 36 * 16.0);
+}
+
+TEST_F(Streamed, ARenderThatWouldKeepTooManyFramesIsRefusedNamingTheRunThatFits) {
+  // 1M robots, 10^6 steps, a frame every 10 steps: 100001 frames of 16 MB, which no machine holds. The
+  // streamed run at the stride render draws needs under 2 GB.
+  fs::create_directories(dir_);
+  std::ifstream in(small_);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.replace(text.find("\"steps\": 200"), 12, "\"steps\": 1000000");
+  text.replace(text.find("\"rows\": 6, \"cols\": 6"), 20, "\"rows\": 1000, \"cols\": 1000");
+  text.replace(text.find("\"snapshots\": [0, 100, 200]"), 26, "\"snapshots\": [0]");
+  const fs::path big = dir_ / "big.json", out = dir_ / "out";
+  std::ofstream(big) << text;
+  const auto r = run_shell(fmt::format("{} render {} --frames --every 10 --out {} --quiet", POLYWALL_EXE,
+                                       big.string(), out.string()));
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("1000000 robots x 1000000 steps here keeps every frame drawn in memory"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find(fmt::format("`polywall run {} --save-every 10 --out {}` would fit", big.string(),
+                                      out.string())),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(out / "potential")) << "nothing is simulated or drawn";
+}
+
+}  // namespace
+}  // namespace polywall
