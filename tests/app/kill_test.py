@@ -3,6 +3,11 @@
 
 usage: kill_test.py POLYWALL SCENARIO WORKDIR run|render|report|sweep [--seed S] [--kills K]
        kill_test.py POLYWALL SCENARIO WORKDIR ffmpeg
+       kill_test.py POLYWALL SCENARIO WORKDIR stream
+
+stream: `polywall run` killed while its frames are streaming (its trajectory.npy temporaries exist and
+grow) leaves only temporary names, and those hold the header and the frames written so far; the next run
+into the folder removes them and finishes.
 
 ffmpeg: `polywall render --video` whose ffmpeg child is killed mid-video exits 1, says how ffmpeg ended,
 and leaves no .mp4 under its final name (nor its temporary).
@@ -163,21 +168,63 @@ def kill_ffmpeg(polywall, scenario):
     sys.exit(1 if problems else 0)
 
 
+def kill_streaming(polywall, scenario):
+    # Enough steps that the run is still streaming its frames when it is killed.
+    long = json.load(open(scenario))
+    long["steps"], long["snapshots"] = 400000, [0]
+    json.dump(long, open("long.json", "w"))
+    cmd = [polywall, "run", "long.json", "--out", "out", "--quiet"]
+    p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    temps = {}
+    deadline = time.monotonic() + 60
+    # Mid-run: both methods' temporaries exist and hold frames past the header.
+    while p.poll() is None and time.monotonic() < deadline:
+        temps = {m: [n for n in os.listdir(f"out/{m}") if n.startswith("trajectory.npy.tmp-")]
+                 for m in ("potential", "polygon_wall") if os.path.isdir(f"out/{m}")}
+        if len(temps) == 2 and all(len(t) == 1 and os.path.getsize(f"out/{m}/{t[0]}") > 4096
+                                   for m, t in temps.items()):
+            break
+        time.sleep(0.005)
+    problems = []
+    if p.poll() is not None:
+        problems.append(f"the run ended (exit {p.returncode}) before it was seen streaming: {p.stderr.read()}")
+    p.send_signal(signal.SIGKILL)
+    p.wait()
+    finals = sorted(os.path.relpath(f, "out") for f in final_files("out"))
+    print(f"killed while streaming; temporaries {temps}; final names {finals}")
+    if finals:
+        problems.append(f"files under final names after the kill: {finals}")
+    for m, t in temps.items():
+        data = open(f"out/{m}/{t[0]}", "rb").read()
+        if not data.startswith(b"\x93NUMPY") or b"'shape': (400001, 9, 2)" not in data[:128]:
+            problems.append(f"out/{m}/{t[0]} does not start with the header of the whole array")
+    again = subprocess.run(cmd, capture_output=True, text=True)
+    left = sorted(os.path.relpath(os.path.join(r, n), "out") for r, _, ns in os.walk("out") for n in ns
+                  if is_temp(n) and n != ".polywall.lock")
+    if again.returncode != 0:
+        problems.append(f"the rerun failed ({again.returncode}): {again.stderr}")
+    elif left or np.load("out/potential/trajectory.npy", mmap_mode="r").shape != (400001, 9, 2):
+        problems.append(f"the rerun left temporaries {left} or a trajectory of the wrong shape")
+    for f in problems:
+        print("FAIL:", f)
+    sys.exit(1 if problems else 0)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("polywall")
     ap.add_argument("scenario")
     ap.add_argument("workdir")
-    ap.add_argument("kind", choices=["run", "render", "report", "sweep", "ffmpeg"])
+    ap.add_argument("kind", choices=["run", "render", "report", "sweep", "ffmpeg", "stream"])
     ap.add_argument("--seed", type=int, default=None)
     ap.add_argument("--kills", type=int, default=10)
     a = ap.parse_args()
-    if a.kind == "ffmpeg":
+    if a.kind in ("ffmpeg", "stream"):
         polywall, scenario = os.path.abspath(a.polywall), os.path.abspath(a.scenario)
         shutil.rmtree(a.workdir, ignore_errors=True)
         os.makedirs(a.workdir)
         os.chdir(a.workdir)
-        kill_ffmpeg(polywall, scenario)
+        (kill_ffmpeg if a.kind == "ffmpeg" else kill_streaming)(polywall, scenario)
     seed = a.seed if a.seed is not None else random.SystemRandom().randrange(1 << 32)
     print(f"kill_test {a.kind}: seed {seed} (rerun with --seed {seed})", flush=True)
     rng = random.Random(seed)
