@@ -114,10 +114,11 @@ double estimate_run_bytes(const Scenario& sc, int steps, int save_every, FrameSt
   const double frames = steps / std::max(1, save_every) + 1.0;
   const double series = (steps + 1.0) * 8 * (3 + 5.0 * static_cast<double>(sc.tracked.size()));
   // Frames in memory, the per-step series, and the working state: positions, inputs, grid, distances per
-  // obstacle, and the pair list (about 20 pairs a robot at 32 bytes each in a lattice swarm). A streamed
-  // run holds no frame of its own: the sink writes each one as it comes.
+  // obstacle, and the pair list (about 20 pairs a robot at 32 bytes each in a lattice swarm); 940 bytes a
+  // robot is the peak measured with one obstacle, 1.93 GB for two methods of 1M robots (README). A
+  // streamed run holds no frame of its own: the sink writes each one as it comes.
   const double kept = storage == FrameStorage::memory ? frames * n * 2 * 8 : 0.0;
-  return kept + series + n * (800.0 + 24.0 * static_cast<double>(sc.obstacles.size()));
+  return kept + series + n * (940.0 + 24.0 * static_cast<double>(sc.obstacles.size()));
 }
 
 }  // namespace polywall

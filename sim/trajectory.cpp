@@ -1,7 +1,5 @@
 #include "sim/trajectory.h"
 
-#include <algorithm>
-
 namespace polywall {
 
 namespace {

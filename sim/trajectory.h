@@ -58,7 +58,7 @@ class Trajectory {
   Eigen::Map<const Eigen::Matrix2Xd> frame(int f, int first = 0, int count = -1) const;
   // Every k-th frame (k >= 1), sharing the data.
   Trajectory every(int k) const;
-  // Doubles from one frame to the next, and the first frame's first value: the layout a NumPy view needs.
+  // Doubles from one frame to the next, and frame 0's first value: the layout a NumPy view needs.
   std::ptrdiff_t frame_stride() const { return static_cast<std::ptrdiff_t>(stride_) * 2 * robots_; }
   const double* data() const { return storage_ ? storage_->data : nullptr; }
 

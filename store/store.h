@@ -8,7 +8,8 @@
 //   DIR/<method>/metrics.json    the metrics table (sim/metrics_table.h) with the run's scenario hash
 //   DIR/summary.json             every method's metrics.json, written last
 //
-// Every file is written atomically (store/output_file.h). A run is matched to a scenario by its hash.
+// Every file is written atomically (store/output_file.h); `polywall run` streams trajectory.npy as the run
+// goes (store/run_writer.h), and readers map it (store/npy.h). A run is matched to a scenario by its hash.
 #pragma once
 
 #include <optional>
