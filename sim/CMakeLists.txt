@@ -17,6 +17,7 @@ add_library(polywall_sim
   metrics_table.cpp
   step_pool.cpp
   simulation.cpp
+  trajectory.cpp
   runaway.cpp
 )
 target_include_directories(polywall_sim PUBLIC ${PROJECT_SOURCE_DIR})

@@ -22,7 +22,8 @@ int threads_for_robots(int robots, int threads) {
   return std::max(1, std::min(threads, robots / kMinRobotsPerThread));
 }
 
-Simulation::Simulation(const Scenario& sc, Method method, int steps, int save_every, int threads)
+Simulation::Simulation(const Scenario& sc, Method method, int steps, int save_every, int threads,
+                       FrameSink* sink)
     : sc_(sc),
       method_(method),
       steps_(steps),
@@ -36,16 +37,17 @@ Simulation::Simulation(const Scenario& sc, Method method, int steps, int save_ev
       pool_(std::max(1, threads)),
       part_pairs_(pool_.size()),
       part_ran_away_(pool_.size(), 0),
-      recorder_(sc, lattice_, steps, p_) {
+      recorder_(sc, lattice_, steps, p_),
+      kept_(sink ? nullptr : std::make_unique<MemoryFrames>(steps / save_every_ + 1, sc.swarm.count())),
+      sink_(sink ? sink : kept_.get()) {
   out_.method = method;
   out_.steps = steps;
   out_.save_every = save_every_;
-  out_.trajectory.resize(p_.size(), steps / save_every_ + 1);
 }
 
 bool Simulation::step() {
   if (k_ > steps_) return false;
-  if (k_ % save_every_ == 0) out_.trajectory.col(k_ / save_every_) = p_.reshaped();
+  if (k_ % save_every_ == 0) sink_->save({k_ / save_every_, k_, &p_});
   const double collision = 2 * sc_.swarm.robot_radius;
   const int parts = pool_.size();
   update_pair_list(p_, sc_.control, collision, parts, pair_list_);
@@ -86,13 +88,15 @@ bool Simulation::step() {
 
 RunResult Simulation::finish() {
   recorder_.finish(p_, method_, out_);
+  if (kept_) out_.trajectory = kept_->take();
   return std::move(out_);
 }
 
 RunResult simulate(const Scenario& sc, Method method, const RunOptions& opt, int threads) {
   const auto t0 = std::chrono::steady_clock::now();
   const int steps = opt.steps.value_or(sc.steps);
-  Simulation sim(sc, method, steps, opt.save_every, threads_for_robots(sc.swarm.count(), threads));
+  Simulation sim(sc, method, steps, opt.save_every, threads_for_robots(sc.swarm.count(), threads),
+                 opt.sink ? opt.sink(method) : nullptr);
   while (sim.step())
     if (opt.progress && sim.steps_done() % kProgressEvery == 0) opt.progress(method, sim.steps_done(), steps);
   if (sim.runaway()) throw SimulationError(describe_runaway(sc, method, *sim.runaway()));
@@ -131,13 +135,16 @@ std::vector<RunResult> simulate_methods(const Scenario& sc, const std::vector<Me
   return results;
 }
 
-double estimate_run_bytes(const Scenario& sc, int steps, int save_every) {
+double estimate_run_bytes(const Scenario& sc, int steps, int save_every, FrameStorage storage) {
   const double n = sc.swarm.count();
   const double frames = steps / std::max(1, save_every) + 1.0;
   const double series = (steps + 1.0) * 8 * (3 + 5.0 * static_cast<double>(sc.tracked.size()));
-  // Trajectory, per-step series, and the working state: positions, inputs, grid, distances per obstacle,
-  // and the pair list (about 20 pairs a robot at 32 bytes each in a lattice swarm).
-  return frames * n * 2 * 8 + series + n * (800.0 + 24.0 * static_cast<double>(sc.obstacles.size()));
+  // Frames in memory, the per-step series, and the working state: positions, inputs, grid, distances per
+  // obstacle, and the pair list (about 20 pairs a robot at 32 bytes each in a lattice swarm); 940 bytes a
+  // robot is the peak measured with one obstacle, 1.93 GB for two methods of 1M robots (README). A
+  // streamed run holds no frame of its own: the sink writes each one as it comes.
+  const double kept = storage == FrameStorage::memory ? frames * n * 2 * 8 : 0.0;
+  return kept + series + n * (940.0 + 24.0 * static_cast<double>(sc.obstacles.size()));
 }
 
 }  // namespace polywall

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <optional>
 
 #include "sim/forces.h"
@@ -24,10 +25,12 @@ int threads_for_robots(int robots, int threads);
 
 class Simulation {
  public:
-  // `scenario` must outlive the simulation. Runs `steps` steps, keeping every `save_every`-th state.
-  // Its steps are split across `threads` threads (simulate() picks them with threads_for_robots); the
-  // results do not depend on how many.
-  Simulation(const Scenario& scenario, Method method, int steps, int save_every, int threads = 1);
+  // `scenario` must outlive the simulation. Runs `steps` steps, handing every `save_every`-th state to
+  // `sink` (which must outlive it), or, without one, keeping them for RunResult::trajectory. Its steps are
+  // split across `threads` threads (simulate() picks them with threads_for_robots); the results do not
+  // depend on how many.
+  Simulation(const Scenario& scenario, Method method, int steps, int save_every, int threads = 1,
+             FrameSink* sink = nullptr);
   int threads() const { return pool_.size(); }
 
   // Measures the state of step k and, before the last step, advances it to k+1 (MODEL.md, "One step":
@@ -63,6 +66,8 @@ class Simulation {
   std::vector<char> part_ran_away_;  // each part: an input not finite or absurdly large (threads)
   MetricsRecorder recorder_;
   RunResult out_;
+  std::unique_ptr<MemoryFrames> kept_;  // the frames, when no sink was given
+  FrameSink* sink_;                     // kept_, or the sink given
 };
 
 }  // namespace polywall

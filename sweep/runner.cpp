@@ -138,11 +138,11 @@ class Pool {
 void check_memory(const std::vector<const PlannedRun*>& todo, int jobs, int save_every) {
   if (todo.empty()) return;
   const PlannedRun* largest = *std::max_element(todo.begin(), todo.end(), [&](auto* a, auto* b) {
-    return estimate_run_bytes(a->scenario, a->scenario.steps, save_every) <
-           estimate_run_bytes(b->scenario, b->scenario.steps, save_every);
+    return estimate_run_bytes(a->scenario, a->scenario.steps, save_every, FrameStorage::memory) <
+           estimate_run_bytes(b->scenario, b->scenario.steps, save_every, FrameStorage::memory);
   });
   store::check_resources(largest->scenario, largest->scenario.steps, save_every,
-                         static_cast<size_t>(std::min<size_t>(jobs, todo.size())), "");
+                         static_cast<size_t>(std::min<size_t>(jobs, todo.size())), "", FrameStorage::memory);
 }
 
 std::vector<json> read_records(const std::string& dir, const Plan& plan, std::vector<int>& missing) {
