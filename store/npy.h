@@ -29,6 +29,19 @@ class NpyWriter {
   std::size_t expected_ = 1, written_ = 0;
 };
 
+// trajectory.npy as a run's frame sink: each saved frame is appended as the simulation hands it over.
+class TrajectoryNpy : public FrameSink {
+ public:
+  TrajectoryNpy(const std::string& path, int frames, int robots) : npy_(path, {frames, robots, 2}) {}
+  void save(const SavedFrame& frame) override {
+    npy_.append(frame.positions->data(), static_cast<std::size_t>(frame.positions->size()));
+  }
+  void commit() { npy_.commit(); }
+
+ private:
+  NpyWriter npy_;
+};
+
 // The (frames, robots, 2) array at `path`, mapped read-only rather than read in: its pages come from the
 // file as frames are read and leave again (TrajectoryStorage::release). InputError when the file is not
 // exactly that array: its header differs, or its size is not the header's claim (checked before mapping).

@@ -15,13 +15,11 @@ namespace polywall::store {
 // One method's streamed files.
 struct RunWriter::MethodFiles : FrameSink {
   MethodFiles(Method m, const std::string& dir, int frames, int robots)
-      : method(m), sub(dir), trajectory(dir + "/trajectory.npy", {frames, robots, 2}) {}
-  void save(const SavedFrame& frame) override {
-    trajectory.append(frame.positions->data(), static_cast<std::size_t>(frame.positions->size()));
-  }
+      : method(m), sub(dir), trajectory(dir + "/trajectory.npy", frames, robots) {}
+  void save(const SavedFrame& frame) override { trajectory.save(frame); }
   Method method;
   std::string sub;  // DIR/<method>
-  NpyWriter trajectory;
+  TrajectoryNpy trajectory;
 };
 
 RunWriter::RunWriter(const std::string& dir, const Scenario& sc, const std::vector<Method>& methods,

@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "sim/simulation.h"
+#include "store/npy.h"
 #include "store/run_files.h"
 
 namespace polywall::sweep {
@@ -14,7 +15,11 @@ json simulate_run(const PlannedRun& run, const std::string& trajectory_npy, int 
   const auto t0 = std::chrono::steady_clock::now();
   const Scenario& sc = run.scenario;
   // The metrics use every step whatever is kept: without a trajectory, only the first and last states.
-  Simulation sim(sc, run.method, sc.steps, trajectory_npy.empty() ? std::max(1, sc.steps) : save_every);
+  // Kept frames stream to trajectory.npy, renamed only for a run that ends well.
+  const int every = trajectory_npy.empty() ? std::max(1, sc.steps) : save_every;
+  std::optional<store::TrajectoryNpy> kept;
+  if (!trajectory_npy.empty()) kept.emplace(trajectory_npy, sc.steps / every + 1, sc.swarm.count());
+  Simulation sim(sc, run.method, sc.steps, every, 1, kept ? &*kept : nullptr);
   while (sim.step()) {
   }
   const std::optional<int> diverged = sim.diverged_at();
@@ -25,7 +30,7 @@ json simulate_run(const PlannedRun& run, const std::string& trajectory_npy, int 
               {"robots", sc.swarm.count()}, {"steps", sc.steps},        {"diverged_step", *diverged}};
     record["status"] = "diverged";
   } else {
-    if (!trajectory_npy.empty()) store::write_trajectory_npy(trajectory_npy, result);
+    if (kept) kept->commit();
     record = store::metrics_to_json(sc, result);
     record["status"] = "ok";
   }

@@ -133,16 +133,17 @@ class Pool {
   std::string first_failure_;
 };
 
-// Kept trajectories live in memory until written: refuse, before any run, `jobs` of the largest at once
-// not fitting, and say which --save-every would (store::check_resources).
+// Kept trajectories stream to their files, but `jobs` of the largest runs still share the machine's memory:
+// refuse, before any run, when they would not fit (store::check_resources).
 void check_memory(const std::vector<const PlannedRun*>& todo, int jobs, int save_every) {
   if (todo.empty()) return;
   const PlannedRun* largest = *std::max_element(todo.begin(), todo.end(), [&](auto* a, auto* b) {
-    return estimate_run_bytes(a->scenario, a->scenario.steps, save_every, FrameStorage::memory) <
-           estimate_run_bytes(b->scenario, b->scenario.steps, save_every, FrameStorage::memory);
+    return estimate_run_bytes(a->scenario, a->scenario.steps, save_every, FrameStorage::streamed) <
+           estimate_run_bytes(b->scenario, b->scenario.steps, save_every, FrameStorage::streamed);
   });
   store::check_resources(largest->scenario, largest->scenario.steps, save_every,
-                         static_cast<size_t>(std::min<size_t>(jobs, todo.size())), "", FrameStorage::memory);
+                         static_cast<size_t>(std::min<size_t>(jobs, todo.size())), "",
+                         FrameStorage::streamed);
 }
 
 std::vector<json> read_records(const std::string& dir, const Plan& plan, std::vector<int>& missing) {

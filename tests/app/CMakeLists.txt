@@ -41,9 +41,9 @@ endforeach()
 # `polywall run`'s streamed trajectory.npy read back by NumPy against a Simulation stepped in the test, and
 # the memory estimate of streamed and kept frames.
 add_executable(stream_test stream_test.cpp)
-target_link_libraries(stream_test PRIVATE polywall_sim fmt::fmt GTest::gtest_main polywall_warnings)
-target_compile_definitions(stream_test PRIVATE POLYWALL_EXE="$<TARGET_FILE:polywall>"
-                                               POLYWALL_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(stream_test PRIVATE polywall_sim polywall_test_common fmt::fmt GTest::gtest_main
+                      polywall_warnings)
+target_compile_definitions(stream_test PRIVATE POLYWALL_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_include_directories(stream_test PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(stream_test polywall)
 gtest_discover_tests(stream_test PROPERTIES LABELS app)

@@ -9,13 +9,14 @@
 
 #include "sim/simulation.h"
 #include "tests/common/files.h"
-#include "tests/common/shell.h"
+#include "tests/common/process.h"
 
 namespace polywall {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::run_shell;
+using testing::run_polywall;
+using testing::run_process;
 
 class Streamed : public ::testing::Test {
  protected:
@@ -49,9 +50,9 @@ TEST_F(Streamed, TrajectoryReadByNumpyEqualsTheSteppedPositions) {
   for (auto [steps, save_every] : {std::pair{30, 1}, std::pair{31, 4}}) {
     SCOPED_TRACE(fmt::format("--steps {} --save-every {}", steps, save_every));
     const fs::path out = dir_ / fmt::format("s{}", save_every);
-    const auto r = run_shell(fmt::format("{} run {} --steps {} --save-every {} --out {} --quiet",
-                                         POLYWALL_EXE, small_, steps, save_every, out.string()));
-    ASSERT_EQ(r.code, 0) << r.output;
+    const auto r = run_polywall({"run", small_, "--steps", std::to_string(steps), "--save-every",
+                                 std::to_string(save_every), "--out", out, "--quiet"});
+    ASSERT_EQ(r.code, 0) << r.output();
     for (Method m : sc.methods()) {
       SCOPED_TRACE(method_name(m));
       const fs::path raw = dir_ / fmt::format("{}-{}.raw", method_name(m), save_every);
@@ -64,9 +65,8 @@ TEST_F(Streamed, TrajectoryReadByNumpyEqualsTheSteppedPositions) {
           "np.array_equal(a, b) else 1)",
           frames, sc.swarm.count());
       const auto py =
-          run_shell(fmt::format("/usr/bin/python3 -c {} {} {}", testing::shell_quote(check),
-                                (out / method_name(m) / "trajectory.npy").string(), raw.string()));
-      EXPECT_EQ(py.code, 0) << py.output;
+          run_process({"/usr/bin/python3", "-c", check, out / method_name(m) / "trajectory.npy", raw});
+      EXPECT_EQ(py.code, 0) << py.output();
     }
   }
 }
@@ -91,16 +91,15 @@ TEST_F(Streamed, ARenderThatWouldKeepTooManyFramesIsRefusedNamingTheRunThatFits)
   text.replace(text.find("\"snapshots\": [0, 100, 200]"), 26, "\"snapshots\": [0]");
   const fs::path big = dir_ / "big.json", out = dir_ / "out";
   std::ofstream(big) << text;
-  const auto r = run_shell(fmt::format("{} render {} --frames --every 10 --out {} --quiet", POLYWALL_EXE,
-                                       big.string(), out.string()));
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("1000000 robots x 1000000 steps here keeps every frame drawn in memory"),
+  const auto r = run_polywall({"render", big, "--frames", "--every", "10", "--out", out, "--quiet"});
+  EXPECT_EQ(r.code, 2) << r.output();
+  EXPECT_NE(r.output().find("1000000 robots x 1000000 steps here keeps every frame drawn in memory"),
             std::string::npos)
-      << r.output;
-  EXPECT_NE(r.output.find(fmt::format("`polywall run {} --save-every 10 --out {}` would fit", big.string(),
-                                      out.string())),
+      << r.output();
+  EXPECT_NE(r.output().find(fmt::format("`polywall run {} --save-every 10 --out {}` would fit", big.string(),
+                                        out.string())),
             std::string::npos)
-      << r.output;
+      << r.output();
   EXPECT_FALSE(fs::exists(out / "potential")) << "nothing is simulated or drawn";
 }
 
