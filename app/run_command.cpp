@@ -45,7 +45,7 @@ void print_side_by_side(const Scenario& sc, const std::vector<RunResult>& runs) 
   for (const auto& r : runs) fmt::print(" {:>18}", method_name(r.method));
   fmt::print("\n");
   for (const MetricDef& def : metric_defs()) {
-    if (def.role == MetricRole::detail || (def.obstacles && sc.obstacles.empty())) continue;
+    if (def.role == MetricRole::detail || !metric_applies(def, sc)) continue;
     fmt::print("  {:<34}", def.text);
     for (const auto& r : runs) fmt::print(" {:>18}", format_metric(def, metric_value(def, r.metrics)));
     fmt::print("\n");

@@ -38,8 +38,16 @@ std::string parameter_table(const Scenario& sc) {
   row(out, "d*", num(s.spacing), "both");
   row(out, "ε, α, S", fmt::format("{}, {}, {}", num(c.epsilon), num(c.alpha), num(c.sensor_range)), "both");
   row(out, "x<sub>g</sub>", num(c.x_goal), "both");
-  row(out, "k<sub>g</sub>, k<sub>c</sub>, σ<sub>c</sub>",
-      fmt::format("{}, {}, {}", num(c.k_g), num(c.k_c), num(c.sigma_c)), "both");
+  if (c.collision.law == CollisionLaw::gaussian) {
+    row(out, "k<sub>g</sub>, k<sub>c</sub>, σ<sub>c</sub>",
+        fmt::format("{}, {}, {}", num(c.k_g), num(c.k_c), num(c.sigma_c)), "both");
+  } else {  // MODEL.md's extension: the pressure replaces u_c, whose gains are not used
+    const CollisionDef& m = c.collision;
+    row(out, "k<sub>g</sub>", num(c.k_g), "both");
+    row(out, "robot–robot collision law", html_escape(collision_label(m)), "both");
+    row(out, "r<sub>e</sub>, β, γ (relaxation)",
+        fmt::format("{}, {}, {}", num(m.r_e), num(m.beta), num(m.relaxation)), "both");
+  }
   row(out, "a<sub>ij</sub> weights", c.weights == Weights::exponential ? "exponential" : "binary", "both");
   row(out, "start (front x, bottom y)", fmt::format("{}, {}", num(s.front_x), num(s.bottom_y)), "both");
   row(out, "steps K", fmt::format("{}", sc.steps), "both");
@@ -171,7 +179,7 @@ std::string metrics_table(const Scenario& sc, const Runs& runs) {
   out += "</tr></thead>\n<tbody>\n";
   const std::span<const MetricDef> table = metric_defs();
   for (size_t i = 0; i < table.size(); ++i)
-    if (table[i].role != MetricRole::detail && (!table[i].obstacles || !sc.obstacles.empty()))
+    if (table[i].role != MetricRole::detail && metric_applies(table[i], sc))
       out += metric_row(table, i, runs);
   return out + wall_time_row(runs) + "</tbody>\n</table>\n";
 }

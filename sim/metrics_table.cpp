@@ -12,7 +12,7 @@ namespace {
 constexpr Better hi = Better::higher, lo = Better::lower, no = Better::none;
 constexpr MetricRole measure = MetricRole::measure, collision = MetricRole::collision,
                      detail = MetricRole::detail;
-constexpr bool walls = true, any = false;
+constexpr MetricScope walls = MetricScope::obstacles, any = MetricScope::any, mps = MetricScope::pressure;
 
 // key, label (HTML), text, unit, better, role, obstacles, digits, missing, reading, field; in table order.
 const MetricDef kMetrics[] = {
@@ -74,14 +74,48 @@ const MetricDef kMetrics[] = {
      "the method's own parameters a user must choose (potential: k_o, sigma_o, k_sigma, k_theta and each "
      "obstacle's centre and size; polygon_wall: k_w and H)",
      &Metrics::tunable_parameters},
+    // MODEL.md, "Extension: MPS pressure instead of the Gaussian repulsion".
+    {"pressure.residual_mean", "pressure solve, mean relative residual ‖AP − b‖ / ‖b‖",
+     "pressure solve, mean residual", "", lo, measure, mps, 3, "",
+     "the PPE's relative residual before clamping, averaged over steps: ~1e-13 for the central solve, the "
+     "error left by the Jacobi rounds for the distributed one",
+     &Metrics::pressure_residual_mean},
+    {"pressure.residual_max", "largest", "largest residual", "", no, detail, mps, 3, "",
+     "the largest relative residual of any step", &Metrics::pressure_residual_max},
+    {"pressure.free_surface_mean", "free-surface robots (P = 0), mean a step", "free-surface robots, mean",
+     "", no, measure, mps, 4, "", "robots with n_i < beta n0, which hold P = 0, averaged over steps",
+     &Metrics::free_surface_mean},
+    {"pressure.iterations_mean", "pressure solve: CG iterations or Jacobi rounds a step",
+     "CG iterations or Jacobi rounds a step", "", no, measure, mps, 4, "",
+     "conjugate-gradient iterations of the central solve, or the Jacobi rounds of the distributed one, "
+     "averaged over steps",
+     &Metrics::solver_iterations_mean},
+    {"pressure.messages_per_robot", "messages a robot sends a step", "messages a robot sends a step", "", lo,
+     measure, mps, 4, "central solve",
+     "distributed: rounds times the mean number of neighbours within r_e; the central solve gathers every "
+     "robot in one place instead",
+     &Metrics::messages_per_robot},
 };
 
 }  // namespace
 
 std::span<const MetricDef> metric_defs() { return kMetrics; }
 
+bool metric_applies(const MetricDef& def, const Scenario& sc) {
+  switch (def.scope) {
+    case MetricScope::obstacles:
+      return !sc.obstacles.empty();
+    case MetricScope::pressure:
+      return sc.control.collision.law == CollisionLaw::mps;
+    case MetricScope::any:
+      break;
+  }
+  return true;
+}
+
 MetricValue metric_value(const MetricDef& def, const Metrics& m) {
-  if (def.obstacles && !m.has_obstacles) return {};
+  if (def.scope == MetricScope::obstacles && !m.has_obstacles) return {};
+  if (def.scope == MetricScope::pressure && !m.has_pressure) return {};
   struct Read {
     const Metrics& m;
     MetricValue operator()(double Metrics::*f) const {

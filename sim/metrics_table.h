@@ -32,6 +32,13 @@ enum class MetricRole {
   detail,     // where or when the measure before it happened (step, robots, obstacle): shown beside it
 };
 
+// Which runs a metric applies to; elsewhere it is missing.
+enum class MetricScope {
+  any,
+  obstacles,  // a scenario with obstacles
+  pressure,   // a run with the MPS pressure (control.collision.law = mps)
+};
+
 struct MetricDef {
   std::string_view key;    // path in metrics.json, '.'-separated: "robot_robot.min_distance"
   std::string_view label;  // for people, HTML allowed (<sub>, entities): the report's row header
@@ -39,7 +46,7 @@ struct MetricDef {
   std::string_view unit;   // "" for counts and ratios; else the paper's length unit or "step"
   Better better;
   MetricRole role;
-  bool obstacles;            // about obstacles: does not apply (missing) to a scenario without any
+  MetricScope scope;         // the runs it applies to: missing (and not shown) in any other
   int digits;                // significant digits of a real; 0 for counts, names and ids, shown whole
   std::string_view missing;  // the text of a missing value ("not within the run"), usually ""
   std::string_view reading;  // how to read the value, one sentence
@@ -48,6 +55,9 @@ struct MetricDef {
 
 // The metrics, in the order every table shows them.
 std::span<const MetricDef> metric_defs();
+
+// Whether `def` applies to the runs of `scenario` (its obstacles, its collision law): tables show it then.
+bool metric_applies(const MetricDef& def, const Scenario& scenario);
 
 // The value of `def` in a run's metrics; missing (std::monostate) where it does not apply.
 MetricValue metric_value(const MetricDef& def, const Metrics& metrics);

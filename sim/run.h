@@ -56,6 +56,14 @@ struct Metrics {
   std::optional<int> stuck_first_id;
 
   int tunable_parameters = 0;  // the paper's headline comparison
+
+  // The MPS pressure (control.collision.law = mps, sim/mps.h); unset, and missing, with the Gaussian.
+  bool has_pressure = false;
+  double pressure_residual_mean = 0;  // mean over steps of ||A P - b|| / ||b||, before clamping
+  double pressure_residual_max = 0;   // its largest
+  double free_surface_mean = 0;       // free-surface robots, mean over steps
+  double solver_iterations_mean = 0;  // CG iterations (central) or Jacobi rounds (distributed), a step
+  double messages_per_robot = 0;      // distributed: rounds x mean neighbours within r_e; NaN if central
 };
 
 struct RunResult {
@@ -65,6 +73,9 @@ struct RunResult {
   // Positions kept every S steps: column f holds x1 y1 x2 y2 ... after f*S steps, so the memory is
   // already the C-order (frames x N x 2) array that trajectory.npy stores (2N x floor(K/S)+1).
   Eigen::MatrixXd trajectory;
+  // The MPS pressure P_i (clamped) of the step that starts from each kept frame: column f belongs to
+  // trajectory's column f (N x frames); empty with the Gaussian.
+  Eigen::MatrixXd pressure;
   StepSeries series;
   std::vector<TrackedSeries> tracked;
   Metrics metrics;

@@ -9,6 +9,12 @@ namespace polywall {
 
 const char* method_name(Method m) { return m == Method::potential ? "potential" : "polygon_wall"; }
 
+std::string collision_label(const CollisionDef& c) {
+  if (c.law == CollisionLaw::gaussian) return "gaussian";
+  if (c.solver == PressureSolver::central) return "mps central";
+  return fmt::format("mps distributed, {} round{}", c.rounds, c.rounds == 1 ? "" : "s");
+}
+
 std::optional<Method> parse_method(const std::string& s) {
   for (Method m : kAllMethods)
     if (s == method_name(m)) return m;

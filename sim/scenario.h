@@ -31,6 +31,23 @@ struct SwarmDef {
   int count() const { return rows * cols; }
 };
 
+// Robot-robot collision avoidance (MODEL.md, "Extension: MPS pressure instead of the Gaussian
+// repulsion"): the paper's Gaussian u_c, or the MPS pressure, solved centrally or by Jacobi sweeps.
+enum class CollisionLaw { gaussian, mps };
+enum class PressureSolver { central, distributed };
+
+struct CollisionDef {
+  CollisionLaw law = CollisionLaw::gaussian;
+  PressureSolver solver = PressureSolver::central;
+  int rounds = 5;           // distributed: Jacobi sweeps (message exchanges) a step
+  double r_e = 2.1;         // the weight's reach, eq. 6; the file's default is 2.1 d*
+  double beta = 0.97;       // free surface below beta n0
+  double relaxation = 0.3;  // gamma: the share of the pressure correction applied a step
+};
+
+// "gaussian", "mps central" or "mps distributed, 5 rounds": the law in the words of tables and captions.
+std::string collision_label(const CollisionDef& collision);
+
 struct ControlDef {
   double alpha = 0.005;        // gain shared by the potential-gradient inputs (goal, repulsion, potential)
   double epsilon = 0.2;        // eps of the consensus formation input, eq. 24
@@ -40,6 +57,9 @@ struct ControlDef {
   double k_g = 0.01;      // goal potential gain
   double k_c = 1.0;       // robot-robot repulsion gain
   double sigma_c = 0.5;   // robot-robot repulsion width
+
+  // Which law keeps robots apart; k_c and sigma_c serve the Gaussian only.
+  CollisionDef collision;
 };
 
 // Eq. 25: the time-varying potential of the authors' earlier method.

@@ -78,6 +78,13 @@ ordered_json scenario_to_json(const Scenario& sc) {
                   {"k_g", c.k_g},
                   {"k_c", c.k_c},
                   {"sigma_c", c.sigma_c}};
+  if (c.collision.law == CollisionLaw::mps) {
+    const CollisionDef& m = c.collision;
+    j["control"]["collision"] = {
+        {"law", "mps"},       {"solver", m.solver == PressureSolver::central ? "central" : "distributed"},
+        {"rounds", m.rounds}, {"r_e", m.r_e},
+        {"beta", m.beta},     {"relaxation", m.relaxation}};
+  }
   j["methods"] = ordered_json::object();
   if (sc.potential) {
     const PotentialDef& p = *sc.potential;

@@ -114,9 +114,60 @@ void read_swarm(const Reader& rd, const json& j, SwarmDef& s) {
   s.robot_radius = rd.positive(j, p, "robot_radius");
 }
 
-void read_control(const Reader& rd, const json& j, ControlDef& c) {
+// ---- control.collision (MODEL.md, "Extension: MPS pressure instead of the Gaussian repulsion") ----
+
+// "gaussian" (the paper's u_c), or {"law": "mps", ...} with MODEL.md's keys and defaults.
+CollisionDef read_collision(const Reader& rd, const json& j, double spacing) {
+  const std::string p = "control.collision";
+  CollisionDef c;
+  c.r_e = 2.1 * spacing;
+  if (j.is_string()) {
+    const std::string law = j.get<std::string>();
+    if (law == "gaussian") return c;
+    if (law == "mps") rd.fail(p, "expected an object for mps: {\"law\": \"mps\", \"solver\": \"central\"}");
+    rd.fail(p, fmt::format("expected \"gaussian\" or an object {{\"law\": \"mps\", ...}}, got \"{}\"", law));
+  }
+  if (!j.is_object()) rd.fail(p, "expected \"gaussian\" or an object {\"law\": \"mps\", ...}");
+  rd.check_keys(j, p, {"law", "solver", "rounds", "r_e", "beta", "relaxation"});
+  const std::string law = rd.string(rd.required(j, p, "law"), p + ".law");
+  if (law == "gaussian") {
+    if (j.size() > 1) rd.fail(p, "the gaussian law takes no other keys (they belong to mps)");
+    return c;
+  }
+  if (law != "mps") rd.fail(p + ".law", fmt::format("expected \"gaussian\" or \"mps\", got \"{}\"", law));
+  c.law = CollisionLaw::mps;
+  if (j.contains("solver")) {
+    const std::string s = rd.string(j["solver"], p + ".solver");
+    if (s == "distributed")
+      c.solver = PressureSolver::distributed;
+    else if (s != "central")
+      rd.fail(p + ".solver", fmt::format("expected \"central\" or \"distributed\", got \"{}\"", s));
+  }
+  if (j.contains("rounds")) c.rounds = static_cast<int>(rd.integer(j["rounds"], p + ".rounds", 1, 1'000'000));
+  if (j.contains("r_e")) c.r_e = rd.positive(j, p, "r_e");
+  const auto fraction = [&](const char* key, double& out) {  // 0 < x <= 1
+    if (!j.contains(key)) return;
+    out = rd.number(j, p, key);
+    if (!(out > 0 && out <= 1))
+      rd.fail(p + "." + key, fmt::format("expected a number in (0, 1], got {}", out));
+  };
+  fraction("beta", c.beta);
+  fraction("relaxation", c.relaxation);
+  return c;
+}
+
+// ---- end of control.collision ----
+
+void read_control(const Reader& rd, const json& j, ControlDef& c, double spacing) {
   const std::string p = "control";
-  rd.check_keys(j, p, {"alpha", "epsilon", "sensor_range", "weights", "x_goal", "k_g", "k_c", "sigma_c"});
+  rd.check_keys(
+      j, p, {"alpha", "epsilon", "sensor_range", "weights", "x_goal", "k_g", "k_c", "sigma_c", "collision"});
+  if (j.contains("collision"))
+    c.collision = read_collision(rd, j["collision"], spacing);
+  else
+    c.collision.r_e = 2.1 * spacing;
+  // With mps the Gaussian's gains are not used (MODEL.md), so a file may leave them out.
+  const bool gaussian = c.collision.law == CollisionLaw::gaussian;
   c.alpha = rd.positive(j, p, "alpha");
   // Section 2.1: the Perron matrix needs 0 < eps < 1; beyond it the consensus step is unstable.
   c.epsilon = rd.number(j, p, "epsilon");
@@ -126,8 +177,8 @@ void read_control(const Reader& rd, const json& j, ControlDef& c) {
   c.sensor_range = rd.positive(j, p, "sensor_range");
   c.x_goal = rd.number(j, p, "x_goal");
   c.k_g = rd.non_negative(j, p, "k_g");
-  c.k_c = rd.non_negative(j, p, "k_c");
-  c.sigma_c = rd.positive(j, p, "sigma_c");
+  if (gaussian || j.contains("k_c")) c.k_c = rd.non_negative(j, p, "k_c");
+  if (gaussian || j.contains("sigma_c")) c.sigma_c = rd.positive(j, p, "sigma_c");
   if (j.contains("weights")) {
     std::string w = rd.string(j["weights"], "control.weights");
     if (w == "exponential")
@@ -335,7 +386,7 @@ Scenario parse_scenario(const std::string& text, const std::string& source) {
   sc.steps = static_cast<int>(
       rd.integer(rd.required(j, "", "steps"), "steps", 0, std::numeric_limits<int>::max() - 1));
   read_swarm(rd, rd.object(j, "", "swarm"), sc.swarm);
-  read_control(rd, rd.object(j, "", "control"), sc.control);
+  read_control(rd, rd.object(j, "", "control"), sc.control, sc.swarm.spacing);
   read_methods(rd, rd.object(j, "", "methods"), sc);
   const json& obs = rd.array(rd.required(j, "", "obstacles"), "obstacles");
   for (size_t i = 0; i < obs.size(); ++i) sc.obstacles.push_back(read_obstacle(rd, obs[i], i));

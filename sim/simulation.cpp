@@ -8,6 +8,8 @@
 #include <fmt/format.h>
 #include <thread>
 
+#include "sim/mps.h"
+
 namespace polywall {
 
 namespace {
@@ -34,7 +36,14 @@ Simulation::Simulation(const Scenario& sc, Method method, int steps, int save_ev
   out_.steps = steps;
   out_.save_every = save_every_;
   out_.trajectory.resize(p_.size(), steps / save_every_ + 1);
+  if (sc.control.collision.law == CollisionLaw::mps) {
+    mps_ = std::make_unique<MpsState>();
+    init_mps_state(sc.control.collision, sc.swarm.spacing, sc.swarm.count(), *mps_);
+    out_.pressure.resize(sc.swarm.count(), out_.trajectory.cols());
+  }
 }
+
+Simulation::~Simulation() = default;
 
 bool Simulation::step() {
   if (k_ > steps_) return false;
@@ -43,12 +52,20 @@ bool Simulation::step() {
   u_.setZero();
   add_formation_input(p_, lattice_, sc_.swarm.spacing, sc_.control, u_);
   add_goal_input(p_, lattice_, sc_.control, u_);
-  add_repulsion_input(p_, sc_.control, collision, u_, pairs_, recorder_.pair_collided(), pair_list_);
+  if (!mps_)
+    add_repulsion_input(p_, sc_.control, collision, u_, pairs_, recorder_.pair_collided(), pair_list_);
+  else  // no u_c; the metrics' pairs are measured on their own
+    measure_pairs(p_, std::max(sc_.control.collision.r_e, collision), collision, mps_->metrics_grid, pairs_,
+                  recorder_.pair_collided());
   compute_obstacle_distances(p_, sc_.obstacles, od_, exact_below_);
   if (method_ == Method::polygon_wall)
     add_polygon_wall_input(od_, *sc_.polygon_wall, u_);
   else
     add_potential_input(p_, sc_.obstacles, *sc_.potential, sc_.control.alpha, sc_.swarm.robot_radius, u_);
+  if (mps_) {  // p* = p + u_f + u_g + u_o, then the pressure correction (sim/mps.h)
+    add_mps_pressure_input(p_, sc_.obstacles, sc_.swarm.spacing, u_, *mps_);
+    if (k_ % save_every_ == 0) out_.pressure.col(k_ / save_every_) = mps_->P;
+  }
   recorder_.record(k_, p_, pairs_, od_);
   if (!(u_.array().abs() < kRunawayDistance).all()) {  // also catches NaN
     runaway_ = find_runaway(sc_, method_, lattice_, p_, k_);
@@ -65,6 +82,7 @@ bool Simulation::step() {
 
 RunResult Simulation::finish() {
   recorder_.finish(p_, method_, out_);
+  if (mps_) write_pressure_metrics(*mps_, out_.metrics);
   return std::move(out_);
 }
 
@@ -113,7 +131,9 @@ double estimate_run_bytes(const Scenario& sc, int steps, int save_every) {
   const double series = (steps + 1.0) * 8 * (3 + 5.0 * static_cast<double>(sc.tracked.size()));
   // Trajectory, per-step series, and the working state: positions, inputs, grid, distances per obstacle,
   // and the pair list (about 20 pairs a robot at 32 bytes each in a lattice swarm).
-  return frames * n * 2 * 8 + series + n * (800.0 + 24.0 * static_cast<double>(sc.obstacles.size()));
+  // The MPS pressure keeps one more value a robot and frame.
+  const double values = sc.control.collision.law == CollisionLaw::mps ? 3 : 2;
+  return frames * n * values * 8 + series + n * (800.0 + 24.0 * static_cast<double>(sc.obstacles.size()));
 }
 
 }  // namespace polywall

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <optional>
 
 #include "sim/forces.h"
@@ -13,10 +14,13 @@
 
 namespace polywall {
 
+struct MpsState;
+
 class Simulation {
  public:
   // `scenario` must outlive the simulation. Runs `steps` steps, keeping every `save_every`-th state.
   Simulation(const Scenario& scenario, Method method, int steps, int save_every);
+  ~Simulation();
 
   // Measures the state of step k and, before the last step, advances it to k+1 (MODEL.md, "One step":
   // every input reads the positions of step k and their sum is applied at once). False once done.
@@ -47,6 +51,9 @@ class Simulation {
   PairList pair_list_;
   MetricsRecorder recorder_;
   RunResult out_;
+  // The MPS pressure's state (sim/mps.h) when control.collision.law is mps, else null. Behind a pointer so
+  // that Eigen's sparse solvers stay out of this header.
+  std::unique_ptr<MpsState> mps_;
 };
 
 }  // namespace polywall

@@ -67,9 +67,9 @@ const json* find_slot(const json& j, std::string_view key) {
   return slot;
 }
 
-std::string npy_header(int frames, int robots) {
-  std::string dict =
-      fmt::format("{{'descr': '<f8', 'fortran_order': False, 'shape': ({}, {}, 2), }}", frames, robots);
+// The header of a C-order float64 array of `shape` ("(3, 1600, 2)").
+std::string npy_header_of(const std::string& shape) {
+  std::string dict = fmt::format("{{'descr': '<f8', 'fortran_order': False, 'shape': {}, }}", shape);
   // Magic (6) + version (2) + length (2) + dict + '\n' must be a multiple of 64 (the format's alignment).
   size_t total = 10 + dict.size() + 1;
   dict.append((64 - total % 64) % 64, ' ');
@@ -78,6 +78,10 @@ std::string npy_header(int frames, int robots) {
   h += static_cast<char>(dict.size() & 0xff);
   h += static_cast<char>(dict.size() >> 8);
   return h + dict;
+}
+
+std::string npy_header(int frames, int robots) {
+  return npy_header_of(fmt::format("({}, {}, 2)", frames, robots));
 }
 
 // Writes a CSV of `rows` rows: `header`, then the step and row(k)'s fields after it.
@@ -225,12 +229,36 @@ std::optional<RunResult> read_run_header(const std::string& path, const Scenario
   if (run.steps < 0 || run.save_every < 1)
     throw InputError(fmt::format("{}: steps or save_every out of range; {}", path, kRunAgain));
   run.metrics.has_obstacles = !sc.obstacles.empty();
+  run.metrics.has_pressure = sc.control.collision.law == CollisionLaw::mps;
   for (const MetricDef& def : metric_defs()) {
     const json* v = find_slot(m, def.key);
     set_metric(def, run.metrics, v ? metric_from_json(*v) : MetricValue());
   }
   return run;
 }
+
+namespace {
+
+// The body of a .npy file whose header must be `header`, as a rows x cols matrix (C order of the file's
+// shape, `shape` in messages). InputError when the header or the size is not that.
+void read_npy(const std::string& path, const std::string& header, const std::string& shape, Eigen::Index rows,
+              Eigen::Index cols, Eigen::MatrixXd& out) {
+  const auto want =
+      header.size() + static_cast<uintmax_t>(rows) * static_cast<uintmax_t>(cols) * sizeof(double);
+  std::ifstream in(path, std::ios::binary);
+  std::string got(header.size(), '\0');
+  if (!in.read(got.data(), static_cast<std::streamsize>(got.size())) || got != header)
+    throw InputError(
+        fmt::format("{}: not the {} float64 array its metrics.json describes; {}", path, shape, kRunAgain));
+  if (fs::file_size(path) != want)
+    throw InputError(fmt::format("{}: truncated or padded ({} bytes, expected {}); run polywall run again",
+                                 path, fs::file_size(path), want));
+  out.resize(rows, cols);
+  in.read(reinterpret_cast<char*>(out.data()), static_cast<std::streamsize>(out.size() * sizeof(double)));
+  if (!in) throw InputError(fmt::format("{}: cannot read", path));
+}
+
+}  // namespace
 
 void read_trajectory_npy(const std::string& path, const Scenario& sc, RunResult& run) {
   const int n = sc.swarm.count();
@@ -242,21 +270,8 @@ void read_trajectory_npy(const std::string& path, const Scenario& sc, RunResult&
         fmt::format("{}: its header claims {:.0f} float64 elements ({:.1f} GB), more than the "
                     "{:.1f} GB of memory polywall may use; delete it or run polywall run again",
                     path, elements, elements * sizeof(double) / 1e9, max_bytes / 1e9));
-  const std::string header = npy_header(frames, n);
-  const auto want = header.size() + static_cast<uintmax_t>(frames) * n * 2 * sizeof(double);
-  std::ifstream in(path, std::ios::binary);
-  std::string got(header.size(), '\0');
-  if (!in.read(got.data(), static_cast<std::streamsize>(got.size())) || got != header)
-    throw InputError(
-        fmt::format("{}: not the (frames={}, N={}, 2) float64 array its metrics.json describes; {}", path,
-                    frames, n, kRunAgain));
-  if (fs::file_size(path) != want)
-    throw InputError(fmt::format("{}: truncated or padded ({} bytes, expected {}); run polywall run again",
-                                 path, fs::file_size(path), want));
-  run.trajectory.resize(2 * static_cast<Eigen::Index>(n), frames);
-  in.read(reinterpret_cast<char*>(run.trajectory.data()),
-          static_cast<std::streamsize>(run.trajectory.size() * sizeof(double)));
-  if (!in) throw InputError(fmt::format("{}: cannot read", path));
+  read_npy(path, npy_header(frames, n), fmt::format("(frames={}, N={}, 2)", frames, n),
+           2 * static_cast<Eigen::Index>(n), frames, run.trajectory);
 }
 
 void read_tracked_csv(const std::string& path, RunResult& run) {
@@ -293,6 +308,21 @@ void read_series_csv(const std::string& path, RunResult& run) {
   run.series.min_pair_distance = vec(csv.columns[0]);
   run.series.min_wall_distance = vec(csv.columns[1]);
   run.series.formation_rms = vec(csv.columns[2]);
+}
+
+// ---- pressure.npy: the MPS pressure of each kept frame (sim/run.h RunResult::pressure) ----
+
+void write_pressure_npy(const std::string& path, const RunResult& run) {
+  AtomicFile f(path);
+  f.write(npy_header_of(fmt::format("({}, {})", run.pressure.cols(), run.pressure.rows())));
+  f.write(run.pressure.data(), static_cast<size_t>(run.pressure.size()) * sizeof(double));
+  f.commit();
+}
+
+void read_pressure_npy(const std::string& path, const Scenario& sc, RunResult& run) {
+  const int n = sc.swarm.count(), frames = run.frames();
+  read_npy(path, npy_header_of(fmt::format("({}, {})", frames, n)),
+           fmt::format("(frames={}, N={})", frames, n), n, frames, run.pressure);
 }
 
 }  // namespace polywall::store

@@ -33,4 +33,10 @@ void read_trajectory_npy(const std::string& path, const Scenario& scenario, RunR
 void read_tracked_csv(const std::string& path, RunResult& run);
 void read_series_csv(const std::string& path, RunResult& run);
 
+// pressure.npy: the MPS pressure of each kept frame, float64, C order, shape (frames, N); frame f is
+// trajectory.npy's frame f. Only a run with control.collision.law = mps has one.
+void write_pressure_npy(const std::string& path, const RunResult& run);
+// run.pressure for run.frames() frames and the scenario's N. InputError when its shape or size is not that.
+void read_pressure_npy(const std::string& path, const Scenario& scenario, RunResult& run);
+
 }  // namespace polywall::store

@@ -29,6 +29,7 @@ void write_runs(const std::string& dir, const Scenario& sc, const std::vector<Ru
     write_trajectory_npy(sub + "/trajectory.npy", run);
     write_tracked_csv(sub + "/tracked.csv", run);
     write_series_csv(sub + "/series.csv", run);
+    if (run.pressure.size()) write_pressure_npy(sub + "/pressure.npy", run);
     const nlohmann::json m = metrics_to_json(sc, run);
     write_file_atomic(sub + "/metrics.json", m.dump(2) + "\n");
     summary["methods"][method_name(run.method)] = m;
@@ -41,6 +42,8 @@ std::optional<RunResult> find_run(const std::string& dir, const Scenario& sc, Me
   const std::string metrics = sub + "/metrics.json";
   for (const char* name : {"/metrics.json", "/trajectory.npy", "/tracked.csv", "/series.csv"})
     if (!fs::exists(sub + name)) return std::nullopt;
+  const bool mps = sc.control.collision.law == CollisionLaw::mps;
+  if (mps && !fs::exists(sub + "/pressure.npy")) return std::nullopt;
   // A folder whose command was killed or failed holds no run to trust, whatever its files look like.
   if (std::string why; !folder_finished(dir, &why)) {
     static std::set<std::string> told;  // once a folder, not once a method
@@ -52,6 +55,7 @@ std::optional<RunResult> find_run(const std::string& dir, const Scenario& sc, Me
   read_trajectory_npy(sub + "/trajectory.npy", sc, *run);
   read_tracked_csv(sub + "/tracked.csv", *run);
   read_series_csv(sub + "/series.csv", *run);
+  if (mps) read_pressure_npy(sub + "/pressure.npy", sc, *run);
   return run;
 }
 
@@ -66,6 +70,11 @@ void thin(RunResult& run, int save_every) {
   Eigen::MatrixXd thinned(run.trajectory.rows(), frames);
   for (Eigen::Index f = 0; f < frames; ++f) thinned.col(f) = run.trajectory.col(f * keep);
   run.trajectory = std::move(thinned);
+  if (run.pressure.size()) {
+    Eigen::MatrixXd pressure(run.pressure.rows(), frames);
+    for (Eigen::Index f = 0; f < frames; ++f) pressure.col(f) = run.pressure.col(f * keep);
+    run.pressure = std::move(pressure);
+  }
   run.save_every = save_every;
 }
 

@@ -6,6 +6,7 @@
 //   DIR/<method>/tracked.csv     per step: each tracked robot's distance to its neighbours and to a wall
 //   DIR/<method>/series.csv      per step: the closest pair, the closest wall, the formation RMS error
 //   DIR/<method>/metrics.json    the metrics table (sim/metrics_table.h) with the run's scenario hash
+//   DIR/<method>/pressure.npy    MPS runs only: float64 (floor(K/S)+1, N), the pressure P_i of each frame
 //   DIR/summary.json             every method's metrics.json, written last
 //
 // Every file is written atomically (store/output_file.h). A run is matched to a scenario by its hash.

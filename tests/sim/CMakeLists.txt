@@ -15,6 +15,8 @@ add_executable(sim_test
   stuck_test.cpp
   metrics_table_test.cpp
   error_test.cpp
+  mps_test.cpp
+  mps_scenario_test.cpp
 )
 target_link_libraries(sim_test PRIVATE polywall_sim nlohmann_json::nlohmann_json fmt::fmt GTest::gtest_main
                       polywall_warnings)
@@ -27,6 +29,13 @@ target_compile_definitions(sim_paper_test PRIVATE POLYWALL_SOURCE_DIR="${PROJECT
 # One CTest entry for the whole binary: a list-valued LABELS does not survive gtest_discover_tests.
 add_test(NAME sim.paper_scenarios COMMAND sim_paper_test)
 set_tests_properties(sim.paper_scenarios PROPERTIES LABELS "sim;slow")
+
+# The MPS pressure on the paper's three obstacles, 3000 steps of 1600 robots per solve (seconds).
+add_executable(sim_mps_paper_test mps_paper_test.cpp)
+target_link_libraries(sim_mps_paper_test PRIVATE polywall_sim fmt::fmt GTest::gtest_main polywall_warnings)
+target_compile_definitions(sim_mps_paper_test PRIVATE POLYWALL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME sim.mps_paper COMMAND sim_mps_paper_test)
+set_tests_properties(sim.mps_paper PROPERTIES LABELS "sim;slow")
 
 # The whole step against an independent NumPy implementation of MODEL.md, on the small command-line
 # scenario (36 robots), for each method; and with a wall law too weak to keep robots out, so that the

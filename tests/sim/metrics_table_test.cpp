@@ -50,7 +50,7 @@ TEST(MetricsTable, ObstacleMetricsAndUnreachedStepsAreMissing) {
   Metrics m;  // no obstacles, never cleared
   m.wall_collision_steps = 3;
   for (const MetricDef& def : metric_defs())
-    if (def.obstacles) {
+    if (def.scope == MetricScope::obstacles) {
       EXPECT_TRUE(std::holds_alternative<std::monostate>(metric_value(def, m))) << def.key;
     }
   m.has_obstacles = true;
