@@ -49,6 +49,10 @@ options:
                      DIR/side_by_side/frames/
   --size WxH         image size in pixels (default 1280x720); --video rounds it down to even numbers
   --gl B             osmesa (default) or egl (EGL surfaceless, OSMesa's successor in Mesa >= 25.1)
+  --colour C         plain (default) or pressure: snapshots, frames and video colour each robot by its
+                     MPS pressure P_i (viridis, one scale for the whole run, with a colour bar). Needs a
+                     scenario with control.collision {"law": "mps"}; the files get "-pressure" in their
+                     names: snapshot-<step>-pressure.png, snapshots-pressure.png, frames-pressure/
   --quiet            no progress bar and no summary (the bar is shown only on a terminal anyway)
   --help             this text
 
@@ -65,6 +69,7 @@ struct Plan {
   std::optional<std::string> video;
   int every = 10, fps = 30, width = 1280, height = 720;
   render::Backend backend = render::kDefaultBackend;
+  bool pressure = false;  // --colour pressure
 };
 
 std::pair<int, int> parse_size(const std::string& s) {
@@ -107,7 +112,19 @@ Plan make_plan(const cli::Args& args) {
   }
   if (!p.snapshots && !p.trajectories && !moving) p.snapshots = p.trajectories = true;
 
+  const std::string colour = args.value_or("colour", "plain");
+  if (colour != "plain" && colour != "pressure")
+    throw InputError(fmt::format("--colour {}: expected plain or pressure", colour));
+  p.pressure = colour == "pressure";
+  if (p.pressure && !p.snapshots && !moving)
+    throw InputError("--colour pressure colours --snapshots, --frames and --video; add one");
+
   p.scenario = load_scenario(args.positionals()[0]);
+  if (p.pressure && p.scenario.control.collision.law != CollisionLaw::mps)
+    throw InputError(
+        fmt::format("--colour pressure: {} uses the Gaussian repulsion, which has no pressure; "
+                    "set control.collision to {{\"law\": \"mps\"}}",
+                    p.scenario.source));
   p.methods = select_methods(p.scenario, args.value_or("method", "both"));
   if (p.side_by_side && p.methods.size() < 2)
     throw InputError("--side-by-side needs both methods (--method both, and a scenario defining both)");
@@ -149,8 +166,9 @@ std::string frame_name(int step) { return fmt::format("frame-{:06d}.png", step);
 }  // namespace
 
 int render_command(int argc, char** argv) {
-  const auto args = cli::Args::parse(argc, argv, {"method", "out", "every", "video", "fps", "size", "gl"},
-                                     {"snapshots", "trajectories", "frames", "side-by-side", "quiet"}, kHelp);
+  const auto args =
+      cli::Args::parse(argc, argv, {"method", "out", "every", "video", "fps", "size", "gl", "colour"},
+                       {"snapshots", "trajectories", "frames", "side-by-side", "quiet"}, kHelp);
   if (!args) return kExitOk;
   const Plan p = make_plan(*args);
   store::claim_output_folder(p.dir);
@@ -161,7 +179,9 @@ int render_command(int argc, char** argv) {
   const std::vector<RunResult> runs = obtain_runs(p, steps);
   std::vector<const RunResult*> run_ptrs;
   for (const auto& r : runs) run_ptrs.push_back(&r);
-  const render::Scene scene = render::make_scene(p.scenario, run_ptrs);
+  render::Scene scene = render::make_scene(p.scenario, run_ptrs);
+  if (p.pressure) render::colour_by_pressure(scene);
+  const std::string tag = p.pressure ? "-pressure" : "";
   render::Renderer renderer(p.backend, p.width, p.height);
 
   int written = 0;
@@ -170,10 +190,10 @@ int render_command(int argc, char** argv) {
     ensure_directory(sub);
     if (p.snapshots && !p.scenario.snapshots.empty()) {  // empty only by default, never when asked for
       for (int s : p.scenario.snapshots) {
-        render::write_frame(fmt::format("{}/snapshot-{}.png", sub, s), renderer.snapshot(scene, k, s));
+        render::write_frame(fmt::format("{}/snapshot-{}{}.png", sub, s, tag), renderer.snapshot(scene, k, s));
         ++written;
       }
-      render::write_frame(sub + "/snapshots.png", renderer.strip(scene, k, p.scenario.snapshots));
+      render::write_frame(sub + "/snapshots" + tag + ".png", renderer.strip(scene, k, p.scenario.snapshots));
       ++written;
     }
     if (p.trajectories) {
@@ -194,7 +214,8 @@ int render_command(int argc, char** argv) {
     long long done = 0;
     for (size_t k : panels) {
       const std::string folder =
-          (fs::path(p.dir) / (p.side_by_side ? "side_by_side" : method_name(runs[k].method)) / "frames")
+          (fs::path(p.dir) / (p.side_by_side ? "side_by_side" : method_name(runs[k].method)) /
+           ("frames" + tag))
               .string();
       if (p.frames) ensure_directory(folder);
       auto draw = [&](int s) {

@@ -23,6 +23,7 @@ add_library(polywall_render
   video.cpp
   video_file.cpp
   image_diff.cpp
+  colour_map.cpp
 )
 target_include_directories(polywall_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(polywall_render PUBLIC polywall_store polywall_sim

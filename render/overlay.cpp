@@ -3,16 +3,19 @@
 #include <cairo.h>
 #include <pango/pangocairo.h>
 
+#include <array>
 #include <cmath>
 #include <map>
 #include <tuple>
 
 #include <fmt/format.h>
 
+#include "render/colour_map.h"
 #include "render/fonts.h"
 #include "render/layout.h"
 #include "render/render.h"
 #include "render/style.h"
+#include "sim/text.h"
 
 namespace polywall::render {
 
@@ -145,6 +148,29 @@ struct Overlay::Impl {
     std::string label = fmt::format("{} unit{}", tick_label(length, length), length == 1 ? "" : "s");
     text(label, right - px - 0.5 * f, y, 0.8 * f, false, 1, 0.5, kText);
   }
+
+  // The bar as a stack of thin bands (each its viridis colour), framed, with ticks at 0, 1/2 and 1.
+  void colour_bar(const ColourBar& b, double f) {
+    const int bands = std::max(1, b.bar.height);
+    for (int k = 0; k < bands; ++k) {
+      const std::array<double, 3> c = viridis_rgb((k + 0.5) / bands);
+      cairo_set_source_rgb(cr, c[0], c[1], c[2]);
+      cairo_rectangle(cr, b.bar.left, b.bar.top + b.bar.height - (k + 1), b.bar.width, 1);
+      cairo_fill(cr);
+    }
+    set_rgb(cr, kFrame);
+    cairo_set_line_width(cr, 1);
+    cairo_rectangle(cr, b.bar.left - 0.5, b.bar.top - 0.5, b.bar.width + 1, b.bar.height + 1);
+    cairo_stroke(cr);
+    const double right = b.bar.left + b.bar.width;
+    for (double t : {0.0, 0.5, 1.0}) {
+      const double y = std::round(b.bar.top + (1 - t) * b.bar.height) + 0.5;
+      line(right, y, right + 0.4 * f, y, 1, kFrame);
+      text(format_number(b.lo + t * (b.hi - b.lo), 3), right + 0.5 * f, y, 0.8 * f, false, 0, 0.5, kText);
+    }
+    // Below the bar: above it the scale bar's end is too near.
+    text(b.label, b.bar.left, b.bar.top + b.bar.height + 0.4 * f, 0.8 * f, false, 0, 0, kText);
+  }
 };
 
 Overlay::Overlay() : impl_(std::make_unique<Impl>()) {}
@@ -161,6 +187,7 @@ void Overlay::draw(std::uint8_t* bgra, int width, int height, const std::vector<
     impl_->axes(p.camera, f);
     impl_->scale_bar(p.camera, f);
     impl_->text(p.title, p.camera.left, p.panel.top + 0.35 * f, f, true, 0, 0, kText);
+    if (p.colour_bar) impl_->colour_bar(*p.colour_bar, f);
     // Labels stay inside the plot area, like the robots they name.
     cairo_save(cr);
     cairo_rectangle(cr, p.camera.left, p.camera.top, p.camera.width, p.camera.height);

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,11 +20,19 @@ struct PointLabel {
   double radius_px = 0;
 };
 
+// A vertical viridis bar from `lo` (bottom) to `hi` (top), ticked and labelled on its right.
+struct ColourBar {
+  PixelRect bar;  // the bar itself
+  double lo = 0, hi = 1;
+  std::string label;  // below it
+};
+
 struct PanelText {
   PixelRect panel;    // the whole panel
   Camera camera;      // its plot area and transform, for the frame, ticks and scale bar
   std::string title;  // top left, bold
   std::vector<PointLabel> labels;
+  std::optional<ColourBar> colour_bar;
 };
 
 class Overlay {

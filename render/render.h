@@ -35,17 +35,25 @@ class RenderError : public RuntimeError {
   using RuntimeError::RuntimeError;
 };
 
+// How robots are coloured: all alike, or by their MPS pressure P_i (viridis, with a colour bar).
+enum class RobotColour { plain, pressure };
+
 // What every image of one scenario is drawn from. Built once, so all frames share one view.
 struct Scene {
   const Scenario* scenario = nullptr;
   std::vector<const RunResult*> runs;  // the methods to draw, in the order panels show them
   WorldBox view;                       // what each panel shows (before fitting its aspect)
+  RobotColour colour = RobotColour::plain;
+  double pressure_max = 0;  // the colour bar's top: the largest P_i of any kept frame of any run
 };
 
 // scenario.view when set, else the box around every saved position of every run and every obstacle,
 // widened by a margin so no robot sits on the frame.
 WorldBox default_view(const Scenario& scenario, const std::vector<const RunResult*>& runs);
 Scene make_scene(const Scenario& scenario, std::vector<const RunResult*> runs);
+// Colours the scene's robots by pressure, on one scale for all its frames. Every run must hold its
+// pressure (RunResult::pressure, an mps scenario's); RenderError otherwise.
+void colour_by_pressure(Scene& scene);
 
 // One panel of an image, as its sidecar records it.
 struct PanelInfo {

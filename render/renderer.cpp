@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "render/colour_map.h"
 #include "render/gl_context.h"
 #include "render/gl_painter.h"
 #include "render/layout.h"
@@ -44,6 +45,19 @@ std::vector<float> robot_pixels(const RunResult& run, int step, const Camera& c)
 }
 
 bool valid_id(const RunResult& run, int id) { return id >= 1 && id <= run.robots(); }
+
+// Pressure colours are drawn as this many bands of the colour map, one instanced draw call each: finer
+// than the eye tells apart on a disc a few pixels wide.
+constexpr int kPressureBands = 64;
+// Room right of the plot for the colour bar and its tick labels, and the bar's width, in font heights.
+constexpr double kColourBarRoomEm = 5.5, kColourBarWidthEm = 0.9;
+
+// Robot i's band of the colour map at `step`: P_i on the scene's scale 0 .. pressure_max.
+int pressure_band(const Scene& scene, const RunResult& run, int step, Eigen::Index i) {
+  const double p = run.pressure(i, step / run.save_every);
+  const double t = scene.pressure_max > 0 ? p / scene.pressure_max : 0.0;
+  return std::clamp(static_cast<int>(t * kPressureBands), 0, kPressureBands - 1);
+}
 
 }  // namespace
 
@@ -111,7 +125,20 @@ struct Renderer::Impl {
   void swarm(const Scene& scene, const RunResult& run, int step, const Camera& c, PanelText& text) {
     painter->clip({c.left, c.top, c.width, c.height});
     const double r = scene.scenario->swarm.robot_radius * c.scale;
-    painter->discs(robot_pixels(run, step, c), float(std::max(r, kMinRobotRadiusPx)), kRobot);
+    const float radius = float(std::max(r, kMinRobotRadiusPx));
+    if (scene.colour == RobotColour::pressure) {
+      const std::vector<float> px = robot_pixels(run, step, c);
+      std::vector<std::vector<float>> bands(kPressureBands);
+      for (Eigen::Index i = 0; i < run.robots(); ++i) {
+        std::vector<float>& band = bands[pressure_band(scene, run, step, i)];
+        band.push_back(px[2 * i]);
+        band.push_back(px[2 * i + 1]);
+      }
+      for (int k = 0; k < kPressureBands; ++k)
+        if (!bands[k].empty()) painter->discs(bands[k], radius, viridis_rgba((k + 0.5) / kPressureBands));
+    } else {
+      painter->discs(robot_pixels(run, step, c), radius, kRobot);
+    }
     std::vector<float> tracked;
     const double tr = std::max(r, kMinTrackedRadiusPx);
     auto p = run.positions_at(step);
@@ -179,8 +206,19 @@ struct Renderer::Impl {
   void swarm_panel(Frame& f, const Scene& scene, const RunResult& run, int step, const PixelRect& panel,
                    std::string title) {
     check_step(run, step);
-    Camera c = panel_camera(scene.view, panel, font());
-    PanelText text{panel, c, std::move(title), {}};
+    const bool bar = scene.colour == RobotColour::pressure;
+    PixelRect plot = panel;
+    if (bar) plot.width = std::max(1, plot.width - static_cast<int>(std::lround(kColourBarRoomEm * font())));
+    Camera c = panel_camera(scene.view, plot, font());
+    PanelText text{panel, c, std::move(title), {}, std::nullopt};
+    if (bar) {
+      const int left = c.left + c.width + static_cast<int>(std::lround(0.8 * font()));
+      text.colour_bar =
+          ColourBar{{left, c.top, static_cast<int>(std::lround(kColourBarWidthEm * font())), c.height},
+                    0.0,
+                    scene.pressure_max > 0 ? scene.pressure_max : 1.0,
+                    "pressure P"};
+    }
     obstacles(scene, c);
     swarm(scene, run, step, c, text);
     texts.push_back(std::move(text));
@@ -242,7 +280,8 @@ Frame Renderer::trajectories(const Scene& scene, size_t run) {
   PixelRect panel{0, 0, width(), height()};
   Camera c = panel_camera(scene.view, panel, impl_->font());
   int last = (r.frames() - 1) * r.save_every;
-  PanelText text{panel, c, fmt::format("{} · paths, steps 0–{}", method_name(r.method), last), {}};
+  PanelText text{
+      panel, c, fmt::format("{} · paths, steps 0–{}", method_name(r.method), last), {}, std::nullopt};
   impl_->paths(scene, r, c, text);
   impl_->obstacles(scene, c);
   impl_->texts.push_back(std::move(text));

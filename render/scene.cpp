@@ -2,6 +2,8 @@
 #include <cmath>
 #include <limits>
 
+#include <fmt/format.h>
+
 #include "render/render.h"
 #include "render/style.h"
 
@@ -52,6 +54,17 @@ Scene make_scene(const Scenario& scenario, std::vector<const RunResult*> runs) {
   s.view = default_view(scenario, runs);
   s.runs = std::move(runs);
   return s;
+}
+
+void colour_by_pressure(Scene& scene) {
+  scene.colour = RobotColour::pressure;
+  scene.pressure_max = 0;
+  for (const RunResult* run : scene.runs) {
+    if (run->pressure.cols() != run->frames() || run->pressure.rows() != run->robots())
+      throw RenderError(fmt::format("the {} run of {} holds no pressure (its collision law is not mps)",
+                                    method_name(run->method), scene.scenario->name));
+    if (run->pressure.size()) scene.pressure_max = std::max(scene.pressure_max, run->pressure.maxCoeff());
+  }
 }
 
 }  // namespace polywall::render

@@ -42,6 +42,7 @@ dl.facts dt { color: #555; } dl.facts dd { margin: 0; }
 table.summary { font-size: 0.74em; }
 table.summary th, table.summary td { padding: 2px 3px; }
 table.summary tbody th { font-weight: normal; white-space: nowrap; }
+table.summary tr.family > * { border-top: 3px solid #888; }
 a.thumbs { display: flex; gap: 3px; margin-top: 3px; }
 a.thumbs img { border: 1px solid #e4e4e4; }
 footer { margin-top: 3em; border-top: 1px solid #ddd; padding-top: 8px; color: #555; font-size: 0.9em; }
@@ -83,6 +84,8 @@ std::string section(const ScenarioSection& s, size_t index) {
   out += "<h3>Method-specific parameters</h3>\n" + method_parameter_table(sc, s.runs) + "</div>\n</div>\n";
 
   if (!s.strips.empty()) out += "<h3>Snapshots (Fig. 6)</h3>\n" + figures(s.strips, false);
+  if (!s.pressure_strips.empty())
+    out += "<h3>Pressure between robots (MPS)</h3>\n" + figures(s.pressure_strips, false);
   if (!s.overlays.empty()) out += "<h3>Trajectories</h3>\n" + figures(s.overlays, true);
   if (!s.distances.empty()) {
     out += "<h3>Relative distances of the tracked robots (Figs. 7, 9, 10)</h3>\n";

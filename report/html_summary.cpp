@@ -3,10 +3,12 @@
 #include <fmt/format.h>
 
 #include <nlohmann/json.hpp>
+#include <numeric>
 
 #include "report/html_tables.h"
 #include "report/html_text.h"
 #include "sim/metrics_table.h"
+#include "sim/scenario_json.h"
 
 namespace polywall::report {
 
@@ -69,10 +71,46 @@ nlohmann::ordered_json value_json(const MetricValue& v) {
   return std::visit(Json{}, v);
 }
 
+// The scenario without its name, description and collision law: scenarios that differ only in the law
+// (the Gaussian, mps central, mps distributed) have one family and sit in adjacent rows.
+std::string family_of(const Scenario& sc) {
+  nlohmann::ordered_json j = scenario_to_json(sc);
+  j.erase("name");
+  j.erase("description");
+  j["control"].erase("collision");
+  return j.dump();
+}
+
+// Section indices, each family together, in the order families first appear.
+std::vector<size_t> rows_by_family(const std::vector<ScenarioSection>& sections) {
+  std::vector<std::string> families;
+  for (const ScenarioSection& s : sections) families.push_back(family_of(*s.scenario));
+  std::vector<size_t> order;
+  std::vector<char> placed(sections.size(), 0);
+  for (size_t i = 0; i < sections.size(); ++i) {
+    if (placed[i]) continue;
+    for (size_t k = i; k < sections.size(); ++k)
+      if (!placed[k] && families[k] == families[i]) {
+        placed[k] = 1;
+        order.push_back(k);
+      }
+  }
+  return order;
+}
+
+bool any_mps(const std::vector<ScenarioSection>& sections) {
+  for (const ScenarioSection& s : sections)
+    if (s.scenario->control.collision.law == CollisionLaw::mps) return true;
+  return false;
+}
+
 }  // namespace
 
 std::string summary_table(const std::vector<ScenarioSection>& sections) {
+  // With the MPS pressure in the page, a column names each row's collision law.
+  const bool laws = any_mps(sections);
   std::string head1 = "<tr><th scope=\"col\" rowspan=\"2\">scenario</th>", head2 = "<tr>";
+  if (laws) head1 += "<th scope=\"col\" rowspan=\"2\">robot–robot law</th>";
   for (const SummaryColumn& c : kSummaryColumns) {
     head1 += fmt::format("<th scope=\"colgroup\" colspan=\"{}\">{}</th>", kAllMethods.size(),
                          html_escape(c.heading));
@@ -81,11 +119,18 @@ std::string summary_table(const std::vector<ScenarioSection>& sections) {
   }
   std::string out =
       "<table class=\"summary\">\n<thead>\n" + head1 + "</tr>\n" + head2 + "</tr>\n</thead>\n<tbody>\n";
-  for (size_t i = 0; i < sections.size(); ++i) {
+  std::vector<size_t> order(sections.size());
+  std::iota(order.begin(), order.end(), 0);
+  if (laws) order = rows_by_family(sections);
+  for (size_t row = 0; row < order.size(); ++row) {
+    const size_t i = order[row];
     const ScenarioSection& s = sections[i];
-    out +=
-        fmt::format("<tr><th scope=\"row\"><a href=\"#{}\">{}</a><br>{}</th>", html_escape(section_anchor(i)),
-                    html_escape(s.scenario->name), thumbnails(s, section_anchor(i)));
+    const bool family_start =
+        row == 0 || family_of(*sections[order[row - 1]].scenario) != family_of(*s.scenario);
+    out += fmt::format("<tr{}><th scope=\"row\"><a href=\"#{}\">{}</a><br>{}</th>",
+                       laws && family_start ? " class=\"family\"" : "", html_escape(section_anchor(i)),
+                       html_escape(s.scenario->name), thumbnails(s, section_anchor(i)));
+    if (laws) out += fmt::format("<td>{}</td>", html_escape(collision_label(s.scenario->control.collision)));
     for (const SummaryColumn& c : kSummaryColumns) {
       const MetricDef* def = find_metric(c.key);
       for (Method m : kAllMethods) out += cell(*def, run_of(s.runs, m), s.runs);

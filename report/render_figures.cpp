@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "render/video.h"
+#include "sim/text.h"
 
 namespace polywall::report {
 namespace {
@@ -20,6 +21,39 @@ Figure frame_figure(AssetStore& store, const std::string& name, const render::Fr
   f.width = frame.image.width / shrink;
   f.height = frame.image.height / shrink;
   return f;
+}
+
+// MODEL.md's extension: one strip of the polygon_wall run (else the first) with robots coloured by their
+// pressure P_i, on one scale for the run.
+void add_pressure_strip(render::Renderer& renderer, ScenarioSection& section, AssetStore& store,
+                        const std::string& stem, PhaseTimes& times) {
+  const Scenario& sc = *section.scenario;
+  if (sc.control.collision.law != CollisionLaw::mps || section.runs.empty()) return;
+  size_t k = 0;
+  for (size_t i = 0; i < section.runs.size(); ++i)
+    if (section.runs[i]->method == Method::polygon_wall) k = i;
+  const RunResult& run = *section.runs[k];
+  std::vector<int> steps;
+  for (int s : sc.snapshots)
+    if (s <= run.steps) steps.push_back(s);
+  if (steps.empty()) return;
+  auto t0 = Clock::now();
+  render::Scene scene = render::make_scene(sc, {&run});
+  render::colour_by_pressure(scene);
+  const render::Frame strip = renderer.strip(scene, 0, steps);
+  times.render += since(t0);
+  const char* method = method_name(run.method);
+  const std::string name = fmt::format("{}-pressure-strip-{}.png", stem, method);
+  t0 = Clock::now();
+  render::write_frame(store.path(name), strip);
+  times.write += since(t0);
+  section.pressure_strips.push_back(frame_figure(
+      store, name, strip, fmt::format("{} snapshots coloured by pressure", method),
+      fmt::format(
+          "{} ({}): each robot coloured by its pressure P_i, 0 up to the run's largest, {}; free-surface "
+          "robots hold 0.",
+          method, collision_label(sc.control.collision), format_number(scene.pressure_max, 3)),
+      1));
 }
 
 }  // namespace
@@ -68,6 +102,8 @@ void add_rendered_figures(render::Renderer& renderer, ScenarioSection& section, 
         frame_figure(store, name, paths, fmt::format("{} trajectories", method),
                      fmt::format("{}: every robot's path, tracked robots highlighted.", method)));
   }
+
+  add_pressure_strip(renderer, section, store, stem, times);
 
   if (!video.enabled || section.runs.empty()) return;
   const std::string name = stem + "-side_by_side.mp4";

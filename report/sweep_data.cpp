@@ -70,6 +70,18 @@ class PlanReader {
   std::string file_;
 };
 
+// A list value that is not a number, in a few words: a string as it is, an object as "key value" pairs
+// ({"law": "mps", "solver": "central"} is "law mps, solver central"), anything else as compact JSON.
+std::string value_label(const json& v) {
+  if (v.is_string()) return v.get<std::string>();
+  if (!v.is_object()) return v.dump();
+  std::string out;
+  for (const auto& [key, value] : v.items())
+    out += fmt::format("{}{} {}", out.empty() ? "" : ", ", key,
+                       value.is_string() ? value.get<std::string>() : value.dump());
+  return out;
+}
+
 SweepAxis read_axis(const PlanReader& r, const json& j, const std::string& at) {
   SweepAxis a;
   a.path = r.text(j, at, "path");
@@ -83,9 +95,20 @@ SweepAxis read_axis(const PlanReader& r, const json& j, const std::string& at) {
   else
     r.fail(at + ".scale", fmt::format("expected \"linear\", \"log\" or \"list\", got \"{}\"", scale));
   const json& values = r.array(j, at, "values");
-  for (size_t i = 0; i < values.size(); ++i)
-    a.values.push_back(r.number(values[i], fmt::format("{}.values[{}]", at, i)));
-  if (auto it = j.find("base_value"); it != j.end() && !it->is_null())
+  const bool numbers = std::all_of(values.begin(), values.end(), [](const json& v) { return v.is_number(); });
+  if (!numbers && a.scale != AxisScale::list)
+    r.fail(at + ".values", "expected numbers on a linear or log axis");
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (numbers) {
+      a.values.push_back(r.number(values[i], fmt::format("{}.values[{}]", at, i)));
+      continue;
+    }
+    a.values.push_back(static_cast<double>(i));  // a list of objects or names: by position
+    a.labels.push_back(value_label(values[i]));
+    a.raw.push_back(values[i]);
+  }
+  // A labelled axis has no number to place its base at.
+  if (auto it = j.find("base_value"); numbers && it != j.end() && !it->is_null() && it->is_number())
     a.base_value = r.number(*it, at + ".base_value");
   return a;
 }
@@ -119,8 +142,15 @@ std::vector<size_t> read_cell(const PlanReader& r, const SweepStudy& s, const js
   for (const SweepAxis& a : s.axes) {
     auto it = values.find(a.path);
     if (it == values.end()) r.fail(at, fmt::format("no value for the axis \"{}\"", a.path));
-    const double v = r.number(*it, at + "." + a.path);
     size_t k = 0;
+    if (!a.labels.empty()) {
+      while (k < a.raw.size() && a.raw[k] != *it) ++k;
+      if (k == a.raw.size())
+        r.fail(at + "." + a.path, fmt::format("{} is not one of the axis's values", it->dump()));
+      cell.push_back(k);
+      continue;
+    }
+    const double v = r.number(*it, at + "." + a.path);
     while (k < a.values.size() && a.values[k] != v) ++k;
     if (k == a.values.size()) r.fail(at + "." + a.path, fmt::format("{} is not one of the axis's values", v));
     cell.push_back(k);
@@ -227,6 +257,10 @@ void read_results(const std::string& text, const std::string& file, SweepData& d
   std::string line;
   std::vector<std::string> header;
   size_t line_no = 0, row = 0;
+  std::set<std::string> labelled;  // axis paths whose values are not numbers
+  for (const SweepStudy& st : d.studies)
+    for (const SweepAxis& a : st.axes)
+      if (!a.labels.empty()) labelled.insert(a.path);
   while (std::getline(in, line)) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -254,6 +288,8 @@ void read_results(const std::string& text, const std::string& file, SweepData& d
     r.diverged = f[4] == "diverged";
     for (size_t c = 5; c < f.size(); ++c) {
       double v = 0;
+      // A labelled axis's column holds names or JSON objects; plan.json gives the run's value.
+      if (labelled.count(header[c]) && !parse_cell(f[c], v)) continue;
       if (!parse_cell(f[c], v))
         fail(line_no, fmt::format("column {}: \"{}\" is not a number", header[c], f[c]));
       r.cols[header[c]] = v;
@@ -305,6 +341,10 @@ SweepData load_sweep(const std::string& dir) {
   std::error_code ec;
   if (!std::filesystem::is_directory(d, ec)) throw SweepDataError(fmt::format("{}: no such folder", dir));
   return parse_sweep(read_whole(d / "plan.json"), read_whole(d / "results.csv"), dir);
+}
+
+std::string axis_value_text(const SweepAxis& axis, size_t index, int digits) {
+  return axis.labels.empty() ? format_number(axis.values[index], digits) : axis.labels[index];
 }
 
 }  // namespace polywall::report

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,7 +28,14 @@ struct SweepAxis {
   AxisScale scale = AxisScale::list;
   std::vector<double> values;        // in plan order (at least one)
   std::optional<double> base_value;  // the base scenario's own value at `path`, when it has one
+  // A list of other values than numbers (strings, objects such as {"law": "mps", "solver": "central"}):
+  // each value's text, in plan order, and `values` holds their positions 0, 1, 2, ...; empty otherwise.
+  std::vector<std::string> labels;
+  std::vector<nlohmann::json> raw;  // those values as the plan gives them, to match runs to (labels only)
 };
+
+// An axis value for tables: the number to `digits` significant digits, or the label of a labelled axis.
+std::string axis_value_text(const SweepAxis& axis, size_t index, int digits);
 
 struct SweepStudy {
   std::string name;

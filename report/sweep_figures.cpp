@@ -37,7 +37,7 @@ std::optional<double> base_position(const SweepAxis& a) {
 
 std::vector<std::string> value_labels(const SweepAxis& a) {
   std::vector<std::string> out;
-  for (double v : a.values) out.push_back(format_number(v, 3));
+  for (size_t i = 0; i < a.values.size(); ++i) out.push_back(axis_value_text(a, i, 3));
   return out;
 }
 
@@ -120,7 +120,22 @@ HeatmapSpec study_heatmap(const StudySummary& study, const SweepMetric& metric, 
   return h;
 }
 
-PlotSpec study_line_plot(const StudySummary& study, const SweepMetric& metric, double lo, double hi) {
+std::vector<RefLine> reference_lines(const StudySummary& study, const std::vector<StudySummary>& all,
+                                     const SweepMetric& metric) {
+  std::vector<RefLine> out;
+  for (const StudySummary& o : all) {
+    if (o.study == study.study || o.study->base != study.study->base || o.rows.size() != 1) continue;
+    const SweepRow& r = *o.rows.front();
+    const double y = r.diverged ? std::numeric_limits<double>::quiet_NaN() : r.get(metric.column);
+    if (!std::isfinite(y)) continue;
+    out.push_back({fmt::format("{} ({}) = {}", o.study->name, cell_text(*o.study, r), format_number(y, 3)), y,
+                   okabe_ito::bluish_green, Dash::dashed});
+  }
+  return out;
+}
+
+PlotSpec study_line_plot(const StudySummary& study, const SweepMetric& metric, double lo, double hi,
+                         const std::vector<RefLine>& refs) {
   const SweepStudy& s = *study.study;
   const size_t k = varying_axes(s).at(0);
   const SweepAxis& a = s.axes[k];
@@ -131,6 +146,8 @@ PlotSpec study_line_plot(const StudySummary& study, const SweepMetric& metric, d
   p.x_log = a.scale == AxisScale::log;
   p.y_scale = YScale::linear;
   p.y_include = {lo, hi};
+  p.refs = refs;
+  for (const RefLine& r : refs) p.y_include.push_back(r.y);
   Series line, crossed;
   line.label = method_name(s.method);
   line.colour = method_colour(s.method);

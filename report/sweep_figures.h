@@ -44,8 +44,15 @@ std::pair<double, double> metric_range(const std::vector<const StudySummary*>& s
 // the colour scale [lo, hi].
 HeatmapSpec study_heatmap(const StudySummary& study, const SweepMetric& metric, double lo, double hi);
 
-// The line plot of a study with one varying axis; the y axis covers [lo, hi] too.
-PlotSpec study_line_plot(const StudySummary& study, const SweepMetric& metric, double lo, double hi);
+// The line plot of a study with one varying axis; the y axis covers [lo, hi] too, and `refs` (drawn as
+// dashed horizontal lines: single-run studies to compare with, see reference_lines).
+PlotSpec study_line_plot(const StudySummary& study, const SweepMetric& metric, double lo, double hi,
+                         const std::vector<RefLine>& refs = {});
+
+// The single-run studies of `all` on the same base scenario as `study` (not itself), as reference lines of
+// `metric` labelled with the study's name and values: the MPS central solve beside its rounds, say.
+std::vector<RefLine> reference_lines(const StudySummary& study, const std::vector<StudySummary>& all,
+                                     const SweepMetric& metric);
 
 // The axis title: the path, and ", log scale" on a log axis.
 std::string axis_title(const SweepAxis& axis);

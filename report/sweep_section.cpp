@@ -51,7 +51,7 @@ std::string fix_axes_note(const SweepStudy& s, const std::vector<size_t>& varyin
 }
 
 Figure draw_figure(const StudySummary& s, const SweepMetric& metric, double lo, double hi, AssetStore& store,
-                   const std::string& stem, PhaseTimes& t) {
+                   const std::string& stem, PhaseTimes& t, const std::vector<StudySummary>& all) {
   const std::vector<size_t> varying = varying_axes(*s.study);
   const std::string base = stem + "-" + safe_file_name(s.study->name);
   auto t0 = Clock::now();
@@ -64,7 +64,7 @@ Figure draw_figure(const StudySummary& s, const SweepMetric& metric, double lo, 
     name = base + "-heatmap-" + metric.file;
     title = spec.title, w = spec.width, h = spec.height;
   } else {
-    const PlotSpec spec = study_line_plot(s, metric, lo, hi);
+    const PlotSpec spec = study_line_plot(s, metric, lo, hi, reference_lines(s, all, metric));
     png = plot_png(spec);
     svg = plot_svg(spec);
     name = base + "-line-" + metric.file;
@@ -100,7 +100,8 @@ struct FigureCount {
 
 // The figures of one or two compared studies, a row per metric, and the notes of studies that get none.
 std::string compared_figures(const std::vector<const StudySummary*>& group, AssetStore& store,
-                             const std::string& stem, PhaseTimes& t, FigureCount& count) {
+                             const std::string& stem, PhaseTimes& t, FigureCount& count,
+                             const std::vector<StudySummary>& all) {
   std::string out;
   std::vector<const StudySummary*> drawn;
   for (const StudySummary* s : group) {
@@ -110,8 +111,10 @@ std::string compared_figures(const std::vector<const StudySummary*>& group, Asse
     else if (v.size() > 2)
       out += fix_axes_note(*s->study, v);
     else
-      out += fmt::format("<p class=\"note\">Study {} has a single run: nothing to map.</p>\n",
-                         html_escape(s->study->name));
+      out += fmt::format(
+          "<p class=\"note\">Study {} has a single run: nothing to map (the line plots of its scenario's "
+          "other studies draw it as a dashed reference line).</p>\n",
+          html_escape(s->study->name));
   }
   if (drawn.empty()) return out;
   for (const SweepMetric& m : kSweepMetrics) {
@@ -126,7 +129,7 @@ std::string compared_figures(const std::vector<const StudySummary*>& group, Asse
     }
     out += "<div class=\"pair\">\n";
     for (const StudySummary* s : drawn) {
-      out += figure_html(draw_figure(*s, m, lo, hi, store, stem, t));
+      out += figure_html(draw_figure(*s, m, lo, hi, store, stem, t, all));
       count.add(1);
     }
     out += "</div>\n";
@@ -189,7 +192,7 @@ RawSection sweep_section(const SweepData& sweep, AssetStore& store, const std::s
       title += " and " + html_escape(sweep.studies[b].name);
     }
     out += fmt::format("<h3>{}: {}</h3>\n", html_escape(sweep.studies[a].scenario), title);
-    out += compared_figures(group, store, stem, t, count);
+    out += compared_figures(group, store, stem, t, count, sums);
   }
   return sec;
 }

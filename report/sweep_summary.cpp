@@ -62,7 +62,7 @@ std::string cell_text(const SweepStudy& study, const SweepRow& row) {
   std::string out;
   for (size_t k = 0; k < study.axes.size(); ++k)
     out += fmt::format("{}{} = {}", k ? ", " : "", axis_symbol(study.axes[k].path),
-                       format_number(study.axes[k].values[row.cell[k]], 4));
+                       axis_value_text(study.axes[k], row.cell[k], 4));
   return out;
 }
 

@@ -130,3 +130,38 @@ TEST(ReportJson, RoundTripsWithTheDocumentedKeys) {
 
 }  // namespace
 }  // namespace polywall::report
+
+namespace polywall::report {
+namespace {
+
+TEST(Summary, TheLawsOfOneScenarioSitInAdjacentRowsWithTheirNames) {
+  Fixture f;
+  Scenario mps = f.a, dist = f.a;  // the same scenario as a, with the MPS pressure
+  mps.name = "plain-mps-central";
+  mps.control.collision.law = CollisionLaw::mps;
+  dist.name = "plain-mps-distributed";
+  dist.control.collision.law = CollisionLaw::mps;
+  dist.control.collision.solver = PressureSolver::distributed;
+  f.b.steps = 100;  // another scenario
+  ScenarioSection sm = f.sections[0], sd = f.sections[0];
+  sm.scenario = &mps;
+  sd.scenario = &dist;
+  std::vector<ScenarioSection> sections = {f.sections[0], f.sections[1], sm, sd};
+  const std::string t = summary_table(sections);
+  EXPECT_NE(t.find("robot–robot law</th>"), std::string::npos);
+  const size_t plain = t.find(">plain<"), central = t.find(">plain-mps-central<"),
+               distributed = t.find(">plain-mps-distributed<"), other = t.find(">trap &lt;");
+  ASSERT_NE(other, std::string::npos);
+  EXPECT_LT(plain, central);
+  EXPECT_LT(central, distributed);
+  EXPECT_LT(distributed, other);  // the other scenario after the three laws of the first
+  EXPECT_NE(t.find("<td>gaussian</td>"), std::string::npos);
+  EXPECT_NE(t.find("<td>mps central</td>"), std::string::npos);
+  EXPECT_NE(t.find("<td>mps distributed, 5 rounds</td>"), std::string::npos);
+  // Each scenario's first row opens a group; the rows' links still lead to their own sections.
+  EXPECT_NE(t.find("<tr class=\"family\"><th scope=\"row\"><a href=\"#scenario-2\">"), std::string::npos);
+  EXPECT_NE(t.find("<a href=\"#scenario-3\">plain-mps-central</a>"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace polywall::report

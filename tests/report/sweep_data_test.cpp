@@ -126,3 +126,41 @@ TEST(SweepData, ResultsErrorsNameTheFileTheLineAndTheColumn) {
 
 }  // namespace
 }  // namespace polywall::report
+
+namespace polywall::report {
+namespace {
+
+// A study over control.collision whose values are a name and objects (the MPS laws), and one run of it.
+TEST(SweepData, ListsOfObjectsAreAxisValuesWithLabels) {
+  const std::string plan = R"({
+  "name": "laws", "description": "", "sweep_file": "/sweeps/laws.json",
+  "studies": [
+    {"name": "laws", "method": "polygon_wall", "base": "/s/three.json", "scenario": "paper-three-obstacles",
+     "axes": [{"path": "control.collision", "scale": "list",
+               "values": ["gaussian", {"law": "mps", "solver": "central"}], "base_value": null}]}
+  ],
+  "runs": [
+    {"index": 0, "study": "laws", "method": "polygon_wall", "values": {"control.collision": "gaussian"}, "run_id": "a"},
+    {"index": 1, "study": "laws", "method": "polygon_wall", "values": {"control.collision": {"law": "mps", "solver": "central"}}, "run_id": "b"}
+  ]
+})";
+  const std::string csv =
+      "index,study,method,run_id,status,control.collision,robot_robot.min_distance,"
+      "robot_robot.collision_pair_steps,robot_obstacle.min_distance,robot_obstacle.collision_robot_steps,"
+      "detour.mean,tunable_parameters\n"
+      "0,laws,polygon_wall,a,ok,gaussian,0.216,0,0.0973,6,1.0027,2\n"
+      "1,laws,polygon_wall,b,ok,\"{\"\"law\"\":\"\"mps\"\",\"\"solver\"\":\"\"central\"\"}\",0.44,0,0.194,0,"
+      "1.003,2\n";
+  const SweepData d = parse_sweep(plan, csv, "/sweeps/laws");
+  const SweepAxis& a = d.studies.at(0).axes.at(0);
+  EXPECT_EQ(a.labels, (std::vector<std::string>{"gaussian", "law mps, solver central"}));
+  EXPECT_EQ(a.values, (std::vector<double>{0, 1}));
+  EXPECT_FALSE(a.base_value.has_value());
+  ASSERT_EQ(d.rows.size(), 2u);
+  EXPECT_EQ(d.rows[1].cell, (std::vector<size_t>{1}));
+  EXPECT_EQ(d.rows[1].get(kColMinWall), 0.194);
+  EXPECT_EQ(axis_value_text(a, 1, 4), "law mps, solver central");
+}
+
+}  // namespace
+}  // namespace polywall::report
