@@ -17,7 +17,7 @@ PACKAGES += clang-format
 # The Python module and its tests; dpkg-shlibdeps (dpkg-dev) for the .deb's Depends.
 PACKAGES += pybind11-dev python3-dev python3-pytest dpkg-dev
 
-.PHONY: all deps configure build report sweep suite test test-sanitize bench update-golden format-check deb fuzz clean
+.PHONY: all deps configure build report sweep suite mps test test-sanitize bench update-golden format-check deb fuzz clean
 
 all: build
 
@@ -49,6 +49,15 @@ sweep: build
 # scenarios, without videos (eleven of them would triple the time). Prints the path of index.html.
 suite: build
 	@./$(BUILD)/app/polywall report --no-video --out out/suite scenarios/suite/*.json
+
+# The MPS pressure between robots (README "MPS pressure between robots"): the sweep over the distributed
+# solve's rounds (sweeps/mps-rounds.json), then one report with the paper's two scenarios beside their mps
+# central and mps distributed versions (scenarios/mps/) and the sweep's section. Prints index.html's path.
+mps: build
+	@./$(BUILD)/app/polywall sweep sweeps/mps-rounds.json --out out/sweeps/mps-rounds
+	@./$(BUILD)/app/polywall report --no-video --out out/mps --sweep out/sweeps/mps-rounds \
+	  scenarios/paper-three-obstacles.json scenarios/mps/paper-three-obstacles-mps-*.json \
+	  scenarios/paper-diamond.json scenarios/mps/paper-diamond-mps-*.json
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
