@@ -72,6 +72,7 @@ void init_mps_state(const CollisionDef& def, double spacing, int robots, MpsStat
   st.k = mps_constants(def.r_e, spacing);
   st.P = VectorXd::Zero(robots);  // MODEL.md: 0 at step 0
   st.P_next = VectorXd::Zero(robots);
+  st.solved = VectorXd::Zero(robots);
   st.P_hat = VectorXd::Zero(robots);
   st.g = Matrix2Xd::Zero(2, robots);
   st.n = VectorXd::Zero(robots);
@@ -237,13 +238,15 @@ void add_mps_pressure_input(const Matrix2Xd& p, const std::vector<Obstacle>& obs
   const int unknowns = mark_free_surface(st.n, st.pairs, def.beta, st.k.n0, st.unknown);
   assemble_ppe(st.pairs, st.n, st.unknown, unknowns, st.k, st.triplets, st.A, st.b);
   if (def.solver == PressureSolver::central) {
+    // The previous step's solution, unclamped, is a close start: CG needs a few dozen iterations.
     st.x.resize(unknowns);
     for (int i = 0; i < static_cast<int>(st.unknown.size()); ++i)
-      if (st.unknown[i] >= 0) st.x[st.unknown[i]] = st.P[i];  // the previous step's, as a start
+      if (st.unknown[i] >= 0) st.x[st.unknown[i]] = st.solved[i];
     st.iterations = solve_ppe_central(st.A, st.b, st.cg, st.x);
     st.P.setZero();
     for (int i = 0; i < static_cast<int>(st.unknown.size()); ++i)
       if (st.unknown[i] >= 0) st.P[i] = st.x[st.unknown[i]];
+    st.solved = st.P;
   } else {
     jacobi_sweeps(st.pairs, st.n, st.unknown, st.k, def.rounds, st.P, st.P_next);
     st.iterations = def.rounds;

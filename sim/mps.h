@@ -75,6 +75,7 @@ struct MpsState {
   std::vector<Eigen::Triplet<double>> triplets;  // scratch for A
   Eigen::VectorXd P;       // pressure P_i, clamped; the previous step's until this step's solve (N)
   Eigen::VectorXd P_next;  // scratch: the Jacobi sweep's new values (N)
+  Eigen::VectorXd solved;  // the central solve's last P_i before clamping, its next start (N)
   Eigen::VectorXd P_hat;   // P^_i, the least pressure around robot i (N)
   Eigen::Matrix2Xd g;      // pressure gradient g_i (2 x N)
   double residual = 0;     // this step's ||A P - b|| / ||b||, before clamping
