@@ -128,8 +128,10 @@ std::vector<RefLine> reference_lines(const StudySummary& study, const std::vecto
     const SweepRow& r = *o.rows.front();
     const double y = r.diverged ? std::numeric_limits<double>::quiet_NaN() : r.get(metric.column);
     if (!std::isfinite(y)) continue;
-    out.push_back({fmt::format("{} ({}) = {}", o.study->name, cell_text(*o.study, r), format_number(y, 3)), y,
-                   okabe_ito::bluish_green, Dash::dashed});
+    // The study's name says what it is (the headline table gives its values): a short label keeps clear
+    // of the line.
+    out.push_back({fmt::format("{} = {}", o.study->name, format_number(y, 3)), y, okabe_ito::bluish_green,
+                   Dash::dashed});
   }
   return out;
 }

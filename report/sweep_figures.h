@@ -50,7 +50,7 @@ PlotSpec study_line_plot(const StudySummary& study, const SweepMetric& metric, d
                          const std::vector<RefLine>& refs = {});
 
 // The single-run studies of `all` on the same base scenario as `study` (not itself), as reference lines of
-// `metric` labelled with the study's name and values: the MPS central solve beside its rounds, say.
+// `metric` labelled with the study's name: the MPS central solve beside the distributed solve's rounds, say.
 std::vector<RefLine> reference_lines(const StudySummary& study, const std::vector<StudySummary>& all,
                                      const SweepMetric& metric);
 
