@@ -76,8 +76,15 @@ TEST_F(SweepCommand, ARowEqualsTheMetricsOfPolywallRun) {
     for (size_t c = 0; c < header.size(); ++c) {
       std::string pointer = "/" + header[c];
       std::replace(pointer.begin(), pointer.end(), '.', '/');
-      if (c < 5 || header[c].find("methods.") == 0 || !metrics.contains(json::json_pointer(pointer)))
+      if (c < 5 || header[c].find("methods.") == 0) continue;
+      // A group none of whose metrics applies (pressure with the Gaussian) is null as a whole.
+      const std::string group = header[c].substr(0, header[c].find('.'));
+      if (group != header[c] && metrics.contains(group) && metrics[group].is_null()) {
+        EXPECT_EQ(row[c], "") << header[c];
+        compared++;
         continue;
+      }
+      if (!metrics.contains(json::json_pointer(pointer))) continue;
       const json& want = metrics[json::json_pointer(pointer)];
       if (want.is_null()) {
         EXPECT_EQ(row[c], "") << header[c];
