@@ -8,6 +8,8 @@
 #include <fmt/format.h>
 #include <thread>
 
+#include "sim/mps.h"
+
 namespace polywall {
 
 namespace {
@@ -43,23 +45,37 @@ Simulation::Simulation(const Scenario& sc, Method method, int steps, int save_ev
   out_.method = method;
   out_.steps = steps;
   out_.save_every = save_every_;
+  if (sc.control.collision.law == CollisionLaw::mps) {
+    mps_ = std::make_unique<MpsState>();
+    init_mps_state(sc.control.collision, sc.swarm.spacing, sc.swarm.count(), *mps_);
+    out_.pressure.resize(sc.swarm.count(), steps / save_every_ + 1);
+  }
 }
+
+Simulation::~Simulation() = default;
 
 bool Simulation::step() {
   if (k_ > steps_) return false;
   if (k_ % save_every_ == 0) sink_->save({k_ / save_every_, k_, &p_});
   const double collision = 2 * sc_.swarm.robot_radius;
-  const int parts = pool_.size();
-  update_pair_list(p_, sc_.control, collision, parts, pair_list_);
-  prepare_obstacle_distances(static_cast<int>(p_.cols()), sc_.obstacles, parts, od_, od_parts_);
+  const int n = static_cast<int>(p_.cols());
+  // The MPS pressure is one solve over the whole swarm (sim/mps.h): its step keeps the robots in one part,
+  // and its pairs within r_e are found on their own.
+  const int parts = mps_ ? 1 : pool_.size();
+  if (mps_)
+    measure_pairs(p_, std::max(sc_.control.collision.r_e, collision), collision, mps_->metrics_grid, pairs_,
+                  recorder_.pair_collided());
+  else
+    update_pair_list(p_, sc_.control, collision, parts, pair_list_);
+  prepare_obstacle_distances(n, sc_.obstacles, parts, od_, od_parts_);
   // Each part sums every input term for its robots, in the order one thread would (sim/step_pool.h).
-  pool_.run([&](int q) {
-    const RobotRange r{pair_list_.part_start[q], pair_list_.part_start[q + 1]};
+  const auto terms = [&](int q, RobotRange r) {
     u_.middleCols(r.lo, r.size()).setZero();
     add_formation_input(p_, lattice_, sc_.swarm.spacing, sc_.control, u_, r);
     add_goal_input(p_, lattice_, sc_.control, u_, r);
-    add_repulsion_input(p_, sc_.control, collision, u_, part_pairs_[q], recorder_.pair_collided(), pair_list_,
-                        q);
+    if (!mps_)
+      add_repulsion_input(p_, sc_.control, collision, u_, part_pairs_[q], recorder_.pair_collided(),
+                          pair_list_, q);
     measure_obstacle_distances(p_, sc_.obstacles, od_, exact_below_, r, od_parts_, q);
     if (method_ == Method::polygon_wall)
       add_polygon_wall_input(od_, *sc_.polygon_wall, u_, r);
@@ -68,10 +84,20 @@ bool Simulation::step() {
                           r);
     // Also catches NaN.
     part_ran_away_[q] = !(u_.middleCols(r.lo, r.size()).array().abs() < kRunawayDistance).all();
-  });
-  pairs_ = part_pairs_[0];
-  for (int q = 1; q < parts; ++q) merge_pair_stats(pairs_, part_pairs_[q]);
+  };
+  if (mps_) {
+    terms(0, {0, n});
+  } else {
+    pool_.run([&](int q) { terms(q, {pair_list_.part_start[q], pair_list_.part_start[q + 1]}); });
+    pairs_ = part_pairs_[0];
+    for (int q = 1; q < parts; ++q) merge_pair_stats(pairs_, part_pairs_[q]);
+  }
   settle_obstacle_minimum(p_, sc_.obstacles, od_, exact_below_, od_parts_, &pool_);
+  if (mps_) {  // p* = p + u_f + u_g + u_o, then the pressure correction (sim/mps.h)
+    add_mps_pressure_input(p_, sc_.obstacles, sc_.swarm.spacing, u_, *mps_);
+    if (k_ % save_every_ == 0) out_.pressure.col(k_ / save_every_) = mps_->P;
+    part_ran_away_[0] = !(u_.array().abs() < kRunawayDistance).all();
+  }
   recorder_.record(k_, p_, pairs_, od_, &pool_);
   if (std::count(part_ran_away_.begin(), part_ran_away_.end(), 1))
     runaway_ = find_runaway(sc_, method_, lattice_, p_, k_);
@@ -89,6 +115,7 @@ bool Simulation::step() {
 RunResult Simulation::finish() {
   recorder_.finish(p_, method_, out_);
   if (kept_) out_.trajectory = kept_->take();
+  if (mps_) write_pressure_metrics(*mps_, out_.metrics);
   return std::move(out_);
 }
 
@@ -142,9 +169,11 @@ double estimate_run_bytes(const Scenario& sc, int steps, int save_every, FrameSt
   // Frames in memory, the per-step series, and the working state: positions, inputs, grid, distances per
   // obstacle, and the pair list (about 20 pairs a robot at 32 bytes each in a lattice swarm); 940 bytes a
   // robot is the peak measured with one obstacle, 1.93 GB for two methods of 1M robots (README). A
-  // streamed run holds no frame of its own: the sink writes each one as it comes.
+  // streamed run holds no frame of its own: the sink writes each one as it comes. The MPS pressure of
+  // every kept frame stays in memory (one value a robot and frame).
   const double kept = storage == FrameStorage::memory ? frames * n * 2 * 8 : 0.0;
-  return kept + series + n * (940.0 + 24.0 * static_cast<double>(sc.obstacles.size()));
+  const double pressure = sc.control.collision.law == CollisionLaw::mps ? frames * n * 8 : 0.0;
+  return kept + pressure + series + n * (940.0 + 24.0 * static_cast<double>(sc.obstacles.size()));
 }
 
 }  // namespace polywall

@@ -23,6 +23,8 @@ inline constexpr int kMinRobotsPerThread = 8'000;
 // kMinRobotsPerThread robots.
 int threads_for_robots(int robots, int threads);
 
+struct MpsState;
+
 class Simulation {
  public:
   // `scenario` must outlive the simulation. Runs `steps` steps, handing every `save_every`-th state to
@@ -31,6 +33,7 @@ class Simulation {
   // depend on how many.
   Simulation(const Scenario& scenario, Method method, int steps, int save_every, int threads = 1,
              FrameSink* sink = nullptr);
+  ~Simulation();
   int threads() const { return pool_.size(); }
 
   // Measures the state of step k and, before the last step, advances it to k+1 (MODEL.md, "One step":
@@ -68,6 +71,9 @@ class Simulation {
   RunResult out_;
   std::unique_ptr<MemoryFrames> kept_;  // the frames, when no sink was given
   FrameSink* sink_;                     // kept_, or the sink given
+  // The MPS pressure's state (sim/mps.h) when control.collision.law is mps, else null. Behind a pointer so
+  // that Eigen's sparse solvers stay out of this header.
+  std::unique_ptr<MpsState> mps_;
 };
 
 }  // namespace polywall

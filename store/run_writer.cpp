@@ -52,6 +52,7 @@ void RunWriter::commit(const std::vector<RunResult>& runs) {
     files->trajectory.commit();
     write_tracked_csv(files->sub + "/tracked.csv", run);
     write_series_csv(files->sub + "/series.csv", run);
+    if (run.pressure.size()) write_pressure_npy(files->sub + "/pressure.npy", run);
     const nlohmann::json m = metrics_to_json(scenario_, run);
     write_file_atomic(files->sub + "/metrics.json", m.dump(2) + "\n");
     summary["methods"][method_name(run.method)] = m;
