@@ -73,8 +73,9 @@ TEST_F(RunCommand, WritesEveryOutputInTheDocumentedShapes) {
 }
 
 TEST_F(RunCommand, NumpyReadsTheTrajectory) {
-  if (run_process({"/usr/bin/python3", "-c", "import numpy"}).code != 0)
-    GTEST_SKIP() << "python3-numpy is not installed";
+  // numpy is part of the test (make test installs python3-numpy): without it the test fails, never skips.
+  ASSERT_EQ(run_process({"/usr/bin/python3", "-c", "import numpy"}).code, 0)
+      << "python3-numpy is not installed";
   ASSERT_EQ(run_polywall({"run", small_, "--method", "polygon_wall", "--steps", "10", "--out", dir_}).code,
             0);
   Result r = run_process({"/usr/bin/python3", "-c",

@@ -11,7 +11,9 @@ namespace polywall::render::test {
 namespace {
 
 TEST(Video, FfprobeSeesEveryFrameTheSizeAndYuv420p) {
-  if (find_program("ffmpeg").empty() || find_program("ffprobe").empty()) GTEST_SKIP() << "no ffmpeg";
+  // ffmpeg is a real component of these tests (make test installs it): without it they fail, never skip.
+  ASSERT_FALSE(find_program("ffmpeg").empty() || find_program("ffprobe").empty())
+      << "ffmpeg or ffprobe is not on PATH";
   constexpr int kFrames = 12;
   Scenario s = small_scenario();
   RunResult run = small_run(Method::polygon_wall);
@@ -57,7 +59,7 @@ TEST(Video, OddSizesAreRefused) {
 }
 
 TEST(Video, FfmpegErrorsComeWithTheTailOfItsStderr) {
-  if (find_program("ffmpeg").empty()) GTEST_SKIP() << "no ffmpeg";
+  ASSERT_FALSE(find_program("ffmpeg").empty()) << "ffmpeg is not on PATH";
   std::string path = temp_dir() + "/bad.mp4";
   try {
     VideoEncoder video(path, 32, 32, {.fps = 10, .preset = "no-such-preset"});
