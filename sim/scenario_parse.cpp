@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/geometry.h"
+#include "sim/json_reader.h"
 #include "sim/json_text.h"
 #include "sim/names.h"
 #include "sim/obstacle_transform.h"
@@ -23,21 +24,11 @@ using nlohmann::json;
 // Robots beyond this make even one state (positions, inputs, grid) outgrow a 32-bit index.
 constexpr long long kMaxRobots = 100'000'000;
 
-class Reader {
+// The shared checks (sim/json_reader.h), and those only a scenario needs.
+class Reader : public JsonReader<json> {
  public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
-
-  [[noreturn]] void fail(const std::string& path, const std::string& what) const {
-    throw ScenarioError(fmt::format("{}: {}: {}", source_, path.empty() ? "(top level)" : path, what));
-  }
-
-  // Rejects keys outside `allowed`, suggesting the nearest valid one.
-  void check_keys(const json& obj, const std::string& path, const std::vector<std::string>& allowed) const {
-    for (const auto& [key, _] : obj.items()) {
-      if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-      fail(join(path, key), unknown_key_message(key, allowed));
-    }
-  }
+  using JsonReader::JsonReader;
+  using JsonReader::number;
 
   const json& object(const json& parent, const std::string& path, const std::string& key) const {
     const json& v = required(parent, path, key);
@@ -45,17 +36,6 @@ class Reader {
     return v;
   }
 
-  const json& required(const json& parent, const std::string& path, const std::string& key) const {
-    if (!parent.contains(key)) fail(join(path, key), "missing required key");
-    return parent.at(key);
-  }
-
-  double number(const json& v, const std::string& path) const {
-    if (!v.is_number()) fail(path, "expected a number");
-    double x = v.get<double>();
-    if (!std::isfinite(x)) fail(path, "expected a finite number");
-    return x;
-  }
   double number(const json& parent, const std::string& path, const std::string& key) const {
     return number(required(parent, path, key), join(path, key));
   }
@@ -79,10 +59,6 @@ class Reader {
       fail(path, fmt::format("expected an integer in {}..{}, got {}", lo, hi, x));
     return static_cast<long long>(x);
   }
-  std::string string(const json& v, const std::string& path) const {
-    if (!v.is_string()) fail(path, "expected a string");
-    return v.get<std::string>();
-  }
   Eigen::Vector2d point(const json& v, const std::string& path) const {
     if (!v.is_array() || v.size() != 2) fail(path, "expected a point [x, y]");
     return {number(v[0], path + "[0]"), number(v[1], path + "[1]")};
@@ -91,13 +67,6 @@ class Reader {
     if (!v.is_array()) fail(path, "expected an array");
     return v;
   }
-
-  static std::string join(const std::string& path, const std::string& key) {
-    return path.empty() ? key : path + "." + key;
-  }
-
- private:
-  std::string source_;
 };
 
 void read_swarm(const Reader& rd, const json& j, SwarmDef& s) {

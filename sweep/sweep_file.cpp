@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "sim/json_reader.h"
 #include "sim/json_text.h"
 #include "sim/names.h"
 #include "sim/scenario_paths.h"
@@ -34,40 +35,16 @@ std::string key_path(const std::string& parent, const std::string& key) {
   return fmt::format("{}[\"{}\"]", parent, key);
 }
 
-class Reader {
+// The shared checks (sim/json_reader.h), and the sweep's names.
+class Reader : public JsonReader<ojson> {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const std::string& path, const std::string& what) const {
-    throw ScenarioError(fmt::format("{}: {}: {}", file_, path.empty() ? "(top level)" : path, what));
-  }
-  void check_keys(const ojson& obj, const std::string& path, const std::vector<std::string>& allowed) const {
-    for (const auto& [key, _] : obj.items()) {
-      if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-      fail(path.empty() ? key : path + "." + key, unknown_key_message(key, allowed));
-    }
-  }
-  std::string string(const ojson& v, const std::string& path) const {
-    if (!v.is_string()) fail(path, "expected a string");
-    return v.get<std::string>();
-  }
+  using JsonReader::JsonReader;
   // Sweep and study names name folders and jobs: the scenario name's rule (sim/names.h).
   std::string plain_name(const ojson& v, const std::string& path) const {
     std::string s = string(v, path);
     if (std::string problem = path_name_problem(s); !problem.empty()) fail(path, problem);
     return s;
   }
-  double number(const ojson& v, const std::string& path) const {
-    if (!v.is_number()) fail(path, "expected a number");
-    return v.get<double>();
-  }
-  const ojson& required(const ojson& obj, const std::string& path, const std::string& key) const {
-    if (!obj.contains(key)) fail(path.empty() ? key : path + "." + key, "missing required key");
-    return obj.at(key);
-  }
-
- private:
-  std::string file_;
 };
 
 Axis read_axis(const Reader& rd, const std::string& path, const std::string& key, const ojson& v) {
