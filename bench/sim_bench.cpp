@@ -18,13 +18,17 @@ const Scenario& diamond() {
   return sc;
 }
 
-// Steps a state forever-ish: enough steps that the benchmark never reaches the end, keeping 2 frames.
+// The paper's whole run (3000 steps, two frames kept) per iteration, so that every figure covers the same
+// stretch: the approach, the pass around the obstacle and the regrouping cost different amounts a step.
 void step_loop(benchmark::State& state, const Scenario& sc, Method method) {
-  constexpr int kSteps = 1'000'000;
-  Simulation sim(sc, method, kSteps, kSteps, static_cast<int>(state.range(0)));
-  for (auto _ : state) benchmark::DoNotOptimize(sim.step());
-  state.counters["steps/s"] =
-      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  long long steps = 0;
+  for (auto _ : state) {
+    Simulation sim(sc, method, sc.steps, sc.steps, static_cast<int>(state.range(0)));
+    while (sim.step()) {
+    }
+    steps += sc.steps;
+  }
+  state.counters["steps/s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
   state.counters["N"] = sc.swarm.count();
 }
 
@@ -32,16 +36,18 @@ void BM_DiamondPotential(benchmark::State& s) { step_loop(s, diamond(), Method::
 void BM_DiamondPolygonWall(benchmark::State& s) { step_loop(s, diamond(), Method::polygon_wall); }
 BENCHMARK(BM_DiamondPotential)
     ->ArgName("threads")
+    ->MinTime(2.0)
     ->Arg(1)
     ->Arg(2)
     ->UseRealTime()
-    ->Unit(benchmark::kMicrosecond);
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DiamondPolygonWall)
     ->ArgName("threads")
+    ->MinTime(2.0)
     ->Arg(1)
     ->Arg(2)
     ->UseRealTime()
-    ->Unit(benchmark::kMicrosecond);
+    ->Unit(benchmark::kMillisecond);
 
 // A square swarm of range(0) robots stepped on range(1) threads, whatever kMinRobotsPerThread says: this
 // is the measurement that sets it.

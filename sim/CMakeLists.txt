@@ -26,6 +26,9 @@ target_link_libraries(polywall_sim PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::n
                       Threads::Threads polywall_warnings)
 # No fused multiply-add contraction: the AVX2 and the baseline build of the repulsion kernel must round
 # alike, so results do not depend on the CPU (ISO C++ mode already implies it; this states it).
-target_compile_options(polywall_sim PRIVATE -ffp-contract=off)
+# -fno-trapping-math and -fno-math-errno: nothing here reads floating-point exception flags or errno, and
+# without them GCC keeps a branch for every comparison, min/max or sqrt that might set one, so loops with a
+# clamp, a cutoff or a norm do not vectorise. Neither changes a result.
+target_compile_options(polywall_sim PRIVATE -ffp-contract=off -fno-trapping-math -fno-math-errno)
 # sim/scenario_paths.h takes and returns nlohmann::json: its users need the header too.
 target_link_libraries(polywall_sim PUBLIC nlohmann_json::nlohmann_json)

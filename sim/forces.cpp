@@ -14,9 +14,40 @@ using Eigen::Matrix2Xd;
 using Eigen::Vector2d;
 
 double formation_weight(double dist, double spacing, const ControlDef& c) {
-  if (dist > c.sensor_range) return 0;
-  return c.weights == Weights::binary ? 1.0 : std::exp(-std::abs(dist - spacing));
+  return formation_weight(dist, spacing, c.sensor_range, c.weights == Weights::binary);
 }
+
+namespace {
+
+// The term eq. 24 adds for one formation edge, e = eps a_ij (p_i - p_j - d_j), for j = i + stride and the
+// slot's offset d_j, i = lo .. hi-1, into e[2 (i - lo)] and e[2 (i - lo) + 1]. In the lattice's id order
+// the neighbour in row r+1 is i + 1 and the one in column c+1 is i + rows (sim/formation.h); pairs that are
+// no edge (a top row's i + 1) are weighed too, and the caller skips them. One vector loop (AVX-512 or AVX2
+// where the CPU has it, the same IEEE operations in every build, so the same bits).
+template <bool kBinary>
+[[gnu::always_inline]] inline void formation_edge_loop(const double* __restrict p, int stride, int lo, int hi,
+                                                       double spacing, double epsilon, double range,
+                                                       double ox, double oy, double* __restrict e) {
+  for (int i = lo; i < hi; ++i) {
+    const double dx = p[2 * i] - p[2 * (i + stride)], dy = p[2 * i + 1] - p[2 * (i + stride) + 1];
+    const double w = epsilon * formation_weight(std::sqrt(dx * dx + dy * dy), spacing, range, kBinary);
+    e[2 * (i - lo)] = w * (dx - ox);
+    e[2 * (i - lo) + 1] = w * (dy - oy);
+  }
+}
+
+__attribute__((target_clones("avx512f", "avx2", "default"))) void formation_edge_terms(
+    const double* __restrict p, int stride, NeighbourSlot slot, int lo, int hi, double spacing,
+    double epsilon, double range, bool binary, double* __restrict e) {
+  // One loop per weighting: GCC does not vectorise a select on a loop-invariant flag.
+  const double ox = spacing * kSlotOffset[slot].x(), oy = spacing * kSlotOffset[slot].y();
+  if (binary)
+    formation_edge_loop<true>(p, stride, lo, hi, spacing, epsilon, range, ox, oy, e);
+  else
+    formation_edge_loop<false>(p, stride, lo, hi, spacing, epsilon, range, ox, oy, e);
+}
+
+}  // namespace
 
 void add_formation_input(const Matrix2Xd& p, const Lattice& l, double spacing, const ControlDef& c,
                          Matrix2Xd& u) {
@@ -26,17 +57,29 @@ void add_formation_input(const Matrix2Xd& p, const Lattice& l, double spacing, c
 void add_formation_input(const Matrix2Xd& p, const Lattice& l, double spacing, const ControlDef& c,
                          Matrix2Xd& u, RobotRange range) {
   // a_ij = a_ji and d_j flips with the direction, so each edge's term serves both ends with opposite signs.
-  // A range takes the edges that touch its robots in the same order as the whole loop: an edge's far end
-  // (row r+1 or column c+1) is at most `rows` indices on, so earlier edges cannot reach the range.
-  for (int i = std::max(0, range.lo - l.rows); i < range.hi; ++i)
-    for (int s : {kLeft, kBack}) {
-      const int j = l.neighbour(s, i);
-      if (j < 0 || !(range.contains(i) || range.contains(j))) continue;
-      const Vector2d d = p.col(i) - p.col(j);
-      const Vector2d e = c.epsilon * formation_weight(d.norm(), spacing, c) * (d - spacing * kSlotOffset[s]);
-      if (range.contains(i)) u.col(i) -= e;
-      if (range.contains(j)) u.col(j) += e;
-    }
+  // The edges touching the range start at most `rows` robots before it (column c-1). Each is weighed
+  // once in a vector pass, then every robot adds its four in the order of one loop over the edges: from
+  // column c-1, from row r-1, then its own towards row r+1 and column c+1.
+  if (range.size() <= 0) return;
+  const int lo = std::max(0, range.lo - l.rows), m = range.hi - lo;
+  thread_local std::vector<double> up, back;  // the edges towards row r+1 and column c+1, from lo on
+  up.resize(2 * m);
+  back.resize(2 * m);
+  const bool binary = c.weights == Weights::binary;
+  const int n = static_cast<int>(p.cols());
+  formation_edge_terms(p.data(), 1, kLeft, lo, std::min(range.hi, n - 1), spacing, c.epsilon, c.sensor_range,
+                       binary, up.data());
+  formation_edge_terms(p.data(), l.rows, kBack, lo, std::min(range.hi, n - l.rows), spacing, c.epsilon,
+                       c.sensor_range, binary, back.data());
+  for (int i = range.lo; i < range.hi; ++i) {
+    double ux = u(0, i), uy = u(1, i);
+    if (const int f = l.neighbour(kFront, i); f >= 0) ux += back[2 * (f - lo)], uy += back[2 * (f - lo) + 1];
+    if (const int r = l.neighbour(kRight, i); r >= 0) ux += up[2 * (r - lo)], uy += up[2 * (r - lo) + 1];
+    if (l.neighbour(kLeft, i) >= 0) ux -= up[2 * (i - lo)], uy -= up[2 * (i - lo) + 1];
+    if (l.neighbour(kBack, i) >= 0) ux -= back[2 * (i - lo)], uy -= back[2 * (i - lo) + 1];
+    u(0, i) = ux;
+    u(1, i) = uy;
+  }
 }
 
 void add_goal_input(const Matrix2Xd& p, const Lattice& l, const ControlDef& c, Matrix2Xd& u) {
@@ -66,16 +109,15 @@ constexpr int kBlockPairs = 512;
 // gain exp(-|d|^2 / sigma_c^2) for d = (dx, dy): the one expression every pass uses, so that a pair's
 // term has the same bits wherever it is summed.
 inline double repulsion_weight(double dx, double dy, double gain, double inv_s2) {
-  return gain * exp_nonpositive(-(dx * dx + dy * dy) * inv_s2);
+  return gain * exp_nonpositive(std::max(-700.0, -(dx * dx + dy * dy) * inv_s2));
 }
 
-// k_i = repulsion_weight over the kept pairs: one vector loop, and on a CPU with AVX2 the loader picks a
-// 4-lane build of it. Both builds do the same IEEE operations in the same order (no FMA contraction:
-// sim/CMakeLists.txt), so the bits do not depend on the CPU. Kept pairs are within the 6 sigma_c cutoff,
-// so the argument stays in [-36, 0], far inside exp_nonpositive's domain.
-__attribute__((target_clones("avx2", "default"))) void repulsion_kernel(const double* dx, const double* dy,
-                                                                        double* k, size_t m, double gain,
-                                                                        double inv_s2) {
+// k_i = repulsion_weight over the kept pairs: one vector loop, and on a CPU with AVX-512 or AVX2 the loader
+// picks an 8- or 4-lane build of it. All builds do the same IEEE operations in the same order (no FMA
+// contraction: sim/CMakeLists.txt), so the bits do not depend on the CPU. Kept pairs are within the 6 sigma_c
+// cutoff, so the argument stays in [-36, 0], far inside exp_nonpositive's domain.
+__attribute__((target_clones("avx512f", "avx2", "default"))) void repulsion_kernel(
+    const double* dx, const double* dy, double* k, size_t m, double gain, double inv_s2) {
   for (size_t i = 0; i < m; ++i) k[i] = repulsion_weight(dx[i], dy[i], gain, inv_s2);
 }
 
@@ -131,28 +173,45 @@ void split_pair_list(int parts, PairList& list) {
       }
 }
 
-bool pair_list_stale(const Matrix2Xd& p, double radius, double skin, const PairList& list) {
+// Robots moving together keep their distances: the list stays valid while every robot's displacement since
+// the build differs from one common vector c by at most half the skin, since then no distance has shrunk
+// by more than the skin. c is the centre of the displacements' bounding box, which makes the largest
+// difference as small as such a c can make it per axis. Minimum and maximum do not depend on the order
+// they are taken in, so the answer is the same for any split.
+bool pair_list_stale(const Matrix2Xd& p, double radius, double skin, const PairList& list, StepPool* pool) {
   if (list.radius != radius || list.built_at.cols() != p.cols()) return true;
-  return (p - list.built_at).colwise().squaredNorm().maxCoeff() > 0.25 * skin * skin;
+  const int n = static_cast<int>(p.cols()), parts = pool ? pool->size() : 1;
+  std::vector<Eigen::Vector4d> box(parts,
+                                   Eigen::Vector4d::Constant(-std::numeric_limits<double>::infinity()));
+  for_ranges(pool, n, [&](int q, RobotRange r) {
+    if (!r.size()) return;
+    const Matrix2Xd d = p.middleCols(r.lo, r.size()) - list.built_at.middleCols(r.lo, r.size());
+    box[q] << d.rowwise().maxCoeff(), -d.rowwise().minCoeff();
+  });
+  Eigen::Vector4d all = box[0];
+  for (const auto& b : box) all = all.cwiseMax(b);
+  const Eigen::Vector2d c = 0.5 * (all.head<2>() - all.tail<2>());
+  std::vector<double> worst(parts, 0.0);
+  for_ranges(pool, n, [&](int q, RobotRange r) {
+    if (!r.size()) return;
+    worst[q] = ((p.middleCols(r.lo, r.size()) - list.built_at.middleCols(r.lo, r.size())).colwise() - c)
+                   .colwise()
+                   .squaredNorm()
+                   .maxCoeff();
+  });
+  return *std::max_element(worst.begin(), worst.end()) > 0.25 * skin * skin;
 }
 
 }  // namespace
 
 void update_pair_list(const Matrix2Xd& p, const ControlDef& c, double collision_distance, int parts,
-                      PairList& list) {
+                      PairList& list, StepPool* pool) {
   const double cut = repulsion_cutoff(c), skin = kPairListSkinSigmas * c.sigma_c;
   const double reach = std::max(cut, collision_distance);
-  const bool stale = pair_list_stale(p, reach + skin, skin, list);
+  const bool stale = pair_list_stale(p, reach + skin, skin, list, pool);
   if (stale) build_pair_list(p, reach + skin, list);
   if (stale || static_cast<int>(list.part_start.size()) != parts + 1) split_pair_list(parts, list);
-  // The list's length drifts by a few pairs a build: room for a quarter more spares a copy of the scratch
-  // (four arrays of 20 pairs a robot) each time it grows.
-  const size_t m = list.partner.size();
-  if (list.dx.capacity() < m)
-    for (auto* v : {&list.dx, &list.dy, &list.k}) v->reserve(m + m / 4);
-  if (list.kept.capacity() < m) list.kept.reserve(m + m / 4);
-  list.dx.resize(m), list.dy.resize(m), list.k.resize(m), list.kept.resize(m);
-  list.kept_end.resize(p.cols());
+  list.scratch.resize(parts);
 }
 
 void merge_pair_stats(PairStats& into, const PairStats& part) {
@@ -172,17 +231,13 @@ void add_repulsion_input(const Matrix2Xd& p, const ControlDef& c, double collisi
                          PairStats& stats, std::vector<char>& collided, PairList& list, int part) {
   const double cut = repulsion_cutoff(c), reach = std::max(cut, collision_distance);
   const double inv_s2 = 1.0 / (c.sigma_c * c.sigma_c), gain = c.alpha * 2 * c.k_c * inv_s2;
-  // Every listed pair is measured for the metrics; only those within the cutoff (so within S) get a term,
-  // and the rest, about a quarter of the list, are dropped as each block is gathered.
+  // Every listed pair is measured for the metrics; only those within the cutoff (so within S) get a term.
   const double cut2 = cut * cut, col2 = collision_distance * collision_distance;
   stats = PairStats{};
   stats.min_d2 = std::numeric_limits<double>::infinity();
   const int lo = list.part_start[part], hi = list.part_start[part + 1];
   const int* start = list.row_start.data();
   const int* partner = list.partner.data();
-  // The part's slices of the scratch arrays: parts never share an entry.
-  double *dx = list.dx.data(), *dy = list.dy.data(), *k = list.k.data();
-  int *kept = list.kept.data(), *kept_end = list.kept_end.data();
   const double* x = p.data();  // x of robot a at 2a, y at 2a + 1
   double* f = u.data();
   // First the pairs from earlier parts' rows, in row order: the whole pass adds them to this part's
@@ -197,19 +252,29 @@ void add_repulsion_input(const Matrix2Xd& p, const ControlDef& c, double collisi
     f[2 * b] -= w * ex;
     f[2 * b + 1] -= w * ey;
   }
+  PairScratch& s = list.scratch[part];
   for (int a0 = lo; a0 < hi;) {
-    // A block of whole rows, about kBlockPairs pairs, so that its scratch stays in L1 across the passes.
-    // Its kept pairs are packed from start[a0] on: packing only moves entries down.
+    // A block of whole rows, about kBlockPairs pairs, in three passes over the part's scratch, which stays
+    // in L1: gather and measure the pairs, keeping those within the cutoff; weigh them (the vector
+    // kernel); add their terms.
     int a1 = a0;
     while (a1 < hi && start[a1] - start[a0] < kBlockPairs) ++a1;
-    int w = start[a0];
+    const int t0 = start[a0];
+    if (static_cast<int>(s.dx.size()) < start[a1] - t0)
+      for (auto* v : {&s.dx, &s.dy, &s.k}) v->resize(start[a1] - t0);
+    s.kept.resize(std::max(s.kept.size(), s.dx.size()));
+    s.kept_end.resize(std::max(s.kept_end.size(), static_cast<size_t>(a1 - a0)));
+    double *dx = s.dx.data(), *dy = s.dy.data(), *k = s.k.data();
+    int *kept = s.kept.data(), *kept_end = s.kept_end.data();
+    int w = 0;
     for (int a = a0; a < a1; ++a) {
+      const double xa = x[2 * a], ya = x[2 * a + 1];
       for (int t = start[a]; t < start[a + 1]; ++t) {
         const int b = partner[t];
-        const double ex = x[2 * a] - x[2 * b], ey = x[2 * a + 1] - x[2 * b + 1], d2 = ex * ex + ey * ey;
+        const double ex = xa - x[2 * b], ey = ya - x[2 * b + 1], d2 = ex * ex + ey * ey;
         // Rarely true once a close pair is known. Rows come in increasing a, so on a tie the lowest
         // (a, b) stays.
-        if (d2 < stats.min_d2 || (d2 == stats.min_d2 && a == stats.min_i && b < stats.min_j)) {
+        if (d2 <= stats.min_d2 && (d2 < stats.min_d2 || (a == stats.min_i && b < stats.min_j))) {
           stats.min_d2 = d2;
           stats.min_i = a;  // rows hold the lower index
           stats.min_j = b;
@@ -224,13 +289,12 @@ void add_repulsion_input(const Matrix2Xd& p, const ControlDef& c, double collisi
         kept[w] = b;
         w += d2 <= cut2;  // no branch: which pairs go is unpredictable
       }
-      kept_end[a] = w;
+      kept_end[a - a0] = w;
     }
-    repulsion_kernel(dx + start[a0], dy + start[a0], k + start[a0], static_cast<size_t>(w - start[a0]), gain,
-                     inv_s2);
-    for (int a = a0, t = start[a0]; a < a1; ++a) {
+    repulsion_kernel(dx, dy, k, static_cast<size_t>(w), gain, inv_s2);
+    for (int a = a0, t = 0; a < a1; ++a) {
       double fx = 0, fy = 0;  // robot a's share, stored once after its row
-      for (; t < kept_end[a]; ++t) {
+      for (; t < kept_end[a - a0]; ++t) {
         const int b = kept[t];
         const double ex = k[t] * dx[t], ey = k[t] * dy[t];
         fx += ex;

@@ -3,9 +3,12 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <vector>
 
+#include "sim/fast_exp.h"
 #include "sim/formation.h"
 #include "sim/geometry.h"
 #include "sim/neighbour_grid.h"
@@ -18,7 +21,13 @@ namespace polywall {
 // skipping it keeps the grid sum equal to the exact all-pairs sum (MODEL.md allows ~7 sigma_c).
 inline constexpr double kRepulsionCutoffSigmas = 6.0;
 
-// a_ij of eq. 24: exp(-| dist - d* |) (exponential) or 1 (binary) within S, else 0.
+// a_ij of eq. 24: exp(-| dist - d* |) (exponential) or 1 (binary) within S (`range`), else 0. Inline, so
+// that the formation pass's vector loop can use it. exp_nonpositive is within 2 ulp of std::exp; the clamp
+// keeps it in its domain, where the weight is below 1e-304 either way.
+inline double formation_weight(double dist, double spacing, double range, bool binary) {
+  const double e = exp_nonpositive(std::max(-700.0, -std::abs(dist - spacing)));  // finite
+  return (binary ? 1.0 : e) * static_cast<double>(dist <= range);  // no branch: a vector loop calls it
+}
 double formation_weight(double dist, double spacing, const ControlDef& control);
 
 // Eq. 24, consensus formation: u_f = -eps sum_j a_ij (p_i - p_j - d_j) over the grid neighbours.
@@ -47,20 +56,27 @@ struct PairStats {
   long long collisions = 0;    // pairs closer than the collision distance
 };
 
-// Pairs within the cutoff plus a skin, found through the cell grid and kept until some robot has moved
-// half the skin since (a Verlet list): every pair within the cutoff now is still in it, so the sum is
-// the same, and most steps skip the grid and its candidate pairs. Each pair is listed once, under one of
+// One part's scratch for a block of listed pairs (sim/forces.cpp): p_a - p_b and the kernel value of each
+// pair within the cutoff, its partner, and where each row's kept pairs end. Sized to the largest block, so
+// it stays in L1 and is reused block after block.
+struct PairScratch {
+  std::vector<double> dx, dy, k;
+  std::vector<int> kept, kept_end;
+};
+
+// Pairs within the cutoff plus a skin, found through the cell grid and kept until the robots have moved
+// apart by half the skin since (a Verlet list): every pair within the cutoff now is still in it, so the sum
+// is the same, and most steps skip the grid and its candidate pairs. Each pair is listed once, under one of
 // its robots (rows of a compressed sparse row table), so a robot's share of its row's terms adds up in
 // registers and is stored once.
 struct PairList {
   NeighbourGrid grid;
-  Eigen::Matrix2Xd built_at;        // positions at the last build (2 x N)
-  double radius = -1;               // the list's reach at the last build
-  std::vector<int> row_start;       // robot a's pairs are partner[row_start[a] .. row_start[a + 1]) (N + 1)
-  std::vector<int> partner;         // the other robot (index = id - 1) of each listed pair
-  std::vector<double> dx, dy, k;    // scratch: p_a - p_b and the kernel value of each kept pair
-  std::vector<int> kept, kept_end;  // scratch: partners within the cutoff, and where each row of them ends
-  std::vector<int> found;           // scratch for a build: (row, partner) of each pair found
+  Eigen::Matrix2Xd built_at;         // positions at the last build (2 x N)
+  double radius = -1;                // the list's reach at the last build
+  std::vector<int> row_start;        // robot a's pairs are partner[row_start[a] .. row_start[a + 1]) (N + 1)
+  std::vector<int> partner;          // the other robot (index = id - 1) of each listed pair
+  std::vector<int> found;            // scratch for a build: (row, partner) of each pair found
+  std::vector<PairScratch> scratch;  // per part
   // The split of the rows into parts (sim/step_pool.h), balanced by pairs: part q owns the robots
   // part_start[q] .. part_start[q + 1] - 1 (parts + 1). A pair whose partner lies in a later part than
   // its row is also listed, as (row, partner), under the partner's part: that part sums the pair's term
@@ -78,12 +94,13 @@ inline constexpr double kPairListSkinSigmas = 1.0;
 void add_repulsion_input(const Eigen::Matrix2Xd& p, const ControlDef& control, double collision_distance,
                          Eigen::Matrix2Xd& u, PairStats& stats, std::vector<char>& collided, PairList& list);
 
-// The split pass: update_pair_list once (on one thread), then add_repulsion_input for each part at once.
+// The split pass: update_pair_list once (its staleness test split across `pool`, the rebuild on one thread),
+// then add_repulsion_input for each part at once.
 // Each part writes only its robots' inputs and flags and its rows' scratch, and `stats` holds its rows'
 // pairs; merged in part order (merge_pair_stats) they are what the whole pass gives, and so are the inputs,
 // bit for bit.
 void update_pair_list(const Eigen::Matrix2Xd& p, const ControlDef& control, double collision_distance,
-                      int parts, PairList& list);
+                      int parts, PairList& list, StepPool* pool = nullptr);
 void add_repulsion_input(const Eigen::Matrix2Xd& p, const ControlDef& control, double collision_distance,
                          Eigen::Matrix2Xd& u, PairStats& stats, std::vector<char>& collided, PairList& list,
                          int part);

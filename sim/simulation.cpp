@@ -66,7 +66,7 @@ bool Simulation::step() {
     measure_pairs(p_, std::max(sc_.control.collision.r_e, collision), collision, mps_->metrics_grid, pairs_,
                   recorder_.pair_collided());
   else
-    update_pair_list(p_, sc_.control, collision, parts, pair_list_);
+    update_pair_list(p_, sc_.control, collision, parts, pair_list_, &pool_);
   prepare_obstacle_distances(n, sc_.obstacles, parts, od_, od_parts_);
   // Each part sums every input term for its robots, in the order one thread would (sim/step_pool.h).
   const auto terms = [&](int q, RobotRange r) {

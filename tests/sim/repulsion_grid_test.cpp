@@ -73,6 +73,35 @@ TEST(RepulsionGrid, IncludesPairsExactlyAtTheSensorRange) {
   EXPECT_LT((grid_repulsion(q, c) - all_pairs_repulsion(q, c)).cwiseAbs().maxCoeff(), kInputTol);
 }
 
+TEST(RepulsionGrid, ListOutlivesACommonMotionAndStaysExact) {
+  // A 16 x 16 lattice swept far across the plane with a small random jitter on top: the list may keep
+  // its pairs across the sweep (robots moving together keep their distances), and every step's sum
+  // must still be the all-pairs one. The skin is sigma_c = 0.5, so robots may drift 0.25 apart in all.
+  ControlDef c;
+  Eigen::Matrix2Xd p(2, 256);
+  for (int i = 0; i < 256; ++i) p.col(i) << i % 16, i / 16;
+  std::mt19937_64 rng(99);
+  std::uniform_real_distribution<double> jitter(-0.02, 0.02);
+  PairList list;
+  PairStats stats;
+  std::vector<char> collided(p.cols(), 0);
+  int builds = 0;
+  Eigen::Matrix2Xd built;
+  for (int step = 0; step < 120; ++step) {
+    Eigen::Matrix2Xd u = Eigen::Matrix2Xd::Zero(2, p.cols());
+    add_repulsion_input(p, c, 0.2, u, stats, collided, list);
+    if (step == 0 || list.built_at != built) builds++, built = list.built_at;
+    ASSERT_LT((u - all_pairs_repulsion(p, c)).cwiseAbs().maxCoeff(), kInputTol) << "step " << step;
+    p.row(0).array() += 0.7;  // 84 units along x in all, far past the skin
+    p.row(1).array() -= 0.3;
+    for (int i = 0; i < p.cols(); ++i) p.col(i) += Eigen::Vector2d(jitter(rng), jitter(rng));
+  }
+  // The jitter is a random walk of up to 0.02 a step per axis: it takes a few dozen steps to spread robots
+  // 0.25 apart, so the list is rebuilt a few times, not every step as the sweep alone would force.
+  EXPECT_GE(builds, 2) << builds << " builds";
+  EXPECT_LE(builds, 20) << builds << " builds";
+}
+
 TEST(RepulsionGrid, WholeRunMatchesAllPairsWithinTolerance) {
   // A 12 x 12 swarm through a diamond with the paper's gains, 400 steps: the product's Simulation against
   // the same step written here with the all-pairs sum.
