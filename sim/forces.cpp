@@ -1,6 +1,7 @@
 #include "sim/forces.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -181,23 +182,29 @@ void split_pair_list(int parts, PairList& list) {
 bool pair_list_stale(const Matrix2Xd& p, double radius, double skin, const PairList& list, StepPool* pool) {
   if (list.radius != radius || list.built_at.cols() != p.cols()) return true;
   const int n = static_cast<int>(p.cols()), parts = pool ? pool->size() : 1;
-  std::vector<Eigen::Vector4d> box(parts,
-                                   Eigen::Vector4d::Constant(-std::numeric_limits<double>::infinity()));
-  for_ranges(pool, n, [&](int q, RobotRange r) {
-    if (!r.size()) return;
-    const Matrix2Xd d = p.middleCols(r.lo, r.size()) - list.built_at.middleCols(r.lo, r.size());
-    box[q] << d.rowwise().maxCoeff(), -d.rowwise().minCoeff();
+  const double inf = std::numeric_limits<double>::infinity();
+  const double *q = p.data(), *b = list.built_at.data();  // x at 2i, y at 2i + 1
+  // Per part: the largest and the negated smallest displacement along x and y.
+  std::vector<std::array<double, 4>> box(parts, {-inf, -inf, -inf, -inf});
+  for_ranges(pool, n, [&](int part, RobotRange r) {
+    auto& m = box[part];
+    for (int i = r.lo; i < r.hi; ++i) {
+      const double dx = q[2 * i] - b[2 * i], dy = q[2 * i + 1] - b[2 * i + 1];
+      m = {std::max(m[0], dx), std::max(m[1], dy), std::max(m[2], -dx), std::max(m[3], -dy)};
+    }
   });
-  Eigen::Vector4d all = box[0];
-  for (const auto& b : box) all = all.cwiseMax(b);
-  const Eigen::Vector2d c = 0.5 * (all.head<2>() - all.tail<2>());
+  std::array<double, 4> all = box[0];
+  for (const auto& m : box)
+    for (int k = 0; k < 4; ++k) all[k] = std::max(all[k], m[k]);
+  const double cx = 0.5 * (all[0] - all[2]), cy = 0.5 * (all[1] - all[3]);
   std::vector<double> worst(parts, 0.0);
-  for_ranges(pool, n, [&](int q, RobotRange r) {
-    if (!r.size()) return;
-    worst[q] = ((p.middleCols(r.lo, r.size()) - list.built_at.middleCols(r.lo, r.size())).colwise() - c)
-                   .colwise()
-                   .squaredNorm()
-                   .maxCoeff();
+  for_ranges(pool, n, [&](int part, RobotRange r) {
+    double w = 0;
+    for (int i = r.lo; i < r.hi; ++i) {
+      const double dx = q[2 * i] - b[2 * i] - cx, dy = q[2 * i + 1] - b[2 * i + 1] - cy;
+      w = std::max(w, dx * dx + dy * dy);
+    }
+    worst[part] = w;
   });
   return *std::max_element(worst.begin(), worst.end()) > 0.25 * skin * skin;
 }
