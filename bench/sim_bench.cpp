@@ -72,7 +72,7 @@ void BM_SquareSwarm(benchmark::State& state) {
 }
 BENCHMARK(BM_SquareSwarm)
     ->ArgNames({"N", "threads"})
-    ->ArgsProduct({{4'000, 8'000, 16'000, 32'000, 100'000, 1'000'000}, {1, 2}})
+    ->ArgsProduct({{2'000, 4'000, 8'000, 16'000, 32'000, 100'000, 1'000'000}, {1, 2}})
     ->MinTime(2.0)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);

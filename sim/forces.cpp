@@ -352,6 +352,17 @@ void refine_obstacle_minimum(const Matrix2Xd& p, const std::vector<Obstacle>& ob
 
 }  // namespace
 
+namespace {
+
+// s[stride i] = distance_lower_bound of robot i, for the robots of `range`. AVX-512 or AVX2 where the CPU
+// has it, the same IEEE operations in every build.
+__attribute__((target_clones("avx512f", "avx2", "default"))) void obstacle_bounds_pass(
+    const double* __restrict p, const ObstacleBounds& b, RobotRange range, double* __restrict s, int stride) {
+  for (int i = range.lo; i < range.hi; ++i) s[stride * i] = distance_lower_bound(b, p[2 * i], p[2 * i + 1]);
+}
+
+}  // namespace
+
 void prepare_obstacle_distances(int n, const std::vector<Obstacle>& obstacles, int parts,
                                 ObstacleDistances& od, ObstacleParts& op) {
   const int m = static_cast<int>(obstacles.size());
@@ -370,9 +381,12 @@ void measure_obstacle_distances(const Matrix2Xd& p, const std::vector<Obstacle>&
                                 ObstacleDistances& od, double exact_below, RobotRange range,
                                 ObstacleParts& op, int part) {
   ObstacleNearest exact, least;
+  // Every robot's bound first, in one vector loop per obstacle; then the robots near a polygon made exact.
+  const int m = static_cast<int>(od.s.rows());
+  for (int k = 0; k < m; ++k) obstacle_bounds_pass(p.data(), op.bounds[k], range, od.s.data() + k, m);
   for (int i = range.lo; i < range.hi; ++i)
-    for (int k = 0; k < od.s.rows(); ++k) {
-      const double bound = distance_lower_bound(op.bounds[k], p.col(i));
+    for (int k = 0; k < m; ++k) {
+      const double bound = od.s(k, i);
       if (bounded(obstacles[k], bound, exact_below)) {
         od.s(k, i) = bound;
         od.n[k].col(i).setZero();

@@ -122,14 +122,6 @@ ObstacleBounds obstacle_bounds(const Obstacle& o) {
   return b;
 }
 
-double distance_lower_bound(const ObstacleBounds& b, const Vector2d& p) {
-  const Vector2d outside = (b.lo - p).cwiseMax(p - b.hi).cwiseMax(0.0);
-  // Less a margin far above the rounding of either side (a few ulps of the coordinates), so that the
-  // bound never exceeds the exact distance as computed.
-  const double slack = 1e-9 * (1 + p.cwiseAbs().maxCoeff() + b.center.cwiseAbs().maxCoeff() + b.radius);
-  return std::max((p - b.center).norm() - b.radius, outside.norm()) - slack;
-}
-
 double obstacle_max_x(const Obstacle& o) {
   if (o.type == ObstacleType::circle) return o.center.x() + o.radius;
   double m = -std::numeric_limits<double>::infinity();

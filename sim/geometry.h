@@ -2,6 +2,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "sim/scenario.h"
@@ -39,8 +41,21 @@ struct ObstacleBounds {
   Eigen::Vector2d lo{0, 0}, hi{0, 0};
 };
 ObstacleBounds obstacle_bounds(const Obstacle& obstacle);
-// At most s for a point outside both shapes; it may be 0 or negative (no bound) otherwise.
-double distance_lower_bound(const ObstacleBounds& bounds, const Eigen::Vector2d& p);
+// At most s for a point (x, y) outside both shapes; it may be 0 or negative (no bound) otherwise. Inline, so
+// that the obstacle-distance pass's vector loop can use it.
+inline double distance_lower_bound(const ObstacleBounds& b, double x, double y) {
+  const double ox = std::max(std::max(b.lo.x() - x, x - b.hi.x()), 0.0);
+  const double oy = std::max(std::max(b.lo.y() - y, y - b.hi.y()), 0.0);
+  // Less a margin far above the rounding of either side (a few ulps of the coordinates), so that the
+  // bound never exceeds the exact distance as computed.
+  const double slack = 1e-9 * (1 + std::max(std::abs(x), std::abs(y)) +
+                               std::max(std::abs(b.center.x()), std::abs(b.center.y())) + b.radius);
+  const double cx = x - b.center.x(), cy = y - b.center.y();
+  return std::max(std::sqrt(cx * cx + cy * cy) - b.radius, std::sqrt(ox * ox + oy * oy)) - slack;
+}
+inline double distance_lower_bound(const ObstacleBounds& b, const Eigen::Vector2d& p) {
+  return distance_lower_bound(b, p.x(), p.y());
+}
 
 // Largest x of an obstacle's boundary.
 double obstacle_max_x(const Obstacle& obstacle);
