@@ -8,11 +8,18 @@ namespace polywall {
 
 using Eigen::Matrix2Xd;
 using Eigen::VectorXd;
-using SparseRows = Eigen::SparseMatrix<double, Eigen::RowMajor>;
+using SparseColumns = CentralSolve::Matrix;
 
 namespace {
 
 constexpr int kDimensions = 2;  // d of eq. 8 and 12
+// The candidates' skin, in r_e: a few robots at the free surface swing by up to 0.3 d* a step between p[k]
+// and p*, so a thinner skin is rebuilt every step; with this one a rebuild comes every few steps, and the
+// list is about 1.7x the pairs.
+constexpr double kSkin = 0.3;
+// A relative residual of 1e-12 or better (MODEL.md): Eigen's tolerance is on its updated residual, so a
+// tenth of it leaves room for the rounding between that and the true one.
+constexpr double kCentralTolerance = 1e-13;
 
 // The wall's virtual robots seen from (0, max(s, 0)), each as (rho_ab, s + (b + 1/2) d*): the sum over
 // a and b of f(rho, dy), for the rows b within r_e.
@@ -72,47 +79,120 @@ void init_mps_state(const CollisionDef& def, double spacing, int robots, MpsStat
   st.k = mps_constants(def.r_e, spacing);
   st.P = VectorXd::Zero(robots);  // MODEL.md: 0 at step 0
   st.P_next = VectorXd::Zero(robots);
-  st.solved = VectorXd::Zero(robots);
   st.P_hat = VectorXd::Zero(robots);
   st.g = Matrix2Xd::Zero(2, robots);
   st.n = VectorXd::Zero(robots);
-  // A relative residual of 1e-12 or better (MODEL.md): Eigen's tolerance is on its updated residual, so a
-  // tenth of it leaves room for the rounding between that and the true one.
-  st.cg.setTolerance(1e-13);
+  st.candidates = MpsCandidates{};
+  st.candidates.skin = kSkin * def.r_e;
+  st.identity.resize(robots);
+  for (int i = 0; i < robots; ++i) st.identity[i] = i;
+  st.central.order = st.identity;
+  st.central.order_age = kOrderSteps;  // computed at the first central solve
+  st.central.cg.setTolerance(kCentralTolerance);
   st.totals = MpsTotals{};
 }
 
 void tentative_positions(const Matrix2Xd& p, const Matrix2Xd& u, Matrix2Xd& p_star) { p_star = p + u; }
 
-void find_mps_pairs(const Matrix2Xd& q, double r_e, NeighbourGrid& g, MpsPairs& pairs) {
-  build_neighbour_grid(q, r_e, g);
+void update_candidates(const Matrix2Xd& q, double cutoff, MpsCandidates& c) {
   const int n = static_cast<int>(q.cols());
-  const double r2 = r_e * r_e;
-  std::vector<int>& found = pairs.found;
+  bool fresh = c.at.cols() == n && cutoff + c.skin <= c.reach;
+  // Half the skin, less a margin for the rounding of the distances.
+  const double moved2 = 0.45 * c.skin * 0.45 * c.skin;
+  for (int i = 0; i < n && fresh; ++i) fresh = (q.col(i) - c.at.col(i)).squaredNorm() <= moved2;
+  if (fresh) return;
+  c.reach = cutoff + c.skin;
+  c.at = q;
+  c.builds++;
+  NeighbourGrid& g = c.grid;
+  build_neighbour_grid(q, c.reach, g);
+  const double reach2 = c.reach * c.reach;
+  // Counted per lower robot, then placed in rows and sorted: the order of the grid's visit is lost.
+  std::vector<int>& found = c.partner;
   found.clear();
   for_each_candidate_pair(g, [&](int a, int b) {
     const double dx = g.sorted(0, a) - g.sorted(0, b), dy = g.sorted(1, a) - g.sorted(1, b);
-    const double d2 = dx * dx + dy * dy;
-    if (d2 > r2 || d2 == 0) return;  // a robot on top of another has no direction to push along
-    found.push_back(g.order[a]);
-    found.push_back(g.order[b]);
+    if (dx * dx + dy * dy > reach2) return;
+    found.push_back(std::min(g.order[a], g.order[b]));
+    found.push_back(std::max(g.order[a], g.order[b]));
   });
+  c.row_start.assign(n + 1, 0);
+  for (size_t t = 0; t < found.size(); t += 2) c.row_start[found[t] + 1]++;
+  for (int i = 0; i < n; ++i) c.row_start[i + 1] += c.row_start[i];
+  std::vector<int> partner(found.size() / 2), next(c.row_start.begin(), c.row_start.end() - 1);
+  for (size_t t = 0; t < found.size(); t += 2) partner[next[found[t]]++] = found[t + 1];
+  for (int i = 0; i < n; ++i)
+    std::sort(partner.begin() + c.row_start[i], partner.begin() + c.row_start[i + 1]);
+  c.partner.swap(partner);
+}
+
+void find_mps_pairs(const Matrix2Xd& q, double r_e, MpsCandidates& c, MpsPairs& pairs) {
+  update_candidates(q, r_e, c);
+  const int n = static_cast<int>(q.cols());
+  const double r2 = r_e * r_e;
+  // Each candidate once: its weight, or -1, and a count for both of its robots.
+  pairs.kept.resize(c.partner.size());
   pairs.row_start.assign(n + 1, 0);
-  for (size_t t = 0; t < found.size(); t += 2)
-    pairs.row_start[found[t] + 1]++, pairs.row_start[found[t + 1] + 1]++;
+  for (int i = 0; i < n; ++i)
+    for (int t = c.row_start[i]; t < c.row_start[i + 1]; ++t) {
+      const int j = c.partner[t];
+      const double dx = q(0, i) - q(0, j), dy = q(1, i) - q(1, j), d2 = dx * dx + dy * dy;
+      // A robot on top of another has no direction to push along.
+      if (d2 > r2 || d2 == 0) {
+        pairs.kept[t] = -1;
+        continue;
+      }
+      pairs.kept[t] = mps_weight(std::sqrt(d2), r_e);
+      pairs.row_start[i + 1]++;
+      pairs.row_start[j + 1]++;
+    }
   for (int i = 0; i < n; ++i) pairs.row_start[i + 1] += pairs.row_start[i];
-  pairs.partner.resize(found.size());
-  pairs.w.resize(found.size());
+  pairs.partner.resize(pairs.row_start[n]);
+  pairs.w.resize(pairs.row_start[n]);
+  // Row i gets its partners below i from the earlier rows, in increasing order, then its own above i.
   std::vector<int> next(pairs.row_start.begin(), pairs.row_start.end() - 1);
-  for (size_t t = 0; t < found.size(); t += 2) {
-    pairs.partner[next[found[t]]++] = found[t + 1];
-    pairs.partner[next[found[t + 1]]++] = found[t];
+  for (int i = 0; i < n; ++i)
+    for (int t = c.row_start[i]; t < c.row_start[i + 1]; ++t) {
+      if (pairs.kept[t] < 0) continue;
+      const int j = c.partner[t];
+      pairs.partner[next[i]] = j;
+      pairs.w[next[i]++] = pairs.kept[t];
+      pairs.partner[next[j]] = i;
+      pairs.w[next[j]++] = pairs.kept[t];
+    }
+}
+
+void compute_elimination_order(const MpsPairs& pairs, const std::vector<int>& unknown, CentralSolve& solve) {
+  const int n = static_cast<int>(unknown.size());
+  std::vector<int> robot_of(n);
+  int unknowns = 0;
+  for (int i = 0; i < n; ++i)
+    if (unknown[i] >= 0) robot_of[unknown[i]] = i, ++unknowns;
+  // The unknowns' graph with its diagonal (Eigen's AMD needs it to see the graph), in compressed columns.
+  SparseColumns& m = solve.pattern;
+  m.resize(unknowns, unknowns);
+  m.resizeNonZeros(pairs.row_start[n] + unknowns);
+  Eigen::Index* rows = m.innerIndexPtr();
+  int e = 0;
+  for (int c = 0; c < unknowns; ++c) {
+    const int i = robot_of[c];
+    m.outerIndexPtr()[c] = e;
+    rows[e++] = c;
+    for (int t = pairs.row_start[i]; t < pairs.row_start[i + 1]; ++t)
+      if (unknown[pairs.partner[t]] >= 0) rows[e++] = unknown[pairs.partner[t]];
+    std::sort(rows + m.outerIndexPtr()[c], rows + e);
   }
-  for (int i = 0; i < n; ++i) {
-    const int t0 = pairs.row_start[i], t1 = pairs.row_start[i + 1];
-    std::sort(pairs.partner.begin() + t0, pairs.partner.begin() + t1);
-    for (int t = t0; t < t1; ++t) pairs.w[t] = mps_weight((q.col(i) - q.col(pairs.partner[t])).norm(), r_e);
-  }
+  m.outerIndexPtr()[unknowns] = e;
+  std::fill_n(m.valuePtr(), e, 1.0);
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, Eigen::Index> perm;
+  // Eigen's AMD itself (AMDOrdering would first add the symmetric pattern to its transpose).
+  Eigen::internal::minimum_degree_ordering(m, perm);  // perm[k]: the unknown eliminated k-th
+  solve.order.clear();
+  for (int k = 0; k < unknowns; ++k) solve.order.push_back(robot_of[perm.indices()[k]]);
+  // Free-surface robots last: the few that will be unknowns before the next order add little fill there.
+  for (int i = 0; i < n; ++i)
+    if (unknown[i] < 0) solve.order.push_back(i);
+  solve.order_age = 0;
 }
 
 void number_density(const MpsPairs& pairs, const ObstacleDistances& od, double r_e, double spacing,
@@ -129,69 +209,114 @@ void number_density(const MpsPairs& pairs, const ObstacleDistances& od, double r
 }
 
 int mark_free_surface(const VectorXd& n, const MpsPairs& pairs, double beta, double n0,
-                      std::vector<int>& unknown) {
-  const int robots = static_cast<int>(n.size());
-  unknown.assign(robots, -1);
+                      const std::vector<int>& order, std::vector<int>& unknown) {
+  unknown.assign(n.size(), -1);
   int rows = 0;
-  for (int i = 0; i < robots; ++i)
+  for (const int i : order)
     if (n[i] >= beta * n0 && pairs.row_start[i + 1] > pairs.row_start[i]) unknown[i] = rows++;
   return rows;
 }
 
 void assemble_ppe(const MpsPairs& pairs, const VectorXd& n, const std::vector<int>& unknown, int unknowns,
-                  const MpsConstants& k, std::vector<Eigen::Triplet<double>>& triplets, SparseRows& A,
-                  VectorXd& b) {
-  triplets.clear();
-  b.resize(unknowns);
+                  const MpsConstants& k, SparseColumns& A, VectorXd& b) {
+  // Robot i's equation is row unknown[i]; the matrix is symmetric, so its entries are scattered into the
+  // columns row by row, in increasing rows, and each column's row indices come out sorted.
+  std::vector<int> robot_of(unknowns);
+  std::vector<Eigen::Index> next(unknowns + 1, 0);
   for (int i = 0; i < static_cast<int>(unknown.size()); ++i) {
-    const int row = unknown[i];
-    if (row < 0) continue;
+    if (unknown[i] < 0) continue;
+    robot_of[unknown[i]] = i;
+    next[unknown[i] + 1]++;  // the diagonal
+    for (int t = pairs.row_start[i]; t < pairs.row_start[i + 1]; ++t)
+      if (unknown[pairs.partner[t]] >= 0) next[unknown[pairs.partner[t]] + 1]++;
+  }
+  for (int r = 0; r < unknowns; ++r) next[r + 1] += next[r];
+  A.resize(unknowns, unknowns);
+  A.resizeNonZeros(next[unknowns]);
+  std::copy(next.begin(), next.end(), A.outerIndexPtr());
+  Eigen::Index* rows = A.innerIndexPtr();
+  double* values = A.valuePtr();
+  b.resize(unknowns);
+  for (int row = 0; row < unknowns; ++row) {
+    const int i = robot_of[row];
     double diagonal = 0;
     for (int t = pairs.row_start[i]; t < pairs.row_start[i + 1]; ++t) {
       diagonal += k.c * pairs.w[t];
       const int col = unknown[pairs.partner[t]];
-      if (col >= 0) triplets.emplace_back(row, col, -k.c * pairs.w[t]);  // a free-surface P_j is 0
+      if (col < 0) continue;  // a free-surface P_j is 0
+      rows[next[col]] = row;
+      values[next[col]++] = -k.c * pairs.w[t];
     }
-    triplets.emplace_back(row, row, diagonal);
+    rows[next[row]] = row;
+    values[next[row]++] = diagonal;
     b[row] = (n[i] - k.n0) / k.n0;
   }
-  A.resize(unknowns, unknowns);
-  A.setFromTriplets(triplets.begin(), triplets.end());
 }
 
-int solve_ppe_central(const SparseRows& A, const VectorXd& b,
-                      Eigen::ConjugateGradient<SparseRows, Eigen::Lower | Eigen::Upper>& cg, VectorXd& x) {
+int solve_ppe_central(const SparseColumns& A, const VectorXd& b, CentralSolve& s, VectorXd& x) {
+  x.setZero(A.rows());
   if (A.rows() == 0) return 0;
-  cg.compute(A);
-  x = cg.solveWithGuess(b, x);
-  return static_cast<int>(cg.iterations());
+  s.factor.compute(A);
+  const bool factorized = s.factor.info() == Eigen::Success;
+  if (factorized) {
+    x = s.factor.solve(b);
+    if (relative_residual(A, x, b) <= kCentralTolerance) return 0;
+  }
+  // Rounding left too much, or the system is singular (a cluster of unknowns with no free surface around
+  // it): conjugate gradients from there.
+  s.cg.compute(A);
+  x = s.cg.solveWithGuess(b, factorized ? x : VectorXd::Zero(A.rows()));
+  return static_cast<int>(s.cg.iterations());
 }
 
 void jacobi_sweeps(const MpsPairs& pairs, const VectorXd& n, const std::vector<int>& unknown,
                    const MpsConstants& k, int rounds, VectorXd& P, VectorXd& next) {
   const int robots = static_cast<int>(n.size());
-  for (int i = 0; i < robots; ++i)
-    if (unknown[i] < 0) P[i] = 0;
+  // What each robot knows of itself before any message: (n_i - n0) / n0 and c sum_j w_ij.
+  VectorXd own(robots), diagonal(robots);
+  for (int i = 0; i < robots; ++i) {
+    if (unknown[i] < 0) {
+      P[i] = 0;
+      continue;
+    }
+    double sum_w = 0;
+    for (int t = pairs.row_start[i]; t < pairs.row_start[i + 1]; ++t) sum_w += pairs.w[t];
+    own[i] = (n[i] - k.n0) / k.n0;
+    diagonal[i] = k.c * sum_w;
+  }
   next = P;
   for (int round = 0; round < rounds; ++round) {
     // Each robot, from the pressures its neighbours sent in this round's exchange.
     for (int i = 0; i < robots; ++i) {
       if (unknown[i] < 0) continue;
-      double sum_w = 0, sum_wp = 0;
-      for (int t = pairs.row_start[i]; t < pairs.row_start[i + 1]; ++t) {
-        sum_w += pairs.w[t];
+      double sum_wp = 0;
+      for (int t = pairs.row_start[i]; t < pairs.row_start[i + 1]; ++t)
         sum_wp += pairs.w[t] * P[pairs.partner[t]];  // a free-surface neighbour sends 0
-      }
-      next[i] = ((n[i] - k.n0) / k.n0 + k.c * sum_wp) / (k.c * sum_w);
+      next[i] = (own[i] + k.c * sum_wp) / diagonal[i];
     }
     P.swap(next);
   }
 }
 
-double relative_residual(const SparseRows& A, const VectorXd& x, const VectorXd& b) {
+double relative_residual(const SparseColumns& A, const VectorXd& x, const VectorXd& b) {
   if (A.rows() == 0) return 0;
   const double r = (A * x - b).norm(), nb = b.norm();
   return nb > 0 ? r / nb : r;
+}
+
+double ppe_residual(const MpsPairs& pairs, const VectorXd& n, const std::vector<int>& unknown,
+                    const MpsConstants& k, const VectorXd& P) {
+  double r2 = 0, b2 = 0;
+  for (int i = 0; i < static_cast<int>(unknown.size()); ++i) {
+    if (unknown[i] < 0) continue;
+    double sum = 0;
+    for (int t = pairs.row_start[i]; t < pairs.row_start[i + 1]; ++t)
+      sum += pairs.w[t] * (P[i] - (unknown[pairs.partner[t]] >= 0 ? P[pairs.partner[t]] : 0.0));
+    const double b = (n[i] - k.n0) / k.n0, r = k.c * sum - b;
+    r2 += r * r;
+    b2 += b * b;
+  }
+  return b2 > 0 ? std::sqrt(r2 / b2) : std::sqrt(r2);
 }
 
 void clamp_pressure(VectorXd& P) { P = P.cwiseMax(0.0); }
@@ -232,29 +357,26 @@ void add_mps_pressure_input(const Matrix2Xd& p, const std::vector<Obstacle>& obs
                             Matrix2Xd& u, MpsState& st) {
   const CollisionDef& def = st.def;
   tentative_positions(p, u, st.p_star);
-  find_mps_pairs(st.p_star, def.r_e, st.grid, st.pairs);
+  find_mps_pairs(st.p_star, def.r_e, st.candidates, st.pairs);
   compute_obstacle_distances(st.p_star, obstacles, st.od, def.r_e);  // exact below r_e
   number_density(st.pairs, st.od, def.r_e, spacing, st.n);
-  const int unknowns = mark_free_surface(st.n, st.pairs, def.beta, st.k.n0, st.unknown);
-  assemble_ppe(st.pairs, st.n, st.unknown, unknowns, st.k, st.triplets, st.A, st.b);
   if (def.solver == PressureSolver::central) {
-    // The previous step's solution, unclamped, is a close start: CG needs a few dozen iterations.
-    st.x.resize(unknowns);
+    int unknowns = mark_free_surface(st.n, st.pairs, def.beta, st.k.n0, st.central.order, st.unknown);
+    if (st.central.order_age >= kOrderSteps) {
+      compute_elimination_order(st.pairs, st.unknown, st.central);
+      unknowns = mark_free_surface(st.n, st.pairs, def.beta, st.k.n0, st.central.order, st.unknown);
+    }
+    st.central.order_age++;
+    assemble_ppe(st.pairs, st.n, st.unknown, unknowns, st.k, st.A, st.b);
+    st.iterations = solve_ppe_central(st.A, st.b, st.central, st.x);
     for (int i = 0; i < static_cast<int>(st.unknown.size()); ++i)
-      if (st.unknown[i] >= 0) st.x[st.unknown[i]] = st.solved[i];
-    st.iterations = solve_ppe_central(st.A, st.b, st.cg, st.x);
-    st.P.setZero();
-    for (int i = 0; i < static_cast<int>(st.unknown.size()); ++i)
-      if (st.unknown[i] >= 0) st.P[i] = st.x[st.unknown[i]];
-    st.solved = st.P;
+      st.P[i] = st.unknown[i] >= 0 ? st.x[st.unknown[i]] : 0.0;
   } else {
+    mark_free_surface(st.n, st.pairs, def.beta, st.k.n0, st.identity, st.unknown);
     jacobi_sweeps(st.pairs, st.n, st.unknown, st.k, def.rounds, st.P, st.P_next);
     st.iterations = def.rounds;
-    st.x.resize(unknowns);
-    for (int i = 0; i < static_cast<int>(st.unknown.size()); ++i)
-      if (st.unknown[i] >= 0) st.x[st.unknown[i]] = st.P[i];
   }
-  st.residual = relative_residual(st.A, st.x, st.b);
+  st.residual = ppe_residual(st.pairs, st.n, st.unknown, st.k, st.P);
   clamp_pressure(st.P);
   least_neighbour_pressure(st.pairs, st.P, st.P_hat);
   pressure_gradient(st.p_star, st.pairs, st.P, st.P_hat, st.od, def.r_e, spacing, st.k.n0, st.g);
@@ -264,34 +386,34 @@ void add_mps_pressure_input(const Matrix2Xd& p, const std::vector<Obstacle>& obs
   t.steps++;
   t.residual_sum += st.residual;
   t.residual_max = std::max(t.residual_max, st.residual);
-  t.free_surface_sum += static_cast<double>(st.unknown.size()) - unknowns;
+  t.free_surface_sum += static_cast<double>(std::count(st.unknown.begin(), st.unknown.end(), -1));
   t.iterations_sum += st.iterations;
   if (!st.unknown.empty())
     t.neighbours_sum += static_cast<double>(st.pairs.partner.size()) / static_cast<double>(st.unknown.size());
 }
 
-void measure_pairs(const Matrix2Xd& p, double reach, double collision_distance, NeighbourGrid& g,
+void measure_pairs(const Matrix2Xd& p, double reach, double collision_distance, MpsCandidates& c,
                    PairStats& stats, std::vector<char>& collided) {
-  build_neighbour_grid(p, reach, g);
+  update_candidates(p, reach, c);
   const double reach2 = reach * reach, col2 = collision_distance * collision_distance;
   stats = PairStats{std::numeric_limits<double>::infinity(), -1, -1, 0};
-  for_each_candidate_pair(g, [&](int a, int b) {
-    const double dx = g.sorted(0, a) - g.sorted(0, b), dy = g.sorted(1, a) - g.sorted(1, b);
-    const double d2 = dx * dx + dy * dy;
-    if (d2 > reach2) return;
-    const int i = std::min(g.order[a], g.order[b]), j = std::max(g.order[a], g.order[b]);
-    // The lowest (i, j) on a tie, as the Gaussian's pass keeps it.
-    if (d2 < stats.min_d2 ||
-        (d2 == stats.min_d2 && (i < stats.min_i || (i == stats.min_i && j < stats.min_j)))) {
-      stats.min_d2 = d2;
-      stats.min_i = i;
-      stats.min_j = j;
+  // The pairs come in increasing (i, j): the first of equally close pairs is the lowest, as the Gaussian's
+  // pass keeps it.
+  for (int i = 0; i + 1 < static_cast<int>(c.row_start.size()); ++i)
+    for (int t = c.row_start[i]; t < c.row_start[i + 1]; ++t) {
+      const int j = c.partner[t];
+      const double dx = p(0, i) - p(0, j), dy = p(1, i) - p(1, j), d2 = dx * dx + dy * dy;
+      if (d2 > reach2) continue;
+      if (d2 < stats.min_d2) {
+        stats.min_d2 = d2;
+        stats.min_i = i;
+        stats.min_j = j;
+      }
+      if (d2 < col2) {
+        stats.collisions++;
+        collided[i] = collided[j] = 1;
+      }
     }
-    if (d2 < col2) {
-      stats.collisions++;
-      collided[i] = collided[j] = 1;
-    }
-  });
 }
 
 void write_pressure_metrics(const MpsState& st, Metrics& m) {

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <vector>
 
@@ -38,14 +39,51 @@ double wall_gradient_factor(double s, double r_e, double spacing);
 
 // ---- The step's state ----
 
+// Candidate pairs: every robot pair within `reach` of each other at the positions `at` the list was built
+// from (a Verlet list, as the Gaussian's in sim/forces.h). While no robot is more than half the skin from
+// there, every pair within reach - skin is among them, so one list serves many steps, at p[k] for the
+// metrics and at p* for the pressure, and the grid is built only when a robot has moved that far.
+struct MpsCandidates {
+  double skin = 0;                      // reach less the largest distance asked for
+  double reach = 0;                     // the list's cutoff at its last build
+  Eigen::Matrix2Xd at;                  // positions at the last build (2 x N); empty before the first
+  std::vector<int> row_start, partner;  // pairs (i, j), i < j, under robot i in increasing j (N + 1)
+  NeighbourGrid grid;                   // over `at`, cells of `reach`
+  int builds = 0;
+};
+
+// Makes `c` hold every pair within `cutoff` at the positions q (2 x N), rebuilding it only if some robot
+// has moved half the skin since the last build or the cutoff has grown.
+void update_candidates(const Eigen::Matrix2Xd& q, double cutoff, MpsCandidates& c);
+
 // Robot pairs with 0 < r_ij <= r_e at p*, each listed under both robots (a symmetric compressed sparse
 // row table), partners in increasing index, so every robot's sums run in one fixed order.
 struct MpsPairs {
   std::vector<int> row_start;  // robot i's pairs are [row_start[i], row_start[i + 1]) (N + 1)
   std::vector<int> partner;    // the other robot j (index = id - 1), per listed pair
   std::vector<double> w;       // w_ij, per listed pair
-  std::vector<int> found;      // scratch: (i, j) of each pair found
+  std::vector<double> kept;    // scratch: w of each candidate pair, or -1 if it is not a pair
 };
+
+// The central solve's memory. The PPE's unknowns are numbered in `order`, an elimination order of the
+// robots (approximate minimum degree over the unknowns' graph, then the free surface), so the matrix is
+// factorized as it stands. Computing the order costs about a third of a factorization, and a stale one
+// only adds fill, so it is computed again every kOrderSteps steps: the swarm's shape changes slowly.
+struct CentralSolve {
+  // Eigen::Index indices: with them Eigen's SimplicialLDLT sees the natural order and factorizes the
+  // matrix where it is (Eigen 3.4 copies it twice for any other index type).
+  using Matrix = Eigen::SparseMatrix<double, Eigen::ColMajor, Eigen::Index>;
+  using Factor = Eigen::SimplicialLDLT<Matrix, Eigen::Upper, Eigen::NaturalOrdering<Eigen::Index>>;
+  std::vector<int> order;  // robots in elimination order (N)
+  int order_age = 0;       // steps since `order` was computed; kOrderSteps or more: compute it again
+  Matrix pattern;          // scratch: the unknowns' graph, for the ordering
+  Factor factor;
+  Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper> cg;  // if the factorization falls short
+};
+inline constexpr int kOrderSteps = 5;
+
+// Computes `order` from the pairs and the unknowns of this step.
+void compute_elimination_order(const MpsPairs& pairs, const std::vector<int>& unknown, CentralSolve& solve);
 
 // What the pressure pass measured over a run, for metrics.json's `pressure` group.
 struct MpsTotals {
@@ -61,21 +99,20 @@ struct MpsTotals {
 struct MpsState {
   CollisionDef def;
   MpsConstants k;
-  NeighbourGrid grid;          // over p*, cells of r_e
-  NeighbourGrid metrics_grid;  // over p[k], for the closest pair and the collisions of the metrics
+  // Pairs within r_e at p*, and at p[k] for the metrics' closest pair and collisions.
+  MpsCandidates candidates;
   MpsPairs pairs;
-  ObstacleDistances od;      // s_io and n_io at p*
-  Eigen::Matrix2Xd p_star;   // tentative positions p* (2 x N)
-  Eigen::VectorXd n;         // number density n_i (N)
-  std::vector<int> unknown;  // row of robot i in the PPE, or -1 for a free-surface robot (N)
-  Eigen::SparseMatrix<double, Eigen::RowMajor> A;  // the PPE (unknowns x unknowns)
-  Eigen::VectorXd b;                               // its right-hand side (n_i - n0) / n0 (unknowns)
-  Eigen::VectorXd x;                               // its solution (unknowns)
-  Eigen::ConjugateGradient<Eigen::SparseMatrix<double, Eigen::RowMajor>, Eigen::Lower | Eigen::Upper> cg;
-  std::vector<Eigen::Triplet<double>> triplets;  // scratch for A
+  ObstacleDistances od;       // s_io and n_io at p*
+  Eigen::Matrix2Xd p_star;    // tentative positions p* (2 x N)
+  Eigen::VectorXd n;          // number density n_i (N)
+  std::vector<int> unknown;   // row of robot i in the PPE, or -1 for a free-surface robot (N)
+  std::vector<int> identity;  // robots in index order: the distributed solve's numbering of the unknowns
+  CentralSolve::Matrix A;     // the PPE (unknowns x unknowns), central solve only
+  Eigen::VectorXd b;          // its right-hand side (n_i - n0) / n0 (unknowns)
+  Eigen::VectorXd x;          // its solution (unknowns)
+  CentralSolve central;
   Eigen::VectorXd P;       // pressure P_i, clamped; the previous step's until this step's solve (N)
   Eigen::VectorXd P_next;  // scratch: the Jacobi sweep's new values (N)
-  Eigen::VectorXd solved;  // the central solve's last P_i before clamping, its next start (N)
   Eigen::VectorXd P_hat;   // P^_i, the least pressure around robot i (N)
   Eigen::Matrix2Xd g;      // pressure gradient g_i (2 x N)
   double residual = 0;     // this step's ||A P - b|| / ||b||, before clamping
@@ -91,31 +128,30 @@ void init_mps_state(const CollisionDef& def, double spacing, int robots, MpsStat
 // 1. p* = p + u_f + u_g + u_o: `u` holds the step's inputs without u_c.
 void tentative_positions(const Eigen::Matrix2Xd& p, const Eigen::Matrix2Xd& u, Eigen::Matrix2Xd& p_star);
 
-// 2. The pairs with 0 < r_ij <= r_e at p*, through the cell grid, with w_ij = w(r_ij).
-void find_mps_pairs(const Eigen::Matrix2Xd& p_star, double r_e, NeighbourGrid& grid, MpsPairs& pairs);
+// 2. The pairs with 0 < r_ij <= r_e at p*, from the candidates, with w_ij = w(r_ij).
+void find_mps_pairs(const Eigen::Matrix2Xd& p_star, double r_e, MpsCandidates& candidates, MpsPairs& pairs);
 
 // 3. Eq. 14: n_i = sum_j w_ij + sum over obstacles with s_io < r_e of Z(s_io).
 void number_density(const MpsPairs& pairs, const ObstacleDistances& od, double r_e, double spacing,
                     Eigen::VectorXd& n);
 
-// 4. Robots with n_i < beta n0 are free surface (P_i = 0); the others are the unknowns, numbered in robot
-// order. A robot with no pair is free surface too, whatever the walls add: its PPE row would be 0 = b_i.
-// Returns the number of unknowns.
+// 4. Robots with n_i < beta n0 are free surface (P_i = 0); the others are the unknowns, numbered as they
+// come in `order` (every robot once). A robot with no pair is free surface too, whatever the walls add: its
+// PPE row would be 0 = b_i. Returns the number of unknowns.
 int mark_free_surface(const Eigen::VectorXd& n, const MpsPairs& pairs, double beta, double n0,
-                      std::vector<int>& unknown);
+                      const std::vector<int>& order, std::vector<int>& unknown);
 
 // 5. Eq. 12-13 for each unknown i: c sum_j w_ij (P_i - P_j) = (n_i - n0) / n0, over all of i's pairs, a
 // free-surface P_j being 0. The wall adds no term: its mirrored pressure equals P_i.
+// A holds the whole symmetric matrix, its row indices increasing in each column.
 void assemble_ppe(const MpsPairs& pairs, const Eigen::VectorXd& n, const std::vector<int>& unknown,
-                  int unknowns, const MpsConstants& k, std::vector<Eigen::Triplet<double>>& triplets,
-                  Eigen::SparseMatrix<double, Eigen::RowMajor>& A, Eigen::VectorXd& b);
+                  int unknowns, const MpsConstants& k, CentralSolve::Matrix& A, Eigen::VectorXd& b);
 
-// 5, central: the system solved to a relative residual of 1e-12 or better by conjugate gradients, started
-// from `x` (the previous step's pressures). Returns the iterations.
-int solve_ppe_central(
-    const Eigen::SparseMatrix<double, Eigen::RowMajor>& A, const Eigen::VectorXd& b,
-    Eigen::ConjugateGradient<Eigen::SparseMatrix<double, Eigen::RowMajor>, Eigen::Lower | Eigen::Upper>& cg,
-    Eigen::VectorXd& x);
+// 5, central: the system solved to a relative residual of 1e-12 or better: a sparse LDL^T factorization
+// (Eigen's SimplicialLDLT, in the unknowns' order), then, only if its residual is above 1e-13 (rounding, or
+// a singular system), Eigen's conjugate gradients from its solution. Returns the CG iterations (mostly 0).
+int solve_ppe_central(const CentralSolve::Matrix& A, const Eigen::VectorXd& b, CentralSolve& solve,
+                      Eigen::VectorXd& x);
 
 // 5, distributed: `rounds` Jacobi sweeps, all robots at once from the previous sweep's values, each robot
 // from its own pairs and the pressures its neighbours sent:
@@ -125,8 +161,11 @@ void jacobi_sweeps(const MpsPairs& pairs, const Eigen::VectorXd& n, const std::v
                    const MpsConstants& k, int rounds, Eigen::VectorXd& P, Eigen::VectorXd& scratch);
 
 // ||A x - b|| / ||b|| (||A x - b|| when b = 0).
-double relative_residual(const Eigen::SparseMatrix<double, Eigen::RowMajor>& A, const Eigen::VectorXd& x,
-                         const Eigen::VectorXd& b);
+double relative_residual(const CentralSolve::Matrix& A, const Eigen::VectorXd& x, const Eigen::VectorXd& b);
+// The same for the pressures P (N, 0 on the free surface), from the pairs, as each robot i would find its
+// own equation's residual c sum_j w_ij (P_i - P_j) - (n_i - n0) / n0: no matrix is needed.
+double ppe_residual(const MpsPairs& pairs, const Eigen::VectorXd& n, const std::vector<int>& unknown,
+                    const MpsConstants& k, const Eigen::VectorXd& P);
 
 // 6. P_i = max(P_i, 0).
 void clamp_pressure(Eigen::VectorXd& P);
@@ -151,8 +190,8 @@ void add_mps_pressure_input(const Eigen::Matrix2Xd& p, const std::vector<Obstacl
 
 // The closest pair and the collisions of the state p, for the metrics, which the Gaussian's pass measures
 // as it goes: every pair within `reach` (at least the collision distance) is seen.
-void measure_pairs(const Eigen::Matrix2Xd& p, double reach, double collision_distance, NeighbourGrid& grid,
-                   PairStats& stats, std::vector<char>& collided);
+void measure_pairs(const Eigen::Matrix2Xd& p, double reach, double collision_distance,
+                   MpsCandidates& candidates, PairStats& stats, std::vector<char>& collided);
 
 // metrics.json's `pressure` group from the run's totals.
 void write_pressure_metrics(const MpsState& state, Metrics& metrics);

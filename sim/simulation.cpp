@@ -63,7 +63,7 @@ bool Simulation::step() {
   // and its pairs within r_e are found on their own.
   const int parts = mps_ ? 1 : pool_.size();
   if (mps_)
-    measure_pairs(p_, std::max(sc_.control.collision.r_e, collision), collision, mps_->metrics_grid, pairs_,
+    measure_pairs(p_, std::max(sc_.control.collision.r_e, collision), collision, mps_->candidates, pairs_,
                   recorder_.pair_collided());
   else
     update_pair_list(p_, sc_.control, collision, parts, pair_list_);

@@ -80,7 +80,8 @@ TEST_F(MpsCommand, PressureNpyAndMetricsJsonHoldThePressure) {
   const json m = json::parse(read_file(dir_ / "polygon_wall" / "metrics.json"));
   ASSERT_TRUE(m["pressure"].is_object()) << m.dump(2);
   EXPECT_LT(m["pressure"]["residual_mean"].get<double>(), 1e-12);  // the central solve is exact
-  EXPECT_GT(m["pressure"]["iterations_mean"].get<double>(), 0);
+  // A sparse factorization solves it: conjugate gradients would only refine a residual above 1e-13.
+  EXPECT_EQ(m["pressure"]["iterations_mean"].get<double>(), 0);
   EXPECT_GT(m["pressure"]["free_surface_mean"].get<double>(), 0);
   EXPECT_TRUE(m["pressure"]["messages_per_robot"].is_null());  // nothing is exchanged between robots
   // The Gaussian has no pressure: the group is null, and no pressure.npy is written.

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "sim/mps.h"
@@ -86,11 +88,11 @@ struct Prepared {
 void prepare(const Matrix2Xd& q, const std::vector<Obstacle>& obstacles, Prepared& out) {
   MpsState& st = out.st;
   init_mps_state(mps_def(PressureSolver::central), 1.0, static_cast<int>(q.cols()), st);
-  find_mps_pairs(q, st.def.r_e, st.grid, st.pairs);
+  find_mps_pairs(q, st.def.r_e, st.candidates, st.pairs);
   compute_obstacle_distances(q, obstacles, st.od, st.def.r_e);
   number_density(st.pairs, st.od, st.def.r_e, 1.0, st.n);
-  out.unknowns = mark_free_surface(st.n, st.pairs, st.def.beta, st.k.n0, st.unknown);
-  assemble_ppe(st.pairs, st.n, st.unknown, out.unknowns, st.k, st.triplets, st.A, st.b);
+  out.unknowns = mark_free_surface(st.n, st.pairs, st.def.beta, st.k.n0, st.identity, st.unknown);
+  assemble_ppe(st.pairs, st.n, st.unknown, out.unknowns, st.k, st.A, st.b);
 }
 
 TEST(MpsPpe, TheSparseSystemIsTheDenseOneOfModelMd) {
@@ -131,10 +133,25 @@ TEST(MpsPpe, TheSparseSystemIsTheDenseOneOfModelMd) {
 
   const VectorXd dense = A.partialPivLu().solve(b);
   VectorXd x = VectorXd::Zero(7);
-  solve_ppe_central(pr.st.A, pr.st.b, pr.st.cg, x);
+  EXPECT_EQ(solve_ppe_central(pr.st.A, pr.st.b, pr.st.central, x), 0);  // the factorization is enough
   EXPECT_LT((x - dense).cwiseAbs().maxCoeff(), kSolveTol);
   EXPECT_LT(relative_residual(pr.st.A, x, pr.st.b), 1e-12);  // MODEL.md's bound for the central solve
   EXPECT_GT(dense.minCoeff(), 0);                            // a squeezed cluster is under pressure
+
+  // The step numbers the unknowns in an elimination order instead: the same equations, the same P_i.
+  compute_elimination_order(st.pairs, st.unknown, st.central);
+  std::vector<int> sorted = st.central.order;
+  std::sort(sorted.begin(), sorted.end());
+  ASSERT_EQ(sorted, st.identity);  // every robot once
+  std::vector<int> by_order;
+  ASSERT_EQ(mark_free_surface(st.n, st.pairs, st.def.beta, n0, st.central.order, by_order), 7);
+  assemble_ppe(st.pairs, st.n, by_order, 7, st.k, st.A, st.b);
+  VectorXd y;
+  solve_ppe_central(st.A, st.b, st.central, y);
+  for (int r = 0; r < 7; ++r) {
+    EXPECT_NEAR(y[by_order[rows[r]]], dense[r], kSolveTol) << r;
+    for (int s = 0; s < 7; ++s) EXPECT_NEAR(st.A.coeff(by_order[rows[r]], by_order[rows[s]]), A(r, s), 1e-14);
+  }
 }
 
 TEST(MpsPpe, ManyJacobiRoundsReachTheCentralSolution) {
@@ -142,7 +159,7 @@ TEST(MpsPpe, ManyJacobiRoundsReachTheCentralSolution) {
   prepare(eight_robots(), {floor_wall()}, pr);
   MpsState& st = pr.st;
   VectorXd central = VectorXd::Zero(pr.unknowns);
-  solve_ppe_central(st.A, st.b, st.cg, central);
+  solve_ppe_central(st.A, st.b, st.central, central);
   VectorXd P = VectorXd::Zero(8), scratch;
   jacobi_sweeps(st.pairs, st.n, st.unknown, st.k, 2000, P, scratch);
   for (int i = 0; i < 8; ++i)
@@ -158,6 +175,47 @@ TEST(MpsPpe, ManyJacobiRoundsReachTheCentralSolution) {
   for (int i = 0; i < 8; ++i)
     if (st.unknown[i] >= 0) x5[st.unknown[i]] = five[i];
   EXPECT_GT(relative_residual(st.A, x5, st.b), 1e-3);
+  // Each robot's own equation, from its pairs, gives the matrix's residual.
+  EXPECT_NEAR(ppe_residual(st.pairs, st.n, st.unknown, st.k, five), relative_residual(st.A, x5, st.b), 1e-14);
+}
+
+// The pairs within r_e and the metrics' pass, from the candidates that outlive a step, against every pair
+// of a cloud tried one by one, as its robots drift and some jump.
+TEST(MpsPairs, TheCandidatesFindEveryPairAsTheRobotsMove) {
+  const int n = 300;
+  Matrix2Xd q = 10 * Matrix2Xd::Random(2, n);
+  MpsCandidates c;
+  c.skin = 0.3 * 2.1;
+  MpsPairs pairs;
+  std::vector<char> collided(n);
+  for (int step = 0; step < 30; ++step) {
+    q += 0.05 * Matrix2Xd::Random(2, n);
+    if (step % 7 == 3) q.col(step) += Eigen::Vector2d(1.5, -0.5);  // past half the skin: a rebuild
+    find_mps_pairs(q, 2.1, c, pairs);
+    PairStats stats;
+    std::fill(collided.begin(), collided.end(), 0);
+    measure_pairs(q, 2.1, 0.2, c, stats, collided);
+    double least = std::numeric_limits<double>::infinity();
+    int least_i = -1, close = 0, listed = 0;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        if (i == j) continue;
+        const double d2 = (q.col(i) - q.col(j)).squaredNorm(), d = std::sqrt(d2);
+        if (d > 2.1) continue;
+        ASSERT_LT(listed, static_cast<int>(pairs.partner.size()));
+        EXPECT_EQ(pairs.partner[listed], j) << step << ": pair " << i << ", " << j;  // in increasing j
+        EXPECT_NEAR(pairs.w[listed++], (1 - d / 2.1) * (1 - d / 2.1), 1e-15);
+        if (j < i) continue;
+        if (d2 < least) least = d2, least_i = i;
+        close += d < 0.2;
+      }
+    EXPECT_EQ(listed, static_cast<int>(pairs.partner.size())) << step;
+    EXPECT_EQ(stats.min_d2, least) << step;
+    EXPECT_EQ(stats.min_i, least_i) << step;
+    EXPECT_EQ(stats.collisions, close) << step;
+  }
+  EXPECT_GT(c.builds, 4);   // the jumps
+  EXPECT_LT(c.builds, 25);  // but not every step
 }
 
 // A lattice of `side` x `side` robots, spacing 1, its lowest row at y = y0.
