@@ -42,12 +42,6 @@ double sum_over_wall_robots(double s, double r_e, double spacing, F&& f) {
 
 }  // namespace
 
-double mps_weight(double r, double r_e) {
-  if (r > r_e) return 0;
-  const double t = 1 - r / r_e;
-  return t * t;
-}
-
 MpsConstants mps_constants(double r_e, double spacing) {
   const int a_max = static_cast<int>(std::floor(r_e / spacing));
   double sum_w = 0, sum_r2w = 0;

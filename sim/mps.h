@@ -19,8 +19,12 @@ namespace polywall {
 
 // ---- Constants (d = 2, rho = 1, Delta t = 1 step) ----
 
-// Eq. 6: w(r) = (1 - r/r_e)^2 for r <= r_e, else 0.
-double mps_weight(double r, double r_e);
+// Eq. 6: w(r) = (1 - r/r_e)^2 for r <= r_e, else 0. Inline: it is called for every pair every step.
+inline double mps_weight(double r, double r_e) {
+  if (r > r_e) return 0;
+  const double t = 1 - r / r_e;
+  return t * t;
+}
 
 // Eq. 7 and 11 over the infinite square lattice of spacing d* (all points but the origin):
 // n0 = sum w(|q|), lambda = sum |q|^2 w(|q|) / n0.
