@@ -2,6 +2,8 @@
 // against the MPS pressure with the central solve and with 5 Jacobi rounds (README "MPS pressure between
 // robots" gives the figures). Timing starts at step 1000, among the obstacles: at the start the lattice is
 // perfect, the PPE's right-hand side is zero and a solve costs nothing, which would flatter the pressure.
+// Every variant times the same 500 steps: with a time budget instead, each would time a different stretch
+// of the run (the faster, the farther past the obstacles), and the ratios would follow the machine's load.
 #include <benchmark/benchmark.h>
 
 #include "sim/scenario.h"
@@ -12,6 +14,7 @@ namespace {
 using namespace polywall;
 
 constexpr int kWarmUp = 1000;
+constexpr int kTimed = 500;
 
 Scenario three_obstacles(int solver) {  // -1 Gaussian, 0 central, else Jacobi rounds
   Scenario sc = load_scenario(POLYWALL_SOURCE_DIR "/scenarios/paper-three-obstacles.json");
@@ -33,6 +36,6 @@ void BM_ThreeObstaclesStep(benchmark::State& state) {
   state.SetLabel(collision_label(sc.control.collision));
 }
 // -1: the Gaussian (the paper); 0: mps central; 5: mps distributed, 5 rounds.
-BENCHMARK(BM_ThreeObstaclesStep)->Arg(-1)->Arg(0)->Arg(5)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
+BENCHMARK(BM_ThreeObstaclesStep)->Arg(-1)->Arg(0)->Arg(5)->Unit(benchmark::kMicrosecond)->Iterations(kTimed);
 
 }  // namespace
