@@ -28,8 +28,9 @@ int tunable_parameters(const Scenario& sc, Method method) {
   return method == Method::polygon_wall ? 2 : 4 + 2 * static_cast<int>(sc.obstacles.size());
 }
 
-MetricsRecorder::MetricsRecorder(const Scenario& sc, const Lattice& l, int steps, const Matrix2Xd& start)
-    : sc_(sc), lattice_(l), start_(start) {
+MetricsRecorder::MetricsRecorder(const Scenario& sc, const Lattice& l, int steps, const Matrix2Xd& start,
+                                 StepSink* rows)
+    : sc_(sc), lattice_(l), start_(start), rows_(rows) {
   const int n = static_cast<int>(start.cols());
   path_length_ = Eigen::VectorXd::Zero(n);
   wall_collided_.assign(n, 0);
@@ -42,24 +43,57 @@ MetricsRecorder::MetricsRecorder(const Scenario& sc, const Lattice& l, int steps
   stuck_from_ = steps - std::max(1, steps / 10);
   m_.has_obstacles = !sc.obstacles.empty();
   m_.min_pair_distance = m_.min_wall_distance = std::numeric_limits<double>::infinity();
-  series_.min_pair_distance.resize(steps + 1);
-  series_.min_wall_distance.resize(steps + 1);
-  series_.formation_rms.resize(steps + 1);
+  size_t row_size = 0;
   for (int id : sc.tracked) {
     TrackedSeries t;
     t.id = id;
     t.neighbours = neighbour_ids(l, id);
+    row_size += t.neighbours.size() + 1;
+    tracked_.push_back(std::move(t));
+  }
+  row_tracked_.resize(row_size);
+  if (rows_) {
+    rows_->begin(tracked_);
+    return;
+  }
+  series_.min_pair_distance.resize(steps + 1);
+  series_.min_wall_distance.resize(steps + 1);
+  series_.formation_rms.resize(steps + 1);
+  for (TrackedSeries& t : tracked_) {
     t.neighbour_distance.resize(steps + 1, static_cast<Eigen::Index>(t.neighbours.size()));
     t.wall_distance.resize(steps + 1);
-    tracked_.push_back(std::move(t));
+  }
+}
+
+void MetricsRecorder::put_row(int step, double min_pair, double min_wall, double rms, const Matrix2Xd& p) {
+  size_t at = 0;
+  for (const TrackedSeries& t : tracked_) {
+    const int i = t.id - 1;
+    for (int j : t.neighbours) row_tracked_[at++] = (p.col(i) - p.col(j - 1)).norm();
+    // od may hold only a bound for a far robot; a tracked one is plotted, so measure it exactly.
+    double wall = std::numeric_limits<double>::infinity();
+    for (const Obstacle& o : sc_.obstacles) wall = std::min(wall, signed_distance(o, p.col(i)).s);
+    row_tracked_[at++] = wall;
+  }
+  if (rows_) {
+    rows_->record({step, min_pair, min_wall, rms, row_tracked_});
+    return;
+  }
+  series_.min_pair_distance[step] = min_pair;
+  series_.min_wall_distance[step] = min_wall;
+  series_.formation_rms[step] = rms;
+  at = 0;
+  for (TrackedSeries& t : tracked_) {
+    for (Eigen::Index k = 0; k < t.neighbour_distance.cols(); ++k)
+      t.neighbour_distance(step, k) = row_tracked_[at++];
+    t.wall_distance[step] = row_tracked_[at++];
   }
 }
 
 void MetricsRecorder::record(int step, const Matrix2Xd& p, const PairStats& pairs,
                              const ObstacleDistances& od, StepPool* pool) {
   const double inf = std::numeric_limits<double>::infinity();
-  double dmin = std::sqrt(pairs.min_d2);
-  series_.min_pair_distance[step] = dmin;
+  const double dmin = std::sqrt(pairs.min_d2);
   if (dmin < m_.min_pair_distance) {
     m_.min_pair_distance = dmin;
     m_.min_pair_step = step;
@@ -82,7 +116,6 @@ void MetricsRecorder::record(int step, const Matrix2Xd& p, const PairStats& pair
     if (!m_.cleared_step && range.size()) least_x[q] = p.row(0).segment(range.lo, range.size()).minCoeff();
   });
   for (long long h : wall_hits) m_.wall_collision_steps += h;
-  series_.min_wall_distance[step] = od.min_s;
   if (od.min_s < m_.min_wall_distance) {
     m_.min_wall_distance = od.min_s;
     m_.min_wall_step = step;
@@ -91,20 +124,9 @@ void MetricsRecorder::record(int step, const Matrix2Xd& p, const PairStats& pair
   }
 
   const double rms = formation_rms(p, lattice_, sc_.swarm.spacing, pool);
-  series_.formation_rms[step] = rms;
   m_.formation_rms_max = std::max(m_.formation_rms_max, rms);
   m_.formation_rms_final = rms;
-
-  for (auto& t : tracked_) {
-    const int i = t.id - 1;
-    for (size_t k = 0; k < t.neighbours.size(); ++k)
-      t.neighbour_distance(step, static_cast<Eigen::Index>(k)) =
-          (p.col(i) - p.col(t.neighbours[k] - 1)).norm();
-    // od may hold only a bound for a far robot; a tracked one is plotted, so measure it exactly.
-    double wall = inf;
-    for (const Obstacle& o : sc_.obstacles) wall = std::min(wall, signed_distance(o, p.col(i)).s);
-    t.wall_distance[step] = wall;
-  }
+  put_row(step, dmin, od.min_s, rms, p);
 
   if (!m_.cleared_step && *std::min_element(least_x.begin(), least_x.end()) > clear_x_)
     m_.cleared_step = step;

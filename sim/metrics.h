@@ -1,4 +1,5 @@
-// Watches a run step by step and condenses it into Metrics, StepSeries and TrackedSeries (sim/run.h).
+// Watches a run step by step and condenses it into Metrics, StepSeries and TrackedSeries (sim/run.h), or
+// hands each step's series row to a StepSink (sim/step_sink.h) instead of keeping them.
 #pragma once
 
 #include <Eigen/Core>
@@ -8,6 +9,7 @@
 #include "sim/formation.h"
 #include "sim/run.h"
 #include "sim/step_pool.h"
+#include "sim/step_sink.h"
 
 namespace polywall {
 
@@ -22,7 +24,10 @@ int tunable_parameters(const Scenario& scenario, Method method);
 
 class MetricsRecorder {
  public:
-  MetricsRecorder(const Scenario& scenario, const Lattice& lattice, int steps, const Eigen::Matrix2Xd& start);
+  // With `rows` (which must outlive the recorder), each step's series go there as they are measured, and
+  // RunResult::series and the tracked distances stay empty; without, they are kept for RunResult.
+  MetricsRecorder(const Scenario& scenario, const Lattice& lattice, int steps, const Eigen::Matrix2Xd& start,
+                  StepSink* rows = nullptr);
   // The state after `step` steps, with what the step's passes measured of it; the pool, if any, shares
   // the per-robot work.
   void record(int step, const Eigen::Matrix2Xd& p, const PairStats& pairs, const ObstacleDistances& od,
@@ -35,6 +40,8 @@ class MetricsRecorder {
 
  private:
   void count_stuck(const Eigen::Matrix2Xd& final_positions);
+  // The step's row: the swarm-wide figures given, the tracked robots' distances measured in p.
+  void put_row(int step, double min_pair, double min_wall, double rms, const Eigen::Matrix2Xd& p);
 
   const Scenario& sc_;
   const Lattice& lattice_;
@@ -48,6 +55,8 @@ class MetricsRecorder {
   Metrics m_;
   StepSeries series_;
   std::vector<TrackedSeries> tracked_;
+  StepSink* rows_;                   // where each step's row goes, or null to keep them in series_, tracked_
+  std::vector<double> row_tracked_;  // this step's StepRow::tracked
 };
 
 }  // namespace polywall

@@ -77,6 +77,8 @@ struct RunResult {
   // The MPS pressure P_i (clamped) of the step that starts from each kept frame: column f belongs to
   // trajectory's frame f (N x frames); empty with the Gaussian.
   Eigen::MatrixXd pressure;
+  // Every step's series; empty when the run's sink took them row by row instead (FrameSink::step_sink),
+  // and then `tracked` holds only each tracked robot's id and neighbours.
   StepSeries series;
   std::vector<TrackedSeries> tracked;
   Metrics metrics;
@@ -120,11 +122,12 @@ RunResult simulate(const Scenario& scenario, Method method, const RunOptions& op
 std::vector<RunResult> simulate_methods(const Scenario& scenario, const std::vector<Method>& methods,
                                         const RunOptions& options, int threads = 0);
 
-// Where a run's frames are kept while it runs: in memory (RunResult::trajectory), or streamed to a file.
+// Where a run's frames and per-step series are kept while it runs: in memory (RunResult::trajectory,
+// ::series, ::tracked), or streamed to files as they come (store/run_writer.h).
 enum class FrameStorage { memory, streamed };
 
 // Memory one method's run would need, in bytes, so callers can refuse a run that will not fit before
-// starting it: the working state and the per-step series, and the frames when they stay in memory.
+// starting it: the working state, and the frames and per-step series when they stay in memory.
 double estimate_run_bytes(const Scenario& scenario, int steps, int save_every, FrameStorage frames);
 
 }  // namespace polywall

@@ -39,7 +39,7 @@ Simulation::Simulation(const Scenario& sc, Method method, int steps, int save_ev
       pool_(std::max(1, threads)),
       part_pairs_(pool_.size()),
       part_ran_away_(pool_.size(), 0),
-      recorder_(sc, lattice_, steps, p_),
+      recorder_(sc, lattice_, steps, p_, sink ? sink->step_sink() : nullptr),
       kept_(sink ? nullptr : std::make_unique<MemoryFrames>(steps / save_every_ + 1, sc.swarm.count())),
       sink_(sink ? sink : kept_.get()) {
   out_.method = method;
@@ -165,13 +165,14 @@ std::vector<RunResult> simulate_methods(const Scenario& sc, const std::vector<Me
 double estimate_run_bytes(const Scenario& sc, int steps, int save_every, FrameStorage storage) {
   const double n = sc.swarm.count();
   const double frames = steps / std::max(1, save_every) + 1.0;
-  const double series = (steps + 1.0) * 8 * (3 + 5.0 * static_cast<double>(sc.tracked.size()));
   // Frames in memory, the per-step series, and the working state: positions, inputs, grid, distances per
   // obstacle, and the pair list (about 20 pairs a robot at 32 bytes each in a lattice swarm); 940 bytes a
   // robot is the peak measured with one obstacle, 1.93 GB for two methods of 1M robots (README). A
-  // streamed run holds no frame of its own: the sink writes each one as it comes. The MPS pressure of
-  // every kept frame stays in memory (one value a robot and frame).
-  const double kept = storage == FrameStorage::memory ? frames * n * 2 * 8 : 0.0;
+  // streamed run holds no frame or series row of its own: the sink writes each one as it comes. The MPS
+  // pressure of every kept frame stays in memory (one value a robot and frame).
+  const bool memory = storage == FrameStorage::memory;
+  const double series = memory ? (steps + 1.0) * 8 * (3 + 5.0 * static_cast<double>(sc.tracked.size())) : 0.0;
+  const double kept = memory ? frames * n * 2 * 8 : 0.0;
   const double pressure = sc.control.collision.law == CollisionLaw::mps ? frames * n * 8 : 0.0;
   return kept + pressure + series + n * (940.0 + 24.0 * static_cast<double>(sc.obstacles.size()));
 }

@@ -12,6 +12,8 @@
 
 namespace polywall {
 
+class StepSink;  // sim/step_sink.h
+
 // One saved state of a run, as a sink receives it: frames come in order, frame 0 first, one per
 // `save_every` steps. Another per-frame array of a method goes here beside the positions.
 struct SavedFrame {
@@ -26,6 +28,9 @@ class FrameSink {
  public:
   virtual ~FrameSink() = default;
   virtual void save(const SavedFrame& frame) = 0;
+  // Where the run's per-step measures go beside its frames (sim/step_sink.h); null keeps them in memory
+  // (RunResult::series and ::tracked).
+  virtual StepSink* step_sink() { return nullptr; }
 };
 
 // The memory behind a Trajectory: frames x 2N doubles, frame after frame, each x1 y1 x2 y2 ...

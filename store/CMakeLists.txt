@@ -5,6 +5,7 @@ add_library(polywall_store
   output_folder.cpp
   run_files.cpp
   npy.cpp
+  step_csv.cpp
   run_writer.cpp
   resources.cpp
   store.cpp

@@ -67,30 +67,6 @@ const json* find_slot(const json& j, std::string_view key) {
   return slot;
 }
 
-// Writes a CSV of `rows` rows: `header`, then the step and row(k)'s fields after it.
-template <class Row>
-void write_csv(const std::string& path, const std::string& header, int rows, Row row) {
-  AtomicFile f(path);
-  fmt::memory_buffer buf;
-  fmt::format_to(std::back_inserter(buf), "{}\n", header);
-  for (int k = 0; k < rows; ++k) {
-    fmt::format_to(std::back_inserter(buf), "{}", k);
-    row(k, buf);
-    buf.push_back('\n');
-    if (buf.size() > (1 << 20)) f.write(buf.data(), buf.size()), buf.clear();
-  }
-  f.write(buf.data(), buf.size());
-  f.commit();
-}
-
-// A distance field: the shortest text that reads back exactly, or empty for one that does not exist.
-void put(fmt::memory_buffer& buf, double x) {
-  if (std::isfinite(x))
-    fmt::format_to(std::back_inserter(buf), ",{}", x);
-  else
-    buf.push_back(',');  // numpy reads an empty field as nan
-}
-
 struct Csv {
   std::vector<std::string> header;
   std::vector<std::vector<double>> columns;  // after the step column; an empty field is +inf
@@ -155,30 +131,6 @@ json metrics_to_json(const Scenario& sc, const RunResult& run) {
         std::all_of(group.begin(), group.end(), [](const json& v) { return v.is_null(); }))
       group = nullptr;
   return j;
-}
-
-void write_tracked_csv(const std::string& path, const RunResult& run) {
-  std::string header = "step";
-  for (const auto& t : run.tracked) {
-    for (int j : t.neighbours) header += fmt::format(",d{}_{}", t.id, j);
-    header += fmt::format(",d{}_wall", t.id);
-  }
-  write_csv(path, header, run.steps + 1, [&](int k, fmt::memory_buffer& buf) {
-    for (const auto& t : run.tracked) {
-      for (Eigen::Index c = 0; c < t.neighbour_distance.cols(); ++c) put(buf, t.neighbour_distance(k, c));
-      put(buf, t.wall_distance[k]);
-    }
-  });
-}
-
-void write_series_csv(const std::string& path, const RunResult& run) {
-  const StepSeries& s = run.series;
-  write_csv(path, "step,min_pair_distance,min_wall_distance,formation_rms", run.steps + 1,
-            [&](int k, fmt::memory_buffer& buf) {
-              put(buf, s.min_pair_distance[k]);
-              put(buf, s.min_wall_distance[k]);
-              put(buf, s.formation_rms[k]);
-            });
 }
 
 std::optional<RunResult> read_run_header(const std::string& path, const Scenario& sc, Method method) {

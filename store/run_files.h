@@ -15,12 +15,6 @@ namespace polywall::store {
 // none of whose metrics applies is null as a whole).
 nlohmann::json metrics_to_json(const Scenario& scenario, const RunResult& run);
 
-// One row per step: step, then d<id>_<neighbour> for each neighbour and d<id>_wall per tracked robot.
-void write_tracked_csv(const std::string& path, const RunResult& run);
-// One row per step: step, min_pair_distance, min_wall_distance, formation_rms.
-// In both CSV files an empty field is a distance that does not exist (no obstacle, a single robot).
-void write_series_csv(const std::string& path, const RunResult& run);
-
 // The run metrics.json at `path` describes (method, steps, save_every, seconds, metrics), or nothing when
 // it was made from another scenario (another hash). InputError when it is not a polywall metrics.json.
 std::optional<RunResult> read_run_header(const std::string& path, const Scenario& scenario, Method method);
@@ -28,7 +22,8 @@ std::optional<RunResult> read_run_header(const std::string& path, const Scenario
 // NumPy .npy 1.0 float64 C-order (frames, N, 2) array: store/npy.h). InputError when its shape or size is
 // not that.
 void read_trajectory_npy(const std::string& path, const Scenario& scenario, RunResult& run);
-// run.tracked and run.series from their CSV files, which must hold run.steps + 1 rows. InputError otherwise.
+// run.tracked and run.series from their CSV files (written by store/step_csv.h), which must hold
+// run.steps + 1 rows. InputError otherwise.
 void read_tracked_csv(const std::string& path, RunResult& run);
 void read_series_csv(const std::string& path, RunResult& run);
 

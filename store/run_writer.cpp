@@ -8,18 +8,21 @@
 #include "store/npy.h"
 #include "store/output_file.h"
 #include "store/run_files.h"
+#include "store/step_csv.h"
 #include "store/store.h"
 
 namespace polywall::store {
 
 // One method's streamed files.
 struct RunWriter::MethodFiles : FrameSink {
-  MethodFiles(Method m, const std::string& dir, int frames, int robots)
-      : method(m), sub(dir), trajectory(dir + "/trajectory.npy", frames, robots) {}
+  MethodFiles(Method m, const std::string& dir, int steps, int frames, int robots)
+      : method(m), sub(dir), trajectory(dir + "/trajectory.npy", frames, robots), rows(dir, steps) {}
   void save(const SavedFrame& frame) override { trajectory.save(frame); }
+  StepSink* step_sink() override { return &rows; }
   Method method;
   std::string sub;  // DIR/<method>
   TrajectoryNpy trajectory;
+  StepCsv rows;  // tracked.csv and series.csv
 };
 
 RunWriter::RunWriter(const std::string& dir, const Scenario& sc, const std::vector<Method>& methods,
@@ -29,7 +32,7 @@ RunWriter::RunWriter(const std::string& dir, const Scenario& sc, const std::vect
   for (Method m : methods) {
     const std::string sub = method_dir(dir, m);
     ensure_directory(sub);
-    methods_.push_back(std::make_unique<MethodFiles>(m, sub, frames, sc.swarm.count()));
+    methods_.push_back(std::make_unique<MethodFiles>(m, sub, steps, frames, sc.swarm.count()));
   }
 }
 
@@ -50,8 +53,7 @@ void RunWriter::commit(const std::vector<RunResult>& runs) {
     if (!files)
       throw RuntimeError(fmt::format("no files were opened for the {} run", method_name(run.method)));
     files->trajectory.commit();
-    write_tracked_csv(files->sub + "/tracked.csv", run);
-    write_series_csv(files->sub + "/series.csv", run);
+    files->rows.commit();
     if (run.pressure.size()) write_pressure_npy(files->sub + "/pressure.npy", run);
     const nlohmann::json m = metrics_to_json(scenario_, run);
     write_file_atomic(files->sub + "/metrics.json", m.dump(2) + "\n");

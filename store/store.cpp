@@ -11,6 +11,7 @@
 #include "store/output_folder.h"
 #include "store/run_files.h"
 #include "store/run_writer.h"
+#include "store/step_csv.h"
 
 namespace polywall::store {
 
@@ -32,6 +33,7 @@ void write_runs(const std::string& dir, const Scenario& sc, const std::vector<Ru
       const Eigen::Matrix2Xd p = run.trajectory.frame(f);
       sink->save({f, f * run.save_every, &p});
     }
+    replay_steps(run, *sink->step_sink());
   }
   writer.commit(runs);
 }

@@ -9,8 +9,9 @@
 //   DIR/<method>/pressure.npy    MPS runs only: float64 (floor(K/S)+1, N), the pressure P_i of each frame
 //   DIR/summary.json             every method's metrics.json, written last
 //
-// Every file is written atomically (store/output_file.h); `polywall run` streams trajectory.npy as the run
-// goes (store/run_writer.h), and readers map it (store/npy.h). A run is matched to a scenario by its hash.
+// Every file is written atomically (store/output_file.h); `polywall run` streams trajectory.npy, tracked.csv
+// and series.csv as the run goes (store/run_writer.h), and readers map the trajectory (store/npy.h). A run is
+// matched to a scenario by its hash.
 #pragma once
 
 #include <optional>

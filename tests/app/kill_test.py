@@ -5,9 +5,9 @@ usage: kill_test.py POLYWALL SCENARIO WORKDIR run|render|report|sweep [--seed S]
        kill_test.py POLYWALL SCENARIO WORKDIR ffmpeg
        kill_test.py POLYWALL SCENARIO WORKDIR stream
 
-stream: `polywall run` killed while its frames are streaming (its trajectory.npy temporaries exist and
-grow) leaves only temporary names, and those hold the header and the frames written so far; the next run
-into the folder removes them and finishes.
+stream: `polywall run` killed while its frames and step rows are streaming (the temporaries of each
+method's trajectory.npy, tracked.csv and series.csv exist and grow) leaves only temporary names, and those
+hold their headers and what was written so far; the next run into the folder removes them and finishes.
 
 ffmpeg: `polywall render --video` whose ffmpeg child is killed mid-video exits 1, says how ffmpeg ended,
 and leaves no .mp4 under its final name (nor its temporary).
@@ -178,14 +178,15 @@ def kill_streaming(polywall, scenario):
     json.dump(long, open("long.json", "w"))
     cmd = [polywall, "run", "long.json", "--out", "out", "--quiet"]
     p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    streamed = ("trajectory.npy", "tracked.csv", "series.csv")
     temps = {}
     deadline = time.monotonic() + 60
-    # Mid-run: both methods' temporaries exist and hold frames past the header.
+    # Mid-run: each streamed file of both methods has one temporary, holding rows past its header.
     while p.poll() is None and time.monotonic() < deadline:
-        temps = {m: [n for n in os.listdir(f"out/{m}") if n.startswith("trajectory.npy.tmp-")]
-                 for m in ("potential", "polygon_wall") if os.path.isdir(f"out/{m}")}
-        if len(temps) == 2 and all(len(t) == 1 and os.path.getsize(f"out/{m}/{t[0]}") > 4096
-                                   for m, t in temps.items()):
+        temps = {(m, f): [n for n in os.listdir(f"out/{m}") if n.startswith(f + ".tmp-")]
+                 for m in ("potential", "polygon_wall") if os.path.isdir(f"out/{m}") for f in streamed}
+        if len(temps) == 6 and all(len(t) == 1 and os.path.getsize(f"out/{m}/{t[0]}") > 4096
+                                   for (m, _), t in temps.items()):
             break
         time.sleep(0.005)
     problems = []
@@ -197,10 +198,19 @@ def kill_streaming(polywall, scenario):
     print(f"killed while streaming; temporaries {temps}; final names {finals}")
     if finals:
         problems.append(f"files under final names after the kill: {finals}")
-    for m, t in temps.items():
+    # kill_tiny.json tracks robot 5, the middle one of the 3 x 3 swarm: its neighbours are 2, 4, 6 and 8.
+    headers = {"tracked.csv": b"step,d5_2,d5_4,d5_6,d5_8,d5_wall\n",
+               "series.csv": b"step,min_pair_distance,min_wall_distance,formation_rms\n0,"}
+    for (m, f), t in temps.items():
+        if len(t) != 1:
+            problems.append(f"out/{m}/{f}: temporaries {t} while streaming, expected one")
+            continue
         data = open(f"out/{m}/{t[0]}", "rb").read()
-        if not data.startswith(b"\x93NUMPY") or b"'shape': (400001, 9, 2)" not in data[:128]:
-            problems.append(f"out/{m}/{t[0]} does not start with the header of the whole array")
+        if f == "trajectory.npy":
+            if not data.startswith(b"\x93NUMPY") or b"'shape': (400001, 9, 2)" not in data[:128]:
+                problems.append(f"out/{m}/{t[0]} does not start with the header of the whole array")
+        elif not data.startswith(headers[f]) or data.count(b"\n") < 100:
+            problems.append(f"out/{m}/{t[0]} does not start with its header and a hundred rows: {data[:80]!r}")
     again = subprocess.run(cmd, capture_output=True, text=True)
     left = sorted(os.path.relpath(os.path.join(r, n), "out") for r, _, ns in os.walk("out") for n in ns
                   if is_temp(n) and n != ".polywall.lock")
@@ -208,6 +218,11 @@ def kill_streaming(polywall, scenario):
         problems.append(f"the rerun failed ({again.returncode}): {again.stderr}")
     elif left or np.load("out/potential/trajectory.npy", mmap_mode="r").shape != (400001, 9, 2):
         problems.append(f"the rerun left temporaries {left} or a trajectory of the wrong shape")
+    else:
+        for f in ("tracked.csv", "series.csv"):
+            rows = open(f"out/polygon_wall/{f}", "rb").read().count(b"\n")
+            if rows != 400002:
+                problems.append(f"the rerun's polygon_wall/{f} has {rows} lines, expected a header and 400001 rows")
     for f in problems:
         print("FAIL:", f)
     sys.exit(1 if problems else 0)

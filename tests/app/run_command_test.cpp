@@ -101,6 +101,13 @@ TEST_F(RunCommand, BadInputExitsTwoWithAMessage) {
     Args args;
     std::string words;
   };
+  // 10^8 robots (the most one simulation takes), two methods: about 190 GB of working state, which no
+  // --save-every or --steps changes, since frames and rows stream to files.
+  fs::create_directories(dir_);
+  json huge = json::parse(read_file(small_));
+  huge["swarm"]["rows"] = huge["swarm"]["cols"] = 10000;
+  const fs::path huge_file = dir_ / "huge.json";
+  std::ofstream(huge_file) << huge.dump();
   const std::vector<Case> cases = {
       {{"run"}, "expected one SCENARIO"},
       {{"run", "/nonexistent.json"}, "/nonexistent.json: cannot open"},
@@ -109,7 +116,10 @@ TEST_F(RunCommand, BadInputExitsTwoWithAMessage) {
       {{"run", small_, "--stpes", "10"}, "unknown option --stpes (did you mean --steps?)"},
       {{"run", small_, "--save-every", "0"}, "--save-every 0: expected an integer in 1.."},
       {{"run", small_, "--out", "/proc/polywall"}, "cannot create output folder /proc/polywall"},
-      {{"run", small_, "--steps", "900000000", "--out", dir_}, "of memory"},
+      // A streamed run's memory does not grow with its steps, its files do: 1.4 TB here.
+      {{"run", small_, "--steps", "900000000", "--out", dir_}, "of disk"},
+      {{"run", huge_file, "--out", dir_ / "huge"}, "of memory, "},
+      {{"run", huge_file, "--out", dir_ / "huge"}, "even one step does not fit: use fewer robots"},
       {{"rnu"}, "unknown command 'rnu' (did you mean 'run'?)"},
   };
   for (const Case& c : cases) {

@@ -6,9 +6,11 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "sim/metrics_table.h"
 #include "store/run_files.h"
+#include "store/step_csv.h"
 #include "tests/common/files.h"
 
 namespace polywall::store {
@@ -90,6 +92,34 @@ TEST_F(RunStore, ATruncatedTrajectoryIsBadInputNamingIt) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find(npy), std::string::npos) << e.what();
   }
+}
+
+TEST(StepCsv, RowsGoOutAsTheyComeAndMissingRowsLeaveNoFile) {
+  const fs::path dir = polywall::testing::fresh_test_dir("polywall-step-csv");
+  fs::create_directories(dir);
+  const std::vector<TrackedSeries> tracked = {{5, {2, 4}, {}, {}}};
+  const double far = std::numeric_limits<double>::infinity();
+  {
+    StepCsv rows(dir.string(), 2);  // rows 0, 1 and 2
+    rows.begin(tracked);
+    const double d[] = {1.5, 0.25, far};
+    rows.record({0, 1.0, far, 0.0, d});
+    rows.record({1, 0.5, -0.125, 1e-20, d});
+    EXPECT_THROW(rows.commit(), RuntimeError) << "a row is missing";
+  }
+  EXPECT_TRUE(fs::is_empty(dir)) << "neither file, nor a temporary";
+  StepCsv rows(dir.string(), 1);
+  rows.begin(tracked);
+  const double d[] = {1.5, 0.25, far};
+  rows.record({0, 1.0, far, 0.0, d});
+  rows.record({1, 0.5, -0.125, 1e-20, d});
+  rows.commit();
+  // The shortest text that reads back exactly (1e-20, not 1.0000000000000001e-20); no distance, no text.
+  EXPECT_EQ(polywall::testing::read_file(dir / "series.csv"),
+            "step,min_pair_distance,min_wall_distance,formation_rms\n0,1,,0\n1,0.5,-0.125,1e-20\n");
+  EXPECT_EQ(polywall::testing::read_file(dir / "tracked.csv"),
+            "step,d5_2,d5_4,d5_wall\n0,1.5,0.25,\n1,1.5,0.25,\n");
+  fs::remove_all(dir);
 }
 
 TEST(SaveEvery, TheGcdOfTheStepsDrawnAndTheLimit) {
