@@ -99,6 +99,15 @@ bench-compare: build
 	@/usr/bin/python3 bench/compare_numpy.py $(BUILD)/app/polywall scenarios/paper-diamond.json \
 	  --method polygon_wall --steps $(BENCH_STEPS)
 
+# What `polywall run` costs beyond its steps (bench/run_overhead.py): the whole command's CPU time against
+# the same steps through the Python module, on the paper diamond, one method and one thread; prints the
+# ratio of each of ROUNDS rounds and their median.
+ROUNDS ?= 10
+.PHONY: bench-run-overhead
+bench-run-overhead: build
+	@/usr/bin/python3 bench/run_overhead.py $(BUILD)/app/polywall $(BUILD)/python scenarios/paper-diamond.json \
+	  --method polygon_wall --rounds $(ROUNDS)
+
 update-golden: build
 	@cmake --build $(BUILD) --target update-golden
 

@@ -8,6 +8,7 @@
 
 #include "app/cli.h"
 #include "app/commands.h"
+#include "app/draw_binary.h"
 #include "sim/error.h"
 #include "store/output_folder.h"
 
@@ -34,14 +35,25 @@ exit codes: 0 ok, 1 runtime failure, 2 bad input or usage
 
 struct Command {
   const char* name;
-  int (*fn)(int, char**);
+  int (*fn)(int, char**);  // null: a drawing command, run by polywall-draw (app/draw_binary.h)
 };
 
+// This file is the main of both binaries: polywall-draw (POLYWALL_DRAW) runs every command; polywall runs
+// those that need no renderer and hands the others to polywall-draw.
+#ifdef POLYWALL_DRAW
+#define POLYWALL_DRAWING(fn) fn
+#else
+#define POLYWALL_DRAWING(fn) nullptr
+#endif
+
 constexpr Command kCommands[] = {
-    {"run", polywall::app::run_command},       {"validate", polywall::app::validate_command},
-    {"render", polywall::app::render_command}, {"report", polywall::app::report_command},
-    {"diff", polywall::app::diff_command},     {"sweep", polywall::app::sweep_command},
-    {"diff", polywall::app::diff_command},     {"generate", polywall::app::generate_command},
+    {"run", polywall::app::run_command},
+    {"validate", polywall::app::validate_command},
+    {"render", POLYWALL_DRAWING(polywall::app::render_command)},
+    {"report", POLYWALL_DRAWING(polywall::app::report_command)},
+    {"diff", POLYWALL_DRAWING(polywall::app::diff_command)},
+    {"sweep", POLYWALL_DRAWING(polywall::app::sweep_command)},
+    {"generate", polywall::app::generate_command},
 };
 
 }  // namespace
@@ -60,6 +72,7 @@ int main(int argc, char** argv) {
   try {
     for (const Command& c : kCommands)
       if (name == c.name) {
+        if (!c.fn) polywall::app::exec_draw_binary(argv);
         const int code = c.fn(argc - 2, argv + 2);
         store::write_statuses(code, "");
         return code;

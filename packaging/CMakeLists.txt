@@ -1,5 +1,6 @@
 # How polywall is laid out once installed, and the same layout inside the build tree:
 #   bin/polywall
+#   lib/polywall/polywall-draw                                     (the drawing commands: app/draw_binary.h)
 #   lib/python3/dist-packages/polywall.<abi>.so and polywall.pyi   (Debian's layout for the prefix)
 #   share/polywall/fonts.conf                                      (the renderer's private fontconfig)
 #   share/polywall/scenarios/paper-*.json                          (`polywall report`'s default)
@@ -35,6 +36,7 @@ add_custom_command(OUTPUT ${manpage}
 add_custom_target(polywall_manpage ALL DEPENDS ${manpage})
 
 install(TARGETS polywall RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS polywall_draw RUNTIME DESTINATION lib/polywall)
 if(TARGET polywall_python)
   install(TARGETS polywall_python LIBRARY DESTINATION ${POLYWALL_PYTHON_INSTALL_DIR})
   install(FILES ${PROJECT_SOURCE_DIR}/python/polywall.pyi DESTINATION ${POLYWALL_PYTHON_INSTALL_DIR})

@@ -24,6 +24,12 @@ foreach(file ${suite_files})
   endif()
 endforeach()
 
+# polywall maps no renderer library and hands render, report, diff and sweep to polywall-draw.
+add_test(NAME app.lean_binary
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lean_binary_check.sh $<TARGET_FILE:polywall>
+                 ${CMAKE_CURRENT_BINARY_DIR}/lean-binary)
+set_tests_properties(app.lean_binary PROPERTIES LABELS app)
+
 # SIGKILL at 10 seeded random moments (the seed is printed) during run, render --video, report and sweep,
 # on a 3 x 3 swarm (the sweep: its tests' twelve short runs); an ffmpeg killed mid-video; and a run killed
 # while it streams its frames. Labelled slow: tens of seconds, and the sanitizers would add nothing that

@@ -28,7 +28,8 @@ done
 R=$WORK/root
 dpkg-deb -x "$deb" "$R"
 [ -x "$R/usr/bin/polywall" ] || fail "no usr/bin/polywall in the .deb"
-no_tree_paths "$R/usr/bin/polywall"
+[ -x "$R/usr/lib/polywall/polywall-draw" ] || fail "no usr/lib/polywall/polywall-draw in the .deb"
+no_tree_paths "$R/usr/bin/polywall" "$R/usr/lib/polywall/polywall-draw"
 
 user_env "$R/usr" sh -c 'polywall report --quiet --no-video && pwd' > "$WORK/report.log" 2>&1 ||
   { cat "$WORK/report.log"; fail "polywall report from an empty folder"; }

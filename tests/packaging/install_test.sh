@@ -9,13 +9,13 @@ P=$WORK/prefix
 "$CMAKE" --install "$BUILD_DIR" --prefix "$P" > "$WORK/install.log" ||
   { cat "$WORK/install.log"; fail "cmake --install"; }
 
-for f in bin/polywall share/polywall/fonts.conf share/polywall/scenarios/paper-diamond.json \
+for f in bin/polywall lib/polywall/polywall-draw share/polywall/fonts.conf share/polywall/scenarios/paper-diamond.json \
          share/polywall/scenarios/paper-three-obstacles.json share/man/man1/polywall.1 \
          lib/python3/dist-packages/polywall.pyi; do
   [ -f "$P/$f" ] || fail "$f is not installed"
 done
 ls "$P"/lib/python3/dist-packages/polywall.cpython-*.so > /dev/null || fail "the module is not installed"
-no_tree_paths "$P/bin/polywall" "$P"/lib/python3/dist-packages/polywall.cpython-*.so
+no_tree_paths "$P/bin/polywall" "$P/lib/polywall/polywall-draw" "$P"/lib/python3/dist-packages/polywall.cpython-*.so
 
 help=$(user_env "$P" polywall --help) || fail "polywall --help"
 grep -q "^usage: polywall COMMAND" <<< "$help" || fail "polywall --help printed: $help"

@@ -98,9 +98,12 @@ TEST(ReportCommand, NoScenariosFoundIsAnInputError) {
   const fs::path prefix = kOut / "no-scenarios";
   fs::remove_all(prefix);
   fs::create_directories(prefix / "bin");
+  fs::create_directories(prefix / "lib/polywall");
   fs::create_directories(prefix / "share/polywall");
   const fs::path exe = polywall::testing::polywall_exe();
   fs::copy_file(exe, prefix / "bin/polywall");
+  // As installed: polywall hands report to polywall-draw (app/draw_binary.h).
+  fs::copy_file(exe.parent_path() / "polywall-draw", prefix / "lib/polywall/polywall-draw");
   fs::copy_file(exe.parent_path().parent_path() / "share/polywall/fonts.conf",
                 prefix / "share/polywall/fonts.conf");
   // The copy, run from the prefix as an installed polywall is.

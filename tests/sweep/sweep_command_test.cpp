@@ -301,7 +301,9 @@ TEST_F(SweepCommand, SubmitWithoutSlurmExitsTwo) {
   EXPECT_EQ(r.code, 2) << r.output();
   EXPECT_NE(r.output().find("sbatch is not on PATH"), std::string::npos) << r.output();
   const std::string script = read_file(dir_ / "s" / "sweep.sbatch");
-  EXPECT_NE(script.find(fmt::format("polywall='{}'", polywall::testing::polywall_exe())), std::string::npos)
+  // The binary that wrote it: polywall-draw, beside polywall, which runs sweep (app/draw_binary.h).
+  const fs::path writer = fs::path(polywall::testing::polywall_exe()).parent_path() / "polywall-draw";
+  EXPECT_NE(script.find(fmt::format("polywall='{}'", writer.string())), std::string::npos)
       << "the binary that wrote it";
   EXPECT_NE(script.find(fmt::format("sweep='{}'", fs::weakly_canonical(sweep_).string())), std::string::npos);
   EXPECT_NE(script.find("shards=3"), std::string::npos);
