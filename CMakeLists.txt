@@ -18,6 +18,7 @@ include(CMakeDependentOption)
 cmake_dependent_option(POLYWALL_BUILD_PYTHON "Build the polywall Python module" ON "NOT POLYWALL_SANITIZE"
                        OFF)
 # libFuzzer targets (tests/fuzz) with ASan and UBSan; needs clang: CC=clang CXX=clang++, its own build folder.
+# With POLYWALL_SANITIZE and the tests too, one clang build serves both `make fuzz` and `make test-sanitize`.
 option(POLYWALL_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 
 # Warnings stay on for every polywall target (STYLE.md, Build).
@@ -66,9 +67,29 @@ if(POLYWALL_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 elseif(POLYWALL_FUZZ)
-  add_subdirectory(tests/fuzz)
+  add_subdirectory(tests/fuzz)  # the fuzzers alone
 endif()
 if(POLYWALL_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+
+# Unity builds (-DCMAKE_UNITY_BUILD=ON: CI and the sanitizer build, Makefile) compile a folder's files in
+# batches, one translation unit each. Files whose file-local names (anonymous namespace) clash with a
+# batch-mate's stay out of the batches, and so do targets where most files clash; a clash is a compile
+# error, never a silent change.
+set_source_files_properties(store/run_files.cpp TARGET_DIRECTORY polywall_store
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+set_source_files_properties(report/plot_heatmap.cpp TARGET_DIRECTORY polywall_report
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+set_target_properties(polywall PROPERTIES UNITY_BUILD OFF)
+if(TARGET polywall_bench)
+  set_target_properties(polywall_bench PROPERTIES UNITY_BUILD OFF)
+endif()
+if(POLYWALL_BUILD_TESTS)
+  set_source_files_properties(tests/sim/geometry_test.cpp TARGET_DIRECTORY sim_test
+                              PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+  if(TARGET polywall_report_command_tests)
+    set_target_properties(polywall_report_command_tests PROPERTIES UNITY_BUILD OFF)
+  endif()
 endif()

@@ -64,10 +64,7 @@ test: build
 
 # The tests again under AddressSanitizer and UndefinedBehaviorSanitizer, in build-sanitize/. The paper-scale
 # runs (label slow) stay out: under ASan they take minutes and test nothing the small ones do not.
-# -O1 -g1 (line tables only) keeps the reports' file:line and builds in about two thirds of -O2 -g's time.
-test-sanitize: deps
-	@cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
-	  -DPOLYWALL_SANITIZE=ON -DPOLYWALL_BUILD_BENCH=OFF >/dev/null
+test-sanitize: configure-sanitize
 	@cmake --build build-sanitize -j $(JOBS)
 	@cd build-sanitize && ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -j $(JOBS) -LE slow
 
@@ -76,16 +73,26 @@ test-sanitize: deps
 deb: build
 	@cd $(BUILD) && cpack -G DEB > /dev/null && ls "$$PWD"/deb/polywall_*.deb
 
-# Every libFuzzer target (tests/fuzz) for FUZZ_SECONDS each, built with clang, ASan and UBSan in build-fuzz/;
+# Every libFuzzer target (tests/fuzz) for FUZZ_SECONDS each, from the sanitizer build (build-sanitize/);
 # prints each target's executions, coverage and findings, and fails on a finding.
 PACKAGES += clang libfuzzer-14-dev libclang-rt-14-dev
 FUZZ_SECONDS ?= 600
-fuzz: deps
-	@CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPOLYWALL_FUZZ=ON -DPOLYWALL_BUILD_TESTS=OFF -DPOLYWALL_BUILD_BENCH=OFF \
-	  >/dev/null
-	@cmake --build build-fuzz -j $(JOBS) --target polywall_fuzzers
-	@tests/fuzz/run_fuzzers.sh build-fuzz $(FUZZ_SECONDS)
+fuzz: configure-sanitize
+	@cmake --build build-sanitize -j $(JOBS) --target polywall_fuzzers
+	@tests/fuzz/run_fuzzers.sh build-sanitize $(FUZZ_SECONDS)
+
+# One clang build for `make fuzz` and `make test-sanitize`: ASan, UBSan and libFuzzer's coverage on every
+# file, the fuzzers beside the tests, so CI compiles polywall with sanitizers once. -O1 -g1 (line tables
+# only) keeps the reports' file:line. A unity build (CMake batches of a target's files compiled as one,
+# CMakeLists.txt) parses the heavy headers (Eigen, nlohmann/json, gtest) once per batch. `make build`
+# stays one file per object (CI asks for unity there too), so that every file is still compiled on its own
+# includes before it is committed. A build-sanitize/ configured with gcc (before) is configured afresh.
+.PHONY: configure-sanitize
+configure-sanitize: deps
+	@grep -qs '^CMAKE_CXX_COMPILER:.*clang' build-sanitize/CMakeCache.txt || rm -f build-sanitize/CMakeCache.txt
+	@CC=clang CXX=clang++ cmake -S . -B build-sanitize -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+	  -DPOLYWALL_SANITIZE=ON -DPOLYWALL_FUZZ=ON -DPOLYWALL_BUILD_BENCH=OFF -DCMAKE_UNITY_BUILD=ON >/dev/null
 
 bench: build
 	@./$(BUILD)/bench/polywall_bench

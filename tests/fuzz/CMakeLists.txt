@@ -2,8 +2,8 @@
 #
 # Every target is one LLVMFuzzerTestOneInput over the code it names. In the ordinary build each becomes a
 # replay program that CTest runs over its regression inputs and seed corpus (label fuzz), so `make test`
-# and `make test-sanitize` keep every input the fuzzer ever found. With POLYWALL_FUZZ (clang, its own
-# build folder: `make fuzz`) each becomes a libFuzzer binary, fuzz_<name>, with ASan and UBSan.
+# and `make test-sanitize` keep every input the fuzzer ever found. With POLYWALL_FUZZ (clang: `make fuzz`,
+# in the sanitizer build) each also becomes a libFuzzer binary, fuzz_<name>, with ASan and UBSan.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(POLYWALL_FUZZ_PNG REQUIRED IMPORTED_TARGET libpng)
 
@@ -24,28 +24,28 @@ set(fuzz_sweep_libs polywall_sim)
 set(POLYWALL_FUZZ_TARGETS scenario png npy sweep CACHE INTERNAL "")
 add_custom_target(polywall_fuzzers)
 foreach(name ${POLYWALL_FUZZ_TARGETS})
-  if(POLYWALL_FUZZ)
-    set(exe fuzz_${name})
-  else()
-    set(exe fuzz_replay_${name})
-    list(APPEND fuzz_${name}_sources replay_main.cpp)
-  endif()
-  add_executable(${exe} ${fuzz_${name}_sources})
-  target_link_libraries(${exe} PRIVATE ${fuzz_${name}_libs} nlohmann_json::nlohmann_json fmt::fmt Threads::Threads
-                        polywall_warnings)
-  target_include_directories(${exe} PRIVATE ${PROJECT_SOURCE_DIR})
-  target_compile_definitions(${exe} PRIVATE
+  # Compiled once for both the libFuzzer binary and the replay, which the sanitizer build has side by side.
+  add_library(fuzz_${name}_objects OBJECT ${fuzz_${name}_sources})
+  target_link_libraries(fuzz_${name}_objects PUBLIC ${fuzz_${name}_libs} nlohmann_json::nlohmann_json fmt::fmt
+                        Threads::Threads polywall_warnings)
+  target_include_directories(fuzz_${name}_objects PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(fuzz_${name}_objects PRIVATE
                              POLYWALL_FUZZ_NPY_SCENARIO="${CMAKE_CURRENT_SOURCE_DIR}/npy_scenario.json"
                              POLYWALL_FUZZ_SWEEP_BASE="${PROJECT_SOURCE_DIR}/tests/sweep/tiny.json")
   if(POLYWALL_FUZZ)
-    target_link_options(${exe} PRIVATE -fsanitize=fuzzer)
-    add_dependencies(polywall_fuzzers ${exe})
-  else()
+    add_executable(fuzz_${name})
+    target_link_libraries(fuzz_${name} PRIVATE fuzz_${name}_objects)
+    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+    add_dependencies(polywall_fuzzers fuzz_${name})
+  endif()
+  if(POLYWALL_BUILD_TESTS)
+    add_executable(fuzz_replay_${name} replay_main.cpp)
+    target_link_libraries(fuzz_replay_${name} PRIVATE fuzz_${name}_objects)
     set(inputs ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
       list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
     endif()
-    add_test(NAME fuzz.regressions.${name} COMMAND ${exe} ${inputs})
+    add_test(NAME fuzz.regressions.${name} COMMAND fuzz_replay_${name} ${inputs})
     set_tests_properties(fuzz.regressions.${name} PROPERTIES LABELS fuzz)
   endif()
 endforeach()
