@@ -2,7 +2,8 @@
 # Runs every libFuzzer target of BUILD for SECONDS each, and prints per target its executions, coverage,
 # corpus and any crash, leak, hang (over 1 s per input) or UB report, with the failing input's path.
 # Exits 1 when a target found something or could not start (its log is printed then).
-# usage: run_fuzzers.sh BUILD SECONDS [TARGET...]   (default: every fuzz_* program in BUILD/tests/fuzz)
+# usage: [FUZZ_JOBS=N] run_fuzzers.sh BUILD SECONDS [TARGET...]   (default: every fuzz_* program in
+# BUILD/tests/fuzz; N targets at a time, default 1)
 #
 # On a loaded machine a run may stall for a second in ASan's allocator on an input that takes
 # milliseconds: a timeout counts as a hang only when the input, run again on its own, times out three
@@ -14,8 +15,9 @@ shift 2
 src=$(cd "$(dirname "$0")" && pwd)
 targets=${*:-$(cd "$build/tests/fuzz" 2>/dev/null && ls fuzz_* 2>/dev/null | sed 's/^fuzz_//')}
 [ -n "$targets" ] || { echo "no fuzz targets in $build/tests/fuzz: did the fuzz build fail?"; exit 1; }
-status=0
-for name in $targets; do
+# fuzz_one NAME: one target for SECONDS; prints its summary, returns 1 on a finding or when it never started.
+fuzz_one() {
+  local name=$1 exe corpus artifacts log seeds runs end failed rc n t cov found
   exe=$build/tests/fuzz/fuzz_$name
   corpus=$build/fuzz/corpus/$name    # what the fuzzer adds; the seeds under tests/ stay as they are
   artifacts=$build/fuzz/artifacts/$name/
@@ -50,6 +52,7 @@ for name in $targets; do
   done
   cov=$(grep -o 'cov: [0-9]* ft: [0-9]*' "$log" | tail -1)
   found=$(cd "$artifacts" && ls -p | grep -v /)
+  local status=0
   if [ $failed = 1 ] || [ -n "$found" ]; then
     status=1
     echo "fuzz_$name: FAILED"
@@ -58,5 +61,26 @@ for name in $targets; do
     for f in $found; do echo "  input: $artifacts$f"; done
   fi
   echo "fuzz_$name: $runs executions, ${cov:-no coverage}, $(ls "$corpus" | wc -l) inputs in $corpus"
+  return $status
+}
+
+# FUZZ_JOBS targets at a time (one core each; default 1), each for the whole SECONDS. Their summaries are
+# printed in the order of the targets once a batch is done.
+jobs=${FUZZ_JOBS:-1}
+set -- $targets
+status=0
+while [ $# -gt 0 ]; do
+  batch=()
+  while [ $# -gt 0 ] && [ ${#batch[@]} -lt "$jobs" ]; do batch+=("$1"); shift; done
+  if [ ${#batch[@]} = 1 ]; then
+    fuzz_one "${batch[0]}" || status=1
+    continue
+  fi
+  for name in "${batch[@]}"; do
+    mkdir -p "$build/fuzz"
+    (fuzz_one "$name" >"$build/fuzz/$name.summary" 2>&1) &
+  done
+  for name in "${batch[@]}"; do wait -n || status=1; done
+  for name in "${batch[@]}"; do cat "$build/fuzz/$name.summary"; done
 done
 exit $status
