@@ -76,10 +76,12 @@ deb: build
 # Every libFuzzer target (tests/fuzz) for FUZZ_SECONDS each, from the sanitizer build (build-sanitize/);
 # prints each target's executions, coverage and findings, and fails on a finding.
 PACKAGES += clang libfuzzer-14-dev libclang-rt-14-dev
+# FUZZ_JOBS targets at a time, each on its own core (CI: 2).
 FUZZ_SECONDS ?= 600
+FUZZ_JOBS ?= 1
 fuzz: configure-sanitize
 	@cmake --build build-sanitize -j $(JOBS) --target polywall_fuzzers
-	@tests/fuzz/run_fuzzers.sh build-sanitize $(FUZZ_SECONDS)
+	@FUZZ_JOBS=$(FUZZ_JOBS) tests/fuzz/run_fuzzers.sh build-sanitize $(FUZZ_SECONDS)
 
 # One clang build for `make fuzz` and `make test-sanitize`: ASan, UBSan and libFuzzer's coverage on every
 # file, the fuzzers beside the tests, so CI compiles polywall with sanitizers once. -O1 -g1 (line tables
