@@ -63,10 +63,14 @@ endif()
 add_subdirectory(packaging)
 
 if(POLYWALL_BUILD_TESTS)
+  # The tests stay one file per object in a unity build: their files share helper names (error_of,
+  # read_file, kTol) that in one batch would clash or, worse, overload each other.
+  set(CMAKE_UNITY_BUILD OFF)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 elseif(POLYWALL_FUZZ)
+  set(CMAKE_UNITY_BUILD OFF)
   add_subdirectory(tests/fuzz)  # the fuzzers alone
 endif()
 if(POLYWALL_BUILD_BENCH)
@@ -76,8 +80,7 @@ endif()
 
 # Unity builds (-DCMAKE_UNITY_BUILD=ON: CI and the sanitizer build, Makefile) compile a folder's files in
 # batches, one translation unit each. Files whose file-local names (anonymous namespace) clash with a
-# batch-mate's stay out of the batches, and so do targets where most files clash; a clash is a compile
-# error, never a silent change.
+# batch-mate's stay out of the batches, and so do targets where most files clash (and the tests, above).
 set_source_files_properties(store/run_files.cpp TARGET_DIRECTORY polywall_store
                             PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 set_source_files_properties(report/plot_heatmap.cpp TARGET_DIRECTORY polywall_report
@@ -85,11 +88,4 @@ set_source_files_properties(report/plot_heatmap.cpp TARGET_DIRECTORY polywall_re
 set_target_properties(polywall PROPERTIES UNITY_BUILD OFF)
 if(TARGET polywall_bench)
   set_target_properties(polywall_bench PROPERTIES UNITY_BUILD OFF)
-endif()
-if(POLYWALL_BUILD_TESTS)
-  set_source_files_properties(tests/sim/geometry_test.cpp TARGET_DIRECTORY sim_test
-                              PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
-  if(TARGET polywall_report_command_tests)
-    set_target_properties(polywall_report_command_tests PROPERTIES UNITY_BUILD OFF)
-  endif()
 endif()
