@@ -85,10 +85,10 @@ fuzz: configure-sanitize
 
 # One clang build for `make fuzz` and `make test-sanitize`: ASan, UBSan and libFuzzer's coverage on every
 # file, the fuzzers beside the tests, so CI compiles polywall with sanitizers once. -O1 -g1 (line tables
-# only) keeps the reports' file:line. A unity build (CMake batches of a target's files compiled as one,
-# CMakeLists.txt) parses the heavy headers (Eigen, nlohmann/json, gtest) once per batch. `make build`
-# stays one file per object (CI asks for unity there too), so that every file is still compiled on its own
-# includes before it is committed. A build-sanitize/ configured with gcc (before) is configured afresh.
+# only) keeps the reports' file:line. The libraries are a unity build (batches of a target's files compiled
+# as one: README "CI", CMakeLists.txt). `make build` stays one file per object (CI asks for unity there
+# too), so that every file is still compiled on its own includes before it is committed. A build-sanitize/
+# configured with gcc (before) is configured afresh.
 .PHONY: configure-sanitize
 configure-sanitize: deps
 	@grep -qs '^CMAKE_CXX_COMPILER:.*clang' build-sanitize/CMakeCache.txt || rm -f build-sanitize/CMakeCache.txt
