@@ -85,7 +85,7 @@ set_source_files_properties(store/run_files.cpp TARGET_DIRECTORY polywall_store
                             PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 set_source_files_properties(report/plot_heatmap.cpp TARGET_DIRECTORY polywall_report
                             PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
-set_target_properties(polywall PROPERTIES UNITY_BUILD OFF)
+set_target_properties(polywall polywall_draw polywall_app_common PROPERTIES UNITY_BUILD OFF)
 if(TARGET polywall_bench)
   set_target_properties(polywall_bench PROPERTIES UNITY_BUILD OFF)
 endif()
