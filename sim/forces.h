@@ -96,7 +96,7 @@ void add_repulsion_input(const Eigen::Matrix2Xd& p, const ControlDef& control, d
 
 // The split pass: update_pair_list once (its staleness test split across `pool`, the rebuild on one thread),
 // then add_repulsion_input for each part at once.
-// Each part writes only its robots' inputs and flags and its rows' scratch, and `stats` holds its rows'
+// Each part writes only its robots' inputs and flags and its own scratch, and `stats` holds its rows'
 // pairs; merged in part order (merge_pair_stats) they are what the whole pass gives, and so are the inputs,
 // bit for bit.
 void update_pair_list(const Eigen::Matrix2Xd& p, const ControlDef& control, double collision_distance,

@@ -87,8 +87,8 @@ const MetricDef kMetrics[] = {
      &Metrics::free_surface_mean},
     {"pressure.iterations_mean", "pressure solve: CG iterations or Jacobi rounds a step",
      "CG iterations or Jacobi rounds a step", "", no, measure, mps, 4, "",
-     "conjugate-gradient iterations of the central solve, or the Jacobi rounds of the distributed one, "
-     "averaged over steps",
+     "conjugate-gradient iterations refining the central solve's direct (LDLT) answer, 0 when its "
+     "residual is already below 1e-13, or the Jacobi rounds of the distributed one, averaged over steps",
      &Metrics::solver_iterations_mean},
     {"pressure.messages_per_robot", "messages a robot sends a step", "messages a robot sends a step", "", lo,
      measure, mps, 4, "central solve",
