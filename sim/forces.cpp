@@ -260,6 +260,7 @@ void add_repulsion_input(const Matrix2Xd& p, const ControlDef& c, double collisi
     f[2 * b + 1] -= w * ey;
   }
   PairScratch& s = list.scratch[part];
+  double near2 = std::numeric_limits<double>::infinity();  // max(stats.min_d2, col2)
   for (int a0 = lo; a0 < hi;) {
     // A block of whole rows, about kBlockPairs pairs, in three passes over the part's scratch, which stays
     // in L1: gather and measure the pairs, keeping those within the cutoff; weigh them (the vector
@@ -279,17 +280,20 @@ void add_repulsion_input(const Matrix2Xd& p, const ControlDef& c, double collisi
       for (int t = start[a]; t < start[a + 1]; ++t) {
         const int b = partner[t];
         const double ex = xa - x[2 * b], ey = ya - x[2 * b + 1], d2 = ex * ex + ey * ey;
-        // Rarely true once a close pair is known. Rows come in increasing a, so on a tie the lowest
-        // (a, b) stays.
-        if (d2 <= stats.min_d2 && (d2 < stats.min_d2 || (a == stats.min_i && b < stats.min_j))) {
-          stats.min_d2 = d2;
-          stats.min_i = a;  // rows hold the lower index
-          stats.min_j = b;
-        }
-        if (d2 < col2) {  // collisions are rare
-          stats.collisions++;
-          collided[a] = 1;
-          if (b < hi) collided[b] = 1;  // else b's part marks it
+        // One test, rarely true once a close pair is known: a new closest pair or a collision. Rows come
+        // in increasing a, so on a tie the lowest (a, b) stays.
+        if (d2 <= near2) {
+          if (d2 <= stats.min_d2 && (d2 < stats.min_d2 || (a == stats.min_i && b < stats.min_j))) {
+            stats.min_d2 = d2;
+            stats.min_i = a;  // rows hold the lower index
+            stats.min_j = b;
+            near2 = std::max(d2, col2);
+          }
+          if (d2 < col2) {
+            stats.collisions++;
+            collided[a] = 1;
+            if (b < hi) collided[b] = 1;  // else b's part marks it
+          }
         }
         dx[w] = ex;
         dy[w] = ey;
