@@ -34,20 +34,12 @@ void step_loop(benchmark::State& state, const Scenario& sc, Method method) {
 
 void BM_DiamondPotential(benchmark::State& s) { step_loop(s, diamond(), Method::potential); }
 void BM_DiamondPolygonWall(benchmark::State& s) { step_loop(s, diamond(), Method::polygon_wall); }
-BENCHMARK(BM_DiamondPotential)
-    ->ArgName("threads")
-    ->MinTime(2.0)
-    ->Arg(1)
-    ->Arg(2)
-    ->UseRealTime()
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_DiamondPolygonWall)
-    ->ArgName("threads")
-    ->MinTime(2.0)
-    ->Arg(1)
-    ->Arg(2)
-    ->UseRealTime()
-    ->Unit(benchmark::kMillisecond);
+// Both methods on one thread and split across two, wall clock.
+void diamond_args(benchmark::internal::Benchmark* b) {
+  b->ArgName("threads")->MinTime(2.0)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+}
+BENCHMARK(BM_DiamondPotential)->Apply(diamond_args);
+BENCHMARK(BM_DiamondPolygonWall)->Apply(diamond_args);
 
 // A square swarm of range(0) robots stepped on range(1) threads, whatever kMinRobotsPerThread says: this
 // is the measurement that sets it.

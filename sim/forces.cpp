@@ -14,10 +14,6 @@ namespace polywall {
 using Eigen::Matrix2Xd;
 using Eigen::Vector2d;
 
-double formation_weight(double dist, double spacing, const ControlDef& c) {
-  return formation_weight(dist, spacing, c.sensor_range, c.weights == Weights::binary);
-}
-
 namespace {
 
 // The term eq. 24 adds for one formation edge, e = eps a_ij (p_i - p_j - d_j), for j = i + stride and the
@@ -353,10 +349,6 @@ void refine_obstacle_minimum(const Matrix2Xd& p, const std::vector<Obstacle>& ob
         take_if_nearer(od.s(k, i), i, k, best);
       }
 }
-
-}  // namespace
-
-namespace {
 
 // s[stride i] = distance_lower_bound of robot i, for the robots of `range`. AVX-512 or AVX2 where the CPU
 // has it, the same IEEE operations in every build.

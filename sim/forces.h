@@ -28,7 +28,6 @@ inline double formation_weight(double dist, double spacing, double range, bool b
   const double e = exp_nonpositive(std::max(-700.0, -std::abs(dist - spacing)));  // finite
   return (binary ? 1.0 : e) * static_cast<double>(dist <= range);  // no branch: a vector loop calls it
 }
-double formation_weight(double dist, double spacing, const ControlDef& control);
 
 // Eq. 24, consensus formation: u_f = -eps sum_j a_ij (p_i - p_j - d_j) over the grid neighbours.
 void add_formation_input(const Eigen::Matrix2Xd& p, const Lattice& lattice, double spacing,
