@@ -13,6 +13,7 @@ add_library(polywall_sim
   formation.cpp
   neighbour_grid.cpp
   forces.cpp
+  repulsion.cpp
   mps.cpp
   metrics.cpp
   metrics_table.cpp

@@ -55,33 +55,38 @@ struct PairStats {
   long long collisions = 0;    // pairs closer than the collision distance
 };
 
-// One part's scratch for a block of listed pairs (sim/forces.cpp): p_a - p_b and the kernel value of each
-// pair within the cutoff, its partner, and where each row's kept pairs end. Sized to the largest block, so
-// it stays in L1 and is reused block after block.
+// One part's scratch for a block of robots (sim/repulsion.cpp): each robot's repulsion sum so far and the
+// smallest squared distance it has seen; one offset's pair terms and squared distances; the block's extra
+// pairs within the cutoff (p_a - p_b and the kernel value) and where each robot's end. Sized to one block,
+// so it stays in L1 and is reused block after block.
 struct PairScratch {
-  std::vector<double> dx, dy, k;
-  std::vector<int> kept, kept_end;
+  std::vector<double> fx, fy, least, tx, ty, d2, ex, ey, k;
+  std::vector<int> kept_end;
 };
 
-// Pairs within the cutoff plus a skin, found through the cell grid and kept until the robots have moved
-// apart by half the skin since (a Verlet list): every pair within the cutoff now is still in it, so the sum
-// is the same, and most steps skip the grid and its candidate pairs. Each pair is listed once, under one of
-// its robots (rows of a compressed sparse row table), so a robot's share of its row's terms adds up in
-// registers and is stored once.
+// The pairs within the cutoff plus a skin, kept until the robots have moved apart by half the skin (a
+// Verlet list): every pair within the cutoff now was within the list's radius at its build, so the sum is
+// the same, and most steps skip the cell grid and its candidate pairs.
+// Robots that start as a lattice keep their neighbours at a few fixed id offsets (i + 1 is the next row,
+// i + rows the next column: sim/formation.h). An offset under which at least a quarter of the robots have
+// a listed pair is "dense": the pass measures the pair (i, i + o) of every robot i, at any distance, in
+// vector loops over consecutive robots with no index lists at all. Every other listed pair is an "extra",
+// listed under both of its robots. So each robot sums its own terms only, and the split of the robots
+// into parts changes no bit.
 struct PairList {
   NeighbourGrid grid;
-  Eigen::Matrix2Xd built_at;         // positions at the last build (2 x N)
-  double radius = -1;                // the list's reach at the last build
-  std::vector<int> row_start;        // robot a's pairs are partner[row_start[a] .. row_start[a + 1]) (N + 1)
-  std::vector<int> partner;          // the other robot (index = id - 1) of each listed pair
-  std::vector<int> found;            // scratch for a build: (row, partner) of each pair found
+  Eigen::Matrix2Xd built_at;     // positions at the last build (2 x N)
+  double radius = -1;            // the list's reach at the last build
+  std::vector<int> offsets;      // the dense offsets, both signs, ascending
+  std::vector<int> extra_start;  // robot a's extras are extra[extra_start[a] .. extra_start[a + 1]) (N + 1)
+  std::vector<int> extra;        // the other robot (index = id - 1), ascending within a robot
+  std::vector<int> found;        // scratch for a build: (a, b), a < b, of each pair found
+  std::vector<double> xs, ys;    // this step's positions, padded at both ends by the largest offset
+  int pad = 0;                   // that offset: robot i's x is xs[pad + i]
   std::vector<PairScratch> scratch;  // per part
-  // The split of the rows into parts (sim/step_pool.h), balanced by pairs: part q owns the robots
-  // part_start[q] .. part_start[q + 1] - 1 (parts + 1). A pair whose partner lies in a later part than
-  // its row is also listed, as (row, partner), under the partner's part: that part sums the pair's term
-  // for its robot itself, before its own rows, which is where the one-thread pass adds it too.
+  // The split of the robots into parts (sim/step_pool.h), balanced by work: part q owns the robots
+  // part_start[q] .. part_start[q + 1] - 1 (parts + 1).
   std::vector<int> part_start;
-  std::vector<std::vector<int>> foreign;  // per part: (row, partner) pairs, rows ascending
 };
 
 // The skin, in sigma_c: a rebuild every few steps at the paper's speeds, and a list about 1.4x the
@@ -95,14 +100,14 @@ void add_repulsion_input(const Eigen::Matrix2Xd& p, const ControlDef& control, d
 
 // The split pass: update_pair_list once (its staleness test split across `pool`, the rebuild on one thread),
 // then add_repulsion_input for each part at once.
-// Each part writes only its robots' inputs and flags and its own scratch, and `stats` holds its rows'
-// pairs; merged in part order (merge_pair_stats) they are what the whole pass gives, and so are the inputs,
-// bit for bit.
+// Each part writes only its robots' inputs and flags and its own scratch, and `stats` holds the pairs whose
+// lower robot is in the part; merged in part order (merge_pair_stats) they are what the whole pass gives,
+// and so are the inputs, bit for bit.
 void update_pair_list(const Eigen::Matrix2Xd& p, const ControlDef& control, double collision_distance,
                       int parts, PairList& list, StepPool* pool = nullptr);
-void add_repulsion_input(const Eigen::Matrix2Xd& p, const ControlDef& control, double collision_distance,
-                         Eigen::Matrix2Xd& u, PairStats& stats, std::vector<char>& collided, PairList& list,
-                         int part);
+// The part's pass reads the positions update_pair_list copied into the list.
+void add_repulsion_input(const ControlDef& control, double collision_distance, Eigen::Matrix2Xd& u,
+                         PairStats& stats, std::vector<char>& collided, PairList& list, int part);
 // Folds a later part's stats into `into` (the lowest pair wins a tie).
 void merge_pair_stats(PairStats& into, const PairStats& part);
 

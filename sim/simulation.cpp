@@ -74,8 +74,8 @@ bool Simulation::step() {
     add_formation_input(p_, lattice_, sc_.swarm.spacing, sc_.control, u_, r);
     add_goal_input(p_, lattice_, sc_.control, u_, r);
     if (!mps_)
-      add_repulsion_input(p_, sc_.control, collision, u_, part_pairs_[q], recorder_.pair_collided(),
-                          pair_list_, q);
+      add_repulsion_input(sc_.control, collision, u_, part_pairs_[q], recorder_.pair_collided(), pair_list_,
+                          q);
     measure_obstacle_distances(p_, sc_.obstacles, od_, exact_below_, r, od_parts_, q);
     if (method_ == Method::polygon_wall)
       add_polygon_wall_input(od_, *sc_.polygon_wall, u_, r);
