@@ -188,8 +188,11 @@ bool pair_list_stale(const Matrix2Xd& p, double radius, double skin, const PairL
 // leaves the arrays.
 void copy_positions(const Matrix2Xd& p, PairList& list, StepPool* pool) {
   const int n = static_cast<int>(p.cols()), pad = list.pad;
-  list.xs.assign(n + 2 * pad, kFar);
-  list.ys.assign(n + 2 * pad, kFar);
+  for (auto* v : {&list.xs, &list.ys}) {
+    v->resize(n + 2 * pad);
+    std::fill_n(v->begin(), pad, kFar);
+    std::fill_n(v->end() - pad, pad, kFar);
+  }
   for_ranges(pool, n, [&](int, RobotRange r) {
     for (int i = r.lo; i < r.hi; ++i) list.xs[pad + i] = p(0, i), list.ys[pad + i] = p(1, i);
   });
@@ -233,15 +236,16 @@ void add_repulsion_input(const ControlDef& c, double collision_distance, Matrix2
   const int lo = list.part_start[part], hi = list.part_start[part + 1];
   const double *xs = list.xs.data() + list.pad, *ys = list.ys.data() + list.pad;
   PairScratch& s = list.scratch[part];
-  const int block = block_robots(list);
+  const int block = block_robots(list), n = static_cast<int>(u.cols());
+  constexpr double kNone = std::numeric_limits<double>::infinity();
   for (auto* v : {&s.fx, &s.fy, &s.least}) v->resize(block);
   for (auto* v : {&s.tx, &s.ty, &s.d2}) v->resize(block + list.pad);
   s.kept_end.resize(block);
   // Room for the most extras any block of the part has.
   size_t most = 0;
   for (int b0 = lo; b0 < hi; b0 += block)
-    most = std::max(
-        most, static_cast<size_t>(list.extra_start[std::min(hi, b0 + block)] - list.extra_start[b0]));
+    most = std::max(most,
+                    static_cast<size_t>(list.extra_start[std::min(hi, b0 + block)] - list.extra_start[b0]));
   for (auto* v : {&s.ex, &s.ey, &s.k}) v->resize(std::max(v->size(), most + 1));
   for (int b0 = lo; b0 < hi; b0 += block) {
     const int b1 = std::min(hi, b0 + block), m = b1 - b0;
@@ -251,7 +255,15 @@ void add_repulsion_input(const ControlDef& c, double collision_distance, Matrix2
     // Each robot's dense terms in increasing offset, the same order whatever block or part it falls in.
     // A pair's term is weighed once, for the block's robots and the o before them, and serves both ends.
     for (const int o : list.offsets) {
-      offset_terms(xs, ys, o, b0 - o, b1, gain, inv_s2, cut2, s.tx.data(), s.ty.data(), s.d2.data());
+      // Pairs (j, j + o) with a robot past either end of the swarm have no term.
+      const int lo_j = b0 - o, j0 = std::max(lo_j, 0), j1 = std::max(j0, std::min(b1, n - o));
+      for (auto [from, to] : {std::pair(lo_j, j0), std::pair(j1, b1)}) {
+        std::fill(s.tx.begin() + (from - lo_j), s.tx.begin() + (to - lo_j), 0.0);
+        std::fill(s.ty.begin() + (from - lo_j), s.ty.begin() + (to - lo_j), 0.0);
+        std::fill(s.d2.begin() + (from - lo_j), s.d2.begin() + (to - lo_j), kNone);
+      }
+      offset_terms(xs, ys, o, j0, j1, gain, inv_s2, cut2, s.tx.data() + (j0 - lo_j),
+                   s.ty.data() + (j0 - lo_j), s.d2.data() + (j0 - lo_j));
       add_offset_terms(s.tx.data(), s.ty.data(), s.d2.data(), o, m, s.fx.data(), s.fy.data(), s.least.data());
     }
     // The extras: measured one by one (the rare closer look too), weighed in one vector loop, then added.
@@ -263,7 +275,7 @@ void add_repulsion_input(const ControlDef& c, double collision_distance, Matrix2
         for (const int o : list.offsets)
           for (const int b : {a - o, a + o}) {
             const double dx = xs[a] - xs[b], dy = ys[a] - ys[b];
-            if (b >= 0 && b < static_cast<int>(u.cols())) watch.see(a, b, dx * dx + dy * dy, stats, collided);
+            if (b >= 0 && b < n) watch.see(a, b, dx * dx + dy * dy, stats, collided);
           }
       for (int t = list.extra_start[a]; t < list.extra_start[a + 1]; ++t) {
         const int b = list.extra[t];
