@@ -89,8 +89,8 @@ struct PairList {
   std::vector<int> part_start;
 };
 
-// The skin, in sigma_c: a rebuild every few steps at the paper's speeds, and a list about 1.4x the
-// pairs within the cutoff.
+// The skin, in sigma_c: a rebuild every 20 steps or so on the paper's diamond. A wider skin rebuilds less
+// often but makes more offsets dense, and every dense offset costs a vector loop over the whole swarm.
 inline constexpr double kPairListSkinSigmas = 1.0;
 
 // Section 4.2 over all pairs within S (and the cutoff), through `list`, which it rebuilds when needed.

@@ -2,7 +2,9 @@
 // product can't share a bug with its reference.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
+#include <tuple>
 
 #include "sim/forces.h"
 #include "sim/formation.h"
@@ -100,6 +102,51 @@ TEST(RepulsionGrid, ListOutlivesACommonMotionAndStaysExact) {
   // 0.25 apart, so the list is rebuilt a few times, not every step as the sweep alone would force.
   EXPECT_GE(builds, 2) << builds << " builds";
   EXPECT_LE(builds, 20) << builds << " builds";
+}
+
+TEST(RepulsionGrid, DenseOffsetsAndOtherPairsSumAsAllPairsInAnySplit) {
+  // A 20 x 20 lattice in column id order (dense offsets), with its last four columns laid over the first
+  // ones half a spacing off (pairs at offsets no quarter of the robots shares), against the all-pairs sum;
+  // and the same pass split into three parts, bit for bit.
+  ControlDef c;
+  Eigen::Matrix2Xd p(2, 400);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> jitter(-0.05, 0.05);
+  for (int i = 0; i < 400; ++i) {
+    const int col = i / 20, row = i % 20;
+    p.col(i) << (col < 16 ? col : col - 16 + 0.5) + jitter(rng), row + 0.5 * (col >= 16) + jitter(rng);
+  }
+  Eigen::Matrix2Xd u = Eigen::Matrix2Xd::Zero(2, p.cols());
+  PairStats stats;
+  std::vector<char> collided(p.cols(), 0);
+  PairList list;
+  add_repulsion_input(p, c, 0.2, u, stats, collided, list);
+  EXPECT_FALSE(list.offsets.empty());
+  EXPECT_FALSE(list.extra.empty());
+  EXPECT_LT((u - all_pairs_repulsion(p, c)).cwiseAbs().maxCoeff(), kInputTol);
+
+  Eigen::Matrix2Xd split = Eigen::Matrix2Xd::Zero(2, p.cols());
+  std::vector<char> split_collided(p.cols(), 0);
+  PairList split_list;
+  update_pair_list(p, c, 0.2, 3, split_list);
+  PairStats merged;
+  for (int q = 0; q < 3; ++q) {
+    PairStats part;
+    add_repulsion_input(c, 0.2, split, part, split_collided, split_list, q);
+    if (q == 0)
+      merged = part;
+    else
+      merge_pair_stats(merged, part);
+  }
+  EXPECT_EQ(split, u);  // bit for bit
+  EXPECT_EQ(split_collided, collided);
+  EXPECT_EQ(std::tie(merged.min_d2, merged.min_i, merged.min_j, merged.collisions),
+            std::tie(stats.min_d2, stats.min_i, stats.min_j, stats.collisions));
+  // The closest pair, found by brute force.
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < p.cols(); ++i)
+    for (int j = i + 1; j < p.cols(); ++j) best = std::min(best, (p.col(i) - p.col(j)).squaredNorm());
+  EXPECT_EQ(stats.min_d2, best);
 }
 
 TEST(RepulsionGrid, WholeRunMatchesAllPairsWithinTolerance) {
