@@ -56,11 +56,11 @@ struct PairStats {
 };
 
 // One part's scratch for a block of robots (sim/repulsion.cpp): each robot's repulsion sum so far and the
-// smallest squared distance it has seen; one offset's pair terms and squared distances; the block's extra
-// pairs within the cutoff (p_a - p_b and the kernel value) and where each robot's end. Sized to one block,
-// so it stays in L1 and is reused block after block.
+// smallest squared distance of its dense pairs, to higher and to lower robots; one offset's pair terms and
+// squared distances; the block's extra pairs within the cutoff (p_a - p_b and the kernel value) and where
+// each robot's end. Sized to one block, so it stays in L1 and is reused block after block.
 struct PairScratch {
-  std::vector<double> fx, fy, least, tx, ty, d2, ex, ey, k;
+  std::vector<double> fx, fy, up, down, tx, ty, d2, ex, ey, k;
   std::vector<int> kept_end;
 };
 

@@ -47,15 +47,16 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void offset_terms(
 }
 
 // Robot i's two terms at offset o, for i = 0 .. m-1 of a block: its own pair (i, i + o) at t[o + i] and
-// the pair (i - o, i), whose term for robot i is the negated one at t[i]; the least squared distance
-// follows both.
+// the pair (i - o, i), whose term for robot i is the negated one at t[i]. The least squared distance of
+// each robot's pairs follows, of those it is the lower robot of (up) and the others (down).
 __attribute__((target_clones("avx512f", "avx2", "default"))) void add_offset_terms(
     const double* __restrict tx, const double* __restrict ty, const double* __restrict d2, int o, int m,
-    double* __restrict fx, double* __restrict fy, double* __restrict least) {
+    double* __restrict fx, double* __restrict fy, double* __restrict up, double* __restrict down) {
   for (int i = 0; i < m; ++i) {
     fx[i] = (fx[i] + tx[o + i]) - tx[i];
     fy[i] = (fy[i] + ty[o + i]) - ty[i];
-    least[i] = std::min(least[i], std::min(d2[o + i], d2[i]));
+    up[i] = std::min(up[i], d2[o + i]);
+    down[i] = std::min(down[i], d2[i]);
   }
 }
 
@@ -238,7 +239,7 @@ void add_repulsion_input(const ControlDef& c, double collision_distance, Matrix2
   PairScratch& s = list.scratch[part];
   const int block = block_robots(list), n = static_cast<int>(u.cols());
   constexpr double kNone = std::numeric_limits<double>::infinity();
-  for (auto* v : {&s.fx, &s.fy, &s.least}) v->resize(block);
+  for (auto* v : {&s.fx, &s.fy, &s.up, &s.down}) v->resize(block);
   for (auto* v : {&s.tx, &s.ty, &s.d2}) v->resize(block + list.pad);
   s.kept_end.resize(block);
   // Room for the most extras any block of the part has.
@@ -251,7 +252,8 @@ void add_repulsion_input(const ControlDef& c, double collision_distance, Matrix2
     const int b1 = std::min(hi, b0 + block), m = b1 - b0;
     std::fill_n(s.fx.begin(), m, 0.0);
     std::fill_n(s.fy.begin(), m, 0.0);
-    std::fill_n(s.least.begin(), m, std::numeric_limits<double>::infinity());
+    std::fill_n(s.up.begin(), m, kNone);
+    std::fill_n(s.down.begin(), m, kNone);
     // Each robot's dense terms in increasing offset, the same order whatever block or part it falls in.
     // A pair's term is weighed once, for the block's robots and the o before them, and serves both ends.
     for (const int o : list.offsets) {
@@ -264,14 +266,17 @@ void add_repulsion_input(const ControlDef& c, double collision_distance, Matrix2
       }
       offset_terms(xs, ys, o, j0, j1, gain, inv_s2, cut2, s.tx.data() + (j0 - lo_j),
                    s.ty.data() + (j0 - lo_j), s.d2.data() + (j0 - lo_j));
-      add_offset_terms(s.tx.data(), s.ty.data(), s.d2.data(), o, m, s.fx.data(), s.fy.data(), s.least.data());
+      add_offset_terms(s.tx.data(), s.ty.data(), s.d2.data(), o, m, s.fx.data(), s.fy.data(), s.up.data(),
+                       s.down.data());
     }
     // The extras: measured one by one (the rare closer look too), weighed in one vector loop, then added.
+    // Of the dense pairs, only a collision or the block's closest pair (first robot of a tie: robots come
+    // in increasing index, so a later one cannot win it) needs a closer look.
+    const double block_least = *std::min_element(s.up.begin(), s.up.begin() + m);
     int kept = 0;
     for (int a = b0; a < b1; ++a) {
-      // Rarely true once a close pair is known: a new closest pair or a collision among a's dense pairs. A
-      // tie cannot win: robots come in increasing index, so the closest pair so far has a lower one.
-      if (s.least[a - b0] < watch.near2)
+      const double up = s.up[a - b0];
+      if (std::min(up, s.down[a - b0]) < watch.col2 || (up <= block_least && up < watch.near2))
         for (const int o : list.offsets)
           for (const int b : {a - o, a + o}) {
             const double dx = xs[a] - xs[b], dy = ys[a] - ys[b];
