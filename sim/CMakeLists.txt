@@ -30,6 +30,7 @@ target_link_libraries(polywall_sim PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::n
 # -fno-trapping-math and -fno-math-errno: nothing here reads floating-point exception flags or errno, and
 # without them GCC keeps a branch for every comparison, min/max or sqrt that might set one, so loops with a
 # clamp, a cutoff or a norm do not vectorise. Neither changes a result.
-target_compile_options(polywall_sim PRIVATE -ffp-contract=off -fno-trapping-math -fno-math-errno)
+# -fopenmp-simd: `#pragma omp simd` marks a few min/max reductions as free to vectorise (no OpenMP runtime).
+target_compile_options(polywall_sim PRIVATE -ffp-contract=off -fno-trapping-math -fno-math-errno -fopenmp-simd)
 # sim/scenario_paths.h takes and returns nlohmann::json: its users need the header too.
 target_link_libraries(polywall_sim PUBLIC nlohmann_json::nlohmann_json)

@@ -162,12 +162,15 @@ bool pair_list_stale(const Matrix2Xd& p, double radius, double skin, const PairL
   const double *q = p.data(), *b = list.built_at.data();  // x at 2i, y at 2i + 1
   // Per part: the largest and the negated smallest displacement along x and y.
   std::vector<std::array<double, 4>> box(parts, {-inf, -inf, -inf, -inf});
+  // Maxima do not depend on the order they are taken in, so the loops may be vector reductions.
   for_ranges(pool, n, [&](int part, RobotRange r) {
-    auto& m = box[part];
+    double hx = -inf, hy = -inf, lx = -inf, ly = -inf;
+#pragma omp simd reduction(max : hx, hy, lx, ly)
     for (int i = r.lo; i < r.hi; ++i) {
       const double dx = q[2 * i] - b[2 * i], dy = q[2 * i + 1] - b[2 * i + 1];
-      m = {std::max(m[0], dx), std::max(m[1], dy), std::max(m[2], -dx), std::max(m[3], -dy)};
+      hx = std::max(hx, dx), hy = std::max(hy, dy), lx = std::max(lx, -dx), ly = std::max(ly, -dy);
     }
+    box[part] = {hx, hy, lx, ly};
   });
   std::array<double, 4> all = box[0];
   for (const auto& m : box)
@@ -176,6 +179,7 @@ bool pair_list_stale(const Matrix2Xd& p, double radius, double skin, const PairL
   std::vector<double> worst(parts, 0.0);
   for_ranges(pool, n, [&](int part, RobotRange r) {
     double w = 0;
+#pragma omp simd reduction(max : w)
     for (int i = r.lo; i < r.hi; ++i) {
       const double dx = q[2 * i] - b[2 * i] - cx, dy = q[2 * i + 1] - b[2 * i + 1] - cy;
       w = std::max(w, dx * dx + dy * dy);
