@@ -7,6 +7,7 @@
 #include <numbers>
 #include <utility>
 
+#include "sim/fast_atan.h"
 #include "sim/fast_exp.h"
 
 namespace polywall {
@@ -225,19 +226,46 @@ void add_polygon_wall_input(const ObstacleDistances& od, const PolygonWallDef& w
       if (od.s(k, i) < w.H) u.col(i) += polygon_wall_term({od.s(k, i), od.n[k].col(i)}, w);
 }
 
+namespace {
+
+// What eq. 25 needs of one obstacle's gains, with sigma = sigma_per_delta delta.
+struct PotentialGains {
+  double k_o, sigma_o, k_theta, theta_s, sigma_per_delta, alpha;
+};
+
+PotentialGains potential_gains(const Obstacle& o, const PotentialDef& pot, double alpha, double r) {
+  return {pot.k_o, pot.sigma_o, pot.k_theta, pot.theta_s, pot.k_sigma * o.size / r, alpha};
+}
+
+// Eq. 25's term for the robot at (dx, dy) from the obstacle's centre, into (ux, uy); zero where b is
+// within 1e-12 of 0, the term's limit there. No branches and no libm (atan2_upper, exp_nonpositive), so
+// that a loop over robots vectorises; every build does the same IEEE operations.
+[[gnu::always_inline]] inline void potential_xy(double dx, double dy, const PotentialGains& g, double& ux,
+                                                double& uy) {
+  // Unsigned angle in [0, pi] between the heading (+x) and the robot->obstacle vector, -(dx, dy) (MODEL.md).
+  const double theta_go = atan2_upper(std::abs(dy), -dx);
+  const double delta = std::abs(g.theta_s - theta_go);
+  const double sigma = g.sigma_per_delta * delta;
+  const double a = g.sigma_o + sigma, b = g.sigma_o - sigma;
+  // V = k_o w exp(-(dx/a)^2 - (dy/b)^2) with w = exp(k_theta delta), as one exp. The exponent is at most
+  // k_theta pi, inside the range where exp_nonpositive's reduction holds; the clamp keeps a far robot's
+  // (skipped anyway) finite.
+  const double ea = dx / a, eb = dy / b;
+  const double v = g.k_o * exp_nonpositive(std::max(-700.0, g.k_theta * delta - ea * ea - eb * eb));
+  const bool live = std::abs(b) >= 1e-12;
+  const double tx = g.alpha * v * (2 * dx / (a * a)), ty = g.alpha * v * (2 * dy / (b * b));
+  ux = live ? tx : 0.0;
+  uy = live ? ty : 0.0;
+}
+
+}  // namespace
+
 Vector2d potential_term(const Vector2d& p, const Obstacle& o, const PotentialDef& pot, double alpha,
                         double r) {
-  const Vector2d to_obstacle = o.center - p;
-  // Unsigned angle in [0, pi] between the heading (+x) and the robot->obstacle vector (MODEL.md).
-  const double theta_go = std::atan2(std::abs(to_obstacle.y()), to_obstacle.x());
-  const double delta = std::abs(pot.theta_s - theta_go);
-  const double sigma = (pot.k_sigma * o.size / r) * delta;
-  const double a = pot.sigma_o + sigma, b = pot.sigma_o - sigma;
-  if (std::abs(b) < 1e-12) return Vector2d::Zero();  // the term's limit as b -> 0
-  const double dx = p.x() - o.center.x(), dy = p.y() - o.center.y();
-  // V = k_o w exp(-(dx/a)^2 - (dy/b)^2) with w = exp(k_theta delta), as one exp.
-  const double v = pot.k_o * std::exp(pot.k_theta * delta - (dx / a) * (dx / a) - (dy / b) * (dy / b));
-  return alpha * v * Vector2d(2 * dx / (a * a), 2 * dy / (b * b));
+  Vector2d term;
+  potential_xy(p.x() - o.center.x(), p.y() - o.center.y(), potential_gains(o, pot, alpha, r), term.x(),
+               term.y());
+  return term;
 }
 
 namespace {
@@ -272,6 +300,36 @@ PotentialReach potential_reach(const Obstacle& o, const PotentialDef& pot, doubl
   return {1 / (a_max * a_max), 1 / (b_max * b_max), 80 + std::log(std::max(1.0, peak))};
 }
 
+// Robots per chunk of potential_pass: a chunk with no robot within the reach (most of a big swarm, whose
+// ids run along its columns) is skipped after one cheap loop.
+constexpr int kPotentialChunk = 64;
+
+// Eq. 25 of one obstacle for the robots of `range`, added to u where the reach does not rule it out: vector
+// loops (AVX-512 or AVX2 where the CPU has it), the same IEEE operations in every build.
+__attribute__((target_clones("avx512f", "avx2", "default"))) void potential_pass(const double* __restrict p,
+                                                                                 RobotRange range, double cx,
+                                                                                 double cy, PotentialGains g,
+                                                                                 PotentialReach reach,
+                                                                                 double* __restrict u) {
+  const auto near = [&](int i) {
+    const double dx = p[2 * i] - cx, dy = p[2 * i + 1] - cy;
+    return dx * dx * reach.inv_a2 + dy * dy * reach.inv_b2 <= reach.skip_q;
+  };
+  for (int c0 = range.lo; c0 < range.hi; c0 += kPotentialChunk) {
+    const int c1 = std::min(range.hi, c0 + kPotentialChunk);
+    int any = 0;
+    for (int i = c0; i < c1; ++i) any |= near(i);
+    if (!any) continue;
+    for (int i = c0; i < c1; ++i) {
+      double ux, uy;
+      potential_xy(p[2 * i] - cx, p[2 * i + 1] - cy, g, ux, uy);
+      const bool keep = near(i);
+      u[2 * i] += keep ? ux : 0.0;  // adding 0 changes no input (GCC does not vectorise a select of u)
+      u[2 * i + 1] += keep ? uy : 0.0;
+    }
+  }
+}
+
 }  // namespace
 
 void add_potential_input(const Matrix2Xd& p, const std::vector<Obstacle>& obstacles, const PotentialDef& pot,
@@ -281,14 +339,9 @@ void add_potential_input(const Matrix2Xd& p, const std::vector<Obstacle>& obstac
 
 void add_potential_input(const Matrix2Xd& p, const std::vector<Obstacle>& obstacles, const PotentialDef& pot,
                          double alpha, double r, Matrix2Xd& u, RobotRange range) {
-  for (const Obstacle& o : obstacles) {
-    const PotentialReach reach = potential_reach(o, pot, alpha, r);
-    for (int i = range.lo; i < range.hi; ++i) {
-      const double dx = p(0, i) - o.center.x(), dy = p(1, i) - o.center.y();
-      if (dx * dx * reach.inv_a2 + dy * dy * reach.inv_b2 > reach.skip_q) continue;
-      u.col(i) += potential_term(p.col(i), o, pot, alpha, r);
-    }
-  }
+  for (const Obstacle& o : obstacles)
+    potential_pass(p.data(), range, o.center.x(), o.center.y(), potential_gains(o, pot, alpha, r),
+                   potential_reach(o, pot, alpha, r), u.data());
 }
 
 }  // namespace polywall

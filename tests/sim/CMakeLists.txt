@@ -9,6 +9,7 @@ add_executable(sim_test
   scenario_numbers_test.cpp
   formation_test.cpp
   fast_exp_test.cpp
+  fast_atan_test.cpp
   obstacle_distances_test.cpp
   scenario_paths_test.cpp
   obstacle_transform_test.cpp
