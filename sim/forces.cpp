@@ -248,10 +248,10 @@ PotentialGains potential_gains(const Obstacle& o, const PotentialDef& pot, doubl
   const double sigma = g.sigma_per_delta * delta;
   const double a = g.sigma_o + sigma, b = g.sigma_o - sigma;
   // V = k_o w exp(-(dx/a)^2 - (dy/b)^2) with w = exp(k_theta delta), as one exp. The exponent is at most
-  // k_theta pi, inside the range where exp_nonpositive's reduction holds; the clamp keeps a far robot's
-  // (skipped anyway) finite.
+  // k_theta pi; exp_nonpositive's reduction holds up to 700 as well (tests/sim/fast_exp_test.cpp), and the
+  // clamp keeps a far robot's term (skipped anyway) and an absurd k_theta's finite.
   const double ea = dx / a, eb = dy / b;
-  const double v = g.k_o * exp_nonpositive(std::max(-700.0, g.k_theta * delta - ea * ea - eb * eb));
+  const double v = g.k_o * exp_nonpositive(std::clamp(g.k_theta * delta - ea * ea - eb * eb, -700.0, 700.0));
   const bool live = std::abs(b) >= 1e-12;
   const double tx = g.alpha * v * (2 * dx / (a * a)), ty = g.alpha * v * (2 * dy / (b * b));
   ux = live ? tx : 0.0;

@@ -25,6 +25,16 @@ TEST(FastExp, WithinTwoUlpOfLibmOnItsDomain) {
   EXPECT_LE(worst, kMaxUlp);
 }
 
+TEST(FastExp, WithinTwoUlpUpTo700Too) {
+  // Eq. 25's exponent k_theta delta - ... can be slightly positive (sim/forces.cpp clamps it to 700).
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> wide(0, 700), small(0, 0.01);
+  double worst = 0;
+  for (int i = 0; i < 200'000; ++i)
+    for (double x : {wide(rng), small(rng)}) worst = std::max(worst, ulps(exp_nonpositive(x), std::exp(x)));
+  EXPECT_LE(worst, kMaxUlp);
+}
+
 TEST(FastExp, ExactAtZeroAndRightAtTheReductionSeams) {
   EXPECT_EQ(exp_nonpositive(0.0), 1.0);
   EXPECT_EQ(exp_nonpositive(-0.0), 1.0);
