@@ -90,11 +90,10 @@ void tentative_positions(const Matrix2Xd& p, const Matrix2Xd& u, Matrix2Xd& p_st
 
 void update_candidates(const Matrix2Xd& q, double cutoff, MpsCandidates& c) {
   const int n = static_cast<int>(q.cols());
-  bool fresh = c.at.cols() == n && cutoff + c.skin <= c.reach;
-  // Half the skin, less a margin for the rounding of the distances.
+  // Half the skin, less a margin for the rounding of the distances (sim/neighbour_grid.h).
   const double moved2 = 0.45 * c.skin * 0.45 * c.skin;
-  for (int i = 0; i < n && fresh; ++i) fresh = (q.col(i) - c.at.col(i)).squaredNorm() <= moved2;
-  if (fresh) return;
+  if (c.at.cols() == n && cutoff + c.skin <= c.reach && spread_since_squared(q, c.at, nullptr) <= moved2)
+    return;
   c.reach = cutoff + c.skin;
   c.at = q;
   c.builds++;

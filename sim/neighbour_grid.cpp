@@ -1,7 +1,9 @@
 #include "sim/neighbour_grid.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 
 namespace polywall {
 
@@ -45,6 +47,39 @@ void build_neighbour_grid(const Eigen::Matrix2Xd& p, double radius, NeighbourGri
     g.order[slot] = i;
     g.sorted.col(slot) = p.col(i);
   }
+}
+
+double spread_since_squared(const Eigen::Matrix2Xd& p, const Eigen::Matrix2Xd& built_at, StepPool* pool) {
+  const int n = static_cast<int>(p.cols()), parts = pool ? pool->size() : 1;
+  const double inf = std::numeric_limits<double>::infinity();
+  const double *q = p.data(), *b = built_at.data();  // x at 2i, y at 2i + 1
+  // Per part: the largest and the negated smallest displacement along x and y.
+  std::vector<std::array<double, 4>> box(parts, {-inf, -inf, -inf, -inf});
+  // Order-free maxima: the loops may be vector reductions.
+  for_ranges(pool, n, [&](int part, RobotRange r) {
+    double hx = -inf, hy = -inf, lx = -inf, ly = -inf;
+#pragma omp simd reduction(max : hx, hy, lx, ly)
+    for (int i = r.lo; i < r.hi; ++i) {
+      const double dx = q[2 * i] - b[2 * i], dy = q[2 * i + 1] - b[2 * i + 1];
+      hx = std::max(hx, dx), hy = std::max(hy, dy), lx = std::max(lx, -dx), ly = std::max(ly, -dy);
+    }
+    box[part] = {hx, hy, lx, ly};
+  });
+  std::array<double, 4> all = box[0];
+  for (const auto& m : box)
+    for (int k = 0; k < 4; ++k) all[k] = std::max(all[k], m[k]);
+  const double cx = 0.5 * (all[0] - all[2]), cy = 0.5 * (all[1] - all[3]);
+  std::vector<double> worst(parts, 0.0);
+  for_ranges(pool, n, [&](int part, RobotRange r) {
+    double w = 0;
+#pragma omp simd reduction(max : w)
+    for (int i = r.lo; i < r.hi; ++i) {
+      const double dx = q[2 * i] - b[2 * i] - cx, dy = q[2 * i + 1] - b[2 * i + 1] - cy;
+      w = std::max(w, dx * dx + dy * dy);
+    }
+    worst[part] = w;
+  });
+  return *std::max_element(worst.begin(), worst.end());
 }
 
 }  // namespace polywall

@@ -1,10 +1,12 @@
-// A uniform cell grid over the robots, built by counting sort each time the repulsion's pair list is
-// rebuilt (sim/forces.h). Visiting a cell and its neighbours finds every pair closer than the cell size, so
-// listing the pairs costs O(N), not O(N^2).
+// A uniform cell grid over the robots, built by counting sort each time a pair list is rebuilt (the
+// repulsion's, sim/forces.h, and the MPS candidates, sim/mps.h). Visiting a cell and its neighbours finds
+// every pair closer than the cell size, so listing the pairs costs O(N), not O(N^2).
 #pragma once
 
 #include <Eigen/Core>
 #include <vector>
+
+#include "sim/step_pool.h"
 
 namespace polywall {
 
@@ -20,6 +22,14 @@ struct NeighbourGrid {
 
 // Fills `grid` for positions `p` (2 x N) with cells no smaller than `radius`. Memory is reused across calls.
 void build_neighbour_grid(const Eigen::Matrix2Xd& p, double radius, NeighbourGrid& grid);
+
+// How far the robots have moved apart since `built_at`, squared: the largest distance between one robot's
+// displacement and a common one, c. Robots moving together keep their distances, so while this stays
+// below (skin / 2)^2 no distance has shrunk by more than the skin, and a pair list built at `built_at`
+// with that skin still holds every pair it must. c is the centre of the displacements' bounding box,
+// which makes the largest difference as small as such a c can make it per axis. Minima and maxima do not
+// depend on the order they are taken in, so the answer is the same for any split across `pool`.
+double spread_since_squared(const Eigen::Matrix2Xd& p, const Eigen::Matrix2Xd& built_at, StepPool* pool);
 
 // Calls f(a, b) once for every unordered pair of slots a != b in neighbouring cells (a candidate pair;
 // the caller tests the distance). Slots index grid.order / grid.sorted.

@@ -150,43 +150,10 @@ void split_pair_list(int parts, PairList& list) {
   }
 }
 
-// Robots moving together keep their distances: the list stays valid while every robot's displacement since
-// the build differs from one common vector c by at most half the skin, since then no distance has shrunk
-// by more than the skin. c is the centre of the displacements' bounding box, which makes the largest
-// difference as small as such a c can make it per axis. Minimum and maximum do not depend on the order
-// they are taken in, so the answer is the same for any split.
+// The list stays valid while the robots have not moved apart by half the skin (sim/neighbour_grid.h).
 bool pair_list_stale(const Matrix2Xd& p, double radius, double skin, const PairList& list, StepPool* pool) {
   if (list.radius != radius || list.built_at.cols() != p.cols()) return true;
-  const int n = static_cast<int>(p.cols()), parts = pool ? pool->size() : 1;
-  const double inf = std::numeric_limits<double>::infinity();
-  const double *q = p.data(), *b = list.built_at.data();  // x at 2i, y at 2i + 1
-  // Per part: the largest and the negated smallest displacement along x and y.
-  std::vector<std::array<double, 4>> box(parts, {-inf, -inf, -inf, -inf});
-  // Maxima do not depend on the order they are taken in, so the loops may be vector reductions.
-  for_ranges(pool, n, [&](int part, RobotRange r) {
-    double hx = -inf, hy = -inf, lx = -inf, ly = -inf;
-#pragma omp simd reduction(max : hx, hy, lx, ly)
-    for (int i = r.lo; i < r.hi; ++i) {
-      const double dx = q[2 * i] - b[2 * i], dy = q[2 * i + 1] - b[2 * i + 1];
-      hx = std::max(hx, dx), hy = std::max(hy, dy), lx = std::max(lx, -dx), ly = std::max(ly, -dy);
-    }
-    box[part] = {hx, hy, lx, ly};
-  });
-  std::array<double, 4> all = box[0];
-  for (const auto& m : box)
-    for (int k = 0; k < 4; ++k) all[k] = std::max(all[k], m[k]);
-  const double cx = 0.5 * (all[0] - all[2]), cy = 0.5 * (all[1] - all[3]);
-  std::vector<double> worst(parts, 0.0);
-  for_ranges(pool, n, [&](int part, RobotRange r) {
-    double w = 0;
-#pragma omp simd reduction(max : w)
-    for (int i = r.lo; i < r.hi; ++i) {
-      const double dx = q[2 * i] - b[2 * i] - cx, dy = q[2 * i + 1] - b[2 * i + 1] - cy;
-      w = std::max(w, dx * dx + dy * dy);
-    }
-    worst[part] = w;
-  });
-  return *std::max_element(worst.begin(), worst.end()) > 0.25 * skin * skin;
+  return spread_since_squared(p, list.built_at, pool) > 0.25 * skin * skin;
 }
 
 // This step's positions as two padded arrays, so a dense offset's loop reads contiguous memory and never
