@@ -77,7 +77,7 @@ struct PairList {
   NeighbourGrid grid;
   Eigen::Matrix2Xd built_at;     // positions at the last build (2 x N)
   double radius = -1;            // the list's reach at the last build
-  std::vector<int> offsets;      // the dense offsets, both signs, ascending
+  std::vector<int> offsets;      // the dense offsets o > 0, ascending
   std::vector<int> extra_start;  // robot a's extras are extra[extra_start[a] .. extra_start[a + 1]) (N + 1)
   std::vector<int> extra;        // the other robot (index = id - 1), ascending within a robot
   std::vector<int> found;        // scratch for a build: (a, b), a < b, of each pair found
