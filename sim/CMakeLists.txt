@@ -32,5 +32,9 @@ target_link_libraries(polywall_sim PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::n
 # clamp, a cutoff or a norm do not vectorise. Neither changes a result.
 # -fopenmp-simd: `#pragma omp simd` marks a few min/max reductions as free to vectorise (no OpenMP runtime).
 target_compile_options(polywall_sim PRIVATE -ffp-contract=off -fno-trapping-math -fno-math-errno -fopenmp-simd)
+# clang (the sanitized and fuzzing builds) does not vectorise those loops, and warns for each.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  target_compile_options(polywall_sim PRIVATE -Wno-pass-failed)
+endif()
 # sim/scenario_paths.h takes and returns nlohmann::json: its users need the header too.
 target_link_libraries(polywall_sim PUBLIC nlohmann_json::nlohmann_json)
