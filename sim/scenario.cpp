@@ -1,3 +1,4 @@
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -22,6 +23,10 @@ std::optional<Method> parse_method(const std::string& s) {
 }
 
 std::string read_scenario_text(const std::string& path) {
+  // An ifstream opens a folder and reads nothing from it, which would read as empty JSON.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw ScenarioError(fmt::format("{}: is a folder; expected a scenario file", path));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ScenarioError(fmt::format("{}: cannot open the scenario file", path));
   std::ostringstream text;

@@ -111,6 +111,7 @@ TEST_F(RunCommand, BadInputExitsTwoWithAMessage) {
   const std::vector<Case> cases = {
       {{"run"}, "expected one SCENARIO"},
       {{"run", "/nonexistent.json"}, "/nonexistent.json: cannot open"},
+      {{"run", dir_.string()}, dir_.string() + ": is a folder; expected a scenario file"},
       {{"run", small_, "--method", "potentail"},
        "--method potentail: expected potential, polygon_wall or both"},
       {{"run", small_, "--stpes", "10"}, "unknown option --stpes (did you mean --steps?)"},
