@@ -97,18 +97,9 @@ void update_candidates(const Matrix2Xd& q, double cutoff, MpsCandidates& c) {
   c.reach = cutoff + c.skin;
   c.at = q;
   c.builds++;
-  NeighbourGrid& g = c.grid;
-  build_neighbour_grid(q, c.reach, g);
-  const double reach2 = c.reach * c.reach;
   // Counted per lower robot, then placed in rows and sorted: the order of the grid's visit is lost.
   std::vector<int>& found = c.partner;
-  found.clear();
-  for_each_candidate_pair(g, [&](int a, int b) {
-    const double dx = g.sorted(0, a) - g.sorted(0, b), dy = g.sorted(1, a) - g.sorted(1, b);
-    if (dx * dx + dy * dy > reach2) return;
-    found.push_back(std::min(g.order[a], g.order[b]));
-    found.push_back(std::max(g.order[a], g.order[b]));
-  });
+  find_pairs_within(q, c.reach, c.grid, found);
   c.row_start.assign(n + 1, 0);
   for (size_t t = 0; t < found.size(); t += 2) c.row_start[found[t] + 1]++;
   for (int i = 0; i < n; ++i) c.row_start[i + 1] += c.row_start[i];

@@ -44,9 +44,9 @@ double wall_gradient_factor(double s, double r_e, double spacing);
 // ---- The step's state ----
 
 // Candidate pairs: every robot pair within `reach` of each other at the positions `at` the list was built
-// from (a Verlet list, as the Gaussian's in sim/forces.h). While no robot is more than half the skin from
-// there, every pair within reach - skin is among them, so one list serves many steps, at p[k] for the
-// metrics and at p* for the pressure, and the grid is built only when a robot has moved that far.
+// from (a Verlet list, as the Gaussian's in sim/forces.h). While the robots have not moved apart by half
+// the skin since (spread_since_squared, sim/neighbour_grid.h), every pair within reach - skin is among
+// them, so one list serves many steps, at p[k] for the metrics and at p* for the pressure.
 struct MpsCandidates {
   double skin = 0;                      // reach less the largest distance asked for
   double reach = 0;                     // the list's cutoff at its last build
@@ -56,8 +56,8 @@ struct MpsCandidates {
   int builds = 0;
 };
 
-// Makes `c` hold every pair within `cutoff` at the positions q (2 x N), rebuilding it only if some robot
-// has moved half the skin since the last build or the cutoff has grown.
+// Makes `c` hold every pair within `cutoff` at the positions q (2 x N), rebuilding it only if the robots
+// have moved apart by half the skin since the last build or the cutoff has grown.
 void update_candidates(const Eigen::Matrix2Xd& q, double cutoff, MpsCandidates& c);
 
 // Robot pairs with 0 < r_ij <= r_e at p*, each listed under both robots (a symmetric compressed sparse

@@ -49,6 +49,19 @@ void build_neighbour_grid(const Eigen::Matrix2Xd& p, double radius, NeighbourGri
   }
 }
 
+void find_pairs_within(const Eigen::Matrix2Xd& p, double radius, NeighbourGrid& g, std::vector<int>& found) {
+  build_neighbour_grid(p, radius, g);
+  const double r2 = radius * radius;
+  const double* q = g.sorted.data();
+  found.clear();
+  for_each_candidate_pair(g, [&](int a, int b) {
+    const double dx = q[2 * a] - q[2 * b], dy = q[2 * a + 1] - q[2 * b + 1];
+    if (dx * dx + dy * dy > r2) return;
+    found.push_back(std::min(g.order[a], g.order[b]));
+    found.push_back(std::max(g.order[a], g.order[b]));
+  });
+}
+
 double spread_since_squared(const Eigen::Matrix2Xd& p, const Eigen::Matrix2Xd& built_at, StepPool* pool) {
   const int n = static_cast<int>(p.cols()), parts = pool ? pool->size() : 1;
   const double inf = std::numeric_limits<double>::infinity();

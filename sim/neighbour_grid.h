@@ -23,6 +23,12 @@ struct NeighbourGrid {
 // Fills `grid` for positions `p` (2 x N) with cells no smaller than `radius`. Memory is reused across calls.
 void build_neighbour_grid(const Eigen::Matrix2Xd& p, double radius, NeighbourGrid& grid);
 
+// Every pair of robots closer than `radius` (at most it), through `grid`, which it rebuilds over p: as
+// (lower index, higher index) pairs appended two ints at a time to `found`, which it clears first, in the
+// grid's visiting order.
+void find_pairs_within(const Eigen::Matrix2Xd& p, double radius, NeighbourGrid& grid,
+                       std::vector<int>& found);
+
 // How far the robots have moved apart since `built_at`, squared: the largest distance between one robot's
 // displacement and a common one, c. Robots moving together keep their distances, so while this stays
 // below (skin / 2)^2 no distance has shrunk by more than the skin, and a pair list built at `built_at`

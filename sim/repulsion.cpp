@@ -1,6 +1,5 @@
 // Section 4.2's robot-robot repulsion over the pair list (sim/forces.h says how the list is laid out).
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -102,19 +101,9 @@ std::vector<char> choose_dense_offsets(int n, const std::vector<int>& found, Pai
 // Every pair closer than `radius`, through the cell grid; the dense offsets, then every other pair listed
 // under both of its robots, in increasing partner order.
 void build_pair_list(const Matrix2Xd& p, double radius, PairList& list) {
-  NeighbourGrid& g = list.grid;
-  build_neighbour_grid(p, radius, g);
-  const double r2 = radius * radius;
-  const double* q = g.sorted.data();
   const int n = static_cast<int>(p.cols());
   std::vector<int>& found = list.found;
-  found.clear();
-  for_each_candidate_pair(g, [&](int a, int b) {
-    const double dx = q[2 * a] - q[2 * b], dy = q[2 * a + 1] - q[2 * b + 1];
-    if (dx * dx + dy * dy > r2) return;
-    found.push_back(std::min(g.order[a], g.order[b]));
-    found.push_back(std::max(g.order[a], g.order[b]));
-  });
+  find_pairs_within(p, radius, list.grid, found);
   const std::vector<char> dense = choose_dense_offsets(n, found, list);
   list.extra_start.assign(n + 1, 0);
   size_t kept = 0;

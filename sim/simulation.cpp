@@ -166,7 +166,7 @@ double estimate_run_bytes(const Scenario& sc, int steps, int save_every, FrameSt
   const double n = sc.swarm.count();
   const double frames = steps / std::max(1, save_every) + 1.0;
   // Frames in memory, the per-step series, and the working state: positions, inputs, grid, distances per
-  // obstacle, and the pair list (about 20 pairs a robot at 32 bytes each in a lattice swarm); 940 bytes a
+  // obstacle, and the pair list and its scratch; 940 bytes a
   // robot was the peak measured with one obstacle before the faster step (1.93 GB for two methods of 1M
   // robots), which now peaks at 0.86 GB (README): the estimate errs towards refusing. A
   // streamed run holds no frame or series row of its own: the sink writes each one as it comes. The MPS
