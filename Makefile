@@ -45,12 +45,12 @@ report: build
 sweep: build
 	@./$(BUILD)/app/polywall sweep sweeps/paper-robustness.json --report
 
-# The scenario suite (scenarios/suite/, README "The scenario suite"): one report with the summary across
+# The scenario suite (scenarios/suite/, docs/suite.md): one report with the summary across
 # scenarios, without videos (eleven of them would triple the time). Prints the path of index.html.
 suite: build
 	@./$(BUILD)/app/polywall report --no-video --out out/suite scenarios/suite/*.json
 
-# The MPS pressure between robots (README "MPS pressure between robots"): the sweep over the distributed
+# The MPS pressure between robots (docs/model.md, "MPS pressure between robots"): the sweep over the distributed
 # solve's rounds (sweeps/mps-rounds.json), then one report with the paper's two scenarios beside their mps
 # central and mps distributed versions (scenarios/mps/) and the sweep's section. Prints index.html's path.
 mps: build
@@ -86,7 +86,7 @@ fuzz: configure-sanitize
 # One clang build for `make fuzz` and `make test-sanitize`: ASan, UBSan and libFuzzer's coverage on every
 # file, the fuzzers beside the tests, so CI compiles polywall with sanitizers once. -O1 -g1 (line tables
 # only) keeps the reports' file:line. The libraries are a unity build (batches of a target's files compiled
-# as one: README "CI", CMakeLists.txt). `make build` stays one file per object (CI asks for unity there
+# as one: docs/tests.md "CI", CMakeLists.txt). `make build` stays one file per object (CI asks for unity there
 # too), so that every file is still compiled on its own includes before it is committed. A build-sanitize/
 # configured with gcc (before) is configured afresh.
 .PHONY: configure-sanitize

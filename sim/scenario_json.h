@@ -10,7 +10,7 @@
 
 namespace polywall {
 
-// Keys in the order the README documents them.
+// Keys in the order docs/scenarios.md documents them.
 nlohmann::ordered_json obstacle_to_json(const Obstacle& obstacle);
 nlohmann::ordered_json scenario_to_json(const Scenario& scenario);
 

@@ -168,7 +168,7 @@ double estimate_run_bytes(const Scenario& sc, int steps, int save_every, FrameSt
   // Frames in memory, the per-step series, and the working state: positions, inputs, grid, distances per
   // obstacle, and the pair list and its scratch; 940 bytes a
   // robot was the peak measured with one obstacle before the faster step (1.93 GB for two methods of 1M
-  // robots), which now peaks at 0.86 GB (README): the estimate errs towards refusing. A
+  // robots), which now peaks at 0.86 GB (docs/outputs.md): the estimate errs towards refusing. A
   // streamed run holds no frame or series row of its own: the sink writes each one as it comes. The MPS
   // pressure of every kept frame stays in memory (one value a robot and frame).
   const bool memory = storage == FrameStorage::memory;

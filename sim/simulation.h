@@ -16,7 +16,7 @@
 namespace polywall {
 
 // A step of fewer robots than this per thread is split no further: below it, waking the threads costs
-// more than they gain. Measured with bench/sim_bench.cpp (README, "Threads inside one method").
+// more than they gain. Measured with bench/sim_bench.cpp (docs/benchmarks.md, "Threads inside one method").
 inline constexpr int kMinRobotsPerThread = 8'000;
 
 // How many of `threads` one method of `robots` robots uses: at least 1, at most one per
