@@ -67,6 +67,11 @@ std::vector<std::string> default_scenarios() {
   return found;
 }
 
+// How the report names a shipped scenario: "paper-diamond.json (shipped with polywall)".
+std::string shipped_scenario_label(const std::string& path) {
+  return std::filesystem::path(path).filename().string() + " (shipped with polywall)";
+}
+
 }  // namespace
 
 int report_command(int argc, char** argv) {
@@ -76,10 +81,16 @@ int report_command(int argc, char** argv) {
   const cli::Args& args = *parsed;
   std::vector<std::string> files = args.positionals();
   const std::optional<std::string> sweep = args.value("sweep");
-  if (files.empty() && !sweep) files = default_scenarios();
+  const bool shipped = files.empty() && !sweep;
+  if (shipped) files = default_scenarios();
   // Every scenario is checked before any work starts, so a typo in the last one costs nothing.
   std::vector<Scenario> scenarios;
-  for (const std::string& f : files) scenarios.push_back(load_scenario(f));
+  for (const std::string& f : files) {
+    scenarios.push_back(load_scenario(f));
+    // The report names a file as the user gave it; a shipped one by its name, not by the absolute path of
+    // wherever polywall happens to be installed or built (a temporary clone's build folder, say).
+    if (shipped) scenarios.back().source = shipped_scenario_label(f);
+  }
 
   report::ReportOptions opt;
   opt.runs_dir = args.value_or("runs", "out");

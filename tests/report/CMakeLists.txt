@@ -18,7 +18,8 @@ gtest_discover_tests(polywall_report_tests PROPERTIES LABELS report)
 # Runs the polywall binary, and Chromium on its report; the output folder (screenshot included) stays in
 # the build tree: build-*/tests/report/chromium/.
 if(TARGET polywall)
-  add_executable(polywall_report_command_tests report_command_test.cpp sweep_report_command_test.cpp)
+  add_executable(polywall_report_command_tests report_command_test.cpp sweep_report_command_test.cpp
+                 report_names_test.cpp)
   target_link_libraries(polywall_report_command_tests PRIVATE polywall_render polywall_test_common
                         nlohmann_json::nlohmann_json GTest::gtest_main polywall_warnings)
   target_compile_definitions(polywall_report_command_tests PRIVATE
