@@ -4,82 +4,135 @@ BUILD      ?= build
 JOBS       ?= $(shell nproc)
 CMAKE_ARGS ?=
 
-# Debian 12 packages the build, the tests and the report need.
-PACKAGES := cmake g++ make pkg-config libeigen3-dev nlohmann-json3-dev libfmt-dev \
-            libgtest-dev libgmock-dev libbenchmark-dev libosmesa6-dev libegl-dev libegl-mesa0 libgl-dev \
-            libgles-dev libcairo2-dev libpango1.0-dev libpng-dev fonts-dejavu-core ffmpeg chromium \
-            python3-numpy
-# polywall sweep's Slurm test: a private single-node cluster (munged, slurmctld, slurmd, sbatch).
-PACKAGES += slurmd slurmctld slurm-client munge
+# Debian 12 packages, one list per purpose; each target installs the lists it needs, and no more
+# (docs/installing.md). `make report` on a fresh machine must not wait for Slurm, Chromium or clang.
+# build: the compiler and what the polywall binaries link, and the fonts the renderer draws text with.
+BUILD_PACKAGES   := cmake g++ make pkg-config libeigen3-dev nlohmann-json3-dev libfmt-dev \
+                    libosmesa6-dev libegl-dev libegl-mesa0 libgl-dev libgles-dev libcairo2-dev libpango1.0-dev \
+                    libpng-dev fonts-dejavu-core
+# report: what `polywall report` runs besides itself (the videos' encoder).
+REPORT_PACKAGES  := ffmpeg
+# test: the test and benchmark frameworks and the Python module's build (TEST_BUILD_PACKAGES: what a full
+# configure looks for), then what the tests run: NumPy and pytest, and Chromium for the report's page.
+TEST_BUILD_PACKAGES := libgtest-dev libgmock-dev libbenchmark-dev pybind11-dev python3-dev
+TEST_PACKAGES    := $(TEST_BUILD_PACKAGES) python3-numpy python3-pytest chromium
+# cluster: polywall sweep's Slurm test, a private single-node cluster (munged, slurmctld, slurmd, sbatch).
+CLUSTER_PACKAGES := slurmd slurmctld slurm-client munge
+# package: dpkg-shlibdeps (dpkg-dev) for the .deb's Depends.
+PACKAGE_PACKAGES := dpkg-dev
+# fuzz: clang, libFuzzer and the sanitizer runtimes (`make fuzz`, `make test-sanitize`).
+FUZZ_PACKAGES    := clang libfuzzer-14-dev libclang-rt-14-dev
+# format: clang-format for `make format-check`.
+FORMAT_PACKAGES  := clang-format
+# bench: NumPy and SciPy's cKDTree for `make bench-compare`'s NumPy side and `make bench-run-overhead`.
+BENCH_PACKAGES   := python3-numpy python3-scipy
+ALL_PACKAGES     := $(BUILD_PACKAGES) $(REPORT_PACKAGES) $(TEST_PACKAGES) $(CLUSTER_PACKAGES) \
+                    $(PACKAGE_PACKAGES) $(FUZZ_PACKAGES) $(FORMAT_PACKAGES) $(BENCH_PACKAGES)
 
-# clang-format for `make format-check`.
-PACKAGES += clang-format
-# The Python module and its tests; dpkg-shlibdeps (dpkg-dev) for the .deb's Depends.
-PACKAGES += pybind11-dev python3-dev python3-pytest dpkg-dev
+# $(call missing,LIST): a shell command that prints the packages of LIST not installed.
+missing = for p in $(1); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || echo $$p; done
+# $(call install,LIST): installs what LIST lacks with apt-get as root; otherwise prints the line and fails.
+define install
+@missing=$$($(call missing,$(1))); \
+if [ -n "$$missing" ]; then \
+  if [ "$$(id -u)" = 0 ]; then \
+    echo "installing:" $$missing; \
+    apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $$missing; \
+  else \
+    echo "missing Debian packages; run:"; echo "  sudo apt-get update && sudo apt-get install -y" $$missing; exit 1; \
+  fi; \
+fi
+endef
 
-.PHONY: all deps configure build report sweep suite mps test test-sanitize bench update-golden format-check deb fuzz clean
+.PHONY: all deps deps-build deps-report deps-test deps-fuzz deps-sanitize deps-package deps-format deps-bench \
+        configure configure-report build build-polywall report sweep suite mps test test-sanitize bench \
+        update-golden format-check deb fuzz clean
 
 all: build
 
+# Every list at once.
 deps:
-	@missing=$$(for p in $(PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || echo $$p; done); \
-	if [ -n "$$missing" ]; then \
-	  if [ "$$(id -u)" = 0 ]; then \
-	    echo "installing:" $$missing; \
-	    apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $$missing; \
-	  else \
-	    echo "missing Debian packages; run:"; echo "  sudo apt-get update && sudo apt-get install -y" $$missing; exit 1; \
-	  fi; \
-	fi
+	$(call install,$(ALL_PACKAGES))
+# What a full build compiles against (the tests, benchmarks and Python module included).
+deps-build:
+	$(call install,$(BUILD_PACKAGES) $(TEST_BUILD_PACKAGES))
+deps-report:
+	$(call install,$(BUILD_PACKAGES) $(REPORT_PACKAGES))
+deps-test:
+	$(call install,$(BUILD_PACKAGES) $(REPORT_PACKAGES) $(TEST_PACKAGES) $(CLUSTER_PACKAGES) $(PACKAGE_PACKAGES))
+deps-fuzz:
+	$(call install,$(BUILD_PACKAGES) $(TEST_BUILD_PACKAGES) $(FUZZ_PACKAGES))
+deps-sanitize:
+	$(call install,$(BUILD_PACKAGES) $(REPORT_PACKAGES) $(TEST_PACKAGES) $(CLUSTER_PACKAGES) $(PACKAGE_PACKAGES) \
+	               $(FUZZ_PACKAGES))
+deps-package:
+	$(call install,$(PACKAGE_PACKAGES))
+deps-format:
+	$(call install,$(FORMAT_PACKAGES))
+deps-bench:
+	$(call install,$(BENCH_PACKAGES))
 
-configure: deps
-	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_ARGS) >/dev/null
+configure: deps-build
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DPOLYWALL_BUILD_TESTS=ON -DPOLYWALL_BUILD_BENCH=ON \
+	  -DPOLYWALL_BUILD_PYTHON=ON $(CMAKE_ARGS) >/dev/null
 
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
-report: build
+# The report's configure: the tests, benchmarks and Python module are configured only where what they
+# compile against is installed, so that a fresh machine needs only the report's lists, and a developer's
+# build/ (with every package) is configured exactly as `make configure` leaves it, with nothing built again.
+configure-report: deps-report
+	@if [ -z "$$($(call missing,$(TEST_BUILD_PACKAGES)))" ]; then all=ON; else all=OFF; fi; \
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DPOLYWALL_BUILD_TESTS=$$all -DPOLYWALL_BUILD_BENCH=$$all \
+	  -DPOLYWALL_BUILD_PYTHON=$$all $(CMAKE_ARGS) >/dev/null
+
+# The polywall binaries (polywall and polywall-draw) and build/share/polywall, which they read at run time.
+build-polywall: configure-report
+	@cmake --build $(BUILD) -j $(JOBS) --target polywall
+
+report: build-polywall
 	@./$(BUILD)/app/polywall report --out out/report
 
 # The shipped robustness study (sweeps/paper-robustness.json: 220 runs) and its report; prints index.html's path.
-sweep: build
+sweep: build-polywall
 	@./$(BUILD)/app/polywall sweep sweeps/paper-robustness.json --report
 
 # The scenario suite (scenarios/suite/, docs/suite.md): one report with the summary across
 # scenarios, without videos (eleven of them would triple the time). Prints the path of index.html.
-suite: build
+suite: build-polywall
 	@./$(BUILD)/app/polywall report --no-video --out out/suite scenarios/suite/*.json
 
-# The MPS pressure between robots (docs/model.md, "MPS pressure between robots"): the sweep over the distributed
-# solve's rounds (sweeps/mps-rounds.json), then one report with the paper's two scenarios beside their mps
-# central and mps distributed versions (scenarios/mps/) and the sweep's section. Prints index.html's path.
-mps: build
+# The MPS pressure between robots (docs/model.md, "MPS pressure between robots"): the sweep over the
+# distributed solve's rounds (sweeps/mps-rounds.json), then one report with the paper's two scenarios beside
+# their mps central and mps distributed versions (scenarios/mps/) and the sweep's section. Prints index.html's
+# path.
+mps: build-polywall
 	@./$(BUILD)/app/polywall sweep sweeps/mps-rounds.json --out out/sweeps/mps-rounds
 	@./$(BUILD)/app/polywall report --no-video --out out/mps --sweep out/sweeps/mps-rounds \
 	  scenarios/paper-three-obstacles.json scenarios/mps/paper-three-obstacles-mps-*.json \
 	  scenarios/paper-diamond.json scenarios/mps/paper-diamond-mps-*.json
 
-test: build
+# Every test: installs the test, cluster and package lists too, and builds everything.
+test: deps-test build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 # The tests again under AddressSanitizer and UndefinedBehaviorSanitizer, in build-sanitize/. The paper-scale
 # runs (label slow) stay out: under ASan they take minutes and test nothing the small ones do not.
-test-sanitize: configure-sanitize
+test-sanitize: deps-sanitize configure-sanitize
 	@cmake --build build-sanitize -j $(JOBS)
 	@cd build-sanitize && ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -j $(JOBS) -LE slow
 
 # A .deb of polywall for /usr (CPack), in $(BUILD)/deb/; its Depends are the runtime packages.
-.PHONY: deb
-deb: build
+deb: deps-package build
 	@cd $(BUILD) && cpack -G DEB > /dev/null && ls "$$PWD"/deb/polywall_*.deb
 
 # Every libFuzzer target (tests/fuzz) for FUZZ_SECONDS each, from the sanitizer build (build-sanitize/);
 # prints each target's executions, coverage and findings, and fails on a finding.
-PACKAGES += clang libfuzzer-14-dev libclang-rt-14-dev
 # FUZZ_JOBS targets at a time, each on its own core (CI: 2).
 FUZZ_SECONDS ?= 600
 FUZZ_JOBS ?= 1
-fuzz: configure-sanitize
+fuzz: deps-fuzz configure-sanitize
 	@cmake --build build-sanitize -j $(JOBS) --target polywall_fuzzers
 	@FUZZ_JOBS=$(FUZZ_JOBS) tests/fuzz/run_fuzzers.sh build-sanitize $(FUZZ_SECONDS)
 
@@ -88,9 +141,9 @@ fuzz: configure-sanitize
 # only) keeps the reports' file:line. The libraries are a unity build (batches of a target's files compiled
 # as one: docs/tests.md "CI", CMakeLists.txt). `make build` stays one file per object (CI asks for unity there
 # too), so that every file is still compiled on its own includes before it is committed. A build-sanitize/
-# configured with gcc (before) is configured afresh.
+# configured with gcc (before) is configured afresh. Its packages are installed by the target that asks for it.
 .PHONY: configure-sanitize
-configure-sanitize: deps
+configure-sanitize:
 	@grep -qs '^CMAKE_CXX_COMPILER:.*clang' build-sanitize/CMakeCache.txt || rm -f build-sanitize/CMakeCache.txt
 	@CC=clang CXX=clang++ cmake -S . -B build-sanitize -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
 	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
@@ -101,10 +154,9 @@ bench: build
 
 # polywall against MODEL.md in NumPy with SciPy's cKDTree (bench/compare_numpy.py), on the paper's diamond,
 # one thread each: prints both steps/s and the ratio. BENCH_STEPS steps each (the NumPy side takes ~20 s).
-PACKAGES += python3-scipy
 BENCH_STEPS ?= 3000
 .PHONY: bench-compare
-bench-compare: build
+bench-compare: deps-bench build
 	@/usr/bin/python3 bench/compare_numpy.py $(BUILD)/app/polywall scenarios/paper-diamond.json \
 	  --method polygon_wall --steps $(BENCH_STEPS)
 
@@ -113,7 +165,7 @@ bench-compare: build
 # ratio of each of ROUNDS rounds and their median.
 ROUNDS ?= 10
 .PHONY: bench-run-overhead
-bench-run-overhead: build
+bench-run-overhead: deps-bench build
 	@/usr/bin/python3 bench/run_overhead.py $(BUILD)/app/polywall $(BUILD)/python scenarios/paper-diamond.json \
 	  --method polygon_wall --rounds $(ROUNDS)
 
@@ -122,7 +174,7 @@ update-golden: build
 
 # Fails, naming the files and lines, when clang-format (Debian's, .clang-format: 110 columns) would change
 # any tracked C++ file.
-format-check: deps
+format-check: deps-format
 	@git ls-files -z '*.cpp' '*.h' | xargs -0 clang-format --dry-run --Werror
 
 clean:
