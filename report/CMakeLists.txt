@@ -21,6 +21,7 @@ add_library(polywall_report
   sweep_data.cpp
   sweep_summary.cpp
   sweep_figures.cpp
+  axis_names.cpp
   sweep_section.cpp
   report.cpp
 )

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "report/axis_names.h"
 #include "report/html_text.h"
 #include "sim/metrics_table.h"
 
@@ -85,8 +86,10 @@ std::pair<double, double> metric_range(const std::vector<const StudySummary*>& s
   return {lo, hi};
 }
 
+// The symbol and unit on the axis; the path is in the caption (sweep_section.cpp).
 std::string axis_title(const SweepAxis& axis) {
-  return axis.scale == AxisScale::log ? axis.path + ", log scale" : axis.path;
+  const std::string label = axis_label(axis.path);
+  return axis.scale == AxisScale::log ? label + ", log scale" : label;
 }
 
 HeatmapSpec study_heatmap(const StudySummary& study, const SweepMetric& metric, double lo, double hi) {

@@ -75,11 +75,17 @@ Figure draw_figure(const StudySummary& s, const SweepMetric& metric, double lo, 
   Figure f = add_figure(store, name, png, svg, w, h);
   t.write += store.write_seconds() - written;
   f.alt = title;
-  f.caption = varying.size() == 2 ? "Each cell is one run. Crossed: a collision (robot-robot or robot-wall); "
-                                    "grey: diverged; ringed: the "
-                                    "base scenario's values."
-                                  : "Each dot is one run; a cross marks a collision (robot-robot or "
-                                    "robot-wall), a gap a diverged run.";
+  // The axes show the parameters' symbols; the caption names the sweep file's paths they stand for.
+  const std::vector<SweepAxis>& axes = s.study->axes;
+  f.caption = varying.size() == 2
+                  ? fmt::format(
+                        "Each cell is one run. Crossed: a collision (robot-robot or robot-wall); grey: "
+                        "diverged; ringed: the base scenario's values. Across: {}; up: {}.",
+                        axes[varying[0]].path, axes[varying[1]].path)
+                  : fmt::format(
+                        "Each dot is one run; a cross marks a collision (robot-robot or robot-wall), a "
+                        "gap a diverged run. Along x: {}.",
+                        axes[varying[0]].path);
   return f;
 }
 

@@ -50,6 +50,10 @@ TEST_F(SweepReportInChromium, WritesEveryFigure) {
           "Study three-axes varies 3 axes; a map shows two. Fix <code>methods.potential.k_sigma</code>"),
       std::string::npos);
   EXPECT_EQ(html.find("three-axes-heatmap"), std::string::npos);
+  // The maps' axes show the parameters' symbols; the captions name the paths of the sweep file.
+  EXPECT_NE(html.find("Across: methods.polygon_wall.k_w; up: methods.polygon_wall.H."), std::string::npos);
+  EXPECT_NE(html.find("Across: methods.potential.k_o; up: methods.potential.sigma_o."), std::string::npos);
+  EXPECT_NE(html.find("Along x: methods.polygon_wall.k_w."), std::string::npos);
 }
 
 TEST_F(SweepReportInChromium, EveryImageLoads) {

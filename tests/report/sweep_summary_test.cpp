@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "report/axis_names.h"
 #include "report/html_assets.h"
 #include "report/sweep_figures.h"
 #include "report/sweep_section.h"
@@ -102,8 +103,8 @@ TEST(SweepSummary, SentencePutsTheFractionsSideBySide) {
 TEST(SweepFigures, HeatmapCellsMarksAndBase) {
   const StudySummary w = summarise(tiny(), tiny().studies[0]);
   const HeatmapSpec h = study_heatmap(w, kSweepMetrics[0], -0.1, 0.2);
-  EXPECT_EQ(h.x.title, "methods.polygon_wall.k_w, log scale");
-  EXPECT_EQ(h.y.title, "methods.polygon_wall.H");
+  EXPECT_EQ(h.x.title, "k_w (1/step), log scale");
+  EXPECT_EQ(h.y.title, "H (length units)");
   EXPECT_EQ(h.x.labels, (std::vector<std::string>{"0.4", "0.8"}));
   ASSERT_EQ(h.values.size(), 4u);
   // Row-major from the bottom row (H = 0.5): k_w 0.4 then 0.8.
@@ -121,6 +122,20 @@ TEST(SweepFigures, HeatmapCellsMarksAndBase) {
   EXPECT_EQ(h.base_label, "base scenario (k_w = 0.4, H = 1)");
   EXPECT_EQ(h.lo, -0.1);
   EXPECT_EQ(h.hi, 0.2);
+}
+
+TEST(SweepFigures, AxesNameTheParameterAndItsUnit) {
+  // Units from MODEL.md's step p[k+1] = p[k] + u in length units: eq. 26's k_w (H - s) and eq. 25's
+  // alpha V 2 (x - p_ox) / a^2 are lengths a step, so k_w is 1/step and k_o length² a step; H and sigma_o
+  // are lengths.
+  EXPECT_EQ(axis_label("methods.polygon_wall.k_w"), "k_w (1/step)");
+  EXPECT_EQ(axis_label("methods.polygon_wall.H"), "H (length units)");
+  EXPECT_EQ(axis_label("methods.potential.k_o"), "k_o (length units²/step)");
+  EXPECT_EQ(axis_label("methods.potential.sigma_o"), "sigma_o (length units)");
+  // sigma = (k_sigma R / r) delta widens sigma_o, a length, per radian of delta.
+  EXPECT_EQ(axis_label("methods.potential.k_sigma"), "k_sigma (length units/rad)");
+  // A path that is no method parameter is shown as it is: no symbol to give it.
+  EXPECT_EQ(axis_label("obstacles[0].transform.rotate_deg"), "obstacles[0].transform.rotate_deg");
 }
 
 TEST(SweepFigures, DetourMapsColourTheExcessOnALogScale) {
