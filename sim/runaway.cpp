@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sim/forces.h"
+#include "sim/mps.h"
 
 namespace polywall {
 
@@ -22,37 +23,45 @@ bool larger(double a, double b) {
 }  // namespace
 
 Runaway find_runaway(const Scenario& sc, Method method, const Lattice& lattice, const Eigen::Matrix2Xd& p,
-                     int step) {
+                     int step, const MpsState* mps) {
   const int n = static_cast<int>(p.cols());
   const double collision = 2 * sc.swarm.robot_radius;
   using Term = std::function<void(Eigen::Matrix2Xd&)>;
-  const std::vector<std::pair<const char*, Term>> terms = {
+  std::vector<std::pair<const char*, Term>> terms = {
       {"formation input (eq. 24)",
        [&](auto& u) { add_formation_input(p, lattice, sc.swarm.spacing, sc.control, u); }},
       {"goal input (section 3.2)", [&](auto& u) { add_goal_input(p, lattice, sc.control, u); }},
-      {"robot-robot repulsion (section 4.2)",
-       [&](auto& u) {
-         PairStats stats;
-         PairList list;
-         std::vector<char> collided(n, 0);
-         add_repulsion_input(p, sc.control, collision, u, stats, collided, list);
-       }},
-      {method == Method::polygon_wall ? "polygon wall input (eq. 26)" : "potential input (eq. 25)",
-       [&](auto& u) {
-         if (method == Method::polygon_wall) {
-           ObstacleDistances od;
-           compute_obstacle_distances(p, sc.obstacles, od);
-           add_polygon_wall_input(od, *sc.polygon_wall, u);
-         } else {
-           add_potential_input(p, sc.obstacles, *sc.potential, sc.control.alpha, sc.swarm.robot_radius, u);
-         }
-       }},
   };
+  if (!mps)
+    terms.emplace_back("robot-robot repulsion (section 4.2)", [&](auto& u) {
+      PairStats stats;
+      PairList list;
+      std::vector<char> collided(n, 0);
+      add_repulsion_input(p, sc.control, collision, u, stats, collided, list);
+    });
+  terms.emplace_back(
+      method == Method::polygon_wall ? "polygon wall input (eq. 26)" : "potential input (eq. 25)",
+      [&](auto& u) {
+        if (method == Method::polygon_wall) {
+          ObstacleDistances od;
+          compute_obstacle_distances(p, sc.obstacles, od);
+          add_polygon_wall_input(od, *sc.polygon_wall, u);
+        } else {
+          add_potential_input(p, sc.obstacles, *sc.potential, sc.control.alpha, sc.swarm.robot_radius, u);
+        }
+      });
+  // The correction the step applied (relax: u -= gamma g), last: it is computed from p* = p + the terms
+  // above, so when one of them is not finite, that one is the cause.
+  if (mps)
+    terms.emplace_back("pressure input (MODEL.md's MPS extension)",
+                       [&](auto& u) { u = -mps->def.relaxation * mps->g; });
   Runaway worst;
   worst.step = step;
   worst.size = -1;
   Eigen::Matrix2Xd u(2, n);
-  for (const auto& [name, add] : terms) {
+  for (size_t t = 0; t < terms.size(); ++t) {
+    const auto& [name, add] = terms[t];
+    if (mps && t + 1 == terms.size() && !std::isfinite(worst.size)) break;
     u.setZero();
     add(u);
     for (int i = 0; i < n; ++i) {

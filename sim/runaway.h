@@ -10,6 +10,8 @@
 
 namespace polywall {
 
+struct MpsState;
+
 // An input this large means the step is unstable (the paper's world spans a few hundred units): a run
 // stops before positions overflow, stop resolving a robot's radius, or feed NaN to the grid.
 inline constexpr double kRunawayDistance = 1e9;
@@ -23,9 +25,12 @@ struct Runaway {
 };
 
 // Recomputes each input term of the state `p` on its own and picks the robot and term of largest size
-// (a non-finite one first). Called once, when a run has diverged: it costs one extra step.
+// (a non-finite one first). Called once, when a run has diverged: it costs one extra step. With the MPS
+// pressure (control.collision.law "mps") the run's own state `mps` of that step is given, and its pressure
+// correction -gamma g (sim/mps.h, step 9) takes the Gaussian repulsion's place. That correction is
+// computed from p* = p + the other terms, so a non-finite other term is named before it.
 Runaway find_runaway(const Scenario& scenario, Method method, const Lattice& lattice,
-                     const Eigen::Matrix2Xd& p, int step);
+                     const Eigen::Matrix2Xd& p, int step, const MpsState* mps = nullptr);
 
 // "the potential run diverged at step 12: robot 7 at (41.2, 170) got a potential input (eq. 25) of size
 // 3.1e+11 ..."

@@ -100,7 +100,7 @@ bool Simulation::step() {
   }
   recorder_.record(k_, p_, pairs_, od_, &pool_);
   if (std::count(part_ran_away_.begin(), part_ran_away_.end(), 1))
-    runaway_ = find_runaway(sc_, method_, lattice_, p_, k_);
+    runaway_ = find_runaway(sc_, method_, lattice_, p_, k_, mps_.get());
   if (k_ == steps_ || runaway_) {
     k_++;  // the last state is measured, not advanced
     return false;
