@@ -58,6 +58,9 @@ class Result:
     def trajectory(self) -> npt.NDArray[np.float64]:
         """(floor(K/S)+1, N, 2): positions after 0, S, 2S, ... steps; robot id i at index i-1."""
     @property
+    def pressure(self) -> Optional[npt.NDArray[np.float64]]:
+        """(floor(K/S)+1, N): the MPS pressure of the step from each frame (pressure.npy); None with the Gaussian."""
+    @property
     def tracked(self) -> dict[int, dict[Union[int, str], npt.NDArray[np.float64]]]:
         """{robot id: {neighbour id: distance, 'wall': signed wall distance}}, each of K+1 steps."""
     @property
@@ -65,7 +68,7 @@ class Result:
         """'min_pair_distance', 'min_wall_distance', 'formation_rms', each of K+1 steps."""
     @property
     def metrics(self) -> dict[str, object]:
-        """The keys and values of metrics.json."""
+        """The keys and values of metrics.json: every group, 'pressure' included (None with the Gaussian)."""
 
 def load_scenario(path: str) -> Scenario:
     """Reads, parses and validates a scenario file as the polywall command does. Raises ScenarioError."""

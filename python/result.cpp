@@ -54,6 +54,14 @@ py::dict tracked(const py::object& self) {
   return out;
 }
 
+// (frames, N): frame f's pressures are column f of the N x frames matrix, contiguous in column-major.
+py::object pressure(const py::object& self) {
+  const Eigen::MatrixXd& P = self.cast<const PyResult&>().run.pressure;
+  if (P.size() == 0) return py::none();
+  const auto d = static_cast<py::ssize_t>(sizeof(double));
+  return view(self, P.data(), {P.cols(), P.rows()}, {static_cast<py::ssize_t>(P.rows()) * d, d});
+}
+
 py::dict series(const py::object& self) {
   const StepSeries& s = self.cast<const PyResult&>().run.series;
   py::dict out;
@@ -91,6 +99,10 @@ void add_result(py::module_& m) {
       .def_property_readonly("trajectory", &trajectory,
                              "float64 array (floor(K/S)+1, N, 2): the positions after 0, S, 2S, ... steps; "
                              "robot id i is index i-1. The same bytes as trajectory.npy of `polywall run`.")
+      .def_property_readonly("pressure", &pressure,
+                             "float64 array (floor(K/S)+1, N): the MPS pressure P_i (clamped) of the step "
+                             "that starts from each frame of trajectory, as pressure.npy of `polywall run`; "
+                             "None with the Gaussian repulsion (control.collision).")
       .def_property_readonly(
           "tracked", &tracked,
           "{robot id: {neighbour id: distance, ..., 'wall': signed distance to the nearest "
@@ -102,7 +114,9 @@ void add_result(py::module_& m) {
                              "obstacles).")
       .def_property_readonly(
           "metrics", [](const PyResult& r) { return r.metrics; },
-          "dict with exactly the keys and values of this method's metrics.json.")
+          "dict with exactly the keys and values of this method's metrics.json: every group of the "
+          "metrics table (robot_robot, robot_obstacle, detour, formation_rms, stuck, pressure), a group "
+          "null where it does not apply (pressure with the Gaussian law).")
       .def("__repr__", [](const PyResult& r) {
         return fmt::format("<polywall.Result {}: {} robots, {} steps, {} frames>", method_name(r.run.method),
                            r.run.robots(), r.run.steps, r.run.frames());
