@@ -63,16 +63,17 @@ void NpyWriter::commit() {
   file_.commit();
 }
 
-Trajectory map_trajectory_npy(const std::string& path, int frames, int robots) {
-  const std::string header = npy_header({frames, robots, 2});
-  const double elements = 2.0 * frames * robots;
+std::shared_ptr<const TrajectoryStorage> map_npy(const std::string& path, const std::vector<long long>& shape,
+                                                 const std::string& shape_text) {
+  const std::string header = npy_header(shape);
+  double elements = 1;
+  for (long long d : shape) elements *= static_cast<double>(d);
   const auto want = header.size() + static_cast<std::uintmax_t>(elements) * sizeof(double);
   std::ifstream in(path, std::ios::binary);
   std::string got(header.size(), '\0');
   if (!in.read(got.data(), static_cast<std::streamsize>(got.size())) || got != header)
-    throw InputError(
-        fmt::format("{}: not the (frames={}, N={}, 2) float64 array its metrics.json describes; {}", path,
-                    frames, robots, kRunAgain));
+    throw InputError(fmt::format("{}: not the {} float64 array its metrics.json describes; {}", path,
+                                 shape_text, kRunAgain));
   // A file from elsewhere may claim any shape: the file itself must hold what its header claims.
   std::error_code ec;
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
@@ -92,7 +93,12 @@ Trajectory map_trajectory_npy(const std::string& path, int frames, int robots) {
   if (storage->base == MAP_FAILED)
     throw RuntimeError(fmt::format("{}: cannot map {} bytes: {}", path, want, std::strerror(err)));
   storage->data = reinterpret_cast<const double*>(static_cast<const char*>(storage->base) + header.size());
-  return Trajectory(std::move(storage), frames, robots);
+  return storage;
+}
+
+Trajectory map_trajectory_npy(const std::string& path, int frames, int robots) {
+  return Trajectory(map_npy(path, {frames, robots, 2}, fmt::format("(frames={}, N={}, 2)", frames, robots)),
+                    frames, robots);
 }
 
 }  // namespace polywall::store

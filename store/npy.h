@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,13 @@ class TrajectoryNpy : public FrameSink {
  private:
   NpyWriter npy_;
 };
+
+// The float64 C-order array of `shape` at `path`, mapped read-only: the one reader of polywall's .npy
+// files. InputError when the file is not exactly that array (`shape_text` names it in the message): its
+// header differs, or its size is not the header's claim (checked before mapping, so a header claiming
+// more than the file holds never maps or allocates anything).
+std::shared_ptr<const TrajectoryStorage> map_npy(const std::string& path, const std::vector<long long>& shape,
+                                                 const std::string& shape_text);
 
 // The (frames, robots, 2) array at `path`, mapped read-only rather than read in: its pages come from the
 // file as frames are read and leave again (TrajectoryStorage::release). InputError when the file is not

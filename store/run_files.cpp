@@ -164,29 +164,6 @@ std::optional<RunResult> read_run_header(const std::string& path, const Scenario
   return run;
 }
 
-namespace {
-
-// The body of a .npy file whose header must be `header`, as a rows x cols matrix (C order of the file's
-// shape, `shape` in messages). InputError when the header or the size is not that.
-void read_npy(const std::string& path, const std::string& header, const std::string& shape, Eigen::Index rows,
-              Eigen::Index cols, Eigen::MatrixXd& out) {
-  const auto want =
-      header.size() + static_cast<uintmax_t>(rows) * static_cast<uintmax_t>(cols) * sizeof(double);
-  std::ifstream in(path, std::ios::binary);
-  std::string got(header.size(), '\0');
-  if (!in.read(got.data(), static_cast<std::streamsize>(got.size())) || got != header)
-    throw InputError(
-        fmt::format("{}: not the {} float64 array its metrics.json describes; {}", path, shape, kRunAgain));
-  if (fs::file_size(path) != want)
-    throw InputError(fmt::format("{}: truncated or padded ({} bytes, expected {}); run polywall run again",
-                                 path, fs::file_size(path), want));
-  out.resize(rows, cols);
-  in.read(reinterpret_cast<char*>(out.data()), static_cast<std::streamsize>(out.size() * sizeof(double)));
-  if (!in) throw InputError(fmt::format("{}: cannot read", path));
-}
-
-}  // namespace
-
 void read_trajectory_npy(const std::string& path, const Scenario& sc, RunResult& run) {
   run.trajectory = map_trajectory_npy(path, run.steps / run.save_every + 1, sc.swarm.count());
 }
@@ -238,8 +215,10 @@ void write_pressure_npy(const std::string& path, const RunResult& run) {
 
 void read_pressure_npy(const std::string& path, const Scenario& sc, RunResult& run) {
   const int n = sc.swarm.count(), frames = run.frames();
-  read_npy(path, npy_header({frames, n}), fmt::format("(frames={}, N={})", frames, n), n, frames,
-           run.pressure);
+  // Through the trajectory's mapped reader, with its checks; the pressure is copied out of the map into
+  // RunResult::pressure (N x frames, column f = frame f: the file's C-order rows), half a trajectory's size.
+  const auto mapped = map_npy(path, {frames, n}, fmt::format("(frames={}, N={})", frames, n));
+  run.pressure = Eigen::Map<const Eigen::MatrixXd>(mapped->data, n, frames);
 }
 
 }  // namespace polywall::store
