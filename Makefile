@@ -8,8 +8,8 @@ CMAKE_ARGS ?=
 # (docs/installing.md). `make report` on a fresh machine must not wait for Slurm, Chromium or clang.
 # build: the compiler and what the polywall binaries link, and the fonts the renderer draws text with.
 BUILD_PACKAGES   := cmake g++ make pkg-config libeigen3-dev nlohmann-json3-dev libfmt-dev \
-                    libosmesa6-dev libegl-dev libegl-mesa0 libgl-dev libgles-dev libcairo2-dev libpango1.0-dev \
-                    libpng-dev fonts-dejavu-core
+                    libosmesa6-dev libegl-dev libegl-mesa0 libgl-dev libcairo2-dev libpango1.0-dev libpng-dev \
+                    fonts-dejavu-core
 # report: what `polywall report` runs besides itself (the videos' encoder).
 REPORT_PACKAGES  := ffmpeg
 # test: the test and benchmark frameworks and the Python module's build (TEST_BUILD_PACKAGES: what a full
@@ -32,12 +32,15 @@ ALL_PACKAGES     := $(BUILD_PACKAGES) $(REPORT_PACKAGES) $(TEST_PACKAGES) $(CLUS
 # $(call missing,LIST): a shell command that prints the packages of LIST not installed.
 missing = for p in $(1); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || echo $$p; done
 # $(call install,LIST): installs what LIST lacks with apt-get as root; otherwise prints the line and fails.
+# dpkg's --force-unsafe-io skips its fsync of every file unpacked: on a shared or slow disk that is most
+# of the install's time (docs/installing.md), and a crash mid-install is repaired by installing again.
 define install
 @missing=$$($(call missing,$(1))); \
 if [ -n "$$missing" ]; then \
   if [ "$$(id -u)" = 0 ]; then \
     echo "installing:" $$missing; \
-    apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $$missing; \
+    apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends \
+      -o Dpkg::Options::=--force-unsafe-io $$missing; \
   else \
     echo "missing Debian packages; run:"; echo "  sudo apt-get update && sudo apt-get install -y" $$missing; exit 1; \
   fi; \
@@ -72,9 +75,11 @@ deps-format:
 deps-bench:
 	$(call install,$(BENCH_PACKAGES))
 
+# One file per object (CMAKE_UNITY_BUILD=OFF) unless CMAKE_ARGS says otherwise (CI does), so that every
+# file is compiled on its own includes before it is committed.
 configure: deps-build
 	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DPOLYWALL_BUILD_TESTS=ON -DPOLYWALL_BUILD_BENCH=ON \
-	  -DPOLYWALL_BUILD_PYTHON=ON $(CMAKE_ARGS) >/dev/null
+	  -DPOLYWALL_BUILD_PYTHON=ON -DCMAKE_UNITY_BUILD=OFF $(CMAKE_ARGS) >/dev/null
 
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
@@ -82,10 +87,12 @@ build: configure
 # The report's configure: the tests, benchmarks and Python module are configured only where what they
 # compile against is installed, so that a fresh machine needs only the report's lists, and a developer's
 # build/ (with every package) is configured exactly as `make configure` leaves it, with nothing built again.
+# Without them (a user's first report) the libraries are a unity build, which halves their compile time;
+# a later `make test` configures them one file per object again.
 configure-report: deps-report
-	@if [ -z "$$($(call missing,$(TEST_BUILD_PACKAGES)))" ]; then all=ON; else all=OFF; fi; \
+	@if [ -z "$$($(call missing,$(TEST_BUILD_PACKAGES)))" ]; then all=ON; unity=OFF; else all=OFF; unity=ON; fi; \
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DPOLYWALL_BUILD_TESTS=$$all -DPOLYWALL_BUILD_BENCH=$$all \
-	  -DPOLYWALL_BUILD_PYTHON=$$all $(CMAKE_ARGS) >/dev/null
+	  -DPOLYWALL_BUILD_PYTHON=$$all -DCMAKE_UNITY_BUILD=$$unity $(CMAKE_ARGS) >/dev/null
 
 # The polywall binaries (polywall and polywall-draw) and build/share/polywall, which they read at run time.
 build-polywall: configure-report
