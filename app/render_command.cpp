@@ -253,7 +253,8 @@ int render_command(int argc, char** argv) {
                        {"snapshots", "trajectories", "frames", "side-by-side", "quiet"}, kHelp);
   if (!args) return kExitOk;
   const Plan p = make_plan(*args);
-  store::claim_output_folder(p.dir);
+  // Render reads the runs it finds and adds figures: a failure leaves their status as it was.
+  store::claim_output_folder(p.dir, store::Sharing::exclusive, store::RunFiles::untouched);
   store::note_scenario(p.scenario);
   if (p.video && fs::path(*p.video).has_parent_path())
     ensure_directory(fs::path(*p.video).parent_path().string());

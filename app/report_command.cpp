@@ -98,7 +98,8 @@ int report_command(int argc, char** argv) {
   if (sweep) opt.sweep_dirs = {*sweep};
   // A sweep folder that can't be read is bad input: say so before anything is written.
   if (sweep) report::load_sweep(*sweep);
-  store::claim_output_folder(opt.out_dir);
+  // The report writes no run files: a failure in a run folder leaves the runs' status as it was.
+  store::claim_output_folder(opt.out_dir, store::Sharing::exclusive, store::RunFiles::untouched);
   for (const Scenario& sc : scenarios) store::note_scenario(sc);
   opt.self_contained = args.flag("self-contained");
   opt.video = !args.flag("no-video");

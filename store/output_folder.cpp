@@ -32,6 +32,7 @@ struct Claim {
   Sharing sharing = Sharing::exclusive;
   int lock_fd = -1;
   std::optional<json> previous_status;  // status.json as found at the claim
+  RunFiles run_files = RunFiles::written;
 };
 
 // The process's claims and what its status records: one command per process, so plain statics.
@@ -52,6 +53,20 @@ std::optional<json> read_status(const fs::path& dir) {
     return json::parse(in);
   } catch (const json::exception&) {
     return json(nullptr);  // present but unreadable: not a finished run
+  }
+}
+
+// Whether a status says its command finished with exit status 0.
+bool finished(const std::optional<json>& st) {
+  return st && st->is_object() && st->value("exit_status", json()).is_number_integer() &&
+         (*st)["exit_status"].get<int>() == 0;
+}
+
+void write_status(const std::string& dir, const json& st) {
+  try {
+    write_file_atomic((fs::path(dir) / kStatusName).string(), st.dump(2) + "\n");
+  } catch (const std::exception&) {
+    // Left without a status, the folder reads as unfinished: true enough for a command that failed.
   }
 }
 
@@ -154,14 +169,14 @@ int remove_stale_temp_files(const std::string& dir) {
   return static_cast<int>(stale.size());
 }
 
-void claim_output_folder(const std::string& dir, Sharing sharing) {
+void claim_output_folder(const std::string& dir, Sharing sharing, RunFiles run_files) {
   for (const Claim& c : claims())
     if (same_folder(c.dir, dir)) return;  // already ours
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw InputError(fmt::format("cannot create output folder {}: {}", dir, ec.message()));
   check_writable(dir);
-  Claim claim{dir, sharing, lock_folder(dir, sharing), std::nullopt};
+  Claim claim{dir, sharing, lock_folder(dir, sharing), std::nullopt, run_files};
   remove_stale_temp_files(dir);
   if (sharing == Sharing::exclusive) {
     claim.previous_status = read_status(dir);
@@ -178,6 +193,16 @@ void write_statuses(int exit_status, const std::string& error) {
   for (const Claim& c : claims()) {
     if (c.sharing == Sharing::shared) continue;  // one sharer's end is not the folder's
     json st;
+    if (exit_status != 0 && c.run_files == RunFiles::untouched && finished(c.previous_status)) {
+      // The runs this command found are as complete as before: their status stays, with a note of what
+      // failed since, so that the next render or report still reuses them.
+      st = *c.previous_status;
+      st["failed_since"] = {{"command", command_line.size() > 1 ? command_line[1] : ""},
+                            {"exit_status", exit_status},
+                            {"error", error}};
+      write_status(c.dir, st);
+      continue;
+    }
     st["command"] = command_line.size() > 1 ? command_line[1] : "";
     st["arguments"] = command_line.size() > 2
                           ? std::vector<std::string>(command_line.begin() + 2, command_line.end())
@@ -190,11 +215,7 @@ void write_statuses(int exit_status, const std::string& error) {
     if (!elsewhere.empty()) st["outputs_elsewhere"] = elsewhere;
     st["exit_status"] = exit_status;
     if (!error.empty()) st["error"] = error;
-    try {
-      write_file_atomic((fs::path(c.dir) / kStatusName).string(), st.dump(2) + "\n");
-    } catch (const std::exception&) {
-      // Left without a status, the folder reads as unfinished: true enough for a command that failed.
-    }
+    write_status(c.dir, st);
   }
 }
 

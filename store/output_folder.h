@@ -26,10 +26,17 @@ void set_command_line(int argc, char** argv);
 // (sweep shards claiming single runs of one sweep folder), which still keeps an exclusive writer out.
 enum class Sharing { exclusive, shared };
 
+// Whether the command writes run files (trajectory.npy, metrics.json, ...: `polywall run`) into the folder,
+// or leaves them as it found them (render and report, which only read runs and add figures). A command of
+// the second kind that fails puts back the status.json it found, when that said exit 0, with a
+// "failed_since" note: the runs are as complete as they were, and are still reused.
+enum class RunFiles { written, untouched };
+
 // Claims `dir` as above for the rest of the process (the lock goes with the process, even on SIGKILL).
 // Throws InputError (exit 2) when the folder can't be created or written, or is in use: "DIR is in use
 // by pid N (polywall run ...)".
-void claim_output_folder(const std::string& dir, Sharing sharing = Sharing::exclusive);
+void claim_output_folder(const std::string& dir, Sharing sharing = Sharing::exclusive,
+                         RunFiles run_files = RunFiles::written);
 
 // Recorded in the status of every folder claimed.
 void note_scenario(const Scenario& scenario);

@@ -118,6 +118,35 @@ TEST_F(OutputFolder, RenderDoesNotReuseTheRunsOfAFolderLeftUnfinished) {
   EXPECT_EQ(refused.output().find("using the trajectories in"), std::string::npos) << refused.output();
 }
 
+TEST_F(OutputFolder, AFailedRenderLeavesTheRunsStatusSoTheyAreStillReused) {
+  const std::string tiny = std::string(POLYWALL_TEST_DIR) + "/../render/tiny.json";
+  ASSERT_EQ(run_polywall({"run", tiny, "--out", dir_, "--quiet"}).code, 0);
+  const json run_status = json::parse(read_file(dir_ / "status.json"));
+  // 8 KiB: status.json fits, a 1280x720 snapshot does not, so the render fails after claiming the folder.
+  const polywall::testing::Args render = {"render", tiny, "--snapshots", "--out", dir_};
+  const auto failed = run_polywall(render, {.limits = {{RLIMIT_FSIZE, 8 * 1024}}});
+  ASSERT_EQ(failed.code, 1) << failed.output();
+  ASSERT_NE(failed.output().find("cannot write " + (dir_ / "potential" / "snapshot-0.png").string()),
+            std::string::npos)
+      << failed.output();
+  json st = json::parse(read_file(dir_ / "status.json"));
+  EXPECT_EQ(st["exit_status"], 0) << st.dump(2);
+  EXPECT_EQ(st["command"], "run");
+  EXPECT_EQ(st["failed_since"]["command"], "render");
+  EXPECT_EQ(st["failed_since"]["exit_status"], 1);
+  EXPECT_NE(st["failed_since"]["error"].get<std::string>().find("snapshot-0.png"), std::string::npos);
+  st.erase("failed_since");
+  EXPECT_EQ(st, run_status);  // the run's own status, outputs and all
+  // So the next render reuses the runs instead of simulating again.
+  const auto again = run_polywall(render);
+  ASSERT_EQ(again.code, 0) << again.output();
+  EXPECT_NE(again.output().find("using the trajectories in"), std::string::npos) << again.output();
+  // Without a finished run's status to keep, a failed render says it failed, as every command does.
+  fs::remove(dir_ / "status.json");
+  ASSERT_EQ(run_polywall(render, {.limits = {{RLIMIT_FSIZE, 8 * 1024}}}).code, 1);
+  EXPECT_EQ(json::parse(read_file(dir_ / "status.json"))["exit_status"], 1);
+}
+
 TEST_F(OutputFolder, AWriteStoppedByAFileSizeLimitExits1NamingTheFileAndLeavesNoPartialFile) {
   // 20 KiB: the first trajectory (2001 frames x 36 robots x 16 bytes = 1.15 MB) cannot fit.
   const auto r = run_polywall({"run", small_, "--steps", "2000", "--out", dir_, "--quiet"},
