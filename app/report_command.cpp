@@ -41,7 +41,8 @@ options:
   --no-video         skip the side-by-side videos (the slowest part)
   --threads T        threads for the simulation (default: one per core), shared as in `polywall run
                      --help`; results do not depend on it
-  --quiet            no progress bar and no phase times
+  --quiet            print nothing but errors and warnings: no progress bar, no reuse lines, no phase
+                     times, no path
   --help             this text
 
 exit codes: 0 ok, 1 runtime failure, 2 bad input or usage
@@ -118,8 +119,8 @@ int report_command(int argc, char** argv) {
     const report::PhaseTimes& t = s.times;
     fmt::print("phases: simulate {:.2f} s, render {:.2f} s, plot {:.2f} s, encode {:.2f} s, write {:.2f} s\n",
                t.simulate, t.render, t.plot, t.encode, t.write);
+    fmt::print("{}\n", s.index_path);
   }
-  fmt::print("{}\n", s.index_path);
   return kExitOk;
 }
 

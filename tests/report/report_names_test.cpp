@@ -1,6 +1,6 @@
 // The report names each scenario file as the user gave it on the command line, and a shipped scenario by
 // its name: never by the absolute path of the machine's build or install folder (a temporary clone's
-// build/share/polywall/scenarios/..., say), on the page or in report.json.
+// build/share/polywall/scenarios/..., say), on the page or in report.json. And --quiet prints nothing.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -35,6 +35,8 @@ TEST(ReportNames, AScenarioGivenByARelativePathKeepsThatPath) {
   const ProcessResult r = polywall::testing::run_polywall(
       {"report", "mine/small.json", "--no-video", "--quiet", "--out", "out/report"}, {.cwd = dir});
   ASSERT_EQ(r.code, 0) << r.output();
+  // --quiet prints nothing but errors, as run, render and sweep do: not even the page's path.
+  EXPECT_EQ(r.output(), "");
   const std::string html = read_file(dir / "out/report/index.html");
   EXPECT_NE(html.find(header_file("mine/small.json")), std::string::npos);
   EXPECT_EQ(report_json_file(dir / "out/report"), "mine/small.json");
