@@ -24,7 +24,7 @@ constexpr const char* kHelp = R"(usage: polywall sweep SWEEP.json [options]
 Runs every scenario variant a sweep file plans: for each study, the cartesian product of its axes (the
 first axis varies slowest), each resolved scenario validated before any run starts. Writes under DIR:
   plan.json            the ordered runs: index, study, method, axis values, run id
-  runs/<id>/           metrics.json (the metrics of `polywall run`, status ok or diverged, seconds) and
+  runs/<ab>/<id>/      (<ab>: the id's first two hex digits) metrics.json (the metrics of `polywall run`, status ok or diverged, seconds) and
                        scenario.json (the resolved scenario: `polywall run` reproduces the run from it);
                        no trajectory, unless --keep-trajectories
   results.csv          one row per run in plan order: index,study,method,run_id,status, one column per
@@ -34,6 +34,8 @@ Runs already done (their metrics.json exists) are not simulated again, so an int
 
 options:
   --out DIR          output folder (default out/sweeps/<name>)
+  --max-runs M       refuse a sweep of more than M runs, counted before anything is planned
+                     (default 10000000)
   --jobs J           simulations at once (default: one per core); results do not depend on it
   --force            simulate again runs that are already done
   --keep-trajectories
@@ -46,13 +48,15 @@ options:
   --shard K/N        only the runs with index % N == K, and no results.csv; shards may share DIR over a
                      shared file system (runs are claimed, never simulated twice at once)
   --merge            write results.csv from runs/ once every run is there (exit 1 naming what is missing)
-  --slurm N          write DIR/sweep.sbatch: a Slurm job array of N shards and a merge job after them;
-                     `bash DIR/sweep.sbatch` submits both; the shards keep trajectories when
-                     --keep-trajectories is given here
+  --slurm N          write DIR/sweep.sbatch: N shards as Slurm job arrays of at most MaxArraySize tasks
+                     (asked of `scontrol show config`; Slurm's default 1001 without it) and a merge job
+                     after them; `bash DIR/sweep.sbatch` submits them; N above the runs is reduced to
+                     them; the shards keep trajectories when --keep-trajectories is given here
+  --max-array-size M the cluster's MaxArraySize, instead of asking scontrol (with --slurm)
   --partition P      the Slurm partition (with --slurm)
   --time T           the Slurm time limit per task, e.g. 30, 2:00:00, 1-12 (with --slurm)
   --cpus C           CPUs per Slurm task, each running --jobs C (with --slurm; default 1)
-  --submit           with --slurm: submit the script with sbatch and print both job ids
+  --submit           with --slurm: submit the script with sbatch and print the job ids
   --report           then write the report's robustness section to DIR/report/index.html (as
                      polywall report --sweep DIR does)
   --quiet            print nothing but errors: no progress bar, no summary lines, no paths
@@ -70,20 +74,25 @@ std::string counts_note(const sweep::SweepProgress& c) {
 int slurm(const cli::Args& args, const sweep::SweepOptions& opt) {
   sweep::SlurmOptions s;
   s.shards = static_cast<int>(*args.integer("slurm", 1, 1'000'000));
+  s.max_array_size = static_cast<int>(args.integer("max-array-size", 1, 4'000'001).value_or(0));
   s.partition = args.value_or("partition", "");
   s.time = args.value_or("time", "");
   s.cpus = static_cast<int>(args.integer("cpus", 1, 4096).value_or(1));
-  const std::string script = sweep::write_slurm_script(opt, s);
+  const sweep::SlurmScript script = sweep::write_slurm_script(opt, s);
   const bool quiet = args.flag("quiet");
-  if (!quiet) fmt::print("wrote {}\n", script);
+  if (!quiet) {
+    for (const std::string& note : script.notes) fmt::print(stderr, "polywall sweep: note: {}\n", note);
+    fmt::print("wrote {}: {} shards in {} job array(s) of at most {} tasks, then a merge job\n", script.path,
+               script.shards, script.arrays, script.max_array_size);
+  }
   if (!args.flag("submit")) {
-    if (!quiet) fmt::print("submit it with: bash {}\n", sweep::shell_quote(script));
+    if (!quiet) fmt::print("submit it with: bash {}\n", sweep::shell_quote(script.path));
     return kExitOk;
   }
-  const sweep::SubmittedJobs jobs = sweep::submit_slurm(script);
+  const sweep::SubmittedJobs jobs = sweep::submit_slurm(script.path);
   if (!quiet)
-    fmt::print("submitted array job {} ({} tasks) and merge job {}\n", jobs.array_job, s.shards,
-               jobs.merge_job);
+    fmt::print("submitted array job(s) {} ({} tasks) and merge job {}\n", fmt::join(jobs.array_jobs, " "),
+               script.shards, jobs.merge_job);
   return kExitOk;
 }
 
@@ -100,9 +109,11 @@ int report(const std::string& dir, bool quiet) {
 }  // namespace
 
 int sweep_command(int argc, char** argv) {
-  const auto parsed = cli::Args::parse(
-      argc, argv, {"out", "jobs", "shard", "slurm", "partition", "time", "cpus", "save-every"},
-      {"force", "merge", "submit", "report", "quiet", "keep-trajectories"}, kHelp);
+  const auto parsed =
+      cli::Args::parse(argc, argv,
+                       {"out", "jobs", "shard", "slurm", "partition", "time", "cpus", "save-every",
+                        "max-runs", "max-array-size"},
+                       {"force", "merge", "submit", "report", "quiet", "keep-trajectories"}, kHelp);
   if (!parsed) return kExitOk;
   const cli::Args& args = *parsed;
   if (args.positionals().size() != 1) throw InputError("expected one SWEEP.json file (see --help)");
@@ -111,6 +122,7 @@ int sweep_command(int argc, char** argv) {
   opt.out_dir = args.value_or("out", "");
   opt.jobs = static_cast<int>(args.integer("jobs", 0, 4096).value_or(0));
   opt.force = args.flag("force");
+  opt.max_runs = args.integer("max-runs", 1, sweep::kMaxRunsCeiling).value_or(sweep::kDefaultMaxRuns);
   opt.keep_trajectories = args.flag("keep-trajectories");
   opt.save_every = static_cast<int>(args.integer("save-every", 1, 1'000'000'000).value_or(1));
   if (args.value("save-every") && !opt.keep_trajectories)
@@ -122,15 +134,16 @@ int sweep_command(int argc, char** argv) {
   const int modes =
       args.flag("merge") + static_cast<int>(args.value("slurm").has_value()) + opt.shard.has_value();
   if (modes > 1) throw InputError("--merge, --slurm and --shard are separate steps; give one of them");
-  for (const char* o : {"partition", "time", "cpus"})
+  for (const char* o : {"partition", "time", "cpus", "max-array-size"})
     if (args.value(o) && !args.value("slurm")) throw InputError(fmt::format("--{} goes with --slurm N", o));
   if (args.flag("submit") && !args.value("slurm")) throw InputError("--submit goes with --slurm N");
   if (args.flag("report") && (opt.shard || args.value("slurm")))
     throw InputError("--report needs the whole sweep: use it without --shard and --slurm, or with --merge");
   // Locked like any output folder, except that shards share it: each of them claims single runs.
-  store::claim_output_folder(
-      opt.out_dir.empty() ? sweep::default_out_dir(sweep::load_sweep(opt.sweep_file)) : opt.out_dir,
-      opt.shard ? store::Sharing::shared : store::Sharing::exclusive);
+  store::claim_output_folder(opt.out_dir.empty()
+                                 ? sweep::default_out_dir(sweep::load_sweep(opt.sweep_file, opt.max_runs))
+                                 : opt.out_dir,
+                             opt.shard ? store::Sharing::shared : store::Sharing::exclusive);
   if (args.value("slurm")) return slurm(args, opt);
 
   sweep::SweepSummary summary;

@@ -80,7 +80,7 @@ void add_sweep(py::module_& m) {
         R"(Runs a sweep file with the engine of `polywall sweep`, and returns where its tables are.
 
 path: the sweep's JSON file (see `polywall sweep --help`).
-out: its folder (default out/sweeps/<name>): plan.json, runs/<id>/, results.csv, timings.csv; the
+out: its folder (default out/sweeps/<name>): plan.json, runs/<2 hex>/<id>/, results.csv, timings.csv; the
     same files, and the same results.csv bytes, as `polywall sweep PATH --out OUT`.
 jobs: simulations at once (0: one per core); the results do not depend on it.
 force: simulate again the runs already done (by default a sweep resumes where it stopped).

@@ -3,11 +3,13 @@
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "sim/scenario.h"
@@ -62,6 +64,25 @@ bool create_exclusive(const std::string& path, const std::string& text) {
   return true;
 }
 
+// The claims this process holds, for the heartbeat.
+std::mutex& held_mutex() {
+  static std::mutex mu;
+  return mu;
+}
+std::set<std::string>& held_claims() {
+  static std::set<std::string> held;
+  return held;
+}
+
+// How long ago the claim file was last written or refreshed (0 when it cannot be told).
+std::chrono::seconds file_age(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return {};
+  const auto now = std::chrono::system_clock::now().time_since_epoch();
+  return std::max(std::chrono::seconds(0), std::chrono::duration_cast<std::chrono::seconds>(now) -
+                                               std::chrono::seconds(st.st_mtim.tv_sec));
+}
+
 }  // namespace
 
 Claimant this_process() {
@@ -69,14 +90,14 @@ Claimant this_process() {
   return self;
 }
 
-bool is_alive(const Claimant& c) {
-  if (c.host != this_process().host) return true;
+bool is_alive(const Claimant& c, std::chrono::seconds age, std::chrono::seconds timeout) {
+  if (c.host != this_process().host) return age <= timeout;
   if (c.pid <= 0) return false;
   if (::kill(static_cast<pid_t>(c.pid), 0) != 0 && errno == ESRCH) return false;
   return c.start == 0 || start_time(c.pid) == c.start;
 }
 
-std::optional<Claim> Claim::acquire(const std::string& path) {
+std::optional<Claim> Claim::acquire(const std::string& path, std::chrono::seconds timeout) {
   const std::string mine = text_of(this_process());
   for (int attempt = 0; attempt < 3; ++attempt) {
     if (create_exclusive(path, mine)) return Claim(path);
@@ -85,7 +106,7 @@ std::optional<Claim> Claim::acquire(const std::string& path) {
     // A half-written claim may be a claimer still writing it: give it a moment before judging it.
     if (holder && holder->pid == 0) ::usleep(50'000), holder = read_claim(path, raw);
     if (!holder) continue;  // released meanwhile: try again
-    if (is_alive(*holder)) return std::nullopt;
+    if (is_alive(*holder, file_age(path), timeout)) return std::nullopt;
     // Dead. One taker per dead claim: whoever creates the marker named after its contents removes it.
     const std::string marker = fmt::format("{}.takeover-{:x}", path, std::hash<std::string>{}(raw));
     if (!create_exclusive(marker, mine)) return std::nullopt;
@@ -96,8 +117,37 @@ std::optional<Claim> Claim::acquire(const std::string& path) {
   return std::nullopt;
 }
 
+Claim::Claim(std::string path) : path_(std::move(path)) {
+  std::lock_guard lock(held_mutex());
+  held_claims().insert(path_);
+}
+
 Claim::~Claim() {
-  if (!path_.empty()) ::unlink(path_.c_str());
+  if (path_.empty()) return;
+  {
+    std::lock_guard lock(held_mutex());
+    held_claims().erase(path_);
+  }
+  ::unlink(path_.c_str());
+}
+
+ClaimHeartbeat::ClaimHeartbeat(std::chrono::milliseconds interval) {
+  thread_ = std::thread([this, interval] {
+    std::unique_lock lock(mu_);
+    while (!stop_.wait_for(lock, interval, [this] { return stopping_; })) {
+      std::lock_guard held(held_mutex());
+      for (const std::string& path : held_claims()) ::utimensat(AT_FDCWD, path.c_str(), nullptr, 0);
+    }
+  });
+}
+
+ClaimHeartbeat::~ClaimHeartbeat() {
+  {
+    std::lock_guard lock(mu_);
+    stopping_ = true;
+  }
+  stop_.notify_all();
+  thread_.join();
 }
 
 }  // namespace polywall::sweep

@@ -2,7 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <atomic>
+#include <mutex>
+#include <thread>
+
 #include "sim/scenario_paths.h"
+#include "store/output_file.h"
 
 namespace polywall::sweep {
 
@@ -14,6 +20,10 @@ using nlohmann::json;
 unsigned long long fnv1a(std::string_view bytes, unsigned long long h = 1469598103934665603ull) {
   for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
   return h;
+}
+
+std::uint64_t digest(const std::string& canonical, Method method) {
+  return fnv1a(canonical, fnv1a(std::string(method_name(method)) + "\n"));
 }
 
 std::string value_text(const json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
@@ -32,82 +42,169 @@ std::string describe_failure(const SweepDef& def, const Study& st, const std::ve
   return fmt::format("{}: study \"{}\", {}: {}", def.file, st.name, fmt::join(parts, ", "), scenario_message);
 }
 
-PlannedRun resolve(const SweepDef& def, int study, const std::vector<json>& values) {
-  const Study& st = def.studies[study];
-  PlannedRun run;
-  run.study = study;
-  run.method = st.method;
-  run.values = values;
-  run.resolved = st.base;
+// The study's base with the axis values set; only the study's method kept.
+json resolve_json(const SweepDef& def, const Study& st, const std::vector<json>& values) {
+  json resolved = st.base;
   for (size_t a = 0; a < st.axes.size(); ++a) {
     try {
-      set_json_path(run.resolved, st.axes[a].path, values[a], PathMode::new_last_key);
+      set_json_path(resolved, st.axes[a].path, values[a], PathMode::new_last_key);
     } catch (const JsonPathError& e) {
       throw ScenarioError(fmt::format("{}: study \"{}\", axis {}: in {}: {}", def.file, st.name,
                                       st.axes[a].path, st.base_file, e.what()));
     }
   }
   // Only the study's method runs, so only its parameters belong to the run (and to its id).
-  if (json* methods = run.resolved.contains("methods") ? &run.resolved["methods"] : nullptr;
+  if (json* methods = resolved.contains("methods") ? &resolved["methods"] : nullptr;
       methods && methods->is_object()) {
     const char* keep = method_name(st.method);
     if (!methods->contains(keep))
       throw ScenarioError(fmt::format("{}: study \"{}\": {} defines no methods.{} parameters", def.file,
                                       st.name, st.base_file, keep));
-    *methods = json{{keep, (*methods)[keep]}};
+    if (methods->size() > 1) *methods = json{{keep, (*methods)[keep]}};
   }
+  return resolved;
+}
+
+// Resolves, validates and hashes one run; the canonical text is both what is validated and what is hashed.
+std::uint64_t check_run(const SweepDef& def, const Study& st, const std::vector<json>& values,
+                        Scenario* scenario, json* resolved_out) {
+  json resolved = resolve_json(def, st, values);
+  // nlohmann::json keeps object keys sorted, so dump() is canonical whatever the files' order and spacing.
+  const std::string canonical = resolved.dump();
   try {
-    run.scenario = parse_scenario(run.resolved.dump(), st.base_file);
+    Scenario sc = parse_scenario(canonical, st.base_file);
+    if (scenario) *scenario = std::move(sc);
   } catch (const ScenarioError& e) {
     throw ScenarioError(describe_failure(def, st, values, e.what()));
   }
-  run.run_id = run_id(run.resolved, st.method);
-  return run;
+  if (resolved_out) *resolved_out = std::move(resolved);
+  return digest(canonical, st.method);
 }
 
-}  // namespace
-
-std::string run_id(const json& resolved, Method method) {
-  // nlohmann::json keeps object keys sorted, so dump() is canonical whatever the files' order and spacing.
-  const std::string canonical = resolved.dump();
-  return fmt::format("{:016x}", fnv1a(canonical, fnv1a(std::string(method_name(method)) + "\n")));
+// The axes' digits of offset `k` in a study, the last axis fastest.
+void digits_of(const Study& st, size_t k, std::vector<size_t>& digit) {
+  digit.assign(st.axes.size(), 0);
+  for (size_t a = st.axes.size(); a-- > 0;) {
+    digit[a] = k % st.axes[a].values.size();
+    k /= st.axes[a].values.size();
+  }
 }
 
-Plan make_plan(const SweepDef& def) {
-  Plan plan;
-  for (int s = 0; s < static_cast<int>(def.studies.size()); ++s) {
-    const Study& st = def.studies[s];
-    for (const Axis& a : st.axes)
-      if (std::find(plan.axis_columns.begin(), plan.axis_columns.end(), a.path) == plan.axis_columns.end())
-        plan.axis_columns.push_back(a.path);
-    // An odometer over the axes, the last digit fastest.
-    std::vector<size_t> digit(st.axes.size(), 0);
-    for (bool more = true; more;) {
-      std::vector<json> values;
-      for (size_t a = 0; a < st.axes.size(); ++a) values.push_back(st.axes[a].values[digit[a]]);
-      PlannedRun run = resolve(def, s, values);
-      run.index = static_cast<int>(plan.runs.size());
-      plan.runs.push_back(std::move(run));
-      more = false;
-      for (size_t a = st.axes.size(); a-- > 0;) {
-        if (++digit[a] < st.axes[a].values.size()) {
-          more = true;
-          break;
+// Plans runs in chunks taken in order by several threads. A failing run stops the chunks after it;
+// every chunk before it is still checked, so the error reported is the first in plan order.
+class Planner {
+ public:
+  Planner(const SweepDef& def, Plan& plan) : def_(def), plan_(plan) {}
+
+  void run(int threads) {
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back([this] { work(); });
+    work();
+    for (auto& t : pool) t.join();
+    if (failed_at_ != kNone) throw ScenarioError(message_);
+  }
+
+ private:
+  static constexpr size_t kChunk = 2048;
+  static constexpr size_t kNone = static_cast<size_t>(-1);
+
+  void work() {
+    std::vector<size_t> digit;
+    std::vector<json> values;
+    for (size_t begin; (begin = next_.fetch_add(kChunk)) < plan_.size() && begin < failed_at_.load();) {
+      const size_t end = std::min(plan_.size(), begin + kChunk);
+      int s = study_of(plan_, begin);
+      digits_of(def_.studies[s], begin - plan_.study_begin[s], digit);
+      for (size_t i = begin; i < end; ++i) {
+        if (i == plan_.study_begin[s + 1]) digits_of(def_.studies[++s], 0, digit);
+        const Study& st = def_.studies[s];
+        values.resize(st.axes.size());
+        for (size_t a = 0; a < st.axes.size(); ++a) values[a] = st.axes[a].values[digit[a]];
+        try {
+          plan_.ids[i] = check_run(def_, st, values, nullptr, nullptr);
+        } catch (const ScenarioError& e) {
+          std::lock_guard lock(mu_);
+          if (i < failed_at_) failed_at_ = i, message_ = e.what();
+          return;
         }
-        digit[a] = 0;
+        for (size_t a = st.axes.size(); a-- > 0;) {
+          if (++digit[a] < st.axes[a].values.size()) break;
+          digit[a] = 0;
+        }
       }
     }
   }
+
+  const SweepDef& def_;
+  Plan& plan_;
+  std::atomic<size_t> next_{0};
+  std::atomic<size_t> failed_at_{kNone};
+  std::mutex mu_;
+  std::string message_;
+};
+
+}  // namespace
+
+std::string run_id_text(std::uint64_t id) { return fmt::format("{:016x}", id); }
+
+std::string run_id(const json& resolved, Method method) {
+  return run_id_text(digest(resolved.dump(), method));
+}
+
+int study_of(const Plan& plan, size_t index) {
+  return static_cast<int>(std::upper_bound(plan.study_begin.begin(), plan.study_begin.end(), index) -
+                          plan.study_begin.begin()) -
+         1;
+}
+
+std::vector<json> axis_values(const Study& st, size_t offset) {
+  std::vector<size_t> digit;
+  digits_of(st, offset, digit);
+  std::vector<json> values;
+  for (size_t a = 0; a < st.axes.size(); ++a) values.push_back(st.axes[a].values[digit[a]]);
+  return values;
+}
+
+Plan make_plan(const SweepDef& def, int threads) {
+  Plan plan;
+  size_t total = 0;
+  for (const Study& st : def.studies) {
+    plan.study_begin.push_back(total);
+    size_t runs = 1;
+    for (const Axis& a : st.axes) {
+      runs *= a.values.size();
+      if (std::find(plan.axis_columns.begin(), plan.axis_columns.end(), a.path) == plan.axis_columns.end())
+        plan.axis_columns.push_back(a.path);
+    }
+    total += runs;
+  }
+  plan.study_begin.push_back(total);
+  plan.ids.resize(total);
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = static_cast<int>(std::min<size_t>(threads, (total + 2047) / 2048));
+  Planner(def, plan).run(std::max(1, threads));
   return plan;
 }
 
-std::string plan_json(const SweepDef& def, const Plan& plan) {
+PlannedRun planned_run(const SweepDef& def, const Plan& plan, size_t index) {
+  PlannedRun run;
+  run.index = static_cast<int>(index);
+  run.study = study_of(plan, index);
+  const Study& st = def.studies[run.study];
+  run.method = st.method;
+  run.values = axis_values(st, index - plan.study_begin[run.study]);
+  const std::uint64_t id = check_run(def, st, run.values, &run.scenario, &run.resolved);
+  run.run_id = run_id_text(id);
+  return run;
+}
+
+void write_plan_json(const std::string& path, const SweepDef& def, const Plan& plan) {
   using ojson = nlohmann::ordered_json;
-  ojson j;
-  j["name"] = def.name;
-  j["description"] = def.description;
-  j["sweep_file"] = def.file;
-  j["studies"] = ojson::array();
+  ojson head;
+  head["name"] = def.name;
+  head["description"] = def.description;
+  head["sweep_file"] = def.file;
+  head["studies"] = ojson::array();
   for (const Study& st : def.studies) {
     ojson axes = ojson::array();
     for (const Axis& a : st.axes) {
@@ -118,24 +215,44 @@ std::string plan_json(const SweepDef& def, const Plan& plan) {
                       {"values", values},
                       {"base_value", ojson::parse(a.base_value.dump())}});
     }
-    j["studies"].push_back({{"name", st.name},
-                            {"method", method_name(st.method)},
-                            {"base", st.base_file},
-                            {"scenario", st.scenario},
-                            {"axes", axes}});
+    head["studies"].push_back({{"name", st.name},
+                               {"method", method_name(st.method)},
+                               {"base", st.base_file},
+                               {"scenario", st.scenario},
+                               {"axes", axes}});
   }
-  j["runs"] = ojson::array();
-  for (const PlannedRun& r : plan.runs) {
-    const Study& st = def.studies[r.study];
-    ojson values = ojson::object();
-    for (size_t a = 0; a < st.axes.size(); ++a) values[st.axes[a].path] = ojson::parse(r.values[a].dump());
-    j["runs"].push_back({{"index", r.index},
-                         {"study", st.name},
-                         {"method", method_name(r.method)},
-                         {"values", values},
-                         {"run_id", r.run_id}});
+  head["runs"] = ojson::array();
+  // The head as dump(2) spells it, up to the empty list of runs; the runs follow, one a line.
+  std::string text = head.dump(2);
+  text.resize(text.rfind("[]"));
+  text += "[";
+  AtomicFile out(path);
+  std::vector<std::string> prefix;  // each study's `{"study": ..., "method": ...` part, and its keys
+  for (const Study& st : def.studies) prefix.push_back(json(st.name).dump());
+  for (size_t s = 0; s < def.studies.size(); ++s) {
+    const Study& st = def.studies[s];
+    std::vector<std::string> keys;
+    for (const Axis& a : st.axes) keys.push_back(json(a.path).dump());
+    std::vector<size_t> digit;
+    digits_of(st, 0, digit);
+    for (size_t i = plan.study_begin[s]; i < plan.study_begin[s + 1]; ++i) {
+      text += i == 0 ? "\n    " : ",\n    ";
+      fmt::format_to(std::back_inserter(text), R"({{"index": {}, "study": {}, "method": "{}", "values": {{)",
+                     i, prefix[s], method_name(st.method));
+      for (size_t a = 0; a < st.axes.size(); ++a)
+        fmt::format_to(std::back_inserter(text), "{}{}: {}", a ? ", " : "", keys[a],
+                       st.axes[a].values[digit[a]].dump());
+      fmt::format_to(std::back_inserter(text), R"(}}, "run_id": "{}"}})", run_id_text(plan.ids[i]));
+      for (size_t a = st.axes.size(); a-- > 0;) {
+        if (++digit[a] < st.axes[a].values.size()) break;
+        digit[a] = 0;
+      }
+      if (text.size() > (1 << 20)) out.write(text), text.clear();
+    }
   }
-  return j.dump(2) + "\n";
+  text += plan.size() ? "\n  ]\n}\n" : "]\n}\n";
+  out.write(text);
+  out.commit();
 }
 
 }  // namespace polywall::sweep

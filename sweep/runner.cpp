@@ -1,5 +1,6 @@
 #include <fmt/format.h>
 
+#include <unistd.h>
 #include <algorithm>
 #include <atomic>
 #include <filesystem>
@@ -49,31 +50,36 @@ struct Prepared {
 };
 
 Prepared prepare(const SweepOptions& opt) {
-  Prepared p{load_sweep(opt.sweep_file), {}, {}};
-  p.plan = make_plan(p.def);
+  Prepared p{load_sweep(opt.sweep_file, opt.max_runs), {}, {}};
   p.dir = opt.out_dir.empty() ? default_out_dir(p.def) : opt.out_dir;
+  check_run_layout(p.dir);
+  p.plan = make_plan(p.def, opt.jobs);
   ensure_directory((fs::path(p.dir) / "runs").string());
-  write_file_atomic((fs::path(p.dir) / "plan.json").string(), plan_json(p.def, p.plan));
+  write_plan_json((fs::path(p.dir) / "plan.json").string(), p.def, p.plan);
   return p;
 }
 
-// The runs this process simulates: its shard's, each run id once (two studies may resolve alike).
-std::vector<const PlannedRun*> share_of(const Plan& plan, const std::optional<Shard>& shard) {
-  std::vector<const PlannedRun*> out;
-  std::set<std::string> seen;
-  for (const PlannedRun& r : plan.runs)
-    if ((!shard || r.index % shard->count == shard->index) && seen.insert(r.run_id).second) out.push_back(&r);
+// The runs this process simulates: its shard's, each run id once (two studies may resolve alike), in
+// plan order. Only the shard's own indices are looked at; 16 bytes a run while sorting.
+std::vector<size_t> share_of(const Plan& plan, const std::optional<Shard>& shard) {
+  const size_t step = shard ? static_cast<size_t>(shard->count) : 1, first = shard ? shard->index : 0;
+  std::vector<std::pair<std::uint64_t, size_t>> by_id;
+  for (size_t i = first; i < plan.size(); i += step) by_id.emplace_back(plan.ids[i], i);
+  std::sort(by_id.begin(), by_id.end());
+  std::vector<size_t> out;
+  for (size_t k = 0; k < by_id.size(); ++k)
+    if (k == 0 || by_id[k].first != by_id[k - 1].first) out.push_back(by_id[k].second);
+  std::sort(out.begin(), out.end());
   return out;
 }
 
 class Pool {
  public:
-  Pool(const std::string& dir, const SweepOptions& opt, const SweepProgressFn& progress,
-       SweepProgress& counts)
-      : dir_(dir), opt_(opt), progress_(progress), counts_(counts) {}
+  Pool(const Prepared& p, const SweepOptions& opt, const SweepProgressFn& progress, SweepProgress& counts)
+      : p_(p), dir_(p.dir), opt_(opt), progress_(progress), counts_(counts) {}
 
   // Simulates every run of `todo` not done yet; returns those another live process holds.
-  std::vector<const PlannedRun*> run(const std::vector<const PlannedRun*>& todo, int jobs) {
+  std::vector<size_t> run(const std::vector<size_t>& todo, int jobs) {
     next_ = 0;
     held_.clear();
     std::vector<std::thread> threads;
@@ -85,16 +91,17 @@ class Pool {
   const std::string& first_failure() const { return first_failure_; }
 
  private:
-  void work(const std::vector<const PlannedRun*>& todo) {
+  void work(const std::vector<size_t>& todo) {
     for (size_t i; (i = next_++) < todo.size();) {
-      const PlannedRun& r = *todo[i];
       // Nothing may escape a worker thread: a run that fails is counted and named, and the others go on.
+      const std::string id = run_id_text(p_.plan.ids[todo[i]]);
       try {
+        const PlannedRun r = planned_run(p_.def, p_.plan, todo[i]);
         ensure_directory(run_dir(dir_, r.run_id));
         std::optional<Claim> claim = Claim::acquire(claim_path(dir_, r.run_id));
         if (!claim) {
           std::lock_guard lock(mu_);
-          held_.push_back(&r);
+          held_.push_back(todo[i]);
           continue;
         }
         // Another process may have finished it between the plan's look and the claim.
@@ -116,51 +123,51 @@ class Pool {
       } catch (const std::exception& e) {
         std::lock_guard lock(mu_);
         counts_.failed++;
-        if (first_failure_.empty())
-          first_failure_ = fmt::format("run {} ({}): {}", r.index, r.run_id, e.what());
+        if (first_failure_.empty()) first_failure_ = fmt::format("run {} ({}): {}", todo[i], id, e.what());
         if (progress_) progress_(SweepEvent::run_finished, counts_);
       }
     }
   }
 
+  const Prepared& p_;
   const std::string& dir_;
   const SweepOptions& opt_;
   const SweepProgressFn& progress_;
   SweepProgress& counts_;
   std::atomic<size_t> next_{0};
   std::mutex mu_;
-  std::vector<const PlannedRun*> held_;
+  std::vector<size_t> held_;
   std::string first_failure_;
 };
 
 // Kept trajectories stream to their files, but `jobs` of the largest runs still share the machine's memory:
 // refuse, before any run, when they would not fit (store::check_resources).
-void check_memory(const std::vector<const PlannedRun*>& todo, int jobs, int save_every) {
-  if (todo.empty()) return;
-  const PlannedRun* largest = *std::max_element(todo.begin(), todo.end(), [&](auto* a, auto* b) {
-    return estimate_run_bytes(a->scenario, a->scenario.steps, save_every, FrameStorage::streamed) <
-           estimate_run_bytes(b->scenario, b->scenario.steps, save_every, FrameStorage::streamed);
-  });
+void check_memory(const Prepared& p, const std::vector<size_t>& todo, int jobs, int save_every) {
+  std::optional<PlannedRun> largest;
+  size_t most = 0;
+  for (size_t i : todo) {
+    PlannedRun r = planned_run(p.def, p.plan, i);
+    const size_t bytes = estimate_run_bytes(r.scenario, r.scenario.steps, save_every, FrameStorage::streamed);
+    if (!largest || bytes > most) most = bytes, largest = std::move(r);
+  }
+  if (!largest) return;
   store::check_resources(largest->scenario, largest->scenario.steps, save_every,
                          static_cast<size_t>(std::min<size_t>(jobs, todo.size())), "",
                          FrameStorage::streamed);
 }
 
-std::vector<json> read_records(const std::string& dir, const Plan& plan, std::vector<int>& missing) {
-  std::vector<json> records;
-  for (const PlannedRun& r : plan.runs) {
-    std::optional<json> rec = read_run_metrics(dir, r.run_id);
-    if (!rec) missing.push_back(r.index);
-    records.push_back(rec ? std::move(*rec) : json::object());
-  }
-  return records;
-}
-
-std::string write_tables(const Prepared& p, const std::vector<json>& records) {
-  const std::string results = (fs::path(p.dir) / "results.csv").string();
-  write_file_atomic((fs::path(p.dir) / "timings.csv").string(), timings_csv(p.def, p.plan, records));
-  write_file_atomic(results, results_csv(p.def, p.plan, records));
-  return results;
+// "shards 1/3, 2/3", or "37 shards: 1/1000, 5/1000, ... and 27 more".
+std::string missing_shards(const MissingRuns& m) {
+  std::vector<std::string> names;
+  size_t count = 0;
+  const size_t n = m.shard_missing.size();
+  for (size_t k = 0; k < n; ++k)
+    if (m.shard_missing[k] && count++ < MissingRuns::kFirstMissing)
+      names.push_back(fmt::format("{}/{}", k, n));
+  if (count == 0) return "";
+  if (count <= MissingRuns::kFirstMissing) return fmt::format(" (shards {})", fmt::join(names, ", "));
+  return fmt::format(" ({} shards: {} and {} more)", count, fmt::join(names, ", "),
+                     count - MissingRuns::kFirstMissing);
 }
 
 }  // namespace
@@ -188,19 +195,20 @@ std::string default_out_dir(const SweepDef& def) { return path_inside("out/sweep
 SweepSummary run_sweep(const SweepOptions& opt, const SweepProgressFn& progress) {
   Prepared p = prepare(opt);
   if (opt.shard) write_file_atomic(shards_path(p.dir), json{{"count", opt.shard->count}}.dump() + "\n");
-  std::vector<const PlannedRun*> todo;
+  std::vector<size_t> todo;
   SweepProgress counts;
-  counts.planned = static_cast<int>(p.plan.runs.size());
-  for (const PlannedRun* r : share_of(p.plan, opt.shard)) {
+  counts.planned = static_cast<int>(p.plan.size());
+  for (size_t i : share_of(p.plan, opt.shard)) {
+    const std::string id = run_id_text(p.plan.ids[i]);
     counts.share++;
-    if (!opt.force && is_done(p.dir, r->run_id, opt)) {
+    if (!opt.force && is_done(p.dir, id, opt)) {
       counts.found_done++;
       // A process killed between writing a run and releasing it left its claim: taking a dead claim
       // over and releasing it at once clears it (a live holder's stays).
-      const std::string claim = claim_path(p.dir, r->run_id);
-      if (std::error_code ec; fs::exists(claim, ec)) Claim::acquire(claim);
+      const std::string claim = claim_path(p.dir, id);
+      if (::access(claim.c_str(), F_OK) == 0) Claim::acquire(claim);
     } else {
-      todo.push_back(r);
+      todo.push_back(i);
     }
   }
   counts.to_simulate = static_cast<int>(todo.size());
@@ -208,9 +216,10 @@ SweepSummary run_sweep(const SweepOptions& opt, const SweepProgressFn& progress)
 
   const int jobs =
       opt.jobs > 0 ? opt.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  if (opt.keep_trajectories) check_memory(todo, jobs, opt.save_every);
-  Pool pool(p.dir, opt, progress, counts);
-  std::vector<const PlannedRun*> held = pool.run(todo, jobs);
+  if (opt.keep_trajectories) check_memory(p, todo, jobs, opt.save_every);
+  Pool pool(p, opt, progress, counts);
+  const ClaimHeartbeat heartbeat;  // other hosts see this process's claims alive (sweep/claims.h)
+  std::vector<size_t> held = pool.run(todo, jobs);
   // A whole sweep needs every run: wait for runs other processes hold, taking over any whose holder dies.
   while (!opt.shard && !held.empty() && counts.failed == 0) {
     counts.elsewhere = static_cast<int>(held.size());
@@ -224,37 +233,24 @@ SweepSummary run_sweep(const SweepOptions& opt, const SweepProgressFn& progress)
                                    pool.first_failure()));
   SweepSummary summary{p.dir, "", counts};
   if (opt.shard) return summary;
-  std::vector<int> missing;
-  const std::vector<json> records = read_records(p.dir, p.plan, missing);
-  if (!missing.empty())
-    throw RuntimeError(fmt::format("{} runs vanished from {} while the sweep ran", missing.size(), p.dir));
-  summary.results_csv = write_tables(p, records);
+  const MissingRuns missing = write_tables(p.dir, p.def, p.plan, 0);
+  if (missing.count)
+    throw RuntimeError(fmt::format("{} runs vanished from {} while the sweep ran", missing.count, p.dir));
+  summary.results_csv = (fs::path(p.dir) / "results.csv").string();
   return summary;
 }
 
 SweepSummary merge_sweep(const SweepOptions& opt) {
   Prepared p = prepare(opt);
-  std::vector<int> missing;
-  const std::vector<json> records = read_records(p.dir, p.plan, missing);
-  if (!missing.empty()) {
-    std::string which;
-    if (std::optional<int> n = read_shard_count(p.dir)) {
-      std::set<int> shards;
-      for (int i : missing) shards.insert(i % *n);
-      std::vector<std::string> names;
-      for (int s : shards) names.push_back(fmt::format("{}/{}", s, *n));
-      which = fmt::format(" (shards {})", fmt::join(names, ", "));
-    }
-    std::vector<int> first(missing.begin(), missing.begin() + std::min<size_t>(missing.size(), 10));
-    throw RuntimeError(
-        fmt::format("{} of {} runs are missing from {}{}: indices {}{}; run those shards "
-                    "(or the whole sweep) again, then --merge",
-                    missing.size(), p.plan.runs.size(), (fs::path(p.dir) / "runs").string(), which,
-                    fmt::join(first, ", "), missing.size() > first.size() ? ", ..." : ""));
-  }
-  SweepSummary summary{p.dir, write_tables(p, records), {}};
-  summary.counts.planned = summary.counts.share = summary.counts.found_done =
-      static_cast<int>(p.plan.runs.size());
+  const MissingRuns missing = write_tables(p.dir, p.def, p.plan, read_shard_count(p.dir).value_or(0));
+  if (missing.count)
+    throw RuntimeError(fmt::format(
+        "{} of {} runs are missing from {}{}: indices {}{}; run those shards "
+        "(or the whole sweep) again, then --merge",
+        missing.count, p.plan.size(), (fs::path(p.dir) / "runs").string(), missing_shards(missing),
+        fmt::join(missing.first, ", "), missing.count > missing.first.size() ? ", ..." : ""));
+  SweepSummary summary{p.dir, (fs::path(p.dir) / "results.csv").string(), {}};
+  summary.counts.planned = summary.counts.share = summary.counts.found_done = static_cast<int>(p.plan.size());
   return summary;
 }
 

@@ -1,6 +1,6 @@
 // polywall's sweep engine, for the command line and the Python module alike: plan a sweep file's runs,
 // simulate the missing ones (in parallel, resumable, optionally one shard of them), and write the
-// tables. DIR layout: plan.json, runs/<id>/metrics.json, results.csv, timings.csv (sweep/results.h).
+// tables. DIR layout: plan.json, runs/<2 hex>/<id>/metrics.json, results.csv, timings.csv (sweep/results.h).
 #pragma once
 
 #include <functional>
@@ -30,6 +30,7 @@ struct SweepOptions {
   // A run done without it (or at another stride) is then not done, and is simulated again.
   bool keep_trajectories = false;
   int save_every = 1;
+  long long max_runs = kDefaultMaxRuns;  // a sweep of more runs is refused before it is planned
 };
 
 // Where a sweep stands, as the progress callback hears it.

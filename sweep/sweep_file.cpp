@@ -134,14 +134,48 @@ Study read_study(const Reader& rd, const ojson& j, size_t index, const fs::path&
   return st;
 }
 
+// The runs the file asks for, from the lengths its axes state (a list's size, a range's num), without
+// expanding any: a malformed axis counts 1 and is named later by the full reading. Saturates at 2^62.
+long long count_runs(const ojson& j, std::string& largest) {
+  constexpr long long kCap = 1ll << 62;
+  long long total = 0, most = 0;
+  const ojson* studies = j.is_object() && j.contains("studies") ? &j["studies"] : nullptr;
+  if (!studies || !studies->is_array()) return 0;
+  for (size_t i = 0; i < studies->size(); ++i) {
+    const ojson& st = (*studies)[i];
+    if (!st.is_object() || !st.contains("axes") || !st["axes"].is_object()) continue;
+    long long runs = 1;
+    std::vector<std::string> lengths;
+    for (const auto& [key, v] : st["axes"].items()) {
+      long long n = 1;
+      if (v.is_array())
+        n = static_cast<long long>(v.size());
+      else if (v.is_object() && v.contains("num") && v["num"].is_number_integer())
+        n = v["num"].get<long long>();
+      n = std::max(1ll, n);
+      lengths.push_back(fmt::format("{}", n));
+      runs = runs > kCap / n ? kCap : runs * n;
+    }
+    total = std::min(kCap, total + runs);
+    if (runs > most) most = runs, largest = fmt::format("studies[{}]: {}", i, fmt::join(lengths, " x "));
+  }
+  return total;
+}
+
 }  // namespace
 
-SweepDef load_sweep(const std::string& path) {
+SweepDef load_sweep(const std::string& path, long long max_runs) {
   SweepDef def;
   def.file = fs::weakly_canonical(fs::absolute(path)).string();
   const Reader rd(path);
   const ojson j = parse_ordered_json_text(read_text(path, "sweep"), path);
   if (!j.is_object()) rd.fail("", "expected a JSON object {\"name\", \"base\", \"studies\"}");
+  std::string largest;
+  if (const long long runs = count_runs(j, largest); runs > max_runs)
+    throw ScenarioError(fmt::format(
+        "{}: the sweep has {} runs (the largest study, {}), more than the limit of {}; split it into "
+        "smaller sweeps, or raise the limit with --max-runs N (at most {})",
+        path, runs, largest, max_runs, kMaxRunsCeiling));
   rd.check_keys(j, "", {"name", "description", "base", "overrides", "studies"});
   def.name = j.contains("name") ? rd.plain_name(j["name"], "name")
                                 : sanitized_path_name(fs::path(path).stem().string());

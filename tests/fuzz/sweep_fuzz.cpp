@@ -30,6 +30,9 @@ const fs::path& sweep_dir() {
 
 }  // namespace
 
+// Larger sweeps are refused before they are planned (sweep_file.h): each input stays fast.
+constexpr long long kMaxRuns = 10000;
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const fs::path file = sweep_dir() / "fuzz-sweep.json";
   {
@@ -40,7 +43,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   polywall::sweep::SweepDef def;
   polywall::sweep::Plan plan;
   try {
-    def = polywall::sweep::load_sweep(file.string());
+    def = polywall::sweep::load_sweep(file.string(), kMaxRuns);
     plan = polywall::sweep::make_plan(def);
   } catch (const polywall::ScenarioError&) {
     return 0;
@@ -52,8 +55,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (const auto& axis : st.axes) runs *= axis.values.size();
     expected += runs;
   }
-  FUZZ_CHECK(plan.runs.size() == expected);
-  for (const auto& run : plan.runs)
-    FUZZ_CHECK(run.run_id.size() == 16 && run.scenario.has_method(run.method));
+  FUZZ_CHECK(plan.size() == expected);
+  for (size_t i = 0; i < plan.size(); ++i) {
+    const polywall::sweep::PlannedRun run = polywall::sweep::planned_run(def, plan, i);
+    FUZZ_CHECK(run.run_id == polywall::sweep::run_id_text(plan.ids[i]) &&
+               run.scenario.has_method(run.method));
+  }
   return 0;
 }

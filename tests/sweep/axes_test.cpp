@@ -64,19 +64,22 @@ TEST_F(SweepFile, TheFirstAxisVariesSlowest) {
      "axes": {"methods.polygon_wall.k_w": [0.1, 0.2], "methods.polygon_wall.H": {"from": 1, "to": 3, "num": 3}}},
     {"name": "b", "method": "potential", "axes": {"methods.potential.k_o": [100]}}]})"));
   const Plan plan = make_plan(def);
-  ASSERT_EQ(plan.runs.size(), 7u);
+  ASSERT_EQ(plan.size(), 7u);
+  std::vector<PlannedRun> runs;
+  for (size_t i = 0; i < plan.size(); ++i) runs.push_back(planned_run(def, plan, i));
   const std::vector<std::pair<double, double>> expected = {{0.1, 1}, {0.1, 2}, {0.1, 3},
                                                            {0.2, 1}, {0.2, 2}, {0.2, 3}};
   for (size_t i = 0; i < expected.size(); ++i) {
-    EXPECT_EQ(plan.runs[i].index, static_cast<int>(i));
-    EXPECT_EQ(plan.runs[i].values[0], expected[i].first) << i;
-    EXPECT_EQ(plan.runs[i].values[1], expected[i].second) << i;
-    EXPECT_EQ(plan.runs[i].scenario.polygon_wall->k_w, expected[i].first) << "the value reached the scenario";
-    EXPECT_EQ(plan.runs[i].scenario.polygon_wall->H, expected[i].second);
-    EXPECT_FALSE(plan.runs[i].scenario.potential) << "only the study's method runs";
+    EXPECT_EQ(runs[i].index, static_cast<int>(i));
+    EXPECT_EQ(runs[i].values[0], expected[i].first) << i;
+    EXPECT_EQ(runs[i].values[1], expected[i].second) << i;
+    EXPECT_EQ(runs[i].scenario.polygon_wall->k_w, expected[i].first) << "the value reached the scenario";
+    EXPECT_EQ(runs[i].scenario.polygon_wall->H, expected[i].second);
+    EXPECT_FALSE(runs[i].scenario.potential) << "only the study's method runs";
+    EXPECT_EQ(run_id_text(plan.ids[i]), runs[i].run_id) << "resolved again, the run is the one planned";
   }
-  EXPECT_EQ(plan.runs[6].study, 1);
-  EXPECT_EQ(plan.runs[6].scenario.potential->k_o, 100);
+  EXPECT_EQ(runs[6].study, 1);
+  EXPECT_EQ(runs[6].scenario.potential->k_o, 100);
   EXPECT_EQ(plan.axis_columns, (std::vector<std::string>{"methods.polygon_wall.k_w", "methods.polygon_wall.H",
                                                          "methods.potential.k_o"}));
 }

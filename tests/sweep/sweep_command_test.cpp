@@ -35,6 +35,11 @@ std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
   return rows;
 }
 
+// A run's folder in a sweep folder: runs/<the id's first two hex digits>/<id>/.
+fs::path run_folder(const fs::path& sweep_dir, const std::string& id) {
+  return sweep_dir / "runs" / id.substr(0, 2) / id;
+}
+
 class SweepCommand : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -65,7 +70,7 @@ TEST_F(SweepCommand, ARowEqualsTheMetricsOfPolywallRun) {
     const std::vector<std::string>& row = rows[index + 1];
     SCOPED_TRACE(index);
     // The run's own resolved scenario, through `polywall run`.
-    const fs::path scenario = dir_ / "s" / "runs" / row[3] / "scenario.json";
+    const fs::path scenario = run_folder(dir_ / "s", row[3]) / "scenario.json";
     Result run = run_polywall({"run", scenario, "--method", row[2], "--out", dir_ / "run", "--quiet"});
     ASSERT_EQ(run.code, 0) << run.output();
     const json metrics = json::parse(read_file(dir_ / "run" / row[2] / "metrics.json"));
@@ -96,7 +101,7 @@ TEST_F(SweepCommand, ARowEqualsTheMetricsOfPolywallRun) {
     EXPECT_EQ(row[4], "ok");
   }
   // The run-id folder's metrics carry status and seconds too.
-  const json rec = json::parse(read_file(dir_ / "s" / "runs" / rows[1][3] / "metrics.json"));
+  const json rec = json::parse(read_file(run_folder(dir_ / "s", rows[1][3]) / "metrics.json"));
   EXPECT_EQ(rec["status"], "ok");
   EXPECT_TRUE(rec["seconds"].is_number());
 }
@@ -133,8 +138,8 @@ TEST_F(SweepCommand, ResumeSimulatesOnlyTheMissingRuns) {
   ASSERT_EQ(sweep("s", {"--quiet"}).code, 0);
   const std::string before = read_file(dir_ / "s" / "results.csv");
   const auto rows = csv_rows(before);
-  fs::remove(dir_ / "s" / "runs" / rows[3][3] / "metrics.json");
-  fs::remove(dir_ / "s" / "runs" / rows[8][3] / "metrics.json");
+  fs::remove(run_folder(dir_ / "s", rows[3][3]) / "metrics.json");
+  fs::remove(run_folder(dir_ / "s", rows[8][3]) / "metrics.json");
   Result again = sweep("s");
   ASSERT_EQ(again.code, 0) << again.output();
   EXPECT_NE(again.output().find("12 runs planned: 2 to simulate, 10 found done"), std::string::npos)
@@ -211,7 +216,7 @@ TEST_F(SweepCommand, ADivergedRunIsAResultNotAFailure) {
   EXPECT_EQ(std::strtod(rows[2][5].c_str(), nullptr), 1e12);
   ASSERT_EQ(rows[2].size(), rows[0].size());
   for (size_t c = 6; c < rows[2].size(); ++c) EXPECT_EQ(rows[2][c], "") << rows[0][c] << ": no metrics";
-  const json rec = json::parse(read_file(dir_ / "w" / "runs" / rows[2][3] / "metrics.json"));
+  const json rec = json::parse(read_file(run_folder(dir_ / "w", rows[2][3]) / "metrics.json"));
   EXPECT_EQ(rec["status"], "diverged");
   EXPECT_TRUE(rec["diverged_step"].is_number_integer());
 }
@@ -240,7 +245,7 @@ TEST_F(SweepCommand, KeepTrajectoriesWritesEachRunsTrajectory) {
   ASSERT_EQ(rows.size(), 13u);
   EXPECT_EQ(count_trajectories(dir_ / "keep" / "runs"), 12);
   const std::vector<std::string>& row = rows[3];
-  const fs::path run = dir_ / "keep" / "runs" / row[3];
+  const fs::path run = run_folder(dir_ / "keep", row[3]);
   EXPECT_EQ(json::parse(read_file(run / "metrics.json"))["save_every"], 20);
   // The same run through `polywall run` at the same stride: the sweep kept the very same trajectory.
   Result again = run_polywall({"run", run / "scenario.json", "--method", row[2], "--save-every", "20",
@@ -292,7 +297,26 @@ TEST_F(SweepCommand, BadInputExitsTwoAndNamesIt) {
   EXPECT_EQ(sweep("s", {"--shard", "3/3"}).code, 2);
   EXPECT_EQ(sweep("s", {"--jobs=-1"}).code, 2);
   EXPECT_EQ(sweep("s", {"--slurm", "2", "--time", "1h"}).code, 2);
-  EXPECT_EQ(sweep("s", {"--slurm", "13"}).code, 2) << "more shards than runs";
+}
+
+TEST_F(SweepCommand, MoreSlurmShardsThanRunsAreReducedWithANote) {
+  Result r = sweep("s", {"--slurm", "13", "--max-array-size", "1001"});
+  ASSERT_EQ(r.code, 0) << r.output();
+  EXPECT_NE(r.err.find("--slurm 13: the sweep has only 12 runs, so it runs in 12 shards"), std::string::npos)
+      << r.output();
+  EXPECT_NE(read_file(dir_ / "s" / "sweep.sbatch").find("shards=12\n"), std::string::npos);
+  EXPECT_EQ(read_file(dir_ / "s" / "shards.json"), "{\"count\":12}\n");
+}
+
+TEST_F(SweepCommand, WithoutScontrolTheDefaultMaxArraySizeIsUsedAndSaid) {
+  // Slurm's tools are not on this PATH; polywall-draw finds its own libraries without it.
+  Result r = run_polywall({"sweep", sweep_, "--out", dir_ / "s", "--slurm", "3"},
+                          {.env = {{"PATH", "/nonexistent"}}});
+  ASSERT_EQ(r.code, 0) << r.output();
+  EXPECT_NE(r.err.find("scontrol is not on PATH: using Slurm's default MaxArraySize of 1001"),
+            std::string::npos)
+      << r.output();
+  EXPECT_NE(read_file(dir_ / "s" / "sweep.sbatch").find("max_array=1001\n"), std::string::npos);
 }
 
 TEST_F(SweepCommand, SubmitWithoutSlurmExitsTwo) {

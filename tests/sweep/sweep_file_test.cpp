@@ -116,7 +116,7 @@ TEST_F(SweepErrors, RunIdsDependOnTheScenarioNotOnItsSpelling) {
     std::string text = sweep;
     text.replace(text.find("BASE"), 4, "base.json");
     const Plan plan = make_plan(load_sweep(write_text(dir_, "s.json", text)));
-    return std::vector<std::string>{plan.runs[0].run_id, plan.runs[1].run_id};
+    return std::vector<std::string>{run_id_text(plan.ids[0]), run_id_text(plan.ids[1])};
   };
   const std::string original = read_file(dir_ / "tiny.json");
   // The same scenario, keys in reverse order at every level, and no whitespace.
