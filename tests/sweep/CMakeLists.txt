@@ -15,7 +15,8 @@ add_dependencies(sweep_command_test polywall)
 gtest_discover_tests(sweep_command_test PROPERTIES LABELS "sweep")
 
 # A private single-node Slurm (munged, slurmctld, slurmd from Debian) runs the generated sweep.sbatch: 12
-# runs in 3 shards and the merge job; its results.csv must equal a local run's. Never skipped: daemons
+# runs in 6 shards, two arrays (MaxArraySize=4) and the merge job; its results.csv must equal a local run's;
+# then a failing shard, which the merge job must name. Never skipped: daemons
 # that cannot start fail it with their logs.
 add_test(NAME sweep.slurm_cluster
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/slurm_cluster_test.py $<TARGET_FILE:polywall>

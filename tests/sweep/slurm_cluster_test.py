@@ -3,12 +3,16 @@
 
 Starts munged (as the munge user, its own key and socket), slurmctld and slurmd (-f on a slurm.conf in a
 temporary folder, free ports and a cluster name of its own, so two runs of this test on one machine do
-not meet), submits the sweep's sweep.sbatch for 12 short runs in 3 shards, waits for the merge job and
-checks that its results.csv is byte for byte the one a local run writes. Stops only the daemons it
-started, by pid, and removes its folder. Daemons that do not start fail the test with their logs.
+not meet), with MaxArraySize=4. Submits the sweep's sweep.sbatch for 12 short runs in 6 shards, which
+polywall must split into two job arrays (it asks scontrol for MaxArraySize) and one merge job, waits for
+the merge job and checks that its results.csv is byte for byte the one a local run writes. Then a sweep
+whose shard 2 cannot write one of its runs: the merge job must end (not stay pending) with a failure that
+names shard 2/6. Stops only the daemons it started, by pid, and removes its folder. Daemons that do not
+start fail the test with their logs.
 
 usage: slurm_cluster_test.py POLYWALL SWEEP.json
 """
+import json
 import os
 import pwd
 import shutil
@@ -105,6 +109,7 @@ MpiDefault=none
 MailProg=/bin/true
 ReturnToService=2
 SchedulerType=sched/backfill
+MaxArraySize=4
 NodeName={self.host} CPUs={os.cpu_count()} State=UNKNOWN
 PartitionName=sweeps Nodes={self.host} Default=YES MaxTime=INFINITE State=UP
 """
@@ -158,6 +163,27 @@ PartitionName=sweeps Nodes={self.host} Default=YES MaxTime=INFINITE State=UP
         shutil.rmtree(self.dir, ignore_errors=True)
 
 
+def submit(cluster, polywall, sweep, out):
+    """Plans the sweep in 6 shards and submits it; returns the array job ids and the merge job id."""
+    r = cluster.run([polywall, "sweep", sweep, "--out", out, "--slurm", "6", "--submit"])
+    if "6 shards in 2 job array(s) of at most 4 tasks" not in r.stdout:
+        cluster.fail(f"expected 6 shards in 2 arrays of at most 4 (MaxArraySize from scontrol):\n{r.stdout}{r.stderr}")
+    for line in r.stdout.splitlines():
+        if line.startswith("submitted array job(s)"):
+            words = line.split()
+            return words[3:words.index("(6")], words[-1]
+    cluster.fail(f"no job ids in:\n{r.stdout}")
+
+
+def wait_for_queue(cluster, merge):
+    def empty():
+        q = cluster.run(["squeue", "-h", "-o", "%i %T %r"])
+        if "DependencyNeverSatisfied" in q.stdout:
+            cluster.fail(f"the merge job {merge} can never run:\n{q.stdout}")
+        return q.stdout.strip() == ""
+    cluster.wait_for(empty, "the arrays and the merge job to end", JOBS_TIMEOUT)
+
+
 def main():
     polywall, sweep = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
     cluster = Cluster()
@@ -166,24 +192,11 @@ def main():
         local = cluster.path("local")
         cluster.run([polywall, "sweep", sweep, "--out", local, "--quiet"])
         out = cluster.path("cluster")
-        r = cluster.run([polywall, "sweep", sweep, "--out", out, "--slurm", "3", "--submit"])
-        ids = {}
-        for line in r.stdout.splitlines():
-            if line.startswith("submitted array job"):
-                words = line.split()
-                ids = {"array": words[3], "merge": words[-1]}
-        if not ids:
-            cluster.fail(f"no job ids in:\n{r.stdout}")
-
-        def merged():
-            q = cluster.run(["squeue", "-h", "-j", ids["merge"], "-o", "%T %r"], check=False)
-            if "DependencyNeverSatisfied" in q.stdout:
-                cluster.fail("a shard failed: the merge job can never run")
-            return q.returncode == 0 and q.stdout.strip() == "" or os.path.exists(os.path.join(out, "results.csv"))
-        cluster.wait_for(merged, "the merge job", JOBS_TIMEOUT)
-        cluster.wait_for(lambda: cluster.run(["squeue", "-h", "-o", "%i"]).stdout.strip() == "", "the queue to empty",
-                         JOBS_TIMEOUT)
-        for k in range(3):
+        arrays, merge = submit(cluster, polywall, sweep, out)
+        if len(arrays) != 2:
+            cluster.fail(f"expected two array jobs, got {arrays}")
+        wait_for_queue(cluster, merge)
+        for k in range(6):
             if not os.path.exists(os.path.join(out, "slurm", f"shard-{k}.log")):
                 cluster.fail(f"no log of shard {k} under {out}/slurm/")
         got = os.path.join(out, "results.csv")
@@ -193,8 +206,27 @@ def main():
             cluster_bytes, local_bytes = a.read(), b.read()
         if cluster_bytes != local_bytes or len(local_bytes.splitlines()) != 13:
             cluster.fail(f"results.csv differs:\n--- cluster\n{cluster_bytes.decode()}\n--- local\n{local_bytes.decode()}")
-        print(f"ok: array job {ids['array']} (3 shards) and merge job {ids['merge']}; results.csv identical "
-              f"({len(local_bytes)} bytes, 12 runs)")
+        print(f"ok: array jobs {' '.join(arrays)} (6 shards, MaxArraySize 4) and merge job {merge}; results.csv "
+              f"identical ({len(local_bytes)} bytes, 12 runs)")
+
+        # Shard 2 fails: a file stands where its run 8's folder must go (runs/<2 hex>/<id>/).
+        failing = cluster.path("failing")
+        cluster.run([polywall, "sweep", sweep, "--out", failing, "--slurm", "6", "--quiet"])
+        with open(os.path.join(failing, "plan.json")) as f:
+            run = json.load(f)["runs"][8]
+        blocker = os.path.join(failing, "runs", run["run_id"][:2], run["run_id"])
+        os.makedirs(os.path.dirname(blocker), exist_ok=True)
+        with open(blocker, "w") as f:
+            f.write("not a folder\n")
+        arrays, merge = submit(cluster, polywall, sweep, failing)
+        wait_for_queue(cluster, merge)
+        with open(os.path.join(failing, "slurm", "merge.log"), errors="replace") as f:
+            log = f.read()
+        if "1 of 12 runs are missing" not in log or "(shards 2/6)" not in log or "indices 8" not in log:
+            cluster.fail(f"the merge job's log does not name shard 2/6 and run 8:\n{log}")
+        if os.path.exists(os.path.join(failing, "results.csv")):
+            cluster.fail("a merge with a run missing wrote results.csv")
+        print(f"ok: with shard 2 failing, merge job {merge} ended naming it: {log.strip()}")
     finally:
         cluster.stop()
 

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
@@ -317,6 +318,86 @@ TEST_F(SweepCommand, WithoutScontrolTheDefaultMaxArraySizeIsUsedAndSaid) {
             std::string::npos)
       << r.output();
   EXPECT_NE(read_file(dir_ / "s" / "sweep.sbatch").find("max_array=1001\n"), std::string::npos);
+}
+
+// 10^8 runs are refused from their count alone: under 16 MB of data (the binary's own libraries need
+// about 10) and 2 s of CPU, where planning them would need gigabytes and minutes.
+TEST_F(SweepCommand, TooManyRunsAreRefusedBeforeAnythingIsPlanned) {
+  const std::string huge =
+      polywall::testing::write_text(dir_, "huge.json", R"({"name": "huge", "base": "tiny.json",
+    "studies": [{"name": "g", "method": "polygon_wall",
+                 "axes": {"methods.polygon_wall.k_w": {"from": 0.1, "to": 1, "num": 100000},
+                          "methods.polygon_wall.H": {"from": 0.5, "to": 2, "num": 1000}}}]})");
+  const polywall::testing::ProcessOptions small = {.limits = {{RLIMIT_DATA, 16ul << 20}, {RLIMIT_CPU, 2}}};
+  for (const Args& mode : {Args{}, Args{"--slurm", "1000"}, Args{"--merge"}}) {
+    Args args = {"sweep", huge, "--out", dir_ / "h"};
+    args.insert(args.end(), mode.begin(), mode.end());
+    Result r = run_polywall(args, small);
+    EXPECT_EQ(r.code, 2) << r.output();
+    EXPECT_NE(r.err.find("the sweep has 100000000 runs (the largest study, studies[0]: 100000 x 1000), more "
+                         "than the limit of 10000000"),
+              std::string::npos)
+        << r.output();
+    EXPECT_NE(r.err.find("--max-runs"), std::string::npos) << r.output();
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "h" / "plan.json"));
+  // The limit is the option's: 12 runs against 11 and 12.
+  Result over = sweep("s", {"--max-runs", "11"});
+  EXPECT_EQ(over.code, 2) << over.output();
+  EXPECT_NE(over.err.find("has 12 runs (the largest study, studies[0]: 3 x 2), more than the limit of 11"),
+            std::string::npos)
+      << over.output();
+  EXPECT_EQ(sweep("s", {"--max-runs", "12", "--quiet"}).code, 0);
+}
+
+TEST_F(SweepCommand, RunsFanOutByTheFirstTwoDigitsOfTheirId) {
+  ASSERT_EQ(sweep("s", {"--quiet"}).code, 0);
+  const auto rows = csv_rows(read_file(dir_ / "s" / "results.csv"));
+  int runs = 0;
+  for (const auto& bucket : fs::directory_iterator(dir_ / "s" / "runs")) {
+    const std::string b = bucket.path().filename().string();
+    EXPECT_TRUE(bucket.is_directory() && b.size() == 2 &&
+                b.find_first_not_of("0123456789abcdef") == std::string::npos)
+        << b;
+    for (const auto& run : fs::directory_iterator(bucket.path())) {
+      EXPECT_EQ(run.path().filename().string().substr(0, 2), b) << run.path();
+      runs++;
+    }
+  }
+  EXPECT_EQ(runs, 12);
+  for (size_t i = 1; i < rows.size(); ++i)
+    EXPECT_TRUE(fs::exists(run_folder(dir_ / "s", rows[i][3]) / "metrics.json"));
+}
+
+TEST_F(SweepCommand, TheOldLayoutIsRefusedWithTheLinesThatMoveIt) {
+  ASSERT_EQ(sweep("s", {"--quiet"}).code, 0);
+  const std::string before = read_file(dir_ / "s" / "results.csv");
+  // Back to the layout of earlier versions: runs/<id>/.
+  const fs::path runs = dir_ / "s" / "runs";
+  for (const auto& bucket : std::vector<fs::directory_entry>(fs::directory_iterator(runs), {})) {
+    for (const auto& run : std::vector<fs::directory_entry>(fs::directory_iterator(bucket.path()), {}))
+      fs::rename(run.path(), runs / run.path().filename());
+    fs::remove(bucket.path());
+  }
+  fs::remove(dir_ / "s" / "results.csv");
+  for (const Args& mode : {Args{}, Args{"--merge"}, Args{"--shard", "0/2"}, Args{"--slurm", "2"}}) {
+    Result r = sweep("s", mode);
+    EXPECT_EQ(r.code, 2) << r.output();
+    EXPECT_NE(r.err.find("holds runs in the layout of polywall before the fan-out"), std::string::npos)
+        << r.output();
+  }
+  // The message's own shell line moves them; then every run is found done.
+  Result r = sweep("s");
+  const size_t at = r.err.find("  cd ");
+  ASSERT_NE(at, std::string::npos) << r.output();
+  const std::string line = r.err.substr(at, r.err.find('\n', at) - at);
+  Result moved = polywall::testing::run_process({"/bin/bash", "-c", line});
+  ASSERT_EQ(moved.code, 0) << line << "\n" << moved.output();
+  Result again = sweep("s");
+  ASSERT_EQ(again.code, 0) << again.output();
+  EXPECT_NE(again.output().find("12 runs planned: 0 to simulate, 12 found done"), std::string::npos)
+      << again.output();
+  EXPECT_EQ(read_file(dir_ / "s" / "results.csv"), before);
 }
 
 TEST_F(SweepCommand, SubmitWithoutSlurmExitsTwo) {
