@@ -139,11 +139,12 @@ int sweep_command(int argc, char** argv) {
   if (args.flag("submit") && !args.value("slurm")) throw InputError("--submit goes with --slurm N");
   if (args.flag("report") && (opt.shard || args.value("slurm")))
     throw InputError("--report needs the whole sweep: use it without --shard and --slurm, or with --merge");
-  // Locked like any output folder, except that shards share it: each of them claims single runs.
+  // Locked like any output folder, except that shards share it: each of them claims single runs. Its
+  // runs/ is the sweep's to account for, run by run (sweep/results.h), not walked whole by every shard.
   store::claim_output_folder(opt.out_dir.empty()
                                  ? sweep::default_out_dir(sweep::load_sweep(opt.sweep_file, opt.max_runs))
                                  : opt.out_dir,
-                             opt.shard ? store::Sharing::shared : store::Sharing::exclusive);
+                             opt.shard ? store::Sharing::shared : store::Sharing::exclusive, {"runs"});
   if (args.value("slurm")) return slurm(args, opt);
 
   sweep::SweepSummary summary;

@@ -32,6 +32,7 @@ struct Claim {
   Sharing sharing = Sharing::exclusive;
   int lock_fd = -1;
   std::optional<json> previous_status;  // status.json as found at the claim
+  std::vector<std::string> own;         // subfolders the caller accounts for (claim_output_folder)
 };
 
 // The process's claims and what its status records: one command per process, so plain statics.
@@ -116,13 +117,24 @@ bool inside(const fs::path& file, const fs::path& dir) {
 
 bool process_gone(long pid) { return pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH; }
 
-// Every complete file under `dir`: not the lock, the status, nor a temporary.
-std::vector<std::string> complete_files(const fs::path& dir) {
+// Whether the walk is at one of `skip`, the subfolders of `dir` it must not enter.
+bool skipped(const fs::recursive_directory_iterator& it, const std::vector<std::string>& skip) {
+  return it.depth() == 0 && it->is_directory() &&
+         std::find(skip.begin(), skip.end(), it->path().filename().string()) != skip.end();
+}
+
+// Every complete file under `dir`: not the lock, the status, nor a temporary; each of `own` as "own/".
+std::vector<std::string> complete_files(const fs::path& dir, const std::vector<std::string>& own) {
   static const std::regex temp(R"(.*\.tmp-[0-9]+$)");
   std::vector<std::string> out;
   std::error_code ec;
   for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
        it.increment(ec)) {
+    if (skipped(it, own)) {
+      out.push_back(it->path().filename().string() + "/");
+      it.disable_recursion_pending();
+      continue;
+    }
     if (!it->is_regular_file()) continue;
     const std::string name = it->path().filename().string();
     if (name == kLockName || name == kStatusName || std::regex_match(name, temp)) continue;
@@ -139,12 +151,16 @@ void set_command_line(int argc, char** argv) {
   if (!command_line.empty()) command_line[0] = "polywall";
 }
 
-int remove_stale_temp_files(const std::string& dir) {
+int remove_stale_temp_files(const std::string& dir, const std::vector<std::string>& skip) {
   static const std::regex temp(R"(.*\.tmp-([0-9]{1,10})$)");  // a pid: 10 digits fit a long
   std::vector<fs::path> stale;
   std::error_code ec;
   for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
        it.increment(ec)) {
+    if (skipped(it, skip)) {
+      it.disable_recursion_pending();
+      continue;
+    }
     std::smatch m;
     const std::string name = it->path().filename().string();
     if (it->is_regular_file() && std::regex_match(name, m, temp) && process_gone(std::stol(m[1].str())))
@@ -154,15 +170,15 @@ int remove_stale_temp_files(const std::string& dir) {
   return static_cast<int>(stale.size());
 }
 
-void claim_output_folder(const std::string& dir, Sharing sharing) {
+void claim_output_folder(const std::string& dir, Sharing sharing, const std::vector<std::string>& own) {
   for (const Claim& c : claims())
     if (same_folder(c.dir, dir)) return;  // already ours
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw InputError(fmt::format("cannot create output folder {}: {}", dir, ec.message()));
   check_writable(dir);
-  Claim claim{dir, sharing, lock_folder(dir, sharing), std::nullopt};
-  remove_stale_temp_files(dir);
+  Claim claim{dir, sharing, lock_folder(dir, sharing), std::nullopt, own};
+  remove_stale_temp_files(dir, own);
   if (sharing == Sharing::exclusive) {
     claim.previous_status = read_status(dir);
     fs::remove(fs::path(dir) / kStatusName, ec);
@@ -183,7 +199,7 @@ void write_statuses(int exit_status, const std::string& error) {
                           ? std::vector<std::string>(command_line.begin() + 2, command_line.end())
                           : std::vector<std::string>{};
     st["scenarios"] = scenarios;
-    st["outputs"] = complete_files(c.dir);
+    st["outputs"] = complete_files(c.dir, c.own);
     std::vector<std::string> elsewhere;
     for (const std::string& o : outside_outputs)
       if (!inside(o, c.dir)) elsewhere.push_back(o);

@@ -28,8 +28,11 @@ enum class Sharing { exclusive, shared };
 
 // Claims `dir` as above for the rest of the process (the lock goes with the process, even on SIGKILL).
 // Throws InputError (exit 2) when the folder can't be created or written, or is in use: "DIR is in use
-// by pid N (polywall run ...)".
-void claim_output_folder(const std::string& dir, Sharing sharing = Sharing::exclusive);
+// by pid N (polywall run ...)". `own_subfolders` (e.g. a sweep's "runs") hold files the caller accounts
+// for itself, run by run: they are neither walked for stale temporary files nor listed one file at a
+// time in status.json (which lists "runs/" instead), so a folder of a million runs costs nothing here.
+void claim_output_folder(const std::string& dir, Sharing sharing = Sharing::exclusive,
+                         const std::vector<std::string>& own_subfolders = {});
 
 // Recorded in the status of every folder claimed.
 void note_scenario(const Scenario& scenario);
@@ -45,8 +48,8 @@ void write_statuses(int exit_status, const std::string& error);
 // said when this process claimed it (or says now, when it did not). Otherwise `why` says what it found.
 bool folder_finished(const std::string& dir, std::string* why = nullptr);
 
-// Removes "<name>.tmp-<pid>" files under `dir` (recursively) whose process no longer exists.
-// Returns how many it removed.
-int remove_stale_temp_files(const std::string& dir);
+// Removes "<name>.tmp-<pid>" files under `dir` (recursively, except in `skip`, subfolders of `dir`)
+// whose process no longer exists. Returns how many it removed.
+int remove_stale_temp_files(const std::string& dir, const std::vector<std::string>& skip = {});
 
 }  // namespace polywall::store

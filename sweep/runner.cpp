@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "store/output_file.h"
+#include "store/output_folder.h"
 #include "store/output_path.h"
 #include "store/store.h"
 #include "sweep/claims.h"
@@ -104,6 +105,8 @@ class Pool {
           held_.push_back(todo[i]);
           continue;
         }
+        // What a killed writer of this run left (runs/ is not walked whole: store::claim_output_folder).
+        store::remove_stale_temp_files(run_dir(dir_, r.run_id));
         // Another process may have finished it between the plan's look and the claim.
         if (!opt_.force && is_done(dir_, r.run_id, opt_)) {
           std::lock_guard lock(mu_);

@@ -22,3 +22,18 @@ add_test(NAME sweep.slurm_cluster
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/slurm_cluster_test.py $<TARGET_FILE:polywall>
                  ${CMAKE_CURRENT_SOURCE_DIR}/tiny-sweep.json)
 set_tests_properties(sweep.slurm_cluster PROPERTIES LABELS "sweep;slurm" TIMEOUT 400)
+
+# A million-run plan with --slurm 1000 under an address-space limit of 1 GB (tens of seconds: slow).
+add_executable(sweep_scale_test sweep_scale_test.cpp)
+target_link_libraries(sweep_scale_test PRIVATE polywall_test_common fmt::fmt GTest::gtest_main polywall_warnings)
+target_include_directories(sweep_scale_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(sweep_scale_test PRIVATE POLYWALL_SWEEP_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+add_dependencies(sweep_scale_test polywall)
+add_test(NAME sweep.plan_million COMMAND sweep_scale_test)
+set_tests_properties(sweep.plan_million PROPERTIES LABELS "sweep;slow" TIMEOUT 900)
+
+# --merge of 100,000 synthetic run results against a merge written independently in Python.
+add_test(NAME sweep.merge_scale
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/merge_scale_test.py $<TARGET_FILE:polywall>
+                 ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(sweep.merge_scale PROPERTIES LABELS "sweep;slow" TIMEOUT 900)

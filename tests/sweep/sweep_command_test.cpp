@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
@@ -367,6 +368,21 @@ TEST_F(SweepCommand, RunsFanOutByTheFirstTwoDigitsOfTheirId) {
   EXPECT_EQ(runs, 12);
   for (size_t i = 1; i < rows.size(); ++i)
     EXPECT_TRUE(fs::exists(run_folder(dir_ / "s", rows[i][3]) / "metrics.json"));
+}
+
+// runs/ is the sweep's own account: status.json names it once, and no command walks it whole; a run's
+// stale temporary is cleared when that run is simulated again.
+TEST_F(SweepCommand, StatusNamesRunsOnceAndAResimulatedRunLosesItsStaleTemporary) {
+  ASSERT_EQ(sweep("s", {"--quiet"}).code, 0);
+  const json outputs = json::parse(read_file(dir_ / "s" / "status.json"))["outputs"];
+  EXPECT_EQ(outputs, json::parse(R"(["plan.json", "results.csv", "runs/", "timings.csv"])"));
+  const auto rows = csv_rows(read_file(dir_ / "s" / "results.csv"));
+  const fs::path run = run_folder(dir_ / "s", rows[4][3]);
+  fs::remove(run / "metrics.json");
+  std::ofstream(run / "metrics.json.tmp-999999999") << "half a record";  // no such pid
+  ASSERT_EQ(sweep("s", {"--quiet"}).code, 0);
+  EXPECT_FALSE(fs::exists(run / "metrics.json.tmp-999999999"));
+  EXPECT_TRUE(fs::exists(run / "metrics.json"));
 }
 
 TEST_F(SweepCommand, TheOldLayoutIsRefusedWithTheLinesThatMoveIt) {
