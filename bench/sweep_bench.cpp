@@ -114,11 +114,21 @@ double peak_rss_mb() {
   return static_cast<double>(u.ru_maxrss) / 1024;  // KB on Linux
 }
 
+// User and system CPU seconds of every thread of this process so far: on a machine shared with other
+// work, steadier than the wall time.
+double process_cpu_seconds() {
+  rusage u{};
+  ::getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e6;
+}
+
 // 1,000,000 runs (two axes of 1000): load, resolve, validate and hash every run, then stream plan.json.
 // The plan keeps 8 bytes a run; the peak RSS is the whole benchmark process's so far.
 void BM_SweepPlanMillion(benchmark::State& state) {
   const fs::path dir = scale_sweep("plan-million", 1000, 1000);
   size_t runs = 0;
+  const double cpu0 = process_cpu_seconds();
   for (auto _ : state) {
     const sweep::SweepDef def = sweep::load_sweep((dir / "sweep.json").string());
     const sweep::Plan plan = sweep::make_plan(def);
@@ -126,6 +136,7 @@ void BM_SweepPlanMillion(benchmark::State& state) {
     runs = plan.size();
   }
   state.counters["runs"] = static_cast<double>(runs);
+  state.counters["CPU s (all threads)"] = process_cpu_seconds() - cpu0;
   state.counters["plan.json MB"] = static_cast<double>(fs::file_size(dir / "plan.json")) / 1e6;
   state.counters["peak RSS MB"] = peak_rss_mb();
   fs::remove_all(dir);

@@ -1,12 +1,11 @@
 #include <fmt/format.h>
-
 #include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
-#include <set>
 #include <thread>
 
 #include "store/output_file.h"
