@@ -106,6 +106,22 @@ TEST_F(SweepErrors, AStudyMayNameItsOwnBase) {
   EXPECT_EQ(def.studies[1].scenario, "tiny-diamond");
 }
 
+// Runs are checked on several threads in chunks of 2048, but the error is the first in plan order: k_w
+// turns negative at run 2500 (1 - 2 i / 4999 < 0), in the second chunk, whichever thread fails first.
+TEST_F(SweepErrors, OfSeveralBadRunsTheFirstInPlanOrderIsNamed) {
+  const std::string text = R"({"name": "t", "base": "tiny.json", "studies": [{"name": "g", "method":
+    "polygon_wall", "axes": {"methods.polygon_wall.k_w": {"from": 1, "to": -1, "num": 5000}}}]})";
+  const std::string first = fmt::format("axis methods.polygon_wall.k_w = {}:", 1.0 - 2.0 * (2500.0 / 4999));
+  for (int threads : {1, 2, 3}) {
+    try {
+      make_plan(load_sweep(write_text(dir_, "s.json", text)), threads);
+      ADD_FAILURE() << "planned with negative gains";
+    } catch (const ScenarioError& e) {
+      EXPECT_NE(std::string(e.what()).find(first), std::string::npos) << threads << ": " << e.what();
+    }
+  }
+}
+
 // Run ids: the same resolved scenario from files with another key order and spacing gives the same id,
 // and a changed value another.
 TEST_F(SweepErrors, RunIdsDependOnTheScenarioNotOnItsSpelling) {
