@@ -24,7 +24,8 @@ constexpr const char* kHelp = R"(usage: polywall sweep SWEEP.json [options]
 Runs every scenario variant a sweep file plans: for each study, the cartesian product of its axes (the
 first axis varies slowest), each resolved scenario validated before any run starts. Writes under DIR:
   plan.json            the ordered runs: index, study, method, axis values, run id
-  runs/<ab>/<id>/      (<ab>: the id's first two hex digits) metrics.json (the metrics of `polywall run`, status ok or diverged, seconds) and
+  runs/<ab>/<id>/      <ab>: the id's first two hex digits, so no folder holds more than a few thousand;
+                       metrics.json (the metrics of `polywall run`, status ok or diverged, seconds) and
                        scenario.json (the resolved scenario: `polywall run` reproduces the run from it);
                        no trajectory, unless --keep-trajectories
   results.csv          one row per run in plan order: index,study,method,run_id,status, one column per
