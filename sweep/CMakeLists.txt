@@ -4,6 +4,7 @@ add_library(polywall_sweep
   axes.cpp
   sweep_file.cpp
   plan.cpp
+  plan_json.cpp
   claims.cpp
   results.cpp
   run_one.cpp

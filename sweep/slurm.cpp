@@ -98,8 +98,8 @@ shards={n}
 max_array={max}
 case "${{1:-submit}}" in
   shard)
-    # Array task A of the array whose first shard is $2 runs shard $2 + A.
-    shard=$(( ${{2:?first shard}} + SLURM_ARRAY_TASK_ID ))
+    # Array task A of the array whose first shard is F ($2, default 0) runs shard F + A.
+    shard=$(( ${{2:-0}} + SLURM_ARRAY_TASK_ID ))
     exec "$polywall" sweep "$sweep" --out "$out" --shard "$shard/$shards" \
       --jobs "${{SLURM_CPUS_PER_TASK:-1}}"{keep} --quiet >>"$out/slurm/shard-$shard.log" 2>&1 ;;
   merge)
@@ -120,7 +120,7 @@ case "${{1:-submit}}" in
     merge=${{merge%%;*}}
     echo "merge job $merge" ;;
   *)
-    echo "usage: bash $script [submit|shard FIRST|merge]" >&2
+    echo "usage: bash $script [submit|shard [FIRST]|merge]" >&2
     exit 2 ;;
 esac
 )sh",
