@@ -3,10 +3,12 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
@@ -33,6 +35,11 @@ std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
     if (!line.empty() && line.back() == ',') rows.back().push_back("");
   }
   return rows;
+}
+
+// A run's folder in a sweep folder: runs/<the id's first two hex digits>/<id>/.
+fs::path run_folder(const fs::path& sweep_dir, const std::string& id) {
+  return sweep_dir / "runs" / id.substr(0, 2) / id;
 }
 
 class SweepCommand : public ::testing::Test {
@@ -65,7 +72,7 @@ TEST_F(SweepCommand, ARowEqualsTheMetricsOfPolywallRun) {
     const std::vector<std::string>& row = rows[index + 1];
     SCOPED_TRACE(index);
     // The run's own resolved scenario, through `polywall run`.
-    const fs::path scenario = dir_ / "s" / "runs" / row[3] / "scenario.json";
+    const fs::path scenario = run_folder(dir_ / "s", row[3]) / "scenario.json";
     Result run = run_polywall({"run", scenario, "--method", row[2], "--out", dir_ / "run", "--quiet"});
     ASSERT_EQ(run.code, 0) << run.output();
     const json metrics = json::parse(read_file(dir_ / "run" / row[2] / "metrics.json"));
@@ -96,7 +103,7 @@ TEST_F(SweepCommand, ARowEqualsTheMetricsOfPolywallRun) {
     EXPECT_EQ(row[4], "ok");
   }
   // The run-id folder's metrics carry status and seconds too.
-  const json rec = json::parse(read_file(dir_ / "s" / "runs" / rows[1][3] / "metrics.json"));
+  const json rec = json::parse(read_file(run_folder(dir_ / "s", rows[1][3]) / "metrics.json"));
   EXPECT_EQ(rec["status"], "ok");
   EXPECT_TRUE(rec["seconds"].is_number());
 }
@@ -133,8 +140,8 @@ TEST_F(SweepCommand, ResumeSimulatesOnlyTheMissingRuns) {
   ASSERT_EQ(sweep("s", {"--quiet"}).code, 0);
   const std::string before = read_file(dir_ / "s" / "results.csv");
   const auto rows = csv_rows(before);
-  fs::remove(dir_ / "s" / "runs" / rows[3][3] / "metrics.json");
-  fs::remove(dir_ / "s" / "runs" / rows[8][3] / "metrics.json");
+  fs::remove(run_folder(dir_ / "s", rows[3][3]) / "metrics.json");
+  fs::remove(run_folder(dir_ / "s", rows[8][3]) / "metrics.json");
   Result again = sweep("s");
   ASSERT_EQ(again.code, 0) << again.output();
   EXPECT_NE(again.output().find("12 runs planned: 2 to simulate, 10 found done"), std::string::npos)
@@ -211,7 +218,7 @@ TEST_F(SweepCommand, ADivergedRunIsAResultNotAFailure) {
   EXPECT_EQ(std::strtod(rows[2][5].c_str(), nullptr), 1e12);
   ASSERT_EQ(rows[2].size(), rows[0].size());
   for (size_t c = 6; c < rows[2].size(); ++c) EXPECT_EQ(rows[2][c], "") << rows[0][c] << ": no metrics";
-  const json rec = json::parse(read_file(dir_ / "w" / "runs" / rows[2][3] / "metrics.json"));
+  const json rec = json::parse(read_file(run_folder(dir_ / "w", rows[2][3]) / "metrics.json"));
   EXPECT_EQ(rec["status"], "diverged");
   EXPECT_TRUE(rec["diverged_step"].is_number_integer());
 }
@@ -240,7 +247,7 @@ TEST_F(SweepCommand, KeepTrajectoriesWritesEachRunsTrajectory) {
   ASSERT_EQ(rows.size(), 13u);
   EXPECT_EQ(count_trajectories(dir_ / "keep" / "runs"), 12);
   const std::vector<std::string>& row = rows[3];
-  const fs::path run = dir_ / "keep" / "runs" / row[3];
+  const fs::path run = run_folder(dir_ / "keep", row[3]);
   EXPECT_EQ(json::parse(read_file(run / "metrics.json"))["save_every"], 20);
   // The same run through `polywall run` at the same stride: the sweep kept the very same trajectory.
   Result again = run_polywall({"run", run / "scenario.json", "--method", row[2], "--save-every", "20",
@@ -292,7 +299,121 @@ TEST_F(SweepCommand, BadInputExitsTwoAndNamesIt) {
   EXPECT_EQ(sweep("s", {"--shard", "3/3"}).code, 2);
   EXPECT_EQ(sweep("s", {"--jobs=-1"}).code, 2);
   EXPECT_EQ(sweep("s", {"--slurm", "2", "--time", "1h"}).code, 2);
-  EXPECT_EQ(sweep("s", {"--slurm", "13"}).code, 2) << "more shards than runs";
+}
+
+TEST_F(SweepCommand, MoreSlurmShardsThanRunsAreReducedWithANote) {
+  Result r = sweep("s", {"--slurm", "13", "--max-array-size", "1001"});
+  ASSERT_EQ(r.code, 0) << r.output();
+  EXPECT_NE(r.err.find("--slurm 13: the sweep has only 12 runs, so it runs in 12 shards"), std::string::npos)
+      << r.output();
+  EXPECT_NE(read_file(dir_ / "s" / "sweep.sbatch").find("shards=12\n"), std::string::npos);
+  EXPECT_EQ(read_file(dir_ / "s" / "shards.json"), "{\"count\":12}\n");
+}
+
+TEST_F(SweepCommand, WithoutScontrolTheDefaultMaxArraySizeIsUsedAndSaid) {
+  // Slurm's tools are not on this PATH; polywall-draw finds its own libraries without it.
+  Result r = run_polywall({"sweep", sweep_, "--out", dir_ / "s", "--slurm", "3"},
+                          {.env = {{"PATH", "/nonexistent"}}});
+  ASSERT_EQ(r.code, 0) << r.output();
+  EXPECT_NE(r.err.find("scontrol is not on PATH: using Slurm's default MaxArraySize of 1001"),
+            std::string::npos)
+      << r.output();
+  EXPECT_NE(read_file(dir_ / "s" / "sweep.sbatch").find("max_array=1001\n"), std::string::npos);
+}
+
+// 10^8 runs are refused from their count alone: under 16 MB of data (the binary's own libraries need
+// about 10) and 2 s of CPU, where planning them would need gigabytes and minutes.
+TEST_F(SweepCommand, TooManyRunsAreRefusedBeforeAnythingIsPlanned) {
+  const std::string huge =
+      polywall::testing::write_text(dir_, "huge.json", R"({"name": "huge", "base": "tiny.json",
+    "studies": [{"name": "g", "method": "polygon_wall",
+                 "axes": {"methods.polygon_wall.k_w": {"from": 0.1, "to": 1, "num": 100000},
+                          "methods.polygon_wall.H": {"from": 0.5, "to": 2, "num": 1000}}}]})");
+  const polywall::testing::ProcessOptions small = {.limits = {{RLIMIT_DATA, 16ul << 20}, {RLIMIT_CPU, 2}}};
+  for (const Args& mode : {Args{}, Args{"--slurm", "1000"}, Args{"--merge"}}) {
+    Args args = {"sweep", huge, "--out", dir_ / "h"};
+    args.insert(args.end(), mode.begin(), mode.end());
+    Result r = run_polywall(args, small);
+    EXPECT_EQ(r.code, 2) << r.output();
+    EXPECT_NE(r.err.find("the sweep has 100000000 runs (the largest study, studies[0]: 100000 x 1000), more "
+                         "than the limit of 10000000"),
+              std::string::npos)
+        << r.output();
+    EXPECT_NE(r.err.find("--max-runs"), std::string::npos) << r.output();
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "h" / "plan.json"));
+  // The limit is the option's: 12 runs against 11 and 12.
+  Result over = sweep("s", {"--max-runs", "11"});
+  EXPECT_EQ(over.code, 2) << over.output();
+  EXPECT_NE(over.err.find("has 12 runs (the largest study, studies[0]: 3 x 2), more than the limit of 11"),
+            std::string::npos)
+      << over.output();
+  EXPECT_EQ(sweep("s", {"--max-runs", "12", "--quiet"}).code, 0);
+}
+
+TEST_F(SweepCommand, RunsFanOutByTheFirstTwoDigitsOfTheirId) {
+  ASSERT_EQ(sweep("s", {"--quiet"}).code, 0);
+  const auto rows = csv_rows(read_file(dir_ / "s" / "results.csv"));
+  int runs = 0;
+  for (const auto& bucket : fs::directory_iterator(dir_ / "s" / "runs")) {
+    const std::string b = bucket.path().filename().string();
+    EXPECT_TRUE(bucket.is_directory() && b.size() == 2 &&
+                b.find_first_not_of("0123456789abcdef") == std::string::npos)
+        << b;
+    for (const auto& run : fs::directory_iterator(bucket.path())) {
+      EXPECT_EQ(run.path().filename().string().substr(0, 2), b) << run.path();
+      runs++;
+    }
+  }
+  EXPECT_EQ(runs, 12);
+  for (size_t i = 1; i < rows.size(); ++i)
+    EXPECT_TRUE(fs::exists(run_folder(dir_ / "s", rows[i][3]) / "metrics.json"));
+}
+
+// runs/ is the sweep's own account: status.json names it once, and no command walks it whole; a run's
+// stale temporary is cleared when that run is simulated again.
+TEST_F(SweepCommand, StatusNamesRunsOnceAndAResimulatedRunLosesItsStaleTemporary) {
+  ASSERT_EQ(sweep("s", {"--quiet"}).code, 0);
+  const json outputs = json::parse(read_file(dir_ / "s" / "status.json"))["outputs"];
+  EXPECT_EQ(outputs, json::parse(R"(["plan.json", "results.csv", "runs/", "timings.csv"])"));
+  const auto rows = csv_rows(read_file(dir_ / "s" / "results.csv"));
+  const fs::path run = run_folder(dir_ / "s", rows[4][3]);
+  fs::remove(run / "metrics.json");
+  std::ofstream(run / "metrics.json.tmp-999999999") << "half a record";  // no such pid
+  ASSERT_EQ(sweep("s", {"--quiet"}).code, 0);
+  EXPECT_FALSE(fs::exists(run / "metrics.json.tmp-999999999"));
+  EXPECT_TRUE(fs::exists(run / "metrics.json"));
+}
+
+TEST_F(SweepCommand, TheOldLayoutIsRefusedWithTheLinesThatMoveIt) {
+  ASSERT_EQ(sweep("s", {"--quiet"}).code, 0);
+  const std::string before = read_file(dir_ / "s" / "results.csv");
+  // Back to the layout of earlier versions: runs/<id>/.
+  const fs::path runs = dir_ / "s" / "runs";
+  for (const auto& bucket : std::vector<fs::directory_entry>(fs::directory_iterator(runs), {})) {
+    for (const auto& run : std::vector<fs::directory_entry>(fs::directory_iterator(bucket.path()), {}))
+      fs::rename(run.path(), runs / run.path().filename());
+    fs::remove(bucket.path());
+  }
+  fs::remove(dir_ / "s" / "results.csv");
+  for (const Args& mode : {Args{}, Args{"--merge"}, Args{"--shard", "0/2"}, Args{"--slurm", "2"}}) {
+    Result r = sweep("s", mode);
+    EXPECT_EQ(r.code, 2) << r.output();
+    EXPECT_NE(r.err.find("holds runs in the layout of polywall before the fan-out"), std::string::npos)
+        << r.output();
+  }
+  // The message's own shell line moves them; then every run is found done.
+  Result r = sweep("s");
+  const size_t at = r.err.find("  cd ");
+  ASSERT_NE(at, std::string::npos) << r.output();
+  const std::string line = r.err.substr(at, r.err.find('\n', at) - at);
+  Result moved = polywall::testing::run_process({"/bin/bash", "-c", line});
+  ASSERT_EQ(moved.code, 0) << line << "\n" << moved.output();
+  Result again = sweep("s");
+  ASSERT_EQ(again.code, 0) << again.output();
+  EXPECT_NE(again.output().find("12 runs planned: 0 to simulate, 12 found done"), std::string::npos)
+      << again.output();
+  EXPECT_EQ(read_file(dir_ / "s" / "results.csv"), before);
 }
 
 TEST_F(SweepCommand, SubmitWithoutSlurmExitsTwo) {
