@@ -67,6 +67,7 @@ nlohmann::ordered_json value_json(const MetricValue& v) {
     nlohmann::ordered_json operator()(long long n) const { return n; }
     nlohmann::ordered_json operator()(const std::string& s) const { return s; }
     nlohmann::ordered_json operator()(const std::array<int, 2>& ids) const { return {ids[0], ids[1]}; }
+    nlohmann::ordered_json operator()(const std::vector<int>& ids) const { return ids; }
   };
   return std::visit(Json{}, v);
 }

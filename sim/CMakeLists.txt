@@ -4,6 +4,7 @@ add_library(polywall_sim
   names.cpp
   scenario.cpp
   scenario_parse.cpp
+  scenario_safety.cpp
   scenario_paths.cpp
   json_text.cpp
   obstacle_transform.cpp
@@ -15,6 +16,8 @@ add_library(polywall_sim
   forces.cpp
   repulsion.cpp
   mps.cpp
+  safety_solver.cpp
+  safety.cpp
   metrics.cpp
   metrics_table.cpp
   step_pool.cpp

@@ -93,6 +93,12 @@ struct PairList {
 // often but makes more offsets dense, and every dense offset costs a vector loop over the whole swarm.
 inline constexpr double kPairListSkinSigmas = 1.0;
 
+// How far the safety filter looks for pairs: pair_range with the filter on, else 0. The step's pair search
+// (the Gaussian's pair list, the MPS candidates) reaches at least this far.
+inline double safety_pair_reach(const SafetyDef& safety) {
+  return safety.filter == SafetyFilter::barrier ? safety.pair_range : 0.0;
+}
+
 // Section 4.2 over all pairs within S (and the cutoff), through `list`, which it rebuilds when needed.
 // `collided` (N) is set for robots in a collision.
 void add_repulsion_input(const Eigen::Matrix2Xd& p, const ControlDef& control, double collision_distance,

@@ -145,6 +145,13 @@ void MetricsRecorder::count_stuck(const Matrix2Xd& final_positions) {
   }
 }
 
+void MetricsRecorder::count_behind(const Matrix2Xd& final_positions) {
+  for (int i = 0; i < final_positions.cols(); ++i) {
+    if (final_positions(0, i) > clear_x_) continue;
+    if (m_.behind_robots++ < kBehindIdsShown) m_.behind_first_ids.push_back(i + 1);  // ids are 1-based
+  }
+}
+
 void MetricsRecorder::add_displacement(const Matrix2Xd& u, StepPool* pool) {
   for_ranges(pool, static_cast<int>(u.cols()), [&](int, RobotRange r) {
     path_length_.segment(r.lo, r.size()) += u.middleCols(r.lo, r.size()).colwise().norm().transpose();
@@ -168,7 +175,7 @@ void MetricsRecorder::finish(const Matrix2Xd& final_positions, Method method, Ru
   m_.pair_collision_robots = static_cast<int>(std::count(pair_collided_.begin(), pair_collided_.end(), 1));
   m_.wall_collision_robots = static_cast<int>(std::count(wall_collided_.begin(), wall_collided_.end(), 1));
   m_.tunable_parameters = tunable_parameters(sc_, method);
-  if (m_.has_obstacles) count_stuck(final_positions);
+  if (m_.has_obstacles) count_stuck(final_positions), count_behind(final_positions);
   out.metrics = m_;
   out.series = std::move(series_);
   out.tracked = std::move(tracked_);

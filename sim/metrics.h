@@ -40,6 +40,8 @@ class MetricsRecorder {
 
  private:
   void count_stuck(const Eigen::Matrix2Xd& final_positions);
+  // `behind`: the stuck test without its movement clause, so a stalled swarm shows in every run.
+  void count_behind(const Eigen::Matrix2Xd& final_positions);
   // The step's row: the swarm-wide figures given, the tracked robots' distances measured in p.
   void put_row(int step, double min_pair, double min_wall, double rms, const Eigen::Matrix2Xd& p);
 

@@ -1,6 +1,7 @@
 #include "sim/metrics_table.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cmath>
 
@@ -12,7 +13,8 @@ namespace {
 constexpr Better hi = Better::higher, lo = Better::lower, no = Better::none;
 constexpr MetricRole measure = MetricRole::measure, collision = MetricRole::collision,
                      detail = MetricRole::detail;
-constexpr MetricScope walls = MetricScope::obstacles, any = MetricScope::any, mps = MetricScope::pressure;
+constexpr MetricScope walls = MetricScope::obstacles, any = MetricScope::any, mps = MetricScope::pressure,
+                      safety = MetricScope::safety;
 
 // key, label (HTML), text, unit, better, role, obstacles, digits, missing, reading, field; in table order.
 const MetricDef kMetrics[] = {
@@ -70,6 +72,12 @@ const MetricDef kMetrics[] = {
      &Metrics::stuck_robots},
     {"stuck.first_robot", "first", "first stuck robot", "", no, detail, walls, 0, "",
      "the lowest id of a stuck robot", &Metrics::stuck_first_id},
+    {"behind.robots", "robots left behind the obstacles", "robots behind", "", lo, collision, walls, 0, "",
+     "robots not past the obstacles (x <= max x + H) at the last step, moving or not: a swarm that stalls "
+     "rather than collides shows here; 0 is every robot through",
+     &Metrics::behind_robots},
+    {"behind.first_ids", "first", "first robots behind", "", no, detail, walls, 0, "",
+     "the lowest ids of the robots behind, at most five", &Metrics::behind_first_ids},
     {"tunable_parameters", "tunable parameters", "tunable parameters", "", lo, measure, any, 0, "",
      "the method's own parameters a user must choose (potential: k_o, sigma_o, k_sigma, k_theta and each "
      "obstacle's centre and size; polygon_wall: k_w and H)",
@@ -95,6 +103,20 @@ const MetricDef kMetrics[] = {
      "distributed: rounds times the mean number of neighbours within r_e; the central solve gathers every "
      "robot in one place instead",
      &Metrics::messages_per_robot},
+    // MODEL.md, "Extension: a safety filter".
+    {"safety.changed_steps", "safety filter: robot-steps it changed the input",
+     "filter changed (robot-steps)", "", no, measure, safety, 0, "",
+     "robot-steps where the filter's input differs from the method's, |u - u_nom| > 0",
+     &Metrics::safety_changed_steps},
+    {"safety.correction_mean", "safety filter: mean correction |u − u<sub>nom</sub>|",
+     "filter mean correction", "length", lo, measure, safety, 4, "no change",
+     "the mean of |u - u_nom| over the robot-steps the filter changed", &Metrics::safety_correction_mean},
+    {"safety.correction_max", "largest", "largest correction", "length", no, detail, safety, 4, "",
+     "the largest |u - u_nom| of any robot-step", &Metrics::safety_correction_max},
+    {"safety.zeroed_steps", "safety filter: robot-steps stopped by rounding (u = 0)",
+     "filter zeroed (robot-steps)", "", lo, measure, safety, 0, "",
+     "robot-steps where rounding left the filter's rows no point and the robot stood still (u = 0)",
+     &Metrics::safety_zeroed_steps},
 };
 
 }  // namespace
@@ -107,6 +129,8 @@ bool metric_applies(const MetricDef& def, const Scenario& sc) {
       return !sc.obstacles.empty();
     case MetricScope::pressure:
       return sc.control.collision.law == CollisionLaw::mps;
+    case MetricScope::safety:
+      return sc.control.safety.filter != SafetyFilter::none;
     case MetricScope::any:
       break;
   }
@@ -116,6 +140,7 @@ bool metric_applies(const MetricDef& def, const Scenario& sc) {
 MetricValue metric_value(const MetricDef& def, const Metrics& m) {
   if (def.scope == MetricScope::obstacles && !m.has_obstacles) return {};
   if (def.scope == MetricScope::pressure && !m.has_pressure) return {};
+  if (def.scope == MetricScope::safety && !m.has_safety) return {};
   struct Read {
     const Metrics& m;
     MetricValue operator()(double Metrics::*f) const {
@@ -128,6 +153,7 @@ MetricValue metric_value(const MetricDef& def, const Metrics& m) {
     MetricValue operator()(std::optional<int> Metrics::*f) const {
       return (m.*f) ? MetricValue(static_cast<long long>(*(m.*f))) : MetricValue();
     }
+    MetricValue operator()(std::vector<int> Metrics::*f) const { return m.*f; }
   };
   return std::visit(Read{m}, def.field);
 }
@@ -151,6 +177,15 @@ void set_metric(const MetricDef& def, Metrics& m, const MetricValue& v) {
     void operator()(std::optional<int> Metrics::*f) const {
       m.*f =
           std::holds_alternative<long long>(v) ? std::optional<int>(static_cast<int>(whole())) : std::nullopt;
+    }
+    // Two ids read back from JSON look like a pair.
+    void operator()(std::vector<int> Metrics::*f) const {
+      if (const auto* ids = std::get_if<std::vector<int>>(&v))
+        m.*f = *ids;
+      else if (const auto* pair = std::get_if<std::array<int, 2>>(&v))
+        m.*f = {(*pair)[0], (*pair)[1]};
+      else
+        m.*f = {};
     }
   };
   std::visit(Write{m, v}, def.field);
@@ -177,6 +212,9 @@ std::string format_metric(const MetricDef& def, const MetricValue& v) {
     std::string operator()(const std::string& s) const { return s; }
     std::string operator()(const std::array<int, 2>& ids) const {
       return fmt::format("{}-{}", ids[0], ids[1]);
+    }
+    std::string operator()(const std::vector<int>& ids) const {
+      return fmt::format("{}", fmt::join(ids, ", "));
     }
   };
   return std::visit(Text{def}, v);

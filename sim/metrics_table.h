@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 #include <variant>
+#include <vector>
 
 #include "sim/run.h"
 
@@ -16,12 +17,15 @@ namespace polywall {
 
 // One metric of one run: nothing (it does not apply: no obstacles, never cleared, a single robot), a
 // real number, a count, a name, or a pair of robot ids.
-using MetricValue = std::variant<std::monostate, double, long long, std::string, std::array<int, 2>>;
+// A list of robot ids (behind.first_ids) is the last kind.
+using MetricValue =
+    std::variant<std::monostate, double, long long, std::string, std::array<int, 2>, std::vector<int>>;
 
 // The field of Metrics a metric lives in, so one entry both reads it (metric_value) and writes it back
 // (set_metric, for a run read from its files).
-using MetricField = std::variant<double Metrics::*, int Metrics::*, long long Metrics::*,
-                                 std::string Metrics::*, int (Metrics::*)[2], std::optional<int> Metrics::*>;
+using MetricField =
+    std::variant<double Metrics::*, int Metrics::*, long long Metrics::*, std::string Metrics::*,
+                 int (Metrics::*)[2], std::optional<int> Metrics::*, std::vector<int> Metrics::*>;
 
 enum class Better { higher, lower, none };  // none: a where or a when, not a quality
 
@@ -37,6 +41,7 @@ enum class MetricScope {
   any,
   obstacles,  // a scenario with obstacles
   pressure,   // a run with the MPS pressure (control.collision.law = mps)
+  safety,     // a run with the safety filter (control.safety is not none)
 };
 
 struct MetricDef {
@@ -73,7 +78,7 @@ const MetricDef* find_metric(std::string_view key);
 std::optional<double> metric_number(const MetricValue& value);
 
 // Plain text of a value: `digits` significant digits, no exponent within 1e-4..1e6 ("0.2813", "1.0011",
-// "3000"); ids as "59-60"; a missing value as def.missing.
+// "3000"); ids as "59-60", a list of ids as "3, 7, 12"; a missing value as def.missing.
 std::string format_metric(const MetricDef& def, const MetricValue& value);
 
 }  // namespace polywall

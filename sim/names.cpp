@@ -61,4 +61,12 @@ std::string sanitized_path_name(std::string_view text) {
   return out.empty() ? "scenario" : out;
 }
 
+const char* safety_filter_name(SafetyFilter f) { return f == SafetyFilter::barrier ? "barrier" : "none"; }
+
+std::optional<SafetyFilter> parse_safety_filter(std::string_view s) {
+  for (SafetyFilter f : {SafetyFilter::none, SafetyFilter::barrier})
+    if (s == safety_filter_name(f)) return f;
+  return std::nullopt;
+}
+
 }  // namespace polywall

@@ -3,8 +3,11 @@
 // path) or pass for a command-line option (a leading '-'), so such a name is checked where it is read.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
+
+#include "sim/scenario.h"
 
 namespace polywall {
 
@@ -25,5 +28,9 @@ std::string path_name_problem(std::string_view name);
 // becomes one '_', a leading '-' becomes '_', a name of dots only has them replaced by '_', it is cut to
 // kMaxPathNameLength, and an empty one becomes "scenario".
 std::string sanitized_path_name(std::string_view text);
+
+// control.safety's filters: "none" or "barrier", the same token in JSON, tables and code.
+const char* safety_filter_name(SafetyFilter f);
+std::optional<SafetyFilter> parse_safety_filter(std::string_view s);
 
 }  // namespace polywall

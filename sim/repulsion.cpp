@@ -164,7 +164,8 @@ void copy_positions(const Matrix2Xd& p, PairList& list, StepPool* pool) {
 void update_pair_list(const Matrix2Xd& p, const ControlDef& c, double collision_distance, int parts,
                       PairList& list, StepPool* pool) {
   const double cut = repulsion_cutoff(c), skin = kPairListSkinSigmas * c.sigma_c;
-  const double reach = std::max(cut, collision_distance);
+  // The safety filter's pair rows come from this list too (sim/safety.h).
+  const double reach = std::max({cut, collision_distance, safety_pair_reach(c.safety)});
   const bool stale = pair_list_stale(p, reach + skin, skin, list, pool);
   if (stale) build_pair_list(p, reach + skin, list);
   if (stale || static_cast<int>(list.part_start.size()) != parts + 1) split_pair_list(parts, list);

@@ -28,6 +28,9 @@ struct StepSeries {
   Eigen::VectorXd formation_rms;      // RMS over edges of ||p_i - p_j - d_j|| (steps+1)
 };
 
+// How many ids of the robots left behind metrics.json lists.
+inline constexpr int kBehindIdsShown = 5;
+
 // metrics.json, per method. Ids are 1-based; a step is the state after that many steps.
 struct Metrics {
   double min_pair_distance = 0;
@@ -56,6 +59,11 @@ struct Metrics {
   int stuck_robots = 0;
   std::optional<int> stuck_first_id;
 
+  // Robots not past the obstacles at the last step (x <= max x + H), moving or not: the stuck test
+  // without its movement clause. Their lowest ids, at most kBehindIdsShown of them.
+  int behind_robots = 0;
+  std::vector<int> behind_first_ids;
+
   int tunable_parameters = 0;  // the paper's headline comparison
 
   // The MPS pressure (control.collision.law = mps, sim/mps.h); unset, and missing, with the Gaussian.
@@ -65,6 +73,13 @@ struct Metrics {
   double free_surface_mean = 0;       // free-surface robots, mean over steps
   double solver_iterations_mean = 0;  // CG iterations (central) or Jacobi rounds (distributed), a step
   double messages_per_robot = 0;      // distributed: rounds x mean neighbours within r_e; NaN if central
+
+  // The safety filter (control.safety, sim/safety.h); unset, and missing, with the filter off.
+  bool has_safety = false;
+  long long safety_changed_steps = 0;  // robot-steps where |u - u_nom| > 0
+  double safety_correction_mean = 0;   // mean |u - u_nom| over those; NaN when there are none
+  double safety_correction_max = 0;    // the largest |u - u_nom|
+  long long safety_zeroed_steps = 0;   // robot-steps where rounding left no point and u = 0 was used
 };
 
 struct RunResult {
@@ -77,6 +92,9 @@ struct RunResult {
   // The MPS pressure P_i (clamped) of the step that starts from each kept frame: column f belongs to
   // trajectory's frame f (N x frames); empty with the Gaussian.
   Eigen::MatrixXd pressure;
+  // The safety filter's |u_i - u_nom_i| of the step that starts from each kept frame, like `pressure`
+  // (N x frames); empty when control.safety is none.
+  Eigen::MatrixXd correction;
   // Every step's series; empty when the run's sink took them row by row instead (FrameSink::step_sink),
   // and then `tracked` holds only each tracked robot's id and neighbours.
   StepSeries series;

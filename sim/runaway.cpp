@@ -22,7 +22,7 @@ bool larger(double a, double b) {
 }  // namespace
 
 Runaway find_runaway(const Scenario& sc, Method method, const Lattice& lattice, const Eigen::Matrix2Xd& p,
-                     int step) {
+                     int step, const Eigen::Matrix2Xd* filter_term) {
   const int n = static_cast<int>(p.cols());
   const double collision = 2 * sc.swarm.robot_radius;
   using Term = std::function<void(Eigen::Matrix2Xd&)>;
@@ -59,6 +59,13 @@ Runaway find_runaway(const Scenario& sc, Method method, const Lattice& lattice, 
       const double size = u.col(i).norm();
       if (larger(size, worst.size)) worst = {step, i + 1, name, size, p.col(i)};
     }
+  }
+  // The nominal terms stayed in bounds, so the filter made the input run away.
+  if (filter_term && !larger(worst.size, kRunawayDistance) && std::isfinite(worst.size)) {
+    worst.size = -1;
+    for (int i = 0; i < n; ++i)
+      if (const double size = filter_term->col(i).norm(); larger(size, worst.size))
+        worst = {step, i + 1, "safety filter's correction (MODEL.md, \"a safety filter\")", size, p.col(i)};
   }
   return worst;
 }

@@ -48,6 +48,22 @@ struct CollisionDef {
 // "gaussian", "mps central" or "mps distributed, 5 rounds": the law in the words of tables and captions.
 std::string collision_label(const CollisionDef& collision);
 
+// The safety filter over the step's input (MODEL.md, "Extension: a safety filter"): none (the paper's step,
+// bit for bit) or decentralised barrier certificates, each robot solving a two-variable QP of its own.
+enum class SafetyFilter { none, barrier };
+
+// The filter's keys. The defaults here are MODEL.md's for r = 0.1, d* = 1; the parser sets them from the
+// scenario's r and d* (2.2 r, 1.2 r, d*, d*, (pair_range - pair_margin) / 2).
+struct SafetyDef {
+  SafetyFilter filter = SafetyFilter::none;
+  double gamma = 0.3;         // share of a margin's slack a step may use: h[k+1] >= (1 - gamma) h[k]
+  double pair_margin = 0.22;  // no two robots closer than this (at least 2r, the collision distance)
+  double wall_margin = 0.12;  // no robot closer than this to a wall (at least r)
+  double pair_range = 1.0;    // robots farther apart give no row: they cannot reach the margin in one step
+  double wall_range = 1.0;    // edges and circles farther give no row
+  double max_step = 0.39;     // |u| <= max_step, as an octagon of rows inside that circle
+};
+
 struct ControlDef {
   double alpha = 0.005;        // gain shared by the potential-gradient inputs (goal, repulsion, potential)
   double epsilon = 0.2;        // eps of the consensus formation input, eq. 24
@@ -60,6 +76,8 @@ struct ControlDef {
 
   // Which law keeps robots apart; k_c and sigma_c serve the Gaussian only.
   CollisionDef collision;
+  // Applied after every other term, the MPS correction included.
+  SafetyDef safety;
 };
 
 // Eq. 25: the time-varying potential of the authors' earlier method.

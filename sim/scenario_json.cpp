@@ -85,6 +85,13 @@ ordered_json scenario_to_json(const Scenario& sc) {
         {"rounds", m.rounds}, {"r_e", m.r_e},
         {"beta", m.beta},     {"relaxation", m.relaxation}};
   }
+  if (c.safety.filter == SafetyFilter::barrier) {
+    const SafetyDef& f = c.safety;
+    j["control"]["safety"] = {{"filter", "barrier"},          {"gamma", f.gamma},
+                              {"pair_margin", f.pair_margin}, {"wall_margin", f.wall_margin},
+                              {"pair_range", f.pair_range},   {"wall_range", f.wall_range},
+                              {"max_step", f.max_step}};
+  }
   j["methods"] = ordered_json::object();
   if (sc.potential) {
     const PotentialDef& p = *sc.potential;

@@ -13,6 +13,7 @@
 #include "sim/names.h"
 #include "sim/obstacle_transform.h"
 #include "sim/scenario.h"
+#include "sim/scenario_safety.h"
 #include "sim/text.h"
 
 namespace polywall {
@@ -127,10 +128,13 @@ CollisionDef read_collision(const Reader& rd, const json& j, double spacing) {
 
 // ---- end of control.collision ----
 
-void read_control(const Reader& rd, const json& j, ControlDef& c, double spacing) {
+void read_control(const Reader& rd, const json& j, ControlDef& c, double spacing, double robot_radius) {
   const std::string p = "control";
-  rd.check_keys(
-      j, p, {"alpha", "epsilon", "sensor_range", "weights", "x_goal", "k_g", "k_c", "sigma_c", "collision"});
+  rd.check_keys(j, p,
+                {"alpha", "epsilon", "sensor_range", "weights", "x_goal", "k_g", "k_c", "sigma_c",
+                 "collision", "safety"});
+  c.safety = j.contains("safety") ? read_safety(rd, j["safety"], robot_radius, spacing)
+                                  : default_safety(robot_radius, spacing);
   if (j.contains("collision"))
     c.collision = read_collision(rd, j["collision"], spacing);
   else
@@ -355,7 +359,7 @@ Scenario parse_scenario(const std::string& text, const std::string& source) {
   sc.steps = static_cast<int>(
       rd.integer(rd.required(j, "", "steps"), "steps", 0, std::numeric_limits<int>::max() - 1));
   read_swarm(rd, rd.object(j, "", "swarm"), sc.swarm);
-  read_control(rd, rd.object(j, "", "control"), sc.control, sc.swarm.spacing);
+  read_control(rd, rd.object(j, "", "control"), sc.control, sc.swarm.spacing, sc.swarm.robot_radius);
   read_methods(rd, rd.object(j, "", "methods"), sc);
   const json& obs = rd.array(rd.required(j, "", "obstacles"), "obstacles");
   for (size_t i = 0; i < obs.size(); ++i) sc.obstacles.push_back(read_obstacle(rd, obs[i], i));
@@ -366,6 +370,7 @@ Scenario parse_scenario(const std::string& text, const std::string& source) {
   sc.snapshots.erase(std::unique(sc.snapshots.begin(), sc.snapshots.end()), sc.snapshots.end());
   if (j.contains("view")) sc.view = read_view(rd, j["view"]);
   check_swarm_extent(rd, sc);
+  check_safety_start(rd, sc);
   sc.hash = hash_of(j);
   return sc;
 }

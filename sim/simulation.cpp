@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "sim/mps.h"
+#include "sim/safety.h"
 
 namespace polywall {
 
@@ -33,9 +34,11 @@ Simulation::Simulation(const Scenario& sc, Method method, int steps, int save_ev
       lattice_(make_lattice(sc.swarm, sc.control)),
       p_(start_positions(sc.swarm)),
       u_(2, sc.swarm.count()),
-      // The wall law reads s below H and the metrics below r: farther distances need not be exact.
+      // The wall law reads s below H, the metrics below r and the safety filter below wall_range: farther
+      // distances need not be exact.
       exact_below_(
-          std::max(sc.swarm.robot_radius, method == Method::polygon_wall ? sc.polygon_wall->H : 0.0)),
+          std::max({sc.swarm.robot_radius, method == Method::polygon_wall ? sc.polygon_wall->H : 0.0,
+                    sc.control.safety.filter == SafetyFilter::barrier ? sc.control.safety.wall_range : 0.0})),
       pool_(std::max(1, threads)),
       part_pairs_(pool_.size()),
       part_ran_away_(pool_.size(), 0),
@@ -50,6 +53,11 @@ Simulation::Simulation(const Scenario& sc, Method method, int steps, int save_ev
     init_mps_state(sc.control.collision, sc.swarm.spacing, sc.swarm.count(), *mps_);
     out_.pressure.resize(sc.swarm.count(), steps / save_every_ + 1);
   }
+  if (sc.control.safety.filter == SafetyFilter::barrier) {
+    safety_ = std::make_unique<SafetyState>();
+    init_safety_state(sc.swarm.count(), *safety_);
+    out_.correction.setZero(sc.swarm.count(), steps / save_every_ + 1);
+  }
 }
 
 Simulation::~Simulation() = default;
@@ -62,11 +70,15 @@ bool Simulation::step() {
   // The MPS pressure is one solve over the whole swarm (sim/mps.h): its step keeps the robots in one part,
   // and its pairs within r_e are found on their own.
   const int parts = mps_ ? 1 : pool_.size();
-  if (mps_)
-    measure_pairs(p_, std::max(sc_.control.collision.r_e, collision), collision, mps_->candidates, pairs_,
-                  recorder_.pair_collided());
-  else
+  if (mps_) {
+    const double pair_reach = safety_pair_reach(sc_.control.safety);
+    measure_pairs(p_, std::max({sc_.control.collision.r_e, collision, pair_reach}), collision,
+                  mps_->candidates, pairs_, recorder_.pair_collided());
+    // Now, while the candidates are those of p[k]: the pressure pass may rebuild them at p*.
+    if (safety_) build_safety_pairs(p_, mps_->candidates, pair_reach, safety_->table);
+  } else {
     update_pair_list(p_, sc_.control, collision, parts, pair_list_, &pool_);
+  }
   prepare_obstacle_distances(n, sc_.obstacles, parts, od_, od_parts_);
   // Each part sums every input term for its robots, in the order one thread would (sim/step_pool.h).
   const auto terms = [&](int q, RobotRange r) {
@@ -98,9 +110,15 @@ bool Simulation::step() {
     if (k_ % save_every_ == 0) out_.pressure.col(k_ / save_every_) = mps_->P;
     part_ran_away_[0] = !(u_.array().abs() < kRunawayDistance).all();
   }
+  const bool nominal_ran_away = std::count(part_ran_away_.begin(), part_ran_away_.end(), 1) > 0;
+  bool filter_ran_away = false;
+  if (safety_ && !nominal_ran_away) filter_ran_away = filter_inputs();
   recorder_.record(k_, p_, pairs_, od_, &pool_);
-  if (std::count(part_ran_away_.begin(), part_ran_away_.end(), 1))
-    runaway_ = find_runaway(sc_, method_, lattice_, p_, k_);
+  if (nominal_ran_away || filter_ran_away) {
+    Eigen::Matrix2Xd filter_term;
+    if (filter_ran_away) filter_term = u_ - safety_->u_nom;
+    runaway_ = find_runaway(sc_, method_, lattice_, p_, k_, filter_ran_away ? &filter_term : nullptr);
+  }
   if (k_ == steps_ || runaway_) {
     k_++;  // the last state is measured, not advanced
     return false;
@@ -112,10 +130,35 @@ bool Simulation::step() {
   return true;
 }
 
+bool Simulation::filter_inputs() {
+  const SafetyDef& def = sc_.control.safety;
+  const int n = static_cast<int>(p_.cols());
+  std::vector<char> ran_away(pool_.size(), 0);
+  for_ranges(&pool_, n, [&](int q, RobotRange r) {
+    if (mps_)
+      apply_safety_filter(
+          p_, sc_.obstacles, od_, def,
+          [&](int i, std::vector<SafetyNeighbour>& near) { table_neighbours(p_, safety_->table, i, near); },
+          u_, *safety_, r);
+    else
+      apply_safety_filter(
+          p_, sc_.obstacles, od_, def,
+          [&](int i, std::vector<SafetyNeighbour>& near) {
+            pair_list_neighbours(pair_list_, i, def.pair_range, near);
+          },
+          u_, *safety_, r);
+    ran_away[q] = !(u_.middleCols(r.lo, r.size()).array().abs() < kRunawayDistance).all();
+  });
+  if (k_ % save_every_ == 0) out_.correction.col(k_ / save_every_) = safety_->correction;
+  if (k_ < steps_) count_safety_step(*safety_);  // the last state is measured, not advanced
+  return std::count(ran_away.begin(), ran_away.end(), 1) > 0;
+}
+
 RunResult Simulation::finish() {
   recorder_.finish(p_, method_, out_);
   if (kept_) out_.trajectory = kept_->take();
   if (mps_) write_pressure_metrics(*mps_, out_.metrics);
+  if (safety_) write_safety_metrics(safety_->totals, out_.metrics);
   return std::move(out_);
 }
 
@@ -175,7 +218,12 @@ double estimate_run_bytes(const Scenario& sc, int steps, int save_every, FrameSt
   const double series = memory ? (steps + 1.0) * 8 * (3 + 5.0 * static_cast<double>(sc.tracked.size())) : 0.0;
   const double kept = memory ? frames * n * 2 * 8 : 0.0;
   const double pressure = sc.control.collision.law == CollisionLaw::mps ? frames * n * 8 : 0.0;
-  return kept + pressure + series + n * (940.0 + 24.0 * static_cast<double>(sc.obstacles.size()));
+  // The filter keeps one correction a robot and frame, and its state (u_nom, the correction, a flag and
+  // the MPS law's table of pairs) a step.
+  const bool filtered = sc.control.safety.filter == SafetyFilter::barrier;
+  const double correction = filtered ? frames * n * 8 + n * 80.0 : 0.0;
+  return kept + pressure + correction + series +
+         n * (940.0 + 24.0 * static_cast<double>(sc.obstacles.size()));
 }
 
 }  // namespace polywall

@@ -24,6 +24,7 @@ inline constexpr int kMinRobotsPerThread = 8'000;
 int threads_for_robots(int robots, int threads);
 
 struct MpsState;
+struct SafetyState;
 
 class Simulation {
  public:
@@ -51,6 +52,10 @@ class Simulation {
   RunResult finish();
 
  private:
+  // The safety filter over this step's nominal inputs u_ (sim/safety.h), split across the pool; true when a
+  // filtered input is not finite or absurdly large.
+  bool filter_inputs();
+
   const Scenario& sc_;
   Method method_;
   int steps_, save_every_;
@@ -74,6 +79,8 @@ class Simulation {
   // The MPS pressure's state (sim/mps.h) when control.collision.law is mps, else null. Behind a pointer so
   // that Eigen's sparse solvers stay out of this header.
   std::unique_ptr<MpsState> mps_;
+  // The safety filter's state (sim/safety.h) when control.safety is on, else null.
+  std::unique_ptr<SafetyState> safety_;
 };
 
 }  // namespace polywall

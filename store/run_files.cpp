@@ -40,8 +40,10 @@ MetricValue metric_from_json(const json& j) {
   if (j.is_number_integer()) return j.get<long long>();
   if (j.is_number()) return j.get<double>();
   if (j.is_string()) return j.get<std::string>();
-  if (j.is_array() && j.size() == 2 && j[0].is_number_integer() && j[1].is_number_integer())
-    return std::array<int, 2>{j[0].get<int>(), j[1].get<int>()};
+  const bool ids =
+      j.is_array() && std::all_of(j.begin(), j.end(), [](const json& v) { return v.is_number_integer(); });
+  if (ids && j.size() == 2) return std::array<int, 2>{j[0].get<int>(), j[1].get<int>()};
+  if (ids) return j.get<std::vector<int>>();
   return {};
 }
 
@@ -157,6 +159,7 @@ std::optional<RunResult> read_run_header(const std::string& path, const Scenario
     throw InputError(fmt::format("{}: steps or save_every out of range; {}", path, kRunAgain));
   run.metrics.has_obstacles = !sc.obstacles.empty();
   run.metrics.has_pressure = sc.control.collision.law == CollisionLaw::mps;
+  run.metrics.has_safety = sc.control.safety.filter != SafetyFilter::none;
   for (const MetricDef& def : metric_defs()) {
     const json* v = find_slot(m, def.key);
     set_metric(def, run.metrics, v ? metric_from_json(*v) : MetricValue());
@@ -227,19 +230,40 @@ void read_series_csv(const std::string& path, RunResult& run) {
   run.series.formation_rms = vec(csv.columns[2]);
 }
 
-// ---- pressure.npy: the MPS pressure of each kept frame (sim/run.h RunResult::pressure) ----
+// ---- pressure.npy and correction.npy: one value a robot and kept frame (sim/run.h) ----
 
-void write_pressure_npy(const std::string& path, const RunResult& run) {
+namespace {
+
+// A (N x frames) matrix as a (frames, N) array: column f is the file's row f.
+void write_frame_values_npy(const std::string& path, const Eigen::MatrixXd& values) {
   AtomicFile f(path);
-  f.write(npy_header({run.pressure.cols(), run.pressure.rows()}));
-  f.write(run.pressure.data(), static_cast<size_t>(run.pressure.size()) * sizeof(double));
+  f.write(npy_header({values.cols(), values.rows()}));
+  f.write(values.data(), static_cast<size_t>(values.size()) * sizeof(double));
   f.commit();
 }
 
-void read_pressure_npy(const std::string& path, const Scenario& sc, RunResult& run) {
+void read_frame_values_npy(const std::string& path, const Scenario& sc, const RunResult& run,
+                           Eigen::MatrixXd& values) {
   const int n = sc.swarm.count(), frames = run.frames();
-  read_npy(path, npy_header({frames, n}), fmt::format("(frames={}, N={})", frames, n), n, frames,
-           run.pressure);
+  read_npy(path, npy_header({frames, n}), fmt::format("(frames={}, N={})", frames, n), n, frames, values);
+}
+
+}  // namespace
+
+void write_pressure_npy(const std::string& path, const RunResult& run) {
+  write_frame_values_npy(path, run.pressure);
+}
+
+void read_pressure_npy(const std::string& path, const Scenario& sc, RunResult& run) {
+  read_frame_values_npy(path, sc, run, run.pressure);
+}
+
+void write_correction_npy(const std::string& path, const RunResult& run) {
+  write_frame_values_npy(path, run.correction);
+}
+
+void read_correction_npy(const std::string& path, const Scenario& sc, RunResult& run) {
+  read_frame_values_npy(path, sc, run, run.correction);
 }
 
 }  // namespace polywall::store

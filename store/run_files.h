@@ -32,5 +32,9 @@ void read_series_csv(const std::string& path, RunResult& run);
 void write_pressure_npy(const std::string& path, const RunResult& run);
 // run.pressure for run.frames() frames and the scenario's N. InputError when its shape or size is not that.
 void read_pressure_npy(const std::string& path, const Scenario& scenario, RunResult& run);
+// correction.npy: the safety filter's |u - u_nom| of each kept frame, the same shape and layout; only a run
+// with control.safety on has one.
+void write_correction_npy(const std::string& path, const RunResult& run);
+void read_correction_npy(const std::string& path, const Scenario& scenario, RunResult& run);
 
 }  // namespace polywall::store

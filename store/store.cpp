@@ -45,6 +45,8 @@ std::optional<RunResult> find_run(const std::string& dir, const Scenario& sc, Me
     if (!fs::exists(sub + name)) return std::nullopt;
   const bool mps = sc.control.collision.law == CollisionLaw::mps;
   if (mps && !fs::exists(sub + "/pressure.npy")) return std::nullopt;
+  const bool filtered = sc.control.safety.filter != SafetyFilter::none;
+  if (filtered && !fs::exists(sub + "/correction.npy")) return std::nullopt;
   // A folder whose command was killed or failed holds no run to trust, whatever its files look like.
   if (std::string why; !folder_finished(dir, &why)) {
     static std::set<std::string> told;  // once a folder, not once a method
@@ -57,6 +59,7 @@ std::optional<RunResult> find_run(const std::string& dir, const Scenario& sc, Me
   read_tracked_csv(sub + "/tracked.csv", *run);
   read_series_csv(sub + "/series.csv", *run);
   if (mps) read_pressure_npy(sub + "/pressure.npy", sc, *run);
+  if (filtered) read_correction_npy(sub + "/correction.npy", sc, *run);
   return run;
 }
 
@@ -66,12 +69,13 @@ namespace {
 // a fresh one would. A view: nothing is copied.
 void thin(RunResult& run, int save_every) {
   run.trajectory = run.trajectory.every(save_every / run.save_every);
-  if (run.pressure.size()) {
+  for (Eigen::MatrixXd* values : {&run.pressure, &run.correction}) {
+    if (!values->size()) continue;
     const int keep = save_every / run.save_every;
     const Eigen::Index frames = run.trajectory.frames();
-    Eigen::MatrixXd pressure(run.pressure.rows(), frames);
-    for (Eigen::Index f = 0; f < frames; ++f) pressure.col(f) = run.pressure.col(f * keep);
-    run.pressure = std::move(pressure);
+    Eigen::MatrixXd kept(values->rows(), frames);
+    for (Eigen::Index f = 0; f < frames; ++f) kept.col(f) = values->col(f * keep);
+    *values = std::move(kept);
   }
   run.save_every = save_every;
 }
