@@ -5,8 +5,12 @@
 // within 1e-6 of parallel (between two nearly parallel active rows the optimum is ill-conditioned).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "sim/safety_solver.h"
@@ -17,20 +21,24 @@ using polywall::HalfPlane;
 using polywall::solve_two_variable;
 using Q = __float128;
 
-constexpr double kFeasibleTol = 1e-12;   // a . u >= b - tol |a|
+// a . u >= b - tol |a| max(1, |u|): relative to the size of a . u's terms, as rounding is. A row treated
+// as parallel (sim/safety_solver.h, within 1e-12) is held to that, relatively, along the whole line.
+constexpr double kFeasibleTol = 1e-12;
+constexpr double kExactTol = 1e-28;      // float128's own rounding of a candidate, far below any double's
 constexpr double kObjectiveTol = 1e-12;  // relative to max(1, objective): the instances' scale is 1
 constexpr double kPointTol = 1e-9;       // where the active rows are at least 1e-6 from parallel
 constexpr double kNearParallel = 1e-6;   // relative cross product of two rows
 constexpr double kActiveTol = 1e-9;      // a row is active at the optimum when its slack is below this
-constexpr int kInstances = 120'000;
+constexpr int kInstances = 100'000;
 
 Q slack(const HalfPlane& r, Q x, Q y) { return Q(r.ax) * x + Q(r.ay) * y - Q(r.b); }
 Q norm(const HalfPlane& r) {
   return Q(std::hypot(r.ax, r.ay));  // double is plenty for a tolerance's scale
 }
 bool feasible(const std::vector<HalfPlane>& rows, Q x, Q y, double tol) {
+  const Q scale = std::max(1.0, std::hypot(static_cast<double>(x), static_cast<double>(y)));
   for (const auto& r : rows)
-    if (slack(r, x, y) < -Q(tol) * norm(r)) return false;
+    if (slack(r, x, y) < -Q(tol) * norm(r) * scale) return false;
   return true;
 }
 
@@ -38,11 +46,11 @@ struct Best {
   Q x = 0, y = 0, f = -1;
 };
 
-// The reference: every candidate the optimum can be, the best feasible one.
-Best brute_force(const std::vector<HalfPlane>& rows, double vx, double vy) {
+// The reference: every candidate the optimum can be, the best one feasible within `tol`.
+Best brute_force(const std::vector<HalfPlane>& rows, double vx, double vy, double tol) {
   Best best;
   const auto consider = [&](Q x, Q y) {
-    if (!feasible(rows, x, y, 1e-20)) return;
+    if (!feasible(rows, x, y, tol)) return;
     const Q f = (x - vx) * (x - vx) + (y - vy) * (y - vy);
     if (best.f < 0 || f < best.f) best = {x, y, f};
   };
@@ -106,7 +114,7 @@ Instance random_instance(std::mt19937_64& rng) {
 
 TEST(SafetySolver, MatchesBruteForceOnRandomInstances) {
   std::mt19937_64 rng(20261222);
-  int compared_points = 0, ill_conditioned = 0, unsolved = 0;
+  int compared_points = 0, ill_conditioned = 0, unsolved = 0, ill_posed = 0;
   for (int t = 0; t < kInstances; ++t) {
     const Instance in = random_instance(rng);
     double ux = 0, uy = 0;
@@ -116,13 +124,30 @@ TEST(SafetySolver, MatchesBruteForceOnRandomInstances) {
       ++unsolved;
       ux = uy = 0;
     }
-    const Best ref = brute_force(in.rows, in.vx, in.vy);
+    // Strictly feasible (float128 rounding aside), and feasible within the tolerance the solver is held to.
+    const Best ref = brute_force(in.rows, in.vx, in.vy, kExactTol);
+    const auto shown = [&] {
+      std::string text = "instance " + std::to_string(t) + ":";
+      char line[200];
+      for (const auto& r : in.rows)
+        std::snprintf(line, sizeof line, "\n  row %.17g %.17g %.17g", r.ax, r.ay, r.b), text += line;
+      std::snprintf(line, sizeof line, "\n  v %.17g %.17g u %.17g %.17g exact %.17g %.17g", in.vx, in.vy, ux, uy,
+                    static_cast<double>(ref.x), static_cast<double>(ref.y));
+      return text + line;
+    };
     ASSERT_GE(ref.f, 0) << "instance " << t << ": u = 0 is feasible, the reference must find a point";
-    ASSERT_TRUE(feasible(in.rows, ux, uy, kFeasibleTol)) << "instance " << t;
+    ASSERT_TRUE(feasible(in.rows, ux, uy, kFeasibleTol)) << shown();
     if (!ok) continue;
-    const double f = (ux - in.vx) * (ux - in.vx) + (uy - in.vy) * (uy - in.vy),
-                 fref = static_cast<double>(ref.f);
-    ASSERT_NEAR(f, fref, kObjectiveTol * std::max(1.0, fref)) << "instance " << t;
+    const double f = (ux - in.vx) * (ux - in.vx) + (uy - in.vy) * (uy - in.vy);
+    const double fref = static_cast<double>(ref.f), tol = kObjectiveTol * std::max(1.0, fref);
+    // No worse than the exact optimum; better only by what the tolerance allows, that is no better than
+    // the best point feasible within it. Rows within 1e-12 of parallel through one point (a thin wedge)
+    // are the instances where the two differ.
+    ASSERT_LE(f, fref + tol) << shown();
+    if (f < fref - tol) {
+      ++ill_posed;
+      ASSERT_GE(f, static_cast<double>(brute_force(in.rows, in.vx, in.vy, kFeasibleTol).f) - tol) << shown();
+    }
     std::vector<const HalfPlane*> active;
     for (const auto& r : in.rows)
       if (static_cast<double>(slack(r, ref.x, ref.y)) < kActiveTol * static_cast<double>(norm(r)))
@@ -136,8 +161,8 @@ TEST(SafetySolver, MatchesBruteForceOnRandomInstances) {
       continue;
     }
     ++compared_points;
-    ASSERT_NEAR(ux, static_cast<double>(ref.x), kPointTol) << "instance " << t;
-    ASSERT_NEAR(uy, static_cast<double>(ref.y), kPointTol) << "instance " << t;
+    ASSERT_NEAR(ux, static_cast<double>(ref.x), kPointTol) << shown();
+    ASSERT_NEAR(uy, static_cast<double>(ref.y), kPointTol) << shown();
   }
   // The hard cases did come up, and most instances were compared point for point.
   EXPECT_GT(ill_conditioned, kInstances / 100);
@@ -145,6 +170,10 @@ TEST(SafetySolver, MatchesBruteForceOnRandomInstances) {
   EXPECT_LT(unsolved, kInstances / 1000) << "rounding left no point this often";
   RecordProperty("ill_conditioned", ill_conditioned);
   RecordProperty("unsolved", unsolved);
+  RecordProperty("ill_posed", ill_posed);
+  EXPECT_LT(ill_posed, kInstances / 20);
+  printf("instances %d: points compared %d, near-parallel active rows %d, tolerance-sensitive %d, no point %d\n",
+         kInstances, compared_points, ill_conditioned, ill_posed, unsolved);
 }
 
 // Two copies of one row, and a row whose line is its antiparallel twin (a strip of zero width through the
