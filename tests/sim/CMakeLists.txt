@@ -52,5 +52,25 @@ endforeach()
 add_test(NAME sim.reference_model.wall_contact
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reference_model.py
                  ${CMAKE_CURRENT_SOURCE_DIR}/wall_contact.json polygon_wall 300 --compare $<TARGET_FILE:polywall>)
+# The safety filter's step against the reference's own (its QP solved by enumeration), with both methods,
+# robots held at the wall margin and pairs at theirs.
+foreach(method potential polygon_wall)
+  add_test(NAME sim.reference_model.safety_${method}
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reference_model.py
+                   ${CMAKE_CURRENT_SOURCE_DIR}/safety_contact.json ${method} 150 --compare $<TARGET_FILE:polywall>)
+endforeach()
 set_tests_properties(sim.reference_model.potential sim.reference_model.polygon_wall sim.reference_model.wall_contact
+                     sim.reference_model.safety_potential sim.reference_model.safety_polygon_wall
                      PROPERTIES LABELS sim)
+
+# control.safety "none" and a missing key: the bytes polywall wrote before the filter existed.
+add_test(NAME sim.safety_none_bytes
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/safety_none_check.py $<TARGET_FILE:polywall>)
+set_tests_properties(sim.safety_none_bytes PROPERTIES LABELS sim)
+
+# The safety filter over whole runs of the suite's u-trap and star, both methods (tens of seconds).
+add_executable(sim_safety_suite_test safety_suite_test.cpp)
+target_link_libraries(sim_safety_suite_test PRIVATE polywall_sim fmt::fmt GTest::gtest_main polywall_warnings)
+target_compile_definitions(sim_safety_suite_test PRIVATE POLYWALL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME sim.safety_suite COMMAND sim_safety_suite_test)
+set_tests_properties(sim.safety_suite PROPERTIES LABELS "sim;slow")

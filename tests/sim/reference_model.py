@@ -2,7 +2,8 @@
 """An independent NumPy implementation of ../shared/MODEL.md, to check the C++ core against.
 
 It shares no code with polywall: all-pairs repulsion, per-edge polygon distance and an even-odd inside
-test, written straight from MODEL.md. Usage:
+test, written straight from MODEL.md; with control.safety on, the safety filter, its QP solved by
+enumerating its candidate points. Usage:
 
   reference_model.py SCENARIO METHOD STEPS           print the minimum wall clearance and where
   reference_model.py SCENARIO METHOD STEPS --compare POLYWALL
@@ -86,12 +87,87 @@ def potential(p, ob, pot, alpha, r):
     return np.where(ok[:, None], alpha * V[:, None] * np.stack([2 * dx / a**2, 2 * dy / b**2], 1), 0)
 
 
+# ---- The safety filter (MODEL.md, "Extension: a safety filter") ----
+# The QP is solved by enumeration, not incrementally as polywall does: the optimum of a strictly convex
+# objective over half-planes is u_nom itself, its projection onto one row's line, or the vertex of two
+# rows' lines; the nearest of those that holds every row is it.
+SAFETY_DEFAULTS = {"gamma": 0.3, "pair_margin": 2.2, "wall_margin": 1.2}  # margins in units of r
+FEASIBLE_TOL = 1e-12
+
+
+def safety_def(sc):
+    f = sc["control"].get("safety", "none")
+    if f == "none" or f.get("filter") == "none":
+        return None
+    r, d = sc["swarm"]["robot_radius"], sc["swarm"]["spacing"]
+    out = {"gamma": f.get("gamma", 0.3), "pair_margin": f.get("pair_margin", 2.2 * r),
+           "wall_margin": f.get("wall_margin", 1.2 * r), "pair_range": f.get("pair_range", d),
+           "wall_range": f.get("wall_range", d)}
+    out["max_step"] = f.get("max_step", min((out["pair_range"] - out["pair_margin"]) / 2,
+                                            out["wall_range"] - out["wall_margin"]))
+    return out
+
+
+def safety_rows(p, i, sc, f):
+    """Robot i's rows (A, b), A . u >= b: walls, the speed octagon, pairs, as MODEL.md lists them."""
+    A, b = [], []
+    for ob in sc["obstacles"]:
+        if ob["type"] == "circle":
+            v = p[i] - np.array(ob["center"], float)
+            s = np.linalg.norm(v) - ob["radius"]
+            if 0 <= s < f["wall_range"]:
+                A.append(v / np.linalg.norm(v))
+                b.append(-f["gamma"] * max(s - f["wall_margin"], 0))
+            continue
+        if signed_distance(p[i:i + 1], ob)[0][0] < 0:
+            continue
+        verts = np.array(ob["vertices"], float)
+        for k in range(len(verts)):
+            a0, e = verts[k], verts[(k + 1) % len(verts)] - verts[k]
+            q = a0 + np.clip((p[i] - a0) @ e / (e @ e), 0, 1) * e
+            dist = np.linalg.norm(p[i] - q)
+            if 0 < dist < f["wall_range"]:
+                A.append((p[i] - q) / dist)
+                b.append(-f["gamma"] * max(dist - f["wall_margin"], 0))
+    for q in range(8):
+        A.append(-np.array([np.cos(q * np.pi / 4), np.sin(q * np.pi / 4)]))
+        b.append(-f["max_step"] * np.cos(np.pi / 8))
+    for j in range(len(p)):
+        dij = p[i] - p[j]
+        if j != i and np.linalg.norm(dij) < f["pair_range"]:
+            A.append(2 * dij)
+            b.append(-(f["gamma"] / 2) * max(dij @ dij - f["pair_margin"] ** 2, 0))
+    return np.array(A), np.array(b)
+
+
+def safety_solve(A, b, v):
+    cands = [v]
+    n2 = (A**2).sum(1)
+    cands += list(v + ((b - A @ v) / n2)[:, None] * A)
+    for k in range(len(A)):
+        for j in range(k + 1, len(A)):
+            M = np.array([A[k], A[j]])
+            if abs(np.linalg.det(M)) > 1e-14 * np.sqrt(n2[k] * n2[j]):
+                cands.append(np.linalg.solve(M, [b[k], b[j]]))
+    cands = np.array(cands)
+    scale = np.sqrt(n2)[None, :] * np.maximum(1, np.linalg.norm(cands, axis=1))[:, None]
+    ok = ((cands @ A.T) - b[None, :] >= -FEASIBLE_TOL * scale).all(1)
+    cost = np.where(ok, ((cands - v) ** 2).sum(1), np.inf)
+    return cands[np.argmin(cost)]
+
+
+def safety_filter(p, u, sc, f):
+    return np.array([safety_solve(*safety_rows(p, i, sc, f), u[i]) for i in range(len(p))])
+
+
 def simulate(sc, method, steps):
     c, d, r = sc["control"], sc["swarm"]["spacing"], sc["swarm"]["robot_radius"]
     p, edges, xg = lattice(sc)
     I = np.array([e[0] for e in edges], int)
     J = np.array([e[1] for e in edges], int)
     O = np.array([e[2] for e in edges], float).reshape(-1, 2)
+    safety = safety_def(sc)
+    largest_correction = 0.0  # of |u - u_nom|, with the filter on
     worst = (np.inf, -1, -1)
     grazes = []  # (step, robot id) of every robot-step with s < r
     for k in range(steps + 1):
@@ -119,14 +195,18 @@ def simulate(sc, method, steps):
             worst = (nearest.min(), k, int(nearest.argmin()) + 1)
         grazes += [(k, int(i) + 1) for i in np.flatnonzero(nearest < r)]
         if k == steps:
-            return p, worst, grazes
+            return p, worst, grazes, largest_correction
+        if safety:
+            filtered = safety_filter(p, u, sc, safety)
+            largest_correction = max(largest_correction, np.linalg.norm(filtered - u, axis=1).max())
+            u = filtered
         p = p + u
 
 
 def main():
     scenario, method, steps = sys.argv[1], sys.argv[2], int(sys.argv[3])
     sc = json.load(open(scenario))
-    final, (clearance, step, robot), grazes = simulate(sc, method, steps)
+    final, (clearance, step, robot), grazes, largest_correction = simulate(sc, method, steps)
     print(f"{method}: minimum wall clearance {clearance!r} at step {step}, robot {robot}")
     print(f"robot-steps closer than r to a wall: {len(grazes)}, robots {sorted({i for _, i in grazes})}")
     if "--compare" in sys.argv:
@@ -148,6 +228,11 @@ def main():
         if len(sc["obstacles"]) and counted != (len(grazes), len({i for _, i in grazes})):
             sys.exit(f"FAIL: polywall counts {counted} wall-collision robot-steps and robots, this model "
                      f"{len(grazes), len({i for _, i in grazes})}")
+        if safety_def(sc):
+            theirs = metrics["safety"]["correction_max"]
+            print(f"largest filter correction {largest_correction!r}, polywall's {theirs!r}")
+            if abs(theirs - largest_correction) > POSITION_TOL:
+                sys.exit(f"FAIL: polywall's largest correction {theirs} vs {largest_correction}")
         print("ok")
 
 
