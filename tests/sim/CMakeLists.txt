@@ -18,6 +18,7 @@ add_executable(sim_test
   error_test.cpp
   mps_test.cpp
   mps_scenario_test.cpp
+  runaway_test.cpp
   safety_solver_test.cpp
   safety_test.cpp
   safety_scenario_test.cpp
