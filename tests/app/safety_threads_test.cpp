@@ -33,8 +33,8 @@ TEST(SafetyThreads, SameBytesForOneTwoAndThreeThreads) {
       SCOPED_TRACE(fmt::format("{} {}", law, method));
       const auto out = [&](int t) { return dir / fmt::format("{}-{}-{}", law, method, t); };
       for (int t : {1, 2, 3}) {
-        const auto r = polywall::testing::run_polywall(
-            {"run", scenario, "--method", method, "--threads", std::to_string(t), "--quiet", "--out", out(t)});
+        const auto r = polywall::testing::run_polywall({"run", scenario, "--method", method, "--threads",
+                                                        std::to_string(t), "--quiet", "--out", out(t)});
         ASSERT_EQ(r.code, 0) << r.output();
       }
       const auto metrics = [](const fs::path& run) {

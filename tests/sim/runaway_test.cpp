@@ -72,5 +72,21 @@ TEST(MpsRunaway, ANonFiniteOtherTermComesBeforeThePressureMadeFromIt) {
   EXPECT_NE(r.input, "pressure input (MODEL.md's MPS extension)") << r.input;
 }
 
+// With the safety filter, the step's u - u_nom: named when the nominal terms stayed in bounds (then the
+// filter alone made the input what it is), never in place of a nominal term that ran away.
+TEST(SafetyRunaway, TheFilterIsNamedOnlyWhenTheNominalTermsHeld) {
+  Fixture f;
+  Eigen::Matrix2Xd filter_term = Eigen::Matrix2Xd::Zero(2, f.sc.swarm.count());
+  filter_term(0, 3) = std::numeric_limits<double>::quiet_NaN();
+  const Runaway r = find_runaway(f.sc, Method::polygon_wall, f.lattice, f.p, 4, &f.state, &filter_term);
+  EXPECT_EQ(r.robot, 4);
+  EXPECT_EQ(r.input, "safety filter's correction (MODEL.md, \"a safety filter\")");
+  EXPECT_TRUE(std::isnan(r.size));
+  f.state.g.col(1) = Eigen::Vector2d(0, 4e12);  // a pressure correction that ran away: it is the cause
+  const Runaway p = find_runaway(f.sc, Method::polygon_wall, f.lattice, f.p, 4, &f.state, &filter_term);
+  EXPECT_EQ(p.input, "pressure input (MODEL.md's MPS extension)");
+  EXPECT_EQ(p.robot, 2);
+}
+
 }  // namespace
 }  // namespace polywall

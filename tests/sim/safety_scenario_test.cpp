@@ -90,7 +90,8 @@ TEST(ScenarioSafety, BadValuesNameTheirPath) {
 
 TEST(ScenarioSafety, AStartThatBreaksAMarginIsRefused) {
   // Robots 0.2 apart against a pair margin of 0.22: the lattice's first pair, robots 1 and 2.
-  json close = with_safety({{"filter", "barrier"}, {"pair_range", 0.5}, {"wall_range", 0.5}, {"max_step", 0.1}});
+  json close =
+      with_safety({{"filter", "barrier"}, {"pair_range", 0.5}, {"wall_range", 0.5}, {"max_step", 0.1}});
   close["swarm"]["spacing"] = 0.2;
   EXPECT_ERROR(close, "control.safety.pair_margin", "robots 1 and 2 start 0.2 apart");
   // A diamond moved onto the formation's front column: robot 20 (column 1, row 20) starts inside it.

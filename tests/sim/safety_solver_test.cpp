@@ -131,8 +131,8 @@ TEST(SafetySolver, MatchesBruteForceOnRandomInstances) {
       char line[200];
       for (const auto& r : in.rows)
         std::snprintf(line, sizeof line, "\n  row %.17g %.17g %.17g", r.ax, r.ay, r.b), text += line;
-      std::snprintf(line, sizeof line, "\n  v %.17g %.17g u %.17g %.17g exact %.17g %.17g", in.vx, in.vy, ux, uy,
-                    static_cast<double>(ref.x), static_cast<double>(ref.y));
+      std::snprintf(line, sizeof line, "\n  v %.17g %.17g u %.17g %.17g exact %.17g %.17g", in.vx, in.vy, ux,
+                    uy, static_cast<double>(ref.x), static_cast<double>(ref.y));
       return text + line;
     };
     ASSERT_GE(ref.f, 0) << "instance " << t << ": u = 0 is feasible, the reference must find a point";
@@ -172,8 +172,9 @@ TEST(SafetySolver, MatchesBruteForceOnRandomInstances) {
   RecordProperty("unsolved", unsolved);
   RecordProperty("ill_posed", ill_posed);
   EXPECT_LT(ill_posed, kInstances / 20);
-  printf("instances %d: points compared %d, near-parallel active rows %d, tolerance-sensitive %d, no point %d\n",
-         kInstances, compared_points, ill_conditioned, ill_posed, unsolved);
+  printf(
+      "instances %d: points compared %d, near-parallel active rows %d, tolerance-sensitive %d, no point %d\n",
+      kInstances, compared_points, ill_conditioned, ill_posed, unsolved);
 }
 
 // Two copies of one row, and a row whose line is its antiparallel twin (a strip of zero width through the
