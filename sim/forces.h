@@ -84,6 +84,12 @@ struct PairList {
   std::vector<double> xs, ys;    // this step's positions, padded at both ends by the largest offset
   int pad = 0;                   // that offset: robot i's x is xs[pad + i]
   std::vector<PairScratch> scratch;  // per part
+  // With the safety filter on, the pairs within its pair_range plus the skin at the last build, under both
+  // robots in increasing partner order: valid exactly as long as the list is, so every pair within
+  // pair_range now is among them, and a robot's filter looks at a few partners, not the whole list's.
+  double near_radius = 0;       // pair_range + skin, or 0 without the filter
+  std::vector<int> near_start;  // robot a's are near[near_start[a] .. near_start[a + 1]) (N + 1)
+  std::vector<int> near;        // the other robot (index = id - 1)
   // The split of the robots into parts (sim/step_pool.h), balanced by work: part q owns the robots
   // part_start[q] .. part_start[q + 1] - 1 (parts + 1).
   std::vector<int> part_start;

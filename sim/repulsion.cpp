@@ -98,12 +98,39 @@ std::vector<char> choose_dense_offsets(int n, const std::vector<int>& found, Pai
   return dense;
 }
 
+// The pairs within list.near_radius at p, from the build's `found` (every pair within the list's radius).
+void build_near_list(const Matrix2Xd& p, PairList& list) {
+  const int n = static_cast<int>(p.cols());
+  const double r2 = list.near_radius * list.near_radius;
+  list.near_start.assign(n + 1, 0);
+  list.near.clear();
+  if (list.near_radius <= 0) return;
+  const std::vector<int>& found = list.found;
+  std::vector<int> kept;
+  for (size_t t = 0; t < found.size(); t += 2) {
+    const int a = found[t], b = found[t + 1];
+    if ((p.col(a) - p.col(b)).squaredNorm() > r2) continue;
+    kept.push_back(a), kept.push_back(b);
+    list.near_start[a + 1]++, list.near_start[b + 1]++;
+  }
+  for (int a = 0; a < n; ++a) list.near_start[a + 1] += list.near_start[a];
+  list.near.resize(list.near_start[n]);
+  std::vector<int> next(list.near_start.begin(), list.near_start.end() - 1);
+  for (size_t t = 0; t < kept.size(); t += 2) {
+    list.near[next[kept[t]]++] = kept[t + 1];
+    list.near[next[kept[t + 1]]++] = kept[t];
+  }
+  for (int a = 0; a < n; ++a)
+    std::sort(list.near.begin() + list.near_start[a], list.near.begin() + list.near_start[a + 1]);
+}
+
 // Every pair closer than `radius`, through the cell grid; the dense offsets, then every other pair listed
 // under both of its robots, in increasing partner order.
 void build_pair_list(const Matrix2Xd& p, double radius, PairList& list) {
   const int n = static_cast<int>(p.cols());
   std::vector<int>& found = list.found;
   find_pairs_within(p, radius, list.grid, found);
+  build_near_list(p, list);
   const std::vector<char> dense = choose_dense_offsets(n, found, list);
   list.extra_start.assign(n + 1, 0);
   size_t kept = 0;
@@ -167,7 +194,10 @@ void update_pair_list(const Matrix2Xd& p, const ControlDef& c, double collision_
   // The safety filter's pair rows come from this list too (sim/safety.h).
   const double reach = std::max({cut, collision_distance, safety_pair_reach(c.safety)});
   const bool stale = pair_list_stale(p, reach + skin, skin, list, pool);
-  if (stale) build_pair_list(p, reach + skin, list);
+  if (stale) {
+    list.near_radius = c.safety.filter == SafetyFilter::barrier ? c.safety.pair_range + skin : 0.0;
+    build_pair_list(p, reach + skin, list);
+  }
   if (stale || static_cast<int>(list.part_start.size()) != parts + 1) split_pair_list(parts, list);
   copy_positions(p, list, pool);
   list.scratch.resize(parts);

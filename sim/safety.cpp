@@ -1,6 +1,7 @@
 #include "sim/safety.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -37,12 +38,27 @@ void add_wall_rows(const Vector2d& p, int i, const std::vector<Obstacle>& obstac
   }
 }
 
-void add_speed_rows(const SafetyDef& def, std::vector<HalfPlane>& rows) {
-  const double b = -def.max_step * std::cos(std::numbers::pi / 8);
-  for (int q = 0; q < 8; ++q) {
-    const double angle = q * std::numbers::pi / 4;
-    rows.push_back({-std::cos(angle), -std::sin(angle), b});
+namespace {
+
+// -(cos(q pi/4), sin(q pi/4)) for q = 0..7, and cos(pi/8): computed once, not for every robot and step.
+struct Octagon {
+  std::array<double, 8> ax, ay;
+  double inner = std::cos(std::numbers::pi / 8);  // the octagon's inner radius over its outer one
+  Octagon() {
+    for (int q = 0; q < 8; ++q) {
+      const double angle = q * std::numbers::pi / 4;
+      ax[q] = -std::cos(angle);
+      ay[q] = -std::sin(angle);
+    }
   }
+};
+const Octagon kOctagon;
+
+}  // namespace
+
+void add_speed_rows(const SafetyDef& def, std::vector<HalfPlane>& rows) {
+  const double b = -def.max_step * kOctagon.inner;
+  for (int q = 0; q < 8; ++q) rows.push_back({kOctagon.ax[q], kOctagon.ay[q], b});
 }
 
 void add_pair_rows(const std::vector<SafetyNeighbour>& near, const SafetyDef& def,
@@ -56,19 +72,15 @@ void add_pair_rows(const std::vector<SafetyNeighbour>& near, const SafetyDef& de
 
 void pair_list_neighbours(const PairList& list, int i, double range, std::vector<SafetyNeighbour>& near) {
   near.clear();
-  const int n = static_cast<int>(list.extra_start.size()) - 1;
   const double r2 = range * range;
   const double *xs = list.xs.data() + list.pad, *ys = list.ys.data() + list.pad;
-  const auto take = [&](int j) {
-    const double dx = xs[i] - xs[j], dy = ys[i] - ys[j];
+  const double xi = xs[i], yi = ys[i];
+  // Already in increasing partner order.
+  for (int t = list.near_start[i]; t < list.near_start[i + 1]; ++t) {
+    const int j = list.near[t];
+    const double dx = xi - xs[j], dy = yi - ys[j];
     if (dx * dx + dy * dy < r2) near.push_back({j, dx, dy});
-  };
-  for (const int o : list.offsets) {
-    if (i - o >= 0) take(i - o);
-    if (i + o < n) take(i + o);
   }
-  for (int t = list.extra_start[i]; t < list.extra_start[i + 1]; ++t) take(list.extra[t]);
-  std::sort(near.begin(), near.end(), [](const auto& a, const auto& b) { return a.j < b.j; });
 }
 
 void build_safety_pairs(const Matrix2Xd& p, const MpsCandidates& c, double range, SafetyPairs& out) {

@@ -40,8 +40,8 @@ void add_speed_rows(const SafetyDef& def, std::vector<HalfPlane>& rows);
 void add_pair_rows(const std::vector<SafetyNeighbour>& near, const SafetyDef& def,
                    std::vector<HalfPlane>& rows);
 
-// Robot i's neighbours closer than `range`, ascending, from the Gaussian's pair list (sim/forces.h), whose
-// reach is at least pair_range when the filter is on (update_pair_list).
+// Robot i's neighbours closer than `range` (pair_range), ascending, from the Gaussian's pair list
+// (sim/forces.h): its pairs within pair_range plus the skin, kept at each build for the filter.
 void pair_list_neighbours(const PairList& list, int i, double range, std::vector<SafetyNeighbour>& near);
 
 // Every pair closer than pair_range at p, each listed under both robots in increasing partner order (a

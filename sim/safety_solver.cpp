@@ -40,7 +40,7 @@ bool solve_two_variable(const HalfPlane* rows, int count, double vx, double vy, 
   for (int k = 0; k < count; ++k) {
     const HalfPlane& r = rows[k];
     if (r.ax * ux + r.ay * uy >= r.b) continue;
-    const double norm = std::hypot(r.ax, r.ay);
+    const double norm = std::sqrt(r.ax * r.ax + r.ay * r.ay);  // rows are of modest size: no hypot needed
     if (!(norm > 0)) return false;  // 0 >= b < 0: no point at all (never a filter row)
     // The line a . x = b as x0 + t d, d a unit vector along it.
     const double x0 = r.ax * r.b / (norm * norm), y0 = r.ay * r.b / (norm * norm);
@@ -49,10 +49,10 @@ bool solve_two_variable(const HalfPlane* rows, int count, double vx, double vy, 
     int lo_row = -1, hi_row = -1;
     for (int j = 0; j < k; ++j) {
       const HalfPlane& q = rows[j];
-      const double qn = std::hypot(q.ax, q.ay);
+      const double qn2 = q.ax * q.ax + q.ay * q.ay;
       const double den = q.ax * dx + q.ay * dy, dot = q.ax * x0 + q.ay * y0, num = q.b - dot;
-      if (std::abs(den) <= kParallelTolerance * qn) {
-        if (num > kRoundingSlack * (std::abs(q.b) + std::abs(dot) + qn)) return false;
+      if (den * den <= kParallelTolerance * kParallelTolerance * qn2) {  // |den| <= tol |q|, d a unit vector
+        if (num > kRoundingSlack * (std::abs(q.b) + std::abs(dot) + std::sqrt(qn2))) return false;
         continue;
       }
       const double t = num / den;

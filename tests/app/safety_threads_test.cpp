@@ -23,6 +23,7 @@ TEST(SafetyThreads, SameBytesForOneTwoAndThreeThreads) {
   auto sc = nlohmann::json::parse(read_file(fs::path(POLYWALL_TEST_DIR) / "split_swarm_safety.json"));
   const fs::path mps = dir / "mps.json";
   {
+    fs::create_directories(dir);
     auto m = sc;
     m["control"]["collision"] = {{"law", "mps"}, {"solver", "distributed"}};
     std::ofstream(mps) << m.dump();
