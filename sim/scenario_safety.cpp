@@ -69,18 +69,15 @@ SafetyDef read_safety(const JsonReader<json>& rd, const json& j, double r, doubl
   read("max_step", d.max_step);
   if (!(d.max_step > 0))
     rd.fail(p + ".max_step", fmt::format("expected a positive number, got {:g}", d.max_step));
-  if (d.max_step > pair_reach)
-    rd.fail(
-        p + ".max_step",
-        fmt::format("expected at most (pair_range - pair_margin) / 2 = {:g}, got {:g}: a longer step could "
-                    "bring a pair from beyond pair_range below pair_margin",
-                    pair_reach, d.max_step));
-  if (d.max_step > wall_reach)
-    rd.fail(
-        p + ".max_step",
-        fmt::format("expected at most wall_range - wall_margin = {:g}, got {:g}: a longer step could bring "
-                    "a robot from beyond wall_range below wall_margin",
-                    wall_reach, d.max_step));
+  const auto at_most = [&](double reach, const char* limit, const char* what) {
+    if (d.max_step > reach)
+      rd.fail(
+          p + ".max_step",
+          fmt::format("expected at most {} = {:g}, got {:g}: a longer step could bring {} below its margin",
+                      limit, reach, d.max_step, what));
+  };
+  at_most(pair_reach, "(pair_range - pair_margin) / 2", "a pair from beyond pair_range");
+  at_most(wall_reach, "wall_range - wall_margin", "a robot from beyond wall_range");
   return d;
 }
 
