@@ -94,18 +94,25 @@ void check_safety_start(const JsonReader<json>& rd, const Scenario& sc) {
                     "filter keeps pairs at the margin only from a start that holds it",
                     a, b, s.spacing, d.pair_margin));
   }
-  const Eigen::Matrix2Xd p = start_positions(s);
-  for (size_t k = 0; k < sc.obstacles.size(); ++k)
-    for (int i = 0; i < p.cols(); ++i) {
-      const double dist = signed_distance(sc.obstacles[k], p.col(i)).s;
-      if (dist < d.wall_margin)
-        rd.fail(
-            "control.safety.wall_margin",
-            fmt::format("robot {} starts at ({:g}, {:g}), {:g} from obstacle {} (\"{}\"), closer than "
-                        "wall_margin = {:g}: the filter keeps robots at the margin only from a start that "
-                        "holds it",
-                        i + 1, p(0, i), p(1, i), dist, k, sc.obstacles[k].name, d.wall_margin));
-    }
+  // Robot by robot, without the start's array (a scenario may hold 1e8 robots), and a polygon's exact
+  // distance only where its bound does not already clear the margin.
+  for (size_t k = 0; k < sc.obstacles.size(); ++k) {
+    const Obstacle& o = sc.obstacles[k];
+    const ObstacleBounds bounds = obstacle_bounds(o);
+    for (int c = 1; c <= s.cols; ++c)
+      for (int r = 1; r <= s.rows; ++r) {
+        const Eigen::Vector2d q(s.front_x - (c - 1) * s.spacing, s.bottom_y + (r - 1) * s.spacing);
+        if (distance_lower_bound(bounds, q) >= d.wall_margin) continue;
+        const double dist = signed_distance(o, q).s;
+        if (dist < d.wall_margin)
+          rd.fail(
+              "control.safety.wall_margin",
+              fmt::format("robot {} starts at ({:g}, {:g}), {:g} from obstacle {} (\"{}\"), closer than "
+                          "wall_margin = {:g}: the filter keeps robots at the margin only from a start that "
+                          "holds it",
+                          robot_id(c, r, s.rows), q.x(), q.y(), dist, k, o.name, d.wall_margin));
+      }
+  }
 }
 
 }  // namespace polywall
