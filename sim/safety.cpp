@@ -113,9 +113,33 @@ void table_neighbours(const Matrix2Xd& p, const SafetyPairs& table, int i,
   }
 }
 
+bool nominal_holds_clearly(int i, const Vector2d& u_nom, const std::vector<Obstacle>& obstacles,
+                           const ObstacleDistances& od, const SafetyDef& def,
+                           const std::vector<SafetyNeighbour>& near) {
+  for (size_t k = 0; k < obstacles.size(); ++k) {
+    const double s = od.s(static_cast<Eigen::Index>(k), i);
+    if (s >= 0 && s < def.wall_range) return false;  // wall rows: left to the solver
+  }
+  // Inside the octagon's inscribed circle, with room to spare for the rows' rounding.
+  const double inner = def.max_step * kOctagon.inner * (1 - kClearSlack);
+  if (!(u_nom.squaredNorm() < inner * inner)) return false;
+  const double m2 = def.pair_margin * def.pair_margin;
+  for (const SafetyNeighbour& q : near) {
+    const double d2 = q.dx * q.dx + q.dy * q.dy;
+    const double au = 2 * q.dx * u_nom.x() + 2 * q.dy * u_nom.y();
+    const double b = -(def.gamma / 2) * std::max(d2 - m2, 0.0);
+    if (!(au - b > kClearSlack * (std::abs(au) + std::abs(b)))) return false;
+  }
+  return true;
+}
+
 bool filter_robot(const Vector2d& p, int i, const Vector2d& u_nom, const std::vector<Obstacle>& obstacles,
                   const ObstacleDistances& od, const SafetyDef& def, const std::vector<SafetyNeighbour>& near,
                   std::vector<HalfPlane>& rows, Vector2d& u) {
+  if (nominal_holds_clearly(i, u_nom, obstacles, od, def, near)) {
+    u = u_nom;  // the solver would keep it too: it moves the point only for a row it breaks
+    return true;
+  }
   rows.clear();
   add_wall_rows(p, i, obstacles, od, def, rows);
   add_speed_rows(def, rows);

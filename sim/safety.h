@@ -74,6 +74,16 @@ struct SafetyState {
   SafetyTotals totals;
 };
 
+// Rows that u_nom holds by more than this (relative to the sizes of a . u and b) hold under any rounding
+// of their arithmetic.
+inline constexpr double kClearSlack = 1e-9;
+
+// Whether u_nom holds every row of robot i by more than kClearSlack, and robot i has no wall row: then the
+// solver would return u_nom unchanged, so the rows need not be built. Most robots, most steps.
+bool nominal_holds_clearly(int i, const Eigen::Vector2d& u_nom, const std::vector<Obstacle>& obstacles,
+                           const ObstacleDistances& od, const SafetyDef& def,
+                           const std::vector<SafetyNeighbour>& near);
+
 // Robot i's filtered input: its rows (walls, speed, pairs) and the exact solve; u = 0 when rounding leaves no
 // point. Returns whether it did.
 bool filter_robot(const Eigen::Vector2d& p, int i, const Eigen::Vector2d& u_nom,
