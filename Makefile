@@ -17,7 +17,7 @@ PACKAGES += clang-format
 # The Python module and its tests; dpkg-shlibdeps (dpkg-dev) for the .deb's Depends.
 PACKAGES += pybind11-dev python3-dev python3-pytest dpkg-dev
 
-.PHONY: all deps configure build report sweep suite mps test test-sanitize bench update-golden format-check deb fuzz clean
+.PHONY: all deps configure build report sweep suite mps safety test test-sanitize bench update-golden format-check deb fuzz clean
 
 all: build
 
@@ -58,6 +58,16 @@ mps: build
 	@./$(BUILD)/app/polywall report --no-video --out out/mps --sweep out/sweeps/mps-rounds \
 	  scenarios/paper-three-obstacles.json scenarios/mps/paper-three-obstacles-mps-*.json \
 	  scenarios/paper-diamond.json scenarios/mps/paper-diamond-mps-*.json
+
+# The safety filter (docs/safety.md): the matrix study (sweeps/safety-suite.json: the paper's two scenarios
+# and the suite, both methods, Gaussian and MPS distributed, filter off and on), then one report with the
+# paper's two scenarios beside their filtered versions (scenarios/safety/) and the sweep's matrix. Prints
+# index.html's path.
+safety: build
+	@./$(BUILD)/app/polywall sweep sweeps/safety-suite.json --out out/sweeps/safety-suite
+	@./$(BUILD)/app/polywall report --no-video --out out/safety --sweep out/sweeps/safety-suite \
+	  scenarios/paper-three-obstacles.json scenarios/safety/paper-three-obstacles-safety.json \
+	  scenarios/paper-diamond.json scenarios/safety/paper-diamond-safety.json
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
