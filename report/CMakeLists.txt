@@ -21,6 +21,7 @@ add_library(polywall_report
   sweep_data.cpp
   sweep_summary.cpp
   sweep_figures.cpp
+  sweep_matrix.cpp
   sweep_section.cpp
   report.cpp
 )

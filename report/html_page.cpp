@@ -45,6 +45,22 @@ table.summary tbody th { font-weight: normal; white-space: nowrap; }
 table.summary tr.family > * { border-top: 3px solid #888; }
 a.thumbs { display: flex; gap: 3px; margin-top: 3px; }
 a.thumbs img { border: 1px solid #e4e4e4; }
+.mx-wrap { overflow-x: auto; }
+table.matrix { font-size: 0.78em; }
+table.matrix th, table.matrix td { padding: 3px 6px; }
+table.matrix thead th { text-align: center; }
+table.matrix th.mx-level { text-align: right; font-weight: normal; color: #555; background: #fafafa; }
+table.matrix tbody th, table.matrix tfoot th { white-space: nowrap; }
+table.matrix .mx-edge { border-left: 3px solid #777; }
+table.matrix td { min-width: 9em; }
+.mx-free { background: #e3f4e9; color: #00603f; }
+.mx-collided { background: #fde3d6; color: #a33a00; }
+.mx-stalled { background: #fff1c9; color: #6e4d00; }
+td.mx-collided.mx-stalled { background: linear-gradient(#fde3d6 60%, #fff1c9 60%); }
+.mx-diverged, .mx-none { background: #eee; color: #666; }
+.mx-closest { color: #555; font-size: 0.92em; }
+.mx-behind { color: #6e4d00; }
+.mx-legend span { padding: 0 4px; font-weight: bold; }
 footer { margin-top: 3em; border-top: 1px solid #ddd; padding-top: 8px; color: #555; font-size: 0.9em; }
 )";
 

@@ -20,6 +20,9 @@ const std::vector<SummaryColumn> kSummaryColumns = {
     {"detour.mean", "mean detour"},
     {"cleared_step", "cleared at step"},
     {"stuck.robots", "stuck robots"},
+    {"behind.robots", "robots behind at the end"},
+    {"safety.changed_steps", "filter: changed robot-steps"},
+    {"safety.correction_max", "filter: largest correction"},
 };
 
 namespace {
@@ -71,13 +74,15 @@ nlohmann::ordered_json value_json(const MetricValue& v) {
   return std::visit(Json{}, v);
 }
 
-// The scenario without its name, description and collision law: scenarios that differ only in the law
-// (the Gaussian, mps central, mps distributed) have one family and sit in adjacent rows.
+// The scenario without its name, description, collision law and safety filter: scenarios that differ only
+// in those (the Gaussian, mps central, mps distributed; the filter off and on) have one family and sit in
+// adjacent rows.
 std::string family_of(const Scenario& sc) {
   nlohmann::ordered_json j = scenario_to_json(sc);
   j.erase("name");
   j.erase("description");
   j["control"].erase("collision");
+  j["control"].erase("safety");
   return j.dump();
 }
 
@@ -104,6 +109,20 @@ bool any_mps(const std::vector<ScenarioSection>& sections) {
   return false;
 }
 
+// The columns of the page: every one whose metric exists, the filter's only when a scenario has it.
+std::vector<std::pair<const SummaryColumn*, const MetricDef*>> shown_columns(
+    const std::vector<ScenarioSection>& sections) {
+  std::vector<std::pair<const SummaryColumn*, const MetricDef*>> out;
+  for (const SummaryColumn& c : kSummaryColumns) {
+    const MetricDef* def = find_metric(c.key);
+    if (!def) continue;
+    bool shown = !std::string_view(c.key).starts_with("safety.");
+    for (const ScenarioSection& s : sections) shown = shown || metric_applies(*def, *s.scenario);
+    if (shown) out.emplace_back(&c, def);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string summary_table(const std::vector<ScenarioSection>& sections) {
@@ -111,9 +130,10 @@ std::string summary_table(const std::vector<ScenarioSection>& sections) {
   const bool laws = any_mps(sections);
   std::string head1 = "<tr><th scope=\"col\" rowspan=\"2\">scenario</th>", head2 = "<tr>";
   if (laws) head1 += "<th scope=\"col\" rowspan=\"2\">robot–robot law</th>";
-  for (const SummaryColumn& c : kSummaryColumns) {
+  const auto columns = shown_columns(sections);
+  for (const auto& [c, def] : columns) {
     head1 += fmt::format("<th scope=\"colgroup\" colspan=\"{}\">{}</th>", kAllMethods.size(),
-                         html_escape(c.heading));
+                         html_escape(c->heading));
     for (Method m : kAllMethods)
       head2 += fmt::format("<th scope=\"col\" class=\"m-{0}\">{0}</th>", method_name(m));
   }
@@ -131,10 +151,8 @@ std::string summary_table(const std::vector<ScenarioSection>& sections) {
                        laws && family_start ? " class=\"family\"" : "", html_escape(section_anchor(i)),
                        html_escape(s.scenario->name), thumbnails(s, section_anchor(i)));
     if (laws) out += fmt::format("<td>{}</td>", html_escape(collision_label(s.scenario->control.collision)));
-    for (const SummaryColumn& c : kSummaryColumns) {
-      const MetricDef* def = find_metric(c.key);
+    for (const auto& [c, def] : columns)
       for (Method m : kAllMethods) out += cell(*def, run_of(s.runs, m), s.runs);
-    }
     out += "</tr>\n";
   }
   return out + "</tbody>\n</table>\n";

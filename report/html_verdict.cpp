@@ -46,6 +46,38 @@ std::vector<std::string> stuck_clauses(const std::vector<const RunResult*>& runs
   return parts;
 }
 
+// "12 polygon_wall robots are still behind the obstacles at the last step", one per method with any: a
+// swarm held back (by a filter, a trap) must show in the verdict even when nothing collided.
+std::vector<std::string> behind_clauses(const std::vector<const RunResult*>& runs) {
+  std::vector<std::string> parts;
+  for (const RunResult* r : runs) {
+    const long long n = static_cast<long long>(number(r->metrics, "behind.robots").value_or(0));
+    if (n > 0)
+      parts.push_back(fmt::format("{} {} robot{} still behind the obstacles at the last step", n,
+                                  method_name(r->method), n == 1 ? " is" : "s are"));
+  }
+  return parts;
+}
+
+// "the safety filter changed 5210 polygon_wall robot-steps (the largest correction 0.0213) and stopped
+// 3", one per method run with the filter.
+std::vector<std::string> safety_clauses(const std::vector<const RunResult*>& runs) {
+  std::vector<std::string> parts;
+  for (const RunResult* r : runs) {
+    const auto changed = number(r->metrics, "safety.changed_steps");
+    if (!changed) continue;
+    std::string c = fmt::format("the safety filter changed {} {} robot-step{}", *changed,
+                                method_name(r->method), *changed == 1 ? "" : "s");
+    if (*changed > 0)
+      c += fmt::format(" (the largest correction {})",
+                       format_number(number(r->metrics, "safety.correction_max").value_or(NAN), 3));
+    const double zeroed = number(r->metrics, "safety.zeroed_steps").value_or(0);
+    if (zeroed > 0) c += fmt::format(" and stopped {} for rounding", zeroed);
+    parts.push_back(std::move(c));
+  }
+  return parts;
+}
+
 std::string collision_text(const Metrics& m) {
   std::vector<std::string> parts;
   for (const auto& [key, noun] : kCollisionSteps) {
@@ -74,6 +106,11 @@ std::string verdict(const std::vector<const RunResult*>& runs, bool has_obstacle
       s += fmt::format("{}{} has {}.", s.empty() ? "" : " ", method_name(r->method),
                        collision_text(r->metrics));
     for (const auto& c : stuck_clauses(runs)) s += " " + c + ".";
+    for (const auto& c : behind_clauses(runs)) s += " " + c + ".";
+    for (std::string c : safety_clauses(runs)) {
+      c[0] = 'T';  // a sentence of its own here
+      s += " " + c + ".";
+    }
     return s.empty() ? "No method was run." : s;
   }
   const Metrics& a = pot->metrics;
@@ -92,6 +129,8 @@ std::string verdict(const std::vector<const RunResult*>& runs, bool has_obstacle
                                   collision_text(a), collision_text(b)));
 
   for (auto& c : stuck_clauses(runs)) clauses.push_back(std::move(c));
+  for (auto& c : behind_clauses(runs)) clauses.push_back(std::move(c));
+  for (auto& c : safety_clauses(runs)) clauses.push_back(std::move(c));
 
   // "it" stands for polygon_wall only right after a clause about polygon_wall.
   bool about_pw = false;

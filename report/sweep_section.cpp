@@ -7,6 +7,7 @@
 #include "report/html_text.h"
 #include "report/plot_draw.h"
 #include "report/sweep_figures.h"
+#include "report/sweep_matrix.h"
 #include "report/sweep_summary.h"
 
 namespace polywall::report {
@@ -83,9 +84,10 @@ Figure draw_figure(const StudySummary& s, const SweepMetric& metric, double lo, 
   return f;
 }
 
+// A categorical study is a cell of the matrix, not a figure of its own.
 bool drawable(const SweepStudy& s) {
   const size_t n = varying_axes(s).size();
-  return n == 1 || n == 2;
+  return (n == 1 || n == 2) && !categorical(s);
 }
 
 // Figures drawn so far of how many, for the progress callback.
@@ -171,7 +173,7 @@ RawSection sweep_section(const SweepData& sweep, AssetStore& store, const std::s
   for (const SweepStudy& s : sweep.studies) sums.push_back(summarise(sweep, s));
   const auto pairs = pair_studies(sweep.studies);
   for (const auto& [a, b] : pairs)
-    if (b != kNoStudy)
+    if (b != kNoStudy && !categorical(sweep.studies[a]) && !categorical(sweep.studies[b]))
       out += fmt::format("<p class=\"verdict\"><strong>Easier to design?</strong> {}</p>\n",
                          html_escape(comparison_sentence(sums[a], sums[b])));
   out +=
@@ -179,12 +181,18 @@ RawSection sweep_section(const SweepData& sweep, AssetStore& store, const std::s
       "wall. The fractions depend on the ranges the sweep file gives each axis: they compare methods fairly "
       "when both grids span like factors around the base values.</p>\n";
   out += "<h3>Headline</h3>\n" + sweep_headline_table(sweep);
+  for (const SweepMatrix& m : sweep_matrices(sweep)) {
+    std::string title;
+    for (const std::string& a : m.axes) title += fmt::format(" &times; <code>{}</code>", html_escape(a));
+    out += fmt::format("<h3>Matrix: scenario &times; method{}</h3>\n", title) + sweep_matrix_html(m);
+  }
 
   const std::string stem = safe_file_name(sweep.name);
   FigureCount count{0, 0, progress};
   for (const SweepStudy& st : sweep.studies)
     count.total += drawable(st) ? static_cast<long long>(std::size(kSweepMetrics)) : 0;
   for (const auto& [a, b] : pairs) {
+    if (categorical(sweep.studies[a]) && (b == kNoStudy || categorical(sweep.studies[b]))) continue;
     std::vector<const StudySummary*> group = {&sums[a]};
     std::string title = html_escape(sweep.studies[a].name);
     if (b != kNoStudy) {

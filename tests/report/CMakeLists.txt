@@ -8,6 +8,7 @@ add_executable(polywall_report_tests
   summary_test.cpp
   sweep_data_test.cpp
   sweep_summary_test.cpp
+  sweep_matrix_test.cpp
   sweep_escaping_test.cpp
   heatmap_test.cpp
 )

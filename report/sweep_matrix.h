@@ -1,0 +1,45 @@
+// Categorical studies as one matrix: a sweep whose studies vary only named values (control.safety
+// {none, barrier}, control.collision {gaussian, mps}, ...) over many scenarios reads best as one table,
+// rows the scenarios and columns every method x value combination, each cell saying whether that run
+// collided, stalled or came through. Heat maps of two-by-two grids would say the same thing 26 times.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "report/sweep_data.h"
+
+namespace polywall::report {
+
+// The results.csv column of the robots not past the obstacles at the last step (metrics.json's behind).
+inline constexpr const char* kColBehind = "behind.robots";
+
+// A study the matrix shows: at least one axis varies, and every axis that varies is a list of names or
+// objects (a labelled axis), not numbers.
+bool categorical(const SweepStudy& study);
+
+// One matrix: the categorical studies that share the same labelled axes (same paths, same order).
+struct SweepMatrix {
+  std::vector<std::string> axes;                 // the labelled axes' paths, in the studies' order
+  std::vector<std::vector<std::string>> labels;  // per axis, its values' labels (first seen first)
+  std::vector<Method> methods;                   // in plan order of first appearance
+  std::vector<std::string> scenarios;            // the rows, in plan order of first appearance
+  // scenarios x columns; nullptr where the sweep has no such run. A column is a method and one label
+  // per axis: method slowest, then the axes in order, the last fastest (column_of).
+  std::vector<const SweepRow*> cells;
+
+  size_t columns() const;
+  const SweepRow* at(size_t scenario, size_t column) const { return cells[scenario * columns() + column]; }
+};
+
+// The matrices of a sweep's categorical studies, in plan order of their first study.
+std::vector<SweepMatrix> sweep_matrices(const SweepData& sweep);
+
+// What one cell says.
+enum class CellState { missing, diverged, collision_free, collided, stalled, collided_and_stalled };
+CellState cell_state(const SweepRow* row);
+
+// The matrix as an HTML table with a legend and, per column, how many scenarios came through.
+std::string sweep_matrix_html(const SweepMatrix& matrix);
+
+}  // namespace polywall::report
