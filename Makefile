@@ -109,9 +109,11 @@ configure-sanitize: deps
 bench: build
 	@./$(BUILD)/bench/polywall_bench
 
-# polywall against MODEL.md in NumPy with SciPy's cKDTree (bench/compare_numpy.py), on the paper's diamond,
-# one thread each: prints both steps/s and the ratio. BENCH_STEPS steps each (the NumPy side takes ~20 s).
-PACKAGES += python3-scipy
+# polywall against MODEL.md in NumPy with SciPy's cKDTree and in Numba with a cell list, the strongest Python
+# a user would write (bench/compare_numpy.py), on the paper's diamond, one thread each: prints the three
+# side by side (Numba's compile time apart) and checks they end within 1e-9. BENCH_STEPS steps each (the
+# NumPy side takes ~20 s).
+PACKAGES += python3-scipy python3-numba
 BENCH_STEPS ?= 3000
 .PHONY: bench-compare
 bench-compare: build
