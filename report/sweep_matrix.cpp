@@ -67,8 +67,8 @@ const char* state_class(CellState s) {
 }
 
 std::string closest_text(const SweepRow& r) {
-  std::string out = "pair " + format_number(r.get(kColMinPair), 3);
-  if (std::isfinite(r.get(kColMinWall))) out += ", wall " + format_number(r.get(kColMinWall), 3);
+  std::string out = "pair " + format_number(r.get(kColMinPair), 2);
+  if (std::isfinite(r.get(kColMinWall))) out += ", wall " + format_number(r.get(kColMinWall), 2);
   return out;
 }
 
@@ -89,7 +89,7 @@ std::string cell_html(const SweepRow* r, size_t column, const SweepMatrix& m) {
     if (walls > 0) body += fmt::format("<br>{} wall-steps", count_text(walls));
   }
   if (s == CellState::stalled || s == CellState::collided_and_stalled)
-    body += fmt::format("<br><b class=\"mx-behind\">&#9208; stalled: {} behind</b>",
+    body += fmt::format("<br><b class=\"mx-behind\">&#8856; stalled: {} behind</b>",
                         count_text(r->get(kColBehind)));
   body += fmt::format("<br><span class=\"mx-closest\">{}</span>", closest_text(*r));
   return fmt::format("<td class=\"{}\" title=\"{}\">{}</td>", cls, html_escape(r->run_id), body);
@@ -206,7 +206,7 @@ std::string sweep_matrix_html(const SweepMatrix& m) {
       "<p class=\"mx-legend\"><span class=\"mx-free\">&#10003; collision-free</span> no two robots closer "
       "than 2r, no robot closer than r to a wall; <span class=\"mx-collided\">&#10007; collided</span> with "
       "the "
-      "robot-robot pair-steps and robot-wall robot-steps counted; <span class=\"mx-stalled\">&#9208; "
+      "robot-robot pair-steps and robot-wall robot-steps counted; <span class=\"mx-stalled\">&#8856; "
       "stalled</span> robots not past the obstacles at the last step (<code>behind</code>); under each, the "
       "closest approach of a pair and to a wall.</p>\n";
   out += "<div class=\"mx-wrap\"><table class=\"matrix\">\n" + header_html(m) + "<tbody>\n";

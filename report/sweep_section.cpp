@@ -180,12 +180,14 @@ RawSection sweep_section(const SweepData& sweep, AssetStore& store, const std::s
       "<p>A run is collision-free when no two robots come closer than 2r and no robot closer than r to a "
       "wall. The fractions depend on the ranges the sweep file gives each axis: they compare methods fairly "
       "when both grids span like factors around the base values.</p>\n";
-  out += "<h3>Headline</h3>\n" + sweep_headline_table(sweep);
+  // The matrix first: it is the one picture of a categorical sweep, and the headline's row per study
+  // would push it a page down.
   for (const SweepMatrix& m : sweep_matrices(sweep)) {
     std::string title;
     for (const std::string& a : m.axes) title += fmt::format(" &times; <code>{}</code>", html_escape(a));
     out += fmt::format("<h3>Matrix: scenario &times; method{}</h3>\n", title) + sweep_matrix_html(m);
   }
+  out += "<h3>Headline</h3>\n" + sweep_headline_table(sweep);
 
   const std::string stem = safe_file_name(sweep.name);
   FigureCount count{0, 0, progress};

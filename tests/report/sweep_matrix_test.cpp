@@ -120,7 +120,7 @@ TEST(SweepMatrix, CellsSayWhatHappenedWithCounts) {
   EXPECT_NE(html.find("4.1M wall-steps"), std::string::npos);
   EXPECT_NE(html.find("stalled: 12 behind"), std::string::npos);
   EXPECT_NE(html.find("diverged"), std::string::npos);
-  EXPECT_NE(html.find("pair 0.25, wall 0.125"), std::string::npos);
+  EXPECT_NE(html.find("pair 0.25, wall 0.13"), std::string::npos);
   // The footer: of four runs, one came through (law 0, filter 1), one per column.
   EXPECT_NE(html.find("<td class=\"num mx-edge\">0 of 1</td><td class=\"num\">1 of 1</td>"),
             std::string::npos);
