@@ -37,7 +37,7 @@ SweepData make_sweep(const std::vector<std::pair<std::string, std::string>>& stu
         {{"index", index}, {"study", study}, {"method", method}, {"values", values}, {"run_id", id}});
     csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},2,{}\n", index, study, method, id,
                        o.diverged ? "diverged" : "ok", axes_csv, o.diverged ? "" : "0.25",
-                       o.diverged ? "" : std::to_string(o.pairs), o.diverged ? "" : "0.125",
+                       o.diverged ? "" : std::to_string(o.pairs), o.diverged ? "" : "0.0973",
                        o.diverged ? "" : std::to_string(o.walls), o.diverged ? "" : "1.01",
                        o.behind < 0 || o.diverged ? "" : std::to_string(o.behind));
     ++index;
@@ -120,7 +120,7 @@ TEST(SweepMatrix, CellsSayWhatHappenedWithCounts) {
   EXPECT_NE(html.find("4.1M wall-steps"), std::string::npos);
   EXPECT_NE(html.find("stalled: 12 behind"), std::string::npos);
   EXPECT_NE(html.find("diverged"), std::string::npos);
-  EXPECT_NE(html.find("pair 0.25, wall 0.13"), std::string::npos);
+  EXPECT_NE(html.find("pair 0.25, wall 0.097"), std::string::npos);
   // The footer: of four runs, one came through (law 0, filter 1), one per column.
   EXPECT_NE(html.find("<td class=\"num mx-edge\">0 of 1</td><td class=\"num\">1 of 1</td>"),
             std::string::npos);
