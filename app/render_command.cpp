@@ -49,10 +49,12 @@ options:
                      DIR/side_by_side/frames/
   --size WxH         image size in pixels (default 1280x720); --video rounds it down to even numbers
   --gl B             osmesa (default) or egl (EGL surfaceless, OSMesa's successor in Mesa >= 25.1)
-  --colour C         plain (default) or pressure: snapshots, frames and video colour each robot by its
-                     MPS pressure P_i (viridis, one scale for the whole run, with a colour bar). Needs a
-                     scenario with control.collision {"law": "mps"}; the files get "-pressure" in their
-                     names: snapshot-<step>-pressure.png, snapshots-pressure.png, frames-pressure/
+  --colour C         plain (default), pressure or safety: snapshots, frames and video colour each robot
+                     by its MPS pressure P_i, or by the safety filter's correction |u_i - u_nom_i| of
+                     the step from that frame (viridis, one scale for the whole run, with a colour bar).
+                     pressure needs a scenario with control.collision {"law": "mps"}, safety one with
+                     control.safety {"filter": "barrier"}; the files get "-pressure" or "-safety" in
+                     their names: snapshot-<step>-safety.png, snapshots-safety.png, frames-safety/
   --quiet            no progress bar and no summary (the bar is shown only on a terminal anyway)
   --help             this text
 
@@ -69,7 +71,7 @@ struct Plan {
   std::optional<std::string> video;
   int every = 10, fps = 30, width = 1280, height = 720;
   render::Backend backend = render::kDefaultBackend;
-  bool pressure = false;  // --colour pressure
+  render::RobotColour colour = render::RobotColour::plain;  // --colour
 };
 
 std::pair<int, int> parse_size(const std::string& s) {
@@ -113,17 +115,24 @@ Plan make_plan(const cli::Args& args) {
   if (!p.snapshots && !p.trajectories && !moving) p.snapshots = p.trajectories = true;
 
   const std::string colour = args.value_or("colour", "plain");
-  if (colour != "plain" && colour != "pressure")
-    throw InputError(fmt::format("--colour {}: expected plain or pressure", colour));
-  p.pressure = colour == "pressure";
-  if (p.pressure && !p.snapshots && !moving)
-    throw InputError("--colour pressure colours --snapshots, --frames and --video; add one");
+  if (colour != "plain" && colour != "pressure" && colour != "safety")
+    throw InputError(fmt::format("--colour {}: expected plain, pressure or safety", colour));
+  p.colour = colour == "pressure" ? render::RobotColour::pressure
+             : colour == "safety" ? render::RobotColour::safety
+                                  : render::RobotColour::plain;
+  if (p.colour != render::RobotColour::plain && !p.snapshots && !moving)
+    throw InputError(fmt::format("--colour {} colours --snapshots, --frames and --video; add one", colour));
 
   p.scenario = load_scenario(args.positionals()[0]);
-  if (p.pressure && p.scenario.control.collision.law != CollisionLaw::mps)
+  if (p.colour == render::RobotColour::pressure && p.scenario.control.collision.law != CollisionLaw::mps)
     throw InputError(
         fmt::format("--colour pressure: {} uses the Gaussian repulsion, which has no pressure; "
                     "set control.collision to {{\"law\": \"mps\"}}",
+                    p.scenario.source));
+  if (p.colour == render::RobotColour::safety && p.scenario.control.safety.filter == SafetyFilter::none)
+    throw InputError(
+        fmt::format("--colour safety: {} runs without the safety filter, which corrects nothing; "
+                    "set control.safety to {{\"filter\": \"barrier\"}}",
                     p.scenario.source));
   p.methods = select_methods(p.scenario, args.value_or("method", "both"));
   if (p.side_by_side && p.methods.size() < 2)
@@ -170,7 +179,7 @@ struct Drawing {
   const std::vector<RunResult>& runs;
   const render::Scene& scene;
   render::Renderer& renderer;
-  std::string tag;  // "-pressure" in the names of images coloured by pressure, else ""
+  std::string tag;  // "-pressure" or "-safety" in the names of images coloured by value, else ""
   int written = 0;
 
   void write(const std::string& path, const render::Frame& frame, int level = render::kPngSmall) {
@@ -261,10 +270,14 @@ int render_command(int argc, char** argv) {
   std::vector<const RunResult*> run_ptrs;
   for (const auto& r : runs) run_ptrs.push_back(&r);
   render::Scene scene = render::make_scene(p.scenario, run_ptrs);
-  if (p.pressure) render::colour_by_pressure(scene);
+  if (p.colour == render::RobotColour::pressure) render::colour_by_pressure(scene);
+  if (p.colour == render::RobotColour::safety) render::colour_by_correction(scene);
   render::Renderer renderer(p.backend, p.width, p.height);
 
-  Drawing d{p, runs, scene, renderer, p.pressure ? "-pressure" : ""};
+  const char* tag = p.colour == render::RobotColour::pressure ? "-pressure"
+                    : p.colour == render::RobotColour::safety ? "-safety"
+                                                              : "";
+  Drawing d{p, runs, scene, renderer, tag};
   for (size_t k = 0; k < runs.size(); ++k) {
     const std::string sub = (fs::path(p.dir) / method_name(runs[k].method)).string();
     ensure_directory(sub);

@@ -35,8 +35,9 @@ class RenderError : public RuntimeError {
   using RuntimeError::RuntimeError;
 };
 
-// How robots are coloured: all alike, or by their MPS pressure P_i (viridis, with a colour bar).
-enum class RobotColour { plain, pressure };
+// How robots are coloured: all alike, by their MPS pressure P_i, or by the safety filter's correction
+// |u_i - u_nom_i| (both viridis, with a colour bar).
+enum class RobotColour { plain, pressure, safety };
 
 // What every image of one scenario is drawn from. Built once, so all frames share one view.
 struct Scene {
@@ -44,7 +45,7 @@ struct Scene {
   std::vector<const RunResult*> runs;  // the methods to draw, in the order panels show them
   WorldBox view;                       // what each panel shows (before fitting its aspect)
   RobotColour colour = RobotColour::plain;
-  double pressure_max = 0;  // the colour bar's top: the largest P_i of any kept frame of any run
+  double colour_max = 0;  // the colour bar's top: the largest value of any kept frame of any run
 };
 
 // scenario.view when set, else the box around every saved position of every run and every obstacle,
@@ -54,6 +55,10 @@ Scene make_scene(const Scenario& scenario, std::vector<const RunResult*> runs);
 // Colours the scene's robots by pressure, on one scale for all its frames. Every run must hold its
 // pressure (RunResult::pressure, an mps scenario's); RenderError otherwise.
 void colour_by_pressure(Scene& scene);
+// Colours them by the safety filter's correction |u_i - u_nom_i| of the step from each frame, on one
+// scale. Every run must hold it (RunResult::correction, a scenario with control.safety); RenderError
+// otherwise.
+void colour_by_correction(Scene& scene);
 
 // One panel of an image, as its sidecar records it.
 struct PanelInfo {

@@ -46,17 +46,22 @@ std::vector<float> robot_pixels(const RunResult& run, int step, const Camera& c)
 
 bool valid_id(const RunResult& run, int id) { return id >= 1 && id <= run.robots(); }
 
-// Pressure colours are drawn as this many bands of the colour map, one instanced draw call each: finer
+// Colours by value are drawn as this many bands of the colour map, one instanced draw call each: finer
 // than the eye tells apart on a disc a few pixels wide.
-constexpr int kPressureBands = 64;
+constexpr int kColourBands = 64;
 // Room right of the plot for the colour bar and its tick labels, and the bar's width, in font heights.
 constexpr double kColourBarRoomEm = 5.5, kColourBarWidthEm = 0.9;
 
-// Robot i's band of the colour map at `step`: P_i on the scene's scale 0 .. pressure_max.
-int pressure_band(const Scene& scene, const RunResult& run, int step, Eigen::Index i) {
-  const double p = run.pressure(i, step / run.save_every);
-  const double t = scene.pressure_max > 0 ? p / scene.pressure_max : 0.0;
-  return std::clamp(static_cast<int>(t * kPressureBands), 0, kPressureBands - 1);
+// What the scene colours robots by: P_i or |u_i - u_nom_i|, N x frames.
+const Eigen::MatrixXd& colour_values(const Scene& scene, const RunResult& run) {
+  return scene.colour == RobotColour::pressure ? run.pressure : run.correction;
+}
+
+// Robot i's band of the colour map at `step`: its value on the scene's scale 0 .. colour_max.
+int colour_band(const Scene& scene, const RunResult& run, int step, Eigen::Index i) {
+  const double p = colour_values(scene, run)(i, step / run.save_every);
+  const double t = scene.colour_max > 0 ? p / scene.colour_max : 0.0;
+  return std::clamp(static_cast<int>(t * kColourBands), 0, kColourBands - 1);
 }
 
 }  // namespace
@@ -126,16 +131,16 @@ struct Renderer::Impl {
     painter->clip({c.left, c.top, c.width, c.height});
     const double r = scene.scenario->swarm.robot_radius * c.scale;
     const float radius = float(std::max(r, kMinRobotRadiusPx));
-    if (scene.colour == RobotColour::pressure) {
+    if (scene.colour != RobotColour::plain) {
       const std::vector<float> px = robot_pixels(run, step, c);
-      std::vector<std::vector<float>> bands(kPressureBands);
+      std::vector<std::vector<float>> bands(kColourBands);
       for (Eigen::Index i = 0; i < run.robots(); ++i) {
-        std::vector<float>& band = bands[pressure_band(scene, run, step, i)];
+        std::vector<float>& band = bands[colour_band(scene, run, step, i)];
         band.push_back(px[2 * i]);
         band.push_back(px[2 * i + 1]);
       }
-      for (int k = 0; k < kPressureBands; ++k)
-        if (!bands[k].empty()) painter->discs(bands[k], radius, viridis_rgba((k + 0.5) / kPressureBands));
+      for (int k = 0; k < kColourBands; ++k)
+        if (!bands[k].empty()) painter->discs(bands[k], radius, viridis_rgba((k + 0.5) / kColourBands));
     } else {
       painter->discs(robot_pixels(run, step, c), radius, kRobot);
     }
@@ -219,7 +224,7 @@ struct Renderer::Impl {
   void swarm_panel(Frame& f, const Scene& scene, const RunResult& run, int step, const PixelRect& panel,
                    std::string title) {
     check_step(run, step);
-    const bool bar = scene.colour == RobotColour::pressure;
+    const bool bar = scene.colour != RobotColour::plain;
     PixelRect plot = panel;
     if (bar) plot.width = std::max(1, plot.width - static_cast<int>(std::lround(kColourBarRoomEm * font())));
     Camera c = panel_camera(scene.view, plot, font());
@@ -229,8 +234,8 @@ struct Renderer::Impl {
       text.colour_bar =
           ColourBar{{left, c.top, static_cast<int>(std::lround(kColourBarWidthEm * font())), c.height},
                     0.0,
-                    scene.pressure_max > 0 ? scene.pressure_max : 1.0,
-                    "pressure P"};
+                    scene.colour_max > 0 ? scene.colour_max : 1.0,
+                    scene.colour == RobotColour::pressure ? "pressure P" : "|u - u_nom|"};
     }
     obstacles(scene, c);
     swarm(scene, run, step, c, text);

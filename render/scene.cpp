@@ -54,15 +54,31 @@ Scene make_scene(const Scenario& scenario, std::vector<const RunResult*> runs) {
   return s;
 }
 
-void colour_by_pressure(Scene& scene) {
-  scene.colour = RobotColour::pressure;
-  scene.pressure_max = 0;
+namespace {
+
+// One colour scale for every run's `values` (N x frames each); `missing` says why a run has none.
+void colour_by(Scene& scene, RobotColour colour, const Eigen::MatrixXd RunResult::*values,
+               const char* missing) {
+  scene.colour = colour;
+  scene.colour_max = 0;
   for (const RunResult* run : scene.runs) {
-    if (run->pressure.cols() != run->frames() || run->pressure.rows() != run->robots())
-      throw RenderError(fmt::format("the {} run of {} holds no pressure (its collision law is not mps)",
-                                    method_name(run->method), scene.scenario->name));
-    if (run->pressure.size()) scene.pressure_max = std::max(scene.pressure_max, run->pressure.maxCoeff());
+    const Eigen::MatrixXd& v = run->*values;
+    if (v.cols() != run->frames() || v.rows() != run->robots())
+      throw RenderError(fmt::format("the {} run of {} holds no {}", method_name(run->method),
+                                    scene.scenario->name, missing));
+    if (v.size()) scene.colour_max = std::max(scene.colour_max, v.maxCoeff());
   }
+}
+
+}  // namespace
+
+void colour_by_pressure(Scene& scene) {
+  colour_by(scene, RobotColour::pressure, &RunResult::pressure, "pressure (its collision law is not mps)");
+}
+
+void colour_by_correction(Scene& scene) {
+  colour_by(scene, RobotColour::safety, &RunResult::correction,
+            "safety-filter correction (its control.safety is none)");
 }
 
 }  // namespace polywall::render

@@ -6,6 +6,7 @@
 #include "report/html_tables.h"
 #include "report/html_text.h"
 #include "report/html_verdict.h"
+#include "sim/names.h"
 
 namespace polywall::report {
 
@@ -45,6 +46,8 @@ table.summary tbody th { font-weight: normal; white-space: nowrap; }
 table.summary tr.family > * { border-top: 3px solid #888; }
 a.thumbs { display: flex; gap: 3px; margin-top: 3px; }
 a.thumbs img { border: 1px solid #e4e4e4; }
+h2 .filter { font-size: 0.7em; font-weight: normal; color: #fff; background: #0072b2; padding: 1px 8px;
+             border-radius: 3px; vertical-align: middle; }
 .mx-wrap { overflow-x: auto; }
 table.matrix { font-size: 0.78em; }
 table.matrix th, table.matrix td { padding: 3px 6px; }
@@ -72,8 +75,13 @@ std::string figures(const std::vector<Figure>& figs, bool side_by_side) {
 
 std::string section(const ScenarioSection& s, size_t index) {
   const Scenario& sc = *s.scenario;
-  std::string out =
-      fmt::format("<section id=\"{}\">\n<h2>{}</h2>\n", section_anchor(index), html_escape(sc.name));
+  // A filtered scenario says so where a reader lands: its runs are not the paper's step.
+  const std::string filter = sc.control.safety.filter == SafetyFilter::none
+                                 ? ""
+                                 : fmt::format(" <span class=\"filter\">with the {} safety filter</span>",
+                                               safety_filter_name(sc.control.safety.filter));
+  std::string out = fmt::format("<section id=\"{}\">\n<h2>{}{}</h2>\n", section_anchor(index),
+                                html_escape(sc.name), filter);
   if (!sc.description.empty())
     out += fmt::format("<p class=\"description\">{}</p>\n", html_escape(sc.description));
   out += "<dl class=\"facts\">\n";

@@ -8,6 +8,7 @@
 #include "report/html_tables.h"
 #include "report/html_text.h"
 #include "sim/metrics_table.h"
+#include "sim/names.h"
 #include "sim/scenario_json.h"
 
 namespace polywall::report {
@@ -124,13 +125,21 @@ std::vector<std::pair<const SummaryColumn*, const MetricDef*>> shown_columns(
   return out;
 }
 
+bool any_filter(const std::vector<ScenarioSection>& sections) {
+  for (const ScenarioSection& s : sections)
+    if (s.scenario->control.safety.filter != SafetyFilter::none) return true;
+  return false;
+}
+
 }  // namespace
 
 std::string summary_table(const std::vector<ScenarioSection>& sections) {
   // With the MPS pressure in the page, a column names each row's collision law.
-  const bool laws = any_mps(sections);
+  // With the safety filter in the page, likewise a column names each row's filter.
+  const bool laws = any_mps(sections), filters = any_filter(sections);
   std::string head1 = "<tr><th scope=\"col\" rowspan=\"2\">scenario</th>", head2 = "<tr>";
   if (laws) head1 += "<th scope=\"col\" rowspan=\"2\">robot–robot law</th>";
+  if (filters) head1 += "<th scope=\"col\" rowspan=\"2\">safety filter</th>";
   const auto columns = shown_columns(sections);
   for (const auto& [c, def] : columns) {
     head1 += fmt::format("<th scope=\"colgroup\" colspan=\"{}\">{}</th>", kAllMethods.size(),
@@ -142,16 +151,18 @@ std::string summary_table(const std::vector<ScenarioSection>& sections) {
       "<table class=\"summary\">\n<thead>\n" + head1 + "</tr>\n" + head2 + "</tr>\n</thead>\n<tbody>\n";
   std::vector<size_t> order(sections.size());
   std::iota(order.begin(), order.end(), 0);
-  if (laws) order = rows_by_family(sections);
+  if (laws || filters) order = rows_by_family(sections);
   for (size_t row = 0; row < order.size(); ++row) {
     const size_t i = order[row];
     const ScenarioSection& s = sections[i];
     const bool family_start =
         row == 0 || family_of(*sections[order[row - 1]].scenario) != family_of(*s.scenario);
     out += fmt::format("<tr{}><th scope=\"row\"><a href=\"#{}\">{}</a><br>{}</th>",
-                       laws && family_start ? " class=\"family\"" : "", html_escape(section_anchor(i)),
-                       html_escape(s.scenario->name), thumbnails(s, section_anchor(i)));
+                       (laws || filters) && family_start ? " class=\"family\"" : "",
+                       html_escape(section_anchor(i)), html_escape(s.scenario->name),
+                       thumbnails(s, section_anchor(i)));
     if (laws) out += fmt::format("<td>{}</td>", html_escape(collision_label(s.scenario->control.collision)));
+    if (filters) out += fmt::format("<td>{}</td>", safety_filter_name(s.scenario->control.safety.filter));
     for (const auto& [c, def] : columns)
       for (Method m : kAllMethods) out += cell(*def, run_of(s.runs, m), s.runs);
     out += "</tr>\n";

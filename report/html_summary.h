@@ -20,8 +20,10 @@ extern const std::vector<SummaryColumn> kSummaryColumns;
 // One row per scenario, each metric's methods in adjacent columns; a thumbnail of the scenario's
 // trajectory overlays links to its section. Collisions and stuck robots that are not
 // zero are red, the better value is marked as in the metrics table, a null cleared step reads "never".
-// When a scenario uses the MPS pressure, a column names each row's robot-robot law, and scenarios that
-// differ only in that law (the Gaussian, mps central, mps distributed) are grouped in adjacent rows.
+// When a scenario uses the MPS pressure, a column names each row's robot-robot law, and when one uses the
+// safety filter, a column names each row's filter; scenarios that differ only in those (the Gaussian, mps
+// central, mps distributed; the filter off and on) are grouped in adjacent rows. The filter's own metrics
+// get columns only when a scenario of the page has the filter.
 std::string summary_table(const std::vector<ScenarioSection>& sections);
 
 // report.json: {"scenarios": [{"name", "file", "hash", "section", "methods": {METHOD: {KEY: value}}}]},

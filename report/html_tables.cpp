@@ -7,6 +7,7 @@
 
 #include "report/html_text.h"
 #include "sim/metrics_table.h"
+#include "sim/names.h"
 
 namespace polywall::report {
 namespace {
@@ -47,6 +48,14 @@ std::string parameter_table(const Scenario& sc) {
     row(out, "robot–robot collision law", html_escape(collision_label(m)), "both");
     row(out, "r<sub>e</sub>, β, γ (relaxation)",
         fmt::format("{}, {}, {}", num(m.r_e), num(m.beta), num(m.relaxation)), "both");
+  }
+  if (c.safety.filter != SafetyFilter::none) {  // MODEL.md's extension, after every other term
+    const SafetyDef& f = c.safety;
+    row(out, "safety filter", safety_filter_name(f.filter), "both");
+    row(out, "γ, pair and wall margins, pair and wall ranges, max step",
+        fmt::format("{}, {}, {}, {}, {}, {}", num(f.gamma), num(f.pair_margin), num(f.wall_margin),
+                    num(f.pair_range), num(f.wall_range), num(f.max_step)),
+        "both");
   }
   row(out, "a<sub>ij</sub> weights", c.weights == Weights::exponential ? "exponential" : "binary", "both");
   row(out, "start (front x, bottom y)", fmt::format("{}, {}", num(s.front_x), num(s.bottom_y)), "both");

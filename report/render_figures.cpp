@@ -52,7 +52,7 @@ void add_pressure_strip(render::Renderer& renderer, ScenarioSection& section, As
       fmt::format(
           "{} ({}): each robot coloured by its pressure P_i, 0 up to the run's largest, {}; free-surface "
           "robots hold 0.",
-          method, collision_label(sc.control.collision), format_number(scene.pressure_max, 3)),
+          method, collision_label(sc.control.collision), format_number(scene.colour_max, 3)),
       1));
 }
 

@@ -73,6 +73,31 @@ TEST(Verdict, NamesTheMethodThatCollides) {
   EXPECT_NE(v.find("equal to within 0.05%"), std::string::npos) << v;
 }
 
+TEST(Verdict, NamesRobotsLeftBehindAndWhatTheFilterChanged) {
+  RunResult a = run_of(Method::potential, 0, 1.01, 6);
+  RunResult b = run_of(Method::polygon_wall, 0, 1.01, 2);
+  // Without the filter, no filter clause; robots behind are named whatever the filter.
+  b.metrics.behind_robots = 12;
+  std::string v = verdict({&a, &b}, true);
+  EXPECT_NE(v.find("Both methods avoid every collision; 12 polygon_wall robots are still behind the "
+                   "obstacles at the last step;"),
+            std::string::npos)
+      << v;
+  EXPECT_EQ(v.find("filter"), std::string::npos) << v;
+  a.metrics.has_safety = b.metrics.has_safety = true;
+  b.metrics.safety_changed_steps = 5210;
+  b.metrics.safety_correction_max = 0.0213;
+  b.metrics.safety_zeroed_steps = 3;
+  v = verdict({&a, &b}, true);
+  EXPECT_NE(v.find("; the safety filter changed 0 potential robot-steps; the safety filter changed 5210 "
+                   "polygon_wall robot-steps (the largest correction 0.0213) and stopped 3 for rounding;"),
+            std::string::npos)
+      << v;
+  // One method alone: its sentences.
+  v = verdict({&b}, true);
+  EXPECT_NE(v.find(". The safety filter changed 5210 polygon_wall robot-steps"), std::string::npos) << v;
+}
+
 // Both methods, and one obstacle.
 Scenario scenario_with_obstacle(const std::string& description = "", const std::string& obstacle = "box") {
   nlohmann::json j = nlohmann::json::parse(R"({"name": "scenario-t", "obstacles": [{"type": "polygon",

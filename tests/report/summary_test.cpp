@@ -60,12 +60,14 @@ TEST(Summary, OneRowPerScenarioWithTheMethodsSideBySide) {
   const std::string t = summary_table(f.sections);
   EXPECT_NE(t.find("colspan=\"2\">stuck robots</th>"), std::string::npos);
   EXPECT_NE(t.find("colspan=\"2\">robot–wall collisions</th>"), std::string::npos);
-  // 7 metrics x 2 methods under the scenario column.
+  // 8 metrics x 2 methods under the scenario column (the filter's columns only with a filter).
   size_t n = 0;
   for (size_t at = t.find("class=\"m-potential\""); at != std::string::npos;
        at = t.find("class=\"m-potential\"", at + 1))
     n++;
-  EXPECT_EQ(n, 7u);
+  EXPECT_EQ(n, 8u);
+  EXPECT_NE(t.find("colspan=\"2\">robots behind at the end</th>"), std::string::npos);
+  EXPECT_EQ(t.find("filter"), std::string::npos);
   size_t rows = 0;
   for (size_t at = t.find("<tbody>"); (at = t.find("<tr>", at + 1)) != std::string::npos;) rows++;
   EXPECT_EQ(rows, 2u);
@@ -161,6 +163,40 @@ TEST(Summary, TheLawsOfOneScenarioSitInAdjacentRowsWithTheirNames) {
   // Each scenario's first row opens a group; the rows' links still lead to their own sections.
   EXPECT_NE(t.find("<tr class=\"family\"><th scope=\"row\"><a href=\"#scenario-2\">"), std::string::npos);
   EXPECT_NE(t.find("<a href=\"#scenario-3\">plain-mps-central</a>"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace polywall::report
+
+namespace polywall::report {
+namespace {
+
+TEST(Summary, AFilteredScenarioSitsBesideItsUnfilteredOneWithTheFiltersColumns) {
+  Fixture f;
+  Scenario filtered = f.a;  // a with the barrier filter
+  filtered.name = "plain-safety";
+  filtered.control.safety.filter = SafetyFilter::barrier;
+  RunResult pot = f.a_pot, pw = f.a_pw;
+  pot.metrics.has_safety = pw.metrics.has_safety = true;
+  pw.metrics.safety_changed_steps = 5210;
+  pw.metrics.safety_correction_max = 0.0213;
+  pw.metrics.behind_robots = 12;
+  ScenarioSection sf = f.sections[0];
+  sf.scenario = &filtered;
+  sf.runs = {&pot, &pw};
+  f.b.steps = 100;  // another scenario
+  const std::string t = summary_table({f.sections[0], f.sections[1], sf});
+  EXPECT_NE(t.find("safety filter</th>"), std::string::npos);
+  EXPECT_NE(t.find("filter: changed robot-steps</th>"), std::string::npos);
+  EXPECT_NE(t.find("filter: largest correction</th>"), std::string::npos);
+  const size_t plain = t.find(">plain<"), safety = t.find(">plain-safety<"), other = t.find(">trap &lt;");
+  EXPECT_LT(plain, safety);
+  EXPECT_LT(safety, other);  // grouped with its unfiltered scenario
+  EXPECT_NE(t.find("<td>barrier</td>"), std::string::npos);
+  EXPECT_NE(t.find("<td>none</td>"), std::string::npos);
+  EXPECT_NE(t.find(">5210<"), std::string::npos) << t;
+  EXPECT_NE(t.find(">0.0213<"), std::string::npos) << t;
+  EXPECT_NE(t.find("bad\">12<"), std::string::npos) << t;  // robots behind are a failure, in red
 }
 
 }  // namespace
