@@ -110,6 +110,8 @@ std::string section(const ScenarioSection& s, size_t index) {
   if (!s.strips.empty()) out += "<h3>Snapshots (Fig. 6)</h3>\n" + figures(s.strips, false);
   if (!s.pressure_strips.empty())
     out += "<h3>Pressure between robots (MPS)</h3>\n" + figures(s.pressure_strips, false);
+  if (!s.correction_strips.empty())
+    out += "<h3>What the safety filter corrected</h3>\n" + figures(s.correction_strips, false);
   if (!s.overlays.empty()) out += "<h3>Trajectories</h3>\n" + figures(s.overlays, true);
   if (!s.distances.empty()) {
     out += "<h3>Relative distances of the tracked robots (Figs. 7, 9, 10)</h3>\n";

@@ -24,6 +24,7 @@ struct ScenarioSection {
   std::vector<const RunResult*> runs;          // in column order
   std::vector<Figure> strips;                  // Fig. 6, one per run, shown one above the other
   std::vector<Figure> pressure_strips;         // mps only: one strip of robots coloured by pressure
+  std::vector<Figure> correction_strips;       // safety filter only: a strip per run, by its correction
   std::vector<Figure> overlays;                // trajectory overlays, side by side
   std::vector<std::vector<Figure>> distances;  // per tracked robot, one per run, side by side
   std::vector<Figure> comparisons;             // both methods on one axis

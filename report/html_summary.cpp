@@ -21,9 +21,8 @@ const std::vector<SummaryColumn> kSummaryColumns = {
     {"detour.mean", "mean detour"},
     {"cleared_step", "cleared at step"},
     {"stuck.robots", "stuck robots"},
-    {"behind.robots", "robots behind at the end"},
-    {"safety.changed_steps", "filter: changed robot-steps"},
-    {"safety.correction_max", "filter: largest correction"},
+    {"behind.robots", "robots behind"},
+    {"safety.changed_steps", "filter's changed robot-steps"},
 };
 
 namespace {
@@ -145,7 +144,9 @@ std::string summary_table(const std::vector<ScenarioSection>& sections) {
     head1 += fmt::format("<th scope=\"colgroup\" colspan=\"{}\">{}</th>", kAllMethods.size(),
                          html_escape(c->heading));
     for (Method m : kAllMethods)
-      head2 += fmt::format("<th scope=\"col\" class=\"m-{0}\">{0}</th>", method_name(m));
+      // polygon_wall may break after its underscore: twenty columns must fit the page.
+      head2 += fmt::format("<th scope=\"col\" class=\"m-{}\">{}</th>", method_name(m),
+                           m == Method::polygon_wall ? "polygon_<wbr>wall" : method_name(m));
   }
   std::string out =
       "<table class=\"summary\">\n<thead>\n" + head1 + "</tr>\n" + head2 + "</tr>\n</thead>\n<tbody>\n";

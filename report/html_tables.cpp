@@ -146,6 +146,8 @@ std::string details_text(std::span<const MetricDef> table, size_t measure, const
   for (size_t i = measure + 1; i < table.size() && table[i].role == MetricRole::detail; ++i) {
     const MetricValue v = metric_value(table[i], m);
     if (std::holds_alternative<std::monostate>(v)) continue;
+    // No robot behind: an empty list of ids says nothing.
+    if (const auto* ids = std::get_if<std::vector<int>>(&v); ids && ids->empty()) continue;
     const std::string text = cell_text(table[i], v);
     parts += (parts.empty() ? "" : ", ") +
              (table[i].label.empty() ? text : fmt::format("{} {}", table[i].label, text));

@@ -56,6 +56,36 @@ void add_pressure_strip(render::Renderer& renderer, ScenarioSection& section, As
       1));
 }
 
+// MODEL.md's safety filter: a strip per run with robots coloured by the correction |u - u_nom| the filter
+// made, where a stall or a squeeze shows as the bright robots.
+void add_correction_strips(render::Renderer& renderer, ScenarioSection& section, AssetStore& store,
+                           const std::string& stem, PhaseTimes& times) {
+  const Scenario& sc = *section.scenario;
+  if (sc.control.safety.filter == SafetyFilter::none) return;
+  for (const RunResult* run : section.runs) {
+    std::vector<int> steps;
+    for (int s : sc.snapshots)
+      if (s <= run->steps) steps.push_back(s);
+    if (steps.empty()) continue;
+    auto t0 = Clock::now();
+    render::Scene scene = render::make_scene(sc, {run});
+    render::colour_by_correction(scene);
+    const render::Frame strip = renderer.strip(scene, 0, steps);
+    times.render += since(t0);
+    const char* method = method_name(run->method);
+    const std::string name = fmt::format("{}-safety-strip-{}.png", stem, method);
+    t0 = Clock::now();
+    render::write_frame(store.path(name), strip);
+    times.write += since(t0);
+    section.correction_strips.push_back(frame_figure(
+        store, name, strip, fmt::format("{} snapshots coloured by the safety filter's correction", method),
+        fmt::format("{}: each robot coloured by |u - u_nom|, how far the filter moved its input in the step "
+                    "from that frame, 0 (untouched) up to the run's largest, {}.",
+                    method, format_number(scene.colour_max, 3)),
+        1));
+  }
+}
+
 }  // namespace
 
 void add_rendered_figures(render::Renderer& renderer, ScenarioSection& section, AssetStore& store,
@@ -104,6 +134,7 @@ void add_rendered_figures(render::Renderer& renderer, ScenarioSection& section, 
   }
 
   add_pressure_strip(renderer, section, store, stem, times);
+  add_correction_strips(renderer, section, store, stem, times);
 
   if (!video.enabled || section.runs.empty()) return;
   const std::string name = stem + "-side_by_side.mp4";

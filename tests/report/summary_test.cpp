@@ -66,7 +66,7 @@ TEST(Summary, OneRowPerScenarioWithTheMethodsSideBySide) {
        at = t.find("class=\"m-potential\"", at + 1))
     n++;
   EXPECT_EQ(n, 8u);
-  EXPECT_NE(t.find("colspan=\"2\">robots behind at the end</th>"), std::string::npos);
+  EXPECT_NE(t.find("colspan=\"2\">robots behind</th>"), std::string::npos);
   EXPECT_EQ(t.find("filter"), std::string::npos);
   size_t rows = 0;
   for (size_t at = t.find("<tbody>"); (at = t.find("<tr>", at + 1)) != std::string::npos;) rows++;
@@ -187,15 +187,13 @@ TEST(Summary, AFilteredScenarioSitsBesideItsUnfilteredOneWithTheFiltersColumns) 
   f.b.steps = 100;  // another scenario
   const std::string t = summary_table({f.sections[0], f.sections[1], sf});
   EXPECT_NE(t.find("safety filter</th>"), std::string::npos);
-  EXPECT_NE(t.find("filter: changed robot-steps</th>"), std::string::npos);
-  EXPECT_NE(t.find("filter: largest correction</th>"), std::string::npos);
+  EXPECT_NE(t.find("filter&#39;s changed robot-steps</th>"), std::string::npos) << t;
   const size_t plain = t.find(">plain<"), safety = t.find(">plain-safety<"), other = t.find(">trap &lt;");
   EXPECT_LT(plain, safety);
   EXPECT_LT(safety, other);  // grouped with its unfiltered scenario
   EXPECT_NE(t.find("<td>barrier</td>"), std::string::npos);
   EXPECT_NE(t.find("<td>none</td>"), std::string::npos);
   EXPECT_NE(t.find(">5210<"), std::string::npos) << t;
-  EXPECT_NE(t.find(">0.0213<"), std::string::npos) << t;
   EXPECT_NE(t.find("bad\">12<"), std::string::npos) << t;  // robots behind are a failure, in red
 }
 
