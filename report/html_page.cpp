@@ -41,7 +41,7 @@ figcaption { font-size: 0.9em; color: #444; margin-top: 4px; }
 dl.facts { display: grid; grid-template-columns: max-content auto; gap: 2px 12px; }
 dl.facts dt { color: #555; } dl.facts dd { margin: 0; }
 table.summary { font-size: 0.74em; }
-table.summary th, table.summary td { padding: 2px 3px; }
+table.summary th, table.summary td { padding: 2px 2px; }
 table.summary tbody th { font-weight: normal; white-space: nowrap; }
 table.summary tr.family > * { border-top: 3px solid #888; }
 a.thumbs { display: flex; gap: 3px; margin-top: 3px; }
@@ -158,8 +158,11 @@ std::string html_page(const std::vector<ScenarioSection>& sections, const PhaseT
     out += fmt::format("<li><a href=\"#{}\">{}</a></li>\n", html_escape(m.id), html_escape(m.title));
   out += "</ul></nav>\n</header>\n<main>\n";
   if (sections.size() > 1)
-    out += "<section id=\"summary\">\n<h2>Summary across scenarios</h2>\n" + summary_table(sections) +
-           "<p>Each method in its own column; red: collisions or stuck robots; ✓: the better value. "
+    // Scrolled on its own when wider than the page (the filter's columns on a narrow window).
+    out += "<section id=\"summary\">\n<h2>Summary across scenarios</h2>\n<div class=\"mx-wrap\">" +
+           summary_table(sections) +
+           "</div>\n<p>Each method in its own column; red: collisions, stuck robots or robots behind; ✓: the "
+           "better value. "
            "\"never\": some robot was not past the obstacles by the last step. A row's pictures lead to its "
            "section. The same figures are in <a href=\"report.json\">report.json</a>.</p>\n</section>\n";
   for (size_t i = 0; i < sections.size(); ++i) out += section(sections[i], i);

@@ -117,20 +117,26 @@ std::string header_html(const SweepMatrix& m) {
   return out + "</thead>\n";
 }
 
-// Per column, the scenarios that came through (collision-free, none behind) of those it ran.
+// Per column, the scenarios without a collision, and of those the ones that came through (none behind),
+// of those it ran.
 std::string footer_html(const SweepMatrix& m) {
-  std::string out = "<tfoot>\n<tr><th scope=\"row\">collision-free, none behind</th>";
-  for (size_t c = 0; c < m.columns(); ++c) {
-    size_t ran = 0, through = 0;
-    for (size_t s = 0; s < m.scenarios.size(); ++s) {
-      const CellState st = cell_state(m.at(s, c));
-      ran += st != CellState::missing;
-      through += st == CellState::collision_free;
+  std::string out = "<tfoot>\n";
+  for (const bool through : {false, true}) {
+    out += fmt::format("<tr><th scope=\"row\">{}</th>",
+                       through ? "collision-free, none behind" : "collision-free");
+    for (size_t c = 0; c < m.columns(); ++c) {
+      size_t ran = 0, counted = 0;
+      for (size_t s = 0; s < m.scenarios.size(); ++s) {
+        const CellState st = cell_state(m.at(s, c));
+        ran += st != CellState::missing;
+        counted += st == CellState::collision_free || (!through && st == CellState::stalled);
+      }
+      out += fmt::format("<td class=\"num{}\">{} of {}</td>", c % span_of(m, 0) == 0 ? " mx-edge" : "",
+                         counted, ran);
     }
-    out += fmt::format("<td class=\"num{}\">{} of {}</td>", c % span_of(m, 0) == 0 ? " mx-edge" : "", through,
-                       ran);
+    out += "</tr>\n";
   }
-  return out + "</tr>\n</tfoot>\n";
+  return out + "</tfoot>\n";
 }
 
 }  // namespace

@@ -121,8 +121,14 @@ TEST(SweepMatrix, CellsSayWhatHappenedWithCounts) {
   EXPECT_NE(html.find("stalled: 12 behind"), std::string::npos);
   EXPECT_NE(html.find("diverged"), std::string::npos);
   EXPECT_NE(html.find("pair 0.25, wall 0.097"), std::string::npos);
-  // The footer: of four runs, one came through (law 0, filter 1), one per column.
-  EXPECT_NE(html.find("<td class=\"num mx-edge\">0 of 1</td><td class=\"num\">1 of 1</td>"),
+  // The footer: without a collision (law 0 filter 1, law 1 filter 0 stalled), and of those through (law 0
+  // filter 1); one run per column.
+  const std::string first = "<td class=\"num mx-edge\">0 of 1</td><td class=\"num\">1 of 1</td>";
+  EXPECT_NE(
+      html.find("collision-free</th>" + first + "<td class=\"num\">1 of 1</td><td class=\"num\">0 of 1"),
+      std::string::npos)
+      << html;
+  EXPECT_NE(html.find("none behind</th>" + first + "<td class=\"num\">0 of 1</td><td class=\"num\">0 of 1"),
             std::string::npos);
   // Header levels: the method over both laws, each law over both filters.
   EXPECT_NE(html.find("colspan=\"4\" class=\"mx-edge m-polygon_wall\">polygon_wall"), std::string::npos);
