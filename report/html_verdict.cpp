@@ -59,23 +59,22 @@ std::vector<std::string> behind_clauses(const std::vector<const RunResult*>& run
   return parts;
 }
 
-// "the safety filter changed 5210 polygon_wall robot-steps (the largest correction 0.0213) and stopped
-// 3", one per method run with the filter.
+// "the safety filter changed 1406 potential robot-steps (the largest correction 0.138) and 4336
+// polygon_wall robot-steps (...)", over the methods run with the filter; nothing without it.
 std::vector<std::string> safety_clauses(const std::vector<const RunResult*>& runs) {
-  std::vector<std::string> parts;
+  std::string c;
   for (const RunResult* r : runs) {
     const auto changed = number(r->metrics, "safety.changed_steps");
     if (!changed) continue;
-    std::string c = fmt::format("the safety filter changed {} {} robot-step{}", *changed,
-                                method_name(r->method), *changed == 1 ? "" : "s");
+    c += fmt::format("{}{} {} robot-step{}", c.empty() ? "the safety filter changed " : " and ", *changed,
+                     method_name(r->method), *changed == 1 ? "" : "s");
     if (*changed > 0)
       c += fmt::format(" (the largest correction {})",
                        format_number(number(r->metrics, "safety.correction_max").value_or(NAN), 3));
     const double zeroed = number(r->metrics, "safety.zeroed_steps").value_or(0);
-    if (zeroed > 0) c += fmt::format(" and stopped {} for rounding", zeroed);
-    parts.push_back(std::move(c));
+    if (zeroed > 0) c += fmt::format(", stopping {} for rounding", zeroed);
   }
-  return parts;
+  return c.empty() ? std::vector<std::string>{} : std::vector<std::string>{c};
 }
 
 std::string collision_text(const Metrics& m) {

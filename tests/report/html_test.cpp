@@ -89,9 +89,10 @@ TEST(Verdict, NamesRobotsLeftBehindAndWhatTheFilterChanged) {
   b.metrics.safety_correction_max = 0.0213;
   b.metrics.safety_zeroed_steps = 3;
   v = verdict({&a, &b}, true);
-  EXPECT_NE(v.find("; the safety filter changed 0 potential robot-steps; the safety filter changed 5210 "
-                   "polygon_wall robot-steps (the largest correction 0.0213) and stopped 3 for rounding;"),
-            std::string::npos)
+  EXPECT_NE(
+      v.find("; the safety filter changed 0 potential robot-steps and 5210 polygon_wall robot-steps (the "
+             "largest correction 0.0213), stopping 3 for rounding;"),
+      std::string::npos)
       << v;
   // One method alone: its sentences.
   v = verdict({&b}, true);
