@@ -73,7 +73,7 @@ void add_correction_strips(render::Renderer& renderer, ScenarioSection& section,
     const render::Frame strip = renderer.strip(scene, 0, steps);
     times.render += since(t0);
     const char* method = method_name(run->method);
-    const std::string name = fmt::format("{}-safety-strip-{}.png", stem, method);
+    const std::string name = fmt::format("{}-correction-strip-{}.png", stem, method);
     t0 = Clock::now();
     render::write_frame(store.path(name), strip);
     times.write += since(t0);
