@@ -23,6 +23,31 @@ Figure frame_figure(AssetStore& store, const std::string& name, const render::Fr
   return f;
 }
 
+// A run's snapshot steps within its steps.
+std::vector<int> strip_steps(const Scenario& sc, const RunResult& run) {
+  std::vector<int> steps;
+  for (int s : sc.snapshots)
+    if (s <= run.steps) steps.push_back(s);
+  return steps;
+}
+
+// One run's strip with robots coloured by a value (`colour` sets the scene's scale), written into the
+// store as `name`; `colour_max` gets the top of its scale.
+render::Frame coloured_strip(render::Renderer& renderer, const Scenario& sc, const RunResult& run,
+                             void (*colour)(render::Scene&), AssetStore& store, const std::string& name,
+                             PhaseTimes& times, double& colour_max) {
+  auto t0 = Clock::now();
+  render::Scene scene = render::make_scene(sc, {&run});
+  colour(scene);
+  colour_max = scene.colour_max;
+  render::Frame strip = renderer.strip(scene, 0, strip_steps(sc, run));
+  times.render += since(t0);
+  t0 = Clock::now();
+  render::write_frame(store.path(name), strip);
+  times.write += since(t0);
+  return strip;
+}
+
 // MODEL.md's extension: one strip of the polygon_wall run (else the first) with robots coloured by their
 // pressure P_i, on one scale for the run.
 void add_pressure_strip(render::Renderer& renderer, ScenarioSection& section, AssetStore& store,
@@ -33,26 +58,18 @@ void add_pressure_strip(render::Renderer& renderer, ScenarioSection& section, As
   for (size_t i = 0; i < section.runs.size(); ++i)
     if (section.runs[i]->method == Method::polygon_wall) k = i;
   const RunResult& run = *section.runs[k];
-  std::vector<int> steps;
-  for (int s : sc.snapshots)
-    if (s <= run.steps) steps.push_back(s);
-  if (steps.empty()) return;
-  auto t0 = Clock::now();
-  render::Scene scene = render::make_scene(sc, {&run});
-  render::colour_by_pressure(scene);
-  const render::Frame strip = renderer.strip(scene, 0, steps);
-  times.render += since(t0);
+  if (strip_steps(sc, run).empty()) return;
   const char* method = method_name(run.method);
   const std::string name = fmt::format("{}-pressure-strip-{}.png", stem, method);
-  t0 = Clock::now();
-  render::write_frame(store.path(name), strip);
-  times.write += since(t0);
+  double top = 0;
+  const render::Frame strip =
+      coloured_strip(renderer, sc, run, render::colour_by_pressure, store, name, times, top);
   section.pressure_strips.push_back(frame_figure(
       store, name, strip, fmt::format("{} snapshots coloured by pressure", method),
       fmt::format(
           "{} ({}): each robot coloured by its pressure P_i, 0 up to the run's largest, {}; free-surface "
           "robots hold 0.",
-          method, collision_label(sc.control.collision), format_number(scene.colour_max, 3)),
+          method, collision_label(sc.control.collision), format_number(top, 3)),
       1));
 }
 
@@ -63,25 +80,17 @@ void add_correction_strips(render::Renderer& renderer, ScenarioSection& section,
   const Scenario& sc = *section.scenario;
   if (sc.control.safety.filter == SafetyFilter::none) return;
   for (const RunResult* run : section.runs) {
-    std::vector<int> steps;
-    for (int s : sc.snapshots)
-      if (s <= run->steps) steps.push_back(s);
-    if (steps.empty()) continue;
-    auto t0 = Clock::now();
-    render::Scene scene = render::make_scene(sc, {run});
-    render::colour_by_correction(scene);
-    const render::Frame strip = renderer.strip(scene, 0, steps);
-    times.render += since(t0);
+    if (strip_steps(sc, *run).empty()) continue;
     const char* method = method_name(run->method);
     const std::string name = fmt::format("{}-correction-strip-{}.png", stem, method);
-    t0 = Clock::now();
-    render::write_frame(store.path(name), strip);
-    times.write += since(t0);
+    double top = 0;
+    const render::Frame strip =
+        coloured_strip(renderer, sc, *run, render::colour_by_correction, store, name, times, top);
     section.correction_strips.push_back(frame_figure(
         store, name, strip, fmt::format("{} snapshots coloured by the safety filter's correction", method),
         fmt::format("{}: each robot coloured by |u - u_nom|, how far the filter moved its input in the step "
                     "from that frame, 0 (untouched) up to the run's largest, {}.",
-                    method, format_number(scene.colour_max, 3)),
+                    method, format_number(top, 3)),
         1));
   }
 }
@@ -97,9 +106,7 @@ void add_rendered_figures(render::Renderer& renderer, ScenarioSection& section, 
 
   for (size_t i = 0; i < section.runs.size(); ++i) {
     const char* method = method_name(section.runs[i]->method);
-    std::vector<int> steps;
-    for (int s : sc.snapshots)
-      if (s <= section.runs[i]->steps) steps.push_back(s);
+    const std::vector<int> steps = strip_steps(sc, *section.runs[i]);
     if (!steps.empty()) {
       t0 = Clock::now();
       const render::Frame strip = renderer.strip(scene, i, steps);
