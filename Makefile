@@ -24,8 +24,9 @@ PACKAGE_PACKAGES := dpkg-dev
 FUZZ_PACKAGES    := clang libfuzzer-14-dev libclang-rt-14-dev
 # format: clang-format for `make format-check`.
 FORMAT_PACKAGES  := clang-format
-# bench: NumPy and SciPy's cKDTree for `make bench-compare`'s NumPy side and `make bench-run-overhead`.
-BENCH_PACKAGES   := python3-numpy python3-scipy
+# bench: NumPy, SciPy's cKDTree and Numba for `make bench-compare`'s Python sides and `make
+# bench-run-overhead`.
+BENCH_PACKAGES   := python3-numpy python3-scipy python3-numba
 ALL_PACKAGES     := $(BUILD_PACKAGES) $(REPORT_PACKAGES) $(TEST_PACKAGES) $(CLUSTER_PACKAGES) \
                     $(PACKAGE_PACKAGES) $(FUZZ_PACKAGES) $(FORMAT_PACKAGES) $(BENCH_PACKAGES)
 
@@ -48,7 +49,7 @@ fi
 endef
 
 .PHONY: all deps deps-build deps-report deps-test deps-fuzz deps-sanitize deps-package deps-format deps-bench \
-        configure configure-report build build-polywall report sweep suite mps test test-sanitize bench \
+        configure configure-report build build-polywall report sweep suite mps safety test test-sanitize bench \
         update-golden format-check deb fuzz clean
 
 all: build
@@ -120,6 +121,16 @@ mps: build-polywall
 	  scenarios/paper-three-obstacles.json scenarios/mps/paper-three-obstacles-mps-*.json \
 	  scenarios/paper-diamond.json scenarios/mps/paper-diamond-mps-*.json
 
+# The safety filter (docs/safety.md): the matrix study (sweeps/safety-suite.json: the paper's two scenarios
+# and the suite, both methods, Gaussian and MPS distributed, filter off and on), then one report with the
+# paper's two scenarios beside their filtered versions (scenarios/safety/) and the sweep's matrix. Prints
+# index.html's path.
+safety: build-polywall
+	@./$(BUILD)/app/polywall sweep sweeps/safety-suite.json --out out/sweeps/safety-suite
+	@./$(BUILD)/app/polywall report --no-video --out out/safety --sweep out/sweeps/safety-suite \
+	  scenarios/paper-three-obstacles.json scenarios/safety/paper-three-obstacles-safety.json \
+	  scenarios/paper-diamond.json scenarios/safety/paper-diamond-safety.json
+
 # Every test: installs the test, cluster and package lists too, and builds everything.
 test: deps-test build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
@@ -159,8 +170,10 @@ configure-sanitize:
 bench: build
 	@./$(BUILD)/bench/polywall_bench
 
-# polywall against MODEL.md in NumPy with SciPy's cKDTree (bench/compare_numpy.py), on the paper's diamond,
-# one thread each: prints both steps/s and the ratio. BENCH_STEPS steps each (the NumPy side takes ~20 s).
+# polywall against MODEL.md in NumPy with SciPy's cKDTree and in Numba with a cell list, the strongest Python
+# a user would write (bench/compare_numpy.py), on the paper's diamond, one thread each: prints the three
+# side by side (Numba's compile time apart) and checks they end within 1e-9. BENCH_STEPS steps each (the
+# NumPy side takes ~20 s).
 BENCH_STEPS ?= 3000
 .PHONY: bench-compare
 bench-compare: deps-bench build

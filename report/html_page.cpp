@@ -6,6 +6,7 @@
 #include "report/html_tables.h"
 #include "report/html_text.h"
 #include "report/html_verdict.h"
+#include "sim/names.h"
 
 namespace polywall::report {
 
@@ -40,11 +41,29 @@ figcaption { font-size: 0.9em; color: #444; margin-top: 4px; }
 dl.facts { display: grid; grid-template-columns: max-content auto; gap: 2px 12px; }
 dl.facts dt { color: #555; } dl.facts dd { margin: 0; }
 table.summary { font-size: 0.74em; }
-table.summary th, table.summary td { padding: 2px 3px; }
+table.summary th, table.summary td { padding: 2px 2px; }
 table.summary tbody th { font-weight: normal; white-space: nowrap; }
 table.summary tr.family > * { border-top: 3px solid #888; }
 a.thumbs { display: flex; gap: 3px; margin-top: 3px; }
 a.thumbs img { border: 1px solid #e4e4e4; }
+h2 .filter { font-size: 0.7em; font-weight: normal; color: #fff; background: #0072b2; padding: 1px 8px;
+             border-radius: 3px; vertical-align: middle; }
+.mx-wrap { overflow-x: auto; }
+table.matrix { font-size: 0.78em; }
+table.matrix th, table.matrix td { padding: 3px 6px; }
+table.matrix thead th { text-align: center; }
+table.matrix th.mx-level { text-align: right; font-weight: normal; color: #555; background: #fafafa; }
+table.matrix tbody th, table.matrix tfoot th { white-space: nowrap; }
+table.matrix .mx-edge { border-left: 3px solid #777; }
+table.matrix td { min-width: 9em; }
+.mx-free { background: #e3f4e9; color: #00603f; }
+.mx-collided { background: #fde3d6; color: #a33a00; }
+.mx-stalled { background: #fff1c9; color: #6e4d00; }
+td.mx-collided.mx-stalled { background: linear-gradient(#fde3d6 60%, #fff1c9 60%); }
+.mx-diverged, .mx-none { background: #eee; color: #666; }
+.mx-closest { color: #555; font-size: 0.92em; }
+.mx-behind { color: #6e4d00; }
+.mx-legend span { padding: 0 4px; font-weight: bold; }
 footer { margin-top: 3em; border-top: 1px solid #ddd; padding-top: 8px; color: #555; font-size: 0.9em; }
 )";
 
@@ -56,8 +75,13 @@ std::string figures(const std::vector<Figure>& figs, bool side_by_side) {
 
 std::string section(const ScenarioSection& s, size_t index) {
   const Scenario& sc = *s.scenario;
-  std::string out =
-      fmt::format("<section id=\"{}\">\n<h2>{}</h2>\n", section_anchor(index), html_escape(sc.name));
+  // A filtered scenario says so where a reader lands: its runs are not the paper's step.
+  const std::string filter = sc.control.safety.filter == SafetyFilter::none
+                                 ? ""
+                                 : fmt::format(" <span class=\"filter\">with the {} safety filter</span>",
+                                               safety_filter_name(sc.control.safety.filter));
+  std::string out = fmt::format("<section id=\"{}\">\n<h2>{}{}</h2>\n", section_anchor(index),
+                                html_escape(sc.name), filter);
   if (!sc.description.empty())
     out += fmt::format("<p class=\"description\">{}</p>\n", html_escape(sc.description));
   out += "<dl class=\"facts\">\n";
@@ -86,6 +110,8 @@ std::string section(const ScenarioSection& s, size_t index) {
   if (!s.strips.empty()) out += "<h3>Snapshots (Fig. 6)</h3>\n" + figures(s.strips, false);
   if (!s.pressure_strips.empty())
     out += "<h3>Pressure between robots (MPS)</h3>\n" + figures(s.pressure_strips, false);
+  if (!s.correction_strips.empty())
+    out += "<h3>What the safety filter corrected</h3>\n" + figures(s.correction_strips, false);
   if (!s.overlays.empty()) out += "<h3>Trajectories</h3>\n" + figures(s.overlays, true);
   if (!s.distances.empty()) {
     out += "<h3>Relative distances of the tracked robots (Figs. 7, 9, 10)</h3>\n";
@@ -132,8 +158,11 @@ std::string html_page(const std::vector<ScenarioSection>& sections, const PhaseT
     out += fmt::format("<li><a href=\"#{}\">{}</a></li>\n", html_escape(m.id), html_escape(m.title));
   out += "</ul></nav>\n</header>\n<main>\n";
   if (sections.size() > 1)
-    out += "<section id=\"summary\">\n<h2>Summary across scenarios</h2>\n" + summary_table(sections) +
-           "<p>Each method in its own column; red: collisions or stuck robots; ✓: the better value. "
+    // Scrolled on its own when wider than the page (the filter's columns on a narrow window).
+    out += "<section id=\"summary\">\n<h2>Summary across scenarios</h2>\n<div class=\"mx-wrap\">" +
+           summary_table(sections) +
+           "</div>\n<p>Each method in its own column; red: collisions, stuck robots or robots behind; ✓: the "
+           "better value. "
            "\"never\": some robot was not past the obstacles by the last step. A row's pictures lead to its "
            "section. The same figures are in <a href=\"report.json\">report.json</a>.</p>\n</section>\n";
   for (size_t i = 0; i < sections.size(); ++i) out += section(sections[i], i);

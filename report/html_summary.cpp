@@ -8,6 +8,7 @@
 #include "report/html_tables.h"
 #include "report/html_text.h"
 #include "sim/metrics_table.h"
+#include "sim/names.h"
 #include "sim/scenario_json.h"
 
 namespace polywall::report {
@@ -20,6 +21,8 @@ const std::vector<SummaryColumn> kSummaryColumns = {
     {"detour.mean", "mean detour"},
     {"cleared_step", "cleared at step"},
     {"stuck.robots", "stuck robots"},
+    {"behind.robots", "robots behind"},
+    {"safety.changed_steps", "filter's changed robot-steps"},
 };
 
 namespace {
@@ -72,13 +75,15 @@ nlohmann::ordered_json value_json(const MetricValue& v) {
   return std::visit(Json{}, v);
 }
 
-// The scenario without its name, description and collision law: scenarios that differ only in the law
-// (the Gaussian, mps central, mps distributed) have one family and sit in adjacent rows.
+// The scenario without its name, description, collision law and safety filter: scenarios that differ only
+// in those (the Gaussian, mps central, mps distributed; the filter off and on) have one family and sit in
+// adjacent rows.
 std::string family_of(const Scenario& sc) {
   nlohmann::ordered_json j = scenario_to_json(sc);
   j.erase("name");
   j.erase("description");
   j["control"].erase("collision");
+  j["control"].erase("safety");
   return j.dump();
 }
 
@@ -105,37 +110,62 @@ bool any_mps(const std::vector<ScenarioSection>& sections) {
   return false;
 }
 
+// The columns of the page: every one whose metric exists, the filter's only when a scenario has it.
+std::vector<std::pair<const SummaryColumn*, const MetricDef*>> shown_columns(
+    const std::vector<ScenarioSection>& sections) {
+  std::vector<std::pair<const SummaryColumn*, const MetricDef*>> out;
+  for (const SummaryColumn& c : kSummaryColumns) {
+    const MetricDef* def = find_metric(c.key);
+    if (!def) continue;
+    bool shown = !std::string_view(c.key).starts_with("safety.");
+    for (const ScenarioSection& s : sections) shown = shown || metric_applies(*def, *s.scenario);
+    if (shown) out.emplace_back(&c, def);
+  }
+  return out;
+}
+
+bool any_filter(const std::vector<ScenarioSection>& sections) {
+  for (const ScenarioSection& s : sections)
+    if (s.scenario->control.safety.filter != SafetyFilter::none) return true;
+  return false;
+}
+
 }  // namespace
 
 std::string summary_table(const std::vector<ScenarioSection>& sections) {
   // With the MPS pressure in the page, a column names each row's collision law.
-  const bool laws = any_mps(sections);
+  // With the safety filter in the page, likewise a column names each row's filter.
+  const bool laws = any_mps(sections), filters = any_filter(sections);
   std::string head1 = "<tr><th scope=\"col\" rowspan=\"2\">scenario</th>", head2 = "<tr>";
   if (laws) head1 += "<th scope=\"col\" rowspan=\"2\">robot–robot law</th>";
-  for (const SummaryColumn& c : kSummaryColumns) {
+  if (filters) head1 += "<th scope=\"col\" rowspan=\"2\">safety filter</th>";
+  const auto columns = shown_columns(sections);
+  for (const auto& [c, def] : columns) {
     head1 += fmt::format("<th scope=\"colgroup\" colspan=\"{}\">{}</th>", kAllMethods.size(),
-                         html_escape(c.heading));
+                         html_escape(c->heading));
     for (Method m : kAllMethods)
-      head2 += fmt::format("<th scope=\"col\" class=\"m-{0}\">{0}</th>", method_name(m));
+      // polygon_wall may break after its underscore: twenty columns must fit the page.
+      head2 += fmt::format("<th scope=\"col\" class=\"m-{}\">{}</th>", method_name(m),
+                           m == Method::polygon_wall ? "polygon_<wbr>wall" : method_name(m));
   }
   std::string out =
       "<table class=\"summary\">\n<thead>\n" + head1 + "</tr>\n" + head2 + "</tr>\n</thead>\n<tbody>\n";
   std::vector<size_t> order(sections.size());
   std::iota(order.begin(), order.end(), 0);
-  if (laws) order = rows_by_family(sections);
+  if (laws || filters) order = rows_by_family(sections);
   for (size_t row = 0; row < order.size(); ++row) {
     const size_t i = order[row];
     const ScenarioSection& s = sections[i];
     const bool family_start =
         row == 0 || family_of(*sections[order[row - 1]].scenario) != family_of(*s.scenario);
     out += fmt::format("<tr{}><th scope=\"row\"><a href=\"#{}\">{}</a><br>{}</th>",
-                       laws && family_start ? " class=\"family\"" : "", html_escape(section_anchor(i)),
-                       html_escape(s.scenario->name), thumbnails(s, section_anchor(i)));
+                       (laws || filters) && family_start ? " class=\"family\"" : "",
+                       html_escape(section_anchor(i)), html_escape(s.scenario->name),
+                       thumbnails(s, section_anchor(i)));
     if (laws) out += fmt::format("<td>{}</td>", html_escape(collision_label(s.scenario->control.collision)));
-    for (const SummaryColumn& c : kSummaryColumns) {
-      const MetricDef* def = find_metric(c.key);
+    if (filters) out += fmt::format("<td>{}</td>", safety_filter_name(s.scenario->control.safety.filter));
+    for (const auto& [c, def] : columns)
       for (Method m : kAllMethods) out += cell(*def, run_of(s.runs, m), s.runs);
-    }
     out += "</tr>\n";
   }
   return out + "</tbody>\n</table>\n";
