@@ -18,6 +18,7 @@ add_library(polywall_render
   data_dir.cpp
   fonts.cpp
   overlay.cpp
+  grid.cpp
   renderer.cpp
   yuv.cpp
   video.cpp

@@ -43,6 +43,7 @@ struct Scene {
   const Scenario* scenario = nullptr;
   std::vector<const RunResult*> runs;  // the methods to draw, in the order panels show them
   WorldBox view;                       // what each panel shows (before fitting its aspect)
+  std::optional<WorldBox> zoom;        // the zoom panels' view: obstacle_region(), none without obstacles
   RobotColour colour = RobotColour::plain;
   double pressure_max = 0;  // the colour bar's top: the largest P_i of any kept frame of any run
 };
@@ -51,6 +52,9 @@ struct Scene {
 // widened by a margin so no robot sits on the frame.
 WorldBox default_view(const Scenario& scenario, const std::vector<const RunResult*>& runs);
 Scene make_scene(const Scenario& scenario, std::vector<const RunResult*> runs);
+// Where the methods differ: the obstacles' bounding box widened on every side by H (the polygon-wall
+// influence distance, when the scenario has that method) and 2 d*. None without obstacles.
+std::optional<WorldBox> obstacle_region(const Scenario& scenario);
 // Colours the scene's robots by pressure, on one scale for all its frames. Every run must hold its
 // pressure (RunResult::pressure, an mps scenario's); RenderError otherwise.
 void colour_by_pressure(Scene& scene);
@@ -64,8 +68,8 @@ struct PanelInfo {
 
 struct Frame {
   Image image;
-  std::string scenario;           // Scenario::name
-  std::string kind;               // "snapshot", "strip", "side_by_side" or "trajectories"
+  std::string scenario;  // Scenario::name
+  std::string kind;      // "snapshot", "strip", "side_by_side", "trajectories", "grid" or "trajectories_zoom"
   std::vector<PanelInfo> panels;  // top to bottom, left to right
 };
 
@@ -105,8 +109,19 @@ class Renderer {
   // labelled at their ends, obstacles on top. The panel's step is the last saved step.
   Frame trajectories(const Scene& scene, size_t run);
 
+  // Fig. 6 as a grid, to compare across a row: one row per step of `steps`, one column per run on the
+  // scene's view and, when the scene has a zoom, one zoom panel per run after them. Zoom panels draw
+  // robots at their true radius and the tracked robots' paths up to the row's step, solid and coloured,
+  // with a plot point every few kept steps (as the paper's Figs. 9 and 10).
+  Frame grid(const Scene& scene, const std::vector<int>& steps);
+  // The trajectory overlays' zoom: one panel per run on scene.zoom (every path thin, the tracked ones as
+  // in grid()), then one panel with every run's tracked paths, coloured by method (tracked_colour).
+  // RenderError when the scene has no zoom.
+  Frame trajectories_zoom(const Scene& scene);
+
+  struct Impl;  // render/renderer_impl.h: internal to render/, named here for its drawing files
+
  private:
-  struct Impl;
   std::unique_ptr<Impl> impl_;
 };
 

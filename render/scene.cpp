@@ -50,6 +50,7 @@ Scene make_scene(const Scenario& scenario, std::vector<const RunResult*> runs) {
   Scene s;
   s.scenario = &scenario;
   s.view = default_view(scenario, runs);
+  s.zoom = obstacle_region(scenario);
   s.runs = std::move(runs);
   return s;
 }

@@ -13,6 +13,12 @@ inline constexpr Rgba kObstacleOutline{64, 64, 64, 255};
 inline constexpr Rgba kPath{178, 196, 222, 255};   // every robot's path, thin and light
 inline constexpr Rgba kFrame{120, 120, 120, 255};  // plot frame and ticks
 inline constexpr Rgba kText{20, 20, 20, 255};
+// Zoom panels: each tracked robot its own colour, in scenario.tracked order (the first is kTracked), and
+// each method its own where runs share a panel (the report's page colours their names alike).
+inline constexpr Rgba kTrackedPalette[] = {
+    {214, 39, 40, 255}, {44, 160, 44, 255}, {148, 103, 189, 255}, {255, 127, 14, 255}, {23, 190, 207, 255}};
+inline constexpr Rgba kPotentialColour{154, 100, 0, 255};
+inline constexpr Rgba kPolygonWallColour{0, 114, 178, 255};
 
 // Robots are discs of their radius r, but never below this many pixels of radius, so a swarm stays
 // visible when zoomed out.
@@ -22,6 +28,11 @@ inline constexpr double kMinTrackedRadiusPx = 4.0;
 inline constexpr double kPathWidthPx = 1.0;
 inline constexpr double kTrackedPathWidthPx = 3.0;
 inline constexpr double kOutlineWidthPx = 1.5;
+// A zoom panel's tracked path: its width, the radius of its plot points, and about how many points a
+// whole run's path holds.
+inline constexpr double kZoomPathWidthPx = 2.0;
+inline constexpr double kPlotPointPx = 2.5;
+inline constexpr int kPlotPointsPerRun = 60;
 // The default view leaves this share of the swarm's extent (and at least kViewMarginMin world units)
 // free on every side.
 inline constexpr double kViewMargin = 0.04;

@@ -54,6 +54,13 @@ std::string figures(const std::vector<Figure>& figs, bool side_by_side) {
   return out + "</div>\n";
 }
 
+// Each method's strip stays beside the grid, folded away.
+std::string strip_links(const std::vector<Figure>& strips) {
+  if (strips.empty()) return "";
+  return "<details><summary>Each method's snapshots as one strip</summary>\n" + figures(strips, false) +
+         "</details>\n";
+}
+
 std::string section(const ScenarioSection& s, size_t index) {
   const Scenario& sc = *s.scenario;
   std::string out =
@@ -83,10 +90,16 @@ std::string section(const ScenarioSection& s, size_t index) {
   out += "<div>\n<h3>Parameters (the paper's Tables 1 and 2)</h3>\n" + parameter_table(sc);
   out += "<h3>Method-specific parameters</h3>\n" + method_parameter_table(sc, s.runs) + "</div>\n</div>\n";
 
-  if (!s.strips.empty()) out += "<h3>Snapshots (Fig. 6)</h3>\n" + figures(s.strips, false);
+  if (!s.grid.empty()) {
+    out += "<h3>Snapshots (Fig. 6)</h3>\n" + figures(s.grid, false) + strip_links(s.strips);
+  } else if (!s.strips.empty()) {
+    out += "<h3>Snapshots (Fig. 6)</h3>\n" + figures(s.strips, false);
+  }
   if (!s.pressure_strips.empty())
     out += "<h3>Pressure between robots (MPS)</h3>\n" + figures(s.pressure_strips, false);
   if (!s.overlays.empty()) out += "<h3>Trajectories</h3>\n" + figures(s.overlays, true);
+  if (!s.overlay_zoom.empty()) out += figures(s.overlay_zoom, false);
+  if (!s.player_html.empty()) out += "<h3>Player</h3>\n" + s.player_html;
   if (!s.distances.empty()) {
     out += "<h3>Relative distances of the tracked robots (Figs. 7, 9, 10)</h3>\n";
     for (const std::vector<Figure>& row : s.distances) out += figures(row, true);
@@ -114,7 +127,7 @@ std::string figure_html(const Figure& f) {
 }
 
 std::string html_page(const std::vector<ScenarioSection>& sections, const PhaseTimes& t,
-                      const std::vector<RawSection>& more) {
+                      const std::vector<RawSection>& more, const std::string& scripts) {
   std::string out =
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
@@ -145,7 +158,7 @@ std::string html_page(const std::vector<ScenarioSection>& sections, const PhaseT
       format_number(t.simulate, 3), format_number(t.render, 3), format_number(t.plot, 3),
       format_number(t.encode, 3), format_number(t.write, 3));
   out += "<p>Made by polywall report; every number above comes from the simulation's metrics.</p>\n";
-  out += "</footer>\n</body>\n</html>\n";
+  out += "</footer>\n" + scripts + "</body>\n</html>\n";
   return out;
 }
 

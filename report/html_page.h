@@ -23,8 +23,11 @@ struct ScenarioSection {
   const Scenario* scenario = nullptr;
   std::vector<const RunResult*> runs;          // in column order
   std::vector<Figure> strips;                  // Fig. 6, one per run, shown one above the other
+  std::vector<Figure> grid;                    // the snapshots as one grid (zoom_figures.h), when drawn
   std::vector<Figure> pressure_strips;         // mps only: one strip of robots coloured by pressure
   std::vector<Figure> overlays;                // trajectory overlays, side by side
+  std::vector<Figure> overlay_zoom;            // the overlays zoomed on the obstacles, when drawn
+  std::string player_html;                     // the in-page player (player_data.h), "" without one
   std::vector<std::vector<Figure>> distances;  // per tracked robot, one per run, side by side
   std::vector<Figure> comparisons;             // both methods on one axis
   std::string video_href;                      // "" without video
@@ -36,6 +39,7 @@ struct ScenarioSection {
 // contents, and its HTML (a whole <section>).
 struct RawSection {
   std::string id, title, html;
+  bool has_player = false;  // html holds a player (player_data.h): the page loads player.js
 };
 
 // One <figure>: the image (a link to itself when it is a file), its caption and its SVG link.
@@ -45,8 +49,8 @@ std::string figure_html(const Figure& f);
 std::string section_anchor(size_t index);
 
 // With more than one scenario, the page opens with the summary table (report/html_summary.h). `more`
-// follows the scenarios' sections.
+// follows the scenarios' sections; `scripts` goes last in the body (player_script()).
 std::string html_page(const std::vector<ScenarioSection>& sections, const PhaseTimes& times,
-                      const std::vector<RawSection>& more = {});
+                      const std::vector<RawSection>& more = {}, const std::string& scripts = "");
 
 }  // namespace polywall::report

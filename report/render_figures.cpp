@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "render/video.h"
+#include "report/zoom_figures.h"
 #include "sim/text.h"
 
 namespace polywall::report {
@@ -103,6 +104,7 @@ void add_rendered_figures(render::Renderer& renderer, ScenarioSection& section, 
                      fmt::format("{}: every robot's path, tracked robots highlighted.", method)));
   }
 
+  add_grid_and_zooms(renderer, scene, section, store, stem, times);
   add_pressure_strip(renderer, section, store, stem, times);
 
   if (!video.enabled || section.runs.empty()) return;

@@ -11,6 +11,7 @@
 #include "render/render.h"
 #include "report/html_assets.h"
 #include "report/html_summary.h"
+#include "report/player_data.h"
 #include "report/plot_compare.h"
 #include "report/plot_distance.h"
 #include "report/plot_draw.h"
@@ -76,6 +77,24 @@ void add_plots(ScenarioSection& s, AssetStore& store, const std::string& stem, P
                                       "How far the swarm is from its lattice formation at each step.", t));
 }
 
+// The scenario's variants in the in-page player; a run without its trajectory leaves a note instead.
+void add_section_player(ScenarioSection& s, AssetStore& store, const std::string& stem,
+                        const std::string& element, PhaseTimes& t) {
+  PlayerInput in;
+  in.name = s.scenario->name;
+  in.element = element;
+  in.scenario = s.scenario;
+  for (const RunResult* r : s.runs) in.variants.emplace_back(method_name(r->method), r);
+  if (in.variants.empty()) return;
+  auto t0 = Clock::now();
+  try {
+    s.player_html = add_player(store, stem, in);
+  } catch (const InputError& e) {
+    s.notes.push_back(std::string("No player: ") + e.what());
+  }
+  t.write += since(t0);
+}
+
 }  // namespace
 
 ReportSummary build_report(const std::vector<Scenario>& scenarios, const ReportOptions& options) {
@@ -132,6 +151,7 @@ ReportSummary build_report(const std::vector<Scenario>& scenarios, const ReportO
     if (int n = ++stems_used[stem]; n > 1) stem += fmt::format("-{}", n);
 
     add_plots(s, store, stem, t);
+    add_section_player(s, store, stem, fmt::format("player-{}", i + 1), t);
 
     if (!renderer_tried) {
       renderer_tried = true;
@@ -177,7 +197,10 @@ ReportSummary build_report(const std::vector<Scenario>& scenarios, const ReportO
   }
 
   auto t0 = Clock::now();
-  const std::string html = html_page(sections, t, more);
+  bool players = false;
+  for (const ScenarioSection& s : sections) players = players || !s.player_html.empty();
+  for (const RawSection& m : more) players = players || m.has_player;
+  const std::string html = html_page(sections, t, more, player_script(store, players));
   summary.index_path = options.out_dir + "/index.html";
   write_file_atomic(summary.index_path, html);
   write_file_atomic(options.out_dir + "/report.json", report_json(sections));

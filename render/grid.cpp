@@ -1,0 +1,190 @@
+// The snapshot grid and the zoom panels (issue 25): where the methods differ is a few pixels around the
+// obstacles in a whole-track view, so these panels frame the obstacles' region and draw robots at their
+// true size.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "render/layout.h"
+#include "render/renderer_impl.h"
+
+namespace polywall::render {
+
+std::optional<WorldBox> obstacle_region(const Scenario& scenario) {
+  if (scenario.obstacles.empty()) return std::nullopt;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  WorldBox b{inf, -inf, inf, -inf};
+  auto add = [&b](double x, double y) {
+    b.x0 = std::min(b.x0, x);
+    b.x1 = std::max(b.x1, x);
+    b.y0 = std::min(b.y0, y);
+    b.y1 = std::max(b.y1, y);
+  };
+  for (const Obstacle& o : scenario.obstacles) {
+    if (o.type == ObstacleType::circle) {
+      add(o.center.x() - o.radius, o.center.y() - o.radius);
+      add(o.center.x() + o.radius, o.center.y() + o.radius);
+    } else {
+      for (const auto& v : o.vertices) add(v.x(), v.y());
+    }
+  }
+  const double margin = (scenario.polygon_wall ? scenario.polygon_wall->H : 0.0) + 2 * scenario.swarm.spacing;
+  return WorldBox{b.x0 - margin, b.x1 + margin, b.y0 - margin, b.y1 + margin};
+}
+
+namespace {
+
+Rgba tracked_colour(size_t k) { return kTrackedPalette[k % std::size(kTrackedPalette)]; }
+Rgba method_colour(Method m) { return m == Method::potential ? kPotentialColour : kPolygonWallColour; }
+
+// Plot points along a path: every this many steps, a multiple of the run's save_every.
+int plot_point_steps(const RunResult& run) {
+  const int every = std::max(1, run.steps / kPlotPointsPerRun);
+  return std::max(run.save_every, (every + run.save_every - 1) / run.save_every * run.save_every);
+}
+
+// Robot `id`'s path from step 0 to `last` (kept frames only) in `colour`, with its plot points; its label
+// goes where the path last shows in the panel.
+void tracked_path(Renderer::Impl& r, const RunResult& run, int id, int last, const Camera& c, Rgba colour,
+                  std::string label, PanelText& text) {
+  if (!valid_id(run, id)) return;
+  const WorldBox box = c.visible();
+  std::vector<float> v, points;
+  const int every = plot_point_steps(run);
+  std::optional<Eigen::Vector2d> label_at;
+  for (int f = 0; f <= last / run.save_every && f < run.frames(); ++f) {
+    const Eigen::Vector2d p = run.trajectory.frame(f, id - 1, 1).col(0);
+    const Eigen::Vector2d px = c.to_pixel(p);
+    v.push_back(float(px.x()));
+    v.push_back(float(px.y()));
+    if ((f * run.save_every) % every == 0) {
+      points.push_back(float(px.x()));
+      points.push_back(float(px.y()));
+    }
+    if (p.x() >= box.x0 && p.x() <= box.x1 && p.y() >= box.y0 && p.y() <= box.y1) label_at = px;
+  }
+  r.painter->clip({c.left, c.top, c.width, c.height});
+  r.painter->polylines(v, {0}, {int(v.size() / 2)}, float(kZoomPathWidthPx), colour);
+  r.painter->discs(points, float(kPlotPointPx), colour);
+  if (label_at) text.labels.push_back({std::move(label), label_at->x(), label_at->y(), kPlotPointPx});
+}
+
+// Robots of `run` after `step` at their true radius, the tracked ones in their colours on top.
+void true_size_swarm(Renderer::Impl& r, const Scene& scene, const RunResult& run, int step, const Camera& c) {
+  r.painter->clip({c.left, c.top, c.width, c.height});
+  // Half a pixel keeps a robot of a far-zoomed-out panel visible; at the obstacles' scale it never binds.
+  const float radius = float(std::max(scene.scenario->swarm.robot_radius * c.scale, 0.5));
+  r.painter->discs(robot_pixels(run, step, c), radius, kRobot);
+  auto p = run.positions_at(step);
+  for (size_t k = 0; k < scene.scenario->tracked.size(); ++k) {
+    const int id = scene.scenario->tracked[k];
+    if (!valid_id(run, id)) continue;
+    const Eigen::Vector2d px = c.to_pixel(p.col(id - 1));
+    r.painter->discs({float(px.x()), float(px.y())}, radius, tracked_colour(k));
+  }
+}
+
+void zoom_swarm_panel(Renderer::Impl& r, Frame& f, const Scene& scene, const RunResult& run, int step,
+                      const PixelRect& panel) {
+  check_step(run, step);
+  const Camera c = panel_camera(*scene.zoom, panel, r.font());
+  PanelText text{
+      panel, c, fmt::format("{} · zoom · step {}", method_name(run.method), step), {}, std::nullopt};
+  r.obstacles(scene, c);
+  for (size_t k = 0; k < scene.scenario->tracked.size(); ++k)
+    tracked_path(r, run, scene.scenario->tracked[k], step, c, tracked_colour(k),
+                 std::to_string(scene.scenario->tracked[k]), text);
+  true_size_swarm(r, scene, run, step, c);
+  r.texts.push_back(std::move(text));
+  f.panels.push_back({method_name(run.method), step, c});
+}
+
+// A zoom panel's width for a row `height` px tall: the zoom's aspect, clamped to [height / 2, at_most].
+int zoom_width(const WorldBox& zoom, int height, double font, int at_most) {
+  const PixelRect probe = plot_area({0, 0, 4096, height}, font);
+  const int margins = 4096 - probe.width;
+  const int w =
+      static_cast<int>(std::ceil(probe.height * zoom.width() / std::max(zoom.height(), 1e-9))) + margins;
+  return std::clamp(w, height / 2, std::max(height / 2, at_most));
+}
+
+}  // namespace
+
+Frame Renderer::grid(const Scene& scene, const std::vector<int>& steps) {
+  if (scene.runs.empty()) throw RenderError("a grid needs at least one run");
+  if (steps.empty()) throw RenderError("a grid needs at least one step");
+  Impl& r = *impl_;
+  const double font = r.font();
+  const int n = int(scene.runs.size());
+  const int full_w = width() / std::max(n, 2);
+  const int max_row = std::min(height(), kMaxStripHeight / int(steps.size()));
+  if (max_row < kMinStripPanel)
+    throw RenderError(fmt::format("{} snapshots do not fit one grid (at most {})", steps.size(),
+                                  kMaxStripHeight / kMinStripPanel));
+  const int h = panel_height_for(scene.view, full_w, font, std::min(int(8 * font), max_row), max_row);
+  const int zoom_w = scene.zoom ? zoom_width(*scene.zoom, h, font, full_w) : 0;
+  const int w = n * (full_w + zoom_w);
+  if (w > kMaxStripHeight) throw RenderError(fmt::format("{} runs do not fit one grid's width", n));
+  Frame f = r.begin(scene, "grid", w, h * int(steps.size()));
+  for (size_t row = 0; row < steps.size(); ++row) {
+    const int top = int(row) * h;
+    for (int i = 0; i < n; ++i) {
+      const RunResult& run = *scene.runs[size_t(i)];
+      r.swarm_panel(f, scene, run, steps[row], {i * full_w, top, full_w, h},
+                    fmt::format("{} · step {}", method_name(run.method), steps[row]));
+    }
+    if (!scene.zoom) continue;
+    for (int i = 0; i < n; ++i)
+      zoom_swarm_panel(r, f, scene, *scene.runs[size_t(i)], steps[row],
+                       {n * full_w + i * zoom_w, top, zoom_w, h});
+  }
+  r.finish(f);
+  return f;
+}
+
+Frame Renderer::trajectories_zoom(const Scene& scene) {
+  if (scene.runs.empty()) throw RenderError("a zoomed overlay needs at least one run");
+  if (!scene.zoom) throw RenderError(scene.scenario->name + " has no obstacles to zoom on");
+  Impl& r = *impl_;
+  const int count = int(scene.runs.size()) + 1;
+  const int panel_w = width() / count;
+  const int h = panel_height_for(*scene.zoom, panel_w, r.font(), int(8 * r.font()), height());
+  Frame f = r.begin(scene, "trajectories_zoom", panel_w * count, h);
+  std::string all;
+  PixelRect both{panel_w * (count - 1), 0, panel_w, h};
+  const Camera cb = panel_camera(*scene.zoom, both, r.font());
+  PanelText both_text{both, cb, "", {}, std::nullopt};
+  for (size_t i = 0; i < scene.runs.size(); ++i) {
+    const RunResult& run = *scene.runs[i];
+    const int last = (run.frames() - 1) * run.save_every;
+    const PixelRect panel{panel_w * int(i), 0, panel_w, h};
+    const Camera c = panel_camera(*scene.zoom, panel, r.font());
+    PanelText text{panel, c, fmt::format("{} · zoom", method_name(run.method)), {}, std::nullopt};
+    r.paths(scene, run, c, text, false);
+    r.obstacles(scene, c);
+    for (size_t k = 0; k < scene.scenario->tracked.size(); ++k)
+      tracked_path(r, run, scene.scenario->tracked[k], last, c, tracked_colour(k),
+                   std::to_string(scene.scenario->tracked[k]), text);
+    r.texts.push_back(std::move(text));
+    f.panels.push_back({method_name(run.method), last, c});
+    all += (all.empty() ? "" : "+") + std::string(method_name(run.method));
+  }
+  // The tracked paths of every run in one panel, each run in its method's colour.
+  r.obstacles(scene, cb);
+  int last = 0;
+  for (const RunResult* run : scene.runs) {
+    last = std::max(last, (run->frames() - 1) * run->save_every);
+    for (int id : scene.scenario->tracked)
+      tracked_path(r, *run, id, (run->frames() - 1) * run->save_every, cb, method_colour(run->method),
+                   std::to_string(id), both_text);
+  }
+  both_text.title = scene.runs.size() == 2 ? "tracked · both" : "tracked · every run";
+  r.texts.push_back(std::move(both_text));
+  f.panels.push_back({all, last, cb});
+  r.finish(f);
+  return f;
+}
+
+}  // namespace polywall::render

@@ -1,0 +1,245 @@
+// Renderer's private state, shared by the files that draw its kinds of image (renderer.cpp: snapshots,
+// strips, side-by-side frames, overlays; grid.cpp: the snapshot grid and the zoom panels).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include <fmt/format.h>
+
+#include "render/colour_map.h"
+#include "render/gl_context.h"
+#include "render/gl_painter.h"
+#include "render/layout.h"
+#include "render/overlay.h"
+#include "render/render.h"
+#include "render/style.h"
+
+namespace polywall::render {
+
+// Internal to render/: helpers of the drawing code.
+constexpr int kMaxStripHeight = 8192;
+constexpr int kMinStripPanel = 64;  // below this a panel holds no readable swarm
+
+inline void check_step(const RunResult& run, int step) {
+  if (step < 0 || step > run.steps || step % run.save_every != 0 || step / run.save_every >= run.frames())
+    throw RenderError(fmt::format("{} has no saved positions at step {} (steps 0..{} every {})",
+                                  method_name(run.method), step, run.steps, run.save_every));
+}
+
+inline const RunResult& run_of(const Scene& scene, size_t run) {
+  if (run >= scene.runs.size())
+    throw RenderError(fmt::format("the scene has {} runs, not {}", scene.runs.size(), run + 1));
+  return *scene.runs[run];
+}
+
+// Pixel centres of every robot after `step` steps, as float x, y pairs for the GPU.
+inline std::vector<float> robot_pixels(const RunResult& run, int step, const Camera& c) {
+  auto p = run.positions_at(step);
+  std::vector<float> out(static_cast<size_t>(p.cols()) * 2);
+  for (Eigen::Index i = 0; i < p.cols(); ++i) {
+    Eigen::Vector2d px = c.to_pixel(p.col(i));
+    out[2 * i] = static_cast<float>(px.x());
+    out[2 * i + 1] = static_cast<float>(px.y());
+  }
+  return out;
+}
+
+inline bool valid_id(const RunResult& run, int id) { return id >= 1 && id <= run.robots(); }
+
+// Pressure colours are drawn as this many bands of the colour map, one instanced draw call each: finer
+// than the eye tells apart on a disc a few pixels wide.
+constexpr int kPressureBands = 64;
+// Room right of the plot for the colour bar and its tick labels, and the bar's width, in font heights.
+constexpr double kColourBarRoomEm = 5.5, kColourBarWidthEm = 0.9;
+
+// Robot i's band of the colour map at `step`: P_i on the scene's scale 0 .. pressure_max.
+inline int pressure_band(const Scene& scene, const RunResult& run, int step, Eigen::Index i) {
+  const double p = run.pressure(i, step / run.save_every);
+  const double t = scene.pressure_max > 0 ? p / scene.pressure_max : 0.0;
+  return std::clamp(static_cast<int>(t * kPressureBands), 0, kPressureBands - 1);
+}
+
+struct Renderer::Impl {
+  Backend backend;
+  int width, height;
+  std::unique_ptr<GlContext> context;
+  GlApi gl;
+  std::unique_ptr<GlPainter> painter;
+  Overlay overlay;
+  std::vector<PanelText> texts;
+
+  Impl(Backend b, int w, int h) : backend(b), width(w), height(h) {
+    if (w < 16 || h < 16 || w > 8192 || h > 8192)
+      throw RenderError(fmt::format("image size {}x{} is outside 16x16..8192x8192", w, h));
+    context = make_gl_context(b);
+    gl = load_gl_api(*context);
+    painter = std::make_unique<GlPainter>(gl);
+  }
+
+  ~Impl() {
+    // The painter's GL objects belong to this context, which another renderer may have replaced.
+    try {
+      context->make_current();
+      painter.reset();
+    } catch (const RenderError&) {
+      painter.release();  // the context is gone; so are its objects
+    }
+  }
+
+  double text_scale = 1.0;
+  double font() const { return font_px_for(width, height) * text_scale; }
+
+  Frame begin(const Scene& scene, const char* kind, int w, int h) {
+    context->make_current();
+    painter->begin(w, h, kBackground);
+    texts.clear();
+    Frame f;
+    f.image = Image(w, h);
+    f.scenario = scene.scenario->name;
+    f.kind = kind;
+    return f;
+  }
+
+  void obstacles(const Scene& scene, const Camera& c) {
+    painter->clip({c.left, c.top, c.width, c.height});
+    for (const Obstacle& o : scene.scenario->obstacles) {
+      if (o.type == ObstacleType::circle) {
+        Eigen::Vector2d px = c.to_pixel(o.center);
+        painter->discs({float(px.x()), float(px.y())}, float(o.radius * c.scale), kObstacleFill,
+                       kObstacleOutline, float(kOutlineWidthPx));
+        continue;
+      }
+      std::vector<float> v;
+      for (const auto& w : o.vertices) {
+        Eigen::Vector2d px = c.to_pixel(w);
+        v.push_back(float(px.x()));
+        v.push_back(float(px.y()));
+      }
+      painter->fill_polygon(v, kObstacleFill);
+      painter->polylines(v, {0}, {int(v.size() / 2)}, float(kOutlineWidthPx), kObstacleOutline, true);
+    }
+  }
+
+  void swarm(const Scene& scene, const RunResult& run, int step, const Camera& c, PanelText& text) {
+    painter->clip({c.left, c.top, c.width, c.height});
+    const double r = scene.scenario->swarm.robot_radius * c.scale;
+    const float radius = float(std::max(r, kMinRobotRadiusPx));
+    if (scene.colour == RobotColour::pressure) {
+      const std::vector<float> px = robot_pixels(run, step, c);
+      std::vector<std::vector<float>> bands(kPressureBands);
+      for (Eigen::Index i = 0; i < run.robots(); ++i) {
+        std::vector<float>& band = bands[pressure_band(scene, run, step, i)];
+        band.push_back(px[2 * i]);
+        band.push_back(px[2 * i + 1]);
+      }
+      for (int k = 0; k < kPressureBands; ++k)
+        if (!bands[k].empty()) painter->discs(bands[k], radius, viridis_rgba((k + 0.5) / kPressureBands));
+    } else {
+      painter->discs(robot_pixels(run, step, c), radius, kRobot);
+    }
+    std::vector<float> tracked;
+    const double tr = std::max(r, kMinTrackedRadiusPx);
+    auto p = run.positions_at(step);
+    for (int id : scene.scenario->tracked) {
+      if (!valid_id(run, id)) continue;
+      Eigen::Vector2d px = c.to_pixel(p.col(id - 1));
+      tracked.push_back(float(px.x()));
+      tracked.push_back(float(px.y()));
+      text.labels.push_back({std::to_string(id), px.x(), px.y(), tr});
+    }
+    painter->discs(tracked, float(tr), kTracked);
+  }
+
+  // Every robot's path, decimated in pixel space; tracked ones again, thick, on top (unless the caller
+  // draws those itself: tracked_too false).
+  void paths(const Scene& scene, const RunResult& run, const Camera& c, PanelText& text,
+             bool tracked_too = true) {
+    painter->clip({c.left, c.top, c.width, c.height});
+    std::vector<float> v;
+    std::vector<int> firsts, counts;
+    // The paths of robots [first, first + n), in id order. Read frame by frame for a block of robots at a
+    // time, so a trajectory mapped from its file is read in order, a block's share of each frame at once.
+    std::vector<std::vector<float>> block;
+    std::vector<Eigen::Vector2d> last_kept;
+    auto add_paths = [&](int first, int n) {
+      block.assign(static_cast<size_t>(n), {});
+      last_kept.assign(static_cast<size_t>(n), Eigen::Vector2d::Zero());
+      const int frames = run.frames();
+      for (int f = 0; f < frames; ++f) {
+        auto p = run.trajectory.frame(f, first, n);
+        for (int i = 0; i < n; ++i) {
+          Eigen::Vector2d px = c.to_pixel(p.col(i));
+          Eigen::Vector2d& l = last_kept[static_cast<size_t>(i)];
+          bool keep =
+              f == 0 || f == frames - 1 || std::hypot(px.x() - l.x(), px.y() - l.y()) >= kPathDecimatePx;
+          if (!keep) continue;
+          block[static_cast<size_t>(i)].push_back(float(px.x()));
+          block[static_cast<size_t>(i)].push_back(float(px.y()));
+          l = px;
+        }
+      }
+      for (const std::vector<float>& path : block) {
+        firsts.push_back(int(v.size() / 2));
+        counts.push_back(int(path.size() / 2));
+        v.insert(v.end(), path.begin(), path.end());
+      }
+    };
+    constexpr int kBlock = 4096;  // robots: 64 KiB of each frame
+    for (int first = 0; first < run.robots(); first += kBlock)
+      add_paths(first, std::min(kBlock, run.robots() - first));
+    painter->polylines(v, firsts, counts, float(kPathWidthPx), kPath);
+    if (!tracked_too) return;
+    v.clear();
+    firsts.clear();
+    counts.clear();
+    auto last = run.positions_at((run.frames() - 1) * run.save_every);
+    for (int id : scene.scenario->tracked) {
+      if (!valid_id(run, id)) continue;
+      add_paths(id - 1, 1);
+      Eigen::Vector2d px = c.to_pixel(last.col(id - 1));
+      text.labels.push_back({std::to_string(id), px.x(), px.y(), kTrackedPathWidthPx});
+    }
+    painter->polylines(v, firsts, counts, float(kTrackedPathWidthPx), kTracked);
+  }
+
+  void finish(Frame& f) {
+    painter->read_bgra(f.image.rgba.data());
+    overlay.draw(f.image.rgba.data(), f.image.width, f.image.height, texts, font());
+    // Cairo wants B, G, R, A; PNG and ffmpeg get R, G, B, A. Swap bytes 0 and 2 of each pixel.
+    // Whole pixels as 32-bit words (little-endian) let the compiler vectorise the swap.
+    std::uint8_t* p = f.image.rgba.data();
+    const size_t n = f.image.rgba.size() / 4;
+    for (size_t i = 0; i < n; ++i) {
+      std::uint32_t v;
+      std::memcpy(&v, p + 4 * i, 4);
+      v = (v & 0xff00ff00u) | ((v >> 16) & 0xffu) | ((v & 0xffu) << 16);
+      std::memcpy(p + 4 * i, &v, 4);
+    }
+  }
+
+  void swarm_panel(Frame& f, const Scene& scene, const RunResult& run, int step, const PixelRect& panel,
+                   std::string title) {
+    check_step(run, step);
+    const bool bar = scene.colour == RobotColour::pressure;
+    PixelRect plot = panel;
+    if (bar) plot.width = std::max(1, plot.width - static_cast<int>(std::lround(kColourBarRoomEm * font())));
+    Camera c = panel_camera(scene.view, plot, font());
+    PanelText text{panel, c, std::move(title), {}, std::nullopt};
+    if (bar) {
+      const int left = c.left + c.width + static_cast<int>(std::lround(0.8 * font()));
+      text.colour_bar =
+          ColourBar{{left, c.top, static_cast<int>(std::lround(kColourBarWidthEm * font())), c.height},
+                    0.0,
+                    scene.pressure_max > 0 ? scene.pressure_max : 1.0,
+                    "pressure P"};
+    }
+    obstacles(scene, c);
+    swarm(scene, run, step, c, text);
+    texts.push_back(std::move(text));
+    f.panels.push_back({method_name(run.method), step, c});
+  }
+};
+
+}  // namespace polywall::render

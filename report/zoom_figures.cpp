@@ -1,0 +1,72 @@
+#include "report/zoom_figures.h"
+
+#include <fmt/format.h>
+
+#include "sim/text.h"
+
+namespace polywall::report {
+namespace {
+
+// The grid and the zoomed overlay are shown at their pixel size: their panels are already small.
+Figure written_figure(AssetStore& store, const std::string& name, const render::Frame& frame, std::string alt,
+                      std::string caption) {
+  Figure f;
+  f.src = store.src_of_written(name, "image/png");
+  f.alt = std::move(alt);
+  f.caption = std::move(caption);
+  f.width = frame.image.width;
+  f.height = frame.image.height;
+  return f;
+}
+
+std::string zoom_words(const Scenario& sc) {
+  return fmt::format("the obstacles' bounding box widened by {}2 d* = {}", sc.polygon_wall ? "H + " : "",
+                     format_number((sc.polygon_wall ? sc.polygon_wall->H : 0.0) + 2 * sc.swarm.spacing, 3));
+}
+
+}  // namespace
+
+void add_grid_and_zooms(render::Renderer& renderer, const render::Scene& scene, ScenarioSection& section,
+                        AssetStore& store, const std::string& stem, PhaseTimes& times) {
+  const Scenario& sc = *section.scenario;
+  if (section.runs.empty()) return;
+  int last = section.runs.front()->steps;
+  for (const RunResult* r : section.runs) last = std::min(last, r->steps);
+  std::vector<int> steps;
+  for (int s : sc.snapshots)
+    if (s <= last) steps.push_back(s);
+  std::string methods;
+  for (const RunResult* r : section.runs)
+    methods += (methods.empty() ? "" : ", ") + std::string(method_name(r->method));
+  if (!steps.empty()) {
+    auto t0 = Clock::now();
+    const render::Frame grid = renderer.grid(scene, steps);
+    times.render += since(t0);
+    const std::string name = stem + "-grid.png";
+    t0 = Clock::now();
+    render::write_frame(store.path(name), grid);
+    times.write += since(t0);
+    std::string caption = fmt::format("One row per step, one column per method ({}), one camera.", methods);
+    if (scene.zoom)
+      caption += fmt::format(
+          " Right: each method zoomed on {}, robots at their true radius {}, the tracked "
+          "robots' paths so far with a point every few steps.",
+          zoom_words(sc), format_number(sc.swarm.robot_radius, 3));
+    section.grid.push_back(written_figure(store, name, grid, "snapshot grid", caption));
+  }
+  if (!scene.zoom) return;
+  auto t0 = Clock::now();
+  const render::Frame zoom = renderer.trajectories_zoom(scene);
+  times.render += since(t0);
+  const std::string name = stem + "-trajectories-zoom.png";
+  t0 = Clock::now();
+  render::write_frame(store.path(name), zoom);
+  times.write += since(t0);
+  section.overlay_zoom.push_back(written_figure(
+      store, name, zoom, "trajectories zoomed on the obstacles",
+      fmt::format("Zoomed on {}: each method's paths, then both methods' tracked paths in one panel "
+                  "(potential brown, polygon_wall blue).",
+                  zoom_words(sc))));
+}
+
+}  // namespace polywall::report
