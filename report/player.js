@@ -13,6 +13,12 @@
 
   var COLOURS = {robot: '#1f56a0', tracked: '#d62728', pinned: '#e6007e', path: '#ff7f0e',
     obstacle: '#b0b0b0', outline: '#404040', background: '#ffffff'};
+  // The player's own styles, so it needs nothing from the page. The canvas's outline is outside its box:
+  // a mouse event's offset from the box is the drawing's pixel.
+  var CSS = '.pw-panels{display:flex;gap:10px}.pw-panels figure{margin:0}' +
+    '.pw-panels canvas{display:block;outline:1px solid #ccc;cursor:crosshair}' +
+    '.pw-controls{display:flex;gap:6px;align-items:center;flex-wrap:wrap;margin:6px 0}' +
+    '.pw-readout{font-family:"DejaVu Sans Mono",monospace;font-size:0.9em;min-height:1.4em}';
   var MIN_RADIUS_PX = 1.5, PINNED_RADIUS_PX = 4, CLICK_SLOP_PX = 4, BANDS = 32;
   // Viridis at nine stops, interpolated between them: enough for a disc a few pixels wide.
   var VIRIDIS = [[68, 1, 84], [71, 45, 123], [59, 82, 139], [44, 114, 142], [33, 145, 140],
@@ -88,6 +94,10 @@
     this.modeSelect.addEventListener('change', function () { self.mode = self.modeSelect.value; self.draw(); });
     var resetButton = el('button', {type: 'button', text: 'reset view'}, bar);
     resetButton.addEventListener('click', function () { self.reset(); });
+    if (d.zoom) {
+      var zoomButton = el('button', {type: 'button', text: 'obstacles'}, bar);
+      zoomButton.addEventListener('click', function () { self.zoom.apply(self, d.zoom); });
+    }
     var panels = el('div', {'class': 'pw-panels'}, root);
     this.canvases = d.variants.map(function (v, i) {
       var fig = el('figure', {}, panels);
@@ -103,7 +113,7 @@
   // Canvas size: the panels share the row; the height follows the whole view's aspect.
   Player.prototype.layout = function () {
     var d = this.d, n = d.variants.length;
-    var w = Math.max(200, Math.floor((this.canvases[0].parentNode.parentNode.clientWidth || 1200) / n) - 12);
+    var w = Math.max(200, Math.floor(((this.canvases[0].parentNode.parentNode.clientWidth || 1200) - 10 * (n - 1)) / n));
     var h = Math.max(120, Math.round(w * (d.view[3] - d.view[1]) / (d.view[2] - d.view[0])));
     var dpr = window.devicePixelRatio || 1;
     this.width = w;
@@ -323,6 +333,7 @@
 
   // Builds a player for every data file loaded so far, in the element each names.
   function start() {
+    if (pw.data.length && !document.getElementById('pw-style')) el('style', {id: 'pw-style', text: CSS}, document.head);
     pw.data.forEach(function (d) {
       var root = document.getElementById(d.element);
       if (root && !pw.players[d.name]) pw.players[d.name] = new Player(root, d);

@@ -8,6 +8,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "render/render.h"
 #include "report/html_text.h"
 
 namespace polywall::report {
@@ -68,6 +69,12 @@ PlayerData build(const PlayerInput& in, int every, int frames) {
   d["quantum"] = quantum;
   d["origin"] = {origin[0], origin[1]};
   d["obstacles"] = obstacles_json(sc);
+  // The renderer's views, so the player opens on what the images show and zooms where they zoom.
+  std::vector<const RunResult*> runs;
+  for (const auto& v : in.variants) runs.push_back(v.second);
+  const render::WorldBox view = render::default_view(sc, runs);
+  d["view"] = {view.x0, view.y0, view.x1, view.y1};
+  if (auto z = render::obstacle_region(sc)) d["zoom"] = {z->x0, z->y0, z->x1, z->y1};
   std::vector<int> tracked;
   for (int id : sc.tracked)
     if (id >= 1 && id <= n) tracked.push_back(id);

@@ -28,3 +28,15 @@ if(TARGET polywall)
   add_dependencies(polywall_report_command_tests polywall)
   gtest_discover_tests(polywall_report_command_tests PROPERTIES LABELS report RUN_SERIAL TRUE)
 endif()
+
+# The in-page player in headless Chromium over the DevTools protocol (tests/common/cdp.py): positions
+# against trajectory.npy, wheel, drag and click, no network, a clean console. Leaves its report and a
+# screenshot in build-*/tests/report/player/.
+if(TARGET polywall)
+  add_test(NAME report.player
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/player_test.py $<TARGET_FILE:polywall>
+                   ${CMAKE_CURRENT_BINARY_DIR}/player ${CMAKE_CURRENT_SOURCE_DIR}/small.json
+                   ${PROJECT_SOURCE_DIR}/tests/app/small-mps.json)
+  set_tests_properties(report.player PROPERTIES LABELS report RUN_SERIAL TRUE
+                       ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
+endif()
