@@ -30,6 +30,7 @@ add_library(polywall_report
   report.cpp
   player_data.cpp
   zoom_figures.cpp
+  sweep_players.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/player_js.cpp
 )
 target_include_directories(polywall_report PUBLIC ${PROJECT_SOURCE_DIR})

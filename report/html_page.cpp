@@ -45,6 +45,8 @@ table.summary tbody th { font-weight: normal; white-space: nowrap; }
 table.summary tr.family > * { border-top: 3px solid #888; }
 a.thumbs { display: flex; gap: 3px; margin-top: 3px; }
 a.thumbs img { border: 1px solid #e4e4e4; }
+span.linked { position: relative; display: inline-block; max-width: 100%; } span.linked a { position: absolute; }
+span.linked a:hover, span.linked a:focus { outline: 2px solid #e6007e; }
 footer { margin-top: 3em; border-top: 1px solid #ddd; padding-top: 8px; color: #555; font-size: 0.9em; }
 )";
 
@@ -122,7 +124,16 @@ std::string figure_html(const Figure& f) {
                                 html_escape(f.alt), f.width, f.height);
   // A file image opens full size on a click, for figures shown shrunk side by side. (Browsers refuse to
   // open data: URLs as pages, so inlined images get no link.)
-  if (f.src.rfind("data:", 0) != 0) img = fmt::format("<a href=\"{}\">{}</a>", html_escape(f.src), img);
+  if (!f.links.empty()) {
+    std::string cells;
+    for (const FigureLink& l : f.links)
+      cells += fmt::format(
+          "<a href=\"{}\" title=\"{}\" style=\"left:{:.3f}%;top:{:.3f}%;width:{:.3f}%;height:{:.3f}%\"></a>",
+          html_escape(l.href), html_escape(l.title), 100 * l.x, 100 * l.y, 100 * l.w, 100 * l.h);
+    img = fmt::format("<span class=\"linked\">{}{}</span>", img, cells);
+  } else if (f.src.rfind("data:", 0) != 0) {
+    img = fmt::format("<a href=\"{}\">{}</a>", html_escape(f.src), img);
+  }
   return fmt::format("<figure>{}<figcaption>{}{}</figcaption></figure>\n", img, html_escape(f.caption), svg);
 }
 

@@ -11,12 +11,20 @@
 
 namespace polywall::report {
 
+// A part of a figure that leads somewhere (a heat map's cell to its run's player), in fractions of the
+// image's width and height from its top-left corner.
+struct FigureLink {
+  double x = 0, y = 0, w = 0, h = 0;
+  std::string href, title;
+};
+
 struct Figure {
-  std::string src;            // what <img src> holds: a relative path or a data: URL
-  std::string svg_href;       // the same figure as SVG, "" when there is none
-  std::string alt;            // plain text
-  std::string caption;        // plain text
-  int width = 0, height = 0;  // CSS px, so the page lays out before images load
+  std::string src;                // what <img src> holds: a relative path or a data: URL
+  std::string svg_href;           // the same figure as SVG, "" when there is none
+  std::string alt;                // plain text
+  std::string caption;            // plain text
+  int width = 0, height = 0;      // CSS px, so the page lays out before images load
+  std::vector<FigureLink> links;  // over the image; none: the image links to itself
 };
 
 struct ScenarioSection {

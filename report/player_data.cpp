@@ -178,13 +178,19 @@ PlayerData player_data(const PlayerInput& in) {
   return out;
 }
 
-std::string add_player(AssetStore& store, const std::string& stem, const PlayerInput& in) {
+namespace {
+std::string src_from(PageAt page, const std::string& name) {
+  return page == PageAt::top ? AssetStore::href(name) : name;
+}
+}  // namespace
+
+std::string add_player(AssetStore& store, const std::string& stem, const PlayerInput& in, PageAt page) {
   const PlayerData d = player_data(in);
   const std::string name = stem + "-player.js";
   store.add(name, d.js, "text/javascript");
   const std::string script = store.inline_images() ? "<script>" + script_safe(d.js) + "</script>\n"
                                                    : fmt::format("<script src=\"{}\"></script>\n",
-                                                                 html_escape(AssetStore::href(name)));
+                                                                 html_escape(src_from(page, name)));
   std::string labels;
   for (const auto& v : in.variants) labels += (labels.empty() ? "" : ", ") + v.first;
   return fmt::format(
@@ -198,11 +204,11 @@ std::string add_player(AssetStore& store, const std::string& stem, const PlayerI
       format_number(static_cast<double>(d.js.size()) / 1e6, 3), format_number(in.budget / 1e6, 3));
 }
 
-std::string player_script(AssetStore& store, bool needed) {
+std::string player_script(AssetStore& store, bool needed, PageAt page) {
   if (!needed) return "";
   store.add("player.js", kPlayerJs, "text/javascript");
   if (store.inline_images()) return "<script>" + script_safe(kPlayerJs) + "</script>\n";
-  return fmt::format("<script src=\"{}\"></script>\n", AssetStore::href("player.js"));
+  return fmt::format("<script src=\"{}\"></script>\n", src_from(page, "player.js"));
 }
 
 }  // namespace polywall::report

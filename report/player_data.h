@@ -44,13 +44,17 @@ struct PlayerData {
 // The data file of `in`. Throws InputError when a variant holds no trajectory.
 PlayerData player_data(const PlayerInput& in);
 
+// Where the page showing a player sits: DIR/index.html, or a page of its own under DIR/assets/.
+enum class PageAt { top, assets };
+
 // Writes DIR/assets/<stem>-player.js (or inlines it with --self-contained) and returns the player's HTML:
 // its element, the data's <script> and a line giving S, the quantum and the size against the budget.
-std::string add_player(AssetStore& store, const std::string& stem, const PlayerInput& in);
+std::string add_player(AssetStore& store, const std::string& stem, const PlayerInput& in,
+                       PageAt page = PageAt::top);
 
 // The <script> loading player.js, once per page, after every player's data: DIR/assets/player.js, or
 // inlined with --self-contained. "" when `needed` is false.
-std::string player_script(AssetStore& store, bool needed);
+std::string player_script(AssetStore& store, bool needed, PageAt page = PageAt::top);
 
 // player.js's source, built into the binary (report/CMakeLists.txt).
 extern const char* const kPlayerJs;

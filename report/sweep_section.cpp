@@ -7,6 +7,7 @@
 #include "report/html_text.h"
 #include "report/plot_draw.h"
 #include "report/sweep_figures.h"
+#include "report/sweep_players.h"
 #include "report/sweep_summary.h"
 
 namespace polywall::report {
@@ -50,8 +51,31 @@ std::string fix_axes_note(const SweepStudy& s, const std::vector<size_t>& varyin
       html_escape(s.name), varying.size(), rest);
 }
 
+using RunPlayers = std::map<std::string, std::string>;  // run id -> its player page (sweep_players.h)
+
+// Each cell of a heat map whose run kept its trajectory leads to that run's player.
+std::vector<FigureLink> cell_links(const StudySummary& s, const HeatmapSpec& spec,
+                                   const RunPlayers& players) {
+  std::vector<FigureLink> out;
+  const std::vector<size_t> axes = varying_axes(*s.study);
+  const HeatmapCells cells = heatmap_cells(spec);
+  const double nx = double(spec.x.labels.size()), ny = double(spec.y.labels.size());
+  for (const SweepRow* r : s.rows) {
+    auto it = players.find(r->run_id);
+    if (it == players.end()) continue;
+    const double ix = double(r->cell[axes[0]]), iy = double(r->cell[axes[1]]);
+    out.push_back({(cells.x + ix * cells.w / nx) / spec.width,
+                   (cells.y + (ny - 1 - iy) * cells.h / ny) / spec.height, cells.w / nx / spec.width,
+                   cells.h / ny / spec.height, it->second,
+                   fmt::format("run {}: open its player", r->run_id)});
+  }
+  return out;
+}
+
 Figure draw_figure(const StudySummary& s, const SweepMetric& metric, double lo, double hi, AssetStore& store,
-                   const std::string& stem, PhaseTimes& t, const std::vector<StudySummary>& all) {
+                   const std::string& stem, PhaseTimes& t, const std::vector<StudySummary>& all,
+                   const RunPlayers& players) {
+  std::vector<FigureLink> links;
   const std::vector<size_t> varying = varying_axes(*s.study);
   const std::string base = stem + "-" + safe_file_name(s.study->name);
   auto t0 = Clock::now();
@@ -63,6 +87,7 @@ Figure draw_figure(const StudySummary& s, const SweepMetric& metric, double lo, 
     svg = heatmap_svg(spec);
     name = base + "-heatmap-" + metric.file;
     title = spec.title, w = spec.width, h = spec.height;
+    links = cell_links(s, spec, players);
   } else {
     const PlotSpec spec = study_line_plot(s, metric, lo, hi, reference_lines(s, all, metric));
     png = plot_png(spec);
@@ -75,6 +100,7 @@ Figure draw_figure(const StudySummary& s, const SweepMetric& metric, double lo, 
   Figure f = add_figure(store, name, png, svg, w, h);
   t.write += store.write_seconds() - written;
   f.alt = title;
+  f.links = std::move(links);
   f.caption = varying.size() == 2 ? "Each cell is one run. Crossed: a collision (robot-robot or robot-wall); "
                                     "grey: diverged; ringed: the "
                                     "base scenario's values."
@@ -101,7 +127,7 @@ struct FigureCount {
 // The figures of one or two compared studies, a row per metric, and the notes of studies that get none.
 std::string compared_figures(const std::vector<const StudySummary*>& group, AssetStore& store,
                              const std::string& stem, PhaseTimes& t, FigureCount& count,
-                             const std::vector<StudySummary>& all) {
+                             const std::vector<StudySummary>& all, const RunPlayers& players) {
   std::string out;
   std::vector<const StudySummary*> drawn;
   for (const StudySummary* s : group) {
@@ -129,7 +155,7 @@ std::string compared_figures(const std::vector<const StudySummary*>& group, Asse
     }
     out += "<div class=\"pair\">\n";
     for (const StudySummary* s : drawn) {
-      out += figure_html(draw_figure(*s, m, lo, hi, store, stem, t, all));
+      out += figure_html(draw_figure(*s, m, lo, hi, store, stem, t, all, players));
       count.add(1);
     }
     out += "</div>\n";
@@ -181,6 +207,18 @@ RawSection sweep_section(const SweepData& sweep, AssetStore& store, const std::s
   out += "<h3>Headline</h3>\n" + sweep_headline_table(sweep);
 
   const std::string stem = safe_file_name(sweep.name);
+  std::string player_notes;
+  const RunPlayers players = add_run_players(sweep, store, id + "-" + stem, t, player_notes);
+  out += player_notes;
+  if (!players.empty()) {
+    out += fmt::format(
+        "<details><summary>{} runs kept their trajectories: a player each (a heat map's cell opens its run's)"
+        "</summary>\n<p>",
+        players.size());
+    for (const auto& [run, href] : players)
+      out += fmt::format("<a href=\"{}\">{}</a> ", html_escape(href), html_escape(run));
+    out += "</p>\n</details>\n";
+  }
   FigureCount count{0, 0, progress};
   for (const SweepStudy& st : sweep.studies)
     count.total += drawable(st) ? static_cast<long long>(std::size(kSweepMetrics)) : 0;
@@ -192,7 +230,7 @@ RawSection sweep_section(const SweepData& sweep, AssetStore& store, const std::s
       title += " and " + html_escape(sweep.studies[b].name);
     }
     out += fmt::format("<h3>{}: {}</h3>\n", html_escape(sweep.studies[a].scenario), title);
-    out += compared_figures(group, store, stem, t, count, sums);
+    out += compared_figures(group, store, stem, t, count, sums, players);
   }
   return sec;
 }

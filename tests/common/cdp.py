@@ -90,6 +90,7 @@ class Chromium:
                     return e
 
     def open(self, url):
+        self.events = [e for e in self.events if e["method"] != "Page.loadEventFired"]  # only this page's
         self.call("Page.navigate", session=True, url=url)
         self.wait_event("Page.loadEventFired")
 

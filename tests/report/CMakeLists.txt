@@ -40,3 +40,11 @@ if(TARGET polywall)
   set_tests_properties(report.player PROPERTIES LABELS report RUN_SERIAL TRUE
                        ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
 endif()
+# A sweep's kept runs: heat-map cells lead to each run's player page, which draws its trajectory.npy.
+if(TARGET polywall)
+  add_test(NAME report.sweep_player
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweep_player_test.py $<TARGET_FILE:polywall>
+                   ${CMAKE_CURRENT_BINARY_DIR}/sweep_player ${PROJECT_SOURCE_DIR}/tests/sweep/tiny-sweep.json)
+  set_tests_properties(report.sweep_player PROPERTIES LABELS report RUN_SERIAL TRUE
+                       ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
+endif()
