@@ -90,8 +90,7 @@ void zoom_swarm_panel(Renderer::Impl& r, Frame& f, const Scene& scene, const Run
                       const PixelRect& panel) {
   check_step(run, step);
   const Camera c = panel_camera(*scene.zoom, panel, r.font());
-  PanelText text{
-      panel, c, fmt::format("{} · zoom · step {}", method_name(run.method), step), {}, std::nullopt};
+  PanelText text{panel, c, fmt::format("{} · zoom · {}", method_name(run.method), step), {}, std::nullopt};
   r.obstacles(scene, c);
   for (size_t k = 0; k < scene.scenario->tracked.size(); ++k)
     tracked_path(r, run, scene.scenario->tracked[k], step, c, tracked_colour(k),
@@ -101,13 +100,14 @@ void zoom_swarm_panel(Renderer::Impl& r, Frame& f, const Scene& scene, const Run
   f.panels.push_back({method_name(run.method), step, c});
 }
 
-// A zoom panel's width for a row `height` px tall: the zoom's aspect, clamped to [height / 2, at_most].
+// A zoom panel's width for a row `height` px tall: the zoom's aspect, clamped to [9/16 of at_most, at_most]
+// (no narrower, so its title and scale bar fit side by side; its camera centres the zoom in the room).
 int zoom_width(const WorldBox& zoom, int height, double font, int at_most) {
   const PixelRect probe = plot_area({0, 0, 4096, height}, font);
   const int margins = 4096 - probe.width;
   const int w =
       static_cast<int>(std::ceil(probe.height * zoom.width() / std::max(zoom.height(), 1e-9))) + margins;
-  return std::clamp(w, height / 2, std::max(height / 2, at_most));
+  return std::clamp(w, at_most * 9 / 16, at_most);
 }
 
 }  // namespace

@@ -73,6 +73,9 @@ polywall_golden_test(trajectories_polygon_wall SCENARIO golden-diamond.json KIND
 polywall_golden_test(side_by_side SCENARIO golden-diamond.json KIND side_by_side)
 polywall_golden_test(distance_polygon_wall SCENARIO golden-diamond.json KIND distance_polygon_wall)
 polywall_golden_test(compare_min_wall SCENARIO golden-diamond.json KIND compare_min_wall)
+# The report's snapshot grid (zoom panels on the right) and its zoomed overlays (issue 25).
+polywall_golden_test(grid SCENARIO golden-diamond.json KIND grid)
+polywall_golden_test(trajectories_zoom SCENARIO golden-diamond.json KIND trajectories_zoom)
 # The robustness section's heat map, from the report tests' hand-made sweep folder (no simulation).
 polywall_golden_test(heatmap_min_wall SCENARIO ../report/sweep KIND heatmap_min_wall)
 

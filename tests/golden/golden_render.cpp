@@ -34,9 +34,10 @@ constexpr int kFrameHeight = 540;
 // Plots are drawn at the report's own scale, so the golden is the report's figure.
 constexpr double kPlotScale = 2;
 
-const char* const kKinds[] = {"snapshot_potential", "snapshot_polygon_wall", "trajectories_polygon_wall",
-                              "side_by_side",       "distance_polygon_wall", "compare_min_wall",
-                              "heatmap_min_wall"};
+const char* const kKinds[] = {
+    "snapshot_potential",    "snapshot_polygon_wall", "trajectories_polygon_wall", "side_by_side",
+    "distance_polygon_wall", "compare_min_wall",      "heatmap_min_wall",          "grid",
+    "trajectories_zoom"};
 
 const RunResult& run_of(const std::vector<RunResult>& runs, Method m) {
   for (const RunResult& r : runs)
@@ -68,6 +69,12 @@ render::Image draw(const Scenario& scenario, const std::vector<RunResult>& runs,
   if (kind == "trajectories_polygon_wall")
     return renderer.trajectories(scene, index_of(Method::polygon_wall)).image;
   if (kind == "side_by_side") return renderer.side_by_side(scene, last).image;
+  if (kind == "grid") {
+    // Four panels a row: a narrower renderer keeps the golden as small as the others.
+    render::Renderer narrow(render::kDefaultBackend, kFrameWidth * 2 / 3, kFrameHeight * 2 / 3);
+    return narrow.grid(scene, scenario.snapshots).image;
+  }
+  if (kind == "trajectories_zoom") return renderer.trajectories_zoom(scene).image;
   throw std::invalid_argument(kind);
 }
 
