@@ -20,8 +20,10 @@ constexpr const char* kHelp = R"(usage: polywall report [SCENARIO ...] [--sweep 
 
 Simulates each scenario with both obstacle methods, or reuses the runs `polywall run` left in
 RUNS/<scenario name>/ for the very same scenario, and writes a comparison report: DIR/index.html with
-the parameter and metrics tables, a verdict drawn from the metrics, snapshot strips, trajectory overlays,
-relative-distance and comparison plots (PNG at 2x and SVG) under DIR/assets/, and a side-by-side video.
+the parameter and metrics tables, a verdict drawn from the metrics, the snapshots as a grid (a row per
+step, a column per method, zoomed on the obstacles beside) and as strips, trajectory overlays and their
+zoom, relative-distance and comparison plots (PNG at 2x and SVG) under DIR/assets/, a side-by-side video,
+and a player per scenario in the page (play, scrub, zoom, click a robot; docs/report.md).
 With no SCENARIO and no --sweep it reports the paper's two scenarios installed with polywall
 (PREFIX/share/polywall/scenarios/paper-*.json), from whatever folder it runs in.
 

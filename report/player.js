@@ -13,16 +13,19 @@
 
   var COLOURS = {robot: '#1f56a0', tracked: '#d62728', pinned: '#e6007e', path: '#ff7f0e',
     obstacle: '#b0b0b0', outline: '#404040', background: '#ffffff'};
+  var MIN_RADIUS_PX = 1.5, PINNED_RADIUS_PX = 4, CLICK_SLOP_PX = 4, BANDS = 32;
+  // Viridis at nine stops, interpolated between them: enough for a disc a few pixels wide.
+  var VIRIDIS = [[68, 1, 84], [71, 45, 123], [59, 82, 139], [44, 114, 142], [33, 145, 140],
+    [40, 174, 128], [94, 201, 98], [170, 220, 50], [253, 231, 37]];
+
   // The player's own styles, so it needs nothing from the page. The canvas's outline is outside its box:
   // a mouse event's offset from the box is the drawing's pixel.
   var CSS = '.pw-panels{display:flex;gap:10px}.pw-panels figure{margin:0}' +
     '.pw-panels canvas{display:block;outline:1px solid #ccc;cursor:crosshair}' +
     '.pw-controls{display:flex;gap:6px;align-items:center;flex-wrap:wrap;margin:6px 0}' +
+    '.pw-legend{padding:0 4px 0 44px;background:no-repeat left/40px 12px linear-gradient(to right,' +
+    VIRIDIS.map(function (c) { return 'rgb(' + c.join(',') + ')'; }).join(',') + ')}.pw-legend:empty{display:none}' +
     '.pw-readout{font-family:"DejaVu Sans Mono",monospace;font-size:0.9em;min-height:1.4em}';
-  var MIN_RADIUS_PX = 1.5, PINNED_RADIUS_PX = 4, CLICK_SLOP_PX = 4, BANDS = 32;
-  // Viridis at nine stops, interpolated between them: enough for a disc a few pixels wide.
-  var VIRIDIS = [[68, 1, 84], [71, 45, 123], [59, 82, 139], [44, 114, 142], [33, 145, 140],
-    [40, 174, 128], [94, 201, 98], [170, 220, 50], [253, 231, 37]];
 
   function viridis(t) {
     var x = Math.min(Math.max(t, 0), 1) * (VIRIDIS.length - 1), i = Math.min(Math.floor(x), VIRIDIS.length - 2);
@@ -92,6 +95,7 @@
       el('option', {value: m, text: m}, self.modeSelect);
     });
     this.modeSelect.addEventListener('change', function () { self.mode = self.modeSelect.value; self.draw(); });
+    this.legend = el('span', {'class': 'pw-legend'}, bar);
     var resetButton = el('button', {type: 'button', text: 'reset view'}, bar);
     resetButton.addEventListener('click', function () { self.reset(); });
     if (d.zoom) {
@@ -276,6 +280,9 @@
     if (!this.view) return;
     this.canvases.forEach(function (c, i) { self.drawVariant(c, i); });
     this.stepLabel.textContent = ' step ' + this.frame * this.d.every + ' / ' + this.d.steps;
+    var top = this.mode === 'speed' ? this.speedMax() : this.colourData[this.mode] && this.colourData[this.mode].max;
+    this.legend.textContent = this.mode === 'plain' ? '' : '0 … ' + Number(top).toPrecision(3) +
+      (this.mode === 'speed' ? ' units/step' : '');
   };
 
   Player.prototype.drawVariant = function (c, variant) {
