@@ -90,7 +90,9 @@ void zoom_swarm_panel(Renderer::Impl& r, Frame& f, const Scene& scene, const Run
                       const PixelRect& panel) {
   check_step(run, step);
   const Camera c = panel_camera(*scene.zoom, panel, r.font());
-  PanelText text{panel, c, fmt::format("{} · zoom · {}", method_name(run.method), step), {}, std::nullopt};
+  // The method alone: the row gives the step, the axes say it is zoomed, and a longer title would run
+  // into the scale bar of a panel this narrow.
+  PanelText text{panel, c, method_name(run.method), {}, std::nullopt};
   r.obstacles(scene, c);
   for (size_t k = 0; k < scene.scenario->tracked.size(); ++k)
     tracked_path(r, run, scene.scenario->tracked[k], step, c, tracked_colour(k),
@@ -100,14 +102,14 @@ void zoom_swarm_panel(Renderer::Impl& r, Frame& f, const Scene& scene, const Run
   f.panels.push_back({method_name(run.method), step, c});
 }
 
-// A zoom panel's width for a row `height` px tall: the zoom's aspect, clamped to [9/16 of at_most, at_most]
+// A zoom panel's width for a row `height` px tall: the zoom's aspect, clamped to [5/8 of at_most, at_most]
 // (no narrower, so its title and scale bar fit side by side; its camera centres the zoom in the room).
 int zoom_width(const WorldBox& zoom, int height, double font, int at_most) {
   const PixelRect probe = plot_area({0, 0, 4096, height}, font);
   const int margins = 4096 - probe.width;
   const int w =
       static_cast<int>(std::ceil(probe.height * zoom.width() / std::max(zoom.height(), 1e-9))) + margins;
-  return std::clamp(w, at_most * 9 / 16, at_most);
+  return std::clamp(w, at_most * 5 / 8, at_most);
 }
 
 }  // namespace
@@ -161,7 +163,7 @@ Frame Renderer::trajectories_zoom(const Scene& scene) {
     const int last = (run.frames() - 1) * run.save_every;
     const PixelRect panel{panel_w * int(i), 0, panel_w, h};
     const Camera c = panel_camera(*scene.zoom, panel, r.font());
-    PanelText text{panel, c, fmt::format("{} · zoom", method_name(run.method)), {}, std::nullopt};
+    PanelText text{panel, c, fmt::format("{} · paths", method_name(run.method)), {}, std::nullopt};
     r.paths(scene, run, c, text, false);
     r.obstacles(scene, c);
     for (size_t k = 0; k < scene.scenario->tracked.size(); ++k)

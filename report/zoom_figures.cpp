@@ -7,6 +7,8 @@
 namespace polywall::report {
 namespace {
 
+constexpr double kGridTextScale = 1.4;
+
 // The grid and the zoomed overlay are shown at their pixel size: their panels are already small.
 Figure written_figure(AssetStore& store, const std::string& name, const render::Frame& frame, std::string alt,
                       std::string caption) {
@@ -40,7 +42,16 @@ void add_grid_and_zooms(render::Renderer& renderer, const render::Scene& scene, 
     methods += (methods.empty() ? "" : ", ") + std::string(method_name(r->method));
   if (!steps.empty()) {
     auto t0 = Clock::now();
-    const render::Frame grid = renderer.grid(scene, steps);
+    const render::Frame grid = [&] {
+      // A grid of four panels a row is wider than the page, which shows it at about 2/3 of its pixels:
+      // larger print keeps its labels as large as a plot's. The scale goes back even when drawing throws.
+      struct Restore {
+        render::Renderer& r;
+        ~Restore() { r.set_text_scale(1.0); }
+      } restore{renderer};
+      renderer.set_text_scale(kGridTextScale);
+      return renderer.grid(scene, steps);
+    }();
     times.render += since(t0);
     const std::string name = stem + "-grid.png";
     t0 = Clock::now();
