@@ -76,7 +76,11 @@ TEST_F(ReportInChromium, PageEscapesScenarioText) {
   // Nothing is fetched from the network: no absolute URL in any src or href.
   EXPECT_EQ(html.find("src=\"http"), std::string::npos);
   EXPECT_EQ(html.find("href=\"http"), std::string::npos);
-  EXPECT_EQ(html.find("<script"), std::string::npos);  // the page needs no script at all
+  // The only scripts are the player's own files beside the page (report/player.js and its data).
+  size_t scripts = 0;
+  for (size_t p = html.find("<script"); p != std::string::npos; p = html.find("<script", p + 1), ++scripts)
+    EXPECT_EQ(html.compare(p, 20, "<script src=\"assets/"), 0) << html.substr(p, 80);
+  EXPECT_EQ(scripts, 2u);  // the scenario's player data, then player.js
 }
 
 TEST_F(ReportInChromium, SelfContainedInlinesImages) {
@@ -89,6 +93,10 @@ TEST_F(ReportInChromium, SelfContainedInlinesImages) {
   EXPECT_NE(html.find("src=\"data:image/png;base64,"), std::string::npos);
   EXPECT_EQ(html.find(".svg\""), std::string::npos);  // no links to files beside a lone page
   EXPECT_EQ(html.find("<video"), std::string::npos);  // --no-video
+  // The player inlined too: its data and its code, with no <script src>.
+  EXPECT_EQ(html.find("<script src"), std::string::npos);
+  EXPECT_NE(html.find("window.polywall.data.push("), std::string::npos);
+  EXPECT_NE(html.find("Player.prototype.seek"), std::string::npos);
 }
 
 TEST(ReportCommand, NoScenariosFoundIsAnInputError) {
