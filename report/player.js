@@ -13,7 +13,7 @@
 
   var COLOURS = {robot: '#1f56a0', tracked: '#d62728', pinned: '#e6007e', path: '#ff7f0e',
     obstacle: '#b0b0b0', outline: '#404040', background: '#ffffff'};
-  var MIN_RADIUS_PX = 1.5, PINNED_RADIUS_PX = 4, CLICK_SLOP_PX = 4, BANDS = 32;
+  var MIN_RADIUS_PX = 1.5, SQUARE_BELOW_PX = 2, PINNED_RADIUS_PX = 4, CLICK_SLOP_PX = 4, BANDS = 32;
   // Viridis at nine stops, interpolated between them: enough for a disc a few pixels wide.
   var VIRIDIS = [[68, 1, 84], [71, 45, 123], [59, 82, 139], [44, 114, 142], [33, 145, 140],
     [40, 174, 128], [94, 201, 98], [170, 220, 50], [253, 231, 37]];
@@ -247,12 +247,11 @@
   Player.prototype.bands = function (variant) {
     var d = this.d, f = this.frame, n = d.robots, out = new Uint8Array(n);
     if (this.mode === 'speed') {
-      var g = Math.min(f + 1, d.frames - 1), h = g === f ? Math.max(f - 1, 0) : f;
-      var top = this.speedMax();
-      for (var i = 1; i <= n; ++i) {
-        var a = this.position(variant, h, i), b = this.position(variant, g, i);
-        out[i - 1] = Math.min(BANDS - 1, Math.floor(Math.hypot(b[0] - a[0], b[1] - a[1]) / (g - h || 1) / d.every / top * BANDS));
-      }
+      // Speed between this kept frame and the next (the last: the one before), in world units a step.
+      var g = Math.min(f + 1, d.frames - 1), h = g === f ? Math.max(f - 1, 0) : f, q = this.positions[variant];
+      var scale = d.quantum / ((g - h || 1) * d.every) / this.speedMax() * BANDS, a = h * n * 2, b = g * n * 2;
+      for (var i = 0; i < n; ++i)
+        out[i] = Math.min(BANDS - 1, Math.floor(Math.hypot(q[b + 2 * i] - q[a + 2 * i], q[b + 2 * i + 1] - q[a + 2 * i + 1]) * scale));
       return out;
     }
     var c = this.colourData[this.mode];
@@ -265,14 +264,11 @@
   // The largest speed (world units a step) between kept frames of any variant, computed once.
   Player.prototype.speedMax = function () {
     if (this.topSpeed) return this.topSpeed;
-    var d = this.d, top = 1e-12;
-    for (var v = 0; v < d.variants.length; ++v)
-      for (var f = 1; f < d.frames; ++f)
-        for (var i = 1; i <= d.robots; ++i) {
-          var a = this.position(v, f - 1, i), b = this.position(v, f, i);
-          top = Math.max(top, Math.hypot(b[0] - a[0], b[1] - a[1]) / d.every);
-        }
-    return (this.topSpeed = top);
+    var d = this.d, n2 = d.robots * 2, top = 0;
+    this.positions.forEach(function (q) {
+      for (var k = n2; k < q.length; k += 2) top = Math.max(top, Math.hypot(q[k] - q[k - n2], q[k + 1] - q[k + 1 - n2]));
+    });
+    return (this.topSpeed = Math.max(top * d.quantum / d.every, 1e-12));
   };
 
   Player.prototype.draw = function () {
@@ -304,15 +300,21 @@
       g.stroke();
     });
     var bands = this.bands(variant), n = d.robots, f = this.frame;
-    var groups = bands ? BANDS : 1;
+    var groups = bands ? BANDS : 1, q = this.positions[variant], base = f * n * 2;
+    // A robot a few pixels wide is drawn as a square: it looks the same, and costs a fraction of a
+    // disc's raster work (zoom in, and the discs come back).
+    var square = r <= SQUARE_BELOW_PX;
+    // world -> canvas folded into one multiply-add per coordinate: the loop runs N times a frame.
+    var kx = d.quantum * s, ox = (d.origin[0] - v[0]) * s, ky = -d.quantum * s, oy = (v[3] - d.origin[1]) * s;
     for (var b = 0; b < groups; ++b) {
       g.beginPath();
-      for (var id = 1; id <= n; ++id) {
-        if (bands && bands[id - 1] !== b) continue;
-        var q = px(this.position(variant, f, id));
-        if (q[0] < -r || q[1] < -r || q[0] > this.width + r || q[1] > this.height + r) continue;
-        g.moveTo(q[0] + r, q[1]);
-        g.arc(q[0], q[1], r, 0, 2 * Math.PI);
+      for (var i = 0; i < n; ++i) {
+        if (bands && bands[i] !== b) continue;
+        var x = q[base + 2 * i] * kx + ox, y = q[base + 2 * i + 1] * ky + oy;
+        if (x < -r || y < -r || x > this.width + r || y > this.height + r) continue;
+        if (square) { g.rect(x - r, y - r, 2 * r, 2 * r); continue; }
+        g.moveTo(x + r, y);
+        g.arc(x, y, r, 0, 2 * Math.PI);
       }
       g.fillStyle = bands ? viridis((b + 0.5) / BANDS) : COLOURS.robot;
       g.fill();
