@@ -133,7 +133,7 @@ class PlayerTest(unittest.TestCase):
         self.js(self.p + ".pin(null)")
 
     def test_3_wheel_zooms_about_the_cursor_and_a_drag_pans(self):
-        self.js(self.p + ".reset(); " + self.p + ".seek(200)")
+        self.js(self.p + ".reset(); " + self.p + ".pin(null); " + self.p + ".seek(200)")
         box = self.canvas_box(1)
         # Whole viewport pixels, as a mouse event's clientX and clientY are.
         cx, cy = round(box[0] + 300), round(box[1] + 200)
