@@ -5,34 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "render/layout.h"
 #include "render/renderer_impl.h"
 
 namespace polywall::render {
-
-std::optional<WorldBox> obstacle_region(const Scenario& scenario) {
-  if (scenario.obstacles.empty()) return std::nullopt;
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  WorldBox b{inf, -inf, inf, -inf};
-  auto add = [&b](double x, double y) {
-    b.x0 = std::min(b.x0, x);
-    b.x1 = std::max(b.x1, x);
-    b.y0 = std::min(b.y0, y);
-    b.y1 = std::max(b.y1, y);
-  };
-  for (const Obstacle& o : scenario.obstacles) {
-    if (o.type == ObstacleType::circle) {
-      add(o.center.x() - o.radius, o.center.y() - o.radius);
-      add(o.center.x() + o.radius, o.center.y() + o.radius);
-    } else {
-      for (const auto& v : o.vertices) add(v.x(), v.y());
-    }
-  }
-  const double margin = (scenario.polygon_wall ? scenario.polygon_wall->H : 0.0) + 2 * scenario.swarm.spacing;
-  return WorldBox{b.x0 - margin, b.x1 + margin, b.y0 - margin, b.y1 + margin};
-}
 
 namespace {
 

@@ -9,16 +9,37 @@
 
 namespace polywall::render {
 
+namespace {
+
+// A box holding nothing yet: the first point added is all of it.
+constexpr WorldBox kEmptyBox{
+    std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+    std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+
+void add_point(WorldBox& b, double x, double y) {
+  b.x0 = std::min(b.x0, x);
+  b.x1 = std::max(b.x1, x);
+  b.y0 = std::min(b.y0, y);
+  b.y1 = std::max(b.y1, y);
+}
+
+void add_obstacles(WorldBox& b, const Scenario& scenario) {
+  for (const Obstacle& o : scenario.obstacles) {
+    if (o.type == ObstacleType::circle) {
+      add_point(b, o.center.x() - o.radius, o.center.y() - o.radius);
+      add_point(b, o.center.x() + o.radius, o.center.y() + o.radius);
+    } else {
+      for (const auto& v : o.vertices) add_point(b, v.x(), v.y());
+    }
+  }
+}
+
+}  // namespace
+
 WorldBox default_view(const Scenario& scenario, const std::vector<const RunResult*>& runs) {
   if (scenario.view) return {scenario.view->x0, scenario.view->x1, scenario.view->y0, scenario.view->y1};
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  WorldBox b{inf, -inf, inf, -inf};
-  auto add = [&b](double x, double y) {
-    b.x0 = std::min(b.x0, x);
-    b.x1 = std::max(b.x1, x);
-    b.y0 = std::min(b.y0, y);
-    b.y1 = std::max(b.y1, y);
-  };
+  WorldBox b = kEmptyBox;
+  auto add = [&b](double x, double y) { add_point(b, x, y); };
   for (const RunResult* run : runs) {
     // Frame by frame, so a trajectory mapped from its file is read once, in order.
     for (int f = 0; f < run->frames(); ++f) {
@@ -28,14 +49,7 @@ WorldBox default_view(const Scenario& scenario, const std::vector<const RunResul
       add(p.row(0).maxCoeff(), p.row(1).maxCoeff());
     }
   }
-  for (const Obstacle& o : scenario.obstacles) {
-    if (o.type == ObstacleType::circle) {
-      add(o.center.x() - o.radius, o.center.y() - o.radius);
-      add(o.center.x() + o.radius, o.center.y() + o.radius);
-    } else {
-      for (const auto& v : o.vertices) add(v.x(), v.y());
-    }
-  }
+  add_obstacles(b, scenario);
   if (!(b.x0 <= b.x1)) {
     // Nothing to frame: the swarm's start area, from the scenario alone.
     const SwarmDef& s = scenario.swarm;
@@ -44,6 +58,14 @@ WorldBox default_view(const Scenario& scenario, const std::vector<const RunResul
   }
   double margin = std::max(kViewMarginMin, kViewMargin * std::max(b.width(), b.height()));
   return {b.x0 - margin, b.x1 + margin, b.y0 - margin, b.y1 + margin};
+}
+
+std::optional<WorldBox> obstacle_region(const Scenario& scenario) {
+  if (scenario.obstacles.empty()) return std::nullopt;
+  WorldBox b = kEmptyBox;
+  add_obstacles(b, scenario);
+  const double margin = (scenario.polygon_wall ? scenario.polygon_wall->H : 0.0) + 2 * scenario.swarm.spacing;
+  return WorldBox{b.x0 - margin, b.x1 + margin, b.y0 - margin, b.y1 + margin};
 }
 
 Scene make_scene(const Scenario& scenario, std::vector<const RunResult*> runs) {
