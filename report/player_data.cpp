@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <numeric>
 
 #include "render/render.h"
 #include "report/html_text.h"
@@ -165,16 +166,18 @@ PlayerData player_data(const PlayerInput& in) {
     if (run->trajectory.empty())
       throw InputError(fmt::format("{} {}: the run kept no trajectory to play", in.name, label));
     steps = std::min(steps, (run->frames() - 1) * run->save_every);
-    save_every = std::max(save_every, run->save_every);
+    save_every = std::lcm(save_every, run->save_every);  // S keeps a frame of every variant
   }
   const auto& front = *in.variants.front().second;
   const size_t n = static_cast<size_t>(front.robots()), v = in.variants.size();
   const size_t per_frame = v * (base64_size(n * 4) + colour_fields(front).size() * base64_size(n));
   int every = player_stride(steps, save_every, per_frame, kFixedBytes, in.budget);
-  // Every variant keeps the frames of S: S a multiple of each save_every.
-  for (const auto& [label, run] : in.variants)
-    while (every % run->save_every != 0) every += save_every;
   PlayerData out = build(in, every, steps / every + 1);
+  // The estimate leaves room for the rest; should a scenario's obstacles outgrow it, S grows again.
+  while (out.js.size() > in.budget && every < steps) {
+    every += save_every;
+    out = build(in, every, steps / every + 1);
+  }
   return out;
 }
 

@@ -10,6 +10,7 @@ add_executable(polywall_report_tests
   sweep_summary_test.cpp
   sweep_escaping_test.cpp
   heatmap_test.cpp
+  player_data_test.cpp
 )
 target_link_libraries(polywall_report_tests PRIVATE polywall_report polywall_test_common nlohmann_json::nlohmann_json
                       GTest::gmock GTest::gtest_main polywall_warnings)
