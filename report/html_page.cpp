@@ -57,7 +57,7 @@ std::string figures(const std::vector<Figure>& figs, bool side_by_side) {
 }
 
 // Each method's strip stays beside the grid, folded away.
-std::string strip_links(const std::vector<Figure>& strips) {
+std::string folded_strips(const std::vector<Figure>& strips) {
   if (strips.empty()) return "";
   return "<details><summary>Each method's snapshots as one strip</summary>\n" + figures(strips, false) +
          "</details>\n";
@@ -93,7 +93,7 @@ std::string section(const ScenarioSection& s, size_t index) {
   out += "<h3>Method-specific parameters</h3>\n" + method_parameter_table(sc, s.runs) + "</div>\n</div>\n";
 
   if (!s.grid.empty()) {
-    out += "<h3>Snapshots (Fig. 6)</h3>\n" + figures(s.grid, false) + strip_links(s.strips);
+    out += "<h3>Snapshots (Fig. 6)</h3>\n" + figures(s.grid, false) + folded_strips(s.strips);
   } else if (!s.strips.empty()) {
     out += "<h3>Snapshots (Fig. 6)</h3>\n" + figures(s.strips, false);
   }

@@ -47,7 +47,6 @@ struct ScenarioSection {
 // contents, and its HTML (a whole <section>).
 struct RawSection {
   std::string id, title, html;
-  bool has_player = false;  // html holds a player (player_data.h): the page loads player.js
 };
 
 // One <figure>: the image (a link to itself when it is a file), its caption and its SVG link.

@@ -199,7 +199,6 @@ ReportSummary build_report(const std::vector<Scenario>& scenarios, const ReportO
   auto t0 = Clock::now();
   bool players = false;
   for (const ScenarioSection& s : sections) players = players || !s.player_html.empty();
-  for (const RawSection& m : more) players = players || m.has_player;
   const std::string html = html_page(sections, t, more, player_script(store, players));
   summary.index_path = options.out_dir + "/index.html";
   write_file_atomic(summary.index_path, html);
