@@ -64,6 +64,8 @@ td.mx-collided.mx-stalled { background: linear-gradient(#fde3d6 60%, #fff1c9 60%
 .mx-closest { color: #555; font-size: 0.92em; }
 .mx-behind { color: #6e4d00; }
 .mx-legend span { padding: 0 4px; font-weight: bold; }
+span.linked { position: relative; display: inline-block; max-width: 100%; } span.linked a { position: absolute; }
+span.linked a:hover, span.linked a:focus { outline: 2px solid #e6007e; }
 footer { margin-top: 3em; border-top: 1px solid #ddd; padding-top: 8px; color: #555; font-size: 0.9em; }
 )";
 
@@ -71,6 +73,13 @@ std::string figures(const std::vector<Figure>& figs, bool side_by_side) {
   std::string out = side_by_side ? "<div class=\"pair\">\n" : "<div>\n";
   for (const Figure& f : figs) out += figure_html(f);
   return out + "</div>\n";
+}
+
+// Each method's strip stays beside the grid, folded away.
+std::string folded_strips(const std::vector<Figure>& strips) {
+  if (strips.empty()) return "";
+  return "<details><summary>Each method's snapshots as one strip</summary>\n" + figures(strips, false) +
+         "</details>\n";
 }
 
 std::string section(const ScenarioSection& s, size_t index) {
@@ -107,12 +116,18 @@ std::string section(const ScenarioSection& s, size_t index) {
   out += "<div>\n<h3>Parameters (the paper's Tables 1 and 2)</h3>\n" + parameter_table(sc);
   out += "<h3>Method-specific parameters</h3>\n" + method_parameter_table(sc, s.runs) + "</div>\n</div>\n";
 
-  if (!s.strips.empty()) out += "<h3>Snapshots (Fig. 6)</h3>\n" + figures(s.strips, false);
+  if (!s.grid.empty()) {
+    out += "<h3>Snapshots (Fig. 6)</h3>\n" + figures(s.grid, false) + folded_strips(s.strips);
+  } else if (!s.strips.empty()) {
+    out += "<h3>Snapshots (Fig. 6)</h3>\n" + figures(s.strips, false);
+  }
   if (!s.pressure_strips.empty())
     out += "<h3>Pressure between robots (MPS)</h3>\n" + figures(s.pressure_strips, false);
   if (!s.correction_strips.empty())
     out += "<h3>What the safety filter corrected</h3>\n" + figures(s.correction_strips, false);
   if (!s.overlays.empty()) out += "<h3>Trajectories</h3>\n" + figures(s.overlays, true);
+  if (!s.overlay_zoom.empty()) out += figures(s.overlay_zoom, false);
+  if (!s.player_html.empty()) out += "<h3>Player</h3>\n" + s.player_html;
   if (!s.distances.empty()) {
     out += "<h3>Relative distances of the tracked robots (Figs. 7, 9, 10)</h3>\n";
     for (const std::vector<Figure>& row : s.distances) out += figures(row, true);
@@ -135,12 +150,21 @@ std::string figure_html(const Figure& f) {
                                 html_escape(f.alt), f.width, f.height);
   // A file image opens full size on a click, for figures shown shrunk side by side. (Browsers refuse to
   // open data: URLs as pages, so inlined images get no link.)
-  if (f.src.rfind("data:", 0) != 0) img = fmt::format("<a href=\"{}\">{}</a>", html_escape(f.src), img);
+  if (!f.links.empty()) {
+    std::string cells;
+    for (const FigureLink& l : f.links)
+      cells += fmt::format(
+          "<a href=\"{}\" title=\"{}\" style=\"left:{:.3f}%;top:{:.3f}%;width:{:.3f}%;height:{:.3f}%\"></a>",
+          html_escape(l.href), html_escape(l.title), 100 * l.x, 100 * l.y, 100 * l.w, 100 * l.h);
+    img = fmt::format("<span class=\"linked\">{}{}</span>", img, cells);
+  } else if (f.src.rfind("data:", 0) != 0) {
+    img = fmt::format("<a href=\"{}\">{}</a>", html_escape(f.src), img);
+  }
   return fmt::format("<figure>{}<figcaption>{}{}</figcaption></figure>\n", img, html_escape(f.caption), svg);
 }
 
 std::string html_page(const std::vector<ScenarioSection>& sections, const PhaseTimes& t,
-                      const std::vector<RawSection>& more) {
+                      const std::vector<RawSection>& more, const std::string& scripts) {
   std::string out =
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
@@ -174,7 +198,7 @@ std::string html_page(const std::vector<ScenarioSection>& sections, const PhaseT
       format_number(t.simulate, 3), format_number(t.render, 3), format_number(t.plot, 3),
       format_number(t.encode, 3), format_number(t.write, 3));
   out += "<p>Made by polywall report; every number above comes from the simulation's metrics.</p>\n";
-  out += "</footer>\n</body>\n</html>\n";
+  out += "</footer>\n" + scripts + "</body>\n</html>\n";
   return out;
 }
 
