@@ -13,6 +13,7 @@
 #include "render/render.h"
 #include "render/video.h"
 #include "sim/run.h"
+#include "store/field_file.h"
 #include "store/output_file.h"
 #include "store/output_folder.h"
 #include "store/output_path.h"
@@ -53,6 +54,11 @@ options:
                      MPS pressure P_i (viridis, one scale for the whole run, with a colour bar). Needs a
                      scenario with control.collision {"law": "mps"}; the files get "-pressure" in their
                      names: snapshot-<step>-pressure.png, snapshots-pressure.png, frames-pressure/
+  --field            draws the navigation field under the swarm (snapshots, trajectories, frames, video): an
+                     arrow grid of the goal term's direction, blue where it bends, grey where it is the
+                     paper's +x, and a light tint where the straight pull is held. Needs a scenario with
+                     control.guidance {"field": "harmonic"}; the field is the one stored in DIR for this
+                     scenario (field.npy), else solved; the files get "-field" in their names
   --quiet            no progress bar and no summary (the bar is shown only on a terminal anyway)
   --help             this text
 
@@ -70,6 +76,7 @@ struct Plan {
   int every = 10, fps = 30, width = 1280, height = 720;
   render::Backend backend = render::kDefaultBackend;
   bool pressure = false;  // --colour pressure
+  bool field = false;     // --field
 };
 
 std::pair<int, int> parse_size(const std::string& s) {
@@ -89,6 +96,7 @@ Plan make_plan(const cli::Args& args) {
   p.frames = args.flag("frames");
   p.side_by_side = args.flag("side-by-side");
   p.quiet = args.flag("quiet");
+  p.field = args.flag("field");
   p.video = args.value("video");
   const bool moving = p.frames || p.video;
   if (args.value("every") && !moving) throw InputError("--every applies to --frames and --video; add one");
@@ -125,6 +133,11 @@ Plan make_plan(const cli::Args& args) {
         fmt::format("--colour pressure: {} uses the Gaussian repulsion, which has no pressure; "
                     "set control.collision to {{\"law\": \"mps\"}}",
                     p.scenario.source));
+  if (p.field && (p.scenario.control.guidance.field != Guidance::harmonic || p.scenario.obstacles.empty()))
+    throw InputError(
+        fmt::format("--field: {} has no navigation field; set control.guidance to "
+                    "{{\"field\": \"harmonic\"}} (and give it obstacles)",
+                    p.scenario.source));
   p.methods = select_methods(p.scenario, args.value_or("method", "both"));
   if (p.side_by_side && p.methods.size() < 2)
     throw InputError("--side-by-side needs both methods (--method both, and a scenario defining both)");
@@ -149,12 +162,14 @@ std::vector<int> needed_steps(const Plan& p) {
 
 // Runs left by `polywall run` when they hold every step drawn, else a fresh simulation of the methods
 // missing.
-std::vector<RunResult> obtain_runs(const Plan& p, const std::vector<int>& steps) {
+std::vector<RunResult> obtain_runs(const Plan& p, const std::vector<int>& steps,
+                                   std::shared_ptr<const NavigationField> field) {
   // Keep only what is drawn: the gcd of the steps wanted, or every step for the paths.
   const int save_every = store::save_every_for(steps, p.trajectories ? 1 : 0);
   Progress progress(fmt::format("simulate {}", p.scenario.name), !p.quiet && Progress::stderr_is_terminal());
   RunOptions opt;
   opt.progress = [&](Method m, int done, int total) { progress.update(method_name(m), done, total); };
+  opt.field = std::move(field);
   store::ObtainedRuns got = store::reuse_or_simulate(p.dir, p.scenario, p.methods, save_every, opt, 0);
   progress.finish();
   if (got.reused.size() == p.methods.size() && !p.quiet) fmt::print("using the trajectories in {}\n", p.dir);
@@ -170,7 +185,7 @@ struct Drawing {
   const std::vector<RunResult>& runs;
   const render::Scene& scene;
   render::Renderer& renderer;
-  std::string tag;  // "-pressure" in the names of images coloured by pressure, else ""
+  std::string tag;  // "-pressure" in the names of images coloured by pressure, "-field" with the field
   int written = 0;
 
   void write(const std::string& path, const render::Frame& frame, int level = render::kPngSmall) {
@@ -188,7 +203,7 @@ void write_snapshots(Drawing& d, size_t k, const std::string& sub) {
 
 // DIR/<method>/trajectories.png: the overlay of every path.
 void write_trajectories(Drawing& d, size_t k, const std::string& sub) {
-  d.write(sub + "/trajectories.png", d.renderer.trajectories(d.scene, k));
+  d.write(sub + "/trajectories" + (d.p.field ? "-field" : "") + ".png", d.renderer.trajectories(d.scene, k));
 }
 
 // Every --every-th step, the frames' and the film's.
@@ -250,21 +265,26 @@ void print_summary(const Plan& p, int written) {
 int render_command(int argc, char** argv) {
   const auto args =
       cli::Args::parse(argc, argv, {"method", "out", "every", "video", "fps", "size", "gl", "colour"},
-                       {"snapshots", "trajectories", "frames", "side-by-side", "quiet"}, kHelp);
+                       {"snapshots", "trajectories", "frames", "side-by-side", "quiet", "field"}, kHelp);
   if (!args) return kExitOk;
   const Plan p = make_plan(*args);
   store::claim_output_folder(p.dir);
   store::note_scenario(p.scenario);
   if (p.video && fs::path(*p.video).has_parent_path())
     ensure_directory(fs::path(*p.video).parent_path().string());
-  const std::vector<RunResult> runs = obtain_runs(p, needed_steps(p));
+  // With --field, the field once, for the drawing and the runs if they must be simulated: stored in DIR,
+  // else solved and kept there. Without, a run to simulate solves its own (store::reuse_or_simulate).
+  const std::shared_ptr<const NavigationField> field =
+      p.field ? store::obtain_field(p.dir, p.scenario, true) : nullptr;
+  const std::vector<RunResult> runs = obtain_runs(p, needed_steps(p), field);
   std::vector<const RunResult*> run_ptrs;
   for (const auto& r : runs) run_ptrs.push_back(&r);
   render::Scene scene = render::make_scene(p.scenario, run_ptrs);
   if (p.pressure) render::colour_by_pressure(scene);
+  if (p.field) scene.field = field.get();
   render::Renderer renderer(p.backend, p.width, p.height);
 
-  Drawing d{p, runs, scene, renderer, p.pressure ? "-pressure" : ""};
+  Drawing d{p, runs, scene, renderer, std::string(p.pressure ? "-pressure" : "") + (p.field ? "-field" : "")};
   for (size_t k = 0; k < runs.size(); ++k) {
     const std::string sub = (fs::path(p.dir) / method_name(runs[k].method)).string();
     ensure_directory(sub);

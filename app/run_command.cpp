@@ -8,6 +8,7 @@
 #include "app/run_plan.h"
 #include "sim/metrics_table.h"
 #include "sim/run.h"
+#include "store/field_file.h"
 #include "store/output_file.h"
 #include "store/output_folder.h"
 #include "store/output_path.h"
@@ -78,6 +79,9 @@ int run_command(int argc, char** argv) {
 
   // Each method's frames go to its trajectory.npy as they are made, under a temporary name until the end.
   store::RunWriter writer(dir, sc, methods, *opt.steps, opt.save_every);
+  // The navigation field, if the scenario steers by one: the one stored here for this scenario, or solved
+  // once and kept for the next command.
+  opt.field = store::obtain_field(dir, sc, true);
   opt.sink = [&](Method m) { return writer.sink(m); };
   Progress progress(fmt::format("run {}", sc.name), !args.flag("quiet") && Progress::stderr_is_terminal());
   opt.progress = [&](Method m, int done, int total) { progress.update(method_name(m), done, total); };

@@ -18,6 +18,7 @@
 #include "render/image.h"
 #include "render/png.h"
 #include "sim/error.h"
+#include "sim/navigation_field.h"
 #include "sim/run.h"
 #include "sim/scenario.h"
 
@@ -45,6 +46,9 @@ struct Scene {
   WorldBox view;                       // what each panel shows (before fitting its aspect)
   RobotColour colour = RobotColour::plain;
   double pressure_max = 0;  // the colour bar's top: the largest P_i of any kept frame of any run
+  // The navigation field drawn under the swarm (--field), or null: a light arrow grid of the goal term's
+  // direction, blue where it bends, grey where it is the paper's +x, over the field's grid.
+  const NavigationField* field = nullptr;
 };
 
 // scenario.view when set, else the box around every saved position of every run and every obstacle,

@@ -122,6 +122,45 @@ struct Renderer::Impl {
     }
   }
 
+  // The field under everything: where the straight pull is held, a light tint; then an arrow every
+  // kFieldArrowSpacingPx pixels over the grid, along the goal term's direction there.
+  void field(const Scene& scene, const Camera& c) {
+    if (!scene.field || scene.field->nodes() == 0) return;
+    const NavigationField& f = *scene.field;
+    painter->clip({c.left, c.top, c.width, c.height});
+    std::vector<float> held;
+    for (int k = 0; k < f.nodes(); ++k)
+      if (f.held[k]) {
+        const Eigen::Vector2d px = c.to_pixel(Eigen::Vector2d(f.node_x(k % f.nx), f.node_y(k / f.nx)));
+        held.push_back(float(px.x()));
+        held.push_back(float(px.y()));
+      }
+    painter->discs(held, float(std::max(1.0, 0.6 * f.h * c.scale)), kFieldHeld);
+    const double step = kFieldArrowSpacingPx / c.scale, len = 0.7 * step;
+    std::vector<float> bent, straight;
+    std::vector<int> bent_first, bent_count, straight_first, straight_count;
+    const double x1 = f.node_x(f.nx - 1), y1 = f.node_y(f.ny - 1);
+    for (double y = f.y0 + 0.5 * step; y < y1; y += step)
+      for (double x = f.x0 + 0.5 * step; x < x1; x += step) {
+        double dx = 1, dy = 0;
+        const bool bends = field_direction(f, x, y, dx, dy);
+        std::vector<float>& v = bends ? bent : straight;
+        (bends ? bent_first : straight_first).push_back(int(v.size() / 2));
+        (bends ? bent_count : straight_count).push_back(3);
+        // A shaft from tail to tip, and one barb back from the tip.
+        const Eigen::Vector2d tail(x - 0.5 * len * dx, y - 0.5 * len * dy),
+            tip(x + 0.5 * len * dx, y + 0.5 * len * dy);
+        const Eigen::Vector2d barb = tip - 0.35 * len * Eigen::Vector2d(dx + 0.6 * dy, dy - 0.6 * dx);
+        for (const Eigen::Vector2d& w : {tail, tip, barb}) {
+          const Eigen::Vector2d px = c.to_pixel(w);
+          v.push_back(float(px.x()));
+          v.push_back(float(px.y()));
+        }
+      }
+    painter->polylines(straight, straight_first, straight_count, float(kFieldArrowWidthPx), kFieldStraight);
+    painter->polylines(bent, bent_first, bent_count, float(kFieldArrowWidthPx), kFieldBent);
+  }
+
   void swarm(const Scene& scene, const RunResult& run, int step, const Camera& c, PanelText& text) {
     painter->clip({c.left, c.top, c.width, c.height});
     const double r = scene.scenario->swarm.robot_radius * c.scale;
@@ -232,6 +271,7 @@ struct Renderer::Impl {
                     scene.pressure_max > 0 ? scene.pressure_max : 1.0,
                     "pressure P"};
     }
+    field(scene, c);
     obstacles(scene, c);
     swarm(scene, run, step, c, text);
     texts.push_back(std::move(text));
@@ -295,6 +335,7 @@ Frame Renderer::trajectories(const Scene& scene, size_t run) {
   int last = (r.frames() - 1) * r.save_every;
   PanelText text{
       panel, c, fmt::format("{} · paths, steps 0–{}", method_name(r.method), last), {}, std::nullopt};
+  impl_->field(scene, c);
   impl_->paths(scene, r, c, text);
   impl_->obstacles(scene, c);
   impl_->texts.push_back(std::move(text));

@@ -10,7 +10,12 @@ inline constexpr Rgba kRobot{31, 86, 160, 255};    // every robot of a snapshot
 inline constexpr Rgba kTracked{214, 39, 40, 255};  // tracked robots and their paths
 inline constexpr Rgba kObstacleFill{176, 176, 176, 255};
 inline constexpr Rgba kObstacleOutline{64, 64, 64, 255};
-inline constexpr Rgba kPath{178, 196, 222, 255};   // every robot's path, thin and light
+inline constexpr Rgba kPath{178, 196, 222, 255};           // every robot's path, thin and light
+inline constexpr Rgba kFieldBent{70, 150, 230, 255};       // --field: an arrow where the field bends the pull
+inline constexpr Rgba kFieldStraight{215, 215, 215, 255};  // --field: an arrow where the pull is straight
+inline constexpr Rgba kFieldHeld{255, 236, 200, 255};      // --field: nodes where the straight pull is held
+inline constexpr double kFieldArrowSpacingPx = 22;         // --field: the arrow grid's pitch
+inline constexpr double kFieldArrowWidthPx = 1.2;
 inline constexpr Rgba kFrame{120, 120, 120, 255};  // plot frame and ticks
 inline constexpr Rgba kText{20, 20, 20, 255};
 

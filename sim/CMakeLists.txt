@@ -15,6 +15,8 @@ add_library(polywall_sim
   forces.cpp
   repulsion.cpp
   mps.cpp
+  navigation_field.cpp
+  field_held.cpp
   metrics.cpp
   metrics_table.cpp
   step_pool.cpp

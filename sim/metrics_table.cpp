@@ -12,7 +12,8 @@ namespace {
 constexpr Better hi = Better::higher, lo = Better::lower, no = Better::none;
 constexpr MetricRole measure = MetricRole::measure, collision = MetricRole::collision,
                      detail = MetricRole::detail;
-constexpr MetricScope walls = MetricScope::obstacles, any = MetricScope::any, mps = MetricScope::pressure;
+constexpr MetricScope walls = MetricScope::obstacles, any = MetricScope::any, mps = MetricScope::pressure,
+                      field = MetricScope::field;
 
 // key, label (HTML), text, unit, better, role, obstacles, digits, missing, reading, field; in table order.
 const MetricDef kMetrics[] = {
@@ -95,6 +96,15 @@ const MetricDef kMetrics[] = {
      "distributed: rounds times the mean number of neighbours within r_e; the central solve gathers every "
      "robot in one place instead",
      &Metrics::messages_per_robot},
+    // MODEL.md, "Extension: guidance round obstacles".
+    {"field.nodes", "navigation field: grid nodes", "navigation field, grid nodes", "", no, measure, field, 0,
+     "", "nodes of the grid the harmonic field is solved on (walls included)", &Metrics::field_nodes},
+    {"field.unknowns", "free nodes (unknowns of the solve)", "navigation field, unknowns", "", no, detail,
+     field, 0, "", "free nodes: the size of the one sparse Laplace solve", &Metrics::field_unknowns},
+    {"field.solve_seconds", "navigation field: solve time", "navigation field, solve time", "s", lo, measure,
+     field, 3, "",
+     "wall time of building and solving the field, once per scenario (a stored field is not solved again)",
+     &Metrics::field_solve_seconds},
 };
 
 }  // namespace
@@ -107,6 +117,8 @@ bool metric_applies(const MetricDef& def, const Scenario& sc) {
       return !sc.obstacles.empty();
     case MetricScope::pressure:
       return sc.control.collision.law == CollisionLaw::mps;
+    case MetricScope::field:
+      return sc.control.guidance.field == Guidance::harmonic && !sc.obstacles.empty();
     case MetricScope::any:
       break;
   }
@@ -116,6 +128,7 @@ bool metric_applies(const MetricDef& def, const Scenario& sc) {
 MetricValue metric_value(const MetricDef& def, const Metrics& m) {
   if (def.scope == MetricScope::obstacles && !m.has_obstacles) return {};
   if (def.scope == MetricScope::pressure && !m.has_pressure) return {};
+  if (def.scope == MetricScope::field && !m.has_field) return {};
   struct Read {
     const Metrics& m;
     MetricValue operator()(double Metrics::*f) const {

@@ -37,6 +37,7 @@ enum class MetricScope {
   any,
   obstacles,  // a scenario with obstacles
   pressure,   // a run with the MPS pressure (control.collision.law = mps)
+  field,      // a run steered by the navigation field (control.guidance = harmonic, with obstacles)
 };
 
 struct MetricDef {

@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -58,6 +59,13 @@ struct Metrics {
 
   int tunable_parameters = 0;  // the paper's headline comparison
 
+  // The navigation field (control.guidance = harmonic, sim/navigation_field.h); unset, and missing, with
+  // the straight goal term.
+  bool has_field = false;
+  long long field_nodes = 0;       // grid nodes
+  long long field_unknowns = 0;    // free nodes of its Laplace system
+  double field_solve_seconds = 0;  // wall time of its solve (in this run, or the run that stored it)
+
   // The MPS pressure (control.collision.law = mps, sim/mps.h); unset, and missing, with the Gaussian.
   bool has_pressure = false;
   double pressure_residual_mean = 0;  // mean over steps of ||A P - b|| / ||b||, before clamping
@@ -92,6 +100,8 @@ struct RunResult {
   }
 };
 
+struct NavigationField;
+
 struct RunOptions {
   std::optional<int> steps;  // overrides the scenario's steps
   int save_every = 1;
@@ -100,6 +110,9 @@ struct RunOptions {
   // Where each method's saved frames go (called once per method, before its run starts; the sink must
   // outlive the run). Null, or returning null: they are kept in RunResult::trajectory.
   std::function<FrameSink*(Method)> sink;
+  // The navigation field of a control.guidance = harmonic scenario, solved before (a store keeps it by
+  // the scenario's hash): null, and the run solves it itself (simulate_methods once for all methods).
+  std::shared_ptr<const NavigationField> field;
 };
 
 // A run that cannot go on: its inputs ran away (gains too large for a stable step). A runtime failure

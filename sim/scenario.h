@@ -48,6 +48,29 @@ struct CollisionDef {
 // "gaussian", "mps central" or "mps distributed, 5 rounds": the law in the words of tables and captions.
 std::string collision_label(const CollisionDef& collision);
 
+// The goal term's direction (MODEL.md, "Extension: guidance round obstacles"): the paper's straight +x
+// pull, or the direction of a harmonic navigation field solved once per run (sim/navigation_field.h),
+// used only where the straight pull is blocked.
+enum class Guidance { straight, harmonic };
+// What the field's obstacles are in the Laplace problem: phi = 1 on them (Dirichlet: the field points
+// away from every wall), or no flux through them (an ideal flow: the field runs along the walls).
+enum class FieldWalls { dirichlet, no_flux };
+
+struct GuidanceDef {
+  Guidance field = Guidance::straight;
+  FieldWalls walls = FieldWalls::dirichlet;
+  double spacing = 0.25;  // h: the grid's spacing; finer resolves narrower passages, costs h^-2
+  double inflation =
+      0.3;  // nodes within this of an obstacle are walls: passages narrower than twice it close
+  double upstream = 16.0;   // the grid reaches this far before the obstacles (-x)...
+  double downstream = 8.0;  // ...this far past them (+x)...
+  double side = 8.0;        // ...and this far beyond them and the swarm's rows (y)
+  // A wall whose outward normal is within this angle (radians) of -x holds the straight pull: the pull's
+  // share along the wall, sin(angle), is too small to slide the swarm off. 0.35 rad is 20 degrees.
+  double stuck_angle = 0.35;
+  double blend = 1.0;  // the field's weight fades from 1 to 0 over this distance from where the pull is held
+};
+
 struct ControlDef {
   double alpha = 0.005;        // gain shared by the potential-gradient inputs (goal, repulsion, potential)
   double epsilon = 0.2;        // eps of the consensus formation input, eq. 24
@@ -60,6 +83,8 @@ struct ControlDef {
 
   // Which law keeps robots apart; k_c and sigma_c serve the Gaussian only.
   CollisionDef collision;
+  // Which way the goal term pulls.
+  GuidanceDef guidance;
 };
 
 // Eq. 25: the time-varying potential of the authors' earlier method.

@@ -85,6 +85,15 @@ ordered_json scenario_to_json(const Scenario& sc) {
         {"rounds", m.rounds}, {"r_e", m.r_e},
         {"beta", m.beta},     {"relaxation", m.relaxation}};
   }
+  if (c.guidance.field == Guidance::harmonic) {
+    const GuidanceDef& g = c.guidance;
+    j["control"]["guidance"] = {
+        {"field", "harmonic"},    {"walls", g.walls == FieldWalls::dirichlet ? "dirichlet" : "no_flux"},
+        {"spacing", g.spacing},   {"inflation", g.inflation},
+        {"upstream", g.upstream}, {"downstream", g.downstream},
+        {"side", g.side},         {"stuck_angle", g.stuck_angle},
+        {"blend", g.blend}};
+  }
   j["methods"] = ordered_json::object();
   if (sc.potential) {
     const PotentialDef& p = *sc.potential;

@@ -11,6 +11,7 @@
 #include "sim/json_reader.h"
 #include "sim/json_text.h"
 #include "sim/names.h"
+#include "sim/navigation_field.h"
 #include "sim/obstacle_transform.h"
 #include "sim/scenario.h"
 #include "sim/text.h"
@@ -23,6 +24,8 @@ using nlohmann::json;
 
 // Robots beyond this make even one state (positions, inputs, grid) outgrow a 32-bit index.
 constexpr long long kMaxRobots = 100'000'000;
+// A navigation field beyond this many grid nodes (about 1 GB of solver memory) is refused.
+constexpr double kMaxFieldNodes = 20'000'000;
 
 // The shared checks (sim/json_reader.h), and those only a scenario needs.
 class Reader : public JsonReader<json> {
@@ -127,10 +130,73 @@ CollisionDef read_collision(const Reader& rd, const json& j, double spacing) {
 
 // ---- end of control.collision ----
 
+// ---- control.guidance (MODEL.md, "Extension: guidance round obstacles") ----
+
+// "straight" (the paper's goal term), or {"field": "harmonic", ...}, every other key optional.
+GuidanceDef read_guidance(const Reader& rd, const json& j) {
+  const std::string p = "control.guidance";
+  GuidanceDef g;
+  const char* expected = "expected \"straight\" or an object {\"field\": \"harmonic\", ...}";
+  if (j.is_string()) {
+    const std::string s = j.get<std::string>();
+    if (s == "straight") return g;
+    if (s == "harmonic") rd.fail(p, "expected an object for the field: {\"field\": \"harmonic\"}");
+    rd.fail(p, fmt::format("{}, got \"{}\"", expected, s));
+  }
+  if (!j.is_object()) rd.fail(p, expected);
+  rd.check_keys(
+      j, p,
+      {"field", "walls", "spacing", "inflation", "upstream", "downstream", "side", "stuck_angle", "blend"});
+  const std::string field = rd.string(rd.required(j, p, "field"), p + ".field");
+  if (field == "straight") {
+    if (j.size() > 1) rd.fail(p, "the straight goal term takes no other keys (they belong to the field)");
+    return g;
+  }
+  if (field != "harmonic")
+    rd.fail(p + ".field", fmt::format("expected \"straight\" or \"harmonic\", got \"{}\"", field));
+  g.field = Guidance::harmonic;
+  if (j.contains("walls")) {
+    const std::string w = rd.string(j["walls"], p + ".walls");
+    if (w == "no_flux")
+      g.walls = FieldWalls::no_flux;
+    else if (w != "dirichlet")
+      rd.fail(p + ".walls", fmt::format("expected \"dirichlet\" or \"no_flux\", got \"{}\"", w));
+  }
+  if (j.contains("spacing")) g.spacing = rd.positive(j, p, "spacing");
+  if (j.contains("inflation")) g.inflation = rd.non_negative(j, p, "inflation");
+  if (j.contains("upstream")) g.upstream = rd.positive(j, p, "upstream");
+  if (j.contains("downstream")) g.downstream = rd.positive(j, p, "downstream");
+  if (j.contains("side")) g.side = rd.positive(j, p, "side");
+  if (j.contains("stuck_angle")) {
+    g.stuck_angle = rd.number(j, p, "stuck_angle");
+    if (!(g.stuck_angle >= 0 && g.stuck_angle < 1.5707963267948966))
+      rd.fail(p + ".stuck_angle",
+              fmt::format("expected an angle in radians in [0, pi/2), got {}", g.stuck_angle));
+  }
+  if (j.contains("blend")) g.blend = rd.non_negative(j, p, "blend");
+  return g;
+}
+
+// The field's grid must stay a size one solve can hold: its nodes, counted before any is made.
+void check_field_grid(const Reader& rd, const Scenario& sc) {
+  if (sc.control.guidance.field != Guidance::harmonic || sc.obstacles.empty()) return;
+  const FieldBox box = field_box(sc);
+  const double nodes = box.nx * box.ny;
+  if (nodes > kMaxFieldNodes)
+    rd.fail("control.guidance.spacing",
+            fmt::format("the field's grid would have {:.3g} nodes (at most {:g}): use a coarser spacing or "
+                        "smaller margins",
+                        nodes, kMaxFieldNodes));
+}
+
+// ---- end of control.guidance ----
+
 void read_control(const Reader& rd, const json& j, ControlDef& c, double spacing) {
   const std::string p = "control";
-  rd.check_keys(
-      j, p, {"alpha", "epsilon", "sensor_range", "weights", "x_goal", "k_g", "k_c", "sigma_c", "collision"});
+  rd.check_keys(j, p,
+                {"alpha", "epsilon", "sensor_range", "weights", "x_goal", "k_g", "k_c", "sigma_c",
+                 "collision", "guidance"});
+  if (j.contains("guidance")) c.guidance = read_guidance(rd, j["guidance"]);
   if (j.contains("collision"))
     c.collision = read_collision(rd, j["collision"], spacing);
   else
@@ -366,6 +432,7 @@ Scenario parse_scenario(const std::string& text, const std::string& source) {
   sc.snapshots.erase(std::unique(sc.snapshots.begin(), sc.snapshots.end()), sc.snapshots.end());
   if (j.contains("view")) sc.view = read_view(rd, j["view"]);
   check_swarm_extent(rd, sc);
+  check_field_grid(rd, sc);
   sc.hash = hash_of(j);
   return sc;
 }

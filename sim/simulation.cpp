@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "sim/mps.h"
+#include "sim/navigation_field.h"
 
 namespace polywall {
 
@@ -25,7 +26,7 @@ int threads_for_robots(int robots, int threads) {
 }
 
 Simulation::Simulation(const Scenario& sc, Method method, int steps, int save_every, int threads,
-                       FrameSink* sink)
+                       FrameSink* sink, std::shared_ptr<const NavigationField> field)
     : sc_(sc),
       method_(method),
       steps_(steps),
@@ -50,6 +51,8 @@ Simulation::Simulation(const Scenario& sc, Method method, int steps, int save_ev
     init_mps_state(sc.control.collision, sc.swarm.spacing, sc.swarm.count(), *mps_);
     out_.pressure.resize(sc.swarm.count(), steps / save_every_ + 1);
   }
+  if (sc.control.guidance.field == Guidance::harmonic && !sc.obstacles.empty())
+    field_ = field ? std::move(field) : std::make_shared<const NavigationField>(solve_navigation_field(sc));
 }
 
 Simulation::~Simulation() = default;
@@ -72,7 +75,10 @@ bool Simulation::step() {
   const auto terms = [&](int q, RobotRange r) {
     u_.middleCols(r.lo, r.size()).setZero();
     add_formation_input(p_, lattice_, sc_.swarm.spacing, sc_.control, u_, r);
-    add_goal_input(p_, lattice_, sc_.control, u_, r);
+    if (field_)
+      add_guided_goal_input(p_, lattice_.x_goal, sc_.control, *field_, u_, r);
+    else
+      add_goal_input(p_, lattice_, sc_.control, u_, r);
     if (!mps_)
       add_repulsion_input(sc_.control, collision, u_, part_pairs_[q], recorder_.pair_collided(), pair_list_,
                           q);
@@ -116,6 +122,12 @@ RunResult Simulation::finish() {
   recorder_.finish(p_, method_, out_);
   if (kept_) out_.trajectory = kept_->take();
   if (mps_) write_pressure_metrics(*mps_, out_.metrics);
+  if (field_) {
+    out_.metrics.has_field = true;
+    out_.metrics.field_nodes = field_->nodes();
+    out_.metrics.field_unknowns = field_->unknowns;
+    out_.metrics.field_solve_seconds = field_->solve_seconds;
+  }
   return std::move(out_);
 }
 
@@ -123,7 +135,7 @@ RunResult simulate(const Scenario& sc, Method method, const RunOptions& opt, int
   const auto t0 = std::chrono::steady_clock::now();
   const int steps = opt.steps.value_or(sc.steps);
   Simulation sim(sc, method, steps, opt.save_every, threads_for_robots(sc.swarm.count(), threads),
-                 opt.sink ? opt.sink(method) : nullptr);
+                 opt.sink ? opt.sink(method) : nullptr, opt.field);
   while (sim.step())
     if (opt.progress && sim.steps_done() % kProgressEvery == 0) opt.progress(method, sim.steps_done(), steps);
   if (sim.runaway()) throw SimulationError(describe_runaway(sc, method, *sim.runaway()));
@@ -134,7 +146,12 @@ RunResult simulate(const Scenario& sc, Method method, const RunOptions& opt, int
 }
 
 std::vector<RunResult> simulate_methods(const Scenario& sc, const std::vector<Method>& methods,
-                                        const RunOptions& opt, int threads) {
+                                        const RunOptions& options, int threads) {
+  // One field for every method: it depends on the scenario only.
+  RunOptions opt = options;
+  if (!opt.field && sc.control.guidance.field == Guidance::harmonic && !sc.obstacles.empty() &&
+      methods.size() > 1)
+    opt.field = std::make_shared<const NavigationField>(solve_navigation_field(sc));
   std::vector<RunResult> results(methods.size());
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int count = static_cast<int>(methods.size());

@@ -31,8 +31,10 @@ class Simulation {
   // `sink` (which must outlive it), or, without one, keeping them for RunResult::trajectory. Its steps are
   // split across `threads` threads (simulate() picks them with threads_for_robots); the results do not
   // depend on how many.
+  // A control.guidance = harmonic scenario steers by `field` (which must outlive the simulation), or, when
+  // null, by one it solves itself.
   Simulation(const Scenario& scenario, Method method, int steps, int save_every, int threads = 1,
-             FrameSink* sink = nullptr);
+             FrameSink* sink = nullptr, std::shared_ptr<const NavigationField> field = nullptr);
   ~Simulation();
   int threads() const { return pool_.size(); }
 
@@ -74,6 +76,8 @@ class Simulation {
   // The MPS pressure's state (sim/mps.h) when control.collision.law is mps, else null. Behind a pointer so
   // that Eigen's sparse solvers stay out of this header.
   std::unique_ptr<MpsState> mps_;
+  // The navigation field when control.guidance is harmonic and the scenario has obstacles, else null.
+  std::shared_ptr<const NavigationField> field_;
 };
 
 }  // namespace polywall

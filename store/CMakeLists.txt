@@ -9,6 +9,7 @@ add_library(polywall_store
   run_writer.cpp
   resources.cpp
   store.cpp
+  field_file.cpp
 )
 target_include_directories(polywall_store PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(polywall_store PUBLIC polywall_sim nlohmann_json::nlohmann_json

@@ -7,6 +7,7 @@
 #include <numeric>
 #include <set>
 
+#include "store/field_file.h"
 #include "store/output_file.h"
 #include "store/output_folder.h"
 #include "store/run_files.h"
@@ -123,6 +124,7 @@ ObtainedRuns reuse_or_simulate(const std::string& dir, const Scenario& sc, const
   options.save_every = save_every;
   options.sink = nullptr;
   check_fresh_runs(sc, save_every, missing.size(), dir);
+  if (!options.field) options.field = obtain_field(dir, sc, false);  // fresh runs are not written
   std::vector<RunResult> fresh = simulate_methods(sc, missing, options, threads);
   for (size_t k = 0; k < fresh.size(); ++k) out.runs[missing_at[k]] = std::move(fresh[k]);
   return out;

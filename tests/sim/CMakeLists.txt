@@ -18,6 +18,7 @@ add_executable(sim_test
   error_test.cpp
   mps_test.cpp
   mps_scenario_test.cpp
+  navigation_field_test.cpp
 )
 target_link_libraries(sim_test PRIVATE polywall_sim polywall_test_common nlohmann_json::nlohmann_json fmt::fmt
                       GTest::gtest_main polywall_warnings)
