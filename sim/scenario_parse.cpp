@@ -14,6 +14,7 @@
 #include "sim/navigation_field.h"
 #include "sim/obstacle_transform.h"
 #include "sim/scenario.h"
+#include "sim/scenario_safety.h"
 #include "sim/text.h"
 
 namespace polywall {
@@ -191,12 +192,14 @@ void check_field_grid(const Reader& rd, const Scenario& sc) {
 
 // ---- end of control.guidance ----
 
-void read_control(const Reader& rd, const json& j, ControlDef& c, double spacing) {
+void read_control(const Reader& rd, const json& j, ControlDef& c, double spacing, double robot_radius) {
   const std::string p = "control";
   rd.check_keys(j, p,
                 {"alpha", "epsilon", "sensor_range", "weights", "x_goal", "k_g", "k_c", "sigma_c",
-                 "collision", "guidance"});
+                 "collision", "safety", "guidance"});
   if (j.contains("guidance")) c.guidance = read_guidance(rd, j["guidance"]);
+  c.safety = j.contains("safety") ? read_safety(rd, j["safety"], robot_radius, spacing)
+                                  : default_safety(robot_radius, spacing);
   if (j.contains("collision"))
     c.collision = read_collision(rd, j["collision"], spacing);
   else
@@ -421,7 +424,7 @@ Scenario parse_scenario(const std::string& text, const std::string& source) {
   sc.steps = static_cast<int>(
       rd.integer(rd.required(j, "", "steps"), "steps", 0, std::numeric_limits<int>::max() - 1));
   read_swarm(rd, rd.object(j, "", "swarm"), sc.swarm);
-  read_control(rd, rd.object(j, "", "control"), sc.control, sc.swarm.spacing);
+  read_control(rd, rd.object(j, "", "control"), sc.control, sc.swarm.spacing, sc.swarm.robot_radius);
   read_methods(rd, rd.object(j, "", "methods"), sc);
   const json& obs = rd.array(rd.required(j, "", "obstacles"), "obstacles");
   for (size_t i = 0; i < obs.size(); ++i) sc.obstacles.push_back(read_obstacle(rd, obs[i], i));
@@ -433,6 +436,7 @@ Scenario parse_scenario(const std::string& text, const std::string& source) {
   if (j.contains("view")) sc.view = read_view(rd, j["view"]);
   check_swarm_extent(rd, sc);
   check_field_grid(rd, sc);
+  check_safety_start(rd, sc);
   sc.hash = hash_of(j);
   return sc;
 }

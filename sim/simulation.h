@@ -24,6 +24,7 @@ inline constexpr int kMinRobotsPerThread = 8'000;
 int threads_for_robots(int robots, int threads);
 
 struct MpsState;
+struct SafetyState;
 
 class Simulation {
  public:
@@ -53,6 +54,10 @@ class Simulation {
   RunResult finish();
 
  private:
+  // The safety filter over this step's nominal inputs u_ (sim/safety.h), split across the pool; true when a
+  // filtered input is not finite or absurdly large.
+  bool filter_inputs();
+
   const Scenario& sc_;
   Method method_;
   int steps_, save_every_;
@@ -78,6 +83,8 @@ class Simulation {
   std::unique_ptr<MpsState> mps_;
   // The navigation field when control.guidance is harmonic and the scenario has obstacles, else null.
   std::shared_ptr<const NavigationField> field_;
+  // The safety filter's state (sim/safety.h) when control.safety is on, else null.
+  std::unique_ptr<SafetyState> safety_;
 };
 
 }  // namespace polywall
