@@ -3,6 +3,8 @@
 // control.guidance's validation.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -106,12 +108,17 @@ TEST(NavigationField, NoFreeNodeIsALocalMinimumOnRandomObstacleSets) {
             k = next;
             ++hops;
           }
-          if (f.phi[f.index(i, j)] < 1 - 1e-9) {  // not a pocket walled off from the edges (phi = 1 there)
+          // With no-flux walls a dead end holds still water (phi constant to rounding: no flow enters it),
+          // so only the Dirichlet field promises a descent from everywhere; a pocket walled off from the
+          // edges holds phi = 1.
+          if (!no_flux && f.phi[f.index(i, j)] < 1 - 1e-9) {
             EXPECT_EQ(k % f.nx, f.nx - 1) << walls << " seed " << seed << " from " << i << "," << j;
             ++descents;
           }
         }
-      EXPECT_GT(descents, 1000);
+      if (!no_flux) {
+        EXPECT_GT(descents, 1000);
+      }
     }
 }
 
@@ -167,8 +174,11 @@ TEST(NavigationField, BendsOnlyWhereTheStraightPullIsHeld) {
 TEST(NavigationField, ThePapersTipFirstDiamondIsPassedStraight) {
   // Its faces meet the pull at 60 degrees: the wall push slides a robot off, so nothing is held but the
   // line straight at its tip.
-  const Scenario sc = testing::test_scenario(json({{"control", {{"guidance", harmonic()}}}}).dump());
+  json j = diamond_json();
+  j["control"]["guidance"] = harmonic();
+  const Scenario sc = parse_scenario(j.dump(), "test.json");
   const NavigationField f = solve_navigation_field(sc);
+  ASSERT_GT(f.nodes(), 1000);
   int held = 0;
   for (char h : f.held) held += h;
   EXPECT_LT(held, f.nx);  // at most one grid row
