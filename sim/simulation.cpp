@@ -120,11 +120,16 @@ bool Simulation::step() {
   bool filter_ran_away = false;
   if (safety_ && !nominal_ran_away) filter_ran_away = filter_inputs();
   recorder_.record(k_, p_, pairs_, od_, &pool_);
+<<<<<<< HEAD
   if (nominal_ran_away || filter_ran_away) {
     Eigen::Matrix2Xd filter_term;
     if (filter_ran_away) filter_term = u_ - safety_->u_nom;
     runaway_ = find_runaway(sc_, method_, lattice_, p_, k_, filter_ran_away ? &filter_term : nullptr);
   }
+=======
+  if (std::count(part_ran_away_.begin(), part_ran_away_.end(), 1))
+    runaway_ = find_runaway(sc_, method_, lattice_, p_, k_, mps_.get());
+>>>>>>> main
   if (k_ == steps_ || runaway_) {
     k_++;  // the last state is measured, not advanced
     return false;
@@ -228,7 +233,7 @@ double estimate_run_bytes(const Scenario& sc, int steps, int save_every, FrameSt
   // Frames in memory, the per-step series, and the working state: positions, inputs, grid, distances per
   // obstacle, and the pair list and its scratch; 940 bytes a
   // robot was the peak measured with one obstacle before the faster step (1.93 GB for two methods of 1M
-  // robots), which now peaks at 0.86 GB (README): the estimate errs towards refusing. A
+  // robots), which now peaks at 0.86 GB (docs/outputs.md): the estimate errs towards refusing. A
   // streamed run holds no frame or series row of its own: the sink writes each one as it comes. The MPS
   // pressure of every kept frame stays in memory (one value a robot and frame).
   const bool memory = storage == FrameStorage::memory;
