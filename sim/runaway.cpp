@@ -23,11 +23,7 @@ bool larger(double a, double b) {
 }  // namespace
 
 Runaway find_runaway(const Scenario& sc, Method method, const Lattice& lattice, const Eigen::Matrix2Xd& p,
-<<<<<<< HEAD
-                     int step, const Eigen::Matrix2Xd* filter_term) {
-=======
-                     int step, const MpsState* mps) {
->>>>>>> main
+                     int step, const MpsState* mps, const Eigen::Matrix2Xd* filter_term) {
   const int n = static_cast<int>(p.cols());
   const double collision = 2 * sc.swarm.robot_radius;
   using Term = std::function<void(Eigen::Matrix2Xd&)>;

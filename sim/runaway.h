@@ -25,20 +25,15 @@ struct Runaway {
 };
 
 // Recomputes each input term of the state `p` on its own and picks the robot and term of largest size
-<<<<<<< HEAD
-// (a non-finite one first). Called once, when a run has diverged: it costs one extra step.
-// With the safety filter on, `filter_term` (2 x N) is the step's u - u_nom: it is named when no other term
-// ran away, since the filter alone then made the input what it is.
-Runaway find_runaway(const Scenario& scenario, Method method, const Lattice& lattice,
-                     const Eigen::Matrix2Xd& p, int step, const Eigen::Matrix2Xd* filter_term = nullptr);
-=======
 // (a non-finite one first). Called once, when a run has diverged: it costs one extra step. With the MPS
 // pressure (control.collision.law "mps") the run's own state `mps` of that step is given, and its pressure
 // correction -gamma g (sim/mps.h, step 9) takes the Gaussian repulsion's place. That correction is
 // computed from p* = p + the other terms, so a non-finite other term is named before it.
+// With the safety filter on, `filter_term` (2 x N) is the step's u - u_nom: it is named when no other term
+// ran away, since the filter alone then made the input what it is.
 Runaway find_runaway(const Scenario& scenario, Method method, const Lattice& lattice,
-                     const Eigen::Matrix2Xd& p, int step, const MpsState* mps = nullptr);
->>>>>>> main
+                     const Eigen::Matrix2Xd& p, int step, const MpsState* mps = nullptr,
+                     const Eigen::Matrix2Xd* filter_term = nullptr);
 
 // "the potential run diverged at step 12: robot 7 at (41.2, 170) got a potential input (eq. 25) of size
 // 3.1e+11 ..."

@@ -68,7 +68,7 @@ struct GuidanceDef {
   // A wall whose outward normal is within this angle (radians) of -x holds the straight pull: the pull's
   // share along the wall, sin(angle), is too small to slide the swarm off. 0.35 rad is 20 degrees.
   double stuck_angle = 0.35;
-  double blend = 1.0;  // the field's weight fades from 1 to 0 over this distance from where the pull is held
+  double blend = 2.0;  // the field's weight fades from 1 to 0 over this distance from where the pull is held
 };
 
 // The safety filter over the step's input (MODEL.md, "Extension: a safety filter"): none (the paper's step,

@@ -120,16 +120,12 @@ bool Simulation::step() {
   bool filter_ran_away = false;
   if (safety_ && !nominal_ran_away) filter_ran_away = filter_inputs();
   recorder_.record(k_, p_, pairs_, od_, &pool_);
-<<<<<<< HEAD
   if (nominal_ran_away || filter_ran_away) {
     Eigen::Matrix2Xd filter_term;
     if (filter_ran_away) filter_term = u_ - safety_->u_nom;
-    runaway_ = find_runaway(sc_, method_, lattice_, p_, k_, filter_ran_away ? &filter_term : nullptr);
+    runaway_ =
+        find_runaway(sc_, method_, lattice_, p_, k_, mps_.get(), filter_ran_away ? &filter_term : nullptr);
   }
-=======
-  if (std::count(part_ran_away_.begin(), part_ran_away_.end(), 1))
-    runaway_ = find_runaway(sc_, method_, lattice_, p_, k_, mps_.get());
->>>>>>> main
   if (k_ == steps_ || runaway_) {
     k_++;  // the last state is measured, not advanced
     return false;

@@ -56,3 +56,12 @@ add_test(NAME sim.reference_model.wall_contact
                  ${CMAKE_CURRENT_SOURCE_DIR}/wall_contact.json polygon_wall 300 --compare $<TARGET_FILE:polywall>)
 set_tests_properties(sim.reference_model.potential sim.reference_model.polygon_wall sim.reference_model.wall_contact
                      PROPERTIES LABELS sim)
+
+# Whole runs with the safety filter and the navigation field (u-trap, narrow gap) and its thread-count
+# determinism at 25,600 robots (tens of seconds).
+add_executable(sim_guidance_runs_test guidance_runs_test.cpp)
+target_link_libraries(sim_guidance_runs_test PRIVATE polywall_sim nlohmann_json::nlohmann_json GTest::gtest_main
+                      polywall_warnings)
+target_compile_definitions(sim_guidance_runs_test PRIVATE POLYWALL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME sim.guidance_runs COMMAND sim_guidance_runs_test)
+set_tests_properties(sim.guidance_runs PROPERTIES LABELS "sim;slow")
