@@ -24,6 +24,16 @@ foreach(file ${suite_files})
   endif()
 endforeach()
 
+# And every scenario of scenarios/guided/ (the filter and the navigation field), the same way.
+file(GLOB guided_files ${PROJECT_SOURCE_DIR}/scenarios/guided/*.json)
+foreach(file ${guided_files})
+  get_filename_component(name ${file} NAME_WE)
+  add_test(NAME guided.${name}
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/suite_file_check.sh $<TARGET_FILE:polywall> ${file} 50
+                   ${CMAKE_CURRENT_BINARY_DIR}/guided-${name})
+  set_tests_properties(guided.${name} PROPERTIES LABELS "app;suite")
+endforeach()
+
 # polywall maps no renderer library and hands render, report, diff and sweep to polywall-draw.
 add_test(NAME app.lean_binary
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lean_binary_check.sh $<TARGET_FILE:polywall>

@@ -85,3 +85,8 @@ target_link_libraries(sim_guidance_runs_test PRIVATE polywall_sim nlohmann_json:
 target_compile_definitions(sim_guidance_runs_test PRIVATE POLYWALL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME sim.guidance_runs COMMAND sim_guidance_runs_test)
 set_tests_properties(sim.guidance_runs PROPERTIES LABELS "sim;slow")
+
+# control.guidance "straight" and a missing key: the bytes polywall wrote before the field existed.
+add_test(NAME sim.guidance_straight_bytes
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/guidance_straight_check.py $<TARGET_FILE:polywall>)
+set_tests_properties(sim.guidance_straight_bytes PROPERTIES LABELS sim)

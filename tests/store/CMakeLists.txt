@@ -1,5 +1,5 @@
 # The run store: files written and read back, runs found again.
-add_executable(store_test store_test.cpp output_path_test.cpp)
+add_executable(store_test store_test.cpp output_path_test.cpp field_file_test.cpp)
 target_link_libraries(store_test PRIVATE polywall_store polywall_sim GTest::gtest_main polywall_warnings)
 target_compile_definitions(store_test PRIVATE POLYWALL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(store_test PROPERTIES LABELS store)
