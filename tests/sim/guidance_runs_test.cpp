@@ -49,6 +49,7 @@ TEST(GuidanceRuns, ThreadsGiveTheSameBitsWithTheField) {
   j["swarm"]["cols"] = 160;
   j["swarm"]["bottom_y"] = 90.5;
   j["steps"] = 30;
+  j["snapshots"] = {0, 30};
   j["control"]["safety"] = {{"filter", "barrier"}};
   j["control"]["guidance"] = {{"field", "harmonic"}};
   const Scenario sc = parse_scenario(j.dump(), "threads.json");
