@@ -29,8 +29,9 @@ constexpr int kSaveEvery = 10;  // 301 saved frames over the scenario's 3000 ste
 // Simulated once for every benchmark of this file.
 struct Diamond {
   Scenario scenario = load_scenario(POLYWALL_SOURCE_DIR "/scenarios/paper-diamond.json");
-  RunResult run = simulate(scenario, Method::polygon_wall,
-                           RunOptions{.steps = {}, .save_every = kSaveEvery, .progress = {}, .sink = {}, .field = {}});
+  RunResult run =
+      simulate(scenario, Method::polygon_wall,
+               RunOptions{.steps = {}, .save_every = kSaveEvery, .progress = {}, .sink = {}, .field = {}});
   render::Scene scene = render::make_scene(scenario, {&run});
   int step(long long i) const { return static_cast<int>(i % run.frames()) * kSaveEvery; }
 };
