@@ -64,6 +64,7 @@ Frame Renderer::trajectories(const Scene& scene, size_t run) {
   int last = (r.frames() - 1) * r.save_every;
   PanelText text{
       panel, c, fmt::format("{} · paths, steps 0–{}", method_name(r.method), last), {}, std::nullopt};
+  impl_->field(scene, c);
   impl_->paths(scene, r, c, text);
   impl_->obstacles(scene, c);
   impl_->texts.push_back(std::move(text));

@@ -16,6 +16,8 @@ add_library(polywall_sim
   forces.cpp
   repulsion.cpp
   mps.cpp
+  navigation_field.cpp
+  field_held.cpp
   safety_solver.cpp
   safety.cpp
   metrics.cpp

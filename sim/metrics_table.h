@@ -41,6 +41,7 @@ enum class MetricScope {
   any,
   obstacles,  // a scenario with obstacles
   pressure,   // a run with the MPS pressure (control.collision.law = mps)
+  field,      // a run steered by the navigation field (control.guidance = harmonic, with obstacles)
   safety,     // a run with the safety filter (control.safety is not none)
 };
 

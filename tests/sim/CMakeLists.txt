@@ -18,10 +18,11 @@ add_executable(sim_test
   error_test.cpp
   mps_test.cpp
   mps_scenario_test.cpp
-  runaway_test.cpp
+  navigation_field_test.cpp
   safety_solver_test.cpp
   safety_test.cpp
   safety_scenario_test.cpp
+  runaway_test.cpp
 )
 target_link_libraries(sim_test PRIVATE polywall_sim polywall_test_common nlohmann_json::nlohmann_json fmt::fmt
                       GTest::gtest_main polywall_warnings)
@@ -75,3 +76,17 @@ target_link_libraries(sim_safety_suite_test PRIVATE polywall_sim fmt::fmt GTest:
 target_compile_definitions(sim_safety_suite_test PRIVATE POLYWALL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME sim.safety_suite COMMAND sim_safety_suite_test)
 set_tests_properties(sim.safety_suite PROPERTIES LABELS "sim;slow")
+
+# Whole runs with the safety filter and the navigation field (u-trap, narrow gap) and its thread-count
+# determinism at 25,600 robots (tens of seconds).
+add_executable(sim_guidance_runs_test guidance_runs_test.cpp)
+target_link_libraries(sim_guidance_runs_test PRIVATE polywall_sim nlohmann_json::nlohmann_json GTest::gtest_main
+                      polywall_warnings)
+target_compile_definitions(sim_guidance_runs_test PRIVATE POLYWALL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME sim.guidance_runs COMMAND sim_guidance_runs_test)
+set_tests_properties(sim.guidance_runs PROPERTIES LABELS "sim;slow")
+
+# control.guidance "straight" and a missing key: the bytes polywall wrote before the field existed.
+add_test(NAME sim.guidance_straight_bytes
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/guidance_straight_check.py $<TARGET_FILE:polywall>)
+set_tests_properties(sim.guidance_straight_bytes PROPERTIES LABELS sim)
