@@ -65,10 +65,11 @@ set_tests_properties(sim.reference_model.potential sim.reference_model.polygon_w
                      sim.reference_model.safety_potential sim.reference_model.safety_polygon_wall
                      PROPERTIES LABELS sim)
 
-# control.safety "none" and a missing key: the bytes polywall wrote before the filter existed.
-add_test(NAME sim.safety_none_bytes
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/safety_none_check.py $<TARGET_FILE:polywall>)
-set_tests_properties(sim.safety_none_bytes PROPERTIES LABELS sim)
+# control.safety "none", control.guidance "straight" and missing keys: the bytes polywall wrote before the
+# filter and the field existed.
+add_test(NAME sim.stages_off_bytes
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/stages_off_check.py $<TARGET_FILE:polywall>)
+set_tests_properties(sim.stages_off_bytes PROPERTIES LABELS sim)
 
 # The safety filter over whole runs of the suite's u-trap and star, both methods (tens of seconds).
 add_executable(sim_safety_suite_test safety_suite_test.cpp)
@@ -85,8 +86,3 @@ target_link_libraries(sim_guidance_runs_test PRIVATE polywall_sim nlohmann_json:
 target_compile_definitions(sim_guidance_runs_test PRIVATE POLYWALL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME sim.guidance_runs COMMAND sim_guidance_runs_test)
 set_tests_properties(sim.guidance_runs PROPERTIES LABELS "sim;slow")
-
-# control.guidance "straight" and a missing key: the bytes polywall wrote before the field existed.
-add_test(NAME sim.guidance_straight_bytes
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/guidance_straight_check.py $<TARGET_FILE:polywall>)
-set_tests_properties(sim.guidance_straight_bytes PROPERTIES LABELS sim)

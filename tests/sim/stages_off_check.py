@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
-"""control.safety = "none", and no control.safety at all, give the paper's step bit for bit: the same
-trajectory.npy bytes as polywall gave before the filter existed (the SHA-256 below were taken from the
-build of main at f7f8826, the commit before it), for both methods and both collision laws.
+"""A step stage that is off changes no bit (ARCHITECTURE.md, "One step"): control.safety "none" or
+{"filter": "none"}, control.guidance "straight" or {"field": "straight"}, and either key missing, give the
+same trajectory.npy bytes as polywall wrote before the filter and the field existed (the SHA-256 below were
+taken from the build of main at f7f8826, the commit before both), for both methods and both collision laws;
+and such a run writes neither correction.npy nor field.npy.
 
-  safety_none_check.py POLYWALL
+  stages_off_check.py POLYWALL
 """
 import hashlib
 import json
@@ -21,6 +23,14 @@ BEFORE = {
     ("small-mps.json", "potential"): "6917d0e7969044bfaac91cdfdcdf4407de6691a244aec629327293180aaa1285",
     ("small-mps.json", "polygon_wall"): "135433e5d9408e388dc24025fe11f28c5479437b96bb79f2348729fc7a3b580c",
 }
+# Each variant: a label and the control keys it sets ({} leaves both keys out).
+VARIANTS = {
+    "missing": {},
+    "safety none": {"safety": "none"},
+    "safety filter none": {"safety": {"filter": "none"}},
+    "guidance straight": {"guidance": "straight"},
+    "guidance field straight": {"guidance": {"field": "straight"}},
+}
 
 
 def main():
@@ -29,11 +39,9 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         for name in sorted({n for n, _ in BEFORE}):
             sc = json.load(open(os.path.join(APP, name)))
-            variants = {"missing": dict(sc), "none": json.loads(json.dumps(sc)),
-                        "filter none": json.loads(json.dumps(sc))}
-            variants["none"]["control"]["safety"] = "none"
-            variants["filter none"]["control"]["safety"] = {"filter": "none"}
-            for label, body in variants.items():
+            for label, keys in VARIANTS.items():
+                body = json.loads(json.dumps(sc))
+                body["control"].update(keys)
                 path = os.path.join(tmp, f"{label.replace(' ', '_')}-{name}")
                 json.dump(body, open(path, "w"))
                 out = path + ".out"
@@ -43,11 +51,13 @@ def main():
                 for method in ("potential", "polygon_wall"):
                     digest = hashlib.sha256(open(os.path.join(out, method, "trajectory.npy"), "rb").read()).hexdigest()
                     ok = digest == BEFORE[(name, method)]
-                    print(f"{name} {method} safety {label}: {'same bytes' if ok else 'DIFFERENT'}")
+                    print(f"{name} {method} {label}: {'same bytes' if ok else 'DIFFERENT'}")
                     if not ok:
                         failures.append((name, method, label))
                     if os.path.exists(os.path.join(out, method, "correction.npy")):
                         failures.append((name, method, label + ": wrote correction.npy"))
+                if os.path.exists(os.path.join(out, "field.npy")):
+                    failures.append((name, label + ": wrote field.npy"))
     if failures:
         sys.exit(f"FAIL: {failures}")
     print("ok")
