@@ -13,11 +13,12 @@ namespace polywall::report {
 namespace fs = std::filesystem;
 
 std::string kept_run_dir(const std::string& sweep_dir, const std::string& run_id) {
-  const fs::path runs = fs::path(sweep_dir) / "runs";
-  for (const fs::path& dir : {runs / run_id, runs / run_id.substr(0, 2) / run_id})
-    if (fs::exists(dir / "trajectory.npy") && fs::exists(dir / "metrics.json") &&
-        fs::exists(dir / "scenario.json"))
-      return dir.string();
+  // runs/<first two hex digits>/<id>/, as the sweep lays them out (sweep::run_dir); a sweep refuses the
+  // old flat layout before it writes anything, so a report never meets it.
+  const fs::path dir = fs::path(sweep_dir) / "runs" / run_id.substr(0, 2) / run_id;
+  if (fs::exists(dir / "trajectory.npy") && fs::exists(dir / "metrics.json") &&
+      fs::exists(dir / "scenario.json"))
+    return dir.string();
   return "";
 }
 

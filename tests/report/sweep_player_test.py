@@ -80,7 +80,7 @@ class SweepPlayerTest(unittest.TestCase):
         c = self.chromium
         c.open("file://" + page)
         p = "window.polywall.players[%s]" % json.dumps(run["run_id"])
-        npy = np.load(os.path.join(WORK, "runs", run["run_id"], "trajectory.npy"))
+        npy = np.load(os.path.join(WORK, "runs", run["run_id"][:2], run["run_id"], "trajectory.npy"))
         s = c.js(p + ".state()")
         self.assertEqual(s["variants"], [run["method"]])
         step = (len(npy) - 1) * SAVE_EVERY // 2 // s["every"] * s["every"]  # a kept frame halfway
