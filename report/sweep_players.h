@@ -15,8 +15,8 @@ namespace polywall::report {
 // Each kept run's player page stays under this many bytes of data: S grows until it does.
 inline constexpr std::size_t kSweepPlayerBudgetBytes = 2'000'000;
 
-// The folder of a run holding its trajectory.npy: SWEEP/runs/<id>/, or SWEEP/runs/<first two>/<id>/ (a
-// sweep of many runs may fan its folders out); "" when the run kept no trajectory.
+// The folder of a run holding its trajectory.npy, SWEEP/runs/<first two hex digits>/<id>/; "" when the run
+// kept no trajectory.
 std::string kept_run_dir(const std::string& sweep_dir, const std::string& run_id);
 
 // Writes a player page for every run of `sweep` that kept its trajectory, and returns each one's href
