@@ -40,7 +40,7 @@ options:
   --jobs J           simulations at once (default: one per core); results do not depend on it
   --force            simulate again runs that are already done
   --keep-trajectories
-                     also write runs/<id>/trajectory.npy, as `polywall run` does: float64, shape
+                     also write runs/<ab>/<id>/trajectory.npy, as `polywall run` does: float64, shape
                      (floor(steps/S)+1, N, 2), the positions after 0, S, 2S, ... steps (none for a
                      diverged run); runs done without it are simulated again. Mind the disk: 1600
                      robots x 3000 steps is 77 MB per run at S = 1

@@ -26,7 +26,7 @@ struct SweepOptions {
   int jobs = 0;                // simulations at once; 0: one per core
   std::optional<Shard> shard;  // only this shard's runs, and no results.csv
   bool force = false;          // simulate again runs that are already done
-  // Also keep each run's runs/<id>/trajectory.npy, every `save_every`-th state (polywall run's layout).
+  // Also keep each run's runs/<ab>/<id>/trajectory.npy, every `save_every`-th state (polywall run's layout).
   // A run done without it (or at another stride) is then not done, and is simulated again.
   bool keep_trajectories = false;
   int save_every = 1;
