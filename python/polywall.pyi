@@ -61,6 +61,9 @@ class Result:
     def pressure(self) -> Optional[npt.NDArray[np.float64]]:
         """(floor(K/S)+1, N): the MPS pressure of the step from each frame (pressure.npy); None with the Gaussian."""
     @property
+    def correction(self) -> Optional[npt.NDArray[np.float64]]:
+        """(floor(K/S)+1, N): the safety filter's |u - u_nom| of the step from each frame (correction.npy); None without it."""
+    @property
     def tracked(self) -> dict[int, dict[Union[int, str], npt.NDArray[np.float64]]]:
         """{robot id: {neighbour id: distance, 'wall': signed wall distance}}, each of K+1 steps."""
     @property
@@ -68,7 +71,7 @@ class Result:
         """'min_pair_distance', 'min_wall_distance', 'formation_rms', each of K+1 steps."""
     @property
     def metrics(self) -> dict[str, object]:
-        """The keys and values of metrics.json: every group, 'pressure' included (None with the Gaussian)."""
+        """The keys and values of metrics.json: every group, 'pressure' and 'safety' included (None where off)."""
 
 def load_scenario(path: str) -> Scenario:
     """Reads, parses and validates a scenario file as the polywall command does. Raises ScenarioError."""

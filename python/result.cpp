@@ -54,12 +54,20 @@ py::dict tracked(const py::object& self) {
   return out;
 }
 
-// (frames, N): frame f's pressures are column f of the N x frames matrix, contiguous in column-major.
-py::object pressure(const py::object& self) {
-  const Eigen::MatrixXd& P = self.cast<const PyResult&>().run.pressure;
-  if (P.size() == 0) return py::none();
+// (frames, N) of a value per robot and kept frame (RunResult::pressure, ::correction): frame f is column f
+// of the N x frames matrix, contiguous in column-major; None when the run has none.
+py::object frame_values(const py::object& self, const Eigen::MatrixXd& v) {
+  if (v.size() == 0) return py::none();
   const auto d = static_cast<py::ssize_t>(sizeof(double));
-  return view(self, P.data(), {P.cols(), P.rows()}, {static_cast<py::ssize_t>(P.rows()) * d, d});
+  return view(self, v.data(), {v.cols(), v.rows()}, {static_cast<py::ssize_t>(v.rows()) * d, d});
+}
+
+py::object pressure(const py::object& self) {
+  return frame_values(self, self.cast<const PyResult&>().run.pressure);
+}
+
+py::object correction(const py::object& self) {
+  return frame_values(self, self.cast<const PyResult&>().run.correction);
 }
 
 py::dict series(const py::object& self) {
@@ -104,6 +112,11 @@ void add_result(py::module_& m) {
                              "that starts from each frame of trajectory, as pressure.npy of `polywall run`; "
                              "None with the Gaussian repulsion (control.collision).")
       .def_property_readonly(
+          "correction", &correction,
+          "float64 array (floor(K/S)+1, N): the safety filter's correction |u_i - u_nom_i| "
+          "of the step that starts from each frame of trajectory, as correction.npy of "
+          "`polywall run`; None without the filter (control.safety).")
+      .def_property_readonly(
           "tracked", &tracked,
           "{robot id: {neighbour id: distance, ..., 'wall': signed distance to the nearest "
           "obstacle}} for each tracked robot, each a float64 array of K+1 steps (the "
@@ -115,8 +128,9 @@ void add_result(py::module_& m) {
       .def_property_readonly(
           "metrics", [](const PyResult& r) { return r.metrics; },
           "dict with exactly the keys and values of this method's metrics.json: every group of the "
-          "metrics table (robot_robot, robot_obstacle, detour, formation_rms, stuck, pressure), a group "
-          "null where it does not apply (pressure with the Gaussian law).")
+          "metrics table (robot_robot, robot_obstacle, detour, formation_rms, stuck, behind, pressure, "
+          "field, safety), a group null where it does not apply (pressure with the Gaussian law, safety "
+          "without the filter).")
       .def("__repr__", [](const PyResult& r) {
         return fmt::format("<polywall.Result {}: {} robots, {} steps, {} frames>", method_name(r.run.method),
                            r.run.robots(), r.run.steps, r.run.frames());
