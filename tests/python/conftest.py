@@ -24,6 +24,16 @@ def small_path():
     return str(SMALL)
 
 
+def small_file(folder, name, values):
+    """The small scenario with `values` set (Scenario.with_values), written to folder/name as a file
+    `polywall run` can read too; returns its path."""
+    import polywall  # the built module, on PYTHONPATH
+
+    path = folder / name
+    path.write_text(polywall.load_scenario(str(SMALL)).with_values(values).text)
+    return path
+
+
 def cli_message(stderr, command):
     """The message of a failed command, without the 'polywall COMMAND: ' prefix main adds."""
     prefix = f"polywall {command}: "

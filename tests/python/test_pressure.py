@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import polywall
-from conftest import SMALL, run_polywall
+from conftest import SMALL, run_polywall, small_file
 from test_simulate import npy_payload
 
 MPS = {"control.collision": {"law": "mps", "solver": "distributed", "rounds": 2}}
@@ -15,11 +15,8 @@ MPS = {"control.collision": {"law": "mps", "solver": "distributed", "rounds": 2}
 
 @pytest.fixture(scope="module")
 def mps_scenario(tmp_path_factory):
-    """The small scenario with the distributed MPS pressure, as a file `polywall run` can read too."""
-    sc = polywall.load_scenario(str(SMALL)).with_values(MPS)
-    path = tmp_path_factory.mktemp("mps") / "small-mps.json"
-    path.write_text(sc.text)
-    return path
+    """The small scenario with the distributed MPS pressure."""
+    return small_file(tmp_path_factory.mktemp("mps"), "small-mps.json", MPS)
 
 
 def test_pressure_is_pressure_npy(mps_scenario, exe, tmp_path):

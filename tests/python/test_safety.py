@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import polywall
-from conftest import SMALL, run_polywall
+from conftest import SMALL, run_polywall, small_file
 from test_simulate import npy_payload
 
 FILTER = {"control.safety": {"filter": "barrier"}}
@@ -15,11 +15,8 @@ FILTER = {"control.safety": {"filter": "barrier"}}
 
 @pytest.fixture(scope="module")
 def filtered_scenario(tmp_path_factory):
-    """The small scenario with the barrier filter, as a file `polywall run` can read too."""
-    sc = polywall.load_scenario(str(SMALL)).with_values(FILTER)
-    path = tmp_path_factory.mktemp("safety") / "small-safety.json"
-    path.write_text(sc.text)
-    return path
+    """The small scenario with the barrier filter."""
+    return small_file(tmp_path_factory.mktemp("safety"), "small-safety.json", FILTER)
 
 
 def test_correction_is_correction_npy_and_its_metrics(filtered_scenario, exe, tmp_path):
