@@ -81,7 +81,8 @@ PlayerData build(const PlayerInput& in, int every, int frames) {
     if (id >= 1 && id <= n) tracked.push_back(id);
   d["tracked"] = tracked;
   std::vector<std::string> modes;
-  for (const auto& [name, m] : colour_fields(*in.variants.front().second)) {
+  for (const auto& field : colour_fields(*in.variants.front().second)) {
+    const std::string& name = field.first;  // a plain reference: lambdas may not capture a structured binding
     bool all = true;
     for (const auto& v : in.variants) {
       auto fields = colour_fields(*v.second);
