@@ -2,8 +2,8 @@
 # Runs every libFuzzer target of BUILD for SECONDS each, and prints per target its executions, coverage,
 # corpus and any crash, leak, hang (over 1 s per input) or UB report, with the failing input's path.
 # Exits 1 when a target found something or could not start (its log is printed then).
-# usage: [FUZZ_JOBS=N] run_fuzzers.sh BUILD SECONDS [TARGET...]   (default: every fuzz_* program in
-# BUILD/tests/fuzz; N targets at a time, default 1)
+# usage: [FUZZ_JOBS=N] run_fuzzers.sh BUILD SECONDS [TARGET...]   (default: every fuzz_* program but the
+# fuzz_replay_* regression replays, in BUILD/tests/fuzz; N targets at a time, default 1)
 #
 # On a loaded machine a run may stall for a second in ASan's allocator on an input that takes
 # milliseconds: a timeout counts as a hang only when the input, run again on its own, times out three
@@ -13,7 +13,7 @@ set -uo pipefail
 build=$1 seconds=$2
 shift 2
 src=$(cd "$(dirname "$0")" && pwd)
-targets=${*:-$(cd "$build/tests/fuzz" 2>/dev/null && ls fuzz_* 2>/dev/null | sed 's/^fuzz_//')}
+targets=${*:-$(cd "$build/tests/fuzz" 2>/dev/null && ls fuzz_* 2>/dev/null | grep -v "^fuzz_replay_" | sed "s/^fuzz_//")}
 [ -n "$targets" ] || { echo "no fuzz targets in $build/tests/fuzz: did the fuzz build fail?"; exit 1; }
 # fuzz_one NAME: one target for SECONDS; prints its summary, returns 1 on a finding or when it never started.
 fuzz_one() {
