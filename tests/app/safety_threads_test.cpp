@@ -29,8 +29,11 @@ TEST(SafetyThreads, SameBytesForOneTwoAndThreeThreads) {
     std::ofstream(mps) << m.dump();
   }
   const std::string gaussian = std::string(POLYWALL_TEST_DIR) + "/split_swarm_safety.json";
-  for (const auto& [law, scenario] : {std::pair("gaussian", gaussian), std::pair("mps", mps.string())})
+  for (const auto& law_scenario : {std::pair("gaussian", gaussian), std::pair("mps", mps.string())})
     for (const char* method : {"potential", "polygon_wall"}) {
+      // Plain names, not a structured binding: the lambda below captures them, which clang 14 refuses.
+      const char* law = law_scenario.first;
+      const std::string& scenario = law_scenario.second;
       SCOPED_TRACE(fmt::format("{} {}", law, method));
       const auto out = [&](int t) { return dir / fmt::format("{}-{}-{}", law, method, t); };
       for (int t : {1, 2, 3}) {
