@@ -30,14 +30,6 @@ using polywall::testing::run_process;
 // Caps what one polywall process may allocate, so that a reader allocating what a header claims fails
 // (exit 1 or a crash) instead of passing: under ASan through its own allocation limit, since ASan's
 // shadow memory does not fit in an address-space limit; otherwise through that limit.
-// gcc says ASan by __SANITIZE_ADDRESS__, clang 14 (make test-sanitize) by __has_feature only.
-#if defined(__SANITIZE_ADDRESS__)
-#define POLYWALL_TEST_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define POLYWALL_TEST_ASAN 1
-#endif
-#endif
 polywall::testing::ProcessOptions memory_cap() {
 #ifdef POLYWALL_TEST_ASAN
   const char* own = std::getenv("ASAN_OPTIONS");

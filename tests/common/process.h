@@ -11,6 +11,17 @@
 #include <utility>
 #include <vector>
 
+// Defined when the tests, and so the polywall they run, are built with AddressSanitizer (make
+// test-sanitize), whose shadow memory does not fit an address-space or data limit. gcc says so by
+// __SANITIZE_ADDRESS__, clang 14 by __has_feature only.
+#if defined(__SANITIZE_ADDRESS__)
+#define POLYWALL_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define POLYWALL_TEST_ASAN 1
+#endif
+#endif
+
 namespace polywall::testing {
 
 // One argument: text, or a path (taken as its string).

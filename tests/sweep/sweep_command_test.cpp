@@ -322,14 +322,23 @@ TEST_F(SweepCommand, WithoutScontrolTheDefaultMaxArraySizeIsUsedAndSaid) {
 }
 
 // 10^8 runs are refused from their count alone: under 16 MB of data (the binary's own libraries need
-// about 10) and 2 s of CPU, where planning them would need gigabytes and minutes.
+// about 10) and 2 s of CPU, where planning them would need gigabytes and minutes. Under ASan, whose shadow
+// memory does not fit a data limit, its own watchdog aborts the process past 256 MB of resident memory.
 TEST_F(SweepCommand, TooManyRunsAreRefusedBeforeAnythingIsPlanned) {
   const std::string huge =
       polywall::testing::write_text(dir_, "huge.json", R"({"name": "huge", "base": "tiny.json",
     "studies": [{"name": "g", "method": "polygon_wall",
                  "axes": {"methods.polygon_wall.k_w": {"from": 0.1, "to": 1, "num": 100000},
                           "methods.polygon_wall.H": {"from": 0.5, "to": 2, "num": 1000}}}]})");
+#ifdef POLYWALL_TEST_ASAN
+  const char* own = std::getenv("ASAN_OPTIONS");
+  const polywall::testing::ProcessOptions small = {
+      .env = {{"ASAN_OPTIONS",
+               std::string(own && *own ? own + std::string(":") : "") + "hard_rss_limit_mb=256"}},
+      .limits = {{RLIMIT_CPU, 2}}};
+#else
   const polywall::testing::ProcessOptions small = {.limits = {{RLIMIT_DATA, 16ul << 20}, {RLIMIT_CPU, 2}}};
+#endif
   for (const Args& mode : {Args{}, Args{"--slurm", "1000"}, Args{"--merge"}}) {
     Args args = {"sweep", huge, "--out", dir_ / "h"};
     args.insert(args.end(), mode.begin(), mode.end());
