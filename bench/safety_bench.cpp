@@ -2,12 +2,16 @@
 // diamond (the swarm passes: the filter mostly checks rows that hold) and the suite's u-trap (it stalls
 // against the cup: the filter binds for hundreds of robots every step). The target is a filtered step at
 // most 1.5x the unfiltered one.
-// - BM_SafetyStep: the same state (step 1500 of the filtered run, where the swarm meets the obstacle), one
-//   step's terms without and with the filter after them: the filter's own cost.
+// - BM_SafetyStep: 40 steps of the filtered run from step 1500, where the swarm meets the obstacle: one
+//   step's terms, and the filter after them, each timed: the filter's own cost.
 // - BM_SafetyFilter: the whole 3000-step run with the filter off and on. The filtered swarm is another
 //   swarm: on the u-trap it packs against the cup at pair_margin, where the Gaussian's pair list (6 sigma_c)
 //   holds many more pairs, so its run costs more for that reason too.
 #include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <memory>
+#include <vector>
 
 #include "sim/forces.h"
 #include "sim/formation.h"
@@ -50,56 +54,89 @@ BENCHMARK(BM_SafetyFilter)
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 
-// One step's input terms at a fixed state, as Simulation::step sums them (sim/simulation.cpp), then the
-// filter when range(2) is 1.
+// One state of the filtered run, with the pair list and obstacle distances the step keeps for it.
+struct StepState {
+  Eigen::Matrix2Xd p;
+  PairList list;
+  ObstacleDistances od;
+};
+
+// One step's input terms, as Simulation::step sums them (sim/simulation.cpp), then the filter after them, at
+// kStates steps of the filtered run in turn (steps 1500 to 1539, where the swarm meets the obstacle), as a
+// run meets them. In turn, because a branch predictor that sees one state over and over learns its branches,
+// which flatters whatever branches most; a run never sees a step twice. The filter starts each robot's
+// solve from the rows of its answer the step before, as in a run.
+// Each iteration times both parts, so the ratio compares them under the same conditions: on a shared
+// machine the speed of the whole can drift by half between two benchmarks run one after the other.
+// Counters: `unfiltered` and `filter` (seconds per step) and `ratio` = (unfiltered + filter) / unfiltered,
+// the filtered step over the unfiltered one; the benchmark's own time is the filtered step.
+constexpr int kStates = 40;
+
 void BM_SafetyStep(benchmark::State& state) {
   const Scenario sc = scenario(static_cast<int>(state.range(0)), true);
   const Method method = state.range(1) == 0 ? Method::potential : Method::polygon_wall;
-  const bool filtered = state.range(2) != 0;
-  Eigen::Matrix2Xd p;
+  std::vector<std::unique_ptr<StepState>> states;
   {
     Simulation sim(sc, method, sc.steps, sc.steps, 1);
     while (sim.steps_done() < 1500 && sim.step()) {
     }
-    p = sim.positions();
+    for (int k = 0; k < kStates; ++k) {
+      states.push_back(std::make_unique<StepState>());
+      states.back()->p = sim.positions();
+      sim.step();
+    }
   }
-  const int n = static_cast<int>(p.cols());
+  const int n = static_cast<int>(states[0]->p.cols());
   const Lattice lattice = make_lattice(sc.swarm, sc.control);
   const double collision = 2 * sc.swarm.robot_radius;
-  PairList list;
+  const SafetyDef& def = sc.control.safety;
   PairStats stats;
   std::vector<char> collided(n, 0);
-  ObstacleDistances od;
   SafetyState safety;
   init_safety_state(n, safety);
   Eigen::Matrix2Xd u(2, n);
-  const double exact_below = sc.control.safety.wall_range;
+  using Clock = std::chrono::steady_clock;
+  Clock::duration terms_time{}, filter_time{};
+  int next = 0;
   for (auto _ : state) {
+    StepState& at = *states[next];
+    next = (next + 1) % kStates;
+    const Eigen::Matrix2Xd& p = at.p;
+    const auto t0 = Clock::now();
     u.setZero();
     add_formation_input(p, lattice, sc.swarm.spacing, sc.control, u);
     add_goal_input(p, lattice, sc.control, u);
-    add_repulsion_input(p, sc.control, collision, u, stats, collided, list);
-    compute_obstacle_distances(p, sc.obstacles, od, exact_below);
+    add_repulsion_input(p, sc.control, collision, u, stats, collided, at.list);
+    compute_obstacle_distances(p, sc.obstacles, at.od, def.wall_range);
     if (method == Method::polygon_wall)
-      add_polygon_wall_input(od, *sc.polygon_wall, u);
+      add_polygon_wall_input(at.od, *sc.polygon_wall, u);
     else
       add_potential_input(p, sc.obstacles, *sc.potential, sc.control.alpha, sc.swarm.robot_radius, u);
-    if (filtered)
-      apply_safety_filter(
-          p, sc.obstacles, od, sc.control.safety,
-          [&](int i, std::vector<SafetyNeighbour>& near) {
-            pair_list_neighbours(list, i, sc.control.safety.pair_range, near);
-          },
-          u, safety, RobotRange{0, n});
     benchmark::DoNotOptimize(u.data());
+    const auto t1 = Clock::now();
+    apply_safety_filter(
+        p, sc.obstacles, at.od, def,
+        [&](int i, RowBuffer& rows, int from, int before) {
+          return pair_list_rows(at.list, i, def, rows, from, before);
+        }, u, safety,
+        RobotRange{0, n});
+    benchmark::DoNotOptimize(u.data());
+    const auto t2 = Clock::now();
+    terms_time += t1 - t0;
+    filter_time += t2 - t1;
   }
-  state.SetLabel(std::string(state.range(0) == 0 ? "paper-diamond " : "u-trap ") + method_name(method) +
-                 (filtered ? " filtered" : " unfiltered"));
+  const double steps = static_cast<double>(state.iterations());
+  const double terms = std::chrono::duration<double>(terms_time).count() / steps;
+  const double filter = std::chrono::duration<double>(filter_time).count() / steps;
+  state.counters["unfiltered"] = terms;
+  state.counters["filter"] = filter;
+  state.counters["ratio"] = (terms + filter) / terms;
+  state.SetLabel(std::string(state.range(0) == 0 ? "paper-diamond " : "u-trap ") + method_name(method));
 }
 BENCHMARK(BM_SafetyStep)
-    ->ArgNames({"scenario", "method", "filter"})
-    ->ArgsProduct({{0, 1}, {0, 1}, {0, 1}})
-    ->MinTime(1.0)
+    ->ArgNames({"scenario", "method"})
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->MinTime(2.0)
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -13,29 +13,42 @@ namespace polywall {
 using Eigen::Matrix2Xd;
 using Eigen::Vector2d;
 
-void add_wall_rows(const Vector2d& p, int i, const std::vector<Obstacle>& obstacles,
-                   const ObstacleDistances& od, const SafetyDef& def, std::vector<HalfPlane>& rows) {
+void RowBuffer::grow(int size) {
+  rows.resize(static_cast<size_t>(size));
+  keys.resize(static_cast<size_t>(size));
+}
+
+int wall_rows(const Vector2d& p, int i, const std::vector<Obstacle>& obstacles, const ObstacleDistances& od,
+              const SafetyDef& def, RowBuffer& buffer) {
+  int count = 0, edge_key = -1;  // -1 - e for edge e of all the obstacles
   for (size_t k = 0; k < obstacles.size(); ++k) {
     const Obstacle& o = obstacles[k];
+    const int edges = o.type == ObstacleType::circle ? 1 : static_cast<int>(o.vertices.size());
+    const int first_key = edge_key;
+    edge_key -= edges;
     const double s = od.s(static_cast<Eigen::Index>(k), i);
     // Inside, no row: the wall law pushes the robot out (a start inside is an input error). Every edge of a
     // polygon is at least s away, so a robot at wall_range or beyond has none within it.
     if (s < 0 || s >= def.wall_range) continue;
+    buffer.make_room(count, edges);
     if (o.type == ObstacleType::circle) {
       const Vector2d a = (p - o.center).normalized();
-      rows.push_back({a.x(), a.y(), -def.gamma * std::max(s - def.wall_margin, 0.0)});
+      buffer.rows[count] = {a.x(), a.y(), -def.gamma * std::max(s - def.wall_margin, 0.0)};
+      buffer.keys[count++] = first_key;
       continue;
     }
     const auto& v = o.vertices;
-    for (size_t e = 0, n = v.size(); e < n; ++e) {
-      const Vector2d edge = v[(e + 1) % n] - v[e];
+    for (int e = 0, n = edges; e < n; ++e) {
+      const Vector2d edge = v[e + 1 == n ? 0 : e + 1] - v[e];
       const double t = std::clamp((p - v[e]).dot(edge) / edge.squaredNorm(), 0.0, 1.0);
       const Vector2d away = p - (v[e] + t * edge);
       const double d = away.norm();
       if (!(d > 0 && d < def.wall_range)) continue;
-      rows.push_back({away.x() / d, away.y() / d, -def.gamma * std::max(d - def.wall_margin, 0.0)});
+      buffer.rows[count] = {away.x() / d, away.y() / d, -def.gamma * std::max(d - def.wall_margin, 0.0)};
+      buffer.keys[count++] = first_key - e;
     }
   }
+  return count;
 }
 
 namespace {
@@ -56,31 +69,52 @@ const Octagon kOctagon;
 
 }  // namespace
 
-void add_speed_rows(const SafetyDef& def, std::vector<HalfPlane>& rows) {
-  const double b = -def.max_step * kOctagon.inner;
-  for (int q = 0; q < 8; ++q) rows.push_back({kOctagon.ax[q], kOctagon.ay[q], b});
-}
+double speed_radius(const SafetyDef& def) { return def.max_step * kOctagon.inner; }
 
-void add_pair_rows(const std::vector<SafetyNeighbour>& near, const SafetyDef& def,
-                   std::vector<HalfPlane>& rows) {
-  const double m2 = def.pair_margin * def.pair_margin;
-  for (const SafetyNeighbour& q : near) {
-    const double d2 = q.dx * q.dx + q.dy * q.dy;
-    rows.push_back({2 * q.dx, 2 * q.dy, -(def.gamma / 2) * std::max(d2 - m2, 0.0)});
+void speed_rows(const SafetyDef& def, RowBuffer& buffer, int at) {
+  buffer.make_room(at, kSpeedRows);
+  const double b = -speed_radius(def);
+  for (int q = 0; q < kSpeedRows; ++q) {
+    buffer.rows[at + q] = {kOctagon.ax[q], kOctagon.ay[q], b};
+    buffer.keys[at + q] = kSpeedKey + q;
   }
 }
 
-void pair_list_neighbours(const PairList& list, int i, double range, std::vector<SafetyNeighbour>& near) {
-  near.clear();
-  const double r2 = range * range;
+// A robot whose candidates were mostly beyond pair_range the step before (an open formation: about one in
+// twenty on the paper's diamond) rejects them on a branch the predictor gets right; for a packed robot
+// (about half within range) the branch is a coin toss and a miss costs more than writing every candidate
+// and keeping those within range. Either way, the same rows.
+constexpr int kOpenShare = 4;  // within range: fewer than one in this many
+
+int pair_list_rows(const PairList& list, int i, const SafetyDef& def, RowBuffer& buffer, int at,
+                   int rows_before) {
+  const double r2 = def.pair_range * def.pair_range;
   const double *xs = list.xs.data() + list.pad, *ys = list.ys.data() + list.pad;
   const double xi = xs[i], yi = ys[i];
-  // Already in increasing partner order.
-  for (int t = list.near_start[i]; t < list.near_start[i + 1]; ++t) {
+  const int from = list.near_start[i], to = list.near_start[i + 1];  // in increasing partner order
+  buffer.make_room(at, to - from);
+  HalfPlane* const rows = buffer.rows.data() + at;
+  int* const keys = buffer.keys.data() + at;
+  int kept = 0;
+  if (kOpenShare * rows_before < to - from) {
+    for (int t = from; t < to; ++t) {
+      const int j = list.near[t];
+      const double dx = xi - xs[j], dy = yi - ys[j];
+      if (dx * dx + dy * dy < r2) rows[kept] = pair_row(dx, dy, def), keys[kept++] = j;
+    }
+    return kept;
+  }
+  for (int t = from; t < to; ++t) {
     const int j = list.near[t];
     const double dx = xi - xs[j], dy = yi - ys[j];
-    if (dx * dx + dy * dy < r2) near.push_back({j, dx, dy});
+    rows[kept] = {dx, dy, static_cast<double>(j)};  // the row's place holds j until the row is made
+    kept += dx * dx + dy * dy < r2;
   }
+  for (int k = 0; k < kept; ++k) {
+    keys[k] = static_cast<int>(rows[k].b);
+    rows[k] = pair_row(rows[k].ax, rows[k].ay, def);
+  }
+  return kept;
 }
 
 void build_safety_pairs(const Matrix2Xd& p, const MpsCandidates& c, double range, SafetyPairs& out) {
@@ -104,50 +138,40 @@ void build_safety_pairs(const Matrix2Xd& p, const MpsCandidates& c, double range
         out.partner[out.count[i]++] = j, out.partner[out.count[j]++] = i;
 }
 
-void table_neighbours(const Matrix2Xd& p, const SafetyPairs& table, int i,
-                      std::vector<SafetyNeighbour>& near) {
-  near.clear();
-  for (int t = table.row_start[i]; t < table.row_start[i + 1]; ++t) {
+int table_rows(const Matrix2Xd& p, const SafetyPairs& table, int i, const SafetyDef& def, RowBuffer& buffer,
+               int at) {
+  const int from = table.row_start[i], to = table.row_start[i + 1];
+  buffer.make_room(at, to - from);
+  for (int t = from; t < to; ++t) {
     const int j = table.partner[t];
-    near.push_back({j, p(0, i) - p(0, j), p(1, i) - p(1, j)});
+    buffer.rows[at + t - from] = pair_row(p(0, i) - p(0, j), p(1, i) - p(1, j), def);
+    buffer.keys[at + t - from] = j;
   }
+  return to - from;
 }
 
-bool nominal_holds_clearly(int i, const Vector2d& u_nom, const std::vector<Obstacle>& obstacles,
-                           const ObstacleDistances& od, const SafetyDef& def,
-                           const std::vector<SafetyNeighbour>& near) {
-  for (size_t k = 0; k < obstacles.size(); ++k) {
-    const double s = od.s(static_cast<Eigen::Index>(k), i);
-    if (s >= 0 && s < def.wall_range) return false;  // wall rows: left to the solver
+WorkingSet rows_with_keys(const RowBuffer& buffer, int walls_and_speed, int count, const int* keys, int size) {
+  WorkingSet set;
+  const int* const row_keys = buffer.keys.data();
+  for (int w = 0; w < size; ++w) {
+    // A pair among the pair rows, in increasing partner order; a wall or speed row among the first rows.
+    const int* const from = keys[w] >= 0 ? row_keys + walls_and_speed : row_keys;
+    const int* const to = keys[w] >= 0 ? row_keys + count : row_keys + walls_and_speed;
+    const int* const found = keys[w] >= 0 ? std::lower_bound(from, to, keys[w]) : std::find(from, to, keys[w]);
+    if (found != to && *found == keys[w]) set.rows[set.size++] = static_cast<int>(found - row_keys);
   }
+  return set;
+}
+
+bool nominal_holds_clearly(const Vector2d& u_nom, const SafetyDef& def, const HalfPlane* pairs, int count) {
   // Inside the octagon's inscribed circle, with room to spare for the rows' rounding.
-  const double inner = def.max_step * kOctagon.inner * (1 - kClearSlack);
+  const double inner = speed_radius(def) * (1 - kClearSlack);
   if (!(u_nom.squaredNorm() < inner * inner)) return false;
-  const double m2 = def.pair_margin * def.pair_margin;
-  for (const SafetyNeighbour& q : near) {
-    const double d2 = q.dx * q.dx + q.dy * q.dy;
-    const double au = 2 * q.dx * u_nom.x() + 2 * q.dy * u_nom.y();
-    const double b = -(def.gamma / 2) * std::max(d2 - m2, 0.0);
+  for (int k = 0; k < count; ++k) {
+    const double au = pairs[k].ax * u_nom.x() + pairs[k].ay * u_nom.y(), b = pairs[k].b;
     if (!(au - b > kClearSlack * (std::abs(au) + std::abs(b)))) return false;
   }
   return true;
-}
-
-bool filter_robot(const Vector2d& p, int i, const Vector2d& u_nom, const std::vector<Obstacle>& obstacles,
-                  const ObstacleDistances& od, const SafetyDef& def, const std::vector<SafetyNeighbour>& near,
-                  std::vector<HalfPlane>& rows, Vector2d& u) {
-  if (nominal_holds_clearly(i, u_nom, obstacles, od, def, near)) {
-    u = u_nom;  // the solver would keep it too: it moves the point only for a row it breaks
-    return true;
-  }
-  rows.clear();
-  add_wall_rows(p, i, obstacles, od, def, rows);
-  add_speed_rows(def, rows);
-  add_pair_rows(near, def, rows);
-  if (solve_two_variable(rows.data(), static_cast<int>(rows.size()), u_nom.x(), u_nom.y(), u.x(), u.y()))
-    return true;
-  u.setZero();  // every row holds u = 0 (each b <= 0)
-  return false;
 }
 
 void write_safety_metrics(const SafetyTotals& t, Metrics& m) {
@@ -161,6 +185,9 @@ void write_safety_metrics(const SafetyTotals& t, Metrics& m) {
 
 void init_safety_state(int robots, SafetyState& state) {
   state.u_nom.setZero(2, robots);
+  state.on_keys.assign(static_cast<size_t>(robots) * kWorkingRows, 0);
+  state.on_count.assign(robots, 0);
+  state.pair_rows.assign(robots, 0);
   state.correction.setZero(robots);
   state.zeroed.assign(robots, 0);
 }

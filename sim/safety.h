@@ -6,6 +6,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <limits>
 #include <vector>
 
 #include "sim/forces.h"
@@ -18,31 +20,47 @@ namespace polywall {
 
 struct MpsCandidates;
 
-// A robot j within pair_range of robot i: its index and p_i - p_j.
-struct SafetyNeighbour {
-  int j = 0;
-  double dx = 0, dy = 0;
+// A robot's rows, written into buffers reused robot after robot: their sizes are room, never shrunk (vectors
+// that only grow, so a robot costs no clearing), and each writer returns how many rows it wrote. Each row's
+// key names what it is for, so that the next step finds it again: a pair's partner j (>= 0), a wall edge
+// -1 - e (e counting every obstacle's edges in file order, a circle as one), a speed row kSpeedKey + q.
+struct RowBuffer {
+  std::vector<HalfPlane> rows;
+  std::vector<int> keys;
+  // Room for `count` rows from `at` on.
+  void make_room(int at, int count) {
+    if (rows.size() < static_cast<size_t>(at + count)) grow(at + count);
+  }
+  void grow(int size);
 };
+inline constexpr int kSpeedKey = std::numeric_limits<int>::min();
 
 // 1. Walls. For each polygon robot i is not inside (s_io >= 0), in file order, each edge at a distance
 // 0 < d_e < wall_range: a = (p_i - q_e) / d_e, b = -gamma max(d_e - wall_margin, 0), q_e the edge's
 // nearest point; for each circle with 0 <= s < wall_range: a = (p_i - c) / |p_i - c|,
-// b = -gamma max(s - wall_margin, 0). `od` must hold exact distances below wall_range.
-void add_wall_rows(const Eigen::Vector2d& p, int i, const std::vector<Obstacle>& obstacles,
-                   const ObstacleDistances& od, const SafetyDef& def, std::vector<HalfPlane>& rows);
+// b = -gamma max(s - wall_margin, 0). `od` must hold exact distances below wall_range. Written from row 0.
+int wall_rows(const Eigen::Vector2d& p, int i, const std::vector<Obstacle>& obstacles,
+              const ObstacleDistances& od, const SafetyDef& def, RowBuffer& buffer);
 
 // 2. Speed. a = -(cos(q pi/4), sin(q pi/4)), b = -max_step cos(pi/8), q = 0..7: the octagon inside
 // |u| <= max_step.
-void add_speed_rows(const SafetyDef& def, std::vector<HalfPlane>& rows);
+inline constexpr int kSpeedRows = 8;
+void speed_rows(const SafetyDef& def, RowBuffer& buffer, int at);
+// The radius of the octagon's inscribed circle, max_step cos(pi/8): every point within it holds the rows.
+double speed_radius(const SafetyDef& def);
 
-// 3. Pairs, for the robots j within pair_range in ascending j: a = 2 (p_i - p_j),
+// 3. Pairs, for a robot j within pair_range, p_i - p_j = (dx, dy): a = 2 (p_i - p_j),
 // b = -(gamma/2) max(|p_i - p_j|^2 - pair_margin^2, 0). Each robot takes half of the pair's constraint.
-void add_pair_rows(const std::vector<SafetyNeighbour>& near, const SafetyDef& def,
-                   std::vector<HalfPlane>& rows);
+inline HalfPlane pair_row(double dx, double dy, const SafetyDef& def) {
+  const double d2 = dx * dx + dy * dy;
+  return {2 * dx, 2 * dy, -(def.gamma / 2) * std::max(d2 - def.pair_margin * def.pair_margin, 0.0)};
+}
 
-// Robot i's neighbours closer than `range` (pair_range), ascending, from the Gaussian's pair list
-// (sim/forces.h): its pairs within pair_range plus the skin, kept at each build for the filter.
-void pair_list_neighbours(const PairList& list, int i, double range, std::vector<SafetyNeighbour>& near);
+// Robot i's pair rows for the robots j within pair_range, ascending, from the Gaussian's pair list
+// (sim/forces.h): its pairs within pair_range plus the skin, kept at each build for the filter. Written
+// from row `at`. `rows_before`, how many it had the step before, says how to look (sim/safety.cpp).
+int pair_list_rows(const PairList& list, int i, const SafetyDef& def, RowBuffer& buffer, int at,
+                   int rows_before);
 
 // Every pair closer than pair_range at p, each listed under both robots in increasing partner order (a
 // symmetric compressed row table), taken from the MPS candidates built at p (sim/mps.h), whose reach is at
@@ -54,8 +72,8 @@ struct SafetyPairs {
 };
 void build_safety_pairs(const Eigen::Matrix2Xd& p, const MpsCandidates& candidates, double range,
                         SafetyPairs& out);
-void table_neighbours(const Eigen::Matrix2Xd& p, const SafetyPairs& table, int i,
-                      std::vector<SafetyNeighbour>& near);
+int table_rows(const Eigen::Matrix2Xd& p, const SafetyPairs& table, int i, const SafetyDef& def,
+               RowBuffer& buffer, int at);
 
 // What the filter did over a run, for metrics.json's `safety` group.
 struct SafetyTotals {
@@ -70,7 +88,13 @@ struct SafetyState {
   Eigen::Matrix2Xd u_nom;      // this step's nominal input, every other term summed (2 x N)
   Eigen::VectorXd correction;  // |u_i - u_nom_i| of this step (N)
   std::vector<char> zeroed;    // this step: rounding forced u_i = 0 (N)
-  SafetyPairs table;           // the MPS law's pairs within pair_range
+  // What each robot's filter keeps for the step after: the keys of the rows its last answer lay on, where
+  // its solve starts (on_keys[i * kWorkingRows ..], N x kWorkingRows; on_count[i] of them, N), and how many
+  // pair rows it had (N).
+  std::vector<int> on_keys;
+  std::vector<unsigned char> on_count;
+  std::vector<int> pair_rows;
+  SafetyPairs table;  // the MPS law's pairs within pair_range
   SafetyTotals totals;
 };
 
@@ -78,35 +102,60 @@ struct SafetyState {
 // of their arithmetic.
 inline constexpr double kClearSlack = 1e-9;
 
-// Whether u_nom holds every row of robot i by more than kClearSlack, and robot i has no wall row: then the
-// solver would return u_nom unchanged, so the rows need not be built. Most robots, most steps.
-bool nominal_holds_clearly(int i, const Eigen::Vector2d& u_nom, const std::vector<Obstacle>& obstacles,
-                           const ObstacleDistances& od, const SafetyDef& def,
-                           const std::vector<SafetyNeighbour>& near);
+// Whether u_nom holds every one of robot i's rows by more than kClearSlack, when it has no wall row and its
+// pair rows are `pairs`: then the solver would return u_nom unchanged, so the other rows need not be
+// written. Most robots, most steps.
+bool nominal_holds_clearly(const Eigen::Vector2d& u_nom, const SafetyDef& def, const HalfPlane* pairs,
+                           int count);
 
-// Robot i's filtered input: its rows (walls, speed, pairs) and the exact solve; u = 0 when rounding leaves no
-// point. Returns whether it did.
+// The rows with these keys, as a working set (sim/safety_solver.h): keys in row order become rows in
+// order. Keys no longer among the rows are left out. `walls_and_speed` rows come first, then the pairs in
+// increasing partner order.
+WorkingSet rows_with_keys(const RowBuffer& buffer, int walls_and_speed, int count, const int* keys, int size);
+
+// Robot i's filtered input: its rows in MODEL.md's order (walls, speed, pairs, which `add_pairs(i, buffer,
+// at, rows_before)` writes from row `at` and counts) and the exact solve, started from the rows its answer
+// lay on the step before; state's memory of robot i is updated. u = 0 when rounding leaves no point.
+// Returns whether it found one.
+template <class PairRows>
 bool filter_robot(const Eigen::Vector2d& p, int i, const Eigen::Vector2d& u_nom,
                   const std::vector<Obstacle>& obstacles, const ObstacleDistances& od, const SafetyDef& def,
-                  const std::vector<SafetyNeighbour>& near, std::vector<HalfPlane>& rows, Eigen::Vector2d& u);
+                  PairRows&& add_pairs, RowBuffer& buffer, SafetyState& state, Eigen::Vector2d& u) {
+  int* const on_keys = state.on_keys.data() + static_cast<size_t>(i) * kWorkingRows;
+  unsigned char& on_count = state.on_count[i];
+  const int walls = wall_rows(p, i, obstacles, od, def, buffer);
+  const int pairs = add_pairs(i, buffer, walls + kSpeedRows, state.pair_rows[i]);
+  state.pair_rows[i] = pairs;
+  if (walls == 0 && nominal_holds_clearly(u_nom, def, buffer.rows.data() + walls + kSpeedRows, pairs)) {
+    u = u_nom;  // the solver would keep it too: it moves the point only for a row it breaks
+    on_count = 0;
+    return true;
+  }
+  speed_rows(def, buffer, walls);
+  const int count = walls + kSpeedRows + pairs;
+  WorkingSet set = rows_with_keys(buffer, walls + kSpeedRows, count, on_keys, on_count);
+  const bool found = solve_two_variable(buffer.rows.data(), count, u_nom.x(), u_nom.y(), u.x(), u.y(), set);
+  on_count = static_cast<unsigned char>(set.size);
+  for (int w = 0; w < set.size; ++w) on_keys[w] = buffer.keys[set.rows[w]];
+  if (!found) u.setZero();  // every row holds u = 0 (each b <= 0)
+  return found;
+}
 
 // The filtered step for the robots of `range`: u holds the nominal inputs and receives the filtered ones;
-// state.u_nom, .correction and .zeroed are written for them. `neighbours(i, near)` lists robot i's
-// neighbours within pair_range.
-template <class Neighbours>
+// state.u_nom, .correction and .zeroed are written for them. `add_pairs` as for filter_robot.
+template <class PairRows>
 void apply_safety_filter(const Eigen::Matrix2Xd& p, const std::vector<Obstacle>& obstacles,
-                         const ObstacleDistances& od, const SafetyDef& def, Neighbours&& neighbours,
+                         const ObstacleDistances& od, const SafetyDef& def, PairRows&& add_pairs,
                          Eigen::Matrix2Xd& u, SafetyState& state, RobotRange range) {
-  thread_local std::vector<SafetyNeighbour> near;
-  thread_local std::vector<HalfPlane> rows;
+  thread_local RowBuffer rows;
+  RowBuffer& buffer = rows;  // one look-up of this thread's buffer, not one per robot
   for (int i = range.lo; i < range.hi; ++i) {
-    neighbours(i, near);
     const Eigen::Vector2d nominal = u.col(i);
     Eigen::Vector2d out;
-    state.zeroed[i] = !filter_robot(p.col(i), i, nominal, obstacles, od, def, near, rows, out);
+    state.zeroed[i] = !filter_robot(p.col(i), i, nominal, obstacles, od, def, add_pairs, buffer, state, out);
     state.u_nom.col(i) = nominal;
     u.col(i) = out;
-    state.correction[i] = (out - nominal).norm();
+    state.correction[i] = out == nominal ? 0.0 : (out - nominal).norm();
   }
 }
 

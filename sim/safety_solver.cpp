@@ -1,5 +1,6 @@
 #include "sim/safety_solver.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -32,9 +33,8 @@ void project(const HalfPlane& r, double vx, double vy, double& x, double& y) {
   y = vy + s * r.ay;
 }
 
-}  // namespace
-
-bool solve_two_variable(const HalfPlane* rows, int count, double vx, double vy, double& ux, double& uy) {
+// The rows added one by one, in order.
+bool solve_incremental(const HalfPlane* rows, int count, double vx, double vy, double& ux, double& uy) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   ux = vx, uy = vy;
   for (int k = 0; k < count; ++k) {
@@ -74,6 +74,82 @@ bool solve_two_variable(const HalfPlane* rows, int count, double vx, double vy, 
     }
   }
   return true;
+}
+
+// The row that (ux, uy) breaks by the largest distance (b - a . u) / |a|, compared squared and without a
+// division, leaving out the working set's rows (broken, if at all, by rounding); -1 when it breaks none.
+int most_broken(const HalfPlane* rows, int count, double ux, double uy, const WorkingSet& set) {
+  int worst = -1;
+  double worst_short = 0, worst_n2 = 1;
+  for (int k = 0; k < count; ++k) {
+    const HalfPlane& r = rows[k];
+    const double shortfall = r.b - (r.ax * ux + r.ay * uy);  // > 0 exactly when a . u >= b fails
+    if (!(shortfall > 0)) continue;
+    const double n2 = r.ax * r.ax + r.ay * r.ay;
+    if (shortfall * shortfall * worst_n2 > worst_short * worst_short * n2 &&
+        std::find(set.rows, set.rows + set.size, k) == set.rows + set.size)
+      worst = k, worst_short = shortfall, worst_n2 = n2;
+  }
+  return worst;
+}
+
+// The exact answer over the set's rows, in their order.
+bool solve_set(const HalfPlane* rows, const WorkingSet& set, double vx, double vy, double& ux, double& uy) {
+  HalfPlane subset[kWorkingRows];
+  for (int w = 0; w < set.size; ++w) subset[w] = rows[set.rows[w]];
+  return solve_incremental(subset, set.size, vx, vy, ux, uy);
+}
+
+// A row the answer lies on: a . u - b is rounding, relative to the terms.
+constexpr double kOnRowSlack = 1e-9;
+
+// Keeps the set's rows that (ux, uy) lies on.
+void keep_rows_on(const HalfPlane* rows, double ux, double uy, WorkingSet& set) {
+  int kept = 0;
+  for (int w = 0; w < set.size; ++w) {
+    const HalfPlane& r = rows[set.rows[w]];
+    const double slack = r.ax * ux + r.ay * uy - r.b;
+    if (slack <= kOnRowSlack * (std::abs(r.b) + std::abs(r.ax * ux) + std::abs(r.ay * uy)))
+      set.rows[kept++] = set.rows[w];
+  }
+  set.size = kept;
+}
+
+}  // namespace
+
+// The answer over a subset of the rows that holds every row is the answer over all of them: the subset's
+// feasible set contains the whole's, and the objective has one minimiser. Each round adds a row, so it
+// ends. From an empty set most robots need one or two rounds, where adding every row in turn looks back
+// over all the earlier rows at each row the point breaks; from the rows of the step before, most need none.
+bool solve_two_variable(const HalfPlane* rows, int count, double vx, double vy, double& ux, double& uy,
+                        WorkingSet& set) {
+  ux = vx, uy = vy;
+  if (set.size > 0 && !solve_set(rows, set, vx, vy, ux, uy)) {
+    set.size = 0;
+    return false;
+  }
+  for (;;) {
+    const int worst = most_broken(rows, count, ux, uy, set);
+    if (worst < 0) break;
+    if (set.size == kWorkingRows) {
+      set.size = 0;
+      return solve_incremental(rows, count, vx, vy, ux, uy);
+    }
+    int at = set.size++;
+    for (; at > 0 && set.rows[at - 1] > worst; --at) set.rows[at] = set.rows[at - 1];
+    set.rows[at] = worst;
+    if (!solve_set(rows, set, vx, vy, ux, uy)) {
+      set.size = 0;
+      return false;
+    }
+  }
+  keep_rows_on(rows, ux, uy, set);
+  return true;
+}
+
+bool solve_two_variable(const HalfPlane* rows, int count, double vx, double vy, double& ux, double& uy) {
+  WorkingSet set;
+  return solve_two_variable(rows, count, vx, vy, ux, uy, set);
 }
 
 }  // namespace polywall

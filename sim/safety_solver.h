@@ -1,6 +1,6 @@
 // The safety filter's quadratic program in two unknowns (MODEL.md, "Extension: a safety filter", "Why it
-// holds"): u = argmin |u - v|^2 subject to a_k . u >= b_k, solved exactly by adding the rows one by one, as
-// RVO2's linearProgram2 does for its velocity obstacles.
+// holds"): u = argmin |u - v|^2 subject to a_k . u >= b_k, solved exactly over a working set of rows, each
+// set by adding its rows one by one as RVO2's linearProgram2 does for its velocity obstacles.
 #pragma once
 
 namespace polywall {
@@ -19,13 +19,29 @@ inline constexpr double kParallelTolerance = 1e-12;
 // not a gap, so the row bounds the whole line. The same slack decides that two bounds on one line meet.
 inline constexpr double kRoundingSlack = 1e-12;
 
-// The rows in order; writes the minimiser to (ux, uy). Returns false when rounding alone leaves no point
-// (the rows' own feasible set is never empty in the filter: u = 0 holds every row); (ux, uy) is then
-// unspecified and the caller uses u = 0.
-// Where the current point breaks row k, the new optimum lies on row k's line, at the clamp of v's
-// projection to the interval the earlier rows leave; the point itself is computed from the row or the two
-// rows that fix it (2 x 2 determinants with a fused multiply-add, so a vertex of nearly parallel rows
-// keeps its digits).
+// The rows a solve starts from and the rows its answer lies on: indices, ascending. An answer lies on two
+// rows at most; a set that grows past this holds rows that only rounding keeps finding.
+inline constexpr int kWorkingRows = 8;
+struct WorkingSet {
+  int size = 0;
+  int rows[kWorkingRows] = {};
+};
+
+// Writes the minimiser to (ux, uy). Returns false when rounding alone leaves no point (the rows' own
+// feasible set is never empty in the filter: u = 0 holds every row); (ux, uy) is then unspecified and the
+// caller uses u = 0.
+// It solves exactly over the working set, adds the row the answer breaks most, and repeats until the answer
+// breaks no row (sim/safety_solver.cpp says why that is exact, whatever the set starts with). Over the set
+// the rows are added one by one, in their order: where the current point breaks row k, the new optimum lies
+// on row k's line, at the clamp of v's projection to the interval the earlier rows leave; the point itself
+// is computed from the row or the two rows that fix it (2 x 2 determinants with a fused multiply-add, so a
+// vertex of nearly parallel rows keeps its digits).
+// `set` holds the rows to start from (the rows a robot's answer lay on the step before: it usually lies on
+// them again) and receives the rows this answer lies on; empty when it fell back to every row in order.
+bool solve_two_variable(const HalfPlane* rows, int count, double vx, double vy, double& ux, double& uy,
+                        WorkingSet& set);
+
+// The same from an empty set.
 bool solve_two_variable(const HalfPlane* rows, int count, double vx, double vy, double& ux, double& uy);
 
 }  // namespace polywall

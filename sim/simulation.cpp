@@ -145,13 +145,13 @@ bool Simulation::filter_inputs() {
     if (mps_)
       apply_safety_filter(
           p_, sc_.obstacles, od_, def,
-          [&](int i, std::vector<SafetyNeighbour>& near) { table_neighbours(p_, safety_->table, i, near); },
+          [&](int i, RowBuffer& rows, int at, int) { return table_rows(p_, safety_->table, i, def, rows, at); },
           u_, *safety_, r);
     else
       apply_safety_filter(
           p_, sc_.obstacles, od_, def,
-          [&](int i, std::vector<SafetyNeighbour>& near) {
-            pair_list_neighbours(pair_list_, i, def.pair_range, near);
+          [&](int i, RowBuffer& rows, int at, int before) {
+            return pair_list_rows(pair_list_, i, def, rows, at, before);
           },
           u_, *safety_, r);
     ran_away[q] = !(u_.middleCols(r.lo, r.size()).array().abs() < kRunawayDistance).all();

@@ -19,6 +19,7 @@ namespace {
 
 using polywall::HalfPlane;
 using polywall::solve_two_variable;
+using polywall::WorkingSet;
 using Q = __float128;
 
 // a . u >= b - tol |a| max(1, |u|): relative to the size of a . u's terms, as rounding is. A row treated
@@ -112,42 +113,29 @@ Instance random_instance(std::mt19937_64& rng) {
   return in;
 }
 
+// A start for the working set (sim/safety_solver.h): up to three rows at random, ascending, active at the
+// optimum or not. Whatever it starts from, the solve must end at the same optimum.
+WorkingSet random_start(std::mt19937_64& rng, int rows) {
+  std::uniform_int_distribution<int> size(0, std::min(3, rows)), row(0, rows - 1);
+  WorkingSet set;
+  for (int w = size(rng); w > 0; --w) {
+    const int k = row(rng);
+    if (std::find(set.rows, set.rows + set.size, k) == set.rows + set.size) set.rows[set.size++] = k;
+  }
+  std::sort(set.rows, set.rows + set.size);
+  return set;
+}
+
+// Each instance solved from an empty working set and again from a random one.
 TEST(SafetySolver, MatchesBruteForceOnRandomInstances) {
   std::mt19937_64 rng(20261222);
-  int compared_points = 0, ill_conditioned = 0, unsolved = 0, ill_posed = 0;
+  int compared_points = 0, ill_conditioned = 0, unsolved = 0, ill_posed = 0, warm_starts = 0;
   for (int t = 0; t < kInstances; ++t) {
     const Instance in = random_instance(rng);
-    double ux = 0, uy = 0;
-    const bool ok =
-        solve_two_variable(in.rows.data(), static_cast<int>(in.rows.size()), in.vx, in.vy, ux, uy);
-    if (!ok) {  // rounding only: the caller uses u = 0, which must then be no worse than feasible
-      ++unsolved;
-      ux = uy = 0;
-    }
+    const int count = static_cast<int>(in.rows.size());
     // Strictly feasible (float128 rounding aside), and feasible within the tolerance the solver is held to.
     const Best ref = brute_force(in.rows, in.vx, in.vy, kExactTol);
-    const auto shown = [&] {
-      std::string text = "instance " + std::to_string(t) + ":";
-      char line[200];
-      for (const auto& r : in.rows)
-        std::snprintf(line, sizeof line, "\n  row %.17g %.17g %.17g", r.ax, r.ay, r.b), text += line;
-      std::snprintf(line, sizeof line, "\n  v %.17g %.17g u %.17g %.17g exact %.17g %.17g", in.vx, in.vy, ux,
-                    uy, static_cast<double>(ref.x), static_cast<double>(ref.y));
-      return text + line;
-    };
     ASSERT_GE(ref.f, 0) << "instance " << t << ": u = 0 is feasible, the reference must find a point";
-    ASSERT_TRUE(feasible(in.rows, ux, uy, kFeasibleTol)) << shown();
-    if (!ok) continue;
-    const double f = (ux - in.vx) * (ux - in.vx) + (uy - in.vy) * (uy - in.vy);
-    const double fref = static_cast<double>(ref.f), tol = kObjectiveTol * std::max(1.0, fref);
-    // No worse than the exact optimum; better only by what the tolerance allows, that is no better than
-    // the best point feasible within it. Rows within 1e-12 of parallel through one point (a thin wedge)
-    // are the instances where the two differ.
-    ASSERT_LE(f, fref + tol) << shown();
-    if (f < fref - tol) {
-      ++ill_posed;
-      ASSERT_GE(f, static_cast<double>(brute_force(in.rows, in.vx, in.vy, kFeasibleTol).f) - tol) << shown();
-    }
     std::vector<const HalfPlane*> active;
     for (const auto& r : in.rows)
       if (static_cast<double>(slack(r, ref.x, ref.y)) < kActiveTol * static_cast<double>(norm(r)))
@@ -156,17 +144,56 @@ TEST(SafetySolver, MatchesBruteForceOnRandomInstances) {
     for (size_t i = 0; i < active.size(); ++i)
       for (size_t j = i + 1; j < active.size(); ++j)
         near_parallel = near_parallel || relative_cross(*active[i], *active[j]) < kNearParallel;
-    if (near_parallel) {
-      ++ill_conditioned;
-      continue;
+    WorkingSet start = random_start(rng, count);
+    warm_starts += start.size > 0;
+    for (const bool warm : {false, true}) {
+      double ux = 0, uy = 0;
+      WorkingSet set = warm ? start : WorkingSet{};
+      const bool ok = solve_two_variable(in.rows.data(), count, in.vx, in.vy, ux, uy, set);
+      if (!ok) {  // rounding only: the caller uses u = 0, which must then be no worse than feasible
+        unsolved += !warm;
+        ux = uy = 0;
+      }
+      const auto shown = [&] {
+        std::string text = "instance " + std::to_string(t) + (warm ? " from a working set:" : ":");
+        char line[200];
+        for (const auto& r : in.rows)
+          std::snprintf(line, sizeof line, "\n  row %.17g %.17g %.17g", r.ax, r.ay, r.b), text += line;
+        for (int w = 0; warm && w < start.size; ++w) text += " " + std::to_string(start.rows[w]);
+        std::snprintf(line, sizeof line, "\n  v %.17g %.17g u %.17g %.17g exact %.17g %.17g", in.vx, in.vy, ux,
+                      uy, static_cast<double>(ref.x), static_cast<double>(ref.y));
+        return text + line;
+      };
+      ASSERT_TRUE(feasible(in.rows, ux, uy, kFeasibleTol)) << shown();
+      if (!ok) continue;
+      const double f = (ux - in.vx) * (ux - in.vx) + (uy - in.vy) * (uy - in.vy);
+      const double fref = static_cast<double>(ref.f), tol = kObjectiveTol * std::max(1.0, fref);
+      // No worse than the exact optimum; better only by what the tolerance allows, that is no better than
+      // the best point feasible within it. Rows within 1e-12 of parallel through one point (a thin wedge)
+      // are the instances where the two differ.
+      ASSERT_LE(f, fref + tol) << shown();
+      if (f < fref - tol) {
+        ill_posed += !warm;
+        ASSERT_GE(f, static_cast<double>(brute_force(in.rows, in.vx, in.vy, kFeasibleTol).f) - tol) << shown();
+      }
+      // The rows the answer says it lies on do pass through it.
+      for (int w = 0; w < set.size; ++w)
+        ASSERT_LT(std::abs(static_cast<double>(slack(in.rows[set.rows[w]], ux, uy))),
+                  1e-8 * static_cast<double>(norm(in.rows[set.rows[w]])) * std::max(1.0, std::hypot(ux, uy)))
+            << shown();
+      if (near_parallel) {
+        ill_conditioned += !warm;
+        continue;
+      }
+      compared_points += !warm;
+      ASSERT_NEAR(ux, static_cast<double>(ref.x), kPointTol) << shown();
+      ASSERT_NEAR(uy, static_cast<double>(ref.y), kPointTol) << shown();
     }
-    ++compared_points;
-    ASSERT_NEAR(ux, static_cast<double>(ref.x), kPointTol) << shown();
-    ASSERT_NEAR(uy, static_cast<double>(ref.y), kPointTol) << shown();
   }
   // The hard cases did come up, and most instances were compared point for point.
   EXPECT_GT(ill_conditioned, kInstances / 100);
   EXPECT_GT(compared_points, kInstances / 2);
+  EXPECT_GT(warm_starts, kInstances / 2);
   EXPECT_LT(unsolved, kInstances / 1000) << "rounding left no point this often";
   RecordProperty("ill_conditioned", ill_conditioned);
   RecordProperty("unsolved", unsolved);

@@ -30,25 +30,33 @@ Obstacle box(Vector2d lo, Vector2d hi) {
   return o;
 }
 
-// Robot i's neighbours closer than `range`, by looking at every robot.
-std::vector<SafetyNeighbour> all_neighbours(const Matrix2Xd& p, int i, double range) {
-  std::vector<SafetyNeighbour> near;
-  for (int j = 0; j < p.cols(); ++j)
-    if (j != i && (p.col(i) - p.col(j)).norm() < range)
-      near.push_back({j, p(0, i) - p(0, j), p(1, i) - p(1, j)});
-  return near;
+// Robot i's pair rows, by looking at every robot, in increasing partner order.
+int all_pair_rows(const Matrix2Xd& p, int i, const SafetyDef& def, RowBuffer& buffer, int at) {
+  int count = 0;
+  for (int j = 0; j < p.cols(); ++j) {
+    if (j == i || !((p.col(i) - p.col(j)).norm() < def.pair_range)) continue;
+    buffer.make_room(at + count, 1);
+    buffer.rows[at + count] = pair_row(p(0, i) - p(0, j), p(1, i) - p(1, j), def);
+    buffer.keys[at + count++] = j;
+  }
+  return count;
 }
 
+// Every robot's filtered input; `memory` carries what the filter keeps from one step to the next (a fresh
+// one when null).
 Matrix2Xd filter_all(const Matrix2Xd& p, const Matrix2Xd& u_nom, const std::vector<Obstacle>& obstacles,
-                     const SafetyDef& def, int* zeroed = nullptr) {
+                     const SafetyDef& def, int* zeroed = nullptr, SafetyState* memory = nullptr) {
   ObstacleDistances od;
   compute_obstacle_distances(p, obstacles, od);
   Matrix2Xd u(2, p.cols());
-  std::vector<HalfPlane> rows;
+  RowBuffer buffer;
+  SafetyState fresh;
+  if (!memory) init_safety_state(static_cast<int>(p.cols()), fresh);
+  SafetyState& state = memory ? *memory : fresh;
+  const auto pairs = [&](int i, RowBuffer& rows, int at, int) { return all_pair_rows(p, i, def, rows, at); };
   for (int i = 0; i < p.cols(); ++i) {
     Vector2d out;
-    const bool ok = filter_robot(p.col(i), i, u_nom.col(i), obstacles, od, def,
-                                 all_neighbours(p, i, def.pair_range), rows, out);
+    const bool ok = filter_robot(p.col(i), i, u_nom.col(i), obstacles, od, def, pairs, buffer, state, out);
     if (!ok && zeroed) ++*zeroed;
     u.col(i) = out;
   }
@@ -92,20 +100,18 @@ TEST(SafetyFilter, RowsInModelOrder) {
   p << 0, 0.5;
   ObstacleDistances od;
   compute_obstacle_distances(p, wall, od);
-  std::vector<HalfPlane> rows;
+  RowBuffer buffer;
   const SafetyDef def = barrier();
-  add_wall_rows(p.col(0), 0, wall, od, def, rows);
-  ASSERT_EQ(rows.size(), 1u);  // the top edge only: the others are 10 away
-  EXPECT_DOUBLE_EQ(rows[0].ay, 1.0);
-  EXPECT_DOUBLE_EQ(rows[0].b, -0.3 * (0.5 - 0.12));
-  add_speed_rows(def, rows);
-  ASSERT_EQ(rows.size(), 9u);
+  ASSERT_EQ(wall_rows(p.col(0), 0, wall, od, def, buffer), 1);  // the top edge only: the others are 10 away
+  EXPECT_DOUBLE_EQ(buffer.rows[0].ay, 1.0);
+  EXPECT_DOUBLE_EQ(buffer.rows[0].b, -0.3 * (0.5 - 0.12));
+  EXPECT_EQ(buffer.keys[0], -1 - 2);  // the box's third edge, from (10, 0) to (-10, 0)
+  speed_rows(def, buffer, 1);
   // The octagon's corners lie on the circle |u| = max_step.
-  for (int q = 1; q < 9; ++q) EXPECT_NEAR(-rows[q].b, 0.39 * std::cos(M_PI / 8), 1e-15);
-  add_pair_rows({{3, 0.3, -0.4}}, def, rows);
-  ASSERT_EQ(rows.size(), 10u);
-  EXPECT_DOUBLE_EQ(rows[9].ax, 0.6);
-  EXPECT_DOUBLE_EQ(rows[9].b, -0.15 * (0.25 - 0.22 * 0.22));
+  for (int q = 1; q < 9; ++q) EXPECT_NEAR(-buffer.rows[q].b, 0.39 * std::cos(M_PI / 8), 1e-15);
+  const HalfPlane pair = pair_row(0.3, -0.4, def);
+  EXPECT_DOUBLE_EQ(pair.ax, 0.6);
+  EXPECT_DOUBLE_EQ(pair.b, -0.15 * (0.25 - 0.22 * 0.22));
 }
 
 // A random state that holds every margin: robots scattered round a few polygons and circles, rejected
@@ -190,6 +196,36 @@ void check_guarantee(Method method) {
 }
 
 TEST(SafetyFilter, OneStepKeepsEveryMarginPolygonWall) { check_guarantee(Method::polygon_wall); }
+
+// Each robot's solve starts from the rows its answer lay on the step before (sim/safety.h). That changes
+// where the search starts, never the answer: a step from a remembered start gives the answer of a fresh
+// one, for the same state and for the state a step on, where some remembered rows are gone.
+TEST(SafetyFilter, TheRememberedRowsChangeNoAnswer) {
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> unit(0, 1);
+  const SafetyDef def = barrier();
+  int remembered = 0;
+  for (int states = 0; states < 2000; ++states) {
+    const State st = random_state(rng, def);
+    const int n = static_cast<int>(st.p.cols());
+    Matrix2Xd u_nom(2, n);
+    for (int i = 0; i < n; ++i) {
+      const double th = 2 * M_PI * unit(rng), len = 0.4 * unit(rng);
+      u_nom.col(i) = len * Vector2d(std::cos(th), std::sin(th));
+    }
+    SafetyState memory;
+    init_safety_state(n, memory);
+    const Matrix2Xd first = filter_all(st.p, u_nom, st.obstacles, def, nullptr, &memory);
+    for (int i = 0; i < n; ++i) remembered += memory.on_count[i] > 0;
+    const Matrix2Xd again = filter_all(st.p, u_nom, st.obstacles, def, nullptr, &memory);
+    ASSERT_LT((again - first).cwiseAbs().maxCoeff(), 1e-12) << "state " << states;
+    const Matrix2Xd next = st.p + first;  // a step on, the same nominal inputs
+    const Matrix2Xd from_memory = filter_all(next, u_nom, st.obstacles, def, nullptr, &memory);
+    const Matrix2Xd fresh = filter_all(next, u_nom, st.obstacles, def);
+    ASSERT_LT((from_memory - fresh).cwiseAbs().maxCoeff(), 1e-12) << "state " << states;
+  }
+  EXPECT_GT(remembered, 2000);  // robots did remember rows
+}
 TEST(SafetyFilter, OneStepKeepsEveryMarginPotential) { check_guarantee(Method::potential); }
 
 }  // namespace
