@@ -118,8 +118,8 @@ void BM_SafetyStep(benchmark::State& state) {
         p, sc.obstacles, at.od, def,
         [&](int i, RowBuffer& rows, int from, int before) {
           return pair_list_rows(at.list, i, def, rows, from, before);
-        }, u, safety,
-        RobotRange{0, n});
+        },
+        u, safety, RobotRange{0, n});
     benchmark::DoNotOptimize(u.data());
     const auto t2 = Clock::now();
     terms_time += t1 - t0;

@@ -150,14 +150,16 @@ int table_rows(const Matrix2Xd& p, const SafetyPairs& table, int i, const Safety
   return to - from;
 }
 
-WorkingSet rows_with_keys(const RowBuffer& buffer, int walls_and_speed, int count, const int* keys, int size) {
+WorkingSet rows_with_keys(const RowBuffer& buffer, int walls_and_speed, int count, const int* keys,
+                          int size) {
   WorkingSet set;
   const int* const row_keys = buffer.keys.data();
   for (int w = 0; w < size; ++w) {
     // A pair among the pair rows, in increasing partner order; a wall or speed row among the first rows.
     const int* const from = keys[w] >= 0 ? row_keys + walls_and_speed : row_keys;
     const int* const to = keys[w] >= 0 ? row_keys + count : row_keys + walls_and_speed;
-    const int* const found = keys[w] >= 0 ? std::lower_bound(from, to, keys[w]) : std::find(from, to, keys[w]);
+    const int* const found =
+        keys[w] >= 0 ? std::lower_bound(from, to, keys[w]) : std::find(from, to, keys[w]);
     if (found != to && *found == keys[w]) set.rows[set.size++] = static_cast<int>(found - row_keys);
   }
   return set;

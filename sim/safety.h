@@ -1,8 +1,9 @@
 // The safety filter (MODEL.md, "Extension: a safety filter"): after every other term of the step, each
 // robot replaces its nominal input u_nom by the nearest input that keeps every pair and every wall at a
 // margin, u = argmin |u - u_nom|^2 over its rows (sim/safety_solver.h). One function per piece of that
-// section: the rows in its order (walls, speed, pairs), then the step. Each robot reads only positions and
-// its own u_nom, so robots solve alone and any split across threads gives the same bits.
+// section: the rows in its order (walls, speed, pairs), then the step. Each robot reads only positions, its
+// own u_nom and what it kept from its own step before, so robots solve alone and any split across threads
+// gives the same bits.
 #pragma once
 
 #include <Eigen/Core>

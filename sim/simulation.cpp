@@ -145,7 +145,9 @@ bool Simulation::filter_inputs() {
     if (mps_)
       apply_safety_filter(
           p_, sc_.obstacles, od_, def,
-          [&](int i, RowBuffer& rows, int at, int) { return table_rows(p_, safety_->table, i, def, rows, at); },
+          [&](int i, RowBuffer& rows, int at, int) {
+            return table_rows(p_, safety_->table, i, def, rows, at);
+          },
           u_, *safety_, r);
     else
       apply_safety_filter(

@@ -35,7 +35,9 @@ TEST(PlayerStride, TheLeastMultipleOfSaveEveryThatFits) {
     const int s = player_stride(3000, save_every, per_frame, fixed, budget);
     EXPECT_EQ(s % save_every, 0);
     EXPECT_LE((3000 / s + 1) * per_frame + fixed, budget) << s;
-    if (s > save_every) EXPECT_GT((3000 / (s - save_every) + 1) * per_frame + fixed, budget) << s;
+    if (s > save_every) {
+      EXPECT_GT((3000 / (s - save_every) + 1) * per_frame + fixed, budget) << s;
+    }
   }
   EXPECT_EQ(player_stride(100, 5, 10, 0, 8'000'000), 5);  // everything fits: every kept step
 }

@@ -41,7 +41,7 @@ struct Fixture {
     ScenarioSection sa, sb;
     sa.scenario = &a;
     sa.runs = {&a_pot, &a_pw};
-    sa.overlays = {Figure{"assets/plain-potential.png", "", "plain potential", "", 1280, 720}};
+    sa.overlays = {Figure{"assets/plain-potential.png", "", "plain potential", "", 1280, 720, {}}};
     sb.scenario = &b;
     sb.runs = {&b_pot, &b_pw};
     sections = {sa, sb};

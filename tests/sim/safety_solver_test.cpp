@@ -159,9 +159,9 @@ TEST(SafetySolver, MatchesBruteForceOnRandomInstances) {
         char line[200];
         for (const auto& r : in.rows)
           std::snprintf(line, sizeof line, "\n  row %.17g %.17g %.17g", r.ax, r.ay, r.b), text += line;
-        for (int w = 0; warm && w < start.size; ++w) text += " " + std::to_string(start.rows[w]);
-        std::snprintf(line, sizeof line, "\n  v %.17g %.17g u %.17g %.17g exact %.17g %.17g", in.vx, in.vy, ux,
-                      uy, static_cast<double>(ref.x), static_cast<double>(ref.y));
+        for (int w = 0; warm && w < start.size; ++w) text.append(" ").append(std::to_string(start.rows[w]));
+        std::snprintf(line, sizeof line, "\n  v %.17g %.17g u %.17g %.17g exact %.17g %.17g", in.vx, in.vy,
+                      ux, uy, static_cast<double>(ref.x), static_cast<double>(ref.y));
         return text + line;
       };
       ASSERT_TRUE(feasible(in.rows, ux, uy, kFeasibleTol)) << shown();
@@ -174,7 +174,8 @@ TEST(SafetySolver, MatchesBruteForceOnRandomInstances) {
       ASSERT_LE(f, fref + tol) << shown();
       if (f < fref - tol) {
         ill_posed += !warm;
-        ASSERT_GE(f, static_cast<double>(brute_force(in.rows, in.vx, in.vy, kFeasibleTol).f) - tol) << shown();
+        ASSERT_GE(f, static_cast<double>(brute_force(in.rows, in.vx, in.vy, kFeasibleTol).f) - tol)
+            << shown();
       }
       // The rows the answer says it lies on do pass through it.
       for (int w = 0; w < set.size; ++w)
