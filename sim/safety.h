@@ -125,6 +125,7 @@ bool filter_robot(const Eigen::Vector2d& p, int i, const Eigen::Vector2d& u_nom,
   int* const on_keys = state.on_keys.data() + static_cast<size_t>(i) * kWorkingRows;
   unsigned char& on_count = state.on_count[i];
   const int walls = wall_rows(p, i, obstacles, od, def, buffer);
+  buffer.make_room(walls, kSpeedRows);  // the speed rows' place, before the pairs
   const int pairs = add_pairs(i, buffer, walls + kSpeedRows, state.pair_rows[i]);
   state.pair_rows[i] = pairs;
   if (walls == 0 && nominal_holds_clearly(u_nom, def, buffer.rows.data() + walls + kSpeedRows, pairs)) {
