@@ -8,6 +8,7 @@
 
 #include "sim/forces.h"
 #include "sim/mps.h"
+#include "sim/navigation_field.h"
 
 namespace polywall {
 
@@ -23,15 +24,22 @@ bool larger(double a, double b) {
 }  // namespace
 
 Runaway find_runaway(const Scenario& sc, Method method, const Lattice& lattice, const Eigen::Matrix2Xd& p,
-                     int step, const MpsState* mps, const Eigen::Matrix2Xd* filter_term) {
+                     int step, const MpsState* mps, const Eigen::Matrix2Xd* filter_term,
+                     const NavigationField* field) {
   const int n = static_cast<int>(p.cols());
   const double collision = 2 * sc.swarm.robot_radius;
   using Term = std::function<void(Eigen::Matrix2Xd&)>;
   std::vector<std::pair<const char*, Term>> terms = {
       {"formation input (eq. 24)",
        [&](auto& u) { add_formation_input(p, lattice, sc.swarm.spacing, sc.control, u); }},
-      {"goal input (section 3.2)", [&](auto& u) { add_goal_input(p, lattice, sc.control, u); }},
   };
+  if (field)
+    terms.emplace_back("goal input along the navigation field (MODEL.md's guidance extension)", [&](auto& u) {
+      add_guided_goal_input(p, lattice.x_goal, sc.control, *field, u, RobotRange{0, n});
+    });
+  else
+    terms.emplace_back("goal input (section 3.2)",
+                       [&](auto& u) { add_goal_input(p, lattice, sc.control, u); });
   if (!mps)
     terms.emplace_back("robot-robot repulsion (section 4.2)", [&](auto& u) {
       PairStats stats;

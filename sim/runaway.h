@@ -11,6 +11,7 @@
 namespace polywall {
 
 struct MpsState;
+struct NavigationField;
 
 // An input this large means the step is unstable (the paper's world spans a few hundred units): a run
 // stops before positions overflow, stop resolving a robot's radius, or feed NaN to the grid.
@@ -30,10 +31,11 @@ struct Runaway {
 // correction -gamma g (sim/mps.h, step 9) takes the Gaussian repulsion's place. That correction is
 // computed from p* = p + the other terms, so a non-finite other term is named before it.
 // With the safety filter on, `filter_term` (2 x N) is the step's u - u_nom: it is named when no other term
-// ran away, since the filter alone then made the input what it is.
+// ran away, since the filter alone then made the input what it is. With guidance along a navigation field,
+// `field` is the run's: the goal term weighed is the guided one, and named so.
 Runaway find_runaway(const Scenario& scenario, Method method, const Lattice& lattice,
                      const Eigen::Matrix2Xd& p, int step, const MpsState* mps = nullptr,
-                     const Eigen::Matrix2Xd* filter_term = nullptr);
+                     const Eigen::Matrix2Xd* filter_term = nullptr, const NavigationField* field = nullptr);
 
 // "the potential run diverged at step 12: robot 7 at (41.2, 170) got a potential input (eq. 25) of size
 // 3.1e+11 ..."

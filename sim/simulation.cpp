@@ -123,8 +123,8 @@ bool Simulation::step() {
   if (nominal_ran_away || filter_ran_away) {
     Eigen::Matrix2Xd filter_term;
     if (filter_ran_away) filter_term = u_ - safety_->u_nom;
-    runaway_ =
-        find_runaway(sc_, method_, lattice_, p_, k_, mps_.get(), filter_ran_away ? &filter_term : nullptr);
+    runaway_ = find_runaway(sc_, method_, lattice_, p_, k_, mps_.get(),
+                            filter_ran_away ? &filter_term : nullptr, field_.get());
   }
   if (k_ == steps_ || runaway_) {
     k_++;  // the last state is measured, not advanced

@@ -10,6 +10,7 @@
 
 #include "sim/formation.h"
 #include "sim/mps.h"
+#include "sim/navigation_field.h"
 #include "tests/common/test_scenario.h"
 
 namespace polywall {
@@ -86,6 +87,27 @@ TEST(SafetyRunaway, TheFilterIsNamedOnlyWhenTheNominalTermsHeld) {
   const Runaway p = find_runaway(f.sc, Method::polygon_wall, f.lattice, f.p, 4, &f.state, &filter_term);
   EXPECT_EQ(p.input, "pressure input (MODEL.md's MPS extension)");
   EXPECT_EQ(p.robot, 2);
+}
+
+// With guidance along a navigation field, the goal term weighed is the guided one, and it is named so: a
+// run that diverged there points at the field's term, not at the straight pull the run never used. A robot
+// far upstream of the grid gets a goal term of alpha 2 k_g |x - xg| = 0.005 * 2 * 0.01 * 1e12, the largest
+// term here; outside the grid the guided term is the straight one, so the two sizes agree.
+TEST(GuidedRunaway, TheGuidedGoalTermIsNamed) {
+  const Scenario sc = testing::test_scenario(R"({"steps": 10, "swarm": {"rows": 2, "cols": 2},
+    "obstacles": [{"name": "box", "type": "polygon", "vertices": [[60, 150], [62, 150], [62, 152], [60, 152]]}],
+    "control": {"guidance": {"field": "harmonic"}}})");
+  const Lattice lattice = make_lattice(sc.swarm, sc.control);
+  Eigen::Matrix2Xd p = start_positions(sc.swarm);
+  p.col(2).x() = -1e12;
+  const NavigationField field = solve_navigation_field(sc);
+  const Runaway guided = find_runaway(sc, Method::polygon_wall, lattice, p, 3, nullptr, nullptr, &field);
+  EXPECT_EQ(guided.robot, 3);
+  EXPECT_EQ(guided.input, "goal input along the navigation field (MODEL.md's guidance extension)");
+  const Runaway straight = find_runaway(sc, Method::polygon_wall, lattice, p, 3);
+  EXPECT_EQ(straight.input, "goal input (section 3.2)");
+  EXPECT_DOUBLE_EQ(guided.size, straight.size);
+  EXPECT_NEAR(guided.size, 0.005 * 2 * 0.01 * (1e12 + sc.control.x_goal), 1e3);
 }
 
 }  // namespace
