@@ -25,7 +25,7 @@ int plot_point_steps(const RunResult& run) {
 // Robot `id`'s path from step 0 to `last` (kept frames only) in `colour`, with its plot points; its label
 // goes where the path last shows in the panel.
 void tracked_path(Renderer::Impl& r, const RunResult& run, int id, int last, const Camera& c, Rgba colour,
-                  std::string label, PanelText& text) {
+                  std::string label, Rgba label_colour, PanelText& text) {
   if (!valid_id(run, id)) return;
   const WorldBox box = c.visible();
   std::vector<float> v, points;
@@ -45,7 +45,8 @@ void tracked_path(Renderer::Impl& r, const RunResult& run, int id, int last, con
   r.painter->clip({c.left, c.top, c.width, c.height});
   r.painter->polylines(v, {0}, {int(v.size() / 2)}, float(kZoomPathWidthPx), colour);
   r.painter->discs(points, float(kPlotPointPx), colour);
-  if (label_at) text.labels.push_back({std::move(label), label_at->x(), label_at->y(), kPlotPointPx});
+  if (label_at && !label.empty())
+    text.labels.push_back({std::move(label), label_at->x(), label_at->y(), kPlotPointPx, label_colour});
 }
 
 // Robots of `run` after `step` at their true radius, the tracked ones in their colours on top.
@@ -73,7 +74,7 @@ void zoom_swarm_panel(Renderer::Impl& r, Frame& f, const Scene& scene, const Run
   r.obstacles(scene, c);
   for (size_t k = 0; k < scene.scenario->tracked.size(); ++k)
     tracked_path(r, run, scene.scenario->tracked[k], step, c, tracked_colour(k),
-                 std::to_string(scene.scenario->tracked[k]), text);
+                 std::to_string(scene.scenario->tracked[k]), tracked_colour(k), text);
   true_size_swarm(r, scene, run, step, c);
   r.texts.push_back(std::move(text));
   f.panels.push_back({method_name(run.method), step, c});
@@ -145,19 +146,22 @@ Frame Renderer::trajectories_zoom(const Scene& scene) {
     r.obstacles(scene, c);
     for (size_t k = 0; k < scene.scenario->tracked.size(); ++k)
       tracked_path(r, run, scene.scenario->tracked[k], last, c, tracked_colour(k),
-                   std::to_string(scene.scenario->tracked[k]), text);
+                   std::to_string(scene.scenario->tracked[k]), tracked_colour(k), text);
     r.texts.push_back(std::move(text));
     f.panels.push_back({method_name(run.method), last, c});
     all += (all.empty() ? "" : "+") + std::string(method_name(run.method));
   }
-  // The tracked paths of every run in one panel, each run in its method's colour.
+  // The tracked paths of every run in one panel, each run in its method's colour. Each robot's id once, in
+  // the text's colour, by the first run's path: the runs' paths end close together, and one id each
+  // would print over the other.
   r.obstacles(scene, cb);
   int last = 0;
-  for (const RunResult* run : scene.runs) {
-    last = std::max(last, (run->frames() - 1) * run->save_every);
+  for (size_t i = 0; i < scene.runs.size(); ++i) {
+    const RunResult& run = *scene.runs[i];
+    last = std::max(last, (run.frames() - 1) * run.save_every);
     for (int id : scene.scenario->tracked)
-      tracked_path(r, *run, id, (run->frames() - 1) * run->save_every, cb, method_colour(run->method),
-                   std::to_string(id), both_text);
+      tracked_path(r, run, id, (run.frames() - 1) * run.save_every, cb, method_colour(run.method),
+                   i == 0 ? std::to_string(id) : "", kText, both_text);
   }
   both_text.title = scene.runs.size() == 2 ? "tracked · both" : "tracked · every run";
   r.texts.push_back(std::move(both_text));

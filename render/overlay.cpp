@@ -145,7 +145,7 @@ struct Overlay::Impl {
     pango_layout_get_pixel_size(layout_for(l.text, size, true), &w, &h);
     const bool left = l.x + off + w > c.left + c.width, below = l.y - off - h < c.top;
     text(l.text, left ? l.x - off : l.x + off, below ? l.y + off : l.y - off, size, true, left ? 1 : 0,
-         below ? 0 : 1, kTracked, true);
+         below ? 0 : 1, l.colour, true);
   }
 
   // A bar of round length at the top right, above the plot, so it never hides a robot.

@@ -10,6 +10,7 @@
 
 #include "render/camera.h"
 #include "render/gl_painter.h"
+#include "render/style.h"
 
 namespace polywall::render {
 
@@ -18,6 +19,7 @@ struct PointLabel {
   std::string text;
   double x = 0, y = 0;  // pixels
   double radius_px = 0;
+  Rgba colour = kTracked;  // the colour of what it names
 };
 
 // A vertical viridis bar from `lo` (bottom) to `hi` (top), ticked and labelled on its right.
