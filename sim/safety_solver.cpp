@@ -125,8 +125,8 @@ bool solve_two_variable(const HalfPlane* rows, int count, double vx, double vy, 
                         WorkingSet& set) {
   ux = vx, uy = vy;
   if (set.size > 0 && !solve_set(rows, set, vx, vy, ux, uy)) {
-    set.size = 0;
-    return false;
+    set.size = 0;  // rounding found no point on the rows of the step before: start from none instead
+    ux = vx, uy = vy;
   }
   for (;;) {
     const int worst = most_broken(rows, count, ux, uy, set);
