@@ -46,6 +46,7 @@ find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 
+add_subdirectory(scenario)
 add_subdirectory(sim)
 add_subdirectory(store)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)

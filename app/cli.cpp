@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "sim/text.h"
+#include "scenario/text.h"
 
 namespace polywall::cli {
 

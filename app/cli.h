@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "sim/error.h"
+#include "scenario/error.h"
 
 namespace polywall::cli {
 

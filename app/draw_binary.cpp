@@ -7,7 +7,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include "sim/error.h"
+#include "scenario/error.h"
 
 namespace polywall::app {
 

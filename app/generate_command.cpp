@@ -7,10 +7,10 @@
 
 #include "app/cli.h"
 #include "app/commands.h"
-#include "sim/error.h"
-#include "sim/field_generator.h"
-#include "sim/scenario.h"
-#include "sim/scenario_json.h"
+#include "scenario/error.h"
+#include "scenario/field_generator.h"
+#include "scenario/scenario.h"
+#include "scenario/scenario_json.h"
 #include "store/output_file.h"
 
 namespace polywall::app {

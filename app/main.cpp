@@ -9,7 +9,7 @@
 #include "app/cli.h"
 #include "app/commands.h"
 #include "app/draw_binary.h"
-#include "sim/error.h"
+#include "scenario/error.h"
 #include "store/output_folder.h"
 
 namespace {

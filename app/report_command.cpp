@@ -9,7 +9,7 @@
 #include "render/data_dir.h"
 #include "report/report.h"
 #include "report/sweep_data.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 #include "store/output_folder.h"
 
 namespace polywall::app {

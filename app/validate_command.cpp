@@ -2,8 +2,8 @@
 
 #include "app/cli.h"
 #include "app/commands.h"
-#include "sim/scenario.h"
-#include "sim/scenario_json.h"
+#include "scenario/scenario.h"
+#include "scenario/scenario_json.h"
 
 namespace polywall::app {
 

@@ -5,10 +5,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "scenario/formation.h"
+#include "scenario/scenario.h"
 #include "sim/forces.h"
-#include "sim/formation.h"
 #include "sim/navigation_field.h"
-#include "sim/scenario.h"
 #include "sim/simulation.h"
 
 namespace {

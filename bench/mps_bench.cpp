@@ -7,7 +7,7 @@
 // load.
 #include <benchmark/benchmark.h>
 
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 #include "sim/simulation.h"
 
 namespace {

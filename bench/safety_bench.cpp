@@ -13,11 +13,11 @@
 #include <memory>
 #include <vector>
 
+#include "scenario/formation.h"
+#include "scenario/scenario.h"
+#include "scenario/scenario_safety.h"
 #include "sim/forces.h"
-#include "sim/formation.h"
 #include "sim/safety.h"
-#include "sim/scenario.h"
-#include "sim/scenario_safety.h"
 #include "sim/simulation.h"
 
 namespace {

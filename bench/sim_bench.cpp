@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 #include "sim/simulation.h"
 
 namespace {

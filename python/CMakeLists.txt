@@ -23,4 +23,5 @@ target_link_libraries(polywall_python PRIVATE polywall_sweep polywall_store poly
 # /usr/bin/python3 searches when the prefix is /usr.
 set(POLYWALL_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE INTERNAL "")
 # A shared module links these static libraries, so they are compiled position-independent.
-set_target_properties(polywall_sweep polywall_store polywall_render polywall_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(polywall_sweep polywall_store polywall_render polywall_sim polywall_scenario PROPERTIES
+                      POSITION_INDEPENDENT_CODE ON)

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace polywall::python {
 

@@ -1,7 +1,7 @@
 #include <pybind11/pybind11.h>
 
 #include "python/bindings.h"
-#include "sim/error.h"
+#include "scenario/error.h"
 
 namespace py = pybind11;
 

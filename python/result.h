@@ -3,8 +3,8 @@
 
 #include <pybind11/pybind11.h>
 
+#include "scenario/scenario.h"
 #include "sim/run.h"
-#include "sim/scenario.h"
 
 namespace polywall::python {
 

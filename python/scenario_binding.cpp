@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "python/bindings.h"
-#include "sim/json_text.h"
-#include "sim/scenario.h"
-#include "sim/scenario_paths.h"
+#include "scenario/json_text.h"
+#include "scenario/scenario.h"
+#include "scenario/scenario_paths.h"
 
 namespace py = pybind11;
 

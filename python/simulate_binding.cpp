@@ -11,8 +11,8 @@
 
 #include "python/bindings.h"
 #include "python/result.h"
+#include "scenario/text.h"
 #include "sim/run.h"
-#include "sim/text.h"
 
 namespace py = pybind11;
 

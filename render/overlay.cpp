@@ -15,7 +15,7 @@
 #include "render/layout.h"
 #include "render/render.h"
 #include "render/style.h"
-#include "sim/text.h"
+#include "scenario/text.h"
 
 namespace polywall::render {
 

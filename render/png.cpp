@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "sim/error.h"
+#include "scenario/error.h"
 #include "store/output_file.h"
 
 namespace polywall::render {

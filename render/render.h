@@ -17,10 +17,10 @@
 #include "render/camera.h"
 #include "render/image.h"
 #include "render/png.h"
-#include "sim/error.h"
+#include "scenario/error.h"
+#include "scenario/scenario.h"
 #include "sim/navigation_field.h"
 #include "sim/run.h"
-#include "sim/scenario.h"
 
 namespace polywall::render {
 

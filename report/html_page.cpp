@@ -6,7 +6,7 @@
 #include "report/html_tables.h"
 #include "report/html_text.h"
 #include "report/html_verdict.h"
-#include "sim/names.h"
+#include "scenario/names.h"
 
 namespace polywall::report {
 

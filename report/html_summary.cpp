@@ -7,9 +7,9 @@
 
 #include "report/html_tables.h"
 #include "report/html_text.h"
+#include "scenario/names.h"
+#include "scenario/scenario_json.h"
 #include "sim/metrics_table.h"
-#include "sim/names.h"
-#include "sim/scenario_json.h"
 
 namespace polywall::report {
 

@@ -6,8 +6,8 @@
 #include <span>
 
 #include "report/html_text.h"
+#include "scenario/names.h"
 #include "sim/metrics_table.h"
-#include "sim/names.h"
 
 namespace polywall::report {
 namespace {

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "scenario/scenario.h"
 #include "sim/metrics_table.h"
 #include "sim/run.h"
-#include "sim/scenario.h"
 
 namespace polywall::report {
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <string_view>
 
-#include "sim/text.h"
+#include "scenario/text.h"
 
 namespace polywall::report {
 

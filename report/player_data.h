@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "report/html_assets.h"
+#include "scenario/scenario.h"
 #include "sim/run.h"
-#include "sim/scenario.h"
 
 namespace polywall::report {
 

@@ -4,8 +4,8 @@
 #include <vector>
 
 #include "report/plot_spec.h"
+#include "scenario/scenario.h"
 #include "sim/run.h"
-#include "sim/scenario.h"
 
 namespace polywall::report {
 

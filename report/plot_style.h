@@ -1,7 +1,7 @@
 // Colours and sizes shared by every plot, so the two methods look the same in every figure.
 #pragma once
 
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace polywall::report {
 

@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "sim/error.h"
+#include "scenario/error.h"
 
 namespace polywall::report {
 namespace {

@@ -6,7 +6,7 @@
 
 #include "render/video.h"
 #include "report/zoom_figures.h"
-#include "sim/text.h"
+#include "scenario/text.h"
 
 namespace polywall::report {
 namespace {

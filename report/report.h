@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "report/html_page.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace polywall::report {
 

@@ -13,7 +13,7 @@
 #include <set>
 #include <sstream>
 
-#include "sim/text.h"
+#include "scenario/text.h"
 
 namespace polywall::report {
 namespace {

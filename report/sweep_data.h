@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/error.h"
-#include "sim/scenario.h"
+#include "scenario/error.h"
+#include "scenario/scenario.h"
 
 namespace polywall::report {
 

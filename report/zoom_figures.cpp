@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "sim/text.h"
+#include "scenario/text.h"
 
 namespace polywall::report {
 namespace {

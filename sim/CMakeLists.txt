@@ -1,17 +1,4 @@
 add_library(polywall_sim
-  error.cpp
-  text.cpp
-  names.cpp
-  scenario.cpp
-  scenario_parse.cpp
-  scenario_safety.cpp
-  scenario_paths.cpp
-  json_text.cpp
-  obstacle_transform.cpp
-  scenario_json.cpp
-  field_generator.cpp
-  geometry.cpp
-  formation.cpp
   neighbour_grid.cpp
   forces.cpp
   repulsion.cpp
@@ -28,7 +15,7 @@ add_library(polywall_sim
   runaway.cpp
 )
 target_include_directories(polywall_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(polywall_sim PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json fmt::fmt
+target_link_libraries(polywall_sim PUBLIC polywall_scenario Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json fmt::fmt
                       Threads::Threads polywall_warnings)
 # No fused multiply-add contraction: the AVX2 and the baseline build of the repulsion kernel must round
 # alike, so results do not depend on the CPU (ISO C++ mode already implies it; this states it).
@@ -41,5 +28,3 @@ target_compile_options(polywall_sim PRIVATE -ffp-contract=off -fno-trapping-math
 if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   target_compile_options(polywall_sim PRIVATE -Wno-pass-failed)
 endif()
-# sim/scenario_paths.h takes and returns nlohmann::json: its users need the header too.
-target_link_libraries(polywall_sim PUBLIC nlohmann_json::nlohmann_json)

@@ -8,11 +8,11 @@
 #include <limits>
 #include <vector>
 
+#include "scenario/formation.h"
+#include "scenario/geometry.h"
+#include "scenario/scenario.h"
 #include "sim/fast_exp.h"
-#include "sim/formation.h"
-#include "sim/geometry.h"
 #include "sim/neighbour_grid.h"
-#include "sim/scenario.h"
 #include "sim/step_pool.h"
 
 namespace polywall {

@@ -5,8 +5,8 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "scenario/formation.h"
 #include "sim/forces.h"
-#include "sim/formation.h"
 #include "sim/run.h"
 #include "sim/step_pool.h"
 #include "sim/step_sink.h"

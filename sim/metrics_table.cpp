@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "sim/text.h"
+#include "scenario/text.h"
 
 namespace polywall {
 namespace {

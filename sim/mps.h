@@ -10,10 +10,10 @@
 #include <Eigen/SparseCore>
 #include <vector>
 
+#include "scenario/scenario.h"
 #include "sim/forces.h"
 #include "sim/neighbour_grid.h"
 #include "sim/run.h"
-#include "sim/scenario.h"
 
 namespace polywall {
 

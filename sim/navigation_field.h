@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 #include "sim/step_pool.h"
 
 namespace polywall {
@@ -32,15 +32,6 @@ struct NavigationField {
   double node_x(int i) const { return x0 + i * h; }
   double node_y(int j) const { return y0 + j * h; }
 };
-
-// The grid's box for `scenario`: the obstacles' bounding box and the swarm's rows, widened by the
-// guidance's upstream, downstream and side margins, in whole steps of h. Without obstacles, empty. Its
-// node counts are doubles, so that the scenario's check can refuse an absurd grid before it is an int.
-struct FieldBox {
-  double x0 = 0, y0 = 0;  // the first node
-  double nx = 0, ny = 0;  // nodes along x and y (whole numbers)
-};
-FieldBox field_box(const Scenario& scenario);
 
 // Solves the field for the scenario's obstacles and control.guidance (one sparse LDLT solve of the
 // five-point Laplacian). Deterministic: the same scenario gives the same bits.

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/error.h"
-#include "sim/scenario.h"
+#include "scenario/error.h"
+#include "scenario/scenario.h"
 #include "sim/trajectory.h"
 
 namespace polywall {

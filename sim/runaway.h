@@ -5,8 +5,8 @@
 #include <Eigen/Core>
 #include <string>
 
-#include "sim/formation.h"
-#include "sim/scenario.h"
+#include "scenario/formation.h"
+#include "scenario/scenario.h"
 
 namespace polywall {
 

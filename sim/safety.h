@@ -11,10 +11,10 @@
 #include <limits>
 #include <vector>
 
+#include "scenario/scenario.h"
 #include "sim/forces.h"
 #include "sim/run.h"
 #include "sim/safety_solver.h"
-#include "sim/scenario.h"
 #include "sim/step_pool.h"
 
 namespace polywall {

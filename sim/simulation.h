@@ -5,8 +5,8 @@
 #include <memory>
 #include <optional>
 
+#include "scenario/formation.h"
 #include "sim/forces.h"
-#include "sim/formation.h"
 #include "sim/metrics.h"
 #include "sim/neighbour_grid.h"
 #include "sim/run.h"

@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "sim/error.h"
+#include "scenario/error.h"
 #include "store/npy.h"
 #include "store/output_file.h"
 

@@ -9,8 +9,8 @@
 #include <memory>
 #include <string>
 
+#include "scenario/scenario.h"
 #include "sim/navigation_field.h"
-#include "sim/scenario.h"
 
 namespace polywall::store {
 

@@ -12,7 +12,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "sim/error.h"
+#include "scenario/error.h"
 
 namespace polywall::store {
 

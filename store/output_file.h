@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-#include "sim/error.h"
+#include "scenario/error.h"
 
 namespace polywall {
 

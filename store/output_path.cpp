@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-#include "sim/error.h"
+#include "scenario/error.h"
 
 namespace polywall {
 

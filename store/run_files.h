@@ -5,8 +5,8 @@
 #include <optional>
 #include <string>
 
+#include "scenario/scenario.h"
 #include "sim/run.h"
-#include "sim/scenario.h"
 
 namespace polywall::store {
 

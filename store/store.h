@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
+#include "scenario/scenario.h"
 #include "sim/run.h"
-#include "sim/scenario.h"
 
 namespace polywall::store {
 

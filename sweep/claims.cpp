@@ -12,7 +12,7 @@
 #include <set>
 #include <sstream>
 
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace polywall::sweep {
 

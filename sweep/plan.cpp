@@ -7,7 +7,7 @@
 #include <mutex>
 #include <thread>
 
-#include "sim/scenario_paths.h"
+#include "scenario/scenario_paths.h"
 
 namespace polywall::sweep {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 #include "sweep/sweep_file.h"
 
 namespace polywall::sweep {

@@ -10,7 +10,7 @@
 #include <regex>
 #include <sstream>
 
-#include "sim/names.h"
+#include "scenario/names.h"
 #include "store/output_file.h"
 #include "sweep/results.h"
 

@@ -7,11 +7,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "sim/json_reader.h"
-#include "sim/json_text.h"
-#include "sim/names.h"
-#include "sim/scenario_paths.h"
-#include "sim/text.h"
+#include "scenario/json_reader.h"
+#include "scenario/json_text.h"
+#include "scenario/names.h"
+#include "scenario/scenario_paths.h"
+#include "scenario/text.h"
 
 namespace polywall::sweep {
 

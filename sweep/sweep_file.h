@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 #include "sweep/axes.h"
 
 namespace polywall::sweep {

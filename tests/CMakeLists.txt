@@ -4,7 +4,7 @@ include(GoogleTest)
 add_subdirectory(common)
 
 # One test executable per layer folder; each folder's CMakeLists declares its tests and labels.
-foreach(layer sim store app render report golden sweep python packaging fuzz docs)
+foreach(layer scenario sim store app render report golden sweep python packaging fuzz docs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

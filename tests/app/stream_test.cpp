@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "sim/scenario_json.h"
+#include "scenario/scenario_json.h"
 #include "sim/simulation.h"
 #include "tests/common/files.h"
 #include "tests/common/process.h"

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <string>
 
-#include "sim/error.h"
+#include "scenario/error.h"
 #include "store/run_files.h"
 #include "tests/fuzz/fuzz_check.h"
 #include "tests/fuzz/scratch_dir.h"

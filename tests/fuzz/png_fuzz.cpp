@@ -4,7 +4,7 @@
 
 #include "render/image_diff.h"
 #include "render/png.h"
-#include "sim/error.h"
+#include "scenario/error.h"
 #include "tests/fuzz/fuzz_check.h"
 #include "tests/fuzz/memory_file.h"
 

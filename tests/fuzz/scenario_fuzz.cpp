@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <string>
 
+#include "scenario/scenario.h"
 #include "sim/run.h"
-#include "sim/scenario.h"
 #include "tests/fuzz/fuzz_check.h"
 
 namespace {

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <string>
 
-#include "sim/names.h"
+#include "scenario/names.h"
 #include "sweep/plan.h"
 #include "sweep/sweep_file.h"
 #include "tests/fuzz/fuzz_check.h"

@@ -21,8 +21,8 @@
 #include "report/plot_draw.h"
 #include "report/plot_heatmap.h"
 #include "report/sweep_figures.h"
+#include "scenario/scenario.h"
 #include "sim/run.h"
-#include "sim/scenario.h"
 
 namespace {
 

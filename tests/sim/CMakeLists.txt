@@ -2,22 +2,15 @@
 # so the sanitizer build can leave them out.
 add_executable(sim_test
   terms_test.cpp
-  geometry_test.cpp
   repulsion_grid_test.cpp
-  scenario_test.cpp
-  names_test.cpp
   scenario_numbers_test.cpp
-  formation_test.cpp
   fast_exp_test.cpp
   fast_atan_test.cpp
   obstacle_distances_test.cpp
-  scenario_paths_test.cpp
-  obstacle_transform_test.cpp
   stuck_test.cpp
   metrics_table_test.cpp
   error_test.cpp
   mps_test.cpp
-  mps_scenario_test.cpp
   navigation_field_test.cpp
   safety_solver_test.cpp
   safety_test.cpp

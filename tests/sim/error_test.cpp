@@ -1,13 +1,13 @@
 // The one error model: every error type maps to the exit code of its kind.
-#include "sim/error.h"
+#include "scenario/error.h"
 
 #include <gtest/gtest.h>
 
 #include <new>
 #include <system_error>
 
+#include "scenario/scenario.h"
 #include "sim/run.h"
-#include "sim/scenario.h"
 
 namespace polywall {
 namespace {

@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "scenario/scenario.h"
 #include "sim/run.h"
-#include "sim/scenario.h"
 
 namespace polywall {
 namespace {

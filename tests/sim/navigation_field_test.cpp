@@ -9,11 +9,11 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
-#include "sim/formation.h"
+#include "scenario/formation.h"
 #include "sim/navigation_field.h"
 #include "sim/run.h"
 #include "tests/common/test_scenario.h"
-#include "tests/sim/scenario_errors.h"
+#include "tests/scenario/scenario_errors.h"
 
 namespace polywall {
 namespace {

@@ -6,8 +6,8 @@
 #include <random>
 #include <tuple>
 
+#include "scenario/formation.h"
 #include "sim/forces.h"
-#include "sim/formation.h"
 #include "sim/simulation.h"
 #include "tests/common/test_scenario.h"
 

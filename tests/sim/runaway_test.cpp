@@ -8,7 +8,7 @@
 #include <cmath>
 #include <limits>
 
-#include "sim/formation.h"
+#include "scenario/formation.h"
 #include "sim/mps.h"
 #include "sim/navigation_field.h"
 #include "tests/common/test_scenario.h"

@@ -3,9 +3,9 @@
 // already breaks a margin refused, naming the robots or the robot and obstacle.
 #include <gtest/gtest.h>
 
+#include "scenario/scenario_json.h"
 #include "sim/run.h"
-#include "sim/scenario_json.h"
-#include "tests/sim/scenario_errors.h"
+#include "tests/scenario/scenario_errors.h"
 
 namespace polywall {
 namespace {

@@ -4,8 +4,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "scenario/scenario_safety.h"
 #include "sim/run.h"
-#include "sim/scenario_safety.h"
 
 namespace polywall {
 namespace {

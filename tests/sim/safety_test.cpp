@@ -6,8 +6,8 @@
 #include <random>
 #include <vector>
 
+#include "scenario/geometry.h"
 #include "sim/forces.h"
-#include "sim/geometry.h"
 #include "sim/safety.h"
 
 namespace {

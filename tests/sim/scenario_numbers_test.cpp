@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "sim/run.h"
-#include "tests/sim/scenario_errors.h"
+#include "tests/scenario/scenario_errors.h"
 
 namespace polywall {
 namespace {

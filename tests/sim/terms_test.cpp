@@ -5,8 +5,8 @@
 #include <cmath>
 #include <random>
 
+#include "scenario/formation.h"
 #include "sim/forces.h"
-#include "sim/formation.h"
 
 namespace polywall {
 namespace {

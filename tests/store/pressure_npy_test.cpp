@@ -6,7 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 #include "store/npy.h"
 #include "store/store.h"
 #include "tests/common/files.h"

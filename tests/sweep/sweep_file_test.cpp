@@ -5,7 +5,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 #include "sweep/plan.h"
 #include "tests/sweep/sweep_test_files.h"
 
