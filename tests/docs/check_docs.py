@@ -7,10 +7,16 @@
 - every source path a page shows in a code span (`sim/forces.h`, `tests/docs/`) exists, so a moved or
   renamed file cannot leave a page pointing at nothing.
 
-Usage: check_docs.py REPO_ROOT. Prints one line per broken reference (file:line: what) and exits 1 if any.
+With --self-contained it checks instead that the repository holds its own model: no file that git tracks
+(`git ls-files`, every file but binary ones) names the folder beside the repository that once held the
+model, or the model's old file name. The model is docs/model.md; a clone has nothing beside it.
+
+Usage: check_docs.py [--self-contained] REPO_ROOT. Prints one line per broken reference (file:line: what)
+and exits 1 if any.
 """
 import pathlib
 import re
+import subprocess
 import sys
 
 # Folders of the repository whose paths a page may name in a code span; paths under out/, build/ and the
@@ -85,8 +91,45 @@ def check_page(root, page, targets):
     return errors
 
 
+# What a self-contained repository never names. Spelled in two halves, so that this file does not name them.
+OUTSIDE = (".." + "/shared", "MODEL" + ".md")
+
+
+def tracked_files(root):
+    listed = subprocess.run(["git", "ls-files", "-z"], cwd=root, capture_output=True)
+    if listed.returncode != 0:
+        sys.exit(f"{root}: git ls-files failed (not a git work tree?): {listed.stderr.decode().strip()}")
+    return [name for name in listed.stdout.decode("utf-8").split("\0") if name]
+
+
+def check_self_contained(root):
+    """file:line of every line of a tracked text file that names a path outside the repository."""
+    errors = []
+    for name in tracked_files(root):
+        path = root / name
+        if not path.is_file():
+            continue  # deleted in the work tree but not yet from the index, or a submodule
+        data = path.read_bytes()
+        if b"\0" in data:
+            continue  # binary: images, .npy files
+        text = data.decode("utf-8", errors="replace")
+        for number, line in enumerate(text.splitlines(), 1):
+            for word in OUTSIDE:
+                if word in line:
+                    errors.append(f"{name}:{number}: names {word}, outside the repository (the model is docs/model.md)")
+    return errors
+
+
 def main():
-    root = pathlib.Path(sys.argv[1]).resolve()
+    args = sys.argv[1:]
+    if args and args[0] == "--self-contained":
+        root = pathlib.Path(args[1]).resolve()
+        errors = check_self_contained(root)
+        for error in errors:
+            print(error)
+        print(f"checked the tracked files: {len(errors)} references outside the repository")
+        return 1 if errors else 0
+    root = pathlib.Path(args[0]).resolve()
     pages = [root / "README.md"] + sorted((root / "docs").glob("*.md"))
     targets = make_targets(root / "Makefile")
     errors = []
