@@ -111,7 +111,7 @@ sweep: build-polywall
 suite: build-polywall
 	@./$(BUILD)/app/polywall report --no-video --out out/suite scenarios/suite/*.json
 
-# The MPS pressure between robots (docs/model.md, "MPS pressure between robots"): the sweep over the
+# The MPS pressure between robots (docs/implementation.md, "MPS pressure between robots"): the sweep over the
 # distributed solve's rounds (sweeps/mps-rounds.json), then one report with the paper's two scenarios beside
 # their mps central and mps distributed versions (scenarios/mps/) and the sweep's section. Prints index.html's
 # path.
@@ -170,7 +170,7 @@ configure-sanitize:
 bench: build
 	@./$(BUILD)/bench/polywall_bench
 
-# polywall against MODEL.md in NumPy with SciPy's cKDTree and in Numba with a cell list, the strongest Python
+# polywall against docs/model.md in NumPy with SciPy's cKDTree and in Numba with a cell list, the strongest Python
 # a user would write (bench/compare_numpy.py), on the paper's diamond, one thread each: prints the three
 # side by side (Numba's compile time apart) and checks they end within 1e-9. BENCH_STEPS steps each (the
 # NumPy side takes ~20 s).

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """`make bench-compare`: polywall against what a user would otherwise write, on the same scenario.
 
-The other sides are MODEL.md in Python, written two ways: in NumPy, with SciPy's cKDTree finding the
+The other sides are docs/model.md in Python, written two ways: in NumPy, with SciPy's cKDTree finding the
 repulsion pairs each step (the obstacle terms come from tests/sim/reference_model.py, the independent
 implementation the tests check polywall against); and in Numba, the strongest Python a user would write,
 one compiled loop over robots with a cell list for the pairs. Each side measures what polywall measures
@@ -12,7 +12,7 @@ every step: the closest pair, the pair collisions, the nearest wall and the form
 Prints each side's steps/s (polywall: the whole `polywall run` command, start-up and files included;
 NumPy and Numba: their loops, imports and the scenario read excluded, and Numba's compile time excluded
 and printed apart), by wall clock and by CPU time, and their times over polywall's; then checks that all
-three ended at the same positions (MODEL.md: within 1e-9), so that they did the same work.
+three ended at the same positions (docs/model.md: within 1e-9), so that they did the same work.
 """
 import argparse
 import json
@@ -28,14 +28,14 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "sim"))
-import reference_model  # noqa: E402  (MODEL.md's lattice, signed distance and eq. 25, in NumPy)
+import reference_model  # noqa: E402  (docs/model.md's lattice, signed distance and eq. 25, in NumPy)
 
-# MODEL.md allows skipping repulsion pairs past about 7 sigma_c; polywall skips past 6 (sim/forces.h).
+# docs/model.md allows skipping repulsion pairs past about 7 sigma_c; polywall skips past 6 (sim/forces.h).
 CUTOFF_SIGMAS = 6.0
 
 
 def simulate(sc, method, steps):
-    """MODEL.md's synchronous step, `steps` times, with per-step metrics. Returns the final positions."""
+    """docs/model.md's synchronous step, `steps` times, with per-step metrics. Returns the final positions."""
     c, d, r = sc["control"], sc["swarm"]["spacing"], sc["swarm"]["robot_radius"]
     p, edges, xg = reference_model.lattice(sc)
     # Each formation edge once (i -> row r+1 or column c+1), its term applied to both ends.
@@ -86,7 +86,7 @@ def simulate(sc, method, steps):
 
 @numba.njit(cache=False)
 def _polygon_distance(x, y, verts, start, stop):
-    """The signed distance and outward normal of MODEL.md's polygon (edges start..stop-1 of `verts`)."""
+    """The signed distance and outward normal of docs/model.md's polygon (edges start..stop-1 of `verts`)."""
     best, nx, ny, inside = np.inf, 0.0, 0.0, False
     count = stop - start
     for k in range(count):

@@ -1,10 +1,10 @@
 // One step at N = 1600 (the paper's three obstacles, polygon_wall, one thread): the Gaussian repulsion
-// against the MPS pressure with the central solve and with 5 Jacobi rounds (docs/model.md "MPS pressure
-// between robots" gives the figures). Timing starts at step 1000, among the obstacles: at the start the
-// lattice is perfect, the PPE's right-hand side is zero and a solve costs nothing, which would flatter the
-// pressure. Every variant times the same 500 steps: with a time budget instead, each would time a different
-// stretch of the run (the faster, the farther past the obstacles), and the ratios would follow the machine's
-// load.
+// against the MPS pressure with the central solve and with 5 Jacobi rounds (docs/implementation.md "MPS
+// pressure between robots" gives the figures). Timing starts at step 1000, among the obstacles: at the start
+// the lattice is perfect, the PPE's right-hand side is zero and a solve costs nothing, which would flatter
+// the pressure. Every variant times the same 500 steps: with a time budget instead, each would time a
+// different stretch of the run (the faster, the farther past the obstacles), and the ratios would follow the
+// machine's load.
 #include <benchmark/benchmark.h>
 
 #include "scenario/scenario.h"

@@ -7,7 +7,7 @@
 namespace polywall::report {
 namespace {
 
-// The methods' parameters (MODEL.md, eqs. 25 and 26) and their units. Positions are in the scenario's
+// The methods' parameters (docs/model.md, eqs. 25 and 26) and their units. Positions are in the scenario's
 // length units and a step moves a robot by its input (p[k+1] = p[k] + u, alpha a plain gain), so eq. 26's
 // k_w (H - s) is a length a step: k_w is 1/step; eq. 25's alpha V / a is one too: k_o is length² a step;
 // its sigma = (k_sigma R / r) delta is a length for an angle delta: k_sigma is length per radian.

@@ -42,14 +42,14 @@ std::string parameter_table(const Scenario& sc) {
   if (c.collision.law == CollisionLaw::gaussian) {
     row(out, "k<sub>g</sub>, k<sub>c</sub>, σ<sub>c</sub>",
         fmt::format("{}, {}, {}", num(c.k_g), num(c.k_c), num(c.sigma_c)), "both");
-  } else {  // MODEL.md's extension: the pressure replaces u_c, whose gains are not used
+  } else {  // docs/model.md's extension: the pressure replaces u_c, whose gains are not used
     const CollisionDef& m = c.collision;
     row(out, "k<sub>g</sub>", num(c.k_g), "both");
     row(out, "robot–robot collision law", html_escape(collision_label(m)), "both");
     row(out, "r<sub>e</sub>, β, γ (relaxation)",
         fmt::format("{}, {}, {}", num(m.r_e), num(m.beta), num(m.relaxation)), "both");
   }
-  if (c.safety.filter != SafetyFilter::none) {  // MODEL.md's extension, after every other term
+  if (c.safety.filter != SafetyFilter::none) {  // docs/model.md's extension, after every other term
     const SafetyDef& f = c.safety;
     row(out, "safety filter", safety_filter_name(f.filter), "both");
     row(out, "γ, pair and wall margins, pair and wall ranges, max step",

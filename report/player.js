@@ -39,7 +39,7 @@
     return out;
   }
 
-  // Signed distance from (x, y) to one obstacle: negative inside (MODEL.md's s_i).
+  // Signed distance from (x, y) to one obstacle: negative inside (docs/model.md's s_i).
   function obstacleDistance(o, x, y) {
     if (o.circle) return Math.hypot(x - o.circle[0], y - o.circle[1]) - o.circle[2];
     var v = o.polygon, best = Infinity, inside = false;

@@ -49,7 +49,7 @@ render::Frame coloured_strip(render::Renderer& renderer, const Scenario& sc, con
   return strip;
 }
 
-// MODEL.md's extension: one strip of the polygon_wall run (else the first) with robots coloured by their
+// docs/model.md's extension: one strip of the polygon_wall run (else the first) with robots coloured by their
 // pressure P_i, on one scale for the run.
 void add_pressure_strip(render::Renderer& renderer, ScenarioSection& section, AssetStore& store,
                         const std::string& stem, PhaseTimes& times) {
@@ -74,8 +74,8 @@ void add_pressure_strip(render::Renderer& renderer, ScenarioSection& section, As
       1));
 }
 
-// MODEL.md's safety filter: a strip per run with robots coloured by the correction |u - u_nom| the filter
-// made, where a stall or a squeeze shows as the bright robots.
+// docs/model.md's safety filter: a strip per run with robots coloured by the correction |u - u_nom| the
+// filter made, where a stall or a squeeze shows as the bright robots.
 void add_correction_strips(render::Renderer& renderer, ScenarioSection& section, AssetStore& store,
                            const std::string& stem, PhaseTimes& times) {
   const Scenario& sc = *section.scenario;

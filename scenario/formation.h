@@ -1,4 +1,4 @@
-// The column formation: robot ids, grid neighbours and the start (MODEL.md, "Robots, ids, start").
+// The column formation: robot ids, grid neighbours and the start (docs/model.md, "Robots, ids, start").
 #pragma once
 
 #include <Eigen/Core>

@@ -1,4 +1,4 @@
-// Signed distance to obstacle boundaries (MODEL.md, "Obstacle, polygon-wall method").
+// Signed distance to obstacle boundaries (docs/model.md, "Obstacle, polygon-wall method").
 #pragma once
 
 #include <Eigen/Core>

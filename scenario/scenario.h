@@ -1,4 +1,4 @@
-// Scenario: the plain, validated description of one experiment (MODEL.md, "The paper's scenarios").
+// Scenario: the plain, validated description of one experiment (docs/model.md, "The paper's scenarios").
 // It is parsed and checked once, at the boundary (load_scenario); everything downstream trusts it.
 #pragma once
 
@@ -18,7 +18,7 @@ inline constexpr std::array<Method, 2> kAllMethods = {Method::potential, Method:
 const char* method_name(Method m);  // "potential" or "polygon_wall"
 std::optional<Method> parse_method(const std::string& s);
 
-// Adjacency weights a_ij of eq. 24 (MODEL.md, "Formation").
+// Adjacency weights a_ij of eq. 24 (docs/model.md, "Formation").
 enum class Weights { exponential, binary };
 
 struct SwarmDef {
@@ -31,7 +31,7 @@ struct SwarmDef {
   int count() const { return rows * cols; }
 };
 
-// Robot-robot collision avoidance (MODEL.md, "Extension: MPS pressure instead of the Gaussian
+// Robot-robot collision avoidance (docs/model.md, "Extension: MPS pressure instead of the Gaussian
 // repulsion"): the paper's Gaussian u_c, or the MPS pressure, solved centrally or by Jacobi sweeps.
 enum class CollisionLaw { gaussian, mps };
 enum class PressureSolver { central, distributed };
@@ -48,7 +48,7 @@ struct CollisionDef {
 // "gaussian", "mps central" or "mps distributed, 5 rounds": the law in the words of tables and captions.
 std::string collision_label(const CollisionDef& collision);
 
-// The goal term's direction (MODEL.md, "Extension: guidance round obstacles"): the paper's straight +x
+// The goal term's direction (docs/model.md, "Extension: guidance round obstacles"): the paper's straight +x
 // pull, or the direction of a harmonic navigation field solved once per run (sim/navigation_field.h),
 // used only where the straight pull is blocked.
 enum class Guidance { straight, harmonic };
@@ -71,11 +71,11 @@ struct GuidanceDef {
   double blend = 2.0;  // the field's weight fades from 1 to 0 over this distance from where the pull is held
 };
 
-// The safety filter over the step's input (MODEL.md, "Extension: a safety filter"): none (the paper's step,
-// bit for bit) or decentralised barrier certificates, each robot solving a two-variable QP of its own.
+// The safety filter over the step's input (docs/model.md, "Extension: a safety filter"): none (the paper's
+// step, bit for bit) or decentralised barrier certificates, each robot solving a two-variable QP of its own.
 enum class SafetyFilter { none, barrier };
 
-// The filter's keys. The defaults here are MODEL.md's for r = 0.1, d* = 1; the parser sets them from the
+// The filter's keys. The defaults here are docs/model.md's for r = 0.1, d* = 1; the parser sets them from the
 // scenario's r and d* (2.2 r, 1.2 r, d*, d*, (pair_range - pair_margin) / 2).
 struct SafetyDef {
   SafetyFilter filter = SafetyFilter::none;
@@ -111,7 +111,7 @@ struct PotentialDef {
   double sigma_o = 2.0;
   double k_sigma = 0.025;
   double k_theta = 0.001;
-  double theta_s = 1.5707963267948966;  // MODEL.md: pi/2, with an unsigned theta_go
+  double theta_s = 1.5707963267948966;  // docs/model.md: pi/2, with an unsigned theta_go
 };
 
 // Eq. 26: the polygon-wall repulsion.

@@ -87,9 +87,9 @@ void read_swarm(const Reader& rd, const json& j, SwarmDef& s) {
   s.robot_radius = rd.positive(j, p, "robot_radius");
 }
 
-// ---- control.collision (MODEL.md, "Extension: MPS pressure instead of the Gaussian repulsion") ----
+// ---- control.collision (docs/model.md, "Extension: MPS pressure instead of the Gaussian repulsion") ----
 
-// "gaussian" (the paper's u_c), or {"law": "mps", ...} with MODEL.md's keys and defaults.
+// "gaussian" (the paper's u_c), or {"law": "mps", ...} with docs/model.md's keys and defaults.
 CollisionDef read_collision(const Reader& rd, const json& j, double spacing) {
   const std::string p = "control.collision";
   CollisionDef c;
@@ -131,7 +131,7 @@ CollisionDef read_collision(const Reader& rd, const json& j, double spacing) {
 
 // ---- end of control.collision ----
 
-// ---- control.guidance (MODEL.md, "Extension: guidance round obstacles") ----
+// ---- control.guidance (docs/model.md, "Extension: guidance round obstacles") ----
 
 // "straight" (the paper's goal term), or {"field": "harmonic", ...}, every other key optional.
 GuidanceDef read_guidance(const Reader& rd, const json& j) {
@@ -204,7 +204,7 @@ void read_control(const Reader& rd, const json& j, ControlDef& c, double spacing
     c.collision = read_collision(rd, j["collision"], spacing);
   else
     c.collision.r_e = 2.1 * spacing;
-  // With mps the Gaussian's gains are not used (MODEL.md), so a file may leave them out.
+  // With mps the Gaussian's gains are not used (docs/model.md), so a file may leave them out.
   const bool gaussian = c.collision.law == CollisionLaw::gaussian;
   c.alpha = rd.positive(j, p, "alpha");
   // Section 2.1: the Perron matrix needs 0 < eps < 1; beyond it the consensus step is unstable.
@@ -237,8 +237,8 @@ void read_methods(const Reader& rd, const json& j, Scenario& sc) {
     PotentialDef d;
     d.k_o = rd.non_negative(m, p, "k_o");
     d.sigma_o = rd.positive(m, p, "sigma_o");
-    // MODEL.md: the gains of sigma's width and w's weight. A negative k_sigma can make a = sigma_o + sigma
-    // zero, which eq. 25 divides by.
+    // docs/model.md: the gains of sigma's width and w's weight. A negative k_sigma can make a = sigma_o +
+    // sigma zero, which eq. 25 divides by.
     d.k_sigma = rd.positive(m, p, "k_sigma");
     d.k_theta = rd.positive(m, p, "k_theta");
     if (m.contains("theta_s")) d.theta_s = rd.number(m, p, "theta_s");

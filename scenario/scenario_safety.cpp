@@ -63,7 +63,7 @@ SafetyDef read_safety(const JsonReader<json>& rd, const json& j, double r, doubl
     rd.fail(p + ".wall_range",
             fmt::format("expected more than wall_margin ({:g}), got {:g}", d.wall_margin, d.wall_range));
   // A step longer than this could carry a pair or an edge from beyond its range to below its margin, and
-  // the guarantee would be lost (MODEL.md, "Why it holds"). The default is the longest such step.
+  // the guarantee would be lost (docs/model.md, "Why it holds"). The default is the longest such step.
   const double pair_reach = (d.pair_range - d.pair_margin) / 2, wall_reach = d.wall_range - d.wall_margin;
   d.max_step = std::min(pair_reach, wall_reach);
   read("max_step", d.max_step);

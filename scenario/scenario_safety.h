@@ -1,4 +1,4 @@
-// control.safety at the scenario boundary (MODEL.md, "Extension: a safety filter"): its keys, their
+// control.safety at the scenario boundary (docs/model.md, "Extension: a safety filter"): its keys, their
 // defaults from r and d*, and the start every margin must already hold. Used by sim/scenario_parse.cpp only.
 #pragma once
 
@@ -9,7 +9,7 @@
 
 namespace polywall {
 
-// MODEL.md's defaults for robots of radius r in a lattice of spacing d*, with the filter off.
+// docs/model.md's defaults for robots of radius r in a lattice of spacing d*, with the filter off.
 SafetyDef default_safety(double robot_radius, double spacing);
 
 // "none", or {"filter": "barrier", ...} with every field optional. Throws ScenarioError with the path of the

@@ -242,7 +242,8 @@ PotentialGains potential_gains(const Obstacle& o, const PotentialDef& pot, doubl
 // that a loop over robots vectorises; every build does the same IEEE operations.
 [[gnu::always_inline]] inline void potential_xy(double dx, double dy, const PotentialGains& g, double& ux,
                                                 double& uy) {
-  // Unsigned angle in [0, pi] between the heading (+x) and the robot->obstacle vector, -(dx, dy) (MODEL.md).
+  // Unsigned angle in [0, pi] between the heading (+x) and the robot->obstacle vector, -(dx, dy)
+  // (docs/model.md).
   const double theta_go = atan2_upper(std::abs(dy), -dx);
   const double delta = std::abs(g.theta_s - theta_go);
   const double sigma = g.sigma_per_delta * delta;

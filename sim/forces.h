@@ -1,4 +1,4 @@
-// The input terms of one step (MODEL.md, "One step"), one function per equation. Each add_* function
+// The input terms of one step (docs/model.md, "One step"), one function per equation. Each add_* function
 // adds its term for every robot to `u` (2 x N); the *_term functions give one robot's (or pair's) term.
 #pragma once
 
@@ -18,7 +18,7 @@
 namespace polywall {
 
 // Beyond 6 sigma_c a repulsion term is below exp(-36) ~ 2e-16 of its peak, under one ulp of a position:
-// skipping it keeps the grid sum equal to the exact all-pairs sum (MODEL.md allows ~7 sigma_c).
+// skipping it keeps the grid sum equal to the exact all-pairs sum (docs/model.md allows ~7 sigma_c).
 inline constexpr double kRepulsionCutoffSigmas = 6.0;
 
 // a_ij of eq. 24: exp(-| dist - d* |) (exponential) or 1 (binary) within S (`range`), else 0. Inline, so
@@ -155,14 +155,14 @@ void measure_obstacle_distances(const Eigen::Matrix2Xd& p, const std::vector<Obs
 void settle_obstacle_minimum(const Eigen::Matrix2Xd& p, const std::vector<Obstacle>& obstacles,
                              ObstacleDistances& od, double exact_below, ObstacleParts& parts, StepPool* pool);
 
-// Eq. 26 with the sign of eq. 18-19 (MODEL.md): k_w (H - s) n when s < H, else 0.
+// Eq. 26 with the sign of eq. 18-19 (docs/model.md): k_w (H - s) n when s < H, else 0.
 Eigen::Vector2d polygon_wall_term(const SignedDistance& sd, const PolygonWallDef& wall);
 void add_polygon_wall_input(const ObstacleDistances& od, const PolygonWallDef& wall, Eigen::Matrix2Xd& u);
 void add_polygon_wall_input(const ObstacleDistances& od, const PolygonWallDef& wall, Eigen::Matrix2Xd& u,
                             RobotRange range);
 
 // Eq. 25, the time-varying potential of one obstacle: alpha V (2 (x - p_ox) / a^2, 2 (y - p_oy) / b^2),
-// with sigma and w held fixed in the gradient (MODEL.md).
+// with sigma and w held fixed in the gradient (docs/model.md).
 Eigen::Vector2d potential_term(const Eigen::Vector2d& p, const Obstacle& obstacle, const PotentialDef& pot,
                                double alpha, double robot_radius);
 void add_potential_input(const Eigen::Matrix2Xd& p, const std::vector<Obstacle>& obstacles,

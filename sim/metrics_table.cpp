@@ -82,7 +82,7 @@ const MetricDef kMetrics[] = {
      "the method's own parameters a user must choose (potential: k_o, sigma_o, k_sigma, k_theta and each "
      "obstacle's centre and size; polygon_wall: k_w and H)",
      &Metrics::tunable_parameters},
-    // MODEL.md, "Extension: MPS pressure instead of the Gaussian repulsion".
+    // docs/model.md, "Extension: MPS pressure instead of the Gaussian repulsion".
     {"pressure.residual_mean", "pressure solve, mean relative residual ‖AP − b‖ / ‖b‖",
      "pressure solve, mean residual", "", lo, measure, mps, 3, "",
      "the PPE's relative residual before clamping, averaged over steps: ~1e-13 for the central solve, the "
@@ -103,7 +103,7 @@ const MetricDef kMetrics[] = {
      "distributed: rounds times the mean number of neighbours within r_e; the central solve gathers every "
      "robot in one place instead",
      &Metrics::messages_per_robot},
-    // MODEL.md, "Extension: guidance round obstacles".
+    // docs/model.md, "Extension: guidance round obstacles".
     {"field.nodes", "navigation field: grid nodes", "navigation field, grid nodes", "", no, measure, field, 0,
      "", "nodes of the grid the harmonic field is solved on (walls included)", &Metrics::field_nodes},
     {"field.unknowns", "free nodes (unknowns of the solve)", "navigation field, unknowns", "", no, detail,
@@ -112,7 +112,7 @@ const MetricDef kMetrics[] = {
      field, 3, "",
      "wall time of building and solving the field, once per scenario (a stored field is not solved again)",
      &Metrics::field_solve_seconds},
-    // MODEL.md, "Extension: a safety filter".
+    // docs/model.md, "Extension: a safety filter".
     {"safety.changed_steps", "safety filter: robot-steps it changed the input",
      "filter changed (robot-steps)", "", no, measure, safety, 0, "",
      "robot-steps where the filter's input differs from the method's, |u - u_nom| > 0",

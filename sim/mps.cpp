@@ -17,7 +17,7 @@ constexpr int kDimensions = 2;  // d of eq. 8 and 12
 // and p*, so a thinner skin is rebuilt every step; with this one a rebuild comes every few steps, and the
 // list is about 1.7x the pairs.
 constexpr double kSkin = 0.3;
-// A relative residual of 1e-12 or better (MODEL.md): Eigen's tolerance is on its updated residual, so a
+// A relative residual of 1e-12 or better (docs/model.md): Eigen's tolerance is on its updated residual, so a
 // tenth of it leaves room for the rounding between that and the true one.
 constexpr double kCentralTolerance = 1e-13;
 
@@ -71,7 +71,7 @@ double wall_gradient_factor(double s, double r_e, double spacing) {
 void init_mps_state(const CollisionDef& def, double spacing, int robots, MpsState& st) {
   st.def = def;
   st.k = mps_constants(def.r_e, spacing);
-  st.P = VectorXd::Zero(robots);  // MODEL.md: 0 at step 0
+  st.P = VectorXd::Zero(robots);  // docs/model.md: 0 at step 0
   st.P_next = VectorXd::Zero(robots);
   st.P_hat = VectorXd::Zero(robots);
   st.g = Matrix2Xd::Zero(2, robots);

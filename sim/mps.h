@@ -1,5 +1,5 @@
-// The MPS pressure between robots, the paper's future work (MODEL.md, "Extension: MPS pressure instead of
-// the Gaussian repulsion"): one function per step of that section, in its order, and the state a run keeps
+// The MPS pressure between robots, the paper's future work (docs/model.md, "Extension: MPS pressure instead
+// of the Gaussian repulsion"): one function per step of that section, in its order, and the state a run keeps
 // from step to step. With `control.collision.law = mps` the step adds no u_c; add_mps_pressure_input turns
 // p + u_f + u_g + u_o into p* and the pressure correction.
 #pragma once
@@ -127,7 +127,7 @@ struct MpsState {
 // Sets up the state of a run of `robots` robots.
 void init_mps_state(const CollisionDef& def, double spacing, int robots, MpsState& state);
 
-// ---- One step, after u_f, u_g and u_o are computed from p[k] (MODEL.md's numbered list) ----
+// ---- One step, after u_f, u_g and u_o are computed from p[k] (docs/model.md's numbered list) ----
 
 // 1. p* = p + u_f + u_g + u_o: `u` holds the step's inputs without u_c.
 void tentative_positions(const Eigen::Matrix2Xd& p, const Eigen::Matrix2Xd& u, Eigen::Matrix2Xd& p_star);

@@ -1,4 +1,4 @@
-// The navigation field of control.guidance = harmonic (MODEL.md, "Extension: guidance round obstacles"):
+// The navigation field of control.guidance = harmonic (docs/model.md, "Extension: guidance round obstacles"):
 // a harmonic function phi on a grid over the obstacles, solved once per run, whose descent -grad phi has
 // no trap in free space (the discrete maximum principle), blended into the goal term's direction only
 // where the straight +x pull is held by a wall (docs/guidance.md says why, and what else was tried).

@@ -34,7 +34,7 @@ Runaway find_runaway(const Scenario& sc, Method method, const Lattice& lattice, 
        [&](auto& u) { add_formation_input(p, lattice, sc.swarm.spacing, sc.control, u); }},
   };
   if (field)
-    terms.emplace_back("goal input along the navigation field (MODEL.md's guidance extension)", [&](auto& u) {
+    terms.emplace_back("goal input along the navigation field (the guidance extension)", [&](auto& u) {
       add_guided_goal_input(p, lattice.x_goal, sc.control, *field, u, RobotRange{0, n});
     });
   else
@@ -61,7 +61,7 @@ Runaway find_runaway(const Scenario& sc, Method method, const Lattice& lattice, 
   // The correction the step applied (relax: u -= gamma g), last: it is computed from p* = p + the terms
   // above, so when one of them is not finite, that one is the cause.
   if (mps)
-    terms.emplace_back("pressure input (MODEL.md's MPS extension)",
+    terms.emplace_back("pressure input (the MPS extension)",
                        [&](auto& u) { u = -mps->def.relaxation * mps->g; });
   Runaway worst;
   worst.step = step;
@@ -82,7 +82,7 @@ Runaway find_runaway(const Scenario& sc, Method method, const Lattice& lattice, 
     worst.size = -1;
     for (int i = 0; i < n; ++i)
       if (const double size = filter_term->col(i).norm(); larger(size, worst.size))
-        worst = {step, i + 1, "safety filter's correction (MODEL.md, \"a safety filter\")", size, p.col(i)};
+        worst = {step, i + 1, "safety filter's correction (the safety extension)", size, p.col(i)};
   }
   return worst;
 }

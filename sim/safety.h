@@ -1,4 +1,4 @@
-// The safety filter (MODEL.md, "Extension: a safety filter"): after every other term of the step, each
+// The safety filter (docs/model.md, "Extension: a safety filter"): after every other term of the step, each
 // robot replaces its nominal input u_nom by the nearest input that keeps every pair and every wall at a
 // margin, u = argmin |u - u_nom|^2 over its rows (sim/safety_solver.h). One function per piece of that
 // section: the rows in its order (walls, speed, pairs), then the step. Each robot reads only positions, its
@@ -114,9 +114,9 @@ bool nominal_holds_clearly(const Eigen::Vector2d& u_nom, const SafetyDef& def, c
 // increasing partner order.
 WorkingSet rows_with_keys(const RowBuffer& buffer, int walls_and_speed, int count, const int* keys, int size);
 
-// Robot i's filtered input: its rows in MODEL.md's order (walls, speed, pairs, which `add_pairs(i, buffer,
-// at, rows_before)` writes from row `at` and counts) and the exact solve, started from the rows its answer
-// lay on the step before; state's memory of robot i is updated. u = 0 when rounding leaves no point.
+// Robot i's filtered input: its rows in docs/model.md's order (walls, speed, pairs, which `add_pairs(i,
+// buffer, at, rows_before)` writes from row `at` and counts) and the exact solve, started from the rows its
+// answer lay on the step before; state's memory of robot i is updated. u = 0 when rounding leaves no point.
 // Returns whether it found one.
 template <class PairRows>
 bool filter_robot(const Eigen::Vector2d& p, int i, const Eigen::Vector2d& u_nom,

@@ -1,4 +1,4 @@
-// The safety filter's quadratic program in two unknowns (MODEL.md, "Extension: a safety filter", "Why it
+// The safety filter's quadratic program in two unknowns (docs/model.md, "Extension: a safety filter", "Why it
 // holds"): u = argmin |u - v|^2 subject to a_k . u >= b_k, solved exactly over a working set of rows, each
 // set by adding its rows one by one as RVO2's linearProgram2 does for its velocity obstacles.
 #pragma once
@@ -12,7 +12,7 @@ struct HalfPlane {
 
 // Two rows whose lines' directions differ by less than this (relative cross product) are parallel: the
 // earlier one bounds the whole of the later one's line or none of it. Dividing by a cross product this
-// small would give an arbitrary bound (MODEL.md: a prototype's robots stopped for no reason from it).
+// small would give an arbitrary bound (docs/model.md: a prototype's robots stopped for no reason from it).
 inline constexpr double kParallelTolerance = 1e-12;
 
 // A row's line is within this (relative to the sizes of b and a . x) of a parallel row's edge: rounding,

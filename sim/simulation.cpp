@@ -1,4 +1,4 @@
-// The synchronous step of MODEL.md (paper eq. 20-21), and runs made of it.
+// The synchronous step of docs/model.md (paper eq. 20-21), and runs made of it.
 #include "sim/simulation.h"
 
 #include <algorithm>

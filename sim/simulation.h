@@ -39,7 +39,7 @@ class Simulation {
   ~Simulation();
   int threads() const { return pool_.size(); }
 
-  // Measures the state of step k and, before the last step, advances it to k+1 (MODEL.md, "One step":
+  // Measures the state of step k and, before the last step, advances it to k+1 (docs/model.md, "One step":
   // every input reads the positions of step k and their sum is applied at once). False once done.
   bool step();
   int steps_done() const { return k_; }

@@ -22,7 +22,7 @@ import sys
 # Folders of the repository whose paths a page may name in a code span; paths under out/, build/ and the
 # like are outputs, made by running polywall, and are not checked.
 SOURCE_FOLDERS = ("app/", "bench/", "docs/", "examples/", "packaging/", "python/", "render/", "report/",
-                  "scenarios/", "sim/", "store/", "sweep/", "sweeps/", "tests/", ".ci/")
+                  "scenario/", "scenarios/", "sim/", "store/", "sweep/", "sweeps/", "tests/", ".ci/")
 # A code span holding one of these is a pattern or a placeholder, not one file.
 PLACEHOLDER = re.compile(r"[<>*{}$ ]|\.\.\.|…")
 LINK = re.compile(r"\[[^\]]*\]\(([^)\s]+)\)")

@@ -29,7 +29,7 @@ def test_pressure_is_pressure_npy(mps_scenario, exe, tmp_path):
     assert P.shape == (200 // 5 + 1, 36) and P.dtype == np.float64
     assert not P.flags.writeable and P.flags.c_contiguous
     assert P.tobytes() == npy_payload(out / "polygon_wall" / "pressure.npy")
-    assert (P >= 0).all() and P.max() > 0  # clamped (MODEL.md), and the lattice does get squeezed
+    assert (P >= 0).all() and P.max() > 0  # clamped (docs/model.md), and the lattice does get squeezed
 
 
 def test_metrics_hold_the_pressure_group(mps_scenario, exe, tmp_path):

@@ -125,7 +125,7 @@ TEST(SweepFigures, HeatmapCellsMarksAndBase) {
 }
 
 TEST(SweepFigures, AxesNameTheParameterAndItsUnit) {
-  // Units from MODEL.md's step p[k+1] = p[k] + u in length units: eq. 26's k_w (H - s) and eq. 25's
+  // Units from docs/model.md's step p[k+1] = p[k] + u in length units: eq. 26's k_w (H - s) and eq. 25's
   // alpha V 2 (x - p_ox) / a^2 are lengths a step, so k_w is 1/step and k_o length² a step; H and sigma_o
   // are lengths.
   EXPECT_EQ(axis_label("methods.polygon_wall.k_w"), "k_w (1/step)");

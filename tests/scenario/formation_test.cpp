@@ -27,7 +27,7 @@ TEST(Formation, StartIsTheColumnBlock) {
   EXPECT_EQ(p.col(0), Eigen::Vector2d(40, 150.5));        // id 1: front, lowest row
   EXPECT_EQ(p.col(39), Eigen::Vector2d(40, 189.5));       // id 40: front, top row
   EXPECT_EQ(p.col(58), Eigen::Vector2d(39, 150.5 + 18));  // id 59: column 2, row 19
-  EXPECT_DOUBLE_EQ(p.row(1).mean(), 170.0);               // centred on y = 170 (MODEL.md)
+  EXPECT_DOUBLE_EQ(p.row(1).mean(), 170.0);               // centred on y = 170 (docs/model.md)
 }
 
 }  // namespace

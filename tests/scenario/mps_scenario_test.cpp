@@ -1,4 +1,4 @@
-// control.collision in scenario files: the Gaussian by default, mps with MODEL.md's defaults, and a
+// control.collision in scenario files: the Gaussian by default, mps with docs/model.md's defaults, and a
 // message naming the JSON path for every bad value.
 #include <gtest/gtest.h>
 

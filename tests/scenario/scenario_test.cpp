@@ -12,7 +12,7 @@
 namespace polywall {
 namespace {
 
-TEST(Scenario, PaperFilesParseAsMODELGivesThem) {
+TEST(Scenario, PaperFilesParseAsTheModelGivesThem) {
   Scenario d = load_scenario(POLYWALL_SOURCE_DIR "/scenarios/paper-diamond.json");
   EXPECT_EQ(d.name, "paper-diamond");
   EXPECT_EQ(d.steps, 3000);

@@ -36,7 +36,7 @@ target_compile_definitions(sim_mps_paper_test PRIVATE POLYWALL_SOURCE_DIR="${PRO
 add_test(NAME sim.mps_paper COMMAND sim_mps_paper_test)
 set_tests_properties(sim.mps_paper PROPERTIES LABELS "sim;slow")
 
-# The whole step against an independent NumPy implementation of MODEL.md, on the small command-line
+# The whole step against an independent NumPy implementation of docs/model.md, on the small command-line
 # scenario (36 robots), for each method; and with a wall law too weak to keep robots out, so that the
 # wall-collision counts and a minimum inside the obstacle are checked as well.
 foreach(method potential polygon_wall)

@@ -1,4 +1,4 @@
-// Whole runs with the safety filter and the navigation field (MODEL.md, "Extension: guidance round
+// Whole runs with the safety filter and the navigation field (docs/model.md, "Extension: guidance round
 // obstacles"): the suite's u-trap and narrow gap, where the filter alone leaves 560 and 1600 robots behind,
 // are passed with no collision and nobody behind; and the field's step is the same bits on 1, 2 or 3
 // threads. Seconds per run: labelled slow.

@@ -1,6 +1,6 @@
-// The three-obstacle scenario end to end with the MPS pressure (scenarios/mps/), polygon_wall: MODEL.md's
-// reference says the pressure removes the Gaussian's triangle graze, with either solve. The figures of
-// each run are printed, for comparison with MODEL.md's table.
+// The three-obstacle scenario end to end with the MPS pressure (scenarios/mps/), polygon_wall:
+// docs/model.md's reference says the pressure removes the Gaussian's triangle graze, with either solve. The
+// figures of each run are printed, for comparison with docs/model.md's table.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -35,7 +35,7 @@ void expect_no_collision(const RunResult& run, const Scenario& sc) {
 TEST(MpsPaper, TheCentralSolvePassesTheThreeObstaclesWithoutACollision) {
   const RunResult run = run_polygon_wall("paper-three-obstacles-mps-central");
   expect_no_collision(run, load_scenario(POLYWALL_SOURCE_DIR "/scenarios/paper-three-obstacles.json"));
-  EXPECT_LT(run.metrics.pressure_residual_max, 1e-12);  // MODEL.md: solved exactly
+  EXPECT_LT(run.metrics.pressure_residual_max, 1e-12);  // docs/model.md: solved exactly
   EXPECT_TRUE(std::isnan(run.metrics.messages_per_robot));
 }
 

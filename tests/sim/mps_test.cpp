@@ -1,6 +1,6 @@
-// The MPS pressure of MODEL.md's extension, step by step: the constants against an independent
-// implementation, the PPE against a dense system built from MODEL.md's text, the distributed solve against
-// the central one, the free surface, and one whole step on three robots worked out by hand.
+// The MPS pressure of docs/model.md's extension, step by step: the constants against an independent
+// implementation, the PPE against a dense system built from docs/model.md's text, the distributed solve
+// against the central one, the free surface, and one whole step on three robots worked out by hand.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -37,7 +37,7 @@ CollisionDef mps_def(PressureSolver solver, int rounds = 5) {
   d.law = CollisionLaw::mps;
   d.solver = solver;
   d.rounds = rounds;
-  return d;  // r_e 2.1, beta 0.97, relaxation 0.3: MODEL.md's defaults for d* = 1
+  return d;  // r_e 2.1, beta 0.97, relaxation 0.3: docs/model.md's defaults for d* = 1
 }
 
 TEST(MpsConstants, MatchTheIndependentImplementation) {
@@ -100,7 +100,7 @@ TEST(MpsPpe, TheSparseSystemIsTheDenseOneOfModelMd) {
   Prepared pr;
   prepare(q, {floor_wall()}, pr);
   MpsState& st = pr.st;
-  // The dense system, straight from MODEL.md's text: every pair, w = (1 - r/r_e)^2, n_i with Z of the
+  // The dense system, straight from docs/model.md's text: every pair, w = (1 - r/r_e)^2, n_i with Z of the
   // floor at s = y, free surface below beta n0, then c sum_j w_ij (P_i - P_j) = (n_i - n0) / n0.
   const int n = 8;
   const double re = 2.1, n0 = st.k.n0, c = 4 / (st.k.lambda * n0);
@@ -135,7 +135,7 @@ TEST(MpsPpe, TheSparseSystemIsTheDenseOneOfModelMd) {
   VectorXd x = VectorXd::Zero(7);
   EXPECT_EQ(solve_ppe_central(pr.st.A, pr.st.b, pr.st.central, x), 0);  // the factorization is enough
   EXPECT_LT((x - dense).cwiseAbs().maxCoeff(), kSolveTol);
-  EXPECT_LT(relative_residual(pr.st.A, x, pr.st.b), 1e-12);  // MODEL.md's bound for the central solve
+  EXPECT_LT(relative_residual(pr.st.A, x, pr.st.b), 1e-12);  // docs/model.md's bound for the central solve
   EXPECT_GT(dense.minCoeff(), 0);                            // a squeezed cluster is under pressure
 
   // The step numbers the unknowns in an elimination order instead: the same equations, the same P_i.
@@ -272,7 +272,7 @@ TEST(MpsFreeSurface, ARobotSqueezedAgainstAWallIsNotFreeSurface) {
 
 TEST(MpsStep, ThreeRobotsAboveAWallByHand) {
   // Robots A, B, C in a row along x, 0.45 apart, 0.5 above the floor (normal (0, 1)), with the same input
-  // u = (0.02, -0.01) each, so p* = p + u is the row below. MODEL.md's constants: n0 = 1.5331546830,
+  // u = (0.02, -0.01) each, so p* = p + u is the row below. docs/model.md's constants: n0 = 1.5331546830,
   // lambda = 1.2959842270, c = 4 / (lambda n0) = 2.0131414991, Z(0.5) = 0.4899333506, G(0.5) = 0.3821548839.
   //   w1 = w(0.45) = (1 - 0.45/2.1)^2 = 0.6173469388,  w2 = w(0.9) = (1 - 0.9/2.1)^2 = 0.3265306122
   //   n_A = n_C = w1 + w2 + Z = 1.4338109016 < beta n0 = 1.4871600425: free surface, P = 0

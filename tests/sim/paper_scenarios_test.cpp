@@ -1,4 +1,4 @@
-// The paper's two scenarios end to end, with MODEL.md's parameters (scenarios/paper-*.json).
+// The paper's two scenarios end to end, with docs/model.md's parameters (scenarios/paper-*.json).
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -53,7 +53,7 @@ TEST_P(PaperScenario, BothMethodsPassWithoutRobotCollisionsAndHugTheWall) {
 
 INSTANTIATE_TEST_SUITE_P(Paper, PaperScenario, ::testing::Values("paper-diamond", "paper-three-obstacles"));
 
-// MODEL.md taken exactly, the three-obstacle polygon_wall run grazes the triangle: robot 168 (column 5,
+// docs/model.md taken exactly, the three-obstacle polygon_wall run grazes the triangle: robot 168 (column 5,
 // row 8) slides down the triangle's lower-left edge while its formation neighbour 169 passed above it,
 // and the stretched edge pulls it in to s = 0.0973 < r = 0.1 at step 1036. The row-8 robots of columns
 // 4 to 8 (128, 168, 208, 248, 288) do the same, 25 steps apart: 6 robot-steps. The independent NumPy

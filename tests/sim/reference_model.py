@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
-"""An independent NumPy implementation of ../shared/MODEL.md, to check the C++ core against.
+"""An independent NumPy implementation of docs/model.md, to check the C++ core against.
 
 It shares no code with polywall: all-pairs repulsion, per-edge polygon distance and an even-odd inside
-test, written straight from MODEL.md; with control.safety on, the safety filter, its QP solved by
+test, written straight from docs/model.md; with control.safety on, the safety filter, its QP solved by
 enumerating its candidate points. Usage:
 
   reference_model.py SCENARIO METHOD STEPS           print the minimum wall clearance and where
@@ -19,7 +19,7 @@ import numpy as np
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
 from polywall_cli import run_polywall  # noqa: E402 (after the path it comes from)
 
-# MODEL.md: the grid sum must match the exact sum within 1e-9 in positions over a whole run.
+# docs/model.md: the grid sum must match the exact sum within 1e-9 in positions over a whole run.
 POSITION_TOL = 1e-9
 
 
@@ -28,7 +28,7 @@ def lattice(sc):
     ids = np.arange(1, m * n + 1)
     col, row = (ids - 1) // m + 1, (ids - 1) % m + 1
     p = np.stack([sc["swarm"]["front_x"] - (col - 1) * d, sc["swarm"]["bottom_y"] + (row - 1) * d], 1)
-    edges = []  # (i, j, d_j): robot i, neighbour j, offset d_j of MODEL.md
+    edges = []  # (i, j, d_j): robot i, neighbour j, offset d_j of docs/model.md
     for i in range(m * n):
         c, r = col[i], row[i]
         for ok, cc, rr, off in ((r > 1, c, r - 1, (0, d)), (r < m, c, r + 1, (0, -d)),
@@ -87,7 +87,7 @@ def potential(p, ob, pot, alpha, r):
     return np.where(ok[:, None], alpha * V[:, None] * np.stack([2 * dx / a**2, 2 * dy / b**2], 1), 0)
 
 
-# ---- The safety filter (MODEL.md, "Extension: a safety filter") ----
+# ---- The safety filter (docs/model.md, "Extension: a safety filter") ----
 # The QP is solved by enumeration, not incrementally as polywall does: the optimum of a strictly convex
 # objective over half-planes is u_nom itself, its projection onto one row's line, or the vertex of two
 # rows' lines; the nearest of those that holds every row is it.
@@ -109,7 +109,7 @@ def safety_def(sc):
 
 
 def safety_rows(p, i, sc, f):
-    """Robot i's rows (A, b), A . u >= b: walls, the speed octagon, pairs, as MODEL.md lists them."""
+    """Robot i's rows (A, b), A . u >= b: walls, the speed octagon, pairs, as docs/model.md lists them."""
     A, b = [], []
     for ob in sc["obstacles"]:
         if ob["type"] == "circle":

@@ -1,4 +1,4 @@
-// The grid repulsion against the exact O(N^2) sum of MODEL.md (section 4.2), which lives here so the
+// The grid repulsion against the exact O(N^2) sum of docs/model.md (section 4.2), which lives here so the
 // product can't share a bug with its reference.
 #include <gtest/gtest.h>
 
@@ -14,7 +14,7 @@
 namespace polywall {
 namespace {
 
-// MODEL.md: the grid's result must match the exact all-pairs sum to within 1e-9 in positions.
+// docs/model.md: the grid's result must match the exact all-pairs sum to within 1e-9 in positions.
 constexpr double kPositionTol = 1e-9;
 // One step's input: a sum of at most a few hundred terms of size <= 0.04, so rounding stays far below this.
 constexpr double kInputTol = 1e-14;

@@ -39,10 +39,10 @@ TEST(MpsRunaway, ThePressureCorrectionIsNamedWithItsSize) {
   const Runaway r = find_runaway(f.sc, Method::polygon_wall, f.lattice, f.p, 7, &f.state);
   EXPECT_EQ(r.step, 7);
   EXPECT_EQ(r.robot, 3);
-  EXPECT_EQ(r.input, "pressure input (MODEL.md's MPS extension)");
+  EXPECT_EQ(r.input, "pressure input (the MPS extension)");
   EXPECT_DOUBLE_EQ(r.size, 0.5 * 5e12);  // gamma g: the correction relax() applies
   EXPECT_NE(describe_runaway(f.sc, Method::polygon_wall, r)
-                .find("got a pressure input (MODEL.md's MPS extension) of size 2.5e+12"),
+                .find("got a pressure input (the MPS extension) of size 2.5e+12"),
             std::string::npos);
 }
 
@@ -70,7 +70,7 @@ TEST(MpsRunaway, ANonFiniteOtherTermComesBeforeThePressureMadeFromIt) {
   const Runaway r = find_runaway(f.sc, Method::polygon_wall, f.lattice, f.p, 0, &f.state);
   EXPECT_EQ(r.robot, 1);
   EXPECT_FALSE(std::isfinite(r.size));
-  EXPECT_NE(r.input, "pressure input (MODEL.md's MPS extension)") << r.input;
+  EXPECT_NE(r.input, "pressure input (the MPS extension)") << r.input;
 }
 
 // With the safety filter, the step's u - u_nom: named when the nominal terms stayed in bounds (then the
@@ -81,11 +81,11 @@ TEST(SafetyRunaway, TheFilterIsNamedOnlyWhenTheNominalTermsHeld) {
   filter_term(0, 3) = std::numeric_limits<double>::quiet_NaN();
   const Runaway r = find_runaway(f.sc, Method::polygon_wall, f.lattice, f.p, 4, &f.state, &filter_term);
   EXPECT_EQ(r.robot, 4);
-  EXPECT_EQ(r.input, "safety filter's correction (MODEL.md, \"a safety filter\")");
+  EXPECT_EQ(r.input, "safety filter's correction (the safety extension)");
   EXPECT_TRUE(std::isnan(r.size));
   f.state.g.col(1) = Eigen::Vector2d(0, 4e12);  // a pressure correction that ran away: it is the cause
   const Runaway p = find_runaway(f.sc, Method::polygon_wall, f.lattice, f.p, 4, &f.state, &filter_term);
-  EXPECT_EQ(p.input, "pressure input (MODEL.md's MPS extension)");
+  EXPECT_EQ(p.input, "pressure input (the MPS extension)");
   EXPECT_EQ(p.robot, 2);
 }
 
@@ -103,7 +103,7 @@ TEST(GuidedRunaway, TheGuidedGoalTermIsNamed) {
   const NavigationField field = solve_navigation_field(sc);
   const Runaway guided = find_runaway(sc, Method::polygon_wall, lattice, p, 3, nullptr, nullptr, &field);
   EXPECT_EQ(guided.robot, 3);
-  EXPECT_EQ(guided.input, "goal input along the navigation field (MODEL.md's guidance extension)");
+  EXPECT_EQ(guided.input, "goal input along the navigation field (the guidance extension)");
   const Runaway straight = find_runaway(sc, Method::polygon_wall, lattice, p, 3);
   EXPECT_EQ(straight.input, "goal input (section 3.2)");
   EXPECT_DOUBLE_EQ(guided.size, straight.size);

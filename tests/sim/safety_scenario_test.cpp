@@ -1,5 +1,5 @@
-// control.safety in scenario files: "none" by default, the barrier filter with MODEL.md's defaults (from r
-// and d*), a message naming the JSON path for every value the guarantee cannot hold with, and a start that
+// control.safety in scenario files: "none" by default, the barrier filter with docs/model.md's defaults (from
+// r and d*), a message naming the JSON path for every value the guarantee cannot hold with, and a start that
 // already breaks a margin refused, naming the robots or the robot and obstacle.
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The safety filter's two-variable QP (sim/safety_solver.h) against brute force: every vertex of every pair
 // of rows, every projection onto one row and the unconstrained point, the best feasible kept, all in
-// 113-bit __float128 so that the reference's own rounding is far below the tolerances. MODEL.md: feasible
-// within 1e-12, the same objective within 1e-12, and the same point wherever no two active rows are
+// 113-bit __float128 so that the reference's own rounding is far below the tolerances. docs/model.md:
+// feasible within 1e-12, the same objective within 1e-12, and the same point wherever no two active rows are
 // within 1e-6 of parallel (between two nearly parallel active rows the optimum is ill-conditioned).
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Whole runs of the suite's u-trap and star (scenarios/suite/) with the safety filter on, both methods:
 // no robot-robot and no robot-wall collision step, and the closest pair and wall at their margins
-// (MODEL.md, "Why it holds"). The figures of each run are printed, stalls included.
+// (docs/model.md, "Why it holds"). The figures of each run are printed, stalls included.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // The safety filter's rows and step (sim/safety.h): a case worked out by hand, and the guarantee of
-// MODEL.md ("Why it holds") as a property over random crowds and walls.
+// docs/model.md ("Why it holds") as a property over random crowds and walls.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,10 +16,10 @@ using namespace polywall;
 using Eigen::Matrix2Xd;
 using Eigen::Vector2d;
 
-constexpr double kTol = 1e-12;  // MODEL.md: margins hold up to rounding
+constexpr double kTol = 1e-12;  // docs/model.md: margins hold up to rounding
 
 SafetyDef barrier() {
-  SafetyDef d;  // MODEL.md's defaults for r = 0.1, d* = 1
+  SafetyDef d;  // docs/model.md's defaults for r = 0.1, d* = 1
   d.filter = SafetyFilter::barrier;
   return d;
 }
@@ -63,9 +63,10 @@ Matrix2Xd filter_all(const Matrix2Xd& p, const Matrix2Xd& u_nom, const std::vect
   return u;
 }
 
-// Three robots at the pair margin's edge of one another and of a wall, worked out by hand with MODEL.md's
-// defaults (gamma 0.3, pair_margin 0.22, wall_margin 0.12, ranges 1, max_step 0.39). The wall is the top
-// edge y = 0 of a box; A sits at the wall margin, C at the pair margin above A, B 0.5 to A's right.
+// Three robots at the pair margin's edge of one another and of a wall, worked out by hand with
+// docs/model.md's defaults (gamma 0.3, pair_margin 0.22, wall_margin 0.12, ranges 1, max_step 0.39). The wall
+// is the top edge y = 0 of a box; A sits at the wall margin, C at the pair margin above A, B 0.5 to A's
+// right.
 //
 // A (0, 0.12), u_nom (0.1, 0.2). Wall: a = (0, 1), b = -0.3 max(0.12 - 0.12, 0) = 0, so u_y >= 0.
 //   B: a = 2 (-0.5, 0), b = -0.15 (0.25 - 0.0484) = -0.03024, so u_x <= 0.03024.
@@ -93,7 +94,7 @@ TEST(SafetyFilter, ThreeRobotsAtTheMarginAndOneWall) {
   EXPECT_NEAR(u(1, 2), 0.0, 1e-15);
 }
 
-// The rows MODEL.md lists, in its order: walls, the speed octagon, pairs.
+// The rows docs/model.md lists, in its order: walls, the speed octagon, pairs.
 TEST(SafetyFilter, RowsInModelOrder) {
   const std::vector<Obstacle> wall = {box({-10, -10}, {10, 0})};
   Matrix2Xd p(2, 1);

@@ -52,7 +52,7 @@ TEST(ScenarioNumbers, AFormationReachingBeyondTheLargestMagnitudeIsRejected) {
 }
 
 TEST(ScenarioNumbers, PotentialWidthAndWeightGainsMustBePositive) {
-  // MODEL.md: gains of a width and a weight. k_sigma < 0 lets a = sigma_o + sigma reach 0 in eq. 25.
+  // docs/model.md: gains of a width and a weight. k_sigma < 0 lets a = sigma_o + sigma reach 0 in eq. 25.
   for (const char* key : {"k_sigma", "k_theta"})
     for (double bad : {-0.025, 0.0}) {
       json j = diamond_json();

@@ -1,5 +1,5 @@
-// Each input term of MODEL.md against values worked out by hand (or by a few lines of Python from the
-// MODEL.md formula, given in the comments) on 2 to 5 robots.
+// Each input term of docs/model.md against values worked out by hand (or by a few lines of Python from the
+// docs/model.md formula, given in the comments) on 2 to 5 robots.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -116,7 +116,7 @@ TEST(Repulsion, CountsCollisionsBelowTwoRadii) {
 }
 
 TEST(Repulsion, ATieGoesToTheLowestPair) {
-  // A 40 x 40 lattice of spacing 1 (exact in binary), ids as in MODEL.md: 3120 pairs share the smallest
+  // A 40 x 40 lattice of spacing 1 (exact in binary), ids as in docs/model.md: 3120 pairs share the smallest
   // distance, and the closest pair reported is the lowest, robots 1 and 2 (indices 0 and 1).
   const int n = 1600;
   Eigen::Matrix2Xd p(2, n);
