@@ -7,6 +7,7 @@ add_library(polywall_scenario
   names.cpp
   scenario.cpp
   scenario_parse.cpp
+  contenders.cpp
   scenario_safety.cpp
   scenario_paths.cpp
   json_text.cpp

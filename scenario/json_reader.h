@@ -19,11 +19,16 @@ namespace polywall {
 template <class Json>
 class JsonReader {
  public:
-  explicit JsonReader(std::string source) : source_(std::move(source)) {}
+  // `prefix` goes before every path the reader names: a contender's control is read by the same code as
+  // the scenario's, its errors named "contenders[2].control.safety.gamma".
+  explicit JsonReader(std::string source, std::string prefix = {})
+      : source_(std::move(source)), prefix_(std::move(prefix)) {}
 
   [[noreturn]] void fail(const std::string& path, const std::string& what) const {
-    throw ScenarioError(fmt::format("{}: {}: {}", source_, path.empty() ? "(top level)" : path, what));
+    const std::string full = prefix_.empty() ? path : path.empty() ? prefix_ : prefix_ + "." + path;
+    throw ScenarioError(fmt::format("{}: {}: {}", source_, full.empty() ? "(top level)" : full, what));
   }
+  const std::string& source() const { return source_; }
   // Rejects keys outside `allowed`, suggesting the nearest valid one.
   void check_keys(const Json& obj, const std::string& path, const std::vector<std::string>& allowed) const {
     for (const auto& [key, _] : obj.items()) {
@@ -52,6 +57,7 @@ class JsonReader {
 
  private:
   std::string source_;
+  std::string prefix_;
 };
 
 }  // namespace polywall

@@ -22,6 +22,21 @@ std::optional<Method> parse_method(const std::string& s) {
   return std::nullopt;
 }
 
+Scenario contender_scenario(const Scenario& sc, const Contender& c) {
+  Scenario out = sc;
+  out.control = c.control;
+  out.hash = c.hash;
+  out.contenders = {c};
+  out.named_contenders = false;
+  return out;
+}
+
+const Contender* find_contender(const Scenario& sc, const std::string& name) {
+  for (const Contender& c : sc.contenders)
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
 std::string read_scenario_text(const std::string& path) {
   // An ifstream opens a folder and reads nothing from it, which would read as empty JSON.
   std::error_code ec;

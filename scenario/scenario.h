@@ -131,6 +131,18 @@ struct Obstacle {
   double size = 0;                        // R of eq. 25 (polygon default: mean centre-vertex distance)
 };
 
+// One variant a scenario compares (docs/scenarios.md, "Contenders"): a method and the scenario's `control`
+// with the contender's patch applied, resolved and validated like the base. Its run is the run of the
+// scenario written with that control and only that method (contender_scenario).
+struct Contender {
+  std::string name;  // 1 to 40 of [a-z0-9_-]: the run's folder, column and caption
+  Method method = Method::polygon_wall;
+  ControlDef control;  // the whole control block this contender runs with
+  // Hex digest of the scenario this contender alone amounts to; the scenario's own hash when the file
+  // names no contenders, so that a run is matched to it as before.
+  std::string hash;
+};
+
 // Optional camera window in world units, for the renderer.
 struct ViewDef {
   double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
@@ -150,6 +162,10 @@ struct Scenario {
   std::vector<int> tracked;    // 1-based robot ids
   std::vector<int> snapshots;  // steps in 0..steps, ascending
   std::optional<ViewDef> view;
+  // What the scenario compares, in order: its `contenders`, or else one per method it defines, in
+  // kAllMethods order, named after the method and running the scenario's control.
+  std::vector<Contender> contenders;
+  bool named_contenders = false;  // the file has a `contenders` key
 
   bool has_method(Method m) const {
     return m == Method::potential ? potential.has_value() : polygon_wall.has_value();
@@ -162,6 +178,14 @@ struct Scenario {
     return out;
   }
 };
+
+// The scenario a contender alone amounts to: its control and hash, only it as a contender, and every
+// method's parameters still (the metrics' "past the obstacles" line takes polygon_wall's H whichever
+// method runs). Runs, stores and draws of one contender use it: the layers below see a plain scenario.
+Scenario contender_scenario(const Scenario& scenario, const Contender& contender);
+
+// The contender named `name`, or null.
+const Contender* find_contender(const Scenario& scenario, const std::string& name);
 
 // A scenario that can't be used. what() reads "FILE: JSON.PATH: what was expected".
 class ScenarioError : public InputError {

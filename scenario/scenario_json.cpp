@@ -61,33 +61,30 @@ ordered_json obstacle_to_json(const Obstacle& o) {
   return j;
 }
 
-ordered_json scenario_to_json(const Scenario& sc) {
+namespace {
+
+// Every key of `control`, resolved. With `every_stage`, a stage that is off is written too ("gaussian",
+// "straight", "none"), so that the block, as a contender's patch, replaces whatever the base has.
+ordered_json control_to_json(const ControlDef& c, bool every_stage) {
   ordered_json j;
-  j["name"] = sc.name;
-  j["description"] = sc.description;
-  j["steps"] = sc.steps;
-  const SwarmDef& s = sc.swarm;
-  j["swarm"] = {{"rows", s.rows},       {"cols", s.cols},         {"spacing", s.spacing},
-                {"front_x", s.front_x}, {"bottom_y", s.bottom_y}, {"robot_radius", s.robot_radius}};
-  const ControlDef& c = sc.control;
-  j["control"] = {{"alpha", c.alpha},
-                  {"epsilon", c.epsilon},
-                  {"sensor_range", c.sensor_range},
-                  {"weights", c.weights == Weights::exponential ? "exponential" : "binary"},
-                  {"x_goal", c.x_goal},
-                  {"k_g", c.k_g},
-                  {"k_c", c.k_c},
-                  {"sigma_c", c.sigma_c}};
+  j = {{"alpha", c.alpha},
+       {"epsilon", c.epsilon},
+       {"sensor_range", c.sensor_range},
+       {"weights", c.weights == Weights::exponential ? "exponential" : "binary"},
+       {"x_goal", c.x_goal},
+       {"k_g", c.k_g},
+       {"k_c", c.k_c},
+       {"sigma_c", c.sigma_c}};
   if (c.collision.law == CollisionLaw::mps) {
     const CollisionDef& m = c.collision;
-    j["control"]["collision"] = {
+    j["collision"] = {
         {"law", "mps"},       {"solver", m.solver == PressureSolver::central ? "central" : "distributed"},
         {"rounds", m.rounds}, {"r_e", m.r_e},
         {"beta", m.beta},     {"relaxation", m.relaxation}};
   }
   if (c.guidance.field == Guidance::harmonic) {
     const GuidanceDef& g = c.guidance;
-    j["control"]["guidance"] = {
+    j["guidance"] = {
         {"field", "harmonic"},    {"walls", g.walls == FieldWalls::dirichlet ? "dirichlet" : "no_flux"},
         {"spacing", g.spacing},   {"inflation", g.inflation},
         {"upstream", g.upstream}, {"downstream", g.downstream},
@@ -96,11 +93,28 @@ ordered_json scenario_to_json(const Scenario& sc) {
   }
   if (c.safety.filter == SafetyFilter::barrier) {
     const SafetyDef& f = c.safety;
-    j["control"]["safety"] = {{"filter", "barrier"},          {"gamma", f.gamma},
-                              {"pair_margin", f.pair_margin}, {"wall_margin", f.wall_margin},
-                              {"pair_range", f.pair_range},   {"wall_range", f.wall_range},
-                              {"max_step", f.max_step}};
+    j["safety"] = {{"filter", "barrier"},          {"gamma", f.gamma},
+                   {"pair_margin", f.pair_margin}, {"wall_margin", f.wall_margin},
+                   {"pair_range", f.pair_range},   {"wall_range", f.wall_range},
+                   {"max_step", f.max_step}};
   }
+  if (every_stage && c.collision.law == CollisionLaw::gaussian) j["collision"] = "gaussian";
+  if (every_stage && c.guidance.field == Guidance::straight) j["guidance"] = "straight";
+  if (every_stage && c.safety.filter == SafetyFilter::none) j["safety"] = "none";
+  return j;
+}
+
+}  // namespace
+
+ordered_json scenario_to_json(const Scenario& sc) {
+  ordered_json j;
+  j["name"] = sc.name;
+  j["description"] = sc.description;
+  j["steps"] = sc.steps;
+  const SwarmDef& s = sc.swarm;
+  j["swarm"] = {{"rows", s.rows},       {"cols", s.cols},         {"spacing", s.spacing},
+                {"front_x", s.front_x}, {"bottom_y", s.bottom_y}, {"robot_radius", s.robot_radius}};
+  j["control"] = control_to_json(sc.control, false);
   j["methods"] = ordered_json::object();
   if (sc.potential) {
     const PotentialDef& p = *sc.potential;
@@ -117,6 +131,14 @@ ordered_json scenario_to_json(const Scenario& sc) {
   j["tracked"] = sc.tracked;
   j["snapshots"] = sc.snapshots;
   if (sc.view) j["view"] = {{"x", {sc.view->x0, sc.view->x1}}, {"y", {sc.view->y0, sc.view->y1}}};
+  // Each contender's whole control: a patch that replaces every key reads back to the same contender.
+  if (sc.named_contenders) {
+    j["contenders"] = ordered_json::array();
+    for (const Contender& c : sc.contenders)
+      j["contenders"].push_back({{"name", c.name},
+                                 {"method", method_name(c.method)},
+                                 {"control", control_to_json(c.control, true)}});
+  }
   return j;
 }
 

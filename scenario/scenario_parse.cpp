@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "scenario/contenders.h"
 #include "scenario/field_box.h"
 #include "scenario/geometry.h"
 #include "scenario/json_reader.h"
@@ -401,6 +402,29 @@ std::string hash_of(const json& j) {
   return fmt::format("{:016x}", h);
 }
 
+// Each contender's control is the base's with its patch merged in, read by read_control as the base is,
+// its errors under the contender's path; its hash is that of the file it amounts to (`control` merged,
+// no `contenders`), so a run is matched to exactly the control it ran with.
+void read_contenders(const Reader& rd, const json& j, Scenario& sc) {
+  const std::vector<ContenderEntry> entries = read_contender_entries(rd, j["contenders"], j["control"], sc);
+  sc.named_contenders = true;
+  for (size_t i = 0; i < entries.size(); ++i) {
+    const Reader at(rd.source(), fmt::format("contenders[{}]", i));
+    const ContenderEntry& e = entries[i];
+    if (!e.control.is_object()) at.fail("control", "expected an object");
+    Contender c{e.name, e.method, {}, {}};
+    read_control(at, e.control, c.control, sc.swarm.spacing, sc.swarm.robot_radius);
+    json alone = j;
+    alone.erase("contenders");
+    alone["control"] = e.control;
+    c.hash = hash_of(alone);
+    const Scenario view = contender_scenario(sc, c);
+    check_field_grid(at, view);
+    check_safety_start(at, view);
+    sc.contenders.push_back(std::move(c));
+  }
+}
+
 }  // namespace
 
 Scenario parse_scenario(const std::string& text, const std::string& source) {
@@ -410,7 +434,7 @@ Scenario parse_scenario(const std::string& text, const std::string& source) {
   check_magnitudes(rd, j, "");  // first: a huge vertex would otherwise fail as a polygon of zero area
   rd.check_keys(j, "",
                 {"name", "description", "steps", "swarm", "control", "methods", "obstacles", "tracked",
-                 "snapshots", "view"});
+                 "snapshots", "view", "contenders"});
   Scenario sc;
   sc.source = source;
   // The name becomes the output folder: a file's own name must keep to the rule, a stem is made to.
@@ -438,6 +462,11 @@ Scenario parse_scenario(const std::string& text, const std::string& source) {
   check_field_grid(rd, sc);
   check_safety_start(rd, sc);
   sc.hash = hash_of(j);
+  if (!j.contains("contenders")) {
+    sc.contenders = default_contenders(sc);
+    return sc;
+  }
+  read_contenders(rd, j, sc);
   return sc;
 }
 

@@ -1,0 +1,89 @@
+#include "scenario/contenders.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+namespace polywall {
+
+using nlohmann::json;
+
+json merge_control_patch(const json& base, const json& patch) {
+  if (!base.is_object() || !patch.is_object()) return patch;
+  json out = base;
+  for (const auto& [key, value] : patch.items())
+    out[key] = out.contains(key) ? merge_control_patch(out[key], value) : value;
+  return out;
+}
+
+namespace {
+
+// "" when `name` keeps to the rule, otherwise what is wrong.
+std::string contender_name_problem(const std::string& name) {
+  const std::string rule =
+      fmt::format("expected 1 to {} characters of a-z, 0-9, '_' and '-'", kMaxContenderName);
+  if (name.empty() || name.size() > kMaxContenderName) return fmt::format("{}, got {}", rule, name.size());
+  for (size_t i = 0; i < name.size(); ++i) {
+    const char c = name[i];
+    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-'))
+      return fmt::format("{}; character {} is not one of them", rule, i + 1);
+  }
+  return "";
+}
+
+std::string method_list() {
+  std::string out;
+  for (size_t i = 0; i < kAllMethods.size(); ++i)
+    out += fmt::format("{}\"{}\"",
+                       i == 0                        ? ""
+                       : i + 1 == kAllMethods.size() ? " or "
+                                                     : ", ",
+                       method_name(kAllMethods[i]));
+  return out;
+}
+
+}  // namespace
+
+std::vector<ContenderEntry> read_contender_entries(const JsonReader<json>& rd, const json& list,
+                                                   const json& base_control, const Scenario& sc) {
+  if (!list.is_array()) rd.fail("contenders", "expected an array of {\"name\": ..., \"method\": ...}");
+  if (list.empty()) rd.fail("contenders", "expected at least one contender");
+  std::vector<ContenderEntry> out;
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string p = fmt::format("contenders[{}]", i);
+    const json& e = list[i];
+    if (!e.is_object()) rd.fail(p, "expected an object {\"name\": ..., \"method\": ..., \"control\": {...}}");
+    rd.check_keys(e, p, {"name", "method", "control"});
+    ContenderEntry entry;
+    entry.name = rd.string(rd.required(e, p, "name"), p + ".name");
+    if (std::string problem = contender_name_problem(entry.name); !problem.empty())
+      rd.fail(p + ".name", problem);
+    for (size_t k = 0; k < out.size(); ++k)
+      if (out[k].name == entry.name)
+        rd.fail(p + ".name", fmt::format("\"{}\" is already the name of contenders[{}]", entry.name, k));
+    const bool named = e.contains("method");
+    const std::string method = named ? rd.string(e["method"], p + ".method") : entry.name;
+    const std::optional<Method> m = parse_method(method);
+    if (!m && named) rd.fail(p + ".method", fmt::format("expected {}, got \"{}\"", method_list(), method));
+    if (!m)
+      rd.fail(p, fmt::format("missing \"method\": the name \"{}\" is not a method ({})", entry.name,
+                             method_list()));
+    if (!sc.has_method(*m))
+      rd.fail(named ? p + ".method" : p + ".name",
+              fmt::format("the method {} has no parameters: add methods.{}", method, method));
+    entry.method = *m;
+    if (e.contains("control") && !e["control"].is_object())
+      rd.fail(p + ".control", "expected an object: keys of `control` to change");
+    entry.control = e.contains("control") ? merge_control_patch(base_control, e["control"]) : base_control;
+    out.push_back(std::move(entry));
+  }
+  return out;
+}
+
+std::vector<Contender> default_contenders(const Scenario& sc) {
+  std::vector<Contender> out;
+  for (Method m : sc.methods()) out.push_back({method_name(m), m, sc.control, sc.hash});
+  return out;
+}
+
+}  // namespace polywall
