@@ -42,7 +42,10 @@ outputs (any combination; with none of them, --snapshots --trajectories):
                      with both methods, needs --side-by-side
 
 options:
-  --method M         potential, polygon_wall or both (default both: every method the scenario defines)
+  --method M         potential, polygon_wall or both (default both: every method the scenario defines);
+                     with `contenders`, those that run M
+  --contenders A,B   draw only these contenders, in this order (default: all); folders are named after
+                     them (DIR/<contender>/, the method's name without `contenders`)
   --out DIR          output folder (default out/<scenario name>)
   --every N          steps between frames of --frames and --video (default 10)
   --fps F            frames per second of --video (default 30)
@@ -71,7 +74,7 @@ exit codes: 0 ok, 1 runtime failure (renderer, ffmpeg, disk), 2 bad input or usa
 
 struct Plan {
   Scenario scenario;
-  std::vector<Method> methods;
+  std::vector<Contender> contenders;
   std::string dir;
   bool snapshots = false, trajectories = false, frames = false, side_by_side = false, quiet = false;
   std::optional<std::string> video;
@@ -147,10 +150,11 @@ Plan make_plan(const cli::Args& args) {
         fmt::format("--field: {} has no navigation field; set control.guidance to "
                     "{{\"field\": \"harmonic\"}} (and give it obstacles)",
                     p.scenario.source));
-  p.methods = select_methods(p.scenario, args.value_or("method", "both"));
-  if (p.side_by_side && p.methods.size() < 2)
+  p.contenders =
+      select_contenders(p.scenario, args.value_or("method", "both"), args.value_or("contenders", ""));
+  if (p.side_by_side && p.contenders.size() < 2)
     throw InputError("--side-by-side needs both methods (--method both, and a scenario defining both)");
-  if (p.video && p.methods.size() > 1 && !p.side_by_side)
+  if (p.video && p.contenders.size() > 1 && !p.side_by_side)
     throw InputError("--video makes one film: add --side-by-side, or choose one --method");
   if (args.flag("snapshots") && p.scenario.snapshots.empty())
     throw InputError(fmt::format("--snapshots: {} lists no \"snapshots\" steps", p.scenario.source));
@@ -176,12 +180,20 @@ std::vector<RunResult> obtain_runs(const Plan& p, const std::vector<int>& steps,
   // Keep only what is drawn: the gcd of the steps wanted, or every step for the paths.
   const int save_every = store::save_every_for(steps, p.trajectories ? 1 : 0);
   Progress progress(fmt::format("simulate {}", p.scenario.name), !p.quiet && Progress::stderr_is_terminal());
-  RunOptions opt;
-  opt.progress = [&](Method m, int done, int total) { progress.update(method_name(m), done, total); };
-  opt.field = std::move(field);
-  store::ObtainedRuns got = store::reuse_or_simulate(p.dir, p.scenario, p.methods, save_every, opt, 0);
+  // The field given is the scenario's own: only a contender running the scenario's control steers by it.
+  const auto options_for = [&](const Contender& c) {
+    RunOptions o;
+    o.progress = [&progress, name = c.name](Method, int done, int total) {
+      progress.update(name, done, total);
+    };
+    if (c.hash == p.scenario.hash) o.field = field;
+    return o;
+  };
+  store::ObtainedRuns got =
+      store::reuse_or_simulate(p.dir, p.scenario, p.contenders, save_every, options_for, 0);
   progress.finish();
-  if (got.reused.size() == p.methods.size() && !p.quiet) fmt::print("using the trajectories in {}\n", p.dir);
+  if (got.reused.size() == p.contenders.size() && !p.quiet)
+    fmt::print("using the trajectories in {}\n", p.dir);
   return std::move(got.runs);
 }
 
@@ -229,8 +241,7 @@ void write_moving(Drawing& d, size_t k, Progress& progress, long long& done, lon
   const Plan& p = d.p;
   const std::vector<int> steps = frame_steps(p);
   const std::string folder =
-      (fs::path(p.dir) / (p.side_by_side ? "side_by_side" : method_name(d.runs[k].method)) /
-       ("frames" + d.tag))
+      (fs::path(p.dir) / (p.side_by_side ? "side_by_side" : d.runs[k].contender) / ("frames" + d.tag))
           .string();
   if (p.frames) ensure_directory(folder);
   auto draw = [&](int s) {
@@ -273,9 +284,9 @@ void print_summary(const Plan& p, int written) {
 }  // namespace
 
 int render_command(int argc, char** argv) {
-  const auto args =
-      cli::Args::parse(argc, argv, {"method", "out", "every", "video", "fps", "size", "gl", "colour"},
-                       {"snapshots", "trajectories", "frames", "side-by-side", "quiet", "field"}, kHelp);
+  const auto args = cli::Args::parse(
+      argc, argv, {"method", "contenders", "out", "every", "video", "fps", "size", "gl", "colour"},
+      {"snapshots", "trajectories", "frames", "side-by-side", "quiet", "field"}, kHelp);
   if (!args) return kExitOk;
   const Plan p = make_plan(*args);
   // Render reads the runs it finds and adds figures: a failure leaves their status as it was.
@@ -301,7 +312,7 @@ int render_command(int argc, char** argv) {
                                                               : "";
   Drawing d{p, runs, scene, renderer, std::string(tag) + (p.field ? "-field" : "")};
   for (size_t k = 0; k < runs.size(); ++k) {
-    const std::string sub = (fs::path(p.dir) / method_name(runs[k].method)).string();
+    const std::string sub = (fs::path(p.dir) / runs[k].contender).string();
     ensure_directory(sub);
     // The scenario's snapshots are empty only by default, never when --snapshots asks for them.
     if (p.snapshots && !p.scenario.snapshots.empty()) write_snapshots(d, k, sub);

@@ -95,6 +95,18 @@ void add_section_player(ScenarioSection& s, AssetStore& store, const std::string
   t.write += since(t0);
 }
 
+// The contenders a section shows: those options.contenders names, or the scenario's first
+// kMaxContendersShown (the page names the ones it leaves out).
+std::vector<Contender> shown_contenders(const Scenario& sc, const ReportOptions& options) {
+  std::vector<Contender> out;
+  for (const std::string& name : options.contenders)
+    if (const Contender* c = find_contender(sc, name)) out.push_back(*c);
+  if (!options.contenders.empty() && !out.empty()) return out;
+  for (const Contender& c : sc.contenders)
+    if (out.size() < kMaxContendersShown) out.push_back(c);
+  return out;
+}
+
 }  // namespace
 
 ReportSummary build_report(const std::vector<Scenario>& scenarios, const ReportOptions& options) {
@@ -110,8 +122,9 @@ ReportSummary build_report(const std::vector<Scenario>& scenarios, const ReportO
   for (const Scenario& sc : scenarios) {
     const int save_every = store::save_every_for(sc.snapshots, kSaveEveryAtMost);
     const std::string dir = (std::filesystem::path(options.runs_dir) / sc.name).string();
-    store::check_fresh_runs(sc, save_every, store::runs_to_simulate(dir, sc, sc.methods(), save_every).size(),
-                            dir);
+    store::check_fresh_runs(
+        sc, save_every, store::runs_to_simulate(dir, sc, shown_contenders(sc, options), save_every).size(),
+        dir);
   }
 
   std::vector<std::vector<RunResult>> results(scenarios.size());
@@ -123,23 +136,32 @@ ReportSummary build_report(const std::vector<Scenario>& scenarios, const ReportO
 
   for (size_t i = 0; i < scenarios.size(); ++i) {
     const Scenario& sc = scenarios[i];
-    const std::vector<Method> methods = sc.methods();
+    const std::vector<Contender> contenders = shown_contenders(sc, options);
 
     const int save_every = store::save_every_for(sc.snapshots, kSaveEveryAtMost);
-    RunOptions ro;
-    if (options.progress)
-      ro.progress = [&](Method m, int done, int total) {
-        options.progress(fmt::format("{} {}", sc.name, method_name(m)), done, total);
-      };
+    // Each contender's progress under its own name (two contenders may run one method).
+    const auto options_for = [&](const Contender& c) {
+      RunOptions o;
+      if (options.progress)
+        o.progress = [&options, label = fmt::format("{} {}", sc.name, c.name)](Method, int done, int total) {
+          options.progress(label, done, total);
+        };
+      return o;
+    };
     auto t0 = Clock::now();
     const std::string runs_dir = (std::filesystem::path(options.runs_dir) / sc.name).string();
     store::ObtainedRuns got =
-        store::reuse_or_simulate(runs_dir, sc, methods, save_every, ro, options.threads);
+        store::reuse_or_simulate(runs_dir, sc, contenders, save_every, options_for, options.threads);
     results[i] = std::move(got.runs);
     t.simulate += since(t0);
     if (!got.reused.empty()) {
       std::string names;
-      for (Method m : got.reused) names += fmt::format("{}{}", names.empty() ? "" : " and ", method_name(m));
+      for (size_t k = 0; k < got.reused.size(); ++k)
+        names += fmt::format("{}{}",
+                             k == 0                       ? ""
+                             : k + 1 == got.reused.size() ? " and "
+                                                          : ", ",
+                             got.reused[k]);
       summary.reused.push_back(fmt::format("{}: reused the {} run{} in {}", sc.name, names,
                                            got.reused.size() == 1 ? "" : "s", runs_dir));
     }

@@ -12,6 +12,9 @@
 
 namespace polywall::report {
 
+// At most this many contenders side by side in a section: six columns still read on a 1400-pixel page.
+inline constexpr size_t kMaxContendersShown = 6;
+
 struct ReportOptions {
   std::string out_dir = "out/report";
   bool self_contained = false;  // inline images as base64; the video stays a file in DIR/assets/
@@ -24,6 +27,9 @@ struct ReportOptions {
   // Where `polywall run` left runs to reuse: a scenario's are in RUNS/<name>/ (run's default folder is
   // out/<name>). Runs of the same scenario (same hash) that hold every step drawn are not simulated again.
   std::string runs_dir = "out";
+  // The contenders each scenario's section shows, by name, in this order; a scenario that has none of
+  // them shows its first kMaxContendersShown. Empty: those first ones of every scenario.
+  std::vector<std::string> contenders;
   // Folders written by `polywall sweep`: a robustness section each, after the scenarios' sections.
   std::vector<std::string> sweep_dirs;
   // Called now and then with (part, done, total), e.g. ("paper-diamond potential", 1200, 3000).

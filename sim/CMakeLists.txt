@@ -11,6 +11,7 @@ add_library(polywall_sim
   metrics_table.cpp
   step_pool.cpp
   simulation.cpp
+  contenders.cpp
   trajectory.cpp
   runaway.cpp
 )

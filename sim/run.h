@@ -92,6 +92,9 @@ struct Metrics {
 
 struct RunResult {
   Method method = Method::polygon_wall;
+  // The contender this is the run of (sim/contenders.h): its folder, column and caption. The method's
+  // name for a scenario without `contenders`; empty for a run of simulate() alone.
+  std::string contender;
   int steps = 0;       // K: steps simulated
   int save_every = 1;  // S: trajectory keeps steps 0, S, 2S, ...
   // Positions kept every S steps (frames x N x 2): in memory, or mapped from trajectory.npy. Empty when the

@@ -119,4 +119,32 @@ std::shared_ptr<const NavigationField> obtain_field(const std::string& dir, cons
   return f;
 }
 
+namespace {
+
+// The field depends on the guidance's keys, the obstacles and the swarm, which contenders share.
+bool same_guidance(const GuidanceDef& a, const GuidanceDef& b) {
+  return a.field == b.field && a.walls == b.walls && a.spacing == b.spacing && a.inflation == b.inflation &&
+         a.upstream == b.upstream && a.downstream == b.downstream && a.side == b.side &&
+         a.stuck_angle == b.stuck_angle && a.blend == b.blend;
+}
+
+}  // namespace
+
+std::vector<std::shared_ptr<const NavigationField>> contender_fields(const std::string& dir,
+                                                                     const Scenario& sc,
+                                                                     const std::vector<Contender>& contenders,
+                                                                     bool write) {
+  std::vector<std::shared_ptr<const NavigationField>> out(contenders.size());
+  for (size_t i = 0; i < contenders.size(); ++i) {
+    const Contender& c = contenders[i];
+    for (size_t k = 0; k < i && !out[i]; ++k)
+      if (out[k] && same_guidance(contenders[k].control.guidance, c.control.guidance)) out[i] = out[k];
+    if (out[i]) continue;
+    const std::string at = c.hash == sc.hash ? dir : (std::filesystem::path(dir) / c.name).string();
+    if (write && at != dir) ensure_directory(at);
+    out[i] = obtain_field(at, contender_scenario(sc, c), write);
+  }
+  return out;
+}
+
 }  // namespace polywall::store

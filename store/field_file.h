@@ -8,6 +8,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "scenario/scenario.h"
 #include "sim/navigation_field.h"
@@ -25,5 +26,13 @@ void write_field(const std::string& dir, const Scenario& scenario, const Navigat
 // the scenario steers straight, or has no obstacles.
 std::shared_ptr<const NavigationField> obtain_field(const std::string& dir, const Scenario& scenario,
                                                     bool write);
+
+// Each contender's field (null for one that steers straight), in order: a contender whose control is the
+// scenario's keeps it in DIR, as a scenario without contenders does; another in DIR/<contender>/. One
+// solve serves every contender with the same guidance.
+std::vector<std::shared_ptr<const NavigationField>> contender_fields(const std::string& dir,
+                                                                     const Scenario& scenario,
+                                                                     const std::vector<Contender>& contenders,
+                                                                     bool write);
 
 }  // namespace polywall::store

@@ -13,34 +13,34 @@
 
 namespace polywall::store {
 
-// One method's streamed files.
-struct RunWriter::MethodFiles : FrameSink {
-  MethodFiles(Method m, const std::string& dir, int steps, int frames, int robots)
-      : method(m), sub(dir), trajectory(dir + "/trajectory.npy", frames, robots), rows(dir, steps) {}
+// One contender's streamed files.
+struct RunWriter::ContenderFiles : FrameSink {
+  ContenderFiles(const Contender& c, const std::string& dir, int steps, int frames, int robots)
+      : contender(c), sub(dir), trajectory(dir + "/trajectory.npy", frames, robots), rows(dir, steps) {}
   void save(const SavedFrame& frame) override { trajectory.save(frame); }
   StepSink* step_sink() override { return &rows; }
-  Method method;
-  std::string sub;  // DIR/<method>
+  Contender contender;
+  std::string sub;  // DIR/<contender>
   TrajectoryNpy trajectory;
   StepCsv rows;  // tracked.csv and series.csv
 };
 
-RunWriter::RunWriter(const std::string& dir, const Scenario& sc, const std::vector<Method>& methods,
+RunWriter::RunWriter(const std::string& dir, const Scenario& sc, const std::vector<Contender>& contenders,
                      int steps, int save_every)
     : dir_(dir), scenario_(sc) {
   const int frames = steps / std::max(1, save_every) + 1;
-  for (Method m : methods) {
-    const std::string sub = method_dir(dir, m);
+  for (const Contender& c : contenders) {
+    const std::string sub = contender_dir(dir, c.name);
     ensure_directory(sub);
-    methods_.push_back(std::make_unique<MethodFiles>(m, sub, steps, frames, sc.swarm.count()));
+    contenders_.push_back(std::make_unique<ContenderFiles>(c, sub, steps, frames, sc.swarm.count()));
   }
 }
 
 RunWriter::~RunWriter() = default;
 
-FrameSink* RunWriter::sink(Method method) {
-  for (auto& m : methods_)
-    if (m->method == method) return m.get();
+FrameSink* RunWriter::sink(const std::string& contender) {
+  for (auto& c : contenders_)
+    if (c->contender.name == contender) return c.get();
   return nullptr;
 }
 
@@ -49,16 +49,17 @@ void RunWriter::commit(const std::vector<RunResult>& runs) {
   summary["scenario"] = scenario_.name;
   summary["scenario_hash"] = scenario_.hash;
   for (const RunResult& run : runs) {
-    MethodFiles* files = static_cast<MethodFiles*>(sink(run.method));
-    if (!files)
-      throw RuntimeError(fmt::format("no files were opened for the {} run", method_name(run.method)));
+    const std::string name = run_contender(scenario_, run).name;
+    ContenderFiles* files = static_cast<ContenderFiles*>(sink(name));
+    if (!files) throw RuntimeError(fmt::format("no files were opened for the {} run", name));
     files->trajectory.commit();
     files->rows.commit();
     if (run.pressure.size()) write_pressure_npy(files->sub + "/pressure.npy", run);
     if (run.correction.size()) write_correction_npy(files->sub + "/correction.npy", run);
-    const nlohmann::json m = metrics_to_json(scenario_, run);
+    const nlohmann::json m = metrics_to_json(contender_scenario(scenario_, files->contender), run);
     write_file_atomic(files->sub + "/metrics.json", m.dump(2) + "\n");
-    summary["methods"][method_name(run.method)] = m;
+    // "methods" still: a scenario without contenders keeps the summary it always had.
+    summary["methods"][name] = m;
   }
   write_file_atomic((std::filesystem::path(dir_) / "summary.json").string(), summary.dump(2) + "\n");
 }

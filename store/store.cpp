@@ -7,6 +7,7 @@
 #include <numeric>
 #include <set>
 
+#include "sim/contenders.h"
 #include "store/field_file.h"
 #include "store/output_file.h"
 #include "store/output_folder.h"
@@ -18,18 +19,18 @@ namespace polywall::store {
 
 namespace fs = std::filesystem;
 
-std::string method_dir(const std::string& dir, Method method) {
-  return (fs::path(dir) / method_name(method)).string();
+std::string contender_dir(const std::string& dir, const std::string& contender) {
+  return (fs::path(dir) / contender).string();
 }
 
 void write_runs(const std::string& dir, const Scenario& sc, const std::vector<RunResult>& runs) {
-  std::vector<Method> methods;
-  for (const RunResult& run : runs) methods.push_back(run.method);
+  std::vector<Contender> contenders;
+  for (const RunResult& run : runs) contenders.push_back(run_contender(sc, run));
   const int steps = runs.empty() ? 0 : runs.front().steps,
             save_every = runs.empty() ? 1 : runs.front().save_every;
-  RunWriter writer(dir, sc, methods, steps, save_every);
+  RunWriter writer(dir, sc, contenders, steps, save_every);
   for (const RunResult& run : runs) {
-    FrameSink* sink = writer.sink(run.method);
+    FrameSink* sink = writer.sink(contenders[&run - runs.data()].name);
     for (int f = 0; f < run.frames(); ++f) {
       const Eigen::Matrix2Xd p = run.trajectory.frame(f);
       sink->save({f, f * run.save_every, &p});
@@ -39,8 +40,9 @@ void write_runs(const std::string& dir, const Scenario& sc, const std::vector<Ru
   writer.commit(runs);
 }
 
-std::optional<RunResult> find_run(const std::string& dir, const Scenario& sc, Method method) {
-  const std::string sub = method_dir(dir, method);
+std::optional<RunResult> find_run(const std::string& dir, const Scenario& whole, const Contender& contender) {
+  const Scenario sc = contender_scenario(whole, contender);
+  const std::string sub = contender_dir(dir, contender.name);
   const std::string metrics = sub + "/metrics.json";
   for (const char* name : {"/metrics.json", "/trajectory.npy", "/tracked.csv", "/series.csv"})
     if (!fs::exists(sub + name)) return std::nullopt;
@@ -54,8 +56,9 @@ std::optional<RunResult> find_run(const std::string& dir, const Scenario& sc, Me
     if (told.insert(dir).second) fmt::print(stderr, "polywall: not reusing the runs in {}: {}\n", dir, why);
     return std::nullopt;
   }
-  std::optional<RunResult> run = read_run_header(metrics, sc, method);
+  std::optional<RunResult> run = read_run_header(metrics, sc, contender.method);
   if (!run) return std::nullopt;  // another scenario's run
+  run->contender = contender.name;
   read_trajectory_npy(sub + "/trajectory.npy", sc, *run);
   read_tracked_csv(sub + "/tracked.csv", *run);
   read_series_csv(sub + "/series.csv", *run);
@@ -98,40 +101,57 @@ bool usable(const std::optional<RunResult>& run, const Scenario& sc, int save_ev
 
 }  // namespace
 
-std::vector<Method> runs_to_simulate(const std::string& dir, const Scenario& sc,
-                                     const std::vector<Method>& methods, int save_every) {
-  std::vector<Method> missing;
-  for (Method m : methods)
-    if (!usable(find_run(dir, sc, m), sc, save_every)) missing.push_back(m);
+std::vector<Contender> runs_to_simulate(const std::string& dir, const Scenario& sc,
+                                        const std::vector<Contender>& contenders, int save_every) {
+  std::vector<Contender> missing;
+  for (const Contender& c : contenders)
+    if (!usable(find_run(dir, sc, c), sc, save_every)) missing.push_back(c);
   return missing;
 }
 
-ObtainedRuns reuse_or_simulate(const std::string& dir, const Scenario& sc, const std::vector<Method>& methods,
-                               int save_every, RunOptions options, int threads) {
+ObtainedRuns reuse_or_simulate(const std::string& dir, const Scenario& sc,
+                               const std::vector<Contender>& contenders, int save_every,
+                               const std::function<RunOptions(const Contender&)>& options_for, int threads) {
   ObtainedRuns out;
-  out.runs.resize(methods.size());
-  std::vector<Method> missing;
+  out.runs.resize(contenders.size());
+  std::vector<Contender> missing;
   std::vector<size_t> missing_at;
-  for (size_t i = 0; i < methods.size(); ++i) {
-    std::optional<RunResult> run = find_run(dir, sc, methods[i]);
+  for (size_t i = 0; i < contenders.size(); ++i) {
+    std::optional<RunResult> run = find_run(dir, sc, contenders[i]);
     if (usable(run, sc, save_every)) {
       out.runs[i] = std::move(*run);
       thin(out.runs[i], save_every);
-      out.reused.push_back(methods[i]);
+      out.reused.push_back(contenders[i].name);
     } else {
-      missing.push_back(methods[i]);
+      missing.push_back(contenders[i]);
       missing_at.push_back(i);
     }
   }
   if (missing.empty()) return out;
-  options.steps = sc.steps;
-  options.save_every = save_every;
-  options.sink = nullptr;
   check_fresh_runs(sc, save_every, missing.size(), dir);
-  if (!options.field) options.field = obtain_field(dir, sc, false);  // fresh runs are not written
-  std::vector<RunResult> fresh = simulate_methods(sc, missing, options, threads);
+  // Fresh runs are not written. A contender given no field takes the one stored for it, or solves one.
+  std::vector<RunOptions> opts;
+  std::vector<Contender> unsteered;
+  for (const Contender& c : missing) {
+    opts.push_back(options_for(c));
+    opts.back().steps = sc.steps;
+    opts.back().save_every = save_every;
+    opts.back().sink = nullptr;
+    if (!opts.back().field) unsteered.push_back(c);
+  }
+  const auto fields = contender_fields(dir, sc, unsteered, false);
+  for (size_t k = 0, u = 0; k < missing.size(); ++k)
+    if (!opts[k].field) opts[k].field = fields[u++];
+  std::vector<RunResult> fresh = simulate_contenders(
+      sc, missing, [&](const Contender& c) { return opts[&c - missing.data()]; }, threads);
   for (size_t k = 0; k < fresh.size(); ++k) out.runs[missing_at[k]] = std::move(fresh[k]);
   return out;
+}
+
+Contender run_contender(const Scenario& sc, const RunResult& run) {
+  if (const Contender* c = find_contender(sc, run.contender)) return *c;
+  // A run of simulate() alone: the scenario's control, named after its method.
+  return {method_name(run.method), run.method, sc.control, sc.hash};
 }
 
 }  // namespace polywall::store

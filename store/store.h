@@ -2,19 +2,23 @@
 // trajectory to keep. `polywall run` writes through it; render, report and sweep reuse runs through it,
 // so a run made once is found the same way by every command.
 //
+// One folder per contender (sim/contenders.h), named after it: the method's name for a scenario without
+// `contenders`.
+//
 //   DIR/<method>/trajectory.npy  float64 (floor(K/S)+1, N, 2), C order: positions after 0, S, 2S, ... steps
 //   DIR/<method>/tracked.csv     per step: each tracked robot's distance to its neighbours and to a wall
 //   DIR/<method>/series.csv      per step: the closest pair, the closest wall, the formation RMS error
 //   DIR/<method>/metrics.json    the metrics table (sim/metrics_table.h) with the run's scenario hash
 //   DIR/<method>/pressure.npy    MPS runs only: float64 (floor(K/S)+1, N), the pressure P_i of each frame
 //   DIR/<method>/correction.npy  safety-filter runs only: the same shape, |u_i - u_nom_i| of each frame
-//   DIR/summary.json             every method's metrics.json, written last
+//   DIR/summary.json             every contender's metrics.json, written last
 //
 // Every file is written atomically (store/output_file.h); `polywall run` streams trajectory.npy, tracked.csv
 // and series.csv as the run goes (store/run_writer.h), and readers map the trajectory (store/npy.h). A run is
 // matched to a scenario by its hash.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,8 +28,8 @@
 
 namespace polywall::store {
 
-// DIR/<method>.
-std::string method_dir(const std::string& dir, Method method);
+// DIR/<contender>.
+std::string contender_dir(const std::string& dir, const std::string& contender);
 
 // Writes every file of every run (runs of one scenario with the same steps and save_every, their frames
 // in memory), each atomically, and DIR/summary.json last, through RunWriter (store/run_writer.h), which
@@ -33,11 +37,12 @@ std::string method_dir(const std::string& dir, Method method);
 // RuntimeError (a write failed midway).
 void write_runs(const std::string& dir, const Scenario& scenario, const std::vector<RunResult>& runs);
 
-// The run of `method` that `polywall run` left in DIR for this very scenario (same hash), with its
+// The run of `contender` that `polywall run` left in DIR for this very scenario (same hash), with its
 // trajectory (mapped from trajectory.npy, not read in: store/npy.h), tracked and per-step series and
 // metrics; nothing when there is none, or it was made from another scenario. A damaged or truncated file
 // is an InputError that names it.
-std::optional<RunResult> find_run(const std::string& dir, const Scenario& scenario, Method method);
+std::optional<RunResult> find_run(const std::string& dir, const Scenario& scenario,
+                                  const Contender& contender);
 
 // The one trajectory stride policy: the largest S dividing every step in `drawn` and `at_most`
 // (0: no limit), at least 1. Drawing whole paths at full resolution is at_most = 1.
@@ -50,7 +55,7 @@ double memory_budget_bytes();
 // Refuses, before any work, a run whose memory (and, when `out_dir` is not empty, disk) needs exceed what
 // the machine has, and says which --save-every or --steps would fit. `frames` says where the run keeps
 // its frames (estimate_run_bytes). InputError.
-void check_resources(const Scenario& scenario, int steps, int save_every, size_t methods,
+void check_resources(const Scenario& scenario, int steps, int save_every, size_t runs,
                      const std::string& out_dir, FrameStorage frames);
 
 // Refuses, before any work, simulating `methods` runs of the whole scenario in this command with their
@@ -60,20 +65,27 @@ void check_resources(const Scenario& scenario, int steps, int save_every, size_t
 void check_fresh_runs(const Scenario& scenario, int save_every, size_t methods, const std::string& dir);
 
 struct ObtainedRuns {
-  std::vector<RunResult> runs;  // in the order of the methods asked for
-  std::vector<Method> reused;   // those found in DIR; the others were simulated
+  std::vector<RunResult> runs;      // in the order of the contenders asked for
+  std::vector<std::string> reused;  // the contenders found in DIR; the others were simulated
 };
 
-// Each method's run of the whole scenario at a stride dividing `save_every`: the one in DIR when there
+// Each contender's run of the whole scenario at a stride dividing `save_every`: the one in DIR when there
 // is one (find_run; its trajectory a view of every `save_every`-th step, so it draws as a fresh run
-// would), else simulated in memory with `options` (its save_every set to `save_every`) on `threads`, after
-// check_fresh_runs. Fresh runs are not written.
-// The methods of `methods` that reuse_or_simulate would simulate: those without a run in DIR it can use.
-std::vector<Method> runs_to_simulate(const std::string& dir, const Scenario& scenario,
-                                     const std::vector<Method>& methods, int save_every);
-
+// would), else simulated in memory with the options `options_for` gives the contender (its steps,
+// save_every and sink set here) on `threads`, after check_fresh_runs. Fresh runs are not written.
+// A contender whose options hold no navigation field steers by the one stored for it in DIR, or one
+// solved here.
 ObtainedRuns reuse_or_simulate(const std::string& dir, const Scenario& scenario,
-                               const std::vector<Method>& methods, int save_every, RunOptions options,
-                               int threads = 0);
+                               const std::vector<Contender>& contenders, int save_every,
+                               const std::function<RunOptions(const Contender&)>& options_for, int threads = 0);
+
+// The contenders of `contenders` that reuse_or_simulate would simulate: those without a run in DIR it can
+// use.
+std::vector<Contender> runs_to_simulate(const std::string& dir, const Scenario& scenario,
+                                        const std::vector<Contender>& contenders, int save_every);
+
+// The contender `run` is the run of: the scenario's contender of its name, or, for a run without one
+// (simulate() alone), the scenario's control under the method's name.
+Contender run_contender(const Scenario& scenario, const RunResult& run);
 
 }  // namespace polywall::store
