@@ -11,8 +11,9 @@ namespace {
 constexpr const char* kHelp = R"(usage: polywall validate FILE...
        polywall validate --print FILE
 
-Parses and checks each scenario file. Prints "FILE: ok" or the first error of each file, naming the JSON
-path and what was expected. Exit code 0 when every file is valid, 2 otherwise.
+Parses and checks each scenario file. Prints "FILE: ok" (with the file's contenders, if it names any) or
+the first error of each file, naming the JSON path and what was expected, e.g.
+contenders[2].control.safety.gamma. Exit code 0 when every file is valid, 2 otherwise.
 
   --print   print the resolved scenario of FILE as JSON on stdout instead: obstacle transforms applied,
             every default filled in (centres, sizes R, theta_s, weights, snapshots). It is itself a
@@ -34,8 +35,14 @@ int validate_command(int argc, char** argv) {
   for (const auto& file : args.positionals()) {
     try {
       Scenario sc = load_scenario(file);
-      fmt::print("{}: ok ({}, {} robots, {} steps, {} obstacles)\n", file, sc.name, sc.swarm.count(),
-                 sc.steps, sc.obstacles.size());
+      std::string contenders;
+      // A file's own contenders, each with its method where the name is not the method's.
+      for (const Contender& c : sc.contenders)
+        contenders +=
+            fmt::format("{}{}{}", contenders.empty() ? "; contenders " : ", ", c.name,
+                        c.name == method_name(c.method) ? "" : fmt::format(" ({})", method_name(c.method)));
+      fmt::print("{}: ok ({}, {} robots, {} steps, {} obstacles{})\n", file, sc.name, sc.swarm.count(),
+                 sc.steps, sc.obstacles.size(), sc.named_contenders ? contenders : "");
     } catch (const ScenarioError& e) {
       fmt::print(stderr, "{}\n", e.what());
       code = kExitInput;

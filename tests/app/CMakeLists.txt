@@ -1,7 +1,8 @@
 # The command line as a user meets it: the real binary, real files, exit codes and messages.
 add_executable(app_test run_command_test.cpp transform_command_test.cpp generate_command_test.cpp
                         untrusted_files_test.cpp output_folder_test.cpp threads_test.cpp
-                        mps_command_test.cpp safety_threads_test.cpp safety_render_test.cpp)
+                        mps_command_test.cpp safety_threads_test.cpp safety_render_test.cpp
+                        contenders_command_test.cpp)
 target_link_libraries(app_test PRIVATE polywall_test_common nlohmann_json::nlohmann_json fmt::fmt
                       GTest::gtest_main polywall_warnings)
 target_compile_definitions(app_test PRIVATE POLYWALL_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
