@@ -41,6 +41,8 @@ options:
   --self-contained   put the images inside index.html (base64), one file to send; the video stays a
                      file in DIR/assets/ (which still holds every figure)
   --no-video         skip the side-by-side videos (the slowest part)
+  --contenders A,B   the contenders each section shows, in this order (a scenario shows those it has;
+                     one with none of them, its first 6); default: the first 6 of each scenario
   --threads T        threads for the simulation (default: one per core), shared as in `polywall run
                      --help`; results do not depend on it
   --quiet            print nothing but errors and warnings: no progress bar, no reuse lines, no phase
@@ -78,7 +80,7 @@ std::string shipped_scenario_label(const std::string& path) {
 }  // namespace
 
 int report_command(int argc, char** argv) {
-  const auto parsed = cli::Args::parse(argc, argv, {"out", "runs", "threads", "sweep"},
+  const auto parsed = cli::Args::parse(argc, argv, {"out", "runs", "threads", "sweep", "contenders"},
                                        {"self-contained", "no-video", "quiet"}, kHelp);
   if (!parsed) return kExitOk;
   const cli::Args& args = *parsed;
@@ -107,6 +109,19 @@ int report_command(int argc, char** argv) {
   opt.self_contained = args.flag("self-contained");
   opt.video = !args.flag("no-video");
   opt.threads = static_cast<int>(args.integer("threads", 0, 1024).value_or(0));
+  if (const auto names = args.value("contenders")) {
+    // Every name must belong to some scenario given, or it is a typo.
+    for (size_t start = 0; start <= names->size();) {
+      const size_t end = std::min(names->find(',', start), names->size());
+      const std::string name = names->substr(start, end - start);
+      start = end + 1;
+      if (std::none_of(scenarios.begin(), scenarios.end(),
+                       [&](const Scenario& sc) { return find_contender(sc, name) != nullptr; }))
+        throw InputError(
+            fmt::format("--contenders {}: no scenario given has a contender \"{}\"", *names, name));
+      opt.contenders.push_back(name);
+    }
+  }
   const bool quiet = args.flag("quiet");
   Progress progress("report", !quiet && Progress::stderr_is_terminal());
   opt.progress = [&](const std::string& part, long long done, long long total) {

@@ -14,7 +14,6 @@ namespace polywall::render {
 namespace {
 
 Rgba tracked_colour(size_t k) { return kTrackedPalette[k % std::size(kTrackedPalette)]; }
-Rgba method_colour(Method m) { return m == Method::potential ? kPotentialColour : kPolygonWallColour; }
 
 // Plot points along a path: every this many steps, a multiple of the run's save_every.
 int plot_point_steps(const RunResult& run) {
@@ -70,14 +69,14 @@ void zoom_swarm_panel(Renderer::Impl& r, Frame& f, const Scene& scene, const Run
   const Camera c = panel_camera(*scene.zoom, panel, r.font());
   // The method alone: the row gives the step, the axes say it is zoomed, and a longer title would run
   // into the scale bar of a panel this narrow.
-  PanelText text{panel, c, method_name(run.method), {}, std::nullopt};
+  PanelText text{panel, c, run_name(run), {}, std::nullopt};
   r.obstacles(scene, c);
   for (size_t k = 0; k < scene.scenario->tracked.size(); ++k)
     tracked_path(r, run, scene.scenario->tracked[k], step, c, tracked_colour(k),
                  std::to_string(scene.scenario->tracked[k]), tracked_colour(k), text);
   true_size_swarm(r, scene, run, step, c);
   r.texts.push_back(std::move(text));
-  f.panels.push_back({method_name(run.method), step, c});
+  f.panels.push_back({run_name(run), step, c});
 }
 
 // A zoom panel's width for a row `height` px tall: the zoom's aspect, clamped to [5/8 of at_most, at_most]
@@ -105,20 +104,28 @@ Frame Renderer::grid(const Scene& scene, const std::vector<int>& steps) {
                                   kMaxStripHeight / kMinStripPanel));
   const int h = panel_height_for(scene.view, full_w, font, std::min(int(8 * font), max_row), max_row);
   const int zoom_w = scene.zoom ? zoom_width(*scene.zoom, h, font, full_w) : 0;
-  const int w = n * (full_w + zoom_w);
+  // Past kMaxGridBesideZoom runs the zoom panels go in a second block under the first, one column a run
+  // again, so the grid stays as wide as the page.
+  const bool below = scene.zoom && n > kMaxGridBesideZoom;
+  const int rows = int(steps.size());
+  const int w = below ? n * std::max(full_w, zoom_w) : n * (full_w + zoom_w);
   if (w > kMaxStripHeight) throw RenderError(fmt::format("{} runs do not fit one grid's width", n));
-  Frame f = r.begin(scene, "grid", w, h * int(steps.size()));
-  for (size_t row = 0; row < steps.size(); ++row) {
-    const int top = int(row) * h;
+  if (h * rows * (below ? 2 : 1) > kMaxStripHeight)
+    throw RenderError(fmt::format("{} snapshots of {} runs do not fit one grid", rows, n));
+  Frame f = r.begin(scene, "grid", w, h * rows * (below ? 2 : 1));
+  for (int row = 0; row < rows; ++row) {
+    const int top = row * h;
     for (int i = 0; i < n; ++i) {
       const RunResult& run = *scene.runs[size_t(i)];
-      r.swarm_panel(f, scene, run, steps[row], {i * full_w, top, full_w, h},
-                    fmt::format("{} · step {}", method_name(run.method), steps[row]));
+      r.swarm_panel(f, scene, run, steps[size_t(row)], {i * full_w, top, full_w, h},
+                    fmt::format("{} · step {}", run_name(run), steps[size_t(row)]));
     }
     if (!scene.zoom) continue;
-    for (int i = 0; i < n; ++i)
-      zoom_swarm_panel(r, f, scene, *scene.runs[size_t(i)], steps[row],
-                       {n * full_w + i * zoom_w, top, zoom_w, h});
+    for (int i = 0; i < n; ++i) {
+      const PixelRect zoom = below ? PixelRect{i * full_w, (rows + row) * h, zoom_w, h}
+                                   : PixelRect{n * full_w + i * zoom_w, top, zoom_w, h};
+      zoom_swarm_panel(r, f, scene, *scene.runs[size_t(i)], steps[size_t(row)], zoom);
+    }
   }
   r.finish(f);
   return f;
@@ -141,15 +148,15 @@ Frame Renderer::trajectories_zoom(const Scene& scene) {
     const int last = (run.frames() - 1) * run.save_every;
     const PixelRect panel{panel_w * int(i), 0, panel_w, h};
     const Camera c = panel_camera(*scene.zoom, panel, r.font());
-    PanelText text{panel, c, fmt::format("{} · paths", method_name(run.method)), {}, std::nullopt};
+    PanelText text{panel, c, fmt::format("{} · paths", run_name(run)), {}, std::nullopt};
     r.paths(scene, run, c, text, false);
     r.obstacles(scene, c);
     for (size_t k = 0; k < scene.scenario->tracked.size(); ++k)
       tracked_path(r, run, scene.scenario->tracked[k], last, c, tracked_colour(k),
                    std::to_string(scene.scenario->tracked[k]), tracked_colour(k), text);
     r.texts.push_back(std::move(text));
-    f.panels.push_back({method_name(run.method), last, c});
-    all += (all.empty() ? "" : "+") + std::string(method_name(run.method));
+    f.panels.push_back({run_name(run), last, c});
+    all += (all.empty() ? "" : "+") + std::string(run_name(run));
   }
   // The tracked paths of every run in one panel, each run in its method's colour. Each robot's id once, in
   // the text's colour, by the first run's path: the runs' paths end close together, and one id each
@@ -160,10 +167,13 @@ Frame Renderer::trajectories_zoom(const Scene& scene) {
     const RunResult& run = *scene.runs[i];
     last = std::max(last, (run.frames() - 1) * run.save_every);
     for (int id : scene.scenario->tracked)
-      tracked_path(r, run, id, (run.frames() - 1) * run.save_every, cb, method_colour(run.method),
+      tracked_path(r, run, id, (run.frames() - 1) * run.save_every, cb,
+                   run_colour(scene.scenario->named_contenders, run.method, i),
                    i == 0 ? std::to_string(id) : "", kText, both_text);
   }
-  both_text.title = scene.runs.size() == 2 ? "tracked · both" : "tracked · every run";
+  both_text.title = scene.scenario->named_contenders ? "tracked · every contender"
+                    : scene.runs.size() == 2         ? "tracked · both"
+                                                     : "tracked · every run";
   r.texts.push_back(std::move(both_text));
   f.panels.push_back({all, last, cb});
   r.finish(f);

@@ -20,7 +20,7 @@ Frame Renderer::snapshot(const Scene& scene, size_t run, int step) {
   const RunResult& r = run_of(scene, run);
   Frame f = impl_->begin(scene, "snapshot", width(), height());
   impl_->swarm_panel(f, scene, r, step, {0, 0, width(), height()},
-                     fmt::format("{} · step {}", method_name(r.method), step));
+                     fmt::format("{} · step {}", run_name(r), step));
   impl_->finish(f);
   return f;
 }
@@ -31,8 +31,7 @@ Frame Renderer::side_by_side(const Scene& scene, int step) {
   auto panels = tile_panels(scene.view, int(scene.runs.size()), width(), height(), impl_->font());
   for (size_t i = 0; i < scene.runs.size(); ++i) {
     const RunResult& r = *scene.runs[i];
-    impl_->swarm_panel(f, scene, r, step, panels[i],
-                       fmt::format("{} · step {}", method_name(r.method), step));
+    impl_->swarm_panel(f, scene, r, step, panels[i], fmt::format("{} · step {}", run_name(r), step));
   }
   impl_->finish(f);
   return f;
@@ -51,7 +50,7 @@ Frame Renderer::strip(const Scene& scene, size_t run, const std::vector<int>& st
   Frame f = impl_->begin(scene, "strip", width(), ph * int(steps.size()));
   for (size_t i = 0; i < steps.size(); ++i)
     impl_->swarm_panel(f, scene, r, steps[i], {0, int(i) * ph, width(), ph},
-                       fmt::format("{} · step {}", method_name(r.method), steps[i]));
+                       fmt::format("{} · step {}", run_name(r), steps[i]));
   impl_->finish(f);
   return f;
 }
@@ -62,13 +61,12 @@ Frame Renderer::trajectories(const Scene& scene, size_t run) {
   PixelRect panel{0, 0, width(), height()};
   Camera c = panel_camera(scene.view, panel, impl_->font());
   int last = (r.frames() - 1) * r.save_every;
-  PanelText text{
-      panel, c, fmt::format("{} · paths, steps 0–{}", method_name(r.method), last), {}, std::nullopt};
+  PanelText text{panel, c, fmt::format("{} · paths, steps 0–{}", run_name(r), last), {}, std::nullopt};
   impl_->field(scene, c);
   impl_->paths(scene, r, c, text);
   impl_->obstacles(scene, c);
   impl_->texts.push_back(std::move(text));
-  f.panels.push_back({method_name(r.method), last, c});
+  f.panels.push_back({run_name(r), last, c});
   impl_->finish(f);
   return f;
 }

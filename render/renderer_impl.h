@@ -21,11 +21,14 @@ namespace polywall::render {
 // Internal to render/: helpers of the drawing code.
 constexpr int kMaxStripHeight = 8192;
 constexpr int kMinStripPanel = 64;  // below this a panel holds no readable swarm
+// A grid keeps each run's zoom panel beside the full ones up to this many runs (the two methods, or three
+// contenders); past it they form a second block below, so the grid stays as wide as the page.
+inline constexpr int kMaxGridBesideZoom = 3;
 
 inline void check_step(const RunResult& run, int step) {
   if (step < 0 || step > run.steps || step % run.save_every != 0 || step / run.save_every >= run.frames())
     throw RenderError(fmt::format("{} has no saved positions at step {} (steps 0..{} every {})",
-                                  method_name(run.method), step, run.steps, run.save_every));
+                                  run_name(run), step, run.steps, run.save_every));
 }
 
 inline const RunResult& run_of(const Scene& scene, size_t run) {
@@ -283,7 +286,7 @@ struct Renderer::Impl {
     obstacles(scene, c);
     swarm(scene, run, step, c, text);
     texts.push_back(std::move(text));
-    f.panels.push_back({method_name(run.method), step, c});
+    f.panels.push_back({run_name(run), step, c});
   }
 };
 

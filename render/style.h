@@ -1,7 +1,10 @@
 // Colours and sizes of every image, in one place so tests and annotations can rely on them.
 #pragma once
 
+#include <iterator>
+
 #include "render/image.h"
+#include "scenario/scenario.h"
 
 namespace polywall::render {
 
@@ -24,6 +27,17 @@ inline constexpr Rgba kTrackedPalette[] = {
     {214, 39, 40, 255}, {44, 160, 44, 255}, {148, 103, 189, 255}, {255, 127, 14, 255}, {23, 190, 207, 255}};
 inline constexpr Rgba kPotentialColour{154, 100, 0, 255};
 inline constexpr Rgba kPolygonWallColour{0, 114, 178, 255};
+// A scenario's named contenders where runs share a panel, in their order: Okabe & Ito's palette (yellow
+// left out, it vanishes on white), the first its blue. The report's plots and page take the same.
+inline constexpr Rgba kContenderPalette[] = {{0, 114, 178, 255},   {213, 94, 0, 255},  {0, 158, 115, 255},
+                                             {204, 121, 167, 255}, {230, 159, 0, 255}, {86, 180, 233, 255},
+                                             {0, 0, 0, 255}};
+// Run `index` of `runs`' colour: the palette's by its place when the scenario names its contenders, else
+// its method's, as a scenario without contenders always had.
+inline Rgba run_colour(bool named_contenders, Method method, size_t index) {
+  if (named_contenders) return kContenderPalette[index % std::size(kContenderPalette)];
+  return method == Method::potential ? kPotentialColour : kPolygonWallColour;
+}
 
 // Robots are discs of their radius r, but never below this many pixels of radius, so a swarm stays
 // visible when zoomed out.

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "report/contender_style.h"
 #include "report/html_summary.h"
 #include "report/html_tables.h"
 #include "report/html_text.h"
@@ -31,6 +32,8 @@ td.bad { font-weight: bold; background: #fdece3; }
 .at { color: #666; font-weight: normal; font-size: 0.9em; }
 .m-potential { color: #9a6400; }
 .m-polygon_wall { color: #0072b2; }
+.c-0 { color: #0072b2; } .c-1 { color: #d55e00; } .c-2 { color: #009e73; } .c-3 { color: #cc79a7; }
+.c-4 { color: #b07a00; } .c-5 { color: #3b8fc0; } .c-6 { color: #000; }
 .tables { display: flex; flex-wrap: wrap; gap: 24px; align-items: flex-start; }
 .verdict { border-left: 5px solid #0072b2; background: #f1f6fa; padding: 10px 14px; font-size: 1.05em; }
 .pair { display: grid; grid-template-columns: repeat(2, minmax(0, 1fr)); gap: 16px; }
@@ -76,10 +79,42 @@ std::string figures(const std::vector<Figure>& figs, bool side_by_side) {
 }
 
 // Each method's strip stays beside the grid, folded away.
-std::string folded_strips(const std::vector<Figure>& strips) {
+std::string folded_strips(const std::vector<Figure>& strips, const char* each) {
   if (strips.empty()) return "";
-  return "<details><summary>Each method's snapshots as one strip</summary>\n" + figures(strips, false) +
-         "</details>\n";
+  return fmt::format("<details><summary>Each {}'s snapshots as one strip</summary>\n", each) +
+         figures(strips, false) + "</details>\n";
+}
+
+// A scenario's contenders: each one's method and the stages it runs, and the ones the section leaves out.
+std::string contenders_html(const ScenarioSection& s) {
+  const Scenario& sc = *s.scenario;
+  std::string out =
+      "<h3>Contenders</h3>\n<table class=\"counts\">\n<thead><tr><th scope=\"col\">contender</th><th "
+      "scope=\"col\">method</th><th scope=\"col\">collision law</th><th scope=\"col\">goal term</th><th "
+      "scope=\"col\">safety filter</th></tr></thead>\n<tbody>\n";
+  for (size_t i = 0; i < s.runs.size(); ++i) {
+    const RunResult& r = *s.runs[i];
+    const Contender* c = find_contender(sc, r.contender);
+    const ControlDef& control = c ? c->control : sc.control;
+    out += fmt::format(
+        "<tr><th scope=\"row\" class=\"{}\">{}</th><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+        run_class(sc, r, i), html_escape(run_name(r)), method_name(r.method),
+        html_escape(collision_label(control.collision)),
+        control.guidance.field == Guidance::harmonic ? "harmonic field" : "straight",
+        safety_filter_name(control.safety.filter));
+  }
+  out += "</tbody>\n</table>\n";
+  if (!s.hidden.empty()) {
+    std::string hidden, shown;
+    for (const std::string& h : s.hidden) hidden += (hidden.empty() ? "" : ", ") + h;
+    for (const RunResult* r : s.runs) shown += (shown.empty() ? "" : ",") + run_name(*r);
+    out += fmt::format(
+        "<p class=\"note\">Showing {} of the scenario's {} contenders; not shown: {}. Pick the ones to show "
+        "with <code>polywall report --contenders {}</code> (names separated by commas, at most {}).</p>\n",
+        s.runs.size(), s.runs.size() + s.hidden.size(), html_escape(hidden), html_escape(shown),
+        kMaxContendersShown);
+  }
+  return out;
 }
 
 std::string section(const ScenarioSection& s, size_t index) {
@@ -100,8 +135,9 @@ std::string section(const ScenarioSection& s, size_t index) {
   out += fmt::format("<dt>steps</dt><dd>{}</dd>\n", steps);
   std::string times;
   for (const RunResult* r : s.runs)
-    times += fmt::format("{}{} {} s", times.empty() ? "" : ", ", method_name(r->method),
+    times += fmt::format("{}{} {} s", times.empty() ? "" : ", ", html_escape(run_name(*r)),
                          format_number(r->seconds, 3));
+  const bool named = sc.named_contenders;
   out += fmt::format("<dt>run time</dt><dd>{}</dd>\n", times);
   out += fmt::format("<dt>scenario file</dt><dd>{}</dd>\n", html_escape(sc.source));
   if (!sc.hash.empty())
@@ -115,9 +151,11 @@ std::string section(const ScenarioSection& s, size_t index) {
   out += "<div class=\"tables\">\n<div>\n<h3>Metrics</h3>\n" + metrics_table(sc, s.runs) + "</div>\n";
   out += "<div>\n<h3>Parameters (the paper's Tables 1 and 2)</h3>\n" + parameter_table(sc);
   out += "<h3>Method-specific parameters</h3>\n" + method_parameter_table(sc, s.runs) + "</div>\n</div>\n";
+  if (named) out += contenders_html(s);
 
   if (!s.grid.empty()) {
-    out += "<h3>Snapshots (Fig. 6)</h3>\n" + figures(s.grid, false) + folded_strips(s.strips);
+    out += "<h3>Snapshots (Fig. 6)</h3>\n" + figures(s.grid, false) +
+           folded_strips(s.strips, named ? "contender" : "method");
   } else if (!s.strips.empty()) {
     out += "<h3>Snapshots (Fig. 6)</h3>\n" + figures(s.strips, false);
   }
@@ -132,12 +170,14 @@ std::string section(const ScenarioSection& s, size_t index) {
     out += "<h3>Relative distances of the tracked robots (Figs. 7, 9, 10)</h3>\n";
     for (const std::vector<Figure>& row : s.distances) out += figures(row, true);
   }
-  if (!s.comparisons.empty()) out += "<h3>Both methods compared</h3>\n" + figures(s.comparisons, true);
+  if (!s.comparisons.empty())
+    out += fmt::format("<h3>{} compared</h3>\n", named ? "The contenders" : "Both methods") +
+           figures(s.comparisons, true);
   if (!s.video_href.empty())
     out += fmt::format(
-        "<h3>Video, both methods side by side</h3>\n<video controls preload=\"metadata\" "
+        "<h3>Video, {} side by side</h3>\n<video controls preload=\"metadata\" "
         "width=\"{}\" height=\"{}\" src=\"{}\"></video>\n",
-        s.video_width, s.video_height, html_escape(s.video_href));
+        named ? "the contenders" : "both methods", s.video_width, s.video_height, html_escape(s.video_href));
   return out + "</section>\n";
 }
 

@@ -27,6 +27,9 @@ struct Figure {
   std::vector<FigureLink> links;  // over the image; none: the image links to itself
 };
 
+// At most this many contenders side by side in a section: six columns still read on a 1400-pixel page.
+inline constexpr size_t kMaxContendersShown = 6;
+
 struct ScenarioSection {
   const Scenario* scenario = nullptr;
   std::vector<const RunResult*> runs;          // in column order
@@ -42,6 +45,9 @@ struct ScenarioSection {
   std::string video_href;                      // "" without video
   int video_width = 0, video_height = 0;
   std::vector<std::string> notes;  // plain-text problems met making the figures (shown in the section)
+  // The scenario's contenders left out of the section (past report::kMaxContendersShown, or not picked by
+  // --contenders), named on the page.
+  std::vector<std::string> hidden;
 };
 
 // A section made elsewhere, such as a sweep's robustness section: its anchor, its entry in the page's

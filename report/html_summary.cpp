@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <numeric>
 
@@ -57,10 +58,26 @@ std::string cell(const MetricDef& def, const RunResult* run, const Runs& runs) {
                      is_best ? " <span class=\"mark\" title=\"better\">✓</span>" : "");
 }
 
-const RunResult* run_of(const Runs& runs, Method m) {
+const RunResult* run_of(const Runs& runs, const std::string& name) {
   for (const RunResult* r : runs)
-    if (r->method == m) return r;
+    if (run_name(*r) == name) return r;
   return nullptr;
+}
+
+// The page's run columns: the two methods, as always, when no scenario names contenders; else every run's
+// name, in the order they first appear.
+std::vector<std::string> run_columns(const std::vector<ScenarioSection>& sections) {
+  std::vector<std::string> out;
+  bool named = false;
+  for (const ScenarioSection& s : sections) named = named || s.scenario->named_contenders;
+  if (!named) {
+    for (Method m : kAllMethods) out.emplace_back(method_name(m));
+    return out;
+  }
+  for (const ScenarioSection& s : sections)
+    for (const RunResult* r : s.runs)
+      if (std::find(out.begin(), out.end(), run_name(*r)) == out.end()) out.push_back(run_name(*r));
+  return out;
 }
 
 nlohmann::ordered_json value_json(const MetricValue& v) {
@@ -140,13 +157,22 @@ std::string summary_table(const std::vector<ScenarioSection>& sections) {
   if (laws) head1 += "<th scope=\"col\" rowspan=\"2\">robot–robot law</th>";
   if (filters) head1 += "<th scope=\"col\" rowspan=\"2\">safety filter</th>";
   const auto columns = shown_columns(sections);
+  const std::vector<std::string> runs = run_columns(sections);
+  bool named = false;
+  for (const ScenarioSection& s : sections) named = named || s.scenario->named_contenders;
   for (const auto& [c, def] : columns) {
-    head1 += fmt::format("<th scope=\"colgroup\" colspan=\"{}\">{}</th>", kAllMethods.size(),
-                         html_escape(c->heading));
-    for (Method m : kAllMethods)
-      // polygon_wall may break after its underscore: twenty columns must fit the page.
-      head2 += fmt::format("<th scope=\"col\" class=\"m-{}\">{}</th>", method_name(m),
-                           m == Method::polygon_wall ? "polygon_<wbr>wall" : method_name(m));
+    head1 +=
+        fmt::format("<th scope=\"colgroup\" colspan=\"{}\">{}</th>", runs.size(), html_escape(c->heading));
+    for (size_t k = 0; k < runs.size(); ++k) {
+      // A name may break after an underscore or a hyphen: twenty columns must fit the page.
+      std::string text = html_escape(runs[k]);
+      for (const char* mark : {"_", "-"})
+        for (size_t at = text.find(mark); at != std::string::npos; at = text.find(mark, at + 6))
+          text.insert(at + 1, "<wbr>");
+      const std::optional<Method> m = parse_method(runs[k]);
+      head2 += fmt::format("<th scope=\"col\" class=\"{}\">{}</th>",
+                           !named && m ? fmt::format("m-{}", runs[k]) : fmt::format("c-{}", k % 7), text);
+    }
   }
   std::string out =
       "<table class=\"summary\">\n<thead>\n" + head1 + "</tr>\n" + head2 + "</tr>\n</thead>\n<tbody>\n";
@@ -165,7 +191,7 @@ std::string summary_table(const std::vector<ScenarioSection>& sections) {
     if (laws) out += fmt::format("<td>{}</td>", html_escape(collision_label(s.scenario->control.collision)));
     if (filters) out += fmt::format("<td>{}</td>", safety_filter_name(s.scenario->control.safety.filter));
     for (const auto& [c, def] : columns)
-      for (Method m : kAllMethods) out += cell(*def, run_of(s.runs, m), s.runs);
+      for (const std::string& name : runs) out += cell(*def, run_of(s.runs, name), s.runs);
     out += "</tr>\n";
   }
   return out + "</tbody>\n</table>\n";
@@ -180,13 +206,19 @@ std::string report_json(const std::vector<ScenarioSection>& sections) {
     j["file"] = s.scenario->source;
     j["hash"] = s.scenario->hash;
     j["section"] = "index.html#" + section_anchor(i);
+    if (s.scenario->named_contenders) {
+      j["contenders"] = nlohmann::ordered_json::array();
+      for (const RunResult* r : s.runs)
+        j["contenders"].push_back({{"name", run_name(*r)}, {"method", method_name(r->method)}});
+    }
+    // Keyed by run name: the method's without contenders, as it always was.
     j["methods"] = nlohmann::ordered_json::object();
     for (const RunResult* r : s.runs) {
       nlohmann::ordered_json m;
       m["steps"] = r->steps;
       for (const MetricDef& def : metric_defs())
         m[std::string(def.key)] = value_json(metric_value(def, r->metrics));
-      j["methods"][method_name(r->method)] = m;
+      j["methods"][run_name(*r)] = m;
     }
     list.push_back(j);
   }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <span>
 
+#include "report/contender_style.h"
 #include "report/html_text.h"
 #include "scenario/names.h"
 #include "sim/metrics_table.h"
@@ -93,11 +94,34 @@ std::string parameter_table(const Scenario& sc) {
   return out;
 }
 
+namespace {
+
+using Runs = std::vector<const RunResult*>;
+
+// A metric applies when it does to any run's own scenario (a contender may run the filter or the
+// pressure where the scenario's control does not).
+bool applies_to_any(const MetricDef& def, const Scenario& sc, const Runs& runs) {
+  if (!sc.named_contenders) return metric_applies(def, sc);
+  for (const RunResult* r : runs)
+    if (const Contender* c = find_contender(sc, r->contender);
+        c && metric_applies(def, contender_scenario(sc, *c)))
+      return true;
+  return false;
+}
+
+// "pw-safe (polygon_wall)": a contender's name with its method where they differ.
+std::string run_label(const RunResult& r) {
+  const std::string name = run_name(r);
+  return name == method_name(r.method) ? name : fmt::format("{} ({})", name, method_name(r.method));
+}
+
+}  // namespace
+
 std::string method_parameter_table(const Scenario& sc, const std::vector<const RunResult*>& runs) {
   std::string out =
       "<table class=\"counts\">\n<thead><tr><th scope=\"col\">method</th><th scope=\"col\">its own "
       "parameters</th><th scope=\"col\">tunable parameters</th></tr></thead>\n<tbody>\n";
-  for (const RunResult* r : runs) {
+  for (const RunResult* const& r : runs) {
     std::string own;
     if (r->method == Method::potential && sc.potential) {
       const PotentialDef& p = *sc.potential;
@@ -110,8 +134,9 @@ std::string method_parameter_table(const Scenario& sc, const std::vector<const R
                         num(sc.polygon_wall->H));
     }
     out += fmt::format(
-        "<tr><th scope=\"row\" class=\"m-{0}\">{0}</th><td>{1}</td><td class=\"num\">{2}</td></tr>\n",
-        method_name(r->method), own, r->metrics.tunable_parameters);
+        "<tr><th scope=\"row\" class=\"{0}\">{1}</th><td>{2}</td><td class=\"num\">{3}</td></tr>\n",
+        run_class(sc, *r, static_cast<size_t>(&r - runs.data())), html_escape(run_label(*r)), own,
+        r->metrics.tunable_parameters);
   }
   out += "</tbody>\n</table>\n";
   return out;
@@ -185,12 +210,13 @@ std::string wall_time_row(const Runs& runs) {
 
 std::string metrics_table(const Scenario& sc, const Runs& runs) {
   std::string out = "<table class=\"metrics\">\n<thead><tr><th scope=\"col\">metric</th>";
-  for (const RunResult* r : runs)
-    out += fmt::format("<th scope=\"col\" class=\"m-{0}\">{0}</th>", method_name(r->method));
+  for (size_t k = 0; k < runs.size(); ++k)
+    out += fmt::format("<th scope=\"col\" class=\"{}\">{}</th>", run_class(sc, *runs[k], k),
+                       html_escape(run_name(*runs[k])));
   out += "</tr></thead>\n<tbody>\n";
   const std::span<const MetricDef> table = metric_defs();
   for (size_t i = 0; i < table.size(); ++i)
-    if (table[i].role != MetricRole::detail && metric_applies(table[i], sc))
+    if (table[i].role != MetricRole::detail && applies_to_any(table[i], sc, runs))
       out += metric_row(table, i, runs);
   return out + wall_time_row(runs) + "</tbody>\n</table>\n";
 }

@@ -40,7 +40,7 @@ std::vector<std::string> stuck_clauses(const std::vector<const RunResult*>& runs
     const long long n = static_cast<long long>(number(r->metrics, "stuck.robots").value_or(0));
     if (n > 0)
       parts.push_back(fmt::format("{} {} robot{} stuck before the obstacles (the first is robot {})", n,
-                                  method_name(r->method), n == 1 ? " is" : "s are",
+                                  run_name(*r), n == 1 ? " is" : "s are",
                                   r->metrics.stuck_first_id.value_or(0)));
   }
   return parts;
@@ -54,7 +54,7 @@ std::vector<std::string> behind_clauses(const std::vector<const RunResult*>& run
     const long long n = static_cast<long long>(number(r->metrics, "behind.robots").value_or(0));
     if (n > 0)
       parts.push_back(fmt::format("{} {} robot{} still behind the obstacles at the last step", n,
-                                  method_name(r->method), n == 1 ? " is" : "s are"));
+                                  run_name(*r), n == 1 ? " is" : "s are"));
   }
   return parts;
 }
@@ -67,7 +67,7 @@ std::vector<std::string> safety_clauses(const std::vector<const RunResult*>& run
     const auto changed = number(r->metrics, "safety.changed_steps");
     if (!changed) continue;
     c += fmt::format("{}{} {} robot-step{}", c.empty() ? "the safety filter changed " : " and ", *changed,
-                     method_name(r->method), *changed == 1 ? "" : "s");
+                     run_name(*r), *changed == 1 ? "" : "s");
     if (*changed > 0)
       c += fmt::format(" (the largest correction {})",
                        format_number(number(r->metrics, "safety.correction_max").value_or(NAN), 3));
@@ -93,17 +93,95 @@ std::string relative(double ours, double theirs, const char* less, const char* m
   return fmt::format("{}% {}", format_number(std::abs(pct), 2), pct < 0 ? less : more);
 }
 
+// "a, b and c".
+std::string listed(const std::vector<std::string>& names) {
+  std::string s;
+  for (size_t i = 0; i < names.size(); ++i)
+    s += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+  return s;
+}
+
+// The verdict of any number of contenders: which avoid every collision and which do not, which leave
+// robots behind, what the filter did, which detours least and which passes closest to the walls. No
+// clause assumes two.
+std::string contenders_verdict(const std::vector<const RunResult*>& runs, bool has_obstacles) {
+  std::vector<std::string> clauses, free, colliding;
+  for (const RunResult* r : runs)
+    (collides(r->metrics) ? colliding : free)
+        .push_back(collides(r->metrics) ? fmt::format("{} ({})", run_name(*r), collision_text(r->metrics))
+                                        : run_name(*r));
+  if (colliding.empty())
+    clauses.push_back(runs.size() == 1 ? fmt::format("{} avoids every collision", free[0])
+                                       : "Every contender avoids every collision");
+  else if (free.empty())
+    clauses.push_back(fmt::format("Every contender collides: {}", listed(colliding)));
+  else
+    clauses.push_back(fmt::format("{} avoid{} every collision; {} collide{}", listed(free),
+                                  free.size() == 1 ? "s" : "", listed(colliding),
+                                  colliding.size() == 1 ? "s" : ""));
+  for (auto& c : stuck_clauses(runs)) clauses.push_back(std::move(c));
+  for (auto& c : behind_clauses(runs)) clauses.push_back(std::move(c));
+  if (runs.size() > 1) {
+    std::vector<std::string> behind_none;
+    for (const RunResult* r : runs)
+      if (number(r->metrics, "behind.robots").value_or(0) == 0) behind_none.push_back(run_name(*r));
+    if (behind_none.size() == runs.size())
+      clauses.push_back("every contender brings every robot past the obstacles");
+  }
+  for (auto& c : safety_clauses(runs)) clauses.push_back(std::move(c));
+  // The least detour, and those within 0.05% of it share it.
+  if (runs.size() > 1) {
+    double least = INFINITY, most = -INFINITY;
+    for (const RunResult* r : runs) {
+      const double d = number(r->metrics, "detour.mean").value_or(NAN);
+      least = std::min(least, d);
+      most = std::max(most, d);
+    }
+    std::vector<std::string> best;
+    for (const RunResult* r : runs)
+      if (relative(number(r->metrics, "detour.mean").value_or(NAN), least, "", "").empty())
+        best.push_back(run_name(*r));
+    if (best.size() == runs.size())
+      clauses.push_back("their mean detours are equal to within 0.05%");
+    else
+      clauses.push_back(fmt::format("{} detour{} least (mean detour {}; the longest {})", listed(best),
+                                    best.size() == 1 ? "s" : "", format_number(least, 4),
+                                    format_number(most, 4)));
+  }
+  if (has_obstacles && runs.size() > 1) {
+    const RunResult* closest = nullptr;
+    for (const RunResult* r : runs) {
+      const auto w = number(r->metrics, "robot_obstacle.min_distance");
+      if (w && (!closest || *w < *number(closest->metrics, "robot_obstacle.min_distance"))) closest = r;
+    }
+    if (closest)
+      clauses.push_back(
+          fmt::format("{} passes closest to the walls ({})", run_name(*closest),
+                      format_number(*number(closest->metrics, "robot_obstacle.min_distance"), 3)));
+  }
+  std::string s;
+  for (size_t i = 0; i < clauses.size(); ++i) s += (i ? "; " : "") + clauses[i];
+  return s + ".";
+}
+
+// The two methods of a scenario without `contenders`, each under its own name.
+bool the_two_methods(const std::vector<const RunResult*>& runs) {
+  for (const RunResult* r : runs)
+    if (run_name(*r) != method_name(r->method)) return false;
+  return true;
+}
+
 }  // namespace
 
 std::string verdict(const std::vector<const RunResult*>& runs, bool has_obstacles) {
+  if (!runs.empty() && !the_two_methods(runs)) return contenders_verdict(runs, has_obstacles);
   const RunResult* pot = nullptr;
   const RunResult* pw = nullptr;
   for (const RunResult* r : runs) (r->method == Method::potential ? pot : pw) = r;
   if (!pot || !pw) {
     std::string s;
     for (const RunResult* r : runs)
-      s += fmt::format("{}{} has {}.", s.empty() ? "" : " ", method_name(r->method),
-                       collision_text(r->metrics));
+      s += fmt::format("{}{} has {}.", s.empty() ? "" : " ", run_name(*r), collision_text(r->metrics));
     for (const auto& c : stuck_clauses(runs)) s += " " + c + ".";
     for (const auto& c : behind_clauses(runs)) s += " " + c + ".";
     for (std::string c : safety_clauses(runs)) {

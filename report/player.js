@@ -20,7 +20,7 @@
 
   // The player's own styles, so it needs nothing from the page. The canvas's outline is outside its box:
   // a mouse event's offset from the box is the drawing's pixel.
-  var CSS = '.pw-panels{display:flex;gap:10px}.pw-panels figure{margin:0}' +
+  var CSS = '.pw-panels{display:flex;flex-wrap:wrap;gap:10px}.pw-panels figure{margin:0}' +
     '.pw-panels canvas{display:block;outline:1px solid #ccc;cursor:crosshair}' +
     '.pw-controls{display:flex;gap:6px;align-items:center;flex-wrap:wrap;margin:6px 0}' +
     '.pw-legend{padding:0 4px 0 44px;background:no-repeat left/40px 12px linear-gradient(to right,' +
@@ -114,10 +114,11 @@
     this.layout();
   };
 
-  // Canvas size: the panels share the row; the height follows the whole view's aspect.
+  // Canvas size: up to three panels share a row, more wrap into two rows (four as 2 x 2, six as 3 x 2);
+  // the height follows the whole view's aspect.
   Player.prototype.layout = function () {
-    var d = this.d, n = d.variants.length;
-    var w = Math.max(200, Math.floor(((this.canvases[0].parentNode.parentNode.clientWidth || 1200) - 10 * (n - 1)) / n));
+    var d = this.d, n = d.variants.length, cols = n <= 3 ? n : Math.ceil(n / 2);
+    var w = Math.max(160, Math.floor(((this.canvases[0].parentNode.parentNode.clientWidth || 1200) - 10 * (cols - 1)) / cols));
     var h = Math.max(120, Math.round(w * (d.view[3] - d.view[1]) / (d.view[2] - d.view[0])));
     var dpr = window.devicePixelRatio || 1;
     this.width = w;

@@ -31,13 +31,12 @@ void extremes(const Eigen::VectorXd& v, std::vector<double>& out) {
 
 }  // namespace
 
-PlotSpec distance_plot(const Scenario& scenario, Method method, const TrackedSeries& tracked,
+PlotSpec distance_plot(const Scenario& scenario, const std::string& name, const TrackedSeries& tracked,
                        const std::vector<const TrackedSeries*>& share) {
   const double r = scenario.swarm.robot_radius;
   const bool walls = !scenario.obstacles.empty();
   PlotSpec p;
-  p.title =
-      fmt::format("Robot {}, {}: distance to neighbours and nearest wall", tracked.id, method_name(method));
+  p.title = fmt::format("Robot {}, {}: distance to neighbours and nearest wall", tracked.id, name);
   p.x_label = "step k";
   p.y_label = "distance (length units, d* = 1)";
   p.y_scale = YScale::automatic;

@@ -13,7 +13,7 @@ namespace polywall::report {
 
 // `share` are the same robot's series under the other methods; the y axis covers them too, so plots
 // placed side by side compare at a glance.
-PlotSpec distance_plot(const Scenario& scenario, Method method, const TrackedSeries& tracked,
+PlotSpec distance_plot(const Scenario& scenario, const std::string& name, const TrackedSeries& tracked,
                        const std::vector<const TrackedSeries*>& share = {});
 
 }  // namespace polywall::report

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <optional>
 
 #include "render/video.h"
 #include "report/zoom_figures.h"
@@ -54,13 +55,16 @@ render::Frame coloured_strip(render::Renderer& renderer, const Scenario& sc, con
 void add_pressure_strip(render::Renderer& renderer, ScenarioSection& section, AssetStore& store,
                         const std::string& stem, PhaseTimes& times) {
   const Scenario& sc = *section.scenario;
-  if (sc.control.collision.law != CollisionLaw::mps || section.runs.empty()) return;
-  size_t k = 0;
+  // A contender's own control says whether it ran the pressure; without contenders, the scenario's.
+  std::optional<size_t> k;
   for (size_t i = 0; i < section.runs.size(); ++i)
-    if (section.runs[i]->method == Method::polygon_wall) k = i;
-  const RunResult& run = *section.runs[k];
+    if (section.runs[i]->pressure.size() && (!k || section.runs[i]->method == Method::polygon_wall)) k = i;
+  if (!k || (!sc.named_contenders && sc.control.collision.law != CollisionLaw::mps)) return;
+  const RunResult& run = *section.runs[*k];
   if (strip_steps(sc, run).empty()) return;
-  const char* method = method_name(run.method);
+  const std::string method = run_name(run);
+  const Contender* contender = find_contender(sc, run.contender);
+  const CollisionDef& law = contender ? contender->control.collision : sc.control.collision;
   const std::string name = fmt::format("{}-pressure-strip-{}.png", stem, method);
   double top = 0;
   const render::Frame strip =
@@ -70,7 +74,7 @@ void add_pressure_strip(render::Renderer& renderer, ScenarioSection& section, As
       fmt::format(
           "{} ({}): each robot coloured by its pressure P_i, 0 up to the run's largest, {}; free-surface "
           "robots hold 0.",
-          method, collision_label(sc.control.collision), format_number(top, 3)),
+          method, collision_label(law), format_number(top, 3)),
       1));
 }
 
@@ -79,10 +83,10 @@ void add_pressure_strip(render::Renderer& renderer, ScenarioSection& section, As
 void add_correction_strips(render::Renderer& renderer, ScenarioSection& section, AssetStore& store,
                            const std::string& stem, PhaseTimes& times) {
   const Scenario& sc = *section.scenario;
-  if (sc.control.safety.filter == SafetyFilter::none) return;
+  if (!sc.named_contenders && sc.control.safety.filter == SafetyFilter::none) return;
   for (const RunResult* run : section.runs) {
-    if (strip_steps(sc, *run).empty()) continue;
-    const char* method = method_name(run->method);
+    if (strip_steps(sc, *run).empty() || !run->correction.size()) continue;
+    const std::string method = run_name(*run);
     const std::string name = fmt::format("{}-correction-strip-{}.png", stem, method);
     double top = 0;
     const render::Frame strip =
@@ -106,7 +110,7 @@ void add_rendered_figures(render::Renderer& renderer, ScenarioSection& section, 
   times.render += since(t0);
 
   for (size_t i = 0; i < section.runs.size(); ++i) {
-    const char* method = method_name(section.runs[i]->method);
+    const std::string method = run_name(*section.runs[i]);
     const std::vector<int> steps = strip_steps(sc, *section.runs[i]);
     if (!steps.empty()) {
       t0 = Clock::now();

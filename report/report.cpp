@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include <chrono>
 #include <filesystem>
 #include <map>
@@ -58,9 +60,9 @@ void add_plots(ScenarioSection& s, AssetStore& store, const std::string& stem, P
       for (const RunResult* o : s.runs)
         if (o != run) others.push_back(&o->tracked[j]);
       const TrackedSeries& ts = run->tracked[j];
-      const char* m = method_name(run->method);
+      const std::string m = run_name(*run);
       row.push_back(plot_figure(
-          store, fmt::format("{}-distance-{}-{}", stem, ts.id, m), distance_plot(sc, run->method, ts, others),
+          store, fmt::format("{}-distance-{}-{}", stem, ts.id, m), distance_plot(sc, m, ts, others),
           fmt::format("{}: robot {}'s distance to each neighbour and its signed distance "
                       "to the nearest wall; dashed: collision distances.",
                       m, ts.id),
@@ -84,7 +86,7 @@ void add_section_player(ScenarioSection& s, AssetStore& store, const std::string
   in.name = s.scenario->name;
   in.element = element;
   in.scenario = s.scenario;
-  for (const RunResult* r : s.runs) in.variants.emplace_back(method_name(r->method), r);
+  for (const RunResult* r : s.runs) in.variants.emplace_back(run_name(*r), r);
   if (in.variants.empty()) return;
   auto t0 = Clock::now();
   try {
@@ -168,6 +170,10 @@ ReportSummary build_report(const std::vector<Scenario>& scenarios, const ReportO
 
     ScenarioSection& s = sections[i];
     s.scenario = &sc;
+    for (const Contender& c : sc.contenders)
+      if (std::none_of(contenders.begin(), contenders.end(),
+                       [&](const Contender& k) { return k.name == c.name; }))
+        s.hidden.push_back(c.name);
     for (const RunResult& r : results[i]) s.runs.push_back(&r);
     std::string stem = safe_file_name(sc.name);
     if (int n = ++stems_used[stem]; n > 1) stem += fmt::format("-{}", n);

@@ -12,9 +12,6 @@
 
 namespace polywall::report {
 
-// At most this many contenders side by side in a section: six columns still read on a 1400-pixel page.
-inline constexpr size_t kMaxContendersShown = 6;
-
 struct ReportOptions {
   std::string out_dir = "out/report";
   bool self_contained = false;  // inline images as base64; the video stays a file in DIR/assets/

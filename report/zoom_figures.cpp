@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "report/contender_style.h"
 #include "scenario/text.h"
 
 namespace polywall::report {
@@ -38,8 +39,9 @@ void add_grid_and_zooms(render::Renderer& renderer, const render::Scene& scene, 
   for (int s : sc.snapshots)
     if (s <= last) steps.push_back(s);
   std::string methods;
-  for (const RunResult* r : section.runs)
-    methods += (methods.empty() ? "" : ", ") + std::string(method_name(r->method));
+  for (const RunResult* r : section.runs) methods += (methods.empty() ? "" : ", ") + run_name(*r);
+  const bool named = sc.named_contenders;
+  const char* each = named ? "contender" : "method";
   if (!steps.empty()) {
     auto t0 = Clock::now();
     const render::Frame grid = [&] {
@@ -57,12 +59,13 @@ void add_grid_and_zooms(render::Renderer& renderer, const render::Scene& scene, 
     t0 = Clock::now();
     render::write_frame(store.path(name), grid);
     times.write += since(t0);
-    std::string caption = fmt::format("One row per step, one column per method ({}), one camera.", methods);
+    std::string caption = fmt::format("One row per step, one column per {} ({}), one camera.", each, methods);
     if (scene.zoom)
       caption += fmt::format(
-          " Right: each method zoomed on {}, robots at their true radius {}, the tracked "
+          " {}: each {} zoomed on {}, robots at their true radius {}, the tracked "
           "robots' paths so far with a point every few steps.",
-          zoom_words(sc), format_number(sc.swarm.robot_radius, 3));
+          section.runs.size() > render::kMaxGridBesideZoom ? "Below" : "Right", each, zoom_words(sc),
+          format_number(sc.swarm.robot_radius, 3));
     section.grid.push_back(written_figure(store, name, grid, "snapshot grid", caption));
   }
   if (!scene.zoom) return;
@@ -75,9 +78,12 @@ void add_grid_and_zooms(render::Renderer& renderer, const render::Scene& scene, 
   times.write += since(t0);
   section.overlay_zoom.push_back(written_figure(
       store, name, zoom, "trajectories zoomed on the obstacles",
-      fmt::format("Zoomed on {}: each method's paths, then both methods' tracked paths in one panel "
-                  "(potential brown, polygon_wall blue).",
-                  zoom_words(sc))));
+      named ? fmt::format("Zoomed on {}: each contender's paths, then every contender's tracked paths in one "
+                          "panel ({}).",
+                          zoom_words(sc), run_colour_words(section.runs))
+            : fmt::format("Zoomed on {}: each method's paths, then both methods' tracked paths in one panel "
+                          "(potential brown, polygon_wall blue).",
+                          zoom_words(sc))));
 }
 
 }  // namespace polywall::report

@@ -121,6 +121,11 @@ struct RunResult {
   }
 };
 
+// The name a run goes by in folders, tables and captions: its contender's, else its method's.
+inline std::string run_name(const RunResult& run) {
+  return run.contender.empty() ? std::string(method_name(run.method)) : run.contender;
+}
+
 struct NavigationField;
 
 struct RunOptions {

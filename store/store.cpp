@@ -133,7 +133,7 @@ ObtainedRuns reuse_or_simulate(const std::string& dir, const Scenario& sc,
   std::vector<RunOptions> opts;
   std::vector<Contender> unsteered;
   for (const Contender& c : missing) {
-    opts.push_back(options_for(c));
+    opts.push_back(options_for ? options_for(c) : RunOptions{});
     opts.back().steps = sc.steps;
     opts.back().save_every = save_every;
     opts.back().sink = nullptr;

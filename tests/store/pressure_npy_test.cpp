@@ -30,12 +30,12 @@ class PressureNpy : public ::testing::Test {
     runs_ = simulate_methods(sc_, {Method::polygon_wall}, opt, 1);
     write_runs(dir_, sc_, runs_);
     std::ofstream(dir_ + "/status.json") << R"({"command": "run", "exit_status": 0})";
-    npy_ = method_dir(dir_, Method::polygon_wall) + "/pressure.npy";
+    npy_ = contender_dir(dir_, "polygon_wall") + "/pressure.npy";
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string input_error_of_find() {
     try {
-      find_run(dir_, sc_, Method::polygon_wall);
+      find_run(dir_, sc_, *find_contender(sc_, "polygon_wall"));
     } catch (const InputError& e) {
       return e.what();
     }
@@ -47,7 +47,7 @@ class PressureNpy : public ::testing::Test {
 };
 
 TEST_F(PressureNpy, ComesBackBitForBit) {
-  const std::optional<RunResult> found = find_run(dir_, sc_, Method::polygon_wall);
+  const std::optional<RunResult> found = find_run(dir_, sc_, *find_contender(sc_, "polygon_wall"));
   ASSERT_TRUE(found);
   ASSERT_EQ(found->pressure.rows(), 36);
   ASSERT_EQ(found->pressure.cols(), 120 / 12 + 1);

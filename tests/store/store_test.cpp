@@ -41,7 +41,8 @@ class RunStore : public ::testing::Test {
 
 TEST_F(RunStore, FindsTheRunItWroteBitForBit) {
   for (const RunResult& written : runs_) {
-    const std::optional<RunResult> found = find_run(dir_, sc_, written.method);
+    const std::optional<RunResult> found =
+        find_run(dir_, sc_, *find_contender(sc_, method_name(written.method)));
     ASSERT_TRUE(found) << method_name(written.method);
     EXPECT_EQ(found->steps, written.steps);
     EXPECT_EQ(found->save_every, 3);
@@ -64,30 +65,30 @@ TEST_F(RunStore, FindsTheRunItWroteBitForBit) {
 TEST_F(RunStore, AnotherScenariosRunIsNotFound) {
   Scenario other = sc_;
   other.hash = "another";
-  EXPECT_FALSE(find_run(dir_, other, Method::potential));
-  EXPECT_FALSE(find_run(dir_ + "/nowhere", sc_, Method::potential));
+  EXPECT_FALSE(find_run(dir_, other, *find_contender(other, "potential")));
+  EXPECT_FALSE(find_run(dir_ + "/nowhere", sc_, *find_contender(sc_, "potential")));
 }
 
 TEST_F(RunStore, ReusesWhatHoldsTheStepsAndSimulatesTheRest) {
   // Stride 6 is kept by a stride-3 run, thinned to what a fresh stride-6 run keeps; stride 2 is not, so
   // that run is simulated again.
-  ObtainedRuns six = reuse_or_simulate(dir_, sc_, sc_.methods(), 6, {});
-  EXPECT_EQ(six.reused, sc_.methods());
+  ObtainedRuns six = reuse_or_simulate(dir_, sc_, sc_.contenders, 6, {});
+  EXPECT_EQ(six.reused, (std::vector<std::string>{"potential", "polygon_wall"}));
   RunOptions opt;
   opt.save_every = 6;
   const RunResult fresh = simulate(sc_, sc_.methods()[0], opt);
   EXPECT_EQ(six.runs[0].save_every, 6);
   EXPECT_EQ(six.runs[0].trajectory, fresh.trajectory);
-  ObtainedRuns two = reuse_or_simulate(dir_, sc_, sc_.methods(), 2, {});
+  ObtainedRuns two = reuse_or_simulate(dir_, sc_, sc_.contenders, 2, {});
   EXPECT_TRUE(two.reused.empty());
   EXPECT_EQ(two.runs[0].save_every, 2);
 }
 
 TEST_F(RunStore, ATruncatedTrajectoryIsBadInputNamingIt) {
-  const std::string npy = method_dir(dir_, Method::polygon_wall) + "/trajectory.npy";
+  const std::string npy = contender_dir(dir_, "polygon_wall") + "/trajectory.npy";
   fs::resize_file(npy, fs::file_size(npy) - 8);
   try {
-    find_run(dir_, sc_, Method::polygon_wall);
+    find_run(dir_, sc_, *find_contender(sc_, "polygon_wall"));
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find(npy), std::string::npos) << e.what();
