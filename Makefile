@@ -49,7 +49,7 @@ fi
 endef
 
 .PHONY: all deps deps-build deps-report deps-test deps-fuzz deps-sanitize deps-package deps-format deps-bench \
-        configure configure-report build build-polywall report sweep suite mps safety test test-sanitize bench \
+        configure configure-report build build-polywall report sweep suite compare mps safety test test-sanitize bench \
         update-golden format-check deb fuzz clean
 
 all: build
@@ -110,6 +110,12 @@ sweep: build-polywall
 # scenarios, without videos (eleven of them would triple the time). Prints the path of index.html.
 suite: build-polywall
 	@./$(BUILD)/app/polywall report --no-video --out out/suite scenarios/suite/*.json
+
+# Contenders (docs/scenarios.md, "Contenders"; scenarios/compare/): the u-trap, the paper's diamond and its
+# three obstacles, each as four contenders (polygon_wall straight, filtered, filtered and guided, and the
+# potential method over MPS distributed), in one report without videos. Prints the path of index.html.
+compare: build-polywall
+	@./$(BUILD)/app/polywall report --no-video --out out/compare scenarios/compare/*.json
 
 # The MPS pressure between robots (docs/implementation.md, "MPS pressure between robots"): the sweep over the
 # distributed solve's rounds (sweeps/mps-rounds.json), then one report with the paper's two scenarios beside

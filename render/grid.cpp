@@ -103,26 +103,34 @@ Frame Renderer::grid(const Scene& scene, const std::vector<int>& steps) {
     throw RenderError(fmt::format("{} snapshots do not fit one grid (at most {})", steps.size(),
                                   kMaxStripHeight / kMinStripPanel));
   const int h = panel_height_for(scene.view, full_w, font, std::min(int(8 * font), max_row), max_row);
-  const int zoom_w = scene.zoom ? zoom_width(*scene.zoom, h, font, full_w) : 0;
   // Past kMaxGridBesideZoom runs the zoom panels go in a second block under the first, one column a run
-  // again, so the grid stays as wide as the page.
+  // again, each as wide as a full panel and as tall as the zoom's aspect asks: the grid stays as wide as
+  // the page.
   const bool below = scene.zoom && n > kMaxGridBesideZoom;
+  const int zoom_w = !scene.zoom ? 0 : below ? full_w : zoom_width(*scene.zoom, h, font, full_w);
+  const int zoom_h =
+      below ? panel_height_for(*scene.zoom, full_w, font, std::min(int(8 * font), max_row), max_row) : h;
   const int rows = int(steps.size());
-  const int w = below ? n * std::max(full_w, zoom_w) : n * (full_w + zoom_w);
+  const int w = below ? n * full_w : n * (full_w + zoom_w);
+  const int total_h = h * rows + (below ? zoom_h * rows : 0);
   if (w > kMaxStripHeight) throw RenderError(fmt::format("{} runs do not fit one grid's width", n));
-  if (h * rows * (below ? 2 : 1) > kMaxStripHeight)
+  if (total_h > kMaxStripHeight)
     throw RenderError(fmt::format("{} snapshots of {} runs do not fit one grid", rows, n));
-  Frame f = r.begin(scene, "grid", w, h * rows * (below ? 2 : 1));
+  Frame f = r.begin(scene, "grid", w, total_h);
   for (int row = 0; row < rows; ++row) {
     const int top = row * h;
     for (int i = 0; i < n; ++i) {
       const RunResult& run = *scene.runs[size_t(i)];
-      r.swarm_panel(f, scene, run, steps[size_t(row)], {i * full_w, top, full_w, h},
-                    fmt::format("{} · step {}", run_name(run), steps[size_t(row)]));
+      // Narrow panels (the zoom below) have room for a short title only: the name heads its column in
+      // the first row, the step each row after it (the caption lists the steps).
+      const std::string title = !below     ? fmt::format("{} · step {}", run_name(run), steps[size_t(row)])
+                                : row == 0 ? run_name(run)
+                                           : fmt::format("step {}", steps[size_t(row)]);
+      r.swarm_panel(f, scene, run, steps[size_t(row)], {i * full_w, top, full_w, h}, title);
     }
     if (!scene.zoom) continue;
     for (int i = 0; i < n; ++i) {
-      const PixelRect zoom = below ? PixelRect{i * full_w, (rows + row) * h, zoom_w, h}
+      const PixelRect zoom = below ? PixelRect{i * full_w, rows * h + row * zoom_h, zoom_w, zoom_h}
                                    : PixelRect{n * full_w + i * zoom_w, top, zoom_w, h};
       zoom_swarm_panel(r, f, scene, *scene.runs[size_t(i)], steps[size_t(row)], zoom);
     }

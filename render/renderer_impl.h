@@ -21,9 +21,6 @@ namespace polywall::render {
 // Internal to render/: helpers of the drawing code.
 constexpr int kMaxStripHeight = 8192;
 constexpr int kMinStripPanel = 64;  // below this a panel holds no readable swarm
-// A grid keeps each run's zoom panel beside the full ones up to this many runs (the two methods, or three
-// contenders); past it they form a second block below, so the grid stays as wide as the page.
-inline constexpr int kMaxGridBesideZoom = 3;
 
 inline void check_step(const RunResult& run, int step) {
   if (step < 0 || step > run.steps || step % run.save_every != 0 || step / run.save_every >= run.frames())

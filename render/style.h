@@ -39,6 +39,10 @@ inline Rgba run_colour(bool named_contenders, Method method, size_t index) {
   return method == Method::potential ? kPotentialColour : kPolygonWallColour;
 }
 
+// A grid keeps each run's zoom panel beside the full ones up to this many runs (the two methods, or three
+// contenders); past it they form a second block below, so the grid stays as wide as the page.
+inline constexpr int kMaxGridBesideZoom = 3;
+
 // Robots are discs of their radius r, but never below this many pixels of radius, so a swarm stays
 // visible when zoomed out.
 inline constexpr double kMinRobotRadiusPx = 2.0;

@@ -32,6 +32,8 @@ td.bad { font-weight: bold; background: #fdece3; }
 .at { color: #666; font-weight: normal; font-size: 0.9em; }
 .m-potential { color: #9a6400; }
 .m-polygon_wall { color: #0072b2; }
+table.many td.num { white-space: normal; min-width: 7em; }
+table.many tbody th { min-width: 13em; }
 .c-0 { color: #0072b2; } .c-1 { color: #d55e00; } .c-2 { color: #009e73; } .c-3 { color: #cc79a7; }
 .c-4 { color: #b07a00; } .c-5 { color: #3b8fc0; } .c-6 { color: #000; }
 .tables { display: flex; flex-wrap: wrap; gap: 24px; align-items: flex-start; }

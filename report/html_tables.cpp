@@ -209,7 +209,9 @@ std::string wall_time_row(const Runs& runs) {
 }  // namespace
 
 std::string metrics_table(const Scenario& sc, const Runs& runs) {
-  std::string out = "<table class=\"metrics\">\n<thead><tr><th scope=\"col\">metric</th>";
+  // Past two columns a cell's details wrap, so six contenders still fit the page.
+  std::string out = fmt::format("<table class=\"metrics{}\">\n<thead><tr><th scope=\"col\">metric</th>",
+                                runs.size() > 2 ? " many" : "");
   for (size_t k = 0; k < runs.size(); ++k)
     out += fmt::format("<th scope=\"col\" class=\"{}\">{}</th>", run_class(sc, *runs[k], k),
                        html_escape(run_name(*runs[k])));

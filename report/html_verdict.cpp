@@ -119,15 +119,21 @@ std::string contenders_verdict(const std::vector<const RunResult*>& runs, bool h
     clauses.push_back(fmt::format("{} avoid{} every collision; {} collide{}", listed(free),
                                   free.size() == 1 ? "s" : "", listed(colliding),
                                   colliding.size() == 1 ? "s" : ""));
-  for (auto& c : stuck_clauses(runs)) clauses.push_back(std::move(c));
-  for (auto& c : behind_clauses(runs)) clauses.push_back(std::move(c));
-  if (runs.size() > 1) {
-    std::vector<std::string> behind_none;
-    for (const RunResult* r : runs)
-      if (number(r->metrics, "behind.robots").value_or(0) == 0) behind_none.push_back(run_name(*r));
-    if (behind_none.size() == runs.size())
-      clauses.push_back("every contender brings every robot past the obstacles");
+  // Which leave robots behind, how many, and how many of those a trap holds (stuck).
+  std::vector<std::string> behind;
+  for (const RunResult* r : runs) {
+    const long long n = static_cast<long long>(number(r->metrics, "behind.robots").value_or(0));
+    const long long stuck = static_cast<long long>(number(r->metrics, "stuck.robots").value_or(0));
+    if (n == 0) continue;
+    behind.push_back(stuck > 0 ? fmt::format("{} ({}, {} of them stuck)", run_name(*r), n, stuck)
+                               : fmt::format("{} ({})", run_name(*r), n));
   }
+  if (behind.empty())
+    clauses.push_back(runs.size() == 1 ? "it brings every robot past the obstacles"
+                                       : "every contender brings every robot past the obstacles");
+  else
+    clauses.push_back(
+        fmt::format("robots are left behind the obstacles at the last step by {}", listed(behind)));
   for (auto& c : safety_clauses(runs)) clauses.push_back(std::move(c));
   // The least detour, and those within 0.05% of it share it.
   if (runs.size() > 1) {

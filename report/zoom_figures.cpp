@@ -51,7 +51,8 @@ void add_grid_and_zooms(render::Renderer& renderer, const render::Scene& scene, 
         render::Renderer& r;
         ~Restore() { r.set_text_scale(1.0); }
       } restore{renderer};
-      renderer.set_text_scale(kGridTextScale);
+      // Past three runs a row the panels are narrow: the renderer's own print keeps their titles apart.
+      renderer.set_text_scale(section.runs.size() > render::kMaxGridBesideZoom ? 1.0 : kGridTextScale);
       return renderer.grid(scene, steps);
     }();
     times.render += since(t0);
@@ -59,7 +60,13 @@ void add_grid_and_zooms(render::Renderer& renderer, const render::Scene& scene, 
     t0 = Clock::now();
     render::write_frame(store.path(name), grid);
     times.write += since(t0);
-    std::string caption = fmt::format("One row per step, one column per {} ({}), one camera.", each, methods);
+    std::string list;
+    for (int st : steps) list += (list.empty() ? "" : ", ") + std::to_string(st);
+    std::string caption =
+        section.runs.size() > render::kMaxGridBesideZoom
+            ? fmt::format("One row per step (steps {} from the top), one column per {} ({}), one camera.",
+                          list, each, methods)
+            : fmt::format("One row per step, one column per {} ({}), one camera.", each, methods);
     if (scene.zoom)
       caption += fmt::format(
           " {}: each {} zoomed on {}, robots at their true radius {}, the tracked "
