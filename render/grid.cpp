@@ -144,19 +144,24 @@ Frame Renderer::trajectories_zoom(const Scene& scene) {
   if (!scene.zoom) throw RenderError(scene.scenario->name + " has no obstacles to zoom on");
   Impl& r = *impl_;
   const int count = int(scene.runs.size()) + 1;
-  const int panel_w = width() / count;
+  // Past kMaxGridBesideZoom runs the panels wrap into two rows, each at least a quarter of the width.
+  const bool wrap = int(scene.runs.size()) > kMaxGridBesideZoom;
+  const int cols = wrap ? (count + 1) / 2 : count;
+  const int panel_w = width() / cols;
   const int h = panel_height_for(*scene.zoom, panel_w, r.font(), int(8 * r.font()), height());
-  Frame f = r.begin(scene, "trajectories_zoom", panel_w * count, h);
+  const auto place = [&](int k) { return PixelRect{panel_w * (k % cols), h * (k / cols), panel_w, h}; };
+  Frame f = r.begin(scene, "trajectories_zoom", panel_w * cols, h * ((count + cols - 1) / cols));
   std::string all;
-  PixelRect both{panel_w * (count - 1), 0, panel_w, h};
+  PixelRect both = place(count - 1);
   const Camera cb = panel_camera(*scene.zoom, both, r.font());
   PanelText both_text{both, cb, "", {}, std::nullopt};
   for (size_t i = 0; i < scene.runs.size(); ++i) {
     const RunResult& run = *scene.runs[i];
     const int last = (run.frames() - 1) * run.save_every;
-    const PixelRect panel{panel_w * int(i), 0, panel_w, h};
+    const PixelRect panel = place(int(i));
     const Camera c = panel_camera(*scene.zoom, panel, r.font());
-    PanelText text{panel, c, fmt::format("{} · paths", run_name(run)), {}, std::nullopt};
+    PanelText text{
+        panel, c, wrap ? run_name(run) : fmt::format("{} · paths", run_name(run)), {}, std::nullopt};
     r.paths(scene, run, c, text, false);
     r.obstacles(scene, c);
     for (size_t k = 0; k < scene.scenario->tracked.size(); ++k)
@@ -179,9 +184,10 @@ Frame Renderer::trajectories_zoom(const Scene& scene) {
                    run_colour(scene.scenario->named_contenders, run.method, i),
                    i == 0 ? std::to_string(id) : "", kText, both_text);
   }
-  both_text.title = scene.scenario->named_contenders ? "tracked · every contender"
-                    : scene.runs.size() == 2         ? "tracked · both"
-                                                     : "tracked · every run";
+  both_text.title = wrap                               ? "tracked · all"
+                    : scene.scenario->named_contenders ? "tracked · every contender"
+                    : scene.runs.size() == 2           ? "tracked · both"
+                                                       : "tracked · every run";
   r.texts.push_back(std::move(both_text));
   f.panels.push_back({all, last, cb});
   r.finish(f);

@@ -53,8 +53,8 @@ render::Image draw(const Scenario& scenario, const std::vector<RunResult>& runs,
     std::vector<const TrackedSeries*> share;
     for (const RunResult& r : runs)
       if (&r != &wall) share.push_back(&r.tracked.at(0));
-    return report::render_plot(
-        report::distance_plot(scenario, Method::polygon_wall, wall.tracked.at(0), share), kPlotScale);
+    return report::render_plot(report::distance_plot(scenario, "polygon_wall", wall.tracked.at(0), share),
+                               kPlotScale);
   }
   if (kind == "compare_min_wall")
     return report::render_plot(report::min_wall_plot(scenario, all), kPlotScale);

@@ -30,7 +30,7 @@ TrackedSeries tracked(double dip) {
 
 TEST(DistancePlot, HasEveryNeighbourTheWallAndBothContactLines) {
   const TrackedSeries t = tracked(0.6);
-  const PlotSpec p = distance_plot(one_obstacle(), Method::polygon_wall, t);
+  const PlotSpec p = distance_plot(one_obstacle(), "polygon_wall", t);
   ASSERT_EQ(p.series.size(), 5u);
   EXPECT_EQ(p.series[0].label, "to robot 19");
   EXPECT_EQ(p.series[3].label, "to robot 99");
@@ -46,14 +46,14 @@ TEST(DistancePlot, HasEveryNeighbourTheWallAndBothContactLines) {
 
 TEST(DistancePlot, SharesItsRangeWithTheOtherMethod) {
   const TrackedSeries mine = tracked(0.6), other = tracked(0.05);
-  const PlotSpec p = distance_plot(one_obstacle(), Method::potential, mine, {&other});
+  const PlotSpec p = distance_plot(one_obstacle(), "potential", mine, {&other});
   EXPECT_NE(std::find(p.y_include.begin(), p.y_include.end(), 0.05), p.y_include.end());
 }
 
 TEST(DistancePlot, NoWallWithoutObstacles) {
   const Scenario sc =
       polywall::testing::test_scenario(R"({"swarm": {"robot_radius": 0.1}, "obstacles": []})");
-  const PlotSpec p = distance_plot(sc, Method::potential, tracked(0.6));
+  const PlotSpec p = distance_plot(sc, "potential", tracked(0.6));
   EXPECT_EQ(p.series.size(), 4u);
   EXPECT_EQ(p.refs.size(), 1u);
 }

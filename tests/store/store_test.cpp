@@ -65,6 +65,7 @@ TEST_F(RunStore, FindsTheRunItWroteBitForBit) {
 TEST_F(RunStore, AnotherScenariosRunIsNotFound) {
   Scenario other = sc_;
   other.hash = "another";
+  for (Contender& c : other.contenders) c.hash = other.hash;  // a run is matched by its contender's hash
   EXPECT_FALSE(find_run(dir_, other, *find_contender(other, "potential")));
   EXPECT_FALSE(find_run(dir_ + "/nowhere", sc_, *find_contender(sc_, "potential")));
 }
