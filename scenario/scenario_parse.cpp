@@ -15,6 +15,7 @@
 #include "scenario/obstacle_transform.h"
 #include "scenario/scenario.h"
 #include "scenario/scenario_safety.h"
+#include "scenario/stage_reader.h"
 #include "scenario/text.h"
 
 namespace polywall {
@@ -94,20 +95,15 @@ CollisionDef read_collision(const Reader& rd, const json& j, double spacing) {
   const std::string p = "control.collision";
   CollisionDef c;
   c.r_e = 2.1 * spacing;
-  if (j.is_string()) {
-    const std::string law = j.get<std::string>();
-    if (law == "gaussian") return c;
-    if (law == "mps") rd.fail(p, "expected an object for mps: {\"law\": \"mps\", \"solver\": \"central\"}");
-    rd.fail(p, fmt::format("expected \"gaussian\" or an object {{\"law\": \"mps\", ...}}, got \"{}\"", law));
-  }
-  if (!j.is_object()) rd.fail(p, "expected \"gaussian\" or an object {\"law\": \"mps\", ...}");
-  rd.check_keys(j, p, {"law", "solver", "rounds", "r_e", "beta", "relaxation"});
-  const std::string law = rd.string(rd.required(j, p, "law"), p + ".law");
-  if (law == "gaussian") {
-    if (j.size() > 1) rd.fail(p, "the gaussian law takes no other keys (they belong to mps)");
-    return c;
-  }
-  if (law != "mps") rd.fail(p + ".law", fmt::format("expected \"gaussian\" or \"mps\", got \"{}\"", law));
+  const StageShape shape{p,
+                         "law",
+                         "gaussian",
+                         {"mps"},
+                         {"law", "solver", "rounds", "r_e", "beta", "relaxation"},
+                         "an object for mps: {\"law\": \"mps\", \"solver\": \"central\"}",
+                         "the gaussian law takes no other keys (they belong to mps)",
+                         ""};
+  if (read_stage_law(rd, j, shape) == shape.off) return c;
   c.law = CollisionLaw::mps;
   if (j.contains("solver")) {
     const std::string s = rd.string(j["solver"], p + ".solver");
@@ -137,24 +133,16 @@ CollisionDef read_collision(const Reader& rd, const json& j, double spacing) {
 GuidanceDef read_guidance(const Reader& rd, const json& j) {
   const std::string p = "control.guidance";
   GuidanceDef g;
-  const char* expected = "expected \"straight\" or an object {\"field\": \"harmonic\", ...}";
-  if (j.is_string()) {
-    const std::string s = j.get<std::string>();
-    if (s == "straight") return g;
-    if (s == "harmonic") rd.fail(p, "expected an object for the field: {\"field\": \"harmonic\"}");
-    rd.fail(p, fmt::format("{}, got \"{}\"", expected, s));
-  }
-  if (!j.is_object()) rd.fail(p, expected);
-  rd.check_keys(
-      j, p,
-      {"field", "walls", "spacing", "inflation", "upstream", "downstream", "side", "stuck_angle", "blend"});
-  const std::string field = rd.string(rd.required(j, p, "field"), p + ".field");
-  if (field == "straight") {
-    if (j.size() > 1) rd.fail(p, "the straight goal term takes no other keys (they belong to the field)");
-    return g;
-  }
-  if (field != "harmonic")
-    rd.fail(p + ".field", fmt::format("expected \"straight\" or \"harmonic\", got \"{}\"", field));
+  const StageShape shape{
+      p,
+      "field",
+      "straight",
+      {"harmonic"},
+      {"field", "walls", "spacing", "inflation", "upstream", "downstream", "side", "stuck_angle", "blend"},
+      "an object for the field: {\"field\": \"harmonic\"}",
+      "the straight goal term takes no other keys (they belong to the field)",
+      ""};
+  if (read_stage_law(rd, j, shape) == shape.off) return g;
   g.field = Guidance::harmonic;
   if (j.contains("walls")) {
     const std::string w = rd.string(j["walls"], p + ".walls");

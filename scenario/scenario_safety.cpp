@@ -5,6 +5,7 @@
 #include "scenario/formation.h"
 #include "scenario/geometry.h"
 #include "scenario/names.h"
+#include "scenario/stage_reader.h"
 
 namespace polywall {
 
@@ -22,23 +23,16 @@ SafetyDef default_safety(double r, double spacing) {
 SafetyDef read_safety(const JsonReader<json>& rd, const json& j, double r, double spacing) {
   const std::string p = "control.safety";
   SafetyDef d = default_safety(r, spacing);
-  const char* expected = "expected \"none\" or an object {\"filter\": \"barrier\", ...}";
-  if (j.is_string()) {
-    const std::string f = j.get<std::string>();
-    if (f == "none") return d;
-    if (f == "barrier") rd.fail(p, "expected an object for the barrier filter: {\"filter\": \"barrier\"}");
-    rd.fail(p, fmt::format("{}, got \"{}\"", expected, f));
-  }
-  if (!j.is_object()) rd.fail(p, expected);
-  rd.check_keys(j, p,
-                {"filter", "gamma", "pair_margin", "wall_margin", "pair_range", "wall_range", "max_step"});
-  const std::string name = rd.string(rd.required(j, p, "filter"), p + ".filter");
-  const std::optional<SafetyFilter> f = parse_safety_filter(name);
-  if (!f) rd.fail(p + ".filter", fmt::format("expected \"none\" or \"barrier\", got \"{}\"", name));
-  if (*f == SafetyFilter::none) {
-    if (j.size() > 1) rd.fail(p, "the filter \"none\" takes no other keys (they belong to \"barrier\")");
-    return d;
-  }
+  const StageShape shape{
+      p,
+      "filter",
+      safety_filter_name(SafetyFilter::none),
+      {safety_filter_name(SafetyFilter::barrier)},
+      {"filter", "gamma", "pair_margin", "wall_margin", "pair_range", "wall_range", "max_step"},
+      "an object for the barrier filter: {\"filter\": \"barrier\"}",
+      "the filter \"none\" takes no other keys (they belong to \"barrier\")",
+      ""};
+  if (read_stage_law(rd, j, shape) == shape.off) return d;
   d.filter = SafetyFilter::barrier;
   const auto read = [&](const char* key, double& out) {
     if (j.contains(key)) out = rd.number(j[key], p + "." + key);
