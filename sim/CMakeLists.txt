@@ -3,6 +3,7 @@ add_library(polywall_sim
   forces.cpp
   repulsion.cpp
   mps.cpp
+  nominal_input.cpp
   navigation_field.cpp
   field_held.cpp
   safety_solver.cpp

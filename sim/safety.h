@@ -95,7 +95,6 @@ struct SafetyState {
   std::vector<int> on_keys;
   std::vector<unsigned char> on_count;
   std::vector<int> pair_rows;
-  SafetyPairs table;  // the MPS law's pairs within pair_range
   SafetyTotals totals;
 };
 

@@ -35,27 +35,31 @@ Simulation::Simulation(const Scenario& sc, Method method, int steps, int save_ev
       lattice_(make_lattice(sc.swarm, sc.control)),
       p_(start_positions(sc.swarm)),
       u_(2, sc.swarm.count()),
-      // The wall law reads s below H, the metrics below r and the safety filter below wall_range: farther
-      // distances need not be exact.
-      exact_below_(
-          std::max({sc.swarm.robot_radius, method == Method::polygon_wall ? sc.polygon_wall->H : 0.0,
-                    sc.control.safety.filter == SafetyFilter::barrier ? sc.control.safety.wall_range : 0.0})),
       pool_(std::max(1, threads)),
-      part_pairs_(pool_.size()),
-      part_ran_away_(pool_.size(), 0),
       recorder_(sc, lattice_, steps, p_, sink ? sink->step_sink() : nullptr),
       kept_(sink ? nullptr : std::make_unique<MemoryFrames>(steps / save_every_ + 1, sc.swarm.count())),
-      sink_(sink ? sink : kept_.get()) {
+      sink_(sink ? sink : kept_.get()),
+      field_(sc.control.guidance.field == Guidance::harmonic && !sc.obstacles.empty()
+                 ? (field ? std::move(field)
+                          : std::make_shared<const NavigationField>(solve_navigation_field(sc)))
+                 : nullptr),
+      // The wall law reads s below H, the metrics below r and the safety filter below wall_range: farther
+      // distances need not be exact.
+      ctx_{sc,
+           lattice_,
+           field_.get(),
+           pool_,
+           recorder_,
+           std::max({sc.swarm.robot_radius, method == Method::polygon_wall ? sc.polygon_wall->H : 0.0,
+                     sc.control.safety.filter == SafetyFilter::barrier ? sc.control.safety.wall_range : 0.0}),
+           {},
+           {},
+           {}},
+      nominal_(make_nominal_input(sc, method, sc.control.safety.filter == SafetyFilter::barrier)) {
   out_.method = method;
   out_.steps = steps;
   out_.save_every = save_every_;
-  if (sc.control.collision.law == CollisionLaw::mps) {
-    mps_ = std::make_unique<MpsState>();
-    init_mps_state(sc.control.collision, sc.swarm.spacing, sc.swarm.count(), *mps_);
-    out_.pressure.resize(sc.swarm.count(), steps / save_every_ + 1);
-  }
-  if (sc.control.guidance.field == Guidance::harmonic && !sc.obstacles.empty())
-    field_ = field ? std::move(field) : std::make_shared<const NavigationField>(solve_navigation_field(sc));
+  if (nominal_->mps()) out_.pressure.resize(sc.swarm.count(), steps / save_every_ + 1);
   if (sc.control.safety.filter == SafetyFilter::barrier) {
     safety_ = std::make_unique<SafetyState>();
     init_safety_state(sc.swarm.count(), *safety_);
@@ -65,97 +69,45 @@ Simulation::Simulation(const Scenario& sc, Method method, int steps, int save_ev
 
 Simulation::~Simulation() = default;
 
+// docs/model.md, "One step": the preferred input and the method's nominal input, then the filter, all read
+// from p[k]; then p[k] is measured and, before the last step, advanced by their sum.
 bool Simulation::step() {
   if (k_ > steps_) return false;
-  if (k_ % save_every_ == 0) sink_->save({k_ / save_every_, k_, &p_});
-  const double collision = 2 * sc_.swarm.robot_radius;
-  const int n = static_cast<int>(p_.cols());
-  // The MPS pressure is one solve over the whole swarm (sim/mps.h): its step keeps the robots in one part,
-  // and its pairs within r_e are found on their own.
-  const int parts = mps_ ? 1 : pool_.size();
-  if (mps_) {
-    const double pair_reach = safety_pair_reach(sc_.control.safety);
-    measure_pairs(p_, std::max({sc_.control.collision.r_e, collision, pair_reach}), collision,
-                  mps_->candidates, pairs_, recorder_.pair_collided());
-    // Now, while the candidates are those of p[k]: the pressure pass may rebuild them at p*.
-    if (safety_) build_safety_pairs(p_, mps_->candidates, pair_reach, safety_->table);
-  } else {
-    update_pair_list(p_, sc_.control, collision, parts, pair_list_, &pool_);
-  }
-  prepare_obstacle_distances(n, sc_.obstacles, parts, od_, od_parts_);
-  // Each part sums every input term for its robots, in the order one thread would (sim/step_pool.h).
-  const auto terms = [&](int q, RobotRange r) {
-    u_.middleCols(r.lo, r.size()).setZero();
-    add_formation_input(p_, lattice_, sc_.swarm.spacing, sc_.control, u_, r);
-    if (field_)
-      add_guided_goal_input(p_, lattice_.x_goal, sc_.control, *field_, u_, r);
-    else
-      add_goal_input(p_, lattice_, sc_.control, u_, r);
-    if (!mps_)
-      add_repulsion_input(sc_.control, collision, u_, part_pairs_[q], recorder_.pair_collided(), pair_list_,
-                          q);
-    measure_obstacle_distances(p_, sc_.obstacles, od_, exact_below_, r, od_parts_, q);
-    if (method_ == Method::polygon_wall)
-      add_polygon_wall_input(od_, *sc_.polygon_wall, u_, r);
-    else
-      add_potential_input(p_, sc_.obstacles, *sc_.potential, sc_.control.alpha, sc_.swarm.robot_radius, u_,
-                          r);
-    // Also catches NaN.
-    part_ran_away_[q] = !(u_.middleCols(r.lo, r.size()).array().abs() < kRunawayDistance).all();
-  };
-  if (mps_) {
-    terms(0, {0, n});
-  } else {
-    pool_.run([&](int q) { terms(q, {pair_list_.part_start[q], pair_list_.part_start[q + 1]}); });
-    pairs_ = part_pairs_[0];
-    for (int q = 1; q < parts; ++q) merge_pair_stats(pairs_, part_pairs_[q]);
-  }
-  settle_obstacle_minimum(p_, sc_.obstacles, od_, exact_below_, od_parts_, &pool_);
-  if (mps_) {  // p* = p + u_f + u_g + u_o, then the pressure correction (sim/mps.h)
-    add_mps_pressure_input(p_, sc_.obstacles, sc_.swarm.spacing, u_, *mps_);
-    if (k_ % save_every_ == 0) out_.pressure.col(k_ / save_every_) = mps_->P;
-    part_ran_away_[0] = !(u_.array().abs() < kRunawayDistance).all();
-  }
-  const bool nominal_ran_away = std::count(part_ran_away_.begin(), part_ran_away_.end(), 1) > 0;
-  bool filter_ran_away = false;
-  if (safety_ && !nominal_ran_away) filter_ran_away = filter_inputs();
-  recorder_.record(k_, p_, pairs_, od_, &pool_);
+  save_frame();
+  const bool nominal_ran_away = nominal_input();
+  const bool filter_ran_away = safety_ && !nominal_ran_away && filter_inputs();
+  recorder_.record(k_, p_, ctx_.pairs, ctx_.od, &pool_);
   if (nominal_ran_away || filter_ran_away) {
     Eigen::Matrix2Xd filter_term;
     if (filter_ran_away) filter_term = u_ - safety_->u_nom;
-    runaway_ = find_runaway(sc_, method_, lattice_, p_, k_, mps_.get(),
+    runaway_ = find_runaway(sc_, method_, lattice_, p_, k_, nominal_->mps(),
                             filter_ran_away ? &filter_term : nullptr, field_.get());
   }
   if (k_ == steps_ || runaway_) {
     k_++;  // the last state is measured, not advanced
     return false;
   }
-  for_ranges(&pool_, static_cast<int>(p_.cols()),
-             [&](int, RobotRange r) { p_.middleCols(r.lo, r.size()) += u_.middleCols(r.lo, r.size()); });
-  recorder_.add_displacement(u_, &pool_);
+  advance();
   k_++;
   return true;
 }
 
+void Simulation::save_frame() {
+  if (k_ % save_every_ == 0) sink_->save({k_ / save_every_, k_, &p_});
+}
+
+bool Simulation::nominal_input() {
+  const bool ran_away = nominal_->compute(p_, ctx_, u_);
+  if (const MpsState* mps = nominal_->mps(); mps && k_ % save_every_ == 0)
+    out_.pressure.col(k_ / save_every_) = mps->P;
+  return ran_away;
+}
+
 bool Simulation::filter_inputs() {
-  const SafetyDef& def = sc_.control.safety;
   const int n = static_cast<int>(p_.cols());
   std::vector<char> ran_away(pool_.size(), 0);
   for_ranges(&pool_, n, [&](int q, RobotRange r) {
-    if (mps_)
-      apply_safety_filter(
-          p_, sc_.obstacles, od_, def,
-          [&](int i, RowBuffer& rows, int at, int) {
-            return table_rows(p_, safety_->table, i, def, rows, at);
-          },
-          u_, *safety_, r);
-    else
-      apply_safety_filter(
-          p_, sc_.obstacles, od_, def,
-          [&](int i, RowBuffer& rows, int at, int before) {
-            return pair_list_rows(pair_list_, i, def, rows, at, before);
-          },
-          u_, *safety_, r);
+    nominal_->filter(p_, ctx_, *safety_, u_, r);
     ran_away[q] = !(u_.middleCols(r.lo, r.size()).array().abs() < kRunawayDistance).all();
   });
   if (k_ % save_every_ == 0) out_.correction.col(k_ / save_every_) = safety_->correction;
@@ -163,10 +115,16 @@ bool Simulation::filter_inputs() {
   return std::count(ran_away.begin(), ran_away.end(), 1) > 0;
 }
 
+void Simulation::advance() {
+  for_ranges(&pool_, static_cast<int>(p_.cols()),
+             [&](int, RobotRange r) { p_.middleCols(r.lo, r.size()) += u_.middleCols(r.lo, r.size()); });
+  recorder_.add_displacement(u_, &pool_);
+}
+
 RunResult Simulation::finish() {
   recorder_.finish(p_, method_, out_);
   if (kept_) out_.trajectory = kept_->take();
-  if (mps_) write_pressure_metrics(*mps_, out_.metrics);
+  if (const MpsState* mps = nominal_->mps()) write_pressure_metrics(*mps, out_.metrics);
   if (field_) {
     out_.metrics.has_field = true;
     out_.metrics.field_nodes = field_->nodes();

@@ -9,6 +9,7 @@
 #include "sim/forces.h"
 #include "sim/metrics.h"
 #include "sim/neighbour_grid.h"
+#include "sim/nominal_input.h"
 #include "sim/run.h"
 #include "sim/runaway.h"
 #include "sim/step_pool.h"
@@ -23,7 +24,6 @@ inline constexpr int kMinRobotsPerThread = 8'000;
 // kMinRobotsPerThread robots.
 int threads_for_robots(int robots, int threads);
 
-struct MpsState;
 struct SafetyState;
 
 class Simulation {
@@ -54,9 +54,14 @@ class Simulation {
   RunResult finish();
 
  private:
-  // The safety filter over this step's nominal inputs u_ (sim/safety.h), split across the pool; true when a
-  // filtered input is not finite or absurdly large.
+  // The stages of one step, in order (docs/model.md, "One step"); each is one call of step().
+  void save_frame();
+  // The preferred input and the method's nominal input into u_; true when one ran away.
+  bool nominal_input();
+  // The safety filter over u_ (sim/safety.h), split across the pool; true when a filtered input ran away.
   bool filter_inputs();
+  // p[k+1] = p[k] + u, and the path lengths.
+  void advance();
 
   const Scenario& sc_;
   Method method_;
@@ -66,23 +71,16 @@ class Simulation {
   Lattice lattice_;
   Eigen::Matrix2Xd p_;  // position of robot (2 x N)
   Eigen::Matrix2Xd u_;  // this step's input, all terms summed (2 x N)
-  ObstacleDistances od_;
-  double exact_below_;  // obstacle distances below this are exact (sim/forces.h)
-  PairStats pairs_;
-  PairList pair_list_;
   StepPool pool_;
-  std::vector<PairStats> part_pairs_;  // each part's pair stats (threads)
-  ObstacleParts od_parts_;
-  std::vector<char> part_ran_away_;  // each part: an input not finite or absurdly large (threads)
   MetricsRecorder recorder_;
   RunResult out_;
   std::unique_ptr<MemoryFrames> kept_;  // the frames, when no sink was given
   FrameSink* sink_;                     // kept_, or the sink given
-  // The MPS pressure's state (sim/mps.h) when control.collision.law is mps, else null. Behind a pointer so
-  // that Eigen's sparse solvers stay out of this header.
-  std::unique_ptr<MpsState> mps_;
   // The navigation field when control.guidance is harmonic and the scenario has obstacles, else null.
   std::shared_ptr<const NavigationField> field_;
+  StepContext ctx_;  // what every stage reads and writes besides p_ and u_
+  // The method's nominal input with its collision law (sim/nominal_input.h).
+  std::unique_ptr<NominalInput> nominal_;
   // The safety filter's state (sim/safety.h) when control.safety is on, else null.
   std::unique_ptr<SafetyState> safety_;
 };

@@ -1,0 +1,54 @@
+// The step's stages before the filter (docs/model.md, "One step"): the preferred input (formation and goal,
+// straight or along the navigation field), then the method's nominal input behind one interface, one
+// implementation per method and collision law. The step (sim/simulation.cpp) calls them only through it.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+
+#include "scenario/formation.h"
+#include "scenario/scenario.h"
+#include "sim/forces.h"
+#include "sim/metrics.h"
+#include "sim/step_pool.h"
+
+namespace polywall {
+
+struct NavigationField;
+struct MpsState;
+struct SafetyState;
+
+// What every stage of one run reads and writes besides the positions: built once by the simulation.
+struct StepContext {
+  const Scenario& sc;
+  const Lattice& lattice;
+  const NavigationField* field;  // the goal term's field, or null for the paper's straight pull
+  StepPool& pool;
+  MetricsRecorder& recorder;  // its pair_collided() flags are written where the pairs are measured
+  double exact_below;         // obstacle distances below this are exact (sim/forces.h)
+  ObstacleDistances od;       // every robot's distances to the obstacles at p[k]
+  ObstacleParts od_parts;
+  PairStats pairs;  // the closest pair and the collisions at p[k], for the metrics
+};
+
+// The preferred input of robots r: u_f (eq. 24) plus u_g (section 3.2, or along the field), written over u.
+void preferred_input(const Eigen::Matrix2Xd& p, const StepContext& ctx, Eigen::Matrix2Xd& u, RobotRange r);
+
+// One method's nominal input with its collision law.
+class NominalInput {
+ public:
+  virtual ~NominalInput() = default;
+  // u (2 x N) = the preferred input plus the method's terms, all read from p[k]; ctx.od and ctx.pairs are
+  // measured at p[k] on the way. True when an input ran away (not finite, or absurdly large).
+  virtual bool compute(const Eigen::Matrix2Xd& p, StepContext& ctx, Eigen::Matrix2Xd& u) = 0;
+  // The safety filter (sim/safety.h) over u for robots r, with the pairs this step's law found at p[k].
+  virtual void filter(const Eigen::Matrix2Xd& p, StepContext& ctx, SafetyState& safety, Eigen::Matrix2Xd& u,
+                      RobotRange r) = 0;
+  // The MPS pressure's state, for the run's pressure frames, metrics and runaway report; else null.
+  virtual const MpsState* mps() const { return nullptr; }
+};
+
+// The implementation for `method` and the scenario's control.collision.
+std::unique_ptr<NominalInput> make_nominal_input(const Scenario& scenario, Method method, bool filtered);
+
+}  // namespace polywall
