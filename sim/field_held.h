@@ -5,7 +5,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "sim/navigation_field.h"
+#include "sim/field_grid.h"
 
 namespace polywall {
 
