@@ -12,6 +12,7 @@ add_executable(polywall_report_tests
   sweep_escaping_test.cpp
   heatmap_test.cpp
   player_data_test.cpp
+  contenders_test.cpp
 )
 target_link_libraries(polywall_report_tests PRIVATE polywall_report polywall_test_common nlohmann_json::nlohmann_json
                       GTest::gmock GTest::gtest_main polywall_warnings)
