@@ -1,6 +1,7 @@
 add_executable(polywall_render_tests
   camera_test.cpp
   pixels_test.cpp
+  contenders_grid_test.cpp
   png_test.cpp
   video_test.cpp
 )
