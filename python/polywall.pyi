@@ -34,6 +34,9 @@ class Scenario:
     @property
     def methods(self) -> list[str]: ...
     @property
+    def contenders(self) -> list[str]:
+        """What simulate compares, in order: the names of its `contenders`, or else its methods'."""
+    @property
     def tracked(self) -> list[int]: ...
     @property
     def hash(self) -> str: ...
@@ -82,12 +85,14 @@ def parse_scenario(text: str, source: str = "<string>") -> Scenario:
 Progress = Callable[[int, int], object]
 
 @overload
-def simulate(scenario: Scenario, method: MethodName, *, steps: Optional[int] = None, save_every: int = 1,
+def simulate(scenario: Scenario, method: str, *, steps: Optional[int] = None, save_every: int = 1,
              threads: int = 0, progress: Optional[Progress] = None) -> Result: ...
 @overload
-def simulate(scenario: Scenario, method: Optional[Sequence[MethodName]] = None, *,
+def simulate(scenario: Scenario, method: Optional[Sequence[str]] = None, *,
              steps: Optional[int] = None, save_every: int = 1, threads: int = 0, progress: Optional[Progress] = None) -> dict[str, Result]:
-    """Simulates one method (-> Result) or several side by side (-> {method: Result}), the GIL released.
+    """Simulates one contender (-> Result) or several side by side (-> {name: Result}), the GIL released.
+    A name is a contender's (Scenario.contenders: a scenario without `contenders` names them after its
+    methods); None is every contender, in the scenario's order.
 
     progress receives (steps done, steps total); an exception raised in it stops the run.
     Raises ScenarioError for bad arguments, SimulationError when a run diverges.

@@ -87,6 +87,14 @@ void add_scenario(py::module_& m) {
           "methods", [](const PyScenario& s) { return method_names(s.scenario); },
           "The methods it defines parameters for, of 'potential' and 'polygon_wall', in that order.")
       .def_property_readonly(
+          "contenders",
+          [](const PyScenario& s) {
+            std::vector<std::string> out;
+            for (const Contender& c : s.scenario.contenders) out.push_back(c.name);
+            return out;
+          },
+          "What simulate compares, in order: the names of its `contenders`, or else its methods'.")
+      .def_property_readonly(
           "tracked", [](const PyScenario& s) { return s.scenario.tracked; },
           "The tracked robots' 1-based ids (their distances are in Result.tracked).")
       .def_property_readonly(

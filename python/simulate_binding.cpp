@@ -12,6 +12,7 @@
 #include "python/bindings.h"
 #include "python/result.h"
 #include "scenario/text.h"
+#include "sim/contenders.h"
 #include "sim/run.h"
 
 namespace py = pybind11;
@@ -20,25 +21,37 @@ namespace polywall::python {
 
 namespace {
 
-std::vector<Method> select_methods(const Scenario& sc, const py::object& method) {
-  if (method.is_none()) return sc.methods();
+// The contenders `method` names: one name or a list, each a contender's (a scenario without contenders
+// names them after its methods), or None for all of them, in the scenario's order.
+std::vector<Contender> select_contenders(const Scenario& sc, const py::object& method) {
+  if (method.is_none()) return sc.contenders;
   std::vector<std::string> names;
   if (py::isinstance<py::str>(method))
     names.push_back(method.cast<std::string>());
   else
     names = method.cast<std::vector<std::string>>();
-  std::vector<Method> out;
+  std::vector<std::string> known;
+  for (const Contender& c : sc.contenders) known.push_back(c.name);
+  std::vector<Contender> out;
   for (const std::string& name : names) {
+    if (const Contender* c = find_contender(sc, name)) {
+      out.push_back(*c);
+      continue;
+    }
     const std::optional<Method> m = parse_method(name);
-    if (!m) {
+    if (m && !sc.named_contenders && !sc.has_method(*m))
+      throw ScenarioError(
+          fmt::format("method '{}': {} defines no methods.{} parameters", name, sc.source, name));
+    if (!sc.named_contenders) {
       const std::string near = nearest_word(name, {"potential", "polygon_wall"});
       throw ScenarioError(fmt::format("method '{}': expected potential or polygon_wall{}", name,
                                       near.empty() ? "" : fmt::format(" (did you mean '{}'?)", near)));
     }
-    if (!sc.has_method(*m))
-      throw ScenarioError(
-          fmt::format("method '{}': {} defines no methods.{} parameters", name, sc.source, name));
-    out.push_back(*m);
+    const std::string near = nearest_word(name, known);
+    std::string list;
+    for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+    throw ScenarioError(fmt::format("contender '{}': {} has no such contender (it has {}){}", name, sc.source,
+                                    list, near.empty() ? "" : fmt::format("; did you mean '{}'?", near)));
   }
   return out;
 }
@@ -52,13 +65,13 @@ struct Stopped {};
 // threads rarely wait. Each delivery also lets Python see signals, so Ctrl-C stops a long run.
 class ProgressRelay {
  public:
-  ProgressRelay(py::object callback, const std::vector<Method>& methods, int steps)
+  ProgressRelay(py::object callback, const std::vector<Contender>& contenders, int steps)
       : callback_(std::move(callback)),
-        methods_(methods),
-        done_(methods.size(), 0),
-        total_(static_cast<long long>(steps) * static_cast<long long>(methods.size())) {}
+        done_(contenders.size(), 0),
+        total_(static_cast<long long>(steps) * static_cast<long long>(contenders.size())) {}
 
-  void operator()(Method method, int done, int total) {
+  // Contender `index` has done `done` of its `total` steps.
+  void operator()(size_t index, int done, int total) {
     if (stopped_) throw Stopped{};
     const auto now = Clock::now().time_since_epoch().count();
     if (done < total && now < next_) return;
@@ -67,8 +80,7 @@ class ProgressRelay {
     if (stopped_) throw Stopped{};
     try {
       if (PyErr_CheckSignals() != 0) throw py::error_already_set();
-      for (size_t i = 0; i < methods_.size(); ++i)
-        if (methods_[i] == method) done_[i] = done;
+      done_[index] = done;
       long long sum = 0;
       for (long long d : done_) sum += d;
       if (!callback_.is_none()) callback_(sum, total_);
@@ -89,8 +101,7 @@ class ProgressRelay {
   static constexpr std::chrono::milliseconds kProgressInterval{100};
   std::atomic<Clock::rep> next_{0};  // no delivery before this time, except a method's last
   py::object callback_;
-  std::vector<Method> methods_;
-  std::vector<long long> done_;  // steps done per method, in `methods_` order
+  std::vector<long long> done_;  // steps done per contender, in their order
   long long total_;
   std::atomic<bool> stopped_{false};
   std::optional<py::error_already_set> error_;
@@ -99,7 +110,7 @@ class ProgressRelay {
 py::object simulate(const PyScenario& s, const py::object& method, std::optional<int> steps, int save_every,
                     int threads, const py::object& progress) {
   const Scenario& sc = s.scenario;
-  const std::vector<Method> methods = select_methods(sc, method);
+  const std::vector<Contender> contenders = select_contenders(sc, method);
   if (steps && *steps < 0) throw ScenarioError(fmt::format("steps={}: expected 0 or more", *steps));
   if (save_every < 1) throw ScenarioError(fmt::format("save_every={}: expected 1 or more", save_every));
   if (threads < 0) throw ScenarioError(fmt::format("threads={}: expected 0 (one per core) or more", threads));
@@ -109,21 +120,28 @@ py::object simulate(const PyScenario& s, const py::object& method, std::optional
   RunOptions opt;
   opt.steps = steps.value_or(sc.steps);
   opt.save_every = save_every;
-  ProgressRelay relay(progress, methods, *opt.steps);
-  opt.progress = [&relay](Method m, int done, int total) { relay(m, done, total); };
+  ProgressRelay relay(progress, contenders, *opt.steps);
 
   std::vector<RunResult> runs;
   try {
     py::gil_scoped_release release;
-    runs = simulate_methods(sc, methods, opt, threads);
+    runs = simulate_contenders(
+        sc, contenders,
+        [&](const Contender& c) {
+          RunOptions o = opt;
+          o.progress = [&relay, i = static_cast<size_t>(&c - contenders.data())](
+                           Method, int done, int total) { relay(i, done, total); };
+          return o;
+        },
+        threads);
   } catch (const Stopped&) {
     relay.raise_if_stopped();
     throw;
   }
   py::dict out;
-  for (RunResult& run : runs) {
-    const std::string name = method_name(run.method);
-    out[py::str(name)] = make_result(sc, std::move(run));
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const std::string name = runs[i].contender;
+    out[py::str(name)] = make_result(contender_scenario(sc, contenders[i]), std::move(runs[i]));
   }
   if (py::isinstance<py::str>(method)) return out[method];
   return out;
@@ -136,10 +154,11 @@ void add_simulate(py::module_& m) {
   m.def("simulate", &simulate, py::arg("scenario"), py::arg("method") = py::none(), py::kw_only(),
         py::arg("steps") = py::none(), py::arg("save_every") = 1, py::arg("threads") = 0,
         py::arg("progress") = py::none(),
-        R"(Simulates a scenario with one obstacle method, or several side by side, as `polywall run` does.
+        R"(Simulates a scenario's contenders, one or several side by side, as `polywall run` does.
 
-method: 'potential' or 'polygon_wall' returns that method's Result; a list of them, or None (every
-    method the scenario defines), returns a dict {method: Result}.
+method: a contender's name returns its Result (a scenario without `contenders` names them after its
+    methods: 'potential' or 'polygon_wall'); a list of names, or None (every contender, in the
+    scenario's order), returns a dict {name: Result}.
 steps: simulate this many steps instead of the scenario's.
 save_every: S; the trajectory keeps the positions after 0, S, 2S, ... steps. Metrics, tracked and
     series use every step whatever S is.
