@@ -207,12 +207,17 @@ std::string figure_html(const Figure& f) {
 
 std::string html_page(const std::vector<ScenarioSection>& sections, const PhaseTimes& t,
                       const std::vector<RawSection>& more, const std::string& scripts) {
-  std::string out =
+  bool named = false;
+  for (const ScenarioSection& s : sections) named = named || s.scenario->named_contenders;
+  const char* title =
+      named ? "polywall report: contenders compared" : "polywall report: potential vs polygon_wall";
+  std::string out = fmt::format(
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-      "<title>polywall report: potential vs polygon_wall</title>\n<style>";
+      "<title>{}</title>\n<style>",
+      title);
   out += kStyle;
-  out += "</style>\n</head>\n<body>\n<header>\n<h1>polywall report: potential vs polygon_wall</h1>\n";
+  out += fmt::format("</style>\n</head>\n<body>\n<header>\n<h1>{}</h1>\n", title);
   out +=
       "<p>Shibahara &amp; Sawada, “Polygonal Obstacle Avoidance Method for Swarm Robots via Fluid Dynamics”: "
       "the potential method (eq. 25) and the polygon-wall method (eq. 26) run on the same scenarios.</p>\n";
@@ -226,8 +231,8 @@ std::string html_page(const std::vector<ScenarioSection>& sections, const PhaseT
   if (sections.size() > 1)
     // Scrolled on its own when wider than the page (the filter's columns on a narrow window).
     out += "<section id=\"summary\">\n<h2>Summary across scenarios</h2>\n<div class=\"mx-wrap\">" +
-           summary_table(sections) +
-           "</div>\n<p>Each method in its own column; red: collisions, stuck robots or robots behind; ✓: the "
+           summary_table(sections) + "</div>\n<p>" + std::string(named ? "Each contender" : "Each method") +
+           " in its own column; red: collisions, stuck robots or robots behind; ✓: the "
            "better value. "
            "\"never\": some robot was not past the obstacles by the last step. A row's pictures lead to its "
            "section. The same figures are in <a href=\"report.json\">report.json</a>.</p>\n</section>\n";
