@@ -129,4 +129,10 @@ double obstacle_max_x(const Obstacle& o) {
   return m;
 }
 
+double clear_line_x(const Scenario& sc) {
+  double x = -std::numeric_limits<double>::infinity();
+  for (const auto& o : sc.obstacles) x = std::max(x, obstacle_max_x(o) + sc.clear_margin);
+  return x;
+}
+
 }  // namespace polywall

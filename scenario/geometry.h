@@ -60,4 +60,9 @@ inline double distance_lower_bound(const ObstacleBounds& b, const Eigen::Vector2
 // Largest x of an obstacle's boundary.
 double obstacle_max_x(const Obstacle& obstacle);
 
+// x_clear of docs/model.md, "Past the obstacles": every obstacle's largest x, plus the scenario's
+// clear_margin. A robot is behind while its x is below it. Minus infinity without obstacles: nobody is ever
+// behind.
+double clear_line_x(const Scenario& scenario);
+
 }  // namespace polywall

@@ -147,8 +147,13 @@ struct Scenario {
   std::optional<PotentialDef> potential;
   std::optional<PolygonWallDef> polygon_wall;
   std::vector<Obstacle> obstacles;
-  std::vector<int> tracked;    // 1-based robot ids
-  std::vector<int> snapshots;  // steps in 0..steps, ascending
+  // How far past the obstacles' largest x a robot must be to count as past them (docs/model.md, "Past the
+  // obstacles"): the file's clear_margin, else methods.polygon_wall.H, else 0. Resolved once here, so every
+  // method's run measures against the same line, in a report or alone in a sweep.
+  double clear_margin = 0;
+  bool clear_margin_given = false;  // the file gave clear_margin: written back only then
+  std::vector<int> tracked;         // 1-based robot ids
+  std::vector<int> snapshots;       // steps in 0..steps, ascending
   std::optional<ViewDef> view;
 
   bool has_method(Method m) const {

@@ -112,6 +112,7 @@ ordered_json scenario_to_json(const Scenario& sc) {
   }
   if (sc.polygon_wall)
     j["methods"]["polygon_wall"] = {{"k_w", sc.polygon_wall->k_w}, {"H", sc.polygon_wall->H}};
+  if (sc.clear_margin_given) j["clear_margin"] = sc.clear_margin;
   j["obstacles"] = ordered_json::array();
   for (const auto& o : sc.obstacles) j["obstacles"].push_back(obstacle_to_json(o));
   j["tracked"] = sc.tracked;

@@ -254,6 +254,15 @@ void read_methods(const Reader& rd, const json& j, Scenario& sc) {
     rd.fail("methods", "expected at least one of potential and polygon_wall");
 }
 
+// docs/model.md, "Past the obstacles": one margin for every method's run, taken from the scenario as given.
+void read_clear_margin(const Reader& rd, const json& j, Scenario& sc) {
+  sc.clear_margin_given = j.contains("clear_margin");
+  if (sc.clear_margin_given)
+    sc.clear_margin = rd.non_negative(j, "", "clear_margin");
+  else
+    sc.clear_margin = sc.polygon_wall ? sc.polygon_wall->H : 0.0;
+}
+
 void check_polygon(const Reader& rd, const std::vector<Eigen::Vector2d>& v, const std::string& path) {
   if (v.size() < 3) rd.fail(path, fmt::format("a polygon needs at least 3 vertices, got {}", v.size()));
   double area = polygon_signed_area(v);
@@ -409,8 +418,8 @@ Scenario parse_scenario(const std::string& text, const std::string& source) {
   if (!j.is_object()) rd.fail("", "expected a JSON object");
   check_magnitudes(rd, j, "");  // first: a huge vertex would otherwise fail as a polygon of zero area
   rd.check_keys(j, "",
-                {"name", "description", "steps", "swarm", "control", "methods", "obstacles", "tracked",
-                 "snapshots", "view"});
+                {"name", "description", "steps", "swarm", "control", "methods", "clear_margin", "obstacles",
+                 "tracked", "snapshots", "view"});
   Scenario sc;
   sc.source = source;
   // The name becomes the output folder: a file's own name must keep to the rule, a stem is made to.
@@ -426,6 +435,7 @@ Scenario parse_scenario(const std::string& text, const std::string& source) {
   read_swarm(rd, rd.object(j, "", "swarm"), sc.swarm);
   read_control(rd, rd.object(j, "", "control"), sc.control, sc.swarm.spacing, sc.swarm.robot_radius);
   read_methods(rd, rd.object(j, "", "methods"), sc);
+  read_clear_margin(rd, j, sc);
   const json& obs = rd.array(rd.required(j, "", "obstacles"), "obstacles");
   for (size_t i = 0; i < obs.size(); ++i) sc.obstacles.push_back(read_obstacle(rd, obs[i], i));
   if (j.contains("tracked")) sc.tracked = read_int_list(rd, j["tracked"], "tracked", 1, sc.swarm.count());

@@ -132,4 +132,18 @@ void set_json_path(json& doc, std::string_view path, const json& value, PathMode
   *walk(doc, path, steps, steps.size(), true) = value;
 }
 
+bool keep_only_method(json& doc, Method keep) {
+  json* methods = doc.is_object() && doc.contains("methods") ? &doc["methods"] : nullptr;
+  if (!methods || !methods->is_object()) return true;
+  const char* name = method_name(keep);
+  if (!methods->contains(name)) return false;
+  if (methods->size() == 1) return true;
+  if (const auto wall = methods->find(method_name(Method::polygon_wall));
+      keep != Method::polygon_wall && !doc.contains("clear_margin") && wall != methods->end() &&
+      wall->is_object() && wall->contains("H") && (*wall)["H"].is_number())
+    doc["clear_margin"] = (*wall)["H"];
+  *methods = json{{name, (*methods)[name]}};
+  return true;
+}
+
 }  // namespace polywall

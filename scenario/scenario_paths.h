@@ -42,4 +42,11 @@ enum class PathMode {
 void set_json_path(nlohmann::json& doc, std::string_view path, const nlohmann::json& value,
                    PathMode mode = PathMode::existing);
 
+// Keeps only `keep`'s parameters under "methods", as a sweep's study runs one method; false when the
+// document defines none for it. The margin of "past the obstacles" stays the scenario's as given
+// (docs/model.md, "Past the obstacles"): dropping methods.polygon_wall writes its H as clear_margin,
+// unless the document gives clear_margin itself. A document without a "methods" object is left alone, for
+// the parser to name what is wrong.
+bool keep_only_method(nlohmann::json& doc, Method keep);
+
 }  // namespace polywall

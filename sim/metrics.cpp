@@ -35,11 +35,7 @@ MetricsRecorder::MetricsRecorder(const Scenario& sc, const Lattice& l, int steps
   path_length_ = Eigen::VectorXd::Zero(n);
   wall_collided_.assign(n, 0);
   pair_collided_.assign(n, 0);
-  // "Past the last obstacle" is past its largest x plus the wall's reach H (or the bare boundary
-  // when the scenario has no polygon_wall method to take H from).
-  const double reach = sc.polygon_wall ? sc.polygon_wall->H : 0.0;
-  clear_x_ = -std::numeric_limits<double>::infinity();
-  for (const auto& o : sc.obstacles) clear_x_ = std::max(clear_x_, obstacle_max_x(o) + reach);
+  clear_x_ = clear_line_x(sc);  // the scenario's line, whichever method runs
   stuck_from_ = steps - std::max(1, steps / 10);
   m_.has_obstacles = !sc.obstacles.empty();
   m_.min_pair_distance = m_.min_wall_distance = std::numeric_limits<double>::infinity();
@@ -128,7 +124,8 @@ void MetricsRecorder::record(int step, const Matrix2Xd& p, const PairStats& pair
   m_.formation_rms_final = rms;
   put_row(step, dmin, od.min_s, rms, p);
 
-  if (!m_.cleared_step && *std::min_element(least_x.begin(), least_x.end()) > clear_x_)
+  // docs/model.md, "Past the obstacles": cleared at the first step with no robot behind (x < x_clear).
+  if (!m_.cleared_step && *std::min_element(least_x.begin(), least_x.end()) >= clear_x_)
     m_.cleared_step = step;
   if (step == stuck_from_) stuck_start_ = p;
 }
@@ -138,7 +135,7 @@ void MetricsRecorder::count_stuck(const Matrix2Xd& final_positions) {
   // The goal input acts along x only, so every robot's straight start-to-goal distance is the front's.
   const double least_move = 0.01 * std::abs(sc_.control.x_goal - sc_.swarm.front_x);
   for (int i = 0; i < final_positions.cols(); ++i) {
-    if (final_positions(0, i) > clear_x_ ||
+    if (final_positions(0, i) >= clear_x_ ||
         (final_positions.col(i) - stuck_start_.col(i)).norm() >= least_move)
       continue;
     if (m_.stuck_robots++ == 0) m_.stuck_first_id = i + 1;  // ids are 1-based
@@ -147,7 +144,7 @@ void MetricsRecorder::count_stuck(const Matrix2Xd& final_positions) {
 
 void MetricsRecorder::count_behind(const Matrix2Xd& final_positions) {
   for (int i = 0; i < final_positions.cols(); ++i) {
-    if (final_positions(0, i) > clear_x_) continue;
+    if (final_positions(0, i) >= clear_x_) continue;                                 // past: not behind
     if (m_.behind_robots++ < kBehindIdsShown) m_.behind_first_ids.push_back(i + 1);  // ids are 1-based
   }
 }

@@ -51,7 +51,7 @@ class MetricsRecorder {
   Eigen::VectorXd path_length_;      // (N)
   std::vector<char> wall_collided_;  // (N)
   std::vector<char> pair_collided_;  // (N)
-  double clear_x_;                   // x every robot must pass for the run to count as cleared
+  double clear_x_;                   // x_clear: a robot below it is behind (docs/model.md)
   int stuck_from_ = 0;               // the step that opens the last 10% of the run, for `stuck`
   Eigen::Matrix2Xd stuck_start_;     // positions at that step (2 x N)
   Metrics m_;

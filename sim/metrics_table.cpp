@@ -64,16 +64,17 @@ const MetricDef kMetrics[] = {
     {"formation_rms.max", "formation RMS error, largest", "formation RMS error, largest", "length", lo,
      measure, any, 4, "", "the largest formation RMS error of any step", &Metrics::formation_rms_max},
     {"cleared_step", "step when every robot is past the obstacles", "cleared at step", "step", lo, measure,
-     walls, 0, "not within the run", "the first step with every robot past max x + H of the obstacles",
+     walls, 0, "not within the run",
+     "the first step with every robot past the obstacles (x >= x_clear: their largest x + clear_margin)",
      &Metrics::cleared_step},
     {"stuck.robots", "robots stuck before the obstacles", "stuck robots", "", lo, collision, walls, 0, "",
-     "robots that end not past the obstacles (x <= max x + H) and moved less than 1% of their start-to-goal "
+     "robots that end behind the obstacles (x < x_clear) and moved less than 1% of their start-to-goal "
      "distance over the last 10% of the steps; 0 is every robot through or on its way",
      &Metrics::stuck_robots},
     {"stuck.first_robot", "first", "first stuck robot", "", no, detail, walls, 0, "",
      "the lowest id of a stuck robot", &Metrics::stuck_first_id},
     {"behind.robots", "robots left behind the obstacles", "robots behind", "", lo, collision, walls, 0, "",
-     "robots not past the obstacles (x <= max x + H) at the last step, moving or not: a swarm that stalls "
+     "robots behind the obstacles (x < x_clear) at the last step, moving or not: a swarm that stalls "
      "rather than collides shows here; 0 is every robot through",
      &Metrics::behind_robots},
     {"behind.first_ids", "first", "first robots behind", "", no, detail, walls, 0, "",

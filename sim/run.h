@@ -54,13 +54,14 @@ struct Metrics {
   double formation_rms_final = 0;
   double formation_rms_max = 0;
 
-  std::optional<int> cleared_step;  // first step with every robot past max x + H of the obstacles
-  // Robots that end not past the obstacles (x <= max x + H) and moved less than 1% of their start-to-goal
+  // First step with no robot behind the obstacles (x < x_clear, docs/model.md, "Past the obstacles").
+  std::optional<int> cleared_step;
+  // Robots that end behind the obstacles (x < x_clear) and moved less than 1% of their start-to-goal
   // distance over the last 10% of the steps: a trap holds them. The lowest such id, none when none.
   int stuck_robots = 0;
   std::optional<int> stuck_first_id;
 
-  // Robots not past the obstacles at the last step (x <= max x + H), moving or not: the stuck test
+  // Robots behind the obstacles at the last step (x < x_clear), moving or not: the stuck test
   // without its movement clause. Their lowest ids, at most kBehindIdsShown of them.
   int behind_robots = 0;
   std::vector<int> behind_first_ids;

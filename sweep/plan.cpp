@@ -52,15 +52,11 @@ json resolve_json(const SweepDef& def, const Study& st, const std::vector<json>&
                                       st.axes[a].path, st.base_file, e.what()));
     }
   }
-  // Only the study's method runs, so only its parameters belong to the run (and to its id).
-  if (json* methods = resolved.contains("methods") ? &resolved["methods"] : nullptr;
-      methods && methods->is_object()) {
-    const char* keep = method_name(st.method);
-    if (!methods->contains(keep))
-      throw ScenarioError(fmt::format("{}: study \"{}\": {} defines no methods.{} parameters", def.file,
-                                      st.name, st.base_file, keep));
-    if (methods->size() > 1) *methods = json{{keep, (*methods)[keep]}};
-  }
+  // Only the study's method runs, so only its parameters belong to the run (and to its id); its margin
+  // past the obstacles stays the base's, so a run counts `behind` as `polywall run` does.
+  if (!keep_only_method(resolved, st.method))
+    throw ScenarioError(fmt::format("{}: study \"{}\": {} defines no methods.{} parameters", def.file,
+                                    st.name, st.base_file, method_name(st.method)));
   return resolved;
 }
 
