@@ -1,10 +1,19 @@
 # Sweep tests: the engine's pieces (axes, sweep files, run ids, claims, CSV cells, the job script), the
 # command through the real binary, and a private Slurm cluster running the generated job script.
-add_executable(sweep_test axes_test.cpp sweep_file_test.cpp claims_test.cpp results_test.cpp)
+add_executable(sweep_test axes_test.cpp sweep_file_test.cpp claims_test.cpp results_test.cpp past_obstacles_test.cpp)
 target_link_libraries(sweep_test PRIVATE polywall_sweep polywall_test_common fmt::fmt GTest::gtest_main
                       polywall_warnings)
 target_compile_definitions(sweep_test PRIVATE POLYWALL_SWEEP_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 gtest_discover_tests(sweep_test PROPERTIES LABELS sweep)
+
+# A sweep's potential run and the whole scenario's on the paper's three obstacles clear at the same step
+# (docs/model.md, "Past the obstacles"): two paper-scale runs, slow.
+add_executable(sweep_past_paper_test past_paper_test.cpp)
+target_link_libraries(sweep_past_paper_test PRIVATE polywall_sweep polywall_test_common fmt::fmt GTest::gtest_main
+                      polywall_warnings)
+target_compile_definitions(sweep_past_paper_test PRIVATE POLYWALL_SWEEP_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+                           POLYWALL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(sweep_past_paper_test PROPERTIES LABELS "sweep;slow")
 
 add_executable(sweep_command_test sweep_command_test.cpp)
 target_link_libraries(sweep_command_test PRIVATE polywall_test_common nlohmann_json::nlohmann_json fmt::fmt
