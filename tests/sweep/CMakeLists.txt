@@ -13,7 +13,8 @@ target_link_libraries(sweep_past_paper_test PRIVATE polywall_sweep polywall_test
                       polywall_warnings)
 target_compile_definitions(sweep_past_paper_test PRIVATE POLYWALL_SWEEP_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
                            POLYWALL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(sweep_past_paper_test PROPERTIES LABELS "sweep;slow")
+add_test(NAME sweep.past_paper COMMAND sweep_past_paper_test)
+set_tests_properties(sweep.past_paper PROPERTIES LABELS "sweep;slow")
 
 add_executable(sweep_command_test sweep_command_test.cpp)
 target_link_libraries(sweep_command_test PRIVATE polywall_test_common nlohmann_json::nlohmann_json fmt::fmt
