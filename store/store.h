@@ -77,7 +77,8 @@ struct ObtainedRuns {
 // solved here.
 ObtainedRuns reuse_or_simulate(const std::string& dir, const Scenario& scenario,
                                const std::vector<Contender>& contenders, int save_every,
-                               const std::function<RunOptions(const Contender&)>& options_for, int threads = 0);
+                               const std::function<RunOptions(const Contender&)>& options_for,
+                               int threads = 0);
 
 // The contenders of `contenders` that reuse_or_simulate would simulate: those without a run in DIR it can
 // use.
