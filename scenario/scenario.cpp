@@ -8,7 +8,17 @@
 
 namespace polywall {
 
-const char* method_name(Method m) { return m == Method::potential ? "potential" : "polygon_wall"; }
+const char* method_name(Method m) {
+  switch (m) {
+    case Method::potential:
+      return "potential";
+    case Method::polygon_wall:
+      return "polygon_wall";
+    case Method::orca:
+      return "orca";
+  }
+  return "polygon_wall";
+}
 
 std::string collision_label(const CollisionDef& c) {
   if (c.law == CollisionLaw::gaussian) return "gaussian";

@@ -12,10 +12,11 @@
 
 namespace polywall {
 
-// The two obstacle laws compared by the paper. The same tokens are used in JSON, the CLI and folders.
-enum class Method { potential, polygon_wall };
-inline constexpr std::array<Method, 2> kAllMethods = {Method::potential, Method::polygon_wall};
-const char* method_name(Method m);  // "potential" or "polygon_wall"
+// The two obstacle laws compared by the paper, and ORCA, the field's standard baseline (docs/model.md,
+// "Extension: ORCA"). The same tokens are used in JSON, the CLI and folders.
+enum class Method { potential, polygon_wall, orca };
+inline constexpr std::array<Method, 3> kAllMethods = {Method::potential, Method::polygon_wall, Method::orca};
+const char* method_name(Method m);  // "potential", "polygon_wall" or "orca"
 std::optional<Method> parse_method(const std::string& s);
 
 // Adjacency weights a_ij of eq. 24 (docs/model.md, "Formation").
@@ -120,6 +121,17 @@ struct PolygonWallDef {
   double H = 1.0;    // wall influence distance
 };
 
+// ORCA's parameters (docs/model.md, "Extension: ORCA", "Parameters"). The defaults here are docs/model.md's
+// for the paper's scenarios; the parser sets them from the scenario's d*, r, alpha, k_g, x_goal and front_x.
+struct OrcaDef {
+  double time_horizon = 20;       // tau: steps within which robot pairs must not collide
+  double time_horizon_obst = 20;  // tau_o: the same for walls and circles
+  double neighbor_dist = 2.0;     // robots closer than this are candidates (2 d*)
+  int max_neighbors = 10;         // at most this many robot lines
+  double max_speed = 0.092;       // |v| <= max_speed (2 alpha 2 k_g |x_goal - front_x|)
+  double radius = 0.11;           // ORCA's disc (1.1 r): the collision distances keep a 10% margin
+};
+
 enum class ObstacleType { polygon, circle };
 
 struct Obstacle {
@@ -146,13 +158,22 @@ struct Scenario {
   ControlDef control;
   std::optional<PotentialDef> potential;
   std::optional<PolygonWallDef> polygon_wall;
+  std::optional<OrcaDef> orca;
   std::vector<Obstacle> obstacles;
   std::vector<int> tracked;    // 1-based robot ids
   std::vector<int> snapshots;  // steps in 0..steps, ascending
   std::optional<ViewDef> view;
 
   bool has_method(Method m) const {
-    return m == Method::potential ? potential.has_value() : polygon_wall.has_value();
+    switch (m) {
+      case Method::potential:
+        return potential.has_value();
+      case Method::polygon_wall:
+        return polygon_wall.has_value();
+      case Method::orca:
+        return orca.has_value();
+    }
+    return false;
   }
   // The methods this scenario defines, in kAllMethods order.
   std::vector<Method> methods() const {

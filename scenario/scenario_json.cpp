@@ -112,6 +112,12 @@ ordered_json scenario_to_json(const Scenario& sc) {
   }
   if (sc.polygon_wall)
     j["methods"]["polygon_wall"] = {{"k_w", sc.polygon_wall->k_w}, {"H", sc.polygon_wall->H}};
+  if (sc.orca) {
+    const OrcaDef& o = *sc.orca;
+    j["methods"]["orca"] = {{"time_horizon", o.time_horizon},   {"time_horizon_obst", o.time_horizon_obst},
+                            {"neighbor_dist", o.neighbor_dist}, {"max_neighbors", o.max_neighbors},
+                            {"max_speed", o.max_speed},         {"radius", o.radius}};
+  }
   j["obstacles"] = ordered_json::array();
   for (const auto& o : sc.obstacles) j["obstacles"].push_back(obstacle_to_json(o));
   j["tracked"] = sc.tracked;

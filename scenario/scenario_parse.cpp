@@ -228,8 +228,36 @@ void read_control(const Reader& rd, const json& j, ControlDef& c, double spacing
   }
 }
 
+// docs/model.md, "Extension: ORCA", "Parameters": every key optional, each default the product written,
+// evaluated left to right, from the swarm and control already read.
+OrcaDef read_orca(const Reader& rd, const json& m, const Scenario& sc) {
+  const std::string p = "methods.orca";
+  rd.check_keys(
+      m, p, {"time_horizon", "time_horizon_obst", "neighbor_dist", "max_neighbors", "max_speed", "radius"});
+  const ControlDef& c = sc.control;
+  OrcaDef d;
+  d.time_horizon = m.contains("time_horizon") ? rd.positive(m, p, "time_horizon") : 20.0;
+  d.time_horizon_obst = m.contains("time_horizon_obst") ? rd.positive(m, p, "time_horizon_obst") : 20.0;
+  d.neighbor_dist = m.contains("neighbor_dist") ? rd.positive(m, p, "neighbor_dist") : 2 * sc.swarm.spacing;
+  d.max_neighbors = m.contains("max_neighbors")
+                        ? static_cast<int>(rd.integer(m["max_neighbors"], p + ".max_neighbors", 1, 1000))
+                        : 10;
+  d.max_speed = m.contains("max_speed") ? rd.positive(m, p, "max_speed")
+                                        : 2 * c.alpha * 2 * c.k_g * std::abs(c.x_goal - sc.swarm.front_x);
+  if (!(d.max_speed > 0) || !std::isfinite(d.max_speed))
+    rd.fail(p + ".max_speed",
+            fmt::format("expected a positive number; its default 2 alpha 2 k_g |x_goal - front_x| is {}",
+                        d.max_speed));
+  d.radius = m.contains("radius") ? rd.positive(m, p, "radius") : 1.1 * sc.swarm.robot_radius;
+  // ORCA is itself the collision law: u_c is not added, so another law has nothing to replace.
+  if (c.collision.law != CollisionLaw::gaussian)
+    rd.fail("control.collision.law",
+            "expected the Gaussian default with methods.orca (ORCA is itself the collision law)");
+  return d;
+}
+
 void read_methods(const Reader& rd, const json& j, Scenario& sc) {
-  rd.check_keys(j, "methods", {"potential", "polygon_wall"});
+  rd.check_keys(j, "methods", {"potential", "polygon_wall", "orca"});
   if (j.contains("potential")) {
     const std::string p = "methods.potential";
     const json& m = rd.object(j, "methods", "potential");
@@ -250,8 +278,9 @@ void read_methods(const Reader& rd, const json& j, Scenario& sc) {
     rd.check_keys(m, p, {"k_w", "H"});
     sc.polygon_wall = PolygonWallDef{rd.non_negative(m, p, "k_w"), rd.positive(m, p, "H")};
   }
-  if (!sc.potential && !sc.polygon_wall)
-    rd.fail("methods", "expected at least one of potential and polygon_wall");
+  if (j.contains("orca")) sc.orca = read_orca(rd, rd.object(j, "methods", "orca"), sc);
+  if (!sc.potential && !sc.polygon_wall && !sc.orca)
+    rd.fail("methods", "expected at least one of potential, polygon_wall and orca");
 }
 
 void check_polygon(const Reader& rd, const std::vector<Eigen::Vector2d>& v, const std::string& path) {

@@ -10,6 +10,10 @@ add_library(polywall_sim
   metrics.cpp
   metrics_table.cpp
   step_pool.cpp
+  orca_obstacles.cpp
+  orca_lines.cpp
+  orca_lp.cpp
+  orca.cpp
   simulation.cpp
   trajectory.cpp
   runaway.cpp

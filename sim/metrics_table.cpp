@@ -14,7 +14,7 @@ constexpr Better hi = Better::higher, lo = Better::lower, no = Better::none;
 constexpr MetricRole measure = MetricRole::measure, collision = MetricRole::collision,
                      detail = MetricRole::detail;
 constexpr MetricScope walls = MetricScope::obstacles, any = MetricScope::any, mps = MetricScope::pressure,
-                      field = MetricScope::field, safety = MetricScope::safety;
+                      field = MetricScope::field, safety = MetricScope::safety, orca = MetricScope::orca;
 
 // key, label (HTML), text, unit, better, role, obstacles, digits, missing, reading, field; in table order.
 const MetricDef kMetrics[] = {
@@ -126,6 +126,18 @@ const MetricDef kMetrics[] = {
      "filter zeroed (robot-steps)", "", lo, measure, safety, 0, "",
      "robot-steps where rounding left the filter's rows no point and the robot stood still (u = 0)",
      &Metrics::safety_zeroed_steps},
+    // docs/model.md, "Extension: ORCA", "Solving".
+    {"orca.fallback_steps", "ORCA: robot-steps its program was infeasible (LP3 ran)",
+     "ORCA fallback (robot-steps)", "", lo, measure, orca, 0, "",
+     "robot-steps where no velocity met every line and LP3 gave up some of the robot lines",
+     &Metrics::orca_fallback_steps},
+    {"orca.obstacle_infeasible_steps", "of them, the walls' lines alone", "walls alone infeasible", "", lo,
+     detail, orca, 0, "", "robot-steps where even the obstacle lines had no common velocity",
+     &Metrics::orca_obstacle_infeasible},
+    {"orca.max_penetration", "ORCA: largest violation the fallback accepted", "ORCA largest violation",
+     "length", lo, measure, orca, 4, "",
+     "how far, per step, the chosen velocity lay outside the robot half-plane it broke most",
+     &Metrics::orca_max_penetration},
 };
 
 }  // namespace
@@ -142,6 +154,8 @@ bool metric_applies(const MetricDef& def, const Scenario& sc) {
       return sc.control.guidance.field == Guidance::harmonic && !sc.obstacles.empty();
     case MetricScope::safety:
       return sc.control.safety.filter != SafetyFilter::none;
+    case MetricScope::orca:
+      return sc.orca.has_value();
     case MetricScope::any:
       break;
   }
@@ -153,6 +167,7 @@ MetricValue metric_value(const MetricDef& def, const Metrics& m) {
   if (def.scope == MetricScope::pressure && !m.has_pressure) return {};
   if (def.scope == MetricScope::field && !m.has_field) return {};
   if (def.scope == MetricScope::safety && !m.has_safety) return {};
+  if (def.scope == MetricScope::orca && !m.has_orca) return {};
   struct Read {
     const Metrics& m;
     MetricValue operator()(double Metrics::*f) const {

@@ -43,6 +43,7 @@ enum class MetricScope {
   pressure,   // a run with the MPS pressure (control.collision.law = mps)
   field,      // a run steered by the navigation field (control.guidance = harmonic, with obstacles)
   safety,     // a run with the safety filter (control.safety is not none)
+  orca,       // a run of the method orca (a scenario that defines it)
 };
 
 struct MetricDef {

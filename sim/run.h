@@ -88,6 +88,12 @@ struct Metrics {
   double safety_correction_mean = 0;   // mean |u - u_nom| over those; NaN when there are none
   double safety_correction_max = 0;    // the largest |u - u_nom|
   long long safety_zeroed_steps = 0;   // robot-steps where rounding left no point and u = 0 was used
+
+  // ORCA's fallback (method orca, sim/orca.h); unset, and missing, for the other methods.
+  bool has_orca = false;
+  long long orca_fallback_steps = 0;       // robot-steps where LP2 failed and LP3 ran
+  long long orca_obstacle_infeasible = 0;  // ... of them, where the obstacle lines alone had no solution
+  double orca_max_penetration = 0;         // the largest violation of a robot line LP3 accepted (length)
 };
 
 struct RunResult {

@@ -40,24 +40,28 @@ Runaway find_runaway(const Scenario& sc, Method method, const Lattice& lattice, 
   else
     terms.emplace_back("goal input (section 3.2)",
                        [&](auto& u) { add_goal_input(p, lattice, sc.control, u); });
-  if (!mps)
+  // ORCA adds neither u_c nor u_o, and its velocity is capped at max_speed: only the preferred velocity
+  // (formation and goal) or the filter can run away under it.
+  const bool orca = method == Method::orca;
+  if (!mps && !orca)
     terms.emplace_back("robot-robot repulsion (section 4.2)", [&](auto& u) {
       PairStats stats;
       PairList list;
       std::vector<char> collided(n, 0);
       add_repulsion_input(p, sc.control, collision, u, stats, collided, list);
     });
-  terms.emplace_back(
-      method == Method::polygon_wall ? "polygon wall input (eq. 26)" : "potential input (eq. 25)",
-      [&](auto& u) {
-        if (method == Method::polygon_wall) {
-          ObstacleDistances od;
-          compute_obstacle_distances(p, sc.obstacles, od);
-          add_polygon_wall_input(od, *sc.polygon_wall, u);
-        } else {
-          add_potential_input(p, sc.obstacles, *sc.potential, sc.control.alpha, sc.swarm.robot_radius, u);
-        }
-      });
+  if (!orca)
+    terms.emplace_back(
+        method == Method::polygon_wall ? "polygon wall input (eq. 26)" : "potential input (eq. 25)",
+        [&](auto& u) {
+          if (method == Method::polygon_wall) {
+            ObstacleDistances od;
+            compute_obstacle_distances(p, sc.obstacles, od);
+            add_polygon_wall_input(od, *sc.polygon_wall, u);
+          } else {
+            add_potential_input(p, sc.obstacles, *sc.potential, sc.control.alpha, sc.swarm.robot_radius, u);
+          }
+        });
   // The correction the step applied (relax: u -= gamma g), last: it is computed from p* = p + the terms
   // above, so when one of them is not finite, that one is the cause.
   if (mps)

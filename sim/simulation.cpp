@@ -10,6 +10,7 @@
 
 #include "sim/mps.h"
 #include "sim/navigation_field.h"
+#include "sim/orca.h"
 #include "sim/safety.h"
 
 namespace polywall {
@@ -61,6 +62,11 @@ Simulation::Simulation(const Scenario& sc, Method method, int steps, int save_ev
     init_safety_state(sc.swarm.count(), *safety_);
     out_.correction.setZero(sc.swarm.count(), steps / save_every_ + 1);
   }
+  if (method == Method::orca) {
+    orca_ = std::make_unique<OrcaState>();
+    init_orca_state(sc, pool_.size(), *orca_);
+    unused_repulsion_.resize(2, sc.swarm.count());
+  }
 }
 
 Simulation::~Simulation() = default;
@@ -82,6 +88,7 @@ bool Simulation::step() {
   } else {
     update_pair_list(p_, sc_.control, collision, parts, pair_list_, &pool_);
   }
+  if (orca_) prepare_orca_step(p_, *sc_.orca, *orca_);
   prepare_obstacle_distances(n, sc_.obstacles, parts, od_, od_parts_);
   // Each part sums every input term for its robots, in the order one thread would (sim/step_pool.h).
   const auto terms = [&](int q, RobotRange r) {
@@ -92,10 +99,12 @@ bool Simulation::step() {
     else
       add_goal_input(p_, lattice_, sc_.control, u_, r);
     if (!mps_)
-      add_repulsion_input(sc_.control, collision, u_, part_pairs_[q], recorder_.pair_collided(), pair_list_,
-                          q);
+      add_repulsion_input(sc_.control, collision, orca_ ? unused_repulsion_ : u_, part_pairs_[q],
+                          recorder_.pair_collided(), pair_list_, q);
     measure_obstacle_distances(p_, sc_.obstacles, od_, exact_below_, r, od_parts_, q);
-    if (method_ == Method::polygon_wall)
+    if (orca_)  // u holds u_f + u_g, the preferred velocity
+      apply_orca(p_, *sc_.orca, u_, *orca_, r, q);
+    else if (method_ == Method::polygon_wall)
       add_polygon_wall_input(od_, *sc_.polygon_wall, u_, r);
     else
       add_potential_input(p_, sc_.obstacles, *sc_.potential, sc_.control.alpha, sc_.swarm.robot_radius, u_,
@@ -130,6 +139,7 @@ bool Simulation::step() {
     k_++;  // the last state is measured, not advanced
     return false;
   }
+  if (orca_) finish_orca_step(u_, *orca_, true);  // v[k+1] = the input applied, filtered or not
   for_ranges(&pool_, static_cast<int>(p_.cols()),
              [&](int, RobotRange r) { p_.middleCols(r.lo, r.size()) += u_.middleCols(r.lo, r.size()); });
   recorder_.add_displacement(u_, &pool_);
@@ -174,6 +184,7 @@ RunResult Simulation::finish() {
     out_.metrics.field_solve_seconds = field_->solve_seconds;
   }
   if (safety_) write_safety_metrics(safety_->totals, out_.metrics);
+  if (orca_) write_orca_metrics(orca_->totals, out_.metrics);
   return std::move(out_);
 }
 

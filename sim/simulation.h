@@ -24,6 +24,7 @@ inline constexpr int kMinRobotsPerThread = 8'000;
 int threads_for_robots(int robots, int threads);
 
 struct MpsState;
+struct OrcaState;
 struct SafetyState;
 
 class Simulation {
@@ -85,6 +86,11 @@ class Simulation {
   std::shared_ptr<const NavigationField> field_;
   // The safety filter's state (sim/safety.h) when control.safety is on, else null.
   std::unique_ptr<SafetyState> safety_;
+  // ORCA's state (sim/orca.h) when the method is orca, else null.
+  std::unique_ptr<OrcaState> orca_;
+  // ORCA adds no repulsion; the Gaussian's pair pass still measures the pairs for the metrics, and writes
+  // its unused term here (2 x N).
+  Eigen::Matrix2Xd unused_repulsion_;
 };
 
 }  // namespace polywall

@@ -1,0 +1,119 @@
+// ORCA as a method of the step (docs/model.md, "Extension: ORCA, the field's standard baseline (a third
+// method)"): each robot's lines (edges, circles, robots, in that order) and its programs; the run's state.
+#include "sim/orca.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace polywall {
+
+namespace {
+
+using V2 = Eigen::Vector2d;
+
+double det(const V2& a, const V2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// "Robot lines": the robots j != i with |p_i - p_j|^2 < neighbor_dist^2, the max_neighbors smallest by
+// (|p_i - p_j|^2, j), in that order. The key is a total order, so the kept list does not depend on the
+// grid's visiting order.
+void find_orca_neighbours(int i, const Eigen::Matrix2Xd& p, const OrcaDef& def, const NeighbourGrid& g,
+                          std::vector<std::pair<double, int>>& out) {
+  out.clear();
+  const double reach2 = def.neighbor_dist * def.neighbor_dist;
+  const double inv = 1.0 / g.cell;
+  const int cx = std::min(g.nx - 1, static_cast<int>((p(0, i) - g.x0) * inv));
+  const int cy = std::min(g.ny - 1, static_cast<int>((p(1, i) - g.y0) * inv));
+  const size_t cap = static_cast<size_t>(def.max_neighbors);
+  const double px = p(0, i), py = p(1, i);
+  for (int qy = std::max(0, cy - 1); qy <= std::min(g.ny - 1, cy + 1); ++qy)
+    for (int qx = std::max(0, cx - 1); qx <= std::min(g.nx - 1, cx + 1); ++qx) {
+      const int c = qy * g.nx + qx;
+      for (int s = g.cell_start[c]; s < g.cell_start[c + 1]; ++s) {
+        const int j = g.order[s];
+        if (j == i) continue;
+        const double dx = px - g.sorted(0, s), dy = py - g.sorted(1, s);
+        const double d2 = dx * dx + dy * dy;
+        if (!(d2 < reach2)) continue;
+        const std::pair<double, int> key{d2, j};
+        if (out.size() == cap && !(key < out.back())) continue;
+        if (out.size() < cap) out.push_back(key);
+        size_t k = out.size() - 1;  // insert in order, dropping the largest when full
+        for (; k > 0 && key < out[k - 1]; --k) out[k] = out[k - 1];
+        out[k] = key;
+      }
+    }
+}
+
+// How far x breaks the worst robot line, >= 0 (what LP3 accepted).
+double robot_line_penetration(const std::vector<OrcaLine>& lines, int n_obst, const V2& x) {
+  double worst = 0;
+  for (size_t n = n_obst; n < lines.size(); ++n) worst = std::max(worst, det(lines[n].d, lines[n].q - x));
+  return worst;
+}
+
+}  // namespace
+
+void OrcaCounts::add(const OrcaCounts& o) {
+  lp3_steps += o.lp3_steps;
+  obstacle_infeasible += o.obstacle_infeasible;
+  max_penetration = std::max(max_penetration, o.max_penetration);
+}
+
+V2 orca_velocity(int i, const Eigen::Matrix2Xd& p, const Eigen::Matrix2Xd& v, const V2& v_pref,
+                 const OrcaObstacles& obst, const OrcaDef& def, const NeighbourGrid& grid, OrcaScratch& sc,
+                 OrcaCounts& counts) {
+  const V2 pi = p.col(i), vi = v.col(i);
+  sc.lines.clear();
+  add_orca_edge_lines(pi, vi, obst, def, sc);
+  add_orca_circle_lines(pi, vi, obst, def, sc);
+  const int n_obst = static_cast<int>(sc.lines.size());
+  find_orca_neighbours(i, p, def, grid, sc.neighbours);
+  const double R = def.radius + def.radius, iT = 1.0 / def.time_horizon;
+  for (const auto& [d2, j] : sc.neighbours)
+    sc.lines.push_back(orca_pair_line(vi, p.col(j) - pi, vi - v.col(j), R, iT, 0.5));
+  V2 x;
+  const int n_fail = orca_lp2(sc.lines, def.max_speed, v_pref, false, x);
+  if (n_fail < static_cast<int>(sc.lines.size())) {
+    orca_lp3(sc.lines, n_obst, n_fail, def.max_speed, sc.proj, x);
+    counts.lp3_steps++;
+    if (n_fail < n_obst) counts.obstacle_infeasible++;
+    counts.max_penetration = std::max(counts.max_penetration, robot_line_penetration(sc.lines, n_obst, x));
+  }
+  return x;
+}
+
+void init_orca_state(const Scenario& sc, int parts, OrcaState& state) {
+  state.v.setZero(2, sc.swarm.count());
+  state.obstacles = prepare_orca_obstacles(sc.obstacles);
+  state.scratch.assign(parts, {});
+  state.part.assign(parts, {});
+  state.totals = {};
+}
+
+void prepare_orca_step(const Eigen::Matrix2Xd& p, const OrcaDef& def, OrcaState& state) {
+  build_neighbour_grid(p, def.neighbor_dist, state.grid);
+}
+
+void apply_orca(const Eigen::Matrix2Xd& p, const OrcaDef& def, Eigen::Matrix2Xd& u, OrcaState& state,
+                RobotRange range, int part) {
+  OrcaCounts& counts = state.part[part];
+  counts = {};
+  for (int i = range.lo; i < range.hi; ++i)
+    u.col(i) =
+        orca_velocity(i, p, state.v, u.col(i), state.obstacles, def, state.grid, state.scratch[part], counts);
+}
+
+void finish_orca_step(const Eigen::Matrix2Xd& u, OrcaState& state, bool count) {
+  state.v = u;
+  if (count)
+    for (const OrcaCounts& c : state.part) state.totals.add(c);
+}
+
+void write_orca_metrics(const OrcaCounts& t, Metrics& m) {
+  m.has_orca = true;
+  m.orca_fallback_steps = t.lp3_steps;
+  m.orca_obstacle_infeasible = t.obstacle_infeasible;
+  m.orca_max_penetration = t.max_penetration;
+}
+
+}  // namespace polywall

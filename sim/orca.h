@@ -1,0 +1,106 @@
+// ORCA, the field's standard baseline as a third method (docs/model.md, "Extension: ORCA, the field's
+// standard baseline (a third method)"): each robot picks the velocity nearest its preferred one among those
+// that hit no neighbour and no wall within a time horizon, by RVO2's three linear programs. The robot's
+// velocity (the last step's input) is its state. Lines, programs and obstacles are in orca_lines.cpp,
+// orca_lp.cpp and orca_obstacles.cpp; this header is the whole interface.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "scenario/scenario.h"
+#include "sim/neighbour_grid.h"
+#include "sim/run.h"
+#include "sim/step_pool.h"
+
+namespace polywall {
+
+// RVO2's RVO_EPSILON: the parallel tests of LP1 and LP3 and the already-covered test (docs/model.md,
+// "Units, state, update").
+inline constexpr double kOrcaEps = 1e-5;
+
+// A half-plane of velocities: x satisfies it when det(d, q - x) <= 0 (d unit).
+struct OrcaLine {
+  Eigen::Vector2d q, d;
+};
+
+// The obstacles as ORCA sees them, prepared once per run (docs/model.md, "Obstacles, prepared once").
+// Vertices are numbered globally, polygon by polygon, each polygon counter-clockwise; arrays are per vertex.
+struct OrcaObstacles {
+  std::vector<Eigen::Vector2d> point;  // P_g
+  std::vector<Eigen::Vector2d> dir;    // D_g = normalize(P_{g+} - P_g)
+  std::vector<int> next, prev;         // g+ and g- within the polygon
+  std::vector<char> convex;            // leftOf(P_{g-}, P_g, P_{g+}) >= 0
+  // Per polygon: its vertices first .. first + count - 1 and its bounding box, so that a robot farther
+  // from the box than an edge's reach skips every edge of it (no edge is nearer than its box).
+  std::vector<int> poly_first, poly_count;
+  std::vector<Eigen::Vector2d> box_lo, box_hi;
+  // Circles, in file order: centre, radius and obstacle index (the tie-break of their order).
+  std::vector<Eigen::Vector2d> circle_center;
+  std::vector<double> circle_radius;
+  std::vector<int> circle_obstacle;
+};
+OrcaObstacles prepare_orca_obstacles(const std::vector<Obstacle>& obstacles);
+
+// What ORCA's fallback did over a run (docs/model.md, "Solving"), or over one part of a step.
+struct OrcaCounts {
+  long long lp3_steps = 0;            // robot-steps where LP2 failed and LP3 ran
+  long long obstacle_infeasible = 0;  // ... of them, where the obstacle lines alone had no solution
+  double max_penetration = 0;         // largest det(d, q - x) of a robot line the result broke (>= 0)
+  void add(const OrcaCounts& o);
+};
+
+// One thread's scratch for a robot's lines, reused robot after robot (no per-robot allocation).
+struct OrcaScratch {
+  std::vector<OrcaLine> lines, proj;
+  std::vector<std::pair<double, int>> edges, circles;
+  std::vector<std::pair<double, int>> neighbours;  // (|p_i - p_j|^2, j), the kept ones, in order
+};
+
+// The lines of one robot (docs/model.md, "One robot's new velocity"). Each appends to `lines`.
+// The edge lines of every counted polygon edge, nearest first, skipping those already covered.
+void add_orca_edge_lines(const Eigen::Vector2d& p, const Eigen::Vector2d& v, const OrcaObstacles& obst,
+                         const OrcaDef& def, OrcaScratch& scratch);
+// The pair line: relative position a, relative velocity b, combined radius R, inverse horizon iT, share f.
+OrcaLine orca_pair_line(const Eigen::Vector2d& v, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                        double R, double iT, double f);
+// Circles within reach, nearest first, each a static robot.
+void add_orca_circle_lines(const Eigen::Vector2d& p, const Eigen::Vector2d& v, const OrcaObstacles& obst,
+                           const OrcaDef& def, OrcaScratch& scratch);
+
+// RVO2's linear programs over the disc |x| <= max_speed (docs/model.md, "Solving").
+bool orca_lp1(const std::vector<OrcaLine>& lines, int n, double max_speed, const Eigen::Vector2d& opt,
+              bool dir, Eigen::Vector2d& x);
+int orca_lp2(const std::vector<OrcaLine>& lines, double max_speed, const Eigen::Vector2d& opt, bool dir,
+             Eigen::Vector2d& x);
+void orca_lp3(const std::vector<OrcaLine>& lines, int n_obst, int n_fail, double max_speed,
+              std::vector<OrcaLine>& proj, Eigen::Vector2d& x);
+
+// Robot i's new velocity from the positions p and velocities v of step k (2 x N) and its preferred velocity.
+// `grid` holds p with cells of at least def.neighbor_dist.
+Eigen::Vector2d orca_velocity(int i, const Eigen::Matrix2Xd& p, const Eigen::Matrix2Xd& v,
+                              const Eigen::Vector2d& v_pref, const OrcaObstacles& obst, const OrcaDef& def,
+                              const NeighbourGrid& grid, OrcaScratch& scratch, OrcaCounts& counts);
+
+// ORCA's state over a run: the velocities (the last step's input), the neighbour grid, one scratch and one
+// count per part, and the obstacles prepared once.
+struct OrcaState {
+  Eigen::Matrix2Xd v;  // velocity of robot (2 x N), v[0] = 0
+  NeighbourGrid grid;
+  OrcaObstacles obstacles;
+  std::vector<OrcaScratch> scratch;  // per part
+  std::vector<OrcaCounts> part;      // per part, this step's
+  OrcaCounts totals;                 // over the run, summed in part order
+};
+void init_orca_state(const Scenario& sc, int parts, OrcaState& state);
+// Once a step, before the parts: the grid over p.
+void prepare_orca_step(const Eigen::Matrix2Xd& p, const OrcaDef& def, OrcaState& state);
+// Replaces u (holding u_f + u_g, the preferred velocity) by ORCA's new velocity for the robots of `range`.
+void apply_orca(const Eigen::Matrix2Xd& p, const OrcaDef& def, Eigen::Matrix2Xd& u, OrcaState& state,
+                RobotRange range, int part);
+// After the step (and the safety filter): v[k+1] = the applied input; folds the parts' counts in part order.
+void finish_orca_step(const Eigen::Matrix2Xd& u, OrcaState& state, bool count);
+// The run's fallback counts into its metrics (the group "orca").
+void write_orca_metrics(const OrcaCounts& totals, Metrics& metrics);
+
+}  // namespace polywall
