@@ -3,6 +3,7 @@ add_library(polywall_sim
   forces.cpp
   repulsion.cpp
   mps.cpp
+  nominal_input.cpp
   navigation_field.cpp
   field_held.cpp
   safety_solver.cpp
@@ -14,6 +15,7 @@ add_library(polywall_sim
   orca_lines.cpp
   orca_lp.cpp
   orca.cpp
+  orca_method.cpp
   simulation.cpp
   trajectory.cpp
   runaway.cpp
