@@ -16,6 +16,7 @@ add_executable(sim_test
   safety_test.cpp
   safety_scenario_test.cpp
   runaway_test.cpp
+  orca_test.cpp
 )
 target_link_libraries(sim_test PRIVATE polywall_sim polywall_test_common nlohmann_json::nlohmann_json fmt::fmt
                       GTest::gtest_main polywall_warnings)
@@ -57,6 +58,13 @@ endforeach()
 set_tests_properties(sim.reference_model.potential sim.reference_model.polygon_wall sim.reference_model.wall_contact
                      sim.reference_model.safety_potential sim.reference_model.safety_polygon_wall
                      PROPERTIES LABELS sim)
+
+# ORCA's step against an independent implementation of its section of docs/model.md (36 robots, a notched
+# block and a circle, 300 steps through the fallback): every saved position within 1e-9.
+add_test(NAME sim.orca_reference
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/orca_reference.py
+                 ${CMAKE_CURRENT_SOURCE_DIR}/orca_concave.json 300 --compare $<TARGET_FILE:polywall>)
+set_tests_properties(sim.orca_reference PROPERTIES LABELS sim)
 
 # control.safety "none", control.guidance "straight" and missing keys: the bytes polywall wrote before the
 # filter and the field existed.
