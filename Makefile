@@ -49,7 +49,7 @@ fi
 endef
 
 .PHONY: all deps deps-build deps-report deps-test deps-fuzz deps-sanitize deps-package deps-format deps-bench \
-        configure configure-report build build-polywall report sweep suite mps safety test test-sanitize bench \
+        configure configure-report build build-polywall report sweep suite mps safety test test-sanitize bench bench-rvo2 \
         update-golden format-check deb fuzz clean
 
 all: build
@@ -179,6 +179,17 @@ BENCH_STEPS ?= 3000
 bench-compare: deps-bench build
 	@/usr/bin/python3 bench/compare_numpy.py $(BUILD)/app/polywall scenarios/paper-diamond.json \
 	  --method polygon_wall --steps $(BENCH_STEPS)
+
+# polywall's ORCA beside RVO2 2.0.3 itself (bench/rvo2_compare.cpp), built from RVO2's source folder, which
+# stays outside the repository (RVO2_DIR: a checkout or release archive of snape/RVO2): the paper diamond
+# and the three obstacles, the same parameters and preferred velocities, one thread each; prints the time
+# a step and the metrics side by side.
+.PHONY: bench-rvo2
+bench-rvo2: configure
+	@test -n "$(RVO2_DIR)" || { echo "make bench-rvo2: give RVO2_DIR=<RVO2 2.0.3 source folder>" >&2; exit 2; }
+	@cmake -S . -B $(BUILD) -DPOLYWALL_RVO2_DIR=$(abspath $(RVO2_DIR)) >/dev/null
+	@cmake --build $(BUILD) -j$(JOBS) --target polywall_rvo2_compare
+	@./$(BUILD)/bench/polywall_rvo2_compare scenarios/paper-diamond.json scenarios/paper-three-obstacles.json
 
 # What `polywall run` costs beyond its steps (bench/run_overhead.py): the whole command's CPU time against
 # the same steps through the Python module, on the paper diamond, one method and one thread; prints the

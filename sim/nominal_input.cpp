@@ -137,7 +137,7 @@ class MpsMethod final : public NominalInput {
 }  // namespace
 
 std::unique_ptr<NominalInput> make_nominal_input(const Scenario& sc, Method method, bool filtered) {
-  if (method == Method::orca) return make_orca_input(sc);
+  if (method == Method::orca) return make_orca_input(sc, filtered);
   const ObstacleTerm obstacle =
       method == Method::polygon_wall ? polygon_wall_obstacle_term : potential_obstacle_term;
   if (sc.control.collision.law == CollisionLaw::mps)

@@ -56,6 +56,6 @@ class NominalInput {
 // The implementation for `method` and the scenario's control.collision.
 std::unique_ptr<NominalInput> make_nominal_input(const Scenario& scenario, Method method, bool filtered);
 // ORCA's (sim/orca_method.cpp): the preferred input, then each robot's velocity from its linear programs.
-std::unique_ptr<NominalInput> make_orca_input(const Scenario& scenario);
+std::unique_ptr<NominalInput> make_orca_input(const Scenario& scenario, bool filtered);
 
 }  // namespace polywall

@@ -15,33 +15,25 @@ double det(const V2& a, const V2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 // "Robot lines": the robots j != i with |p_i - p_j|^2 < neighbor_dist^2, the max_neighbors smallest by
 // (|p_i - p_j|^2, j), in that order. The key is a total order, so the kept list does not depend on the
-// grid's visiting order.
-void find_orca_neighbours(int i, const Eigen::Matrix2Xd& p, const OrcaDef& def, const NeighbourGrid& g,
+// order the candidates come in.
+void find_orca_neighbours(int i, const Eigen::Matrix2Xd& p, const OrcaDef& def, const OrcaNeighbourList& list,
                           std::vector<std::pair<double, int>>& out) {
   out.clear();
   const double reach2 = def.neighbor_dist * def.neighbor_dist;
-  const double inv = 1.0 / g.cell;
-  const int cx = std::min(g.nx - 1, static_cast<int>((p(0, i) - g.x0) * inv));
-  const int cy = std::min(g.ny - 1, static_cast<int>((p(1, i) - g.y0) * inv));
   const size_t cap = static_cast<size_t>(def.max_neighbors);
   const double px = p(0, i), py = p(1, i);
-  for (int qy = std::max(0, cy - 1); qy <= std::min(g.ny - 1, cy + 1); ++qy)
-    for (int qx = std::max(0, cx - 1); qx <= std::min(g.nx - 1, cx + 1); ++qx) {
-      const int c = qy * g.nx + qx;
-      for (int s = g.cell_start[c]; s < g.cell_start[c + 1]; ++s) {
-        const int j = g.order[s];
-        if (j == i) continue;
-        const double dx = px - g.sorted(0, s), dy = py - g.sorted(1, s);
-        const double d2 = dx * dx + dy * dy;
-        if (!(d2 < reach2)) continue;
-        const std::pair<double, int> key{d2, j};
-        if (out.size() == cap && !(key < out.back())) continue;
-        if (out.size() < cap) out.push_back(key);
-        size_t k = out.size() - 1;  // insert in order, dropping the largest when full
-        for (; k > 0 && key < out[k - 1]; --k) out[k] = out[k - 1];
-        out[k] = key;
-      }
-    }
+  for (int t = list.start[i]; t < list.start[i + 1]; ++t) {
+    const int j = list.other[t];
+    const double dx = px - p(0, j), dy = py - p(1, j);
+    const double d2 = dx * dx + dy * dy;
+    if (!(d2 < reach2)) continue;
+    const std::pair<double, int> key{d2, j};
+    if (out.size() == cap && !(key < out.back())) continue;
+    if (out.size() < cap) out.push_back(key);
+    size_t k = out.size() - 1;  // insert in order, dropping the largest when full
+    for (; k > 0 && key < out[k - 1]; --k) out[k] = out[k - 1];
+    out[k] = key;
+  }
 }
 
 // How far x breaks the worst robot line, >= 0 (what LP3 accepted).
@@ -60,14 +52,14 @@ void OrcaCounts::add(const OrcaCounts& o) {
 }
 
 V2 orca_velocity(int i, const Eigen::Matrix2Xd& p, const Eigen::Matrix2Xd& v, const V2& v_pref,
-                 const OrcaObstacles& obst, const OrcaDef& def, const NeighbourGrid& grid, OrcaScratch& sc,
-                 OrcaCounts& counts) {
+                 const OrcaObstacles& obst, const OrcaDef& def, const OrcaNeighbourList& list,
+                 OrcaScratch& sc, OrcaCounts& counts) {
   const V2 pi = p.col(i), vi = v.col(i);
   sc.lines.clear();
   add_orca_edge_lines(pi, vi, obst, def, sc);
   add_orca_circle_lines(pi, vi, obst, def, sc);
   const int n_obst = static_cast<int>(sc.lines.size());
-  find_orca_neighbours(i, p, def, grid, sc.neighbours);
+  find_orca_neighbours(i, p, def, list, sc.neighbours);
   const double R = def.radius + def.radius, iT = 1.0 / def.time_horizon;
   for (const auto& [d2, j] : sc.neighbours)
     sc.lines.push_back(orca_pair_line(vi, p.col(j) - pi, vi - v.col(j), R, iT, 0.5));
@@ -90,8 +82,58 @@ void init_orca_state(const Scenario& sc, int parts, OrcaState& state) {
   state.totals = {};
 }
 
-void prepare_orca_step(const Eigen::Matrix2Xd& p, const OrcaDef& def, OrcaState& state) {
-  build_neighbour_grid(p, def.neighbor_dist, state.grid);
+void update_orca_list(const Eigen::Matrix2Xd& p, const OrcaDef& def, double collision,
+                      OrcaNeighbourList& list, NeighbourGrid& grid, StepPool* pool) {
+  const double need = std::max(def.neighbor_dist, collision);
+  if (list.reach > 0 && list.reach - list.skin >= need && list.built_at.cols() == p.cols()) {
+    const double half = list.skin / 2;
+    if (spread_since_squared(p, list.built_at, pool) < half * half) return;
+  }
+  // A quarter of the reach: the lattice's robots move together, so a build lasts many steps.
+  list.skin = 0.25 * need;
+  list.reach = need + list.skin;
+  list.built_at = p;
+  find_pairs_within(p, list.reach, grid, list.found);
+  const int n = static_cast<int>(p.cols());
+  list.start.assign(n + 1, 0);
+  for (size_t t = 0; t < list.found.size(); t += 2) {
+    list.start[list.found[t] + 1]++;
+    list.start[list.found[t + 1] + 1]++;
+  }
+  for (int a = 0; a < n; ++a) list.start[a + 1] += list.start[a];
+  list.other.resize(list.found.size());
+  std::vector<int> next(list.start.begin(), list.start.end() - 1);
+  for (size_t t = 0; t < list.found.size(); t += 2) {
+    const int a = list.found[t], b = list.found[t + 1];
+    list.other[next[a]++] = b;
+    list.other[next[b]++] = a;
+  }
+  // Increasing partner order: the closest pair's tie goes to the lowest pair, whatever the grid's order.
+  for (int a = 0; a < n; ++a)
+    std::sort(list.other.begin() + list.start[a], list.other.begin() + list.start[a + 1]);
+}
+
+void measure_orca_pairs(int i, const Eigen::Matrix2Xd& p, const OrcaNeighbourList& list, double collision,
+                        PairStats& stats, std::vector<char>& collided) {
+  const double col2 = collision * collision;
+  for (int t = list.start[i]; t < list.start[i + 1]; ++t) {
+    const int j = list.other[t];
+    const double dx = p(0, i) - p(0, j), dy = p(1, i) - p(1, j);
+    const double d2 = dx * dx + dy * dy;
+    if (d2 < col2) collided[i] = 1;
+    if (j < i) continue;
+    if (d2 < col2) stats.collisions++;
+    if (d2 < stats.min_d2) {  // partners ascend, and parts are merged in order: ties keep the lowest pair
+      stats.min_d2 = d2;
+      stats.min_i = i;
+      stats.min_j = j;
+    }
+  }
+}
+
+void prepare_orca_step(const Eigen::Matrix2Xd& p, const OrcaDef& def, double collision, OrcaState& state,
+                       StepPool* pool) {
+  update_orca_list(p, def, collision, state.list, state.grid, pool);
 }
 
 void apply_orca(const Eigen::Matrix2Xd& p, const OrcaDef& def, Eigen::Matrix2Xd& u, OrcaState& state,
@@ -100,7 +142,7 @@ void apply_orca(const Eigen::Matrix2Xd& p, const OrcaDef& def, Eigen::Matrix2Xd&
   counts = {};
   for (int i = range.lo; i < range.hi; ++i)
     u.col(i) =
-        orca_velocity(i, p, state.v, u.col(i), state.obstacles, def, state.grid, state.scratch[part], counts);
+        orca_velocity(i, p, state.v, u.col(i), state.obstacles, def, state.list, state.scratch[part], counts);
 }
 
 void finish_orca_step(const Eigen::Matrix2Xd& u, OrcaState& state, bool count) {

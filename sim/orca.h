@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "scenario/scenario.h"
+#include "sim/forces.h"
 #include "sim/neighbour_grid.h"
 #include "sim/run.h"
 #include "sim/step_pool.h"
@@ -76,25 +77,50 @@ int orca_lp2(const std::vector<OrcaLine>& lines, double max_speed, const Eigen::
 void orca_lp3(const std::vector<OrcaLine>& lines, int n_obst, int n_fail, double max_speed,
               std::vector<OrcaLine>& proj, Eigen::Vector2d& x);
 
+// The candidate neighbours of every robot: the pairs within `reach` (neighbor_dist, or the collision
+// distance if larger, plus a skin) at the last build, under both robots in increasing partner order. Kept
+// until the robots have moved apart by half the skin (a Verlet list, as the Gaussian's pair list is), so
+// every pair within neighbor_dist now is among them and a step looks at a few partners, not a grid's cells.
+struct OrcaNeighbourList {
+  Eigen::Matrix2Xd built_at;  // positions at the last build (2 x N)
+  double reach = -1;          // the list's radius at the last build
+  double skin = 0;
+  std::vector<int> start;  // robot a's partners are other[start[a] .. start[a + 1]) (N + 1)
+  std::vector<int> other;  // index = id - 1
+  std::vector<int> found;  // scratch for a build: (a, b), a < b
+};
+
 // Robot i's new velocity from the positions p and velocities v of step k (2 x N) and its preferred velocity.
-// `grid` holds p with cells of at least def.neighbor_dist.
+// Its neighbours are found among the list's candidates of robot i, which must hold every robot within
+// def.neighbor_dist; the list is updated once a step (update_orca_list).
 Eigen::Vector2d orca_velocity(int i, const Eigen::Matrix2Xd& p, const Eigen::Matrix2Xd& v,
                               const Eigen::Vector2d& v_pref, const OrcaObstacles& obst, const OrcaDef& def,
-                              const NeighbourGrid& grid, OrcaScratch& scratch, OrcaCounts& counts);
+                              const OrcaNeighbourList& list, OrcaScratch& scratch, OrcaCounts& counts);
+// The list over p, rebuilt when it may have missed a pair within neighbor_dist (or `collision`). The
+// staleness test is split across `pool`; a rebuild runs on one thread.
+void update_orca_list(const Eigen::Matrix2Xd& p, const OrcaDef& def, double collision,
+                      OrcaNeighbourList& list, NeighbourGrid& grid, StepPool* pool = nullptr);
+// The closest pair and the collisions (pairs closer than `collision`) among robot i's candidates, for the
+// metrics: robot i's flag, and once per pair (from its lower robot) the count and the closest pair, the
+// lowest pair on a tie (as the Gaussian's pass measures them, sim/forces.h).
+void measure_orca_pairs(int i, const Eigen::Matrix2Xd& p, const OrcaNeighbourList& list, double collision,
+                        PairStats& stats, std::vector<char>& collided);
 
 // ORCA's state over a run: the velocities (the last step's input), the neighbour grid, one scratch and one
 // count per part, and the obstacles prepared once.
 struct OrcaState {
   Eigen::Matrix2Xd v;  // velocity of robot (2 x N), v[0] = 0
-  NeighbourGrid grid;
+  NeighbourGrid grid;  // for the list's builds
+  OrcaNeighbourList list;
   OrcaObstacles obstacles;
   std::vector<OrcaScratch> scratch;  // per part
   std::vector<OrcaCounts> part;      // per part, this step's
   OrcaCounts totals;                 // over the run, summed in part order
 };
 void init_orca_state(const Scenario& sc, int parts, OrcaState& state);
-// Once a step, before the parts: the grid over p.
-void prepare_orca_step(const Eigen::Matrix2Xd& p, const OrcaDef& def, OrcaState& state);
+// Once a step, before the parts: the neighbour list over p.
+void prepare_orca_step(const Eigen::Matrix2Xd& p, const OrcaDef& def, double collision, OrcaState& state,
+                       StepPool* pool);
 // Replaces u (holding u_f + u_g, the preferred velocity) by ORCA's new velocity for the robots of `range`.
 void apply_orca(const Eigen::Matrix2Xd& p, const OrcaDef& def, Eigen::Matrix2Xd& u, OrcaState& state,
                 RobotRange range, int part);

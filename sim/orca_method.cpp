@@ -1,8 +1,9 @@
 // ORCA behind the step's one interface for a method's nominal input (sim/nominal_input.h; docs/model.md,
 // "Extension: ORCA", "Units, state, update"): the preferred input u_f + u_g, then each robot's velocity
-// from its lines and programs (sim/orca.h). The Gaussian's pair list still measures the pairs, for the
-// metrics and the safety filter's rows; its repulsion term is not added.
+// from its lines and programs (sim/orca.h). ORCA's own neighbour list measures the pairs for the metrics;
+// with the safety filter on, the Gaussian's pair list gives the filter its rows, and its term is not added.
 #include <algorithm>
+#include <limits>
 
 #include "sim/nominal_input.h"
 #include "sim/orca.h"
@@ -15,26 +16,31 @@ namespace {
 
 class OrcaMethod final : public NominalInput {
  public:
-  explicit OrcaMethod(const Scenario& sc) : def_(*sc.orca) { init_orca_state(sc, 1, state_); }
+  OrcaMethod(const Scenario& sc, bool filtered) : def_(*sc.orca), filtered_(filtered) {
+    init_orca_state(sc, 1, state_);
+  }
 
   bool compute(const Eigen::Matrix2Xd& p, StepContext& ctx, Eigen::Matrix2Xd& u) override {
     const Scenario& sc = ctx.sc;
     const double collision = 2 * sc.swarm.robot_radius;
+    const int n = static_cast<int>(p.cols());
     const int parts = ctx.pool.size();
     part_pairs_.resize(parts);
     part_ran_away_.assign(parts, 0);
     state_.scratch.resize(parts);
     state_.part.resize(parts);
-    unused_.resize(2, p.cols());
-    update_pair_list(p, sc.control, collision, parts, list_, &ctx.pool);
-    prepare_obstacle_distances(static_cast<int>(p.cols()), sc.obstacles, parts, ctx.od, ctx.od_parts);
-    prepare_orca_step(p, def_, state_);
+    // The filter's pair rows come from the Gaussian's list (sim/safety.h); its term is not computed.
+    if (filtered_) update_pair_list(p, sc.control, collision, parts, list_, &ctx.pool);
+    prepare_obstacle_distances(n, sc.obstacles, parts, ctx.od, ctx.od_parts);
+    prepare_orca_step(p, def_, collision, state_, &ctx.pool);
     ctx.pool.run([&](int q) {
-      const RobotRange r{list_.part_start[q], list_.part_start[q + 1]};
+      const RobotRange r = even_range(n, parts, q);
       preferred_input(p, ctx, u, r);
-      // The pairs at p[k], for the metrics: the term itself goes to unused_.
-      add_repulsion_input(sc.control, collision, unused_, part_pairs_[q], ctx.recorder.pair_collided(), list_,
-                          q);
+      PairStats& stats = part_pairs_[q];
+      stats = PairStats{};
+      stats.min_d2 = std::numeric_limits<double>::infinity();
+      for (int i = r.lo; i < r.hi; ++i)
+        measure_orca_pairs(i, p, state_.list, collision, stats, ctx.recorder.pair_collided());
       measure_obstacle_distances(p, sc.obstacles, ctx.od, ctx.exact_below, r, ctx.od_parts, q);
       // Ran away already in the preferred input: ORCA's answer is capped at max_speed.
       part_ran_away_[q] = !(u.middleCols(r.lo, r.size()).array().abs() < kRunawayDistance).all();
@@ -64,15 +70,17 @@ class OrcaMethod final : public NominalInput {
 
  private:
   const OrcaDef& def_;
+  bool filtered_;
   OrcaState state_;
-  PairList list_;
-  Eigen::Matrix2Xd unused_;            // the Gaussian term of the pair pass, not added (2 x N)
+  PairList list_;                      // the Gaussian's pairs, for the filter's rows only
   std::vector<PairStats> part_pairs_;  // each part's pair stats
   std::vector<char> part_ran_away_;    // each part: a preferred input ran away
 };
 
 }  // namespace
 
-std::unique_ptr<NominalInput> make_orca_input(const Scenario& sc) { return std::make_unique<OrcaMethod>(sc); }
+std::unique_ptr<NominalInput> make_orca_input(const Scenario& sc, bool filtered) {
+  return std::make_unique<OrcaMethod>(sc, filtered);
+}
 
 }  // namespace polywall

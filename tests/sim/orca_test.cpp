@@ -39,6 +39,7 @@ struct Crowd {
   OrcaDef def = small_def();
   OrcaObstacles obstacles;
   NeighbourGrid grid;
+  OrcaNeighbourList list;
   OrcaScratch scratch;
   OrcaCounts counts;
 
@@ -47,10 +48,10 @@ struct Crowd {
     return to.norm() > def.max_speed ? Eigen::Vector2d(to * (def.max_speed / to.norm())) : to;
   }
   void step() {
-    build_neighbour_grid(p, def.neighbor_dist, grid);
+    update_orca_list(p, def, 0.0, list, grid);
     Eigen::Matrix2Xd next(2, p.cols());
     for (int i = 0; i < p.cols(); ++i)
-      next.col(i) = orca_velocity(i, p, v, preferred(i), obstacles, def, grid, scratch, counts);
+      next.col(i) = orca_velocity(i, p, v, preferred(i), obstacles, def, list, scratch, counts);
     v = next;
     p += v;
   }
@@ -182,7 +183,7 @@ TEST(Orca, TheProcessingOrderChangesNoBit) {
   std::iota(order.begin(), order.end(), 0);
   long long lp3 = 0;
   for (int k = 0; k < 200; ++k) {
-    build_neighbour_grid(c.p, c.def.neighbor_dist, c.grid);
+    update_orca_list(c.p, c.def, 0.0, c.list, c.grid);
     Eigen::Matrix2Xd first(2, n);
     for (int pass = 0; pass < 3; ++pass) {
       if (pass == 1) std::reverse(order.begin(), order.end());
@@ -191,7 +192,7 @@ TEST(Orca, TheProcessingOrderChangesNoBit) {
       OrcaCounts counts;
       for (int i : order)
         next.col(i) =
-            orca_velocity(i, c.p, c.v, c.preferred(i), c.obstacles, c.def, c.grid, c.scratch, counts);
+            orca_velocity(i, c.p, c.v, c.preferred(i), c.obstacles, c.def, c.list, c.scratch, counts);
       if (pass == 0) {
         first = next;
         lp3 += counts.lp3_steps;

@@ -1,0 +1,176 @@
+// polywall's ORCA beside RVO2 itself (`make bench-rvo2 RVO2_DIR=...`): the same scenario, parameters and
+// preferred velocities (docs/model.md, "Extension: ORCA"), one thread each; prints the time a step and the
+// metrics of both. RVO2 (Apache-2.0, not a Debian package) is built from the folder the user gives and is
+// never part of polywall. RVO2 has no circles: each circle is a 64-gon round it (its edges touch the circle).
+// RVO2 computes in float: the sanity check is the same collision and behind counts, the closest pair within
+// 0.01 and the mean detour within 1%.
+//
+// usage: polywall_rvo2_compare [--rounds R] SCENARIO... (each with methods.orca at its defaults). Each side
+// runs R times (default 3), alternating, and the fastest round's time is printed: on a shared machine the
+// fastest is the one least slowed by others.
+#include <RVOSimulator.h>
+#include <Vector2.h>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "scenario/formation.h"
+#include "scenario/geometry.h"
+#include "scenario/scenario.h"
+#include "sim/forces.h"
+#include "sim/metrics.h"
+#include "sim/orca.h"
+#include "sim/simulation.h"
+
+namespace {
+
+using namespace polywall;
+using Clock = std::chrono::steady_clock;
+
+constexpr int kCircleSides = 64;
+
+struct Side {
+  double ms_per_step = 0;
+  Metrics m;
+};
+
+Side run_polywall(const Scenario& sc) {
+  Simulation sim(sc, Method::orca, sc.steps, sc.steps, 1);
+  const auto t0 = Clock::now();
+  while (sim.step()) {
+  }
+  const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+  RunResult out = sim.finish();
+  return {1e3 * s / sc.steps, out.metrics};
+}
+
+// The obstacle's outline counter-clockwise, as RVO2 requires; a circle as a 64-gon whose edges touch it.
+std::vector<RVO::Vector2> outline(const Obstacle& o) {
+  std::vector<RVO::Vector2> v;
+  if (o.type == ObstacleType::circle) {
+    const double R = o.radius / std::cos(M_PI / kCircleSides);
+    for (int k = 0; k < kCircleSides; ++k) {
+      const double a = 2 * M_PI * k / kCircleSides;
+      v.emplace_back(static_cast<float>(o.center.x() + R * std::cos(a)),
+                     static_cast<float>(o.center.y() + R * std::sin(a)));
+    }
+    return v;
+  }
+  std::vector<Eigen::Vector2d> w = o.vertices;
+  if (polygon_signed_area(w) < 0) std::reverse(w.begin(), w.end());
+  for (const auto& x : w) v.emplace_back(static_cast<float>(x.x()), static_cast<float>(x.y()));
+  return v;
+}
+
+Side run_rvo2(const Scenario& sc) {
+  const OrcaDef& d = *sc.orca;
+  const Lattice lattice = make_lattice(sc.swarm, sc.control);
+  const Eigen::Matrix2Xd start = start_positions(sc.swarm);
+  const int n = static_cast<int>(start.cols());
+  RVO::RVOSimulator rvo;
+  rvo.setTimeStep(1.0F);
+  rvo.setAgentDefaults(static_cast<float>(d.neighbor_dist), static_cast<std::size_t>(d.max_neighbors),
+                       static_cast<float>(d.time_horizon), static_cast<float>(d.time_horizon_obst),
+                       static_cast<float>(d.radius), static_cast<float>(d.max_speed));
+  for (int i = 0; i < n; ++i)
+    rvo.addAgent(RVO::Vector2(static_cast<float>(start(0, i)), static_cast<float>(start(1, i))));
+  for (const Obstacle& o : sc.obstacles) rvo.addObstacle(outline(o));
+  rvo.processObstacles();
+  MetricsRecorder recorder(sc, lattice, sc.steps, start, nullptr);
+  Eigen::Matrix2Xd p = start, u(2, n), before(2, n);
+  OrcaNeighbourList list;
+  NeighbourGrid grid;
+  ObstacleDistances od;
+  const double collision = 2 * sc.swarm.robot_radius;
+  double stepping = 0;
+  for (int k = 0; k <= sc.steps; ++k) {
+    // The metrics of step k, measured as polywall measures its own runs.
+    update_orca_list(p, *sc.orca, collision, list, grid);
+    PairStats pairs;
+    pairs.min_d2 = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < n; ++i) measure_orca_pairs(i, p, list, collision, pairs, recorder.pair_collided());
+    compute_obstacle_distances(p, sc.obstacles, od, sc.swarm.robot_radius);
+    recorder.record(k, p, pairs, od, nullptr);
+    if (k == sc.steps) break;
+    u.setZero();
+    add_formation_input(p, lattice, sc.swarm.spacing, sc.control, u);
+    add_goal_input(p, lattice, sc.control, u);
+    for (int i = 0; i < n; ++i)
+      rvo.setAgentPrefVelocity(i, RVO::Vector2(static_cast<float>(u(0, i)), static_cast<float>(u(1, i))));
+    const auto t0 = Clock::now();
+    rvo.doStep();
+    stepping += std::chrono::duration<double>(Clock::now() - t0).count();
+    before = p;
+    for (int i = 0; i < n; ++i) {
+      const RVO::Vector2& q = rvo.getAgentPosition(i);
+      p(0, i) = q.x();
+      p(1, i) = q.y();
+    }
+    recorder.add_displacement(p - before, nullptr);
+  }
+  RunResult out;
+  recorder.finish(p, Method::orca, out);
+  return {1e3 * stepping / sc.steps, out.metrics};
+}
+
+void print(const std::string& name, const Side& pw, const Side& rvo) {
+  const auto row = [](const char* what, const std::string& a, const std::string& b) {
+    std::printf("  %-34s %16s %16s\n", what, a.c_str(), b.c_str());
+  };
+  std::printf("%s\n", name.c_str());
+  row("", "polywall orca", "RVO2 2.0.3");
+  row("time a step (ms)", fmt::format("{:.4f}", pw.ms_per_step), fmt::format("{:.4f}", rvo.ms_per_step));
+  row("robot-robot collision pair-steps", fmt::format("{}", pw.m.pair_collision_steps),
+      fmt::format("{}", rvo.m.pair_collision_steps));
+  row("closest pair", fmt::format("{:.4f}", pw.m.min_pair_distance),
+      fmt::format("{:.4f}", rvo.m.min_pair_distance));
+  row("wall collision robot-steps", fmt::format("{}", pw.m.wall_collision_steps),
+      fmt::format("{}", rvo.m.wall_collision_steps));
+  row("closest wall", fmt::format("{:.4f}", pw.m.min_wall_distance),
+      fmt::format("{:.4f}", rvo.m.min_wall_distance));
+  row("behind", fmt::format("{}", pw.m.behind_robots), fmt::format("{}", rvo.m.behind_robots));
+  row("mean detour", fmt::format("{:.4f}", pw.m.detour_mean), fmt::format("{:.4f}", rvo.m.detour_mean));
+  row("ORCA fallback robot-steps", fmt::format("{}", pw.m.orca_fallback_steps), "-");
+  const bool same = pw.m.pair_collision_steps == rvo.m.pair_collision_steps &&
+                    pw.m.behind_robots == rvo.m.behind_robots &&
+                    std::abs(pw.m.min_pair_distance - rvo.m.min_pair_distance) <= 0.01 &&
+                    std::abs(pw.m.detour_mean / rvo.m.detour_mean - 1) <= 0.01;
+  std::printf("  speed-up %.2fx; float against double: %s\n\n", rvo.ms_per_step / pw.ms_per_step,
+              same ? "the same collisions and behind, closest pair within 0.01, detour within 1%"
+                   : "DIFFERENT beyond the tolerances");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: %s SCENARIO...\n", argv[0]);
+    return 2;
+  }
+  int rounds = 3, first = 1;
+  if (argc > 3 && std::string(argv[1]) == "--rounds") rounds = std::max(1, std::atoi(argv[2])), first = 3;
+  try {
+    for (int a = first; a < argc; ++a) {
+      nlohmann::json j = nlohmann::json::parse(read_scenario_text(argv[a]));
+      if (!j["methods"].contains("orca")) j["methods"]["orca"] = nlohmann::json::object();
+      const Scenario sc = parse_scenario(j.dump(), argv[a]);
+      Side pw = run_polywall(sc), rvo = run_rvo2(sc);
+      for (int r = 1; r < rounds; ++r) {
+        pw.ms_per_step = std::min(pw.ms_per_step, run_polywall(sc).ms_per_step);
+        rvo.ms_per_step = std::min(rvo.ms_per_step, run_rvo2(sc).ms_per_step);
+      }
+      print(sc.name, pw, rvo);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
