@@ -42,7 +42,7 @@ outputs (any combination; with none of them, --snapshots --trajectories):
                      with both methods, needs --side-by-side
 
 options:
-  --method M         potential, polygon_wall or both (default both: every method the scenario defines)
+  --method M         potential, polygon_wall, orca or both (default both: every method the scenario defines)
   --out DIR          output folder (default out/<scenario name>)
   --every N          steps between frames of --frames and --video (default 10)
   --fps F            frames per second of --video (default 30)

@@ -31,7 +31,7 @@ and DIR/summary.json with both methods' metrics. Frames are written as the run m
 does not grow with the run's length; every file appears only when complete.
 
 options:
-  --method M       potential, polygon_wall or both (default both: every method the scenario defines)
+  --method M       potential, polygon_wall, orca or both (default both: every method the scenario defines)
   --steps K        simulate K steps instead of the scenario's "steps"
   --save-every S   keep every S-th step in trajectory.npy (default 1); metrics use every step
   --out DIR        output folder (default out/<scenario name>)

@@ -14,7 +14,9 @@ namespace polywall::render {
 namespace {
 
 Rgba tracked_colour(size_t k) { return kTrackedPalette[k % std::size(kTrackedPalette)]; }
-Rgba method_colour(Method m) { return m == Method::potential ? kPotentialColour : kPolygonWallColour; }
+Rgba method_colour(Method m) {
+  return m == Method::potential ? kPotentialColour : m == Method::orca ? kOrcaColour : kPolygonWallColour;
+}
 
 // Plot points along a path: every this many steps, a multiple of the run's save_every.
 int plot_point_steps(const RunResult& run) {

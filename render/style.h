@@ -24,6 +24,8 @@ inline constexpr Rgba kTrackedPalette[] = {
     {214, 39, 40, 255}, {44, 160, 44, 255}, {148, 103, 189, 255}, {255, 127, 14, 255}, {23, 190, 207, 255}};
 inline constexpr Rgba kPotentialColour{154, 100, 0, 255};
 inline constexpr Rgba kPolygonWallColour{0, 114, 178, 255};
+// ORCA: Okabe-Ito bluish green, apart from both paper methods.
+inline constexpr Rgba kOrcaColour{0, 158, 115, 255};
 
 // Robots are discs of their radius r, but never below this many pixels of radius, so a swarm stays
 // visible when zoomed out.

@@ -22,7 +22,11 @@ inline constexpr Rgb reddish_purple{0.800, 0.475, 0.655};
 }  // namespace okabe_ito
 
 // One colour per method across all comparison plots (and the HTML's table headers).
-inline Rgb method_colour(Method m) { return m == Method::potential ? okabe_ito::orange : okabe_ito::blue; }
+inline Rgb method_colour(Method m) {
+  return m == Method::potential ? okabe_ito::orange
+         : m == Method::orca    ? okabe_ito::bluish_green
+                                : okabe_ito::blue;
+}
 
 // Neighbour lines of a distance plot, in the order of N_i; yellow is left out, it vanishes on white.
 inline constexpr Rgb kNeighbourColours[] = {okabe_ito::orange, okabe_ito::sky_blue, okabe_ito::bluish_green,

@@ -25,6 +25,8 @@ double formation_rms(const Matrix2Xd& p, const Lattice& l, double spacing, StepP
 }
 
 int tunable_parameters(const Scenario& sc, Method method) {
+  // ORCA's six keys of methods.orca (docs/model.md, "Extension: ORCA", "Parameters"), for any obstacles.
+  if (method == Method::orca) return 6;
   return method == Method::polygon_wall ? 2 : 4 + 2 * static_cast<int>(sc.obstacles.size());
 }
 
