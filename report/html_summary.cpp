@@ -130,6 +130,18 @@ bool any_filter(const std::vector<ScenarioSection>& sections) {
   return false;
 }
 
+// The methods any section ran, in kAllMethods order: a method no scenario defines gets no column.
+std::vector<Method> shown_methods(const std::vector<ScenarioSection>& sections) {
+  std::vector<Method> out;
+  for (Method m : kAllMethods)
+    for (const ScenarioSection& s : sections)
+      if (run_of(s.runs, m)) {
+        out.push_back(m);
+        break;
+      }
+  return out;
+}
+
 }  // namespace
 
 std::string summary_table(const std::vector<ScenarioSection>& sections) {
@@ -140,10 +152,11 @@ std::string summary_table(const std::vector<ScenarioSection>& sections) {
   if (laws) head1 += "<th scope=\"col\" rowspan=\"2\">robot–robot law</th>";
   if (filters) head1 += "<th scope=\"col\" rowspan=\"2\">safety filter</th>";
   const auto columns = shown_columns(sections);
+  const std::vector<Method> methods = shown_methods(sections);
   for (const auto& [c, def] : columns) {
-    head1 += fmt::format("<th scope=\"colgroup\" colspan=\"{}\">{}</th>", kAllMethods.size(),
-                         html_escape(c->heading));
-    for (Method m : kAllMethods)
+    head1 +=
+        fmt::format("<th scope=\"colgroup\" colspan=\"{}\">{}</th>", methods.size(), html_escape(c->heading));
+    for (Method m : methods)
       // polygon_wall may break after its underscore: twenty columns must fit the page.
       head2 += fmt::format("<th scope=\"col\" class=\"m-{}\">{}</th>", method_name(m),
                            m == Method::polygon_wall ? "polygon_<wbr>wall" : method_name(m));
@@ -165,7 +178,7 @@ std::string summary_table(const std::vector<ScenarioSection>& sections) {
     if (laws) out += fmt::format("<td>{}</td>", html_escape(collision_label(s.scenario->control.collision)));
     if (filters) out += fmt::format("<td>{}</td>", safety_filter_name(s.scenario->control.safety.filter));
     for (const auto& [c, def] : columns)
-      for (Method m : kAllMethods) out += cell(*def, run_of(s.runs, m), s.runs);
+      for (Method m : methods) out += cell(*def, run_of(s.runs, m), s.runs);
     out += "</tr>\n";
   }
   return out + "</tbody>\n</table>\n";

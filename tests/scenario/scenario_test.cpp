@@ -94,7 +94,7 @@ TEST(Scenario, MissingRequiredKeys) {
 TEST(Scenario, AtLeastOneMethod) {
   json j = diamond_json();
   j["methods"] = json::object();
-  EXPECT_ERROR(j, "methods", "at least one of potential and polygon_wall");
+  EXPECT_ERROR(j, "methods", "at least one of potential, polygon_wall and orca");
   j["methods"]["polygon_wall"] = {{"k_w", 0.4}, {"H", 1.0}};
   EXPECT_EQ(error_of(j), "");
 }
