@@ -16,9 +16,11 @@ double det(const V2& a, const V2& b) { return a.x() * b.y() - a.y() * b.x(); }
 // "Robot lines": the robots j != i with |p_i - p_j|^2 < neighbor_dist^2, the max_neighbors smallest by
 // (|p_i - p_j|^2, j), in that order. The key is a total order, so the kept list does not depend on the
 // order the candidates come in.
+// With `watch`, each candidate's pair is also measured for the metrics (measure_orca_pairs's rule).
 void find_orca_neighbours(int i, const Eigen::Matrix2Xd& p, const OrcaDef& def, const OrcaNeighbourList& list,
-                          std::vector<std::pair<double, int>>& out) {
+                          std::vector<std::pair<double, int>>& out, const OrcaPairWatch* watch) {
   out.clear();
+  const double col2 = watch ? watch->collision * watch->collision : -1.0;
   const double reach2 = def.neighbor_dist * def.neighbor_dist;
   const size_t cap = static_cast<size_t>(def.max_neighbors);
   const double px = p(0, i), py = p(1, i);
@@ -26,6 +28,14 @@ void find_orca_neighbours(int i, const Eigen::Matrix2Xd& p, const OrcaDef& def, 
     const int j = list.other[t];
     const double dx = px - p(0, j), dy = py - p(1, j);
     const double d2 = dx * dx + dy * dy;
+    if (watch) {
+      if (d2 < col2) (*watch->collided)[i] = 1;
+      if (j > i) {
+        PairStats& st = *watch->stats;
+        if (d2 < col2) st.collisions++;
+        if (d2 < st.min_d2) st.min_d2 = d2, st.min_i = i, st.min_j = j;
+      }
+    }
     if (!(d2 < reach2)) continue;
     const std::pair<double, int> key{d2, j};
     if (out.size() == cap && !(key < out.back())) continue;
@@ -53,13 +63,13 @@ void OrcaCounts::add(const OrcaCounts& o) {
 
 V2 orca_velocity(int i, const Eigen::Matrix2Xd& p, const Eigen::Matrix2Xd& v, const V2& v_pref,
                  const OrcaObstacles& obst, const OrcaDef& def, const OrcaNeighbourList& list,
-                 OrcaScratch& sc, OrcaCounts& counts) {
+                 OrcaScratch& sc, OrcaCounts& counts, const OrcaPairWatch* watch) {
   const V2 pi = p.col(i), vi = v.col(i);
   sc.lines.clear();
   add_orca_edge_lines(pi, vi, obst, def, sc);
   add_orca_circle_lines(pi, vi, obst, def, sc);
   const int n_obst = static_cast<int>(sc.lines.size());
-  find_orca_neighbours(i, p, def, list, sc.neighbours);
+  find_orca_neighbours(i, p, def, list, sc.neighbours, watch);
   const double R = def.radius + def.radius, iT = 1.0 / def.time_horizon;
   for (const auto& [d2, j] : sc.neighbours)
     sc.lines.push_back(orca_pair_line(vi, p.col(j) - pi, vi - v.col(j), R, iT, 0.5));
@@ -137,12 +147,12 @@ void prepare_orca_step(const Eigen::Matrix2Xd& p, const OrcaDef& def, double col
 }
 
 void apply_orca(const Eigen::Matrix2Xd& p, const OrcaDef& def, Eigen::Matrix2Xd& u, OrcaState& state,
-                RobotRange range, int part) {
+                RobotRange range, int part, const OrcaPairWatch* watch) {
   OrcaCounts& counts = state.part[part];
   counts = {};
   for (int i = range.lo; i < range.hi; ++i)
-    u.col(i) =
-        orca_velocity(i, p, state.v, u.col(i), state.obstacles, def, state.list, state.scratch[part], counts);
+    u.col(i) = orca_velocity(i, p, state.v, u.col(i), state.obstacles, def, state.list, state.scratch[part],
+                             counts, watch);
 }
 
 void finish_orca_step(const Eigen::Matrix2Xd& u, OrcaState& state, bool count) {

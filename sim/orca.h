@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <vector>
 
 #include "scenario/scenario.h"
@@ -62,9 +63,39 @@ struct OrcaScratch {
 // The edge lines of every counted polygon edge, nearest first, skipping those already covered.
 void add_orca_edge_lines(const Eigen::Vector2d& p, const Eigen::Vector2d& v, const OrcaObstacles& obst,
                          const OrcaDef& def, OrcaScratch& scratch);
-// The pair line: relative position a, relative velocity b, combined radius R, inverse horizon iT, share f.
-OrcaLine orca_pair_line(const Eigen::Vector2d& v, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                        double R, double iT, double f);
+// The pair line ("The pair line"): relative position a, relative velocity b, combined radius R, inverse
+// horizon iT, share f. Inline: each robot builds one for every neighbour, the step's hottest call.
+inline OrcaLine orca_pair_line(const Eigen::Vector2d& v, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                               double R, double iT, double f) {
+  using V2 = Eigen::Vector2d;
+  const double a2 = a.squaredNorm(), R2 = R * R;
+  V2 d, u;
+  if (a2 > R2) {
+    const V2 w = b - iT * a;
+    const double w2 = w.squaredNorm(), wa = w.dot(a);
+    if (wa < 0 && wa * wa > R2 * w2) {  // the cut-off circle
+      const double wl = std::sqrt(w2);
+      const V2 n = w * (1.0 / wl);
+      d = V2(n.y(), -n.x());
+      u = (R * iT - wl) * n;
+    } else {  // a leg
+      const double leg = std::sqrt(a2 - R2);
+      if (a.x() * w.y() - a.y() * w.x() > 0)  // det(a, w)
+        d = V2(a.x() * leg - a.y() * R, a.x() * R + a.y() * leg) * (1.0 / a2);
+      else
+        d = -(V2(a.x() * leg + a.y() * R, -a.x() * R + a.y() * leg) * (1.0 / a2));
+      u = b.dot(d) * d - b;
+    }
+  } else {  // overlapping: the cut-off of one step
+    const V2 w = b - a;
+    const double wl = w.norm();
+    const V2 n = w * (1.0 / wl);
+    d = V2(n.y(), -n.x());
+    u = (R - wl) * n;
+  }
+  return {v + f * u, d};
+}
+
 // Circles within reach, nearest first, each a static robot.
 void add_orca_circle_lines(const Eigen::Vector2d& p, const Eigen::Vector2d& v, const OrcaObstacles& obst,
                            const OrcaDef& def, OrcaScratch& scratch);
@@ -93,9 +124,17 @@ struct OrcaNeighbourList {
 // Robot i's new velocity from the positions p and velocities v of step k (2 x N) and its preferred velocity.
 // Its neighbours are found among the list's candidates of robot i, which must hold every robot within
 // def.neighbor_dist; the list is updated once a step (update_orca_list).
+// With `watch`, the same pass over the candidates measures robot i's pairs for the metrics, as
+// measure_orca_pairs does.
+struct OrcaPairWatch {
+  double collision;             // pairs closer than this collide
+  PairStats* stats;             // the part's closest pair and collision count
+  std::vector<char>* collided;  // (N): robot i's flag is set
+};
 Eigen::Vector2d orca_velocity(int i, const Eigen::Matrix2Xd& p, const Eigen::Matrix2Xd& v,
                               const Eigen::Vector2d& v_pref, const OrcaObstacles& obst, const OrcaDef& def,
-                              const OrcaNeighbourList& list, OrcaScratch& scratch, OrcaCounts& counts);
+                              const OrcaNeighbourList& list, OrcaScratch& scratch, OrcaCounts& counts,
+                              const OrcaPairWatch* watch = nullptr);
 // The list over p, rebuilt when it may have missed a pair within neighbor_dist (or `collision`). The
 // staleness test is split across `pool`; a rebuild runs on one thread.
 void update_orca_list(const Eigen::Matrix2Xd& p, const OrcaDef& def, double collision,
@@ -123,7 +162,7 @@ void prepare_orca_step(const Eigen::Matrix2Xd& p, const OrcaDef& def, double col
                        StepPool* pool);
 // Replaces u (holding u_f + u_g, the preferred velocity) by ORCA's new velocity for the robots of `range`.
 void apply_orca(const Eigen::Matrix2Xd& p, const OrcaDef& def, Eigen::Matrix2Xd& u, OrcaState& state,
-                RobotRange range, int part);
+                RobotRange range, int part, const OrcaPairWatch* watch = nullptr);
 // After the step (and the safety filter): v[k+1] = the applied input; folds the parts' counts in part order.
 void finish_orca_step(const Eigen::Matrix2Xd& u, OrcaState& state, bool count);
 // The run's fallback counts into its metrics (the group "orca").

@@ -162,35 +162,6 @@ void add_orca_edge_lines(const V2& p, const V2& v, const OrcaObstacles& o, const
   for (const auto& [d2, g] : scratch.edges) add_edge_line(p, v, o, g, ir, r, scratch.lines);
 }
 
-OrcaLine orca_pair_line(const V2& v, const V2& a, const V2& b, double R, double iT, double f) {
-  const double a2 = a.squaredNorm(), R2 = R * R;
-  V2 d, u;
-  if (a2 > R2) {
-    const V2 w = b - iT * a;
-    const double w2 = w.squaredNorm(), wa = w.dot(a);
-    if (wa < 0 && wa * wa > R2 * w2) {  // the cut-off circle
-      const double wl = std::sqrt(w2);
-      const V2 n = w * (1.0 / wl);
-      d = V2(n.y(), -n.x());
-      u = (R * iT - wl) * n;
-    } else {  // a leg
-      const double leg = std::sqrt(a2 - R2);
-      if (det(a, w) > 0)
-        d = V2(a.x() * leg - a.y() * R, a.x() * R + a.y() * leg) * (1.0 / a2);
-      else
-        d = -(V2(a.x() * leg + a.y() * R, -a.x() * R + a.y() * leg) * (1.0 / a2));
-      u = b.dot(d) * d - b;
-    }
-  } else {  // overlapping: the cut-off of one step
-    const V2 w = b - a;
-    const double wl = w.norm();
-    const V2 n = w * (1.0 / wl);
-    d = V2(n.y(), -n.x());
-    u = (R - wl) * n;
-  }
-  return {v + f * u, d};
-}
-
 void add_orca_circle_lines(const V2& p, const V2& v, const OrcaObstacles& o, const OrcaDef& def,
                            OrcaScratch& scratch) {
   const double range = def.time_horizon_obst * def.max_speed + def.radius;

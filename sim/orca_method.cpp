@@ -39,12 +39,16 @@ class OrcaMethod final : public NominalInput {
       PairStats& stats = part_pairs_[q];
       stats = PairStats{};
       stats.min_d2 = std::numeric_limits<double>::infinity();
-      for (int i = r.lo; i < r.hi; ++i)
-        measure_orca_pairs(i, p, state_.list, collision, stats, ctx.recorder.pair_collided());
       measure_obstacle_distances(p, sc.obstacles, ctx.od, ctx.exact_below, r, ctx.od_parts, q);
-      // Ran away already in the preferred input: ORCA's answer is capped at max_speed.
+      // Ran away already in the preferred input: ORCA's answer is capped at max_speed. The pairs are
+      // measured on the way through each robot's candidates, or alone when ORCA does not run.
       part_ran_away_[q] = !(u.middleCols(r.lo, r.size()).array().abs() < kRunawayDistance).all();
-      if (!part_ran_away_[q]) apply_orca(p, def_, u, state_, r, q);
+      const OrcaPairWatch watch{collision, &stats, &ctx.recorder.pair_collided()};
+      if (!part_ran_away_[q])
+        apply_orca(p, def_, u, state_, r, q, &watch);
+      else
+        for (int i = r.lo; i < r.hi; ++i)
+          measure_orca_pairs(i, p, state_.list, collision, stats, ctx.recorder.pair_collided());
     });
     ctx.pairs = part_pairs_[0];
     for (int q = 1; q < parts; ++q) merge_pair_stats(ctx.pairs, part_pairs_[q]);
