@@ -33,7 +33,8 @@ void find_orca_neighbours(int i, const Eigen::Matrix2Xd& p, const OrcaDef& def, 
       if (j > i) {
         PairStats& st = *watch->stats;
         if (d2 < col2) st.collisions++;
-        if (d2 < st.min_d2) st.min_d2 = d2, st.min_i = i, st.min_j = j;
+        if (d2 < st.min_d2 || (d2 == st.min_d2 && std::pair(i, j) < std::pair(st.min_i, st.min_j)))
+          st.min_d2 = d2, st.min_i = i, st.min_j = j;
       }
     }
     if (!(d2 < reach2)) continue;
@@ -118,9 +119,6 @@ void update_orca_list(const Eigen::Matrix2Xd& p, const OrcaDef& def, double coll
     list.other[next[a]++] = b;
     list.other[next[b]++] = a;
   }
-  // Increasing partner order: the closest pair's tie goes to the lowest pair, whatever the grid's order.
-  for (int a = 0; a < n; ++a)
-    std::sort(list.other.begin() + list.start[a], list.other.begin() + list.start[a + 1]);
 }
 
 void measure_orca_pairs(int i, const Eigen::Matrix2Xd& p, const OrcaNeighbourList& list, double collision,
@@ -133,7 +131,7 @@ void measure_orca_pairs(int i, const Eigen::Matrix2Xd& p, const OrcaNeighbourLis
     if (d2 < col2) collided[i] = 1;
     if (j < i) continue;
     if (d2 < col2) stats.collisions++;
-    if (d2 < stats.min_d2) {  // partners ascend, and parts are merged in order: ties keep the lowest pair
+    if (d2 < stats.min_d2 || (d2 == stats.min_d2 && std::pair(i, j) < std::pair(stats.min_i, stats.min_j))) {
       stats.min_d2 = d2;
       stats.min_i = i;
       stats.min_j = j;

@@ -109,8 +109,8 @@ void orca_lp3(const std::vector<OrcaLine>& lines, int n_obst, int n_fail, double
               std::vector<OrcaLine>& proj, Eigen::Vector2d& x);
 
 // The candidate neighbours of every robot: the pairs within `reach` (neighbor_dist, or the collision
-// distance if larger, plus a skin) at the last build, under both robots in increasing partner order. Kept
-// until the robots have moved apart by half the skin (a Verlet list, as the Gaussian's pair list is), so
+// distance if larger, plus a skin) at the last build, under both robots, in the order the grid found them.
+// Kept until the robots have moved apart by half the skin (a Verlet list, as the Gaussian's pair list is), so
 // every pair within neighbor_dist now is among them and a step looks at a few partners, not a grid's cells.
 struct OrcaNeighbourList {
   Eigen::Matrix2Xd built_at;  // positions at the last build (2 x N)
@@ -141,7 +141,7 @@ void update_orca_list(const Eigen::Matrix2Xd& p, const OrcaDef& def, double coll
                       OrcaNeighbourList& list, NeighbourGrid& grid, StepPool* pool = nullptr);
 // The closest pair and the collisions (pairs closer than `collision`) among robot i's candidates, for the
 // metrics: robot i's flag, and once per pair (from its lower robot) the count and the closest pair, the
-// lowest pair on a tie (as the Gaussian's pass measures them, sim/forces.h).
+// lowest pair on a tie whatever the candidates' order (as the Gaussian's pass measures them, sim/forces.h).
 void measure_orca_pairs(int i, const Eigen::Matrix2Xd& p, const OrcaNeighbourList& list, double collision,
                         PairStats& stats, std::vector<char>& collided);
 
