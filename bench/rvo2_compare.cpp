@@ -6,7 +6,7 @@
 // 0.01 and the mean detour within 1%.
 //
 // usage: polywall_rvo2_compare [--rounds R] SCENARIO... (each with methods.orca at its defaults). Each side
-// runs R times (default 3), alternating, and the fastest round's time is printed: on a shared machine the
+// runs R times (default 3), alternating, and the fastest round's CPU time is printed: on a shared machine the
 // fastest is the one least slowed by others.
 #include <RVOSimulator.h>
 #include <Vector2.h>
@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -32,7 +33,16 @@
 namespace {
 
 using namespace polywall;
-using Clock = std::chrono::steady_clock;
+// CPU time of this thread: both sides run on it alone, and on a shared machine its CPU time is far less
+// disturbed by other processes than the wall clock (which counts the time others hold the core).
+struct Clock {
+  using duration = std::chrono::duration<double>;
+  static duration now() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return duration(static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec));
+  }
+};
 
 constexpr int kCircleSides = 64;
 
@@ -126,7 +136,7 @@ void print(const std::string& name, const Side& pw, const Side& rvo) {
   };
   std::printf("%s\n", name.c_str());
   row("", "polywall orca", "RVO2 2.0.3");
-  row("time a step (ms)", fmt::format("{:.4f}", pw.ms_per_step), fmt::format("{:.4f}", rvo.ms_per_step));
+  row("CPU time a step (ms)", fmt::format("{:.4f}", pw.ms_per_step), fmt::format("{:.4f}", rvo.ms_per_step));
   row("robot-robot collision pair-steps", fmt::format("{}", pw.m.pair_collision_steps),
       fmt::format("{}", rvo.m.pair_collision_steps));
   row("closest pair", fmt::format("{:.4f}", pw.m.min_pair_distance),

@@ -16,7 +16,7 @@ namespace {
 
 class OrcaMethod final : public NominalInput {
  public:
-  OrcaMethod(const Scenario& sc, bool filtered) : def_(*sc.orca), filtered_(filtered) {
+  OrcaMethod(const Scenario& sc, bool filtered) : def_(sc.orca.value_or(OrcaDef{})), filtered_(filtered) {
     init_orca_state(sc, 1, state_);
   }
 
@@ -73,7 +73,7 @@ class OrcaMethod final : public NominalInput {
   void write_metrics(Metrics& m) const override { write_orca_metrics(state_.totals, m); }
 
  private:
-  const OrcaDef& def_;
+  const OrcaDef def_;  // the scenario's, or the defaults for a caller that runs orca on a scenario without it
   bool filtered_;
   OrcaState state_;
   PairList list_;                      // the Gaussian's pairs, for the filter's rows only

@@ -15,7 +15,7 @@ PlotSpec two_lines() {
   p.title = "Closest robot pair at each step";
   p.x_label = "step k";
   p.y_label = "distance (length units)";
-  for (Method m : kAllMethods) {
+  for (Method m : {Method::potential, Method::polygon_wall}) {
     Series s;
     s.label = method_name(m);
     s.colour = method_colour(m);

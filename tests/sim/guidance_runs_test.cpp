@@ -34,7 +34,7 @@ void expect_safe_and_through(const Scenario& sc, Method method) {
 
 TEST(GuidanceRuns, TheUTrapIsPassedSafelyByBothMethods) {
   const Scenario sc = guided("suite/u-trap.json");
-  for (Method m : kAllMethods) expect_safe_and_through(sc, m);
+  for (Method m : sc.methods()) expect_safe_and_through(sc, m);
 }
 
 TEST(GuidanceRuns, TheNarrowGapIsPassedSafelyByPolygonWall) {

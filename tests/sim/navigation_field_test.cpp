@@ -207,7 +207,7 @@ TEST(NavigationField, StraightAndAMissingKeyGiveTheSameRun) {
   json object = json::parse(base);
   object["control"]["guidance"] = {{"field", "straight"}};
   const Scenario c = testing::test_scenario(object.dump());
-  for (Method m : kAllMethods) {
+  for (Method m : a.methods()) {
     const RunResult ra = simulate(a, m, {}), rb = simulate(b, m, {}), rc = simulate(c, m, {});
     ASSERT_EQ(ra.frames(), rb.frames());
     for (int k = 0; k < ra.frames(); ++k) {
