@@ -118,6 +118,7 @@ ordered_json scenario_to_json(const Scenario& sc) {
                             {"neighbor_dist", o.neighbor_dist}, {"max_neighbors", o.max_neighbors},
                             {"max_speed", o.max_speed},         {"radius", o.radius}};
   }
+  if (sc.clear_margin_given) j["clear_margin"] = sc.clear_margin;
   j["obstacles"] = ordered_json::array();
   for (const auto& o : sc.obstacles) j["obstacles"].push_back(obstacle_to_json(o));
   j["tracked"] = sc.tracked;
