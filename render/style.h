@@ -27,6 +27,8 @@ inline constexpr Rgba kTrackedPalette[] = {
     {214, 39, 40, 255}, {44, 160, 44, 255}, {148, 103, 189, 255}, {255, 127, 14, 255}, {23, 190, 207, 255}};
 inline constexpr Rgba kPotentialColour{154, 100, 0, 255};
 inline constexpr Rgba kPolygonWallColour{0, 114, 178, 255};
+// ORCA: Okabe-Ito bluish green, apart from both paper methods.
+inline constexpr Rgba kOrcaColour{0, 158, 115, 255};
 // A scenario's named contenders where runs share a panel, in their order: Okabe & Ito's palette (yellow
 // left out, it vanishes on white), the first its blue. The report's plots and page take the same.
 inline constexpr Rgba kContenderPalette[] = {{0, 114, 178, 255},   {213, 94, 0, 255},  {0, 158, 115, 255},
@@ -36,7 +38,9 @@ inline constexpr Rgba kContenderPalette[] = {{0, 114, 178, 255},   {213, 94, 0, 
 // its method's, as a scenario without contenders always had.
 inline Rgba run_colour(bool named_contenders, Method method, size_t index) {
   if (named_contenders) return kContenderPalette[index % std::size(kContenderPalette)];
-  return method == Method::potential ? kPotentialColour : kPolygonWallColour;
+  return method == Method::potential ? kPotentialColour
+         : method == Method::orca    ? kOrcaColour
+                                     : kPolygonWallColour;
 }
 
 // A grid keeps each run's zoom panel beside the full ones up to this many runs (the two methods, or three

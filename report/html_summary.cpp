@@ -64,14 +64,19 @@ const RunResult* run_of(const Runs& runs, const std::string& name) {
   return nullptr;
 }
 
-// The page's run columns: the two methods, as always, when no scenario names contenders; else every run's
-// name, in the order they first appear.
+// The page's run columns: the methods the sections ran, as before, when no scenario names contenders;
+// else every run's name, in the order they first appear.
 std::vector<std::string> run_columns(const std::vector<ScenarioSection>& sections) {
   std::vector<std::string> out;
   bool named = false;
   for (const ScenarioSection& s : sections) named = named || s.scenario->named_contenders;
-  if (!named) {
-    for (Method m : kAllMethods) out.emplace_back(method_name(m));
+  if (!named) {  // the methods some section ran, in kAllMethods order
+    for (Method m : kAllMethods)
+      for (const ScenarioSection& s : sections)
+        if (run_of(s.runs, method_name(m))) {
+          out.emplace_back(method_name(m));
+          break;
+        }
     return out;
   }
   for (const ScenarioSection& s : sections)
@@ -147,6 +152,7 @@ bool any_filter(const std::vector<ScenarioSection>& sections) {
   return false;
 }
 
+// The methods any section ran, in kAllMethods order: a method no scenario defines gets no column.
 }  // namespace
 
 std::string summary_table(const std::vector<ScenarioSection>& sections) {

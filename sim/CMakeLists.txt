@@ -11,6 +11,11 @@ add_library(polywall_sim
   metrics.cpp
   metrics_table.cpp
   step_pool.cpp
+  orca_obstacles.cpp
+  orca_lines.cpp
+  orca_lp.cpp
+  orca.cpp
+  orca_method.cpp
   simulation.cpp
   contenders.cpp
   trajectory.cpp

@@ -116,6 +116,7 @@ bool Simulation::filter_inputs() {
 }
 
 void Simulation::advance() {
+  nominal_->applied(u_);
   for_ranges(&pool_, static_cast<int>(p_.cols()),
              [&](int, RobotRange r) { p_.middleCols(r.lo, r.size()) += u_.middleCols(r.lo, r.size()); });
   recorder_.add_displacement(u_, &pool_);
@@ -132,6 +133,7 @@ RunResult Simulation::finish() {
     out_.metrics.field_solve_seconds = field_->solve_seconds;
   }
   if (safety_) write_safety_metrics(safety_->totals, out_.metrics);
+  nominal_->write_metrics(out_.metrics);
   return std::move(out_);
 }
 

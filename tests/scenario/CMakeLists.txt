@@ -9,6 +9,7 @@ add_executable(scenario_test
   obstacle_transform_test.cpp
   mps_scenario_test.cpp
   contenders_test.cpp
+  orca_scenario_test.cpp
   clear_margin_test.cpp
   stage_reader_test.cpp
 )
