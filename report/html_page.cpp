@@ -11,8 +11,6 @@
 
 namespace polywall::report {
 
-std::string section_anchor(size_t i) { return fmt::format("scenario-{}", i + 1); }
-
 namespace {
 
 constexpr const char* kStyle = R"(

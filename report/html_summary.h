@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-#include "report/html_page.h"
+#include "report/section.h"
 
 namespace polywall::report {
 

@@ -17,6 +17,7 @@ add_library(polywall_sim
   orca.cpp
   orca_method.cpp
   simulation.cpp
+  side_by_side.cpp
   contenders.cpp
   trajectory.cpp
   runaway.cpp

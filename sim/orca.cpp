@@ -11,8 +11,6 @@ namespace {
 
 using V2 = Eigen::Vector2d;
 
-double det(const V2& a, const V2& b) { return a.x() * b.y() - a.y() * b.x(); }
-
 // "Robot lines": the robots j != i with |p_i - p_j|^2 < neighbor_dist^2, the max_neighbors smallest by
 // (|p_i - p_j|^2, j), in that order. The key is a total order, so the kept list does not depend on the
 // order the candidates come in.
@@ -50,7 +48,8 @@ void find_orca_neighbours(int i, const Eigen::Matrix2Xd& p, const OrcaDef& def, 
 // How far x breaks the worst robot line, >= 0 (what LP3 accepted).
 double robot_line_penetration(const std::vector<OrcaLine>& lines, int n_obst, const V2& x) {
   double worst = 0;
-  for (size_t n = n_obst; n < lines.size(); ++n) worst = std::max(worst, det(lines[n].d, lines[n].q - x));
+  for (size_t n = n_obst; n < lines.size(); ++n)
+    worst = std::max(worst, orca_det(lines[n].d, lines[n].q - x));
   return worst;
 }
 

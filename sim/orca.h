@@ -21,6 +21,13 @@ namespace polywall {
 // "Units, state, update").
 inline constexpr double kOrcaEps = 1e-5;
 
+// RVO2's det(a, b) = a.x b.y - a.y b.x, the 2-D cross product.
+inline double orca_det(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
+// a / |a| as RVO2 computes it: a times the reciprocal of its length (Eigen's normalized() divides).
+inline Eigen::Vector2d orca_normalized(const Eigen::Vector2d& a) { return a * (1.0 / a.norm()); }
+
 // A half-plane of velocities: x satisfies it when det(d, q - x) <= 0 (d unit).
 struct OrcaLine {
   Eigen::Vector2d q, d;

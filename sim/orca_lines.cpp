@@ -13,11 +13,9 @@ namespace {
 
 using V2 = Eigen::Vector2d;
 
-double det(const V2& a, const V2& b) { return a.x() * b.y() - a.y() * b.x(); }
-V2 normalized(const V2& a) { return a * (1.0 / a.norm()); }
 V2 perp(const V2& d) { return V2(-d.y(), d.x()); }
-// det(a - c, b - a): > 0 when c is left of the line a -> b.
-double left_of(const V2& a, const V2& b, const V2& c) { return det(a - c, b - a); }
+// orca_det(a - c, b - a): > 0 when c is left of the line a -> b.
+double left_of(const V2& a, const V2& b, const V2& c) { return orca_det(a - c, b - a); }
 
 // The legs of the cone from the robot past a disc of radius r round the point at a (relative): the left one
 // L(a) and the right one Rt(a).
@@ -44,7 +42,8 @@ double edge_distance_squared(const V2& p, const V2& a, const V2& b) {
 // before, by at least the robot's scaled radius.
 bool already_covered(const std::vector<OrcaLine>& lines, const V2& a1, const V2& a2, double ir, double r) {
   for (const OrcaLine& l : lines)
-    if (det(ir * a1 - l.q, l.d) - ir * r >= -kOrcaEps && det(ir * a2 - l.q, l.d) - ir * r >= -kOrcaEps)
+    if (orca_det(ir * a1 - l.q, l.d) - ir * r >= -kOrcaEps &&
+        orca_det(ir * a2 - l.q, l.d) - ir * r >= -kOrcaEps)
       return true;
   return false;
 }
@@ -61,11 +60,12 @@ void add_edge_line(const V2& p, const V2& v, const OrcaObstacles& o, int g, doub
   const double dline = (-a1 - s * e).squaredNorm();
   // Step 3, collision now: the cut-off of one step, no horizon.
   if (s < 0 && d1 <= r2) {
-    if (o.convex[o1]) lines.push_back({V2::Zero(), normalized(perp(a1))});
+    if (o.convex[o1]) lines.push_back({V2::Zero(), orca_normalized(perp(a1))});
     return;
   }
   if (s > 1 && d2 <= r2) {
-    if (o.convex[o2] && det(a2, o.dir[o2]) >= 0) lines.push_back({V2::Zero(), normalized(perp(a2))});
+    if (o.convex[o2] && orca_det(a2, o.dir[o2]) >= 0)
+      lines.push_back({V2::Zero(), orca_normalized(perp(a2))});
     return;
   }
   if (s >= 0 && s <= 1 && dline <= r2) {
@@ -91,11 +91,11 @@ void add_edge_line(const V2& p, const V2& v, const OrcaObstacles& o, int g, doub
   // Step 5, a leg at a convex vertex must not point into the neighbouring edge: it becomes that edge's.
   bool left_foreign = false, right_foreign = false;
   const V2 back = -o.dir[o.prev[o1]];
-  if (o.convex[o1] && det(left, back) >= 0) {
+  if (o.convex[o1] && orca_det(left, back) >= 0) {
     left = back;
     left_foreign = true;
   }
-  if (o.convex[o2] && det(right, o.dir[o2]) <= 0) {
+  if (o.convex[o2] && orca_det(right, o.dir[o2]) <= 0) {
     right = o.dir[o2];
     right_foreign = true;
   }
@@ -106,12 +106,12 @@ void add_edge_line(const V2& p, const V2& v, const OrcaObstacles& o, int g, doub
   const double tl = (v - lc).dot(left), tr = (v - rc).dot(right);
   const double rir = r * ir;
   if ((t < 0 && tl < 0) || (same && tl < 0 && tr < 0)) {
-    const V2 u = normalized(v - lc);
+    const V2 u = orca_normalized(v - lc);
     lines.push_back({lc + rir * u, V2(u.y(), -u.x())});
     return;
   }
   if (t > 1 && tr < 0) {
-    const V2 u = normalized(v - rc);
+    const V2 u = orca_normalized(v - rc);
     lines.push_back({rc + rir * u, V2(u.y(), -u.x())});
     return;
   }

@@ -10,8 +10,6 @@ namespace {
 
 using V2 = Eigen::Vector2d;
 
-double det(const V2& a, const V2& b) { return a.x() * b.y() - a.y() * b.x(); }
-
 }  // namespace
 
 // LP1: the point of line n, within the disc and every earlier line, nearest `opt` (or farthest along it,
@@ -25,7 +23,7 @@ bool orca_lp1(const std::vector<OrcaLine>& lines, int n, double M, const V2& opt
   double tl = -c - sq, tr = -c + sq;
   for (int m = 0; m < n; ++m) {
     const OrcaLine& lm = lines[m];
-    const double den = det(ln.d, lm.d), num = det(lm.d, ln.q - lm.q);
+    const double den = orca_det(ln.d, lm.d), num = orca_det(lm.d, ln.q - lm.q);
     if (std::fabs(den) <= kOrcaEps) {  // parallel: all of line n is in or out of line m
       if (num < 0) return false;
       continue;
@@ -57,7 +55,7 @@ int orca_lp2(const std::vector<OrcaLine>& lines, double M, const V2& opt, bool d
     x = opt;
   const int count = static_cast<int>(lines.size());
   for (int n = 0; n < count; ++n)
-    if (det(lines[n].d, lines[n].q - x) > 0 && !orca_lp1(lines, n, M, opt, dir, x)) return n;
+    if (orca_det(lines[n].d, lines[n].q - x) > 0 && !orca_lp1(lines, n, M, opt, dir, x)) return n;
   return count;
 }
 
@@ -69,24 +67,24 @@ void orca_lp3(const std::vector<OrcaLine>& lines, int n_obst, int n_fail, double
   const int count = static_cast<int>(lines.size());
   for (int n = n_fail; n < count; ++n) {
     const OrcaLine& ln = lines[n];
-    if (!(det(ln.d, ln.q - x) > dist)) continue;
+    if (!(orca_det(ln.d, ln.q - x) > dist)) continue;
     proj.assign(lines.begin(), lines.begin() + n_obst);
     for (int m = n_obst; m < n; ++m) {
       const OrcaLine& lm = lines[m];
-      const double D = det(ln.d, lm.d);
+      const double D = orca_det(ln.d, lm.d);
       V2 q;
       if (std::fabs(D) <= kOrcaEps) {
         if (ln.d.dot(lm.d) > 0) continue;  // same direction: line m is no tighter
         q = 0.5 * (ln.q + lm.q);
       } else {
-        q = ln.q + (det(lm.d, ln.q - lm.q) / D) * ln.d;
+        q = ln.q + (orca_det(lm.d, ln.q - lm.q) / D) * ln.d;
       }
       const V2 dm = lm.d - ln.d;
       proj.push_back({q, dm * (1.0 / dm.norm())});
     }
     const V2 before = x;
     if (orca_lp2(proj, M, V2(-ln.d.y(), ln.d.x()), true, x) < static_cast<int>(proj.size())) x = before;
-    dist = det(ln.d, ln.q - x);
+    dist = orca_det(ln.d, ln.q - x);
   }
 }
 

@@ -5,15 +5,6 @@
 
 namespace polywall {
 
-namespace {
-
-double det(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
-
-// normalize(a) = a * (1/|a|), as RVO2 writes it.
-Eigen::Vector2d normalized(const Eigen::Vector2d& a) { return a * (1.0 / a.norm()); }
-
-}  // namespace
-
 OrcaObstacles prepare_orca_obstacles(const std::vector<Obstacle>& obstacles) {
   OrcaObstacles o;
   for (int k = 0; k < static_cast<int>(obstacles.size()); ++k) {
@@ -27,7 +18,7 @@ OrcaObstacles prepare_orca_obstacles(const std::vector<Obstacle>& obstacles) {
     std::vector<Eigen::Vector2d> v = ob.vertices;
     const int n = static_cast<int>(v.size());
     double area2 = 0;  // twice the signed area
-    for (int j = 0; j < n; ++j) area2 += det(v[j], v[(j + 1) % n]);
+    for (int j = 0; j < n; ++j) area2 += orca_det(v[j], v[(j + 1) % n]);
     if (area2 < 0) std::reverse(v.begin(), v.end());  // counter-clockwise, as RVO2 expects
     const int first = static_cast<int>(o.point.size());
     o.poly_first.push_back(first);
@@ -47,9 +38,9 @@ OrcaObstacles prepare_orca_obstacles(const std::vector<Obstacle>& obstacles) {
       const Eigen::Vector2d& pg = o.point[g];
       const Eigen::Vector2d& pn = o.point[o.next[g]];
       const Eigen::Vector2d& pp = o.point[o.prev[g]];
-      o.dir.push_back(normalized(pn - pg));
-      // leftOf(P_{g-}, P_g, P_{g+}) = det(P_{g-} - P_{g+}, P_g - P_{g-}); collinear counts as convex.
-      o.convex.push_back(n == 2 || det(pp - pn, pg - pp) >= 0.0);
+      o.dir.push_back(orca_normalized(pn - pg));
+      // leftOf(P_{g-}, P_g, P_{g+}) = orca_det(P_{g-} - P_{g+}, P_g - P_{g-}); collinear counts as convex.
+      o.convex.push_back(n == 2 || orca_det(pp - pn, pg - pp) >= 0.0);
     }
   }
   return o;

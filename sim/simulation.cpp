@@ -11,6 +11,7 @@
 #include "sim/mps.h"
 #include "sim/navigation_field.h"
 #include "sim/safety.h"
+#include "sim/side_by_side.h"
 
 namespace polywall {
 
@@ -159,29 +160,8 @@ std::vector<RunResult> simulate_methods(const Scenario& sc, const std::vector<Me
       methods.size() > 1)
     opt.field = std::make_shared<const NavigationField>(solve_navigation_field(sc));
   std::vector<RunResult> results(methods.size());
-  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const int count = static_cast<int>(methods.size());
-  // Each method gets an equal share of the threads, the first ones one more when they do not divide;
-  // within a method they split its steps (Simulation), which never changes its bits.
-  const auto share = [&](int i) { return std::max(1, threads / count + (i < threads % count ? 1 : 0)); };
-  if (threads == 1 || count < 2) {
-    for (int i = 0; i < count; ++i) results[i] = simulate(sc, methods[i], opt, threads);
-    return results;
-  }
-  // A failure is carried out of its thread and rethrown here, once every thread has stopped.
-  std::vector<std::exception_ptr> failures(methods.size());
-  std::vector<std::thread> pool;
-  for (int i = 0; i < count; ++i)
-    pool.emplace_back([&, i] {
-      try {
-        results[i] = simulate(sc, methods[i], opt, share(i));
-      } catch (...) {
-        failures[i] = std::current_exception();
-      }
-    });
-  for (auto& t : pool) t.join();
-  for (const auto& f : failures)
-    if (f) std::rethrow_exception(f);
+  run_side_by_side(static_cast<int>(methods.size()), threads,
+                   [&](int i, int t) { results[i] = simulate(sc, methods[i], opt, t); });
   return results;
 }
 

@@ -18,6 +18,16 @@
 
 namespace polywall::store {
 
+std::string contender_dir(const std::string& dir, const std::string& contender) {
+  return (std::filesystem::path(dir) / contender).string();
+}
+
+Contender run_contender(const Scenario& sc, const RunResult& run) {
+  if (const Contender* c = find_contender(sc, run.contender)) return *c;
+  // A run of simulate() alone: the scenario's control, named after its method.
+  return {method_name(run.method), run.method, sc.control, sc.hash};
+}
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 

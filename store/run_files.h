@@ -10,6 +10,13 @@
 
 namespace polywall::store {
 
+// DIR/<contender>: the folder of one contender's run.
+std::string contender_dir(const std::string& dir, const std::string& contender);
+
+// The contender `run` is the run of: the scenario's contender of its name, or, for a run without one
+// (simulate() alone), the scenario's control under the method's name.
+Contender run_contender(const Scenario& scenario, const RunResult& run);
+
 // metrics.json's object for one run: the run's header (scenario, hash, method, robots, steps,
 // save_every, seconds) and every entry of the metrics table at its key (a missing value is null; a group
 // none of whose metrics applies is null as a whole).

@@ -9,7 +9,6 @@
 #include "store/output_file.h"
 #include "store/run_files.h"
 #include "store/step_csv.h"
-#include "store/store.h"
 
 namespace polywall::store {
 

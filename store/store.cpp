@@ -19,10 +19,6 @@ namespace polywall::store {
 
 namespace fs = std::filesystem;
 
-std::string contender_dir(const std::string& dir, const std::string& contender) {
-  return (fs::path(dir) / contender).string();
-}
-
 void write_runs(const std::string& dir, const Scenario& sc, const std::vector<RunResult>& runs) {
   std::vector<Contender> contenders;
   for (const RunResult& run : runs) contenders.push_back(run_contender(sc, run));
@@ -146,12 +142,6 @@ ObtainedRuns reuse_or_simulate(const std::string& dir, const Scenario& sc,
       sc, missing, [&](const Contender& c) { return opts[&c - missing.data()]; }, threads);
   for (size_t k = 0; k < fresh.size(); ++k) out.runs[missing_at[k]] = std::move(fresh[k]);
   return out;
-}
-
-Contender run_contender(const Scenario& sc, const RunResult& run) {
-  if (const Contender* c = find_contender(sc, run.contender)) return *c;
-  // A run of simulate() alone: the scenario's control, named after its method.
-  return {method_name(run.method), run.method, sc.control, sc.hash};
 }
 
 }  // namespace polywall::store

@@ -25,11 +25,9 @@
 
 #include "scenario/scenario.h"
 #include "sim/run.h"
+#include "store/run_files.h"
 
 namespace polywall::store {
-
-// DIR/<contender>.
-std::string contender_dir(const std::string& dir, const std::string& contender);
 
 // Writes every file of every run (runs of one scenario with the same steps and save_every, their frames
 // in memory), each atomically, and DIR/summary.json last, through RunWriter (store/run_writer.h), which
@@ -84,9 +82,5 @@ ObtainedRuns reuse_or_simulate(const std::string& dir, const Scenario& scenario,
 // use.
 std::vector<Contender> runs_to_simulate(const std::string& dir, const Scenario& scenario,
                                         const std::vector<Contender>& contenders, int save_every);
-
-// The contender `run` is the run of: the scenario's contender of its name, or, for a run without one
-// (simulate() alone), the scenario's control under the method's name.
-Contender run_contender(const Scenario& scenario, const RunResult& run);
 
 }  // namespace polywall::store

@@ -4,7 +4,8 @@
 docs/layout.md holds a table, `| layer | may include |`, one row per top-level folder of code. Every
 `#include "FOLDER/..."` in a layer's .cpp and .h files must name the layer itself or a folder its row
 allows, and every top-level folder holding C++ files (tests/ and packaging/ aside) must have a row, so that
-the page and the tree cannot drift apart.
+the page and the tree cannot drift apart. Inside a layer, no two modules (a header and its .cpp) include
+each other: such a pair is one module split in two, or a piece both need that belongs in a third.
 
 Usage: check_layers.py REPO_ROOT. Prints one line per include outside its layer's row (file:line: what)
 and exits 1 if any.
@@ -47,7 +48,21 @@ def check(root):
             if m and m.group(1) != layer and m.group(1) in layers and m.group(1) not in table[layer]:
                 errors.append(f"{name}:{number}: includes {m.group(1)}/, which docs/layout.md does not let "
                               f"{layer}/ include (may include: {', '.join(sorted(table[layer])) or 'nothing'})")
+    errors += mutual_modules(root, files)
     return errors
+
+
+def mutual_modules(root, files):
+    """Pairs of modules (FOLDER/stem, from stem.h and stem.cpp) of which each includes the other."""
+    edges = {}
+    for name in files:
+        module = name.rsplit(".", 1)[0].removesuffix(".cpp")
+        for line in (root / name).read_text(encoding="utf-8").splitlines():
+            m = re.match(r'^\s*#\s*include\s+"([^"]+)\.h"', line)
+            if m and m.group(1) != module:
+                edges.setdefault(module, set()).add(m.group(1))
+    return [f"{a} and {b} include each other" for a in sorted(edges) for b in sorted(edges[a])
+            if a < b and a in edges.get(b, set())]
 
 
 if __name__ == "__main__":

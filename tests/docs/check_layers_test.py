@@ -17,7 +17,12 @@ FILES = {
     "sim/c.cpp": '#include "sim/b.h"\n#include <vector>\n',      # its own layer
     "tests/sim/t.cpp": '#include "sim/b.h"\n#include "scenario/a.h"\n',  # tests include anything
     "store/s.cpp": '#include "sim/b.h"\n',                       # a folder without a row
+    "sim/d.h": '#pragma once\n#include "sim/b.h"\n',
+    "sim/e.h": '#pragma once\n',
+    "sim/e.cpp": '#include "sim/e.h"\n#include "sim/d.h"\n',     # d and e...
+    "sim/f.cpp": '#include "sim/d.h"\n',
 }
+FILES["sim/d.h"] += '#include "sim/e.h"\n'                        # ...include each other
 
 with tempfile.TemporaryDirectory() as d:
     root = pathlib.Path(d)
@@ -30,6 +35,8 @@ with tempfile.TemporaryDirectory() as d:
     want = [
         "store/: a folder of code that docs/layout.md's layer table does not name",
         "scenario/a.h:2: includes sim/, which docs/layout.md does not let scenario/ include (may include: nothing)",
+        "scenario/a and sim/b include each other",
+        "sim/d and sim/e include each other",
     ]
     if got != want:
         print("expected:", *want, "got:", *got, sep="\n  ")
