@@ -8,6 +8,7 @@ add_library(polywall_scenario
   scenario.cpp
   scenario_parse.cpp
   scenario_safety.cpp
+  scenario_liveness.cpp
   scenario_paths.cpp
   json_text.cpp
   obstacle_transform.cpp

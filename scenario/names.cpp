@@ -69,4 +69,27 @@ std::optional<SafetyFilter> parse_safety_filter(std::string_view s) {
   return std::nullopt;
 }
 
+const char* liveness_rule_name(LivenessRule r) {
+  switch (r) {
+    case LivenessRule::field:
+      return "field";
+    case LivenessRule::tangent:
+      return "tangent";
+    case LivenessRule::yield:
+      return "yield";
+    case LivenessRule::noise:
+      return "noise";
+    case LivenessRule::none:
+      break;
+  }
+  return "none";
+}
+
+std::optional<LivenessRule> parse_liveness_rule(std::string_view s) {
+  for (LivenessRule r : {LivenessRule::none, LivenessRule::field, LivenessRule::tangent, LivenessRule::yield,
+                         LivenessRule::noise})
+    if (s == liveness_rule_name(r)) return r;
+  return std::nullopt;
+}
+
 }  // namespace polywall

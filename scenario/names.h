@@ -33,4 +33,8 @@ std::string sanitized_path_name(std::string_view text);
 const char* safety_filter_name(SafetyFilter f);
 std::optional<SafetyFilter> parse_safety_filter(std::string_view s);
 
+// control.liveness's rules: "none", "field", "tangent", "yield" or "noise", the same token everywhere.
+const char* liveness_rule_name(LivenessRule r);
+std::optional<LivenessRule> parse_liveness_rule(std::string_view s);
+
 }  // namespace polywall

@@ -87,6 +87,23 @@ struct SafetyDef {
   double max_step = 0.39;     // |u| <= max_step, as an octagon of rows inside that circle
 };
 
+// The liveness stage between the nominal input and the safety filter (docs/model.md, "Extension: liveness"):
+// none (the step as without it, bit for bit) or a rule that turns a deadlocked robot's nominal input. It
+// needs the filter (it reads the filter's active rows).
+enum class LivenessRule { none, field, tangent, yield, noise };
+
+// The stage's keys; every rule shares the detection's, and each rule reads only its own of the rest.
+struct LivenessDef {
+  LivenessRule rule = LivenessRule::none;
+  int window = 50;        // K: the steps over which a robot measures its progress
+  double progress = 0.1;  // deadlocked when it moved forward less than this share of what it asked for...
+  double removed = 0.5;   // ...and the filter removed more than this share of its nominal input
+  int hold = 100;         // steps an escape is held before its progress is judged again
+  int flips = 3;          // tangent: how often a robot flips its side before it gives the escape up
+  double yield = 0.2;     // yield: the share of its forward part a yielding robot keeps
+  double noise = 0.05;    // noise: its size, as a share of |u_nom|
+};
+
 struct ControlDef {
   double alpha = 0.005;        // gain shared by the potential-gradient inputs (goal, repulsion, potential)
   double epsilon = 0.2;        // eps of the consensus formation input, eq. 24
@@ -103,6 +120,8 @@ struct ControlDef {
   GuidanceDef guidance;
   // Applied after every other term, the MPS correction included.
   SafetyDef safety;
+  // Between the nominal input and the filter.
+  LivenessDef liveness;
 };
 
 // Eq. 25: the time-varying potential of the authors' earlier method.

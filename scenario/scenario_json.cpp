@@ -1,5 +1,7 @@
 #include "scenario/scenario_json.h"
 
+#include "scenario/names.h"
+
 namespace polywall {
 
 using nlohmann::ordered_json;
@@ -100,6 +102,18 @@ ordered_json scenario_to_json(const Scenario& sc) {
                               {"pair_margin", f.pair_margin}, {"wall_margin", f.wall_margin},
                               {"pair_range", f.pair_range},   {"wall_range", f.wall_range},
                               {"max_step", f.max_step}};
+  }
+  if (c.liveness.rule != LivenessRule::none) {  // every key, so the file reads back to the same rule
+    const LivenessDef& l = c.liveness;
+    ordered_json& o = j["control"]["liveness"];
+    o = {{"rule", liveness_rule_name(l.rule)},
+         {"window", l.window},
+         {"progress", l.progress},
+         {"removed", l.removed},
+         {"hold", l.hold}};
+    if (l.rule == LivenessRule::tangent) o["flips"] = l.flips;
+    if (l.rule == LivenessRule::yield) o["yield"] = l.yield;
+    if (l.rule == LivenessRule::noise) o["noise"] = l.noise;
   }
   j["methods"] = ordered_json::object();
   if (sc.potential) {

@@ -14,6 +14,7 @@
 #include "scenario/names.h"
 #include "scenario/obstacle_transform.h"
 #include "scenario/scenario.h"
+#include "scenario/scenario_liveness.h"
 #include "scenario/scenario_safety.h"
 #include "scenario/text.h"
 
@@ -196,10 +197,12 @@ void read_control(const Reader& rd, const json& j, ControlDef& c, double spacing
   const std::string p = "control";
   rd.check_keys(j, p,
                 {"alpha", "epsilon", "sensor_range", "weights", "x_goal", "k_g", "k_c", "sigma_c",
-                 "collision", "safety", "guidance"});
+                 "collision", "safety", "guidance", "liveness"});
   if (j.contains("guidance")) c.guidance = read_guidance(rd, j["guidance"]);
   c.safety = j.contains("safety") ? read_safety(rd, j["safety"], robot_radius, spacing)
                                   : default_safety(robot_radius, spacing);
+  if (j.contains("liveness")) c.liveness = read_liveness(rd, j["liveness"]);
+  check_liveness_needs(rd, c);
   if (j.contains("collision"))
     c.collision = read_collision(rd, j["collision"], spacing);
   else

@@ -7,6 +7,7 @@ add_library(polywall_sim
   field_held.cpp
   safety_solver.cpp
   safety.cpp
+  liveness.cpp
   metrics.cpp
   metrics_table.cpp
   step_pool.cpp

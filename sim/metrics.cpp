@@ -35,12 +35,9 @@ MetricsRecorder::MetricsRecorder(const Scenario& sc, const Lattice& l, int steps
   path_length_ = Eigen::VectorXd::Zero(n);
   wall_collided_.assign(n, 0);
   pair_collided_.assign(n, 0);
-  // "Past the last obstacle" is past its largest x plus the wall's reach H (or the bare boundary
-  // when the scenario has no polygon_wall method to take H from).
-  const double reach = sc.polygon_wall ? sc.polygon_wall->H : 0.0;
-  clear_x_ = -std::numeric_limits<double>::infinity();
-  for (const auto& o : sc.obstacles) clear_x_ = std::max(clear_x_, obstacle_max_x(o) + reach);
+  clear_x_ = past_obstacles_x(sc);
   stuck_from_ = steps - std::max(1, steps / 10);
+  late_from_ = std::max(0, steps - kLateSteps);
   m_.has_obstacles = !sc.obstacles.empty();
   m_.min_pair_distance = m_.min_wall_distance = std::numeric_limits<double>::infinity();
   size_t row_size = 0;
@@ -131,6 +128,16 @@ void MetricsRecorder::record(int step, const Matrix2Xd& p, const PairStats& pair
   if (!m_.cleared_step && *std::min_element(least_x.begin(), least_x.end()) > clear_x_)
     m_.cleared_step = step;
   if (step == stuck_from_) stuck_start_ = p;
+  if (step == late_from_) late_start_ = p;
+}
+
+double past_obstacles_x(const Scenario& sc) {
+  // "Past the last obstacle" is past its largest x plus the wall's reach H (or the bare boundary
+  // when the scenario has no polygon_wall method to take H from).
+  const double reach = sc.polygon_wall ? sc.polygon_wall->H : 0.0;
+  double x = -std::numeric_limits<double>::infinity();
+  for (const auto& o : sc.obstacles) x = std::max(x, obstacle_max_x(o) + reach);
+  return x;
 }
 
 void MetricsRecorder::count_stuck(const Matrix2Xd& final_positions) {
@@ -146,8 +153,13 @@ void MetricsRecorder::count_stuck(const Matrix2Xd& final_positions) {
 }
 
 void MetricsRecorder::count_behind(const Matrix2Xd& final_positions) {
+  const bool late_known = late_start_.cols() == final_positions.cols();
   for (int i = 0; i < final_positions.cols(); ++i) {
     if (final_positions(0, i) > clear_x_) continue;
+    if (late_known) {
+      const bool moved = (final_positions.col(i) - late_start_.col(i)).norm() >= 0.5 * sc_.swarm.spacing;
+      (moved ? m_.behind_late : m_.behind_stalled)++;
+    }
     if (m_.behind_robots++ < kBehindIdsShown) m_.behind_first_ids.push_back(i + 1);  // ids are 1-based
   }
 }

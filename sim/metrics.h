@@ -22,6 +22,9 @@ double formation_rms(const Eigen::Matrix2Xd& p, const Lattice& lattice, double s
 // k_o, sigma_o, k_sigma, k_theta and each obstacle's centre and size; polygon_wall needs k_w and H.
 int tunable_parameters(const Scenario& scenario, Method method);
 
+// The x beyond which a robot is past the obstacles (docs/model.md, "Past the obstacles").
+double past_obstacles_x(const Scenario& scenario);
+
 class MetricsRecorder {
  public:
   // With `rows` (which must outlive the recorder), each step's series go there as they are measured, and
@@ -54,6 +57,8 @@ class MetricsRecorder {
   double clear_x_;                   // x every robot must pass for the run to count as cleared
   int stuck_from_ = 0;               // the step that opens the last 10% of the run, for `stuck`
   Eigen::Matrix2Xd stuck_start_;     // positions at that step (2 x N)
+  int late_from_ = 0;                // the step kLateSteps before the end, for behind's late and stalled
+  Eigen::Matrix2Xd late_start_;      // positions at that step (2 x N)
   Metrics m_;
   StepSeries series_;
   std::vector<TrackedSeries> tracked_;

@@ -14,7 +14,8 @@ constexpr Better hi = Better::higher, lo = Better::lower, no = Better::none;
 constexpr MetricRole measure = MetricRole::measure, collision = MetricRole::collision,
                      detail = MetricRole::detail;
 constexpr MetricScope walls = MetricScope::obstacles, any = MetricScope::any, mps = MetricScope::pressure,
-                      field = MetricScope::field, safety = MetricScope::safety;
+                      field = MetricScope::field, safety = MetricScope::safety,
+                      liveness = MetricScope::liveness;
 
 // key, label (HTML), text, unit, better, role, obstacles, digits, missing, reading, field; in table order.
 const MetricDef kMetrics[] = {
@@ -126,6 +127,26 @@ const MetricDef kMetrics[] = {
      "filter zeroed (robot-steps)", "", lo, measure, safety, 0, "",
      "robot-steps where rounding left the filter's rows no point and the robot stood still (u = 0)",
      &Metrics::safety_zeroed_steps},
+    {"behind.late", "of the robots behind: late (moved ≥ d*/2 in the last 300 steps)", "behind, late", "", no,
+     measure, safety, 0, "",
+     "robots behind at the last step that moved at least half a spacing over the last 300 steps: on their "
+     "way",
+     &Metrics::behind_late},
+    {"behind.stalled", "of the robots behind: stalled (moved &lt; d*/2 in the last 300 steps)",
+     "behind, stalled", "", lo, measure, safety, 0, "",
+     "robots behind at the last step that moved less than half a spacing over the last 300 steps: held",
+     &Metrics::behind_stalled},
+    // docs/model.md, "Extension: liveness".
+    {"liveness.deadlock_steps", "liveness: robot-steps in deadlock", "robot-steps in deadlock", "", lo,
+     measure, liveness, 0, "", "robot-steps a robot spent in an escape, found deadlocked by the stage",
+     &Metrics::liveness_deadlock_steps},
+    {"liveness.deadlocked_robots", "liveness: robots ever deadlocked", "robots ever deadlocked", "", lo,
+     measure, liveness, 0, "", "distinct robots the stage ever found deadlocked",
+     &Metrics::liveness_deadlocked_robots},
+    {"liveness.escaped_robots", "of those, past the obstacles at the end", "deadlocked robots that got out",
+     "", hi, measure, liveness, 0, "",
+     "robots ever found deadlocked that are past the obstacles at the last step",
+     &Metrics::liveness_escaped_robots},
 };
 
 }  // namespace
@@ -142,6 +163,8 @@ bool metric_applies(const MetricDef& def, const Scenario& sc) {
       return sc.control.guidance.field == Guidance::harmonic && !sc.obstacles.empty();
     case MetricScope::safety:
       return sc.control.safety.filter != SafetyFilter::none;
+    case MetricScope::liveness:
+      return sc.control.liveness.rule != LivenessRule::none;
     case MetricScope::any:
       break;
   }
@@ -153,6 +176,7 @@ MetricValue metric_value(const MetricDef& def, const Metrics& m) {
   if (def.scope == MetricScope::pressure && !m.has_pressure) return {};
   if (def.scope == MetricScope::field && !m.has_field) return {};
   if (def.scope == MetricScope::safety && !m.has_safety) return {};
+  if (def.scope == MetricScope::liveness && !m.has_liveness) return {};
   struct Read {
     const Metrics& m;
     MetricValue operator()(double Metrics::*f) const {

@@ -43,6 +43,7 @@ enum class MetricScope {
   pressure,   // a run with the MPS pressure (control.collision.law = mps)
   field,      // a run steered by the navigation field (control.guidance = harmonic, with obstacles)
   safety,     // a run with the safety filter (control.safety is not none)
+  liveness,   // a run with the liveness stage (control.liveness is not none)
 };
 
 struct MetricDef {

@@ -203,6 +203,21 @@ bool field_direction(const NavigationField& f, double x, double y, double& dx, d
   return true;
 }
 
+bool field_descent(const NavigationField& f, double x, double y, double& dx, double& dy) {
+  const double fx = (x - f.x0) / f.h, fy = (y - f.y0) / f.h;
+  if (!(fx >= 0 && fy >= 0 && fx < f.nx - 1 && fy < f.ny - 1)) return false;
+  const int i = static_cast<int>(fx), j = static_cast<int>(fy);
+  const int k = f.index(i, j);
+  const double ax = fx - i, ay = fy - j;
+  const double gx = (1 - ay) * (f.phi[k + 1] - f.phi[k]) + ay * (f.phi[k + f.nx + 1] - f.phi[k + f.nx]);
+  const double gy = (1 - ax) * (f.phi[k + f.nx] - f.phi[k]) + ax * (f.phi[k + f.nx + 1] - f.phi[k + 1]);
+  const double g = std::hypot(gx, gy);
+  if (!(g > 1e-15)) return false;
+  dx = -gx / g;
+  dy = -gy / g;
+  return true;
+}
+
 double field_phi(const NavigationField& f, double x, double y) {
   const double fx = std::clamp((x - f.x0) / f.h, 0.0, f.nx - 1.000001);
   const double fy = std::clamp((y - f.y0) / f.h, 0.0, f.ny - 1.000001);

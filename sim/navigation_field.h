@@ -41,6 +41,10 @@ NavigationField solve_navigation_field(const Scenario& scenario);
 // the paper's: outside the grid, or where all four nodes around the point have weight 0.
 bool field_direction(const NavigationField& field, double x, double y, double& dx, double& dy);
 
+// The field's descent at (x, y) with weight 1, not the blend: -grad phi of the bilinear interpolant,
+// normalised. False outside the grid or where phi is flat. For the liveness stage's field rule.
+bool field_descent(const NavigationField& field, double x, double y, double& dx, double& dy);
+
 // phi at (x, y), bilinear between nodes (the point must be inside the grid); for tests and renders.
 double field_phi(const NavigationField& field, double x, double y);
 

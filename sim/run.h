@@ -88,7 +88,20 @@ struct Metrics {
   double safety_correction_mean = 0;   // mean |u - u_nom| over those; NaN when there are none
   double safety_correction_max = 0;    // the largest |u - u_nom|
   long long safety_zeroed_steps = 0;   // robot-steps where rounding left no point and u = 0 was used
+  // Of the robots behind at the last step (filtered runs): those that moved at least half a spacing over the
+  // last kLateSteps steps (late: on their way) and those that did not (stalled).
+  int behind_late = 0;
+  int behind_stalled = 0;
+
+  // The liveness stage (control.liveness, sim/liveness.h); unset, and missing, with it off.
+  bool has_liveness = false;
+  long long liveness_deadlock_steps = 0;  // robot-steps in an escape
+  int liveness_deadlocked_robots = 0;     // robots ever found deadlocked
+  int liveness_escaped_robots = 0;        // of those, the robots past the obstacles at the last step
 };
+
+// The last steps over which a robot behind must move half a spacing to count as late rather than stalled.
+inline constexpr int kLateSteps = 300;
 
 struct RunResult {
   Method method = Method::polygon_wall;

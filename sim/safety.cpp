@@ -185,7 +185,25 @@ void write_safety_metrics(const SafetyTotals& t, Metrics& m) {
   m.safety_zeroed_steps = t.zeroed_steps;
 }
 
-void init_safety_state(int robots, SafetyState& state) {
+void keep_active_rows(const RowBuffer& buffer, const WorkingSet& set, int i, SafetyState& state) {
+  const int kept = std::min(set.size, 2);
+  for (int w = 0; w < kept; ++w) {
+    const HalfPlane& r = buffer.rows[set.rows[w]];
+    const double norm = std::hypot(r.ax, r.ay);
+    state.active_normal(2 * w, i) = r.ax / norm;
+    state.active_normal(2 * w + 1, i) = r.ay / norm;
+    state.active_key[2 * static_cast<size_t>(i) + w] = buffer.keys[set.rows[w]];
+  }
+  state.active_count[i] = static_cast<unsigned char>(kept);
+}
+
+void init_safety_state(int robots, SafetyState& state, bool keep_rows) {
+  state.keep_rows = keep_rows;
+  if (keep_rows) {
+    state.active_normal.setZero(4, robots);
+    state.active_key.assign(2 * static_cast<size_t>(robots), 0);
+    state.active_count.assign(robots, 0);
+  }
   state.u_nom.setZero(2, robots);
   state.on_keys.assign(static_cast<size_t>(robots) * kWorkingRows, 0);
   state.on_count.assign(robots, 0);

@@ -97,7 +97,16 @@ struct SafetyState {
   std::vector<int> pair_rows;
   SafetyPairs table;  // the MPS law's pairs within pair_range
   SafetyTotals totals;
+  // For the liveness stage (sim/liveness.h), and only when it is on: the unit normals of the first two rows
+  // each robot's answer lay on (a1x, a1y, a2x, a2y; 4 x N), their keys (2 x N) and how many (N, at most 2).
+  bool keep_rows = false;
+  Eigen::Matrix4Xd active_normal;
+  std::vector<int> active_key;
+  std::vector<unsigned char> active_count;
 };
+
+// Robot i's rows its answer lies on, for the liveness stage: their unit normals and keys into state.
+void keep_active_rows(const RowBuffer& buffer, const WorkingSet& set, int i, SafetyState& state);
 
 // Rows that u_nom holds by more than this (relative to the sizes of a . u and b) hold under any rounding
 // of their arithmetic.
@@ -131,6 +140,7 @@ bool filter_robot(const Eigen::Vector2d& p, int i, const Eigen::Vector2d& u_nom,
   if (walls == 0 && nominal_holds_clearly(u_nom, def, buffer.rows.data() + walls + kSpeedRows, pairs)) {
     u = u_nom;  // the solver would keep it too: it moves the point only for a row it breaks
     on_count = 0;
+    if (state.keep_rows) state.active_count[i] = 0;
     return true;
   }
   speed_rows(def, buffer, walls);
@@ -139,6 +149,7 @@ bool filter_robot(const Eigen::Vector2d& p, int i, const Eigen::Vector2d& u_nom,
   const bool found = solve_two_variable(buffer.rows.data(), count, u_nom.x(), u_nom.y(), u.x(), u.y(), set);
   on_count = static_cast<unsigned char>(set.size);
   for (int w = 0; w < set.size; ++w) on_keys[w] = buffer.keys[set.rows[w]];
+  if (state.keep_rows) keep_active_rows(buffer, set, i, state);
   if (!found) u.setZero();  // every row holds u = 0 (each b <= 0)
   return found;
 }
@@ -164,8 +175,8 @@ void apply_safety_filter(const Eigen::Matrix2Xd& p, const std::vector<Obstacle>&
 // metrics.json's `safety` group from the run's totals.
 void write_safety_metrics(const SafetyTotals& totals, Metrics& metrics);
 
-// Sizes the state for `robots` robots.
-void init_safety_state(int robots, SafetyState& state);
+// Sizes the state for `robots` robots; `keep_rows` for the liveness stage.
+void init_safety_state(int robots, SafetyState& state, bool keep_rows = false);
 
 // Adds the step's corrections to the totals, in robot order (the same sum for any thread count).
 void count_safety_step(SafetyState& state);

@@ -58,7 +58,13 @@ Simulation::Simulation(const Scenario& sc, Method method, int steps, int save_ev
     field_ = field ? std::move(field) : std::make_shared<const NavigationField>(solve_navigation_field(sc));
   if (sc.control.safety.filter == SafetyFilter::barrier) {
     safety_ = std::make_unique<SafetyState>();
-    init_safety_state(sc.swarm.count(), *safety_);
+    const bool liveness = sc.control.liveness.rule != LivenessRule::none;
+    init_safety_state(sc.swarm.count(), *safety_, liveness);
+    if (liveness) {
+      liveness_ = std::make_unique<LivenessState>();
+      init_liveness_state(p_, *liveness_);
+      liveness_context_ = {&sc.control, &lattice_.x_goal, field_.get(), past_obstacles_x(sc), &od_};
+    }
     out_.correction.setZero(sc.swarm.count(), steps / save_every_ + 1);
   }
 }
@@ -142,6 +148,8 @@ bool Simulation::filter_inputs() {
   const int n = static_cast<int>(p_.cols());
   std::vector<char> ran_away(pool_.size(), 0);
   for_ranges(&pool_, n, [&](int q, RobotRange r) {
+    // Between the nominal input and the filter: it turns deadlocked robots' nominal inputs only.
+    if (liveness_) apply_liveness(liveness_context_, p_, k_, *safety_, u_, *liveness_, r);
     if (mps_)
       apply_safety_filter(
           p_, sc_.obstacles, od_, def,
@@ -159,7 +167,10 @@ bool Simulation::filter_inputs() {
     ran_away[q] = !(u_.middleCols(r.lo, r.size()).array().abs() < kRunawayDistance).all();
   });
   if (k_ % save_every_ == 0) out_.correction.col(k_ / save_every_) = safety_->correction;
-  if (k_ < steps_) count_safety_step(*safety_);  // the last state is measured, not advanced
+  if (k_ < steps_) {  // the last state is measured, not advanced
+    count_safety_step(*safety_);
+    if (liveness_) count_liveness_step(*liveness_);
+  }
   return std::count(ran_away.begin(), ran_away.end(), 1) > 0;
 }
 
@@ -174,6 +185,7 @@ RunResult Simulation::finish() {
     out_.metrics.field_solve_seconds = field_->solve_seconds;
   }
   if (safety_) write_safety_metrics(safety_->totals, out_.metrics);
+  if (liveness_) write_liveness_metrics(*liveness_, p_, liveness_context_.clear_x, out_.metrics);
   return std::move(out_);
 }
 

@@ -7,6 +7,7 @@
 
 #include "scenario/formation.h"
 #include "sim/forces.h"
+#include "sim/liveness.h"
 #include "sim/metrics.h"
 #include "sim/neighbour_grid.h"
 #include "sim/run.h"
@@ -25,6 +26,7 @@ int threads_for_robots(int robots, int threads);
 
 struct MpsState;
 struct SafetyState;
+struct LivenessState;
 
 class Simulation {
  public:
@@ -85,6 +87,10 @@ class Simulation {
   std::shared_ptr<const NavigationField> field_;
   // The safety filter's state (sim/safety.h) when control.safety is on, else null.
   std::unique_ptr<SafetyState> safety_;
+  // The liveness stage's state (sim/liveness.h) when control.liveness is on, else null; what it reads of
+  // the run.
+  std::unique_ptr<LivenessState> liveness_;
+  LivenessContext liveness_context_;
 };
 
 }  // namespace polywall

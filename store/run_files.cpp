@@ -161,6 +161,7 @@ std::optional<RunResult> read_run_header(const std::string& path, const Scenario
   run.metrics.has_pressure = sc.control.collision.law == CollisionLaw::mps;
   run.metrics.has_field = sc.control.guidance.field == Guidance::harmonic && !sc.obstacles.empty();
   run.metrics.has_safety = sc.control.safety.filter != SafetyFilter::none;
+  run.metrics.has_liveness = sc.control.liveness.rule != LivenessRule::none;
   for (const MetricDef& def : metric_defs()) {
     const json* v = find_slot(m, def.key);
     set_metric(def, run.metrics, v ? metric_from_json(*v) : MetricValue());

@@ -79,3 +79,12 @@ target_link_libraries(sim_guidance_runs_test PRIVATE polywall_sim nlohmann_json:
 target_compile_definitions(sim_guidance_runs_test PRIVATE POLYWALL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME sim.guidance_runs COMMAND sim_guidance_runs_test)
 set_tests_properties(sim.guidance_runs PROPERTIES LABELS "sim;slow")
+
+# The liveness stage: a hand-made head-on pair and robots pinned at a face get out with the margins kept
+# (milliseconds), and its thread-count determinism at 25,600 robots (seconds).
+add_executable(sim_liveness_test liveness_test.cpp)
+target_link_libraries(sim_liveness_test PRIVATE polywall_sim nlohmann_json::nlohmann_json GTest::gtest_main
+                      polywall_warnings)
+target_compile_definitions(sim_liveness_test PRIVATE POLYWALL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME sim.liveness COMMAND sim_liveness_test)
+set_tests_properties(sim.liveness PROPERTIES LABELS "sim")

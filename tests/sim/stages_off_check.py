@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """A step stage that is off changes no bit (ARCHITECTURE.md, "One step"): control.safety "none" or
-{"filter": "none"}, control.guidance "straight" or {"field": "straight"}, and either key missing, give the
+{"filter": "none"}, control.guidance "straight" or {"field": "straight"}, control.liveness "none" or
+{"rule": "none"}, and any key missing, give the
 same trajectory.npy bytes as polywall wrote before the filter and the field existed (the SHA-256 below were
 taken from the build of main at f7f8826, the commit before both), for both methods and both collision laws;
 and such a run writes neither correction.npy nor field.npy.
@@ -30,6 +31,8 @@ VARIANTS = {
     "safety filter none": {"safety": {"filter": "none"}},
     "guidance straight": {"guidance": "straight"},
     "guidance field straight": {"guidance": {"field": "straight"}},
+    "liveness none": {"liveness": "none"},
+    "liveness rule none": {"liveness": {"rule": "none"}},
 }
 
 

@@ -1,0 +1,258 @@
+#include "sim/liveness.h"
+
+#include <cmath>
+#include <cstdint>
+
+#include "sim/forces.h"
+#include "sim/navigation_field.h"
+#include "sim/safety.h"
+
+namespace polywall {
+
+using Eigen::Matrix2Xd;
+using Eigen::Vector2d;
+
+namespace {
+
+// A tangent whose share along the goal direction is below this does not say which side is down the
+// field: the robot takes the fixed hand (+1, left of the row's normal), the same for every robot, so that a
+// jam turns into a circulation rather than two streams that meet.
+constexpr double kSideSlack = 0.05;
+// A single row's cone is a ray: the nominal input lies in it when its sideways part is rounding.
+constexpr double kRaySlack = 1e-9;
+// The cone test holds for this many steps running before it counts: one step in the cone is what a robot
+// in a moving queue sees whenever its front neighbour's half of a pair row stops it for that step.
+constexpr int kConeSteps = 10;
+
+// Section 3.2's pull along +x, signed: alpha 2 k_g (xg_i - x_i).
+double goal_pull(const LivenessContext& ctx, const Vector2d& p, int i) {
+  return -ctx.control->alpha * 2 * ctx.control->k_g * (p.x() - (*ctx.x_goal)[i]);
+}
+
+// The unit direction the robot's goal term pulls along: the field's (blended) direction where it bends the
+// goal term, else +x; flipped when the robot is past its goal.
+Vector2d goal_direction(const LivenessContext& ctx, const Vector2d& p, int i) {
+  Vector2d d(1, 0);
+  if (ctx.field) field_direction(*ctx.field, p.x(), p.y(), d.x(), d.y());
+  return goal_pull(ctx, p, i) < 0 ? Vector2d(-d) : d;
+}
+
+// Whether -v lies in the cone of the unit normals n[0..count) (the filter's answer is then u = 0 at the
+// margins): for two rows, -v = l1 n1 + l2 n2 with l1, l2 >= 0 (two cross products); for one, -v along n1.
+bool nominal_in_cone(const Vector2d& v, const double* n, int count) {
+  const auto cross = [](double ax, double ay, double bx, double by) { return ax * by - ay * bx; };
+  if (count == 1)
+    return v.x() * n[0] + v.y() * n[1] < 0 &&
+           std::abs(cross(n[0], n[1], v.x(), v.y())) <= kRaySlack * v.norm();
+  if (count < 2) return false;
+  const double c = cross(n[0], n[1], n[2], n[3]);
+  if (!(std::abs(c) > kRaySlack)) return false;  // parallel rows: a one-row cone, read by the window test
+  const double l1 = cross(-v.x(), -v.y(), n[2], n[3]) / c, l2 = cross(n[0], n[1], -v.x(), -v.y()) / c;
+  return l1 >= 0 && l2 >= 0;
+}
+
+// What an active row is for, from its key (sim/safety.h): a neighbour's pair row, a wall's, or the speed
+// octagon's (which no escape turns along).
+enum class RowKind { pair, wall, speed };
+RowKind row_kind(int key) {
+  return key >= 0 ? RowKind::pair : key >= kSpeedKey + kSpeedRows ? RowKind::wall : RowKind::speed;
+}
+
+// Of the rows the robot's answer lay on, the most binding: the wall row if one is active (a wall is what
+// holds a robot that its neighbours could slide past), else the pair row the filter's correction leaned on
+// most (the largest component along its normal). -1 when neither.
+int binding_row(const SafetyState& f, int i, const Vector2d& correction) {
+  int best = -1;
+  double most = -1;
+  bool wall = false;
+  for (int w = 0; w < f.active_count[i]; ++w) {
+    const RowKind kind = row_kind(f.active_key[2 * static_cast<size_t>(i) + w]);
+    if (kind == RowKind::speed || (wall && kind == RowKind::pair)) continue;
+    const double lean =
+        correction.x() * f.active_normal(2 * w, i) + correction.y() * f.active_normal(2 * w + 1, i);
+    if ((kind == RowKind::wall && !wall) || lean > most) most = lean, best = w, wall = kind == RowKind::wall;
+  }
+  return best;
+}
+
+// The rules, one function each (docs/model.md, "Extension: liveness", "Rules").
+
+// (a) field: the goal term follows the field's descent with weight 1 instead of its blend.
+Vector2d field_rule(const LivenessContext& ctx, const Vector2d& p, int i, const Vector2d& u_nom) {
+  Vector2d descent;
+  if (!ctx.field || !field_descent(*ctx.field, p.x(), p.y(), descent.x(), descent.y())) return u_nom;
+  const double pull = goal_pull(ctx, p, i);
+  Vector2d used(1, 0);  // the direction the method's goal term took (add_guided_goal_input)
+  field_direction(*ctx.field, p.x(), p.y(), used.x(), used.y());
+  return u_nom + std::abs(pull) * descent - pull * used;
+}
+
+// (b) tangent: the nominal input's size along the held escape heading.
+Vector2d tangent_rule(const Vector2d& u_nom, const Vector2d& heading) { return u_nom.norm() * heading; }
+
+// (c) yield: where the binding row is a pair whose partner lies ahead (downstream), the forward part of
+// the nominal input scaled by `keep`, its sideways part kept.
+Vector2d yield_rule(const Vector2d& u_nom, const Vector2d& normal, bool pair, const Vector2d& d,
+                    double keep) {
+  const double forward = u_nom.dot(d);
+  if (!pair || normal.dot(d) >= 0 || forward <= 0) return u_nom;
+  return u_nom - (1 - keep) * forward * d;
+}
+
+// splitmix64: a robot's own random number for a step, the same whatever thread draws it.
+double unit_random(uint64_t robot, uint64_t step) {
+  uint64_t z = robot * 0x9E3779B97F4A7C15ull + step * 0xBF58476D1CE4E5B9ull + 0x94D049BB133111EBull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) * 0x1.0p-53;
+}
+
+// (d) noise: a random direction of size `share` |u_nom| added, as RVO2's examples add to the preferred
+// velocity.
+Vector2d noise_rule(const Vector2d& u_nom, int i, int step, double share) {
+  const double angle =
+      2 * 3.14159265358979323846 * unit_random(static_cast<uint64_t>(i), static_cast<uint64_t>(step));
+  return u_nom + share * u_nom.norm() * Vector2d(std::cos(angle), std::sin(angle));
+}
+
+// Whether the robot's own nominal input would pass every wall within wall_range unchanged (the filter's wall
+// rows, docs/model.md): a wall escape is over when the wall no longer holds what the method asks for.
+bool walls_let_pass(const LivenessContext& ctx, int i, const Vector2d& u_nom) {
+  if (!ctx.obstacles) return true;
+  const ObstacleDistances& od = *ctx.obstacles;
+  const SafetyDef& def = ctx.control->safety;
+  for (Eigen::Index k = 0; k < od.s.rows(); ++k) {
+    const double s = od.s(k, i);
+    if (s < 0 || s >= def.wall_range) continue;
+    if (od.n[k].col(i).dot(u_nom) < -def.gamma * std::max(s - def.wall_margin, 0.0)) return false;
+  }
+  return true;
+}
+
+void open_window(const Vector2d& p, int i, LivenessState& s) {
+  s.anchor.col(i) = p;
+  s.asked[i] = s.moved[i] = 0;
+  s.since[i] = 0;
+}
+
+// The escape's heading from the binding row's normal n: its tangent on the robot's side.
+Vector2d tangent_of(const Vector2d& n, int side) { return side * Vector2d(-n.y(), n.x()); }
+
+// Detection and judgement for robot i at p, from the step before.
+void update_robot(const LivenessContext& ctx, const LivenessDef& def, const Vector2d& p, int i,
+                  const Vector2d& own_nominal, const SafetyState& f, LivenessState& s) {
+  const Vector2d u_nom = f.u_nom.col(i), move = p - s.previous.col(i);
+  s.previous.col(i) = p;
+  s.asked[i] += u_nom.norm();
+  s.moved[i] += move.norm();
+  s.since[i]++;
+  const int w = binding_row(f, i, move - u_nom);
+  // In an escape only a wall row turns the heading (it follows the wall round, on its hand): a neighbour
+  // met on the way would turn it back along the column it came from.
+  const bool pair_row = w >= 0 && f.active_key[2 * static_cast<size_t>(i) + w] >= 0;
+  if (w >= 0 && (s.side[i] == 0 || !pair_row)) {
+    s.normal.col(i) = Vector2d(f.active_normal(2 * w, i), f.active_normal(2 * w + 1, i));
+    s.pair[i] = pair_row;
+  }
+  const bool past = p.x() > ctx.clear_x;
+  const Vector2d d = goal_direction(ctx, p, i);
+  const bool progressed = (p - s.anchor.col(i)).dot(d) >= def.progress * s.asked[i];
+  const bool blocked = s.moved[i] < (1 - def.removed) * s.asked[i];
+  if (s.side[i] != 0) {  // in an escape: judge it at the end of its hold
+    if (past || (!s.pair[i] && walls_let_pass(ctx, i, own_nominal))) {
+      s.side[i] = 0;
+      open_window(p, i, s);
+      return;
+    }
+    if (--s.timer[i] > 0) return;
+    if (progressed || s.flips[i] >= def.flips) {
+      s.side[i] = 0;  // out, or given up: the detection may find it again
+    } else {
+      s.flips[i]++;
+      s.timer[i] = def.hold;
+      if (blocked) s.side[i] = static_cast<signed char>(-s.side[i]);  // that side is shut too: the other hand
+    }
+    open_window(p, i, s);
+    return;
+  }
+  s.held[i] =
+      f.active_count[i] > 0 && nominal_in_cone(u_nom, f.active_normal.col(i).data(), f.active_count[i])
+          ? s.held[i] + 1
+          : 0;
+  const bool window_done = s.since[i] >= def.window;
+  const bool deadlocked =
+      !past && w >= 0 && (s.held[i] >= kConeSteps || (window_done && !progressed && blocked));
+  if (window_done || deadlocked) open_window(p, i, s);
+  if (!deadlocked) return;
+  const double down = tangent_of(s.normal.col(i), 1).dot(d);
+  s.side[i] = static_cast<signed char>(std::abs(down) > kSideSlack && down < 0 ? -1 : 1);
+  s.timer[i] = def.hold;
+  s.flips[i] = 0;
+  s.held[i] = 0;
+  s.ever[i] = 1;
+}
+
+}  // namespace
+
+void init_liveness_state(const Matrix2Xd& p, LivenessState& s) {
+  const Eigen::Index n = p.cols();
+  s.anchor = p;
+  s.previous = p;
+  s.asked.setZero(n);
+  s.moved.setZero(n);
+  s.since.assign(n, 0);
+  s.held.assign(n, 0);
+  s.side.assign(n, 0);
+  s.timer.assign(n, 0);
+  s.flips.assign(n, 0);
+  s.normal.setZero(2, n);
+  s.pair.assign(n, 0);
+  s.ever.assign(n, 0);
+  s.deadlock_steps = 0;
+}
+
+void apply_liveness(const LivenessContext& ctx, const Matrix2Xd& p, int step, const SafetyState& filter,
+                    Matrix2Xd& u, LivenessState& s, RobotRange r) {
+  const LivenessDef& def = ctx.control->liveness;
+  for (int i = r.lo; i < r.hi; ++i) {
+    const Vector2d pi = p.col(i);
+    const Vector2d u_nom = u.col(i);
+    if (step > 0) update_robot(ctx, def, pi, i, u_nom, filter, s);
+    if (s.side[i] == 0) continue;
+    switch (def.rule) {
+      case LivenessRule::field:
+        u.col(i) = field_rule(ctx, pi, i, u_nom);
+        break;
+      case LivenessRule::tangent:
+        u.col(i) = tangent_rule(u_nom, tangent_of(s.normal.col(i), s.side[i]));
+        break;
+      case LivenessRule::yield:
+        u.col(i) = yield_rule(u_nom, s.normal.col(i), s.pair[i], goal_direction(ctx, pi, i), def.yield);
+        break;
+      case LivenessRule::noise:
+        u.col(i) = noise_rule(u_nom, i, step, def.noise);
+        break;
+      case LivenessRule::none:
+        break;
+    }
+  }
+}
+
+void count_liveness_step(LivenessState& s) {
+  for (const signed char side : s.side) s.deadlock_steps += side != 0;
+}
+
+void write_liveness_metrics(const LivenessState& s, const Matrix2Xd& final_positions, double clear_x,
+                            Metrics& m) {
+  m.has_liveness = true;
+  m.liveness_deadlock_steps = s.deadlock_steps;
+  m.liveness_deadlocked_robots = m.liveness_escaped_robots = 0;
+  for (Eigen::Index i = 0; i < final_positions.cols(); ++i) {
+    if (!s.ever[i]) continue;
+    m.liveness_deadlocked_robots++;
+    m.liveness_escaped_robots += final_positions(0, i) > clear_x;
+  }
+}
+
+}  // namespace polywall
