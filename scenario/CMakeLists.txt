@@ -9,6 +9,7 @@ add_library(polywall_scenario
   scenario_parse.cpp
   scenario_safety.cpp
   scenario_liveness.cpp
+  stage_reader.cpp
   scenario_paths.cpp
   json_text.cpp
   obstacle_transform.cpp

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "scenario/names.h"
+#include "scenario/stage_reader.h"
 
 namespace polywall {
 
@@ -37,41 +38,31 @@ std::vector<std::string> own_keys(LivenessRule r) {
 LivenessDef read_liveness(const JsonReader<json>& rd, const json& j) {
   const std::string p = "control.liveness";
   LivenessDef d;
-  const char* expected = "expected \"none\" or an object {\"rule\": \"tangent\", ...}";
-  if (j.is_string()) {
-    const std::string s = j.get<std::string>();
-    if (s == "none") return d;
-    if (parse_liveness_rule(s))
-      rd.fail(p, fmt::format("expected an object for the rule: {{\"rule\": \"{}\"}}", s));
-    rd.fail(p, fmt::format("{}, got \"{}\"", expected, s));
+  std::vector<std::string> keys = kSharedKeys;
+  std::vector<std::string> laws;
+  for (LivenessRule r :
+       {LivenessRule::tangent, LivenessRule::field, LivenessRule::yield, LivenessRule::noise}) {
+    laws.push_back(liveness_rule_name(r));
+    for (const std::string& k : own_keys(r)) keys.push_back(k);
   }
-  if (!j.is_object()) rd.fail(p, expected);
-  d.rule = kRecommendedLiveness;
-  if (j.contains("rule")) {
-    const std::string name = rd.string(j["rule"], p + ".rule");
-    const std::optional<LivenessRule> r = parse_liveness_rule(name);
-    if (!r)
-      rd.fail(
-          p + ".rule",
-          fmt::format("expected \"none\", \"field\", \"tangent\", \"yield\" or \"noise\", got \"{}\"", name));
-    d.rule = *r;
+  const StageShape shape{p,
+                         "rule",
+                         liveness_rule_name(LivenessRule::none),
+                         laws,
+                         keys,
+                         "an object for the rule: {\"rule\": \"tangent\"}",
+                         "the rule \"none\" takes no other keys (they belong to the rules)",
+                         liveness_rule_name(kRecommendedLiveness)};
+  d.rule = *parse_liveness_rule(read_stage_law(rd, j, shape));
+  if (d.rule == LivenessRule::none) return d;
+  // A key of another rule would be read by none: refused, naming whose it is.
+  for (LivenessRule other : {LivenessRule::tangent, LivenessRule::yield, LivenessRule::noise}) {
+    if (other == d.rule) continue;
+    for (const std::string& key : own_keys(other))
+      if (j.contains(key))
+        rd.fail(p + "." + key, fmt::format("belongs to the rule \"{}\", not \"{}\"",
+                                           liveness_rule_name(other), liveness_rule_name(d.rule)));
   }
-  if (d.rule == LivenessRule::none) {
-    if (j.size() > 1) rd.fail(p, "the rule \"none\" takes no other keys");
-    return d;
-  }
-  std::vector<std::string> allowed = kSharedKeys, own = own_keys(d.rule);
-  allowed.insert(allowed.end(), own.begin(), own.end());
-  for (const auto& [key, _] : j.items())
-    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-      for (LivenessRule other : {LivenessRule::tangent, LivenessRule::yield, LivenessRule::noise}) {
-        const auto theirs = own_keys(other);
-        if (std::find(theirs.begin(), theirs.end(), key) != theirs.end())
-          rd.fail(p + "." + key, fmt::format("belongs to the rule \"{}\", not \"{}\"",
-                                             liveness_rule_name(other), liveness_rule_name(d.rule)));
-      }
-    }
-  rd.check_keys(j, p, allowed);
   const auto whole = [&](const char* key, int& out, int lo, int hi) {
     if (!j.contains(key)) return;
     const json& v = j[key];

@@ -95,7 +95,6 @@ struct SafetyState {
   std::vector<int> on_keys;
   std::vector<unsigned char> on_count;
   std::vector<int> pair_rows;
-  SafetyPairs table;  // the MPS law's pairs within pair_range
   SafetyTotals totals;
   // For the liveness stage (sim/liveness.h), and only when it is on: the unit normals of the first two rows
   // each robot's answer lay on (a1x, a1y, a2x, a2y; 4 x N), their keys (2 x N) and how many (N, at most 2).

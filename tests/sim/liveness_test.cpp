@@ -41,8 +41,9 @@ HeadOn run_head_on(LivenessRule rule, int steps) {
   const LivenessContext ctx{&control, &x_goal, nullptr, std::numeric_limits<double>::infinity()};
   SafetyState filter;
   init_safety_state(2, filter, rule != LivenessRule::none);
-  filter.table.row_start = {0, 1, 2};
-  filter.table.partner = {1, 0};
+  SafetyPairs table;
+  table.row_start = {0, 1, 2};
+  table.partner = {1, 0};
   LivenessState live;
   init_liveness_state(h.p, live);
   const ObstacleDistances od;
@@ -52,8 +53,8 @@ HeadOn run_head_on(LivenessRule rule, int steps) {
     if (rule != LivenessRule::none) apply_liveness(ctx, h.p, k, filter, u, live, {0, 2});
     apply_safety_filter(
         h.p, {}, od, def,
-        [&](int i, RowBuffer& rows, int at, int) { return table_rows(h.p, filter.table, i, def, rows, at); },
-        u, filter, {0, 2});
+        [&](int i, RowBuffer& rows, int at, int) { return table_rows(h.p, table, i, def, rows, at); }, u,
+        filter, {0, 2});
     h.p += u;
     h.closest = std::min(h.closest, (h.p.col(0) - h.p.col(1)).norm());
   }
