@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "sim/forces.h"
 #include "sim/navigation_field.h"
@@ -130,9 +131,29 @@ bool walls_let_pass(const LivenessContext& ctx, int i, const Vector2d& u_nom) {
   return true;
 }
 
+// Whether an obstacle lies within the filter's wall_range of robot i.
+bool near_wall(const LivenessContext& ctx, int i) {
+  if (!ctx.obstacles) return false;
+  const ObstacleDistances& od = *ctx.obstacles;
+  for (Eigen::Index k = 0; k < od.s.rows(); ++k)
+    if (od.s(k, i) < ctx.control->safety.wall_range) return true;
+  return false;
+}
+
+// The outward normal of the nearest obstacle whose distance is exact (sim/forces.h), else -d.
+Vector2d nearest_wall_normal(const LivenessContext& ctx, int i, const Vector2d& d) {
+  Vector2d n = -d;
+  if (!ctx.obstacles) return n;
+  const ObstacleDistances& od = *ctx.obstacles;
+  double least = std::numeric_limits<double>::infinity();
+  for (Eigen::Index k = 0; k < od.s.rows(); ++k)
+    if (od.s(k, i) < least && od.n[k].col(i).squaredNorm() > 0) least = od.s(k, i), n = od.n[k].col(i);
+  return n;
+}
+
 void open_window(const Vector2d& p, int i, LivenessState& s) {
   s.anchor.col(i) = p;
-  s.asked[i] = s.moved[i] = 0;
+  s.asked[i] = s.moved[i] = s.pulled[i] = 0;
   s.since[i] = 0;
 }
 
@@ -153,14 +174,15 @@ void update_robot(const LivenessContext& ctx, const LivenessDef& def, const Vect
   const bool pair_row = w >= 0 && f.active_key[2 * static_cast<size_t>(i) + w] >= 0;
   if (w >= 0 && (s.side[i] == 0 || !pair_row)) {
     s.normal.col(i) = Vector2d(f.active_normal(2 * w, i), f.active_normal(2 * w + 1, i));
-    s.pair[i] = pair_row;
+    if (s.side[i] == 0) s.cause[i] = pair_row ? kHeldByPair : kHeldByWall;
   }
   const bool past = p.x() > ctx.clear_x;
   const Vector2d d = goal_direction(ctx, p, i);
+  s.pulled[i] += std::abs(goal_pull(ctx, p, i));
   const bool progressed = (p - s.anchor.col(i)).dot(d) >= def.progress * s.asked[i];
   const bool blocked = s.moved[i] < (1 - def.removed) * s.asked[i];
   if (s.side[i] != 0) {  // in an escape: judge it at the end of its hold
-    if (past || (!s.pair[i] && walls_let_pass(ctx, i, own_nominal))) {
+    if (past || (s.cause[i] == kHeldByWall && walls_let_pass(ctx, i, own_nominal))) {
       s.side[i] = 0;
       open_window(p, i, s);
       return;
@@ -181,10 +203,25 @@ void update_robot(const LivenessContext& ctx, const LivenessDef& def, const Vect
           ? s.held[i] + 1
           : 0;
   const bool window_done = s.since[i] >= def.window;
-  const bool deadlocked =
-      !past && w >= 0 && (s.held[i] >= kConeSteps || (window_done && !progressed && blocked));
+  // A robot held by its neighbours alone is in a queue, which moves once its front does: only a wall row
+  // makes it a deadlock, or a single neighbour met head-on (its one row's cone is the line between them).
+  const bool wall = w >= 0 && !pair_row;
+  const bool head_on = pair_row && f.active_count[i] == 1;
+  // Still: over the window it moved, in any direction, less than the progress asked of it; a robot that
+  // slides along a wall or moves in a queue is on its way and is left alone.
+  const bool still = window_done && (p - s.anchor.col(i)).norm() < def.progress * s.pulled[i];
+  const bool held = (wall || head_on) && (s.held[i] >= kConeSteps || (wall && still && blocked));
+  // Held by its own terms: its method's terms cancel most of the goal pull (a saddle of the field, a wall
+  // law's push against the pull). No filter row sees it. Only near a wall: in the middle of a crowd the
+  // same balance is a queue waiting for its front.
+  const bool balanced = still && s.asked[i] < (1 - def.removed) * s.pulled[i] && near_wall(ctx, i);
+  const bool deadlocked = !past && (held || balanced);
   if (window_done || deadlocked) open_window(p, i, s);
   if (!deadlocked) return;
+  if (!held) {  // the escape's tangent along the nearest wall, or across the goal direction
+    s.cause[i] = kBalanced;
+    s.normal.col(i) = nearest_wall_normal(ctx, i, d);
+  }
   const double down = tangent_of(s.normal.col(i), 1).dot(d);
   s.side[i] = static_cast<signed char>(std::abs(down) > kSideSlack && down < 0 ? -1 : 1);
   s.timer[i] = def.hold;
@@ -207,7 +244,8 @@ void init_liveness_state(const Matrix2Xd& p, LivenessState& s) {
   s.timer.assign(n, 0);
   s.flips.assign(n, 0);
   s.normal.setZero(2, n);
-  s.pair.assign(n, 0);
+  s.cause.assign(n, kHeldByWall);
+  s.pulled.setZero(n);
   s.ever.assign(n, 0);
   s.deadlock_steps = 0;
 }
@@ -228,7 +266,8 @@ void apply_liveness(const LivenessContext& ctx, const Matrix2Xd& p, int step, co
         u.col(i) = tangent_rule(u_nom, tangent_of(s.normal.col(i), s.side[i]));
         break;
       case LivenessRule::yield:
-        u.col(i) = yield_rule(u_nom, s.normal.col(i), s.pair[i], goal_direction(ctx, pi, i), def.yield);
+        u.col(i) = yield_rule(u_nom, s.normal.col(i), s.cause[i] == kHeldByPair, goal_direction(ctx, pi, i),
+                              def.yield);
         break;
       case LivenessRule::noise:
         u.col(i) = noise_rule(u_nom, i, step, def.noise);

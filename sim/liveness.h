@@ -27,6 +27,8 @@ struct LivenessContext {
   const ObstacleDistances* obstacles = nullptr;  // this step's distances to the obstacles, or null
 };
 
+inline constexpr char kHeldByWall = 0, kHeldByPair = 1, kBalanced = 2;
+
 // Each robot's own state, kept like the positions (index = id - 1).
 struct LivenessState {
   // The window the detection measures over (and, in an escape, the hold the judgement measures over).
@@ -34,16 +36,18 @@ struct LivenessState {
   Eigen::Matrix2Xd previous;  // position of the step before (2 x N)
   Eigen::VectorXd asked;      // sum of |u_nom| over the window (N)
   Eigen::VectorXd moved;      // sum of |u| (the filtered input, as moved) over the window (N)
+  Eigen::VectorXd pulled;     // sum of the goal pull's size alpha 2 k_g |x_i - xg_i| over the window (N)
   std::vector<int> since;     // steps since the window opened (N)
   std::vector<int> held;      // consecutive steps its nominal input lay in its active rows' cone (N)
   // The escape: side 0 when free, else the hand (+1 left of the binding row's normal, -1 right).
   std::vector<signed char> side;  // (N)
   std::vector<int> timer;         // steps left in the hold (N)
   std::vector<int> flips;         // flips so far in this escape (N)
-  // The unit normal of the most binding active row of the last step that had one, and whether it was a
-  // pair's (the escape's tangent and the yield read it; kept while no row is active).
+  // The unit normal of the most binding active row of the last step that had one (the escape's tangent and
+  // the yield read it; kept while no row is active), and what holds the robot: a wall row, a pair row, or
+  // its own terms (kHeldByWall, kHeldByPair, kBalanced).
   Eigen::Matrix2Xd normal;       // (2 x N)
-  std::vector<char> pair;        // (N)
+  std::vector<char> cause;       // (N)
   std::vector<char> ever;        // ever deadlocked (N)
   long long deadlock_steps = 0;  // robot-steps in an escape, summed in robot order after each step
 };
