@@ -153,7 +153,6 @@ Vector2d nearest_wall_normal(const LivenessContext& ctx, int i, const Vector2d& 
 
 void open_window(const Vector2d& p, int i, LivenessState& s) {
   s.anchor.col(i) = p;
-  s.asked[i] = s.moved[i] = s.pulled[i] = 0;
   s.since[i] = 0;
 }
 
@@ -163,11 +162,16 @@ Vector2d tangent_of(const Vector2d& n, int side) { return side * Vector2d(-n.y()
 // Detection and judgement for robot i at p, from the step before.
 void update_robot(const LivenessContext& ctx, const LivenessDef& def, const Vector2d& p, int i,
                   const Vector2d& own_nominal, const SafetyState& f, LivenessState& s) {
-  const Vector2d u_nom = f.u_nom.col(i), move = p - s.previous.col(i);
+  const Vector2d move = p - s.previous.col(i);
   s.previous.col(i) = p;
-  s.asked[i] += u_nom.norm();
-  s.moved[i] += move.norm();
-  s.since[i]++;
+  const int since = ++s.since[i];
+  const bool window_done = since >= def.window;
+  // Most robots, most steps: free, no row active, the window still open. Nothing to measure.
+  if (s.side[i] == 0 && f.active_count[i] == 0 && !window_done) {
+    s.held[i] = 0;
+    return;
+  }
+  const Vector2d u_nom = f.u_nom.col(i);
   const int w = binding_row(f, i, move - u_nom);
   // In an escape only a wall row turns the heading (it follows the wall round, on its hand): a neighbour
   // met on the way would turn it back along the column it came from.
@@ -178,9 +182,13 @@ void update_robot(const LivenessContext& ctx, const LivenessDef& def, const Vect
   }
   const bool past = p.x() > ctx.clear_x;
   const Vector2d d = goal_direction(ctx, p, i);
-  s.pulled[i] += std::abs(goal_pull(ctx, p, i));
-  const bool progressed = (p - s.anchor.col(i)).dot(d) >= def.progress * s.asked[i];
-  const bool blocked = s.moved[i] < (1 - def.removed) * s.asked[i];
+  // What the goal pull alone would carry it over the window, unobstructed (the pull changes slowly).
+  const double pulled = since * std::abs(goal_pull(ctx, p, i));
+  const Vector2d travel = p - s.anchor.col(i);
+  const bool progressed = travel.dot(d) >= def.progress * pulled;
+  // Still: it moved, in any direction, less than the progress asked of it; a robot that slides along a wall
+  // or moves in a queue is on its way and is left alone.
+  const bool still = travel.norm() < def.progress * pulled;
   if (s.side[i] != 0) {  // in an escape: judge it at the end of its hold
     if (past || (s.cause[i] == kHeldByWall && walls_let_pass(ctx, i, own_nominal))) {
       s.side[i] = 0;
@@ -193,7 +201,7 @@ void update_robot(const LivenessContext& ctx, const LivenessDef& def, const Vect
     } else {
       s.flips[i]++;
       s.timer[i] = def.hold;
-      if (blocked) s.side[i] = static_cast<signed char>(-s.side[i]);  // that side is shut too: the other hand
+      if (still) s.side[i] = static_cast<signed char>(-s.side[i]);  // that side is shut too: the other hand
     }
     open_window(p, i, s);
     return;
@@ -202,19 +210,20 @@ void update_robot(const LivenessContext& ctx, const LivenessDef& def, const Vect
       f.active_count[i] > 0 && nominal_in_cone(u_nom, f.active_normal.col(i).data(), f.active_count[i])
           ? s.held[i] + 1
           : 0;
-  const bool window_done = s.since[i] >= def.window;
   // A robot held by its neighbours alone is in a queue, which moves once its front does: only a wall row
   // makes it a deadlock, or a single neighbour met head-on (its one row's cone is the line between them).
   const bool wall = w >= 0 && !pair_row;
   const bool head_on = pair_row && f.active_count[i] == 1;
-  // Still: over the window it moved, in any direction, less than the progress asked of it; a robot that
-  // slides along a wall or moves in a queue is on its way and is left alone.
-  const bool still = window_done && (p - s.anchor.col(i)).norm() < def.progress * s.pulled[i];
-  const bool held = (wall || head_on) && (s.held[i] >= kConeSteps || (wall && still && blocked));
+  // The filter removed most of its nominal input at the window's last step.
+  const bool removed = move.squaredNorm() < (1 - def.removed) * (1 - def.removed) * u_nom.squaredNorm();
+  const bool held =
+      (wall || head_on) && (s.held[i] >= kConeSteps || (wall && window_done && still && removed));
   // Held by its own terms: its method's terms cancel most of the goal pull (a saddle of the field, a wall
   // law's push against the pull). No filter row sees it. Only near a wall: in the middle of a crowd the
   // same balance is a queue waiting for its front.
-  const bool balanced = still && s.asked[i] < (1 - def.removed) * s.pulled[i] && near_wall(ctx, i);
+  const bool balanced = window_done && still &&
+                        u_nom.norm() < (1 - def.removed) * std::abs(goal_pull(ctx, p, i)) &&
+                        near_wall(ctx, i);
   const bool deadlocked = !past && (held || balanced);
   if (window_done || deadlocked) open_window(p, i, s);
   if (!deadlocked) return;
@@ -236,8 +245,6 @@ void init_liveness_state(const Matrix2Xd& p, LivenessState& s) {
   const Eigen::Index n = p.cols();
   s.anchor = p;
   s.previous = p;
-  s.asked.setZero(n);
-  s.moved.setZero(n);
   s.since.assign(n, 0);
   s.held.assign(n, 0);
   s.side.assign(n, 0);
@@ -245,7 +252,6 @@ void init_liveness_state(const Matrix2Xd& p, LivenessState& s) {
   s.flips.assign(n, 0);
   s.normal.setZero(2, n);
   s.cause.assign(n, kHeldByWall);
-  s.pulled.setZero(n);
   s.ever.assign(n, 0);
   s.deadlock_steps = 0;
 }

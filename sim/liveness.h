@@ -34,9 +34,6 @@ struct LivenessState {
   // The window the detection measures over (and, in an escape, the hold the judgement measures over).
   Eigen::Matrix2Xd anchor;    // position where the window opened (2 x N)
   Eigen::Matrix2Xd previous;  // position of the step before (2 x N)
-  Eigen::VectorXd asked;      // sum of |u_nom| over the window (N)
-  Eigen::VectorXd moved;      // sum of |u| (the filtered input, as moved) over the window (N)
-  Eigen::VectorXd pulled;     // sum of the goal pull's size alpha 2 k_g |x_i - xg_i| over the window (N)
   std::vector<int> since;     // steps since the window opened (N)
   std::vector<int> held;      // consecutive steps its nominal input lay in its active rows' cone (N)
   // The escape: side 0 when free, else the hand (+1 left of the binding row's normal, -1 right).
