@@ -8,6 +8,7 @@ add_executable(scenario_test
   scenario_paths_test.cpp
   obstacle_transform_test.cpp
   mps_scenario_test.cpp
+  liveness_scenario_test.cpp
 )
 target_link_libraries(scenario_test PRIVATE polywall_scenario polywall_test_common nlohmann_json::nlohmann_json
                       fmt::fmt GTest::gtest_main polywall_warnings)
