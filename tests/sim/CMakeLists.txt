@@ -88,3 +88,12 @@ target_link_libraries(sim_liveness_test PRIVATE polywall_sim nlohmann_json::nloh
 target_compile_definitions(sim_liveness_test PRIVATE POLYWALL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME sim.liveness COMMAND sim_liveness_test)
 set_tests_properties(sim.liveness PROPERTIES LABELS "sim")
+
+# Whole runs with the stage: the potential method's diamond turned 90° passed, the paper's diamond the same
+# bits (seconds).
+add_executable(sim_liveness_runs_test liveness_runs_test.cpp)
+target_link_libraries(sim_liveness_runs_test PRIVATE polywall_sim nlohmann_json::nlohmann_json GTest::gtest_main
+                      polywall_warnings)
+target_compile_definitions(sim_liveness_runs_test PRIVATE POLYWALL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME sim.liveness_runs COMMAND sim_liveness_runs_test)
+set_tests_properties(sim.liveness_runs PROPERTIES LABELS "sim;slow")
