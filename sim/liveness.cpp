@@ -76,7 +76,7 @@ int binding_row(const SafetyState& f, int i, const Vector2d& correction) {
   return best;
 }
 
-// The rules, one function each (docs/model.md, "Extension: liveness", "Rules").
+// The rules, one function each (docs/model.md, "Extension: liveness": the rules).
 
 // (a) field: the goal term follows the field's descent with weight 1 instead of its blend.
 Vector2d field_rule(const LivenessContext& ctx, const Vector2d& p, int i, const Vector2d& u_nom) {
