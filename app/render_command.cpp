@@ -50,9 +50,11 @@ options:
                      DIR/side_by_side/frames/
   --size WxH         image size in pixels (default 1280x720); --video rounds it down to even numbers
   --gl B             osmesa (default) or egl (EGL surfaceless, OSMesa's successor in Mesa >= 25.1)
-  --colour C         plain (default), pressure or safety: snapshots, frames and video colour each robot
-                     by its MPS pressure P_i, or by the safety filter's correction |u_i - u_nom_i| of
-                     the step from that frame (viridis, one scale for the whole run, with a colour bar).
+  --colour C         plain (default), pressure, safety or deadlock: snapshots, frames and video colour
+                     each robot by its MPS pressure P_i, by the safety filter's correction
+                     |u_i - u_nom_i| of the step from that frame, or by whether the liveness stage
+                     finds it deadlocked there (1) or not (0) (viridis, one scale for the whole run,
+                     with a colour bar); deadlock needs control.liveness on, and tags files "-deadlock".
                      pressure needs a scenario with control.collision {"law": "mps"}, safety one with
                      control.safety {"filter": "barrier"}; the files get "-pressure" or "-safety" in
                      their names: snapshot-<step>-safety.png, snapshots-safety.png, frames-safety/
@@ -123,11 +125,12 @@ Plan make_plan(const cli::Args& args) {
   if (!p.snapshots && !p.trajectories && !moving) p.snapshots = p.trajectories = true;
 
   const std::string colour = args.value_or("colour", "plain");
-  if (colour != "plain" && colour != "pressure" && colour != "safety")
-    throw InputError(fmt::format("--colour {}: expected plain, pressure or safety", colour));
-  p.colour = colour == "pressure" ? render::RobotColour::pressure
-             : colour == "safety" ? render::RobotColour::safety
-                                  : render::RobotColour::plain;
+  if (colour != "plain" && colour != "pressure" && colour != "safety" && colour != "deadlock")
+    throw InputError(fmt::format("--colour {}: expected plain, pressure, safety or deadlock", colour));
+  p.colour = colour == "pressure"   ? render::RobotColour::pressure
+             : colour == "safety"   ? render::RobotColour::safety
+             : colour == "deadlock" ? render::RobotColour::deadlock
+                                    : render::RobotColour::plain;
   if (p.colour != render::RobotColour::plain && !p.snapshots && !moving)
     throw InputError(fmt::format("--colour {} colours --snapshots, --frames and --video; add one", colour));
 
@@ -141,6 +144,11 @@ Plan make_plan(const cli::Args& args) {
     throw InputError(
         fmt::format("--colour safety: {} runs without the safety filter, which corrects nothing; "
                     "set control.safety to {{\"filter\": \"barrier\"}}",
+                    p.scenario.source));
+  if (p.colour == render::RobotColour::deadlock && p.scenario.control.liveness.rule == LivenessRule::none)
+    throw InputError(
+        fmt::format("--colour deadlock: {} runs without the liveness stage, which finds no deadlock; "
+                    "set control.liveness to {{}}",
                     p.scenario.source));
   if (p.field && (p.scenario.control.guidance.field != Guidance::harmonic || p.scenario.obstacles.empty()))
     throw InputError(
@@ -293,12 +301,14 @@ int render_command(int argc, char** argv) {
   render::Scene scene = render::make_scene(p.scenario, run_ptrs);
   if (p.colour == render::RobotColour::pressure) render::colour_by_pressure(scene);
   if (p.colour == render::RobotColour::safety) render::colour_by_correction(scene);
+  if (p.colour == render::RobotColour::deadlock) render::colour_by_deadlock(scene);
   if (p.field) scene.field = field.get();
   render::Renderer renderer(p.backend, p.width, p.height);
 
-  const char* tag = p.colour == render::RobotColour::pressure ? "-pressure"
-                    : p.colour == render::RobotColour::safety ? "-safety"
-                                                              : "";
+  const char* tag = p.colour == render::RobotColour::pressure   ? "-pressure"
+                    : p.colour == render::RobotColour::safety   ? "-safety"
+                    : p.colour == render::RobotColour::deadlock ? "-deadlock"
+                                                                : "";
   Drawing d{p, runs, scene, renderer, std::string(tag) + (p.field ? "-field" : "")};
   for (size_t k = 0; k < runs.size(); ++k) {
     const std::string sub = (fs::path(p.dir) / method_name(runs[k].method)).string();

@@ -38,7 +38,7 @@ class RenderError : public RuntimeError {
 
 // How robots are coloured: all alike, by their MPS pressure P_i, or by the safety filter's correction
 // |u_i - u_nom_i| (both viridis, with a colour bar).
-enum class RobotColour { plain, pressure, safety };
+enum class RobotColour { plain, pressure, safety, deadlock };
 
 // What every image of one scenario is drawn from. Built once, so all frames share one view.
 struct Scene {
@@ -67,6 +67,8 @@ void colour_by_pressure(Scene& scene);
 // scale. Every run must hold it (RunResult::correction, a scenario with control.safety); RenderError
 // otherwise.
 void colour_by_correction(Scene& scene);
+// Colours robots by the liveness stage's deadlock frames: 1 where a robot is found deadlocked.
+void colour_by_deadlock(Scene& scene);
 
 // One panel of an image, as its sidecar records it.
 struct PanelInfo {

@@ -56,7 +56,9 @@ constexpr double kColourBarRoomEm = 5.5, kColourBarWidthEm = 0.9;
 
 // What the scene colours robots by: P_i or |u_i - u_nom_i|, N x frames.
 inline const Eigen::MatrixXd& colour_values(const Scene& scene, const RunResult& run) {
-  return scene.colour == RobotColour::pressure ? run.pressure : run.correction;
+  return scene.colour == RobotColour::pressure   ? run.pressure
+         : scene.colour == RobotColour::deadlock ? run.deadlock
+                                                 : run.correction;
 }
 
 // Robot i's band of the colour map at `step`: its value on the scene's scale 0 .. colour_max.
@@ -277,7 +279,9 @@ struct Renderer::Impl {
           ColourBar{{left, c.top, static_cast<int>(std::lround(kColourBarWidthEm * font())), c.height},
                     0.0,
                     scene.colour_max > 0 ? scene.colour_max : 1.0,
-                    scene.colour == RobotColour::pressure ? "pressure P" : "|u - u_nom|"};
+                    scene.colour == RobotColour::pressure   ? "pressure P"
+                    : scene.colour == RobotColour::deadlock ? "deadlocked"
+                                                            : "|u - u_nom|"};
     }
     field(scene, c);
     obstacles(scene, c);

@@ -104,4 +104,10 @@ void colour_by_correction(Scene& scene) {
             "safety-filter correction (its control.safety is none)");
 }
 
+void colour_by_deadlock(Scene& scene) {
+  colour_by(scene, RobotColour::deadlock, &RunResult::deadlock,
+            "deadlock frames (its control.liveness is none)");
+  scene.colour_max = 1;  // one scale, deadlocked or not, even in a run where nobody deadlocks
+}
+
 }  // namespace polywall::render

@@ -116,6 +116,9 @@ struct RunResult {
   // The safety filter's |u_i - u_nom_i| of the step that starts from each kept frame, like `pressure`
   // (N x frames); empty when control.safety is none.
   Eigen::MatrixXd correction;
+  // The liveness stage's state at each kept frame: 1 where the robot is in an escape (found deadlocked), 0
+  // where free, like `pressure` (N x frames); empty when control.liveness is none.
+  Eigen::MatrixXd deadlock;
   // Every step's series; empty when the run's sink took them row by row instead (FrameSink::step_sink),
   // and then `tracked` holds only each tracked robot's id and neighbours.
   StepSeries series;

@@ -67,6 +67,7 @@ Simulation::Simulation(const Scenario& sc, Method method, int steps, int save_ev
     if (liveness) {
       liveness_ = std::make_unique<LivenessState>();
       init_liveness_state(p_, *liveness_);
+      out_.deadlock.setZero(sc.swarm.count(), steps / save_every_ + 1);
       liveness_context_ = {&sc.control, &lattice_.x_goal, field_.get(), past_obstacles_x(sc), &ctx_.od};
     }
     out_.correction.setZero(sc.swarm.count(), steps / save_every_ + 1);
@@ -114,6 +115,10 @@ void Simulation::liveness_inputs() {
   for_ranges(&pool_, static_cast<int>(p_.cols()), [&](int, RobotRange r) {
     apply_liveness(liveness_context_, p_, k_, *safety_, u_, *liveness_, r);
   });
+  if (k_ % save_every_ == 0) {
+    Eigen::MatrixXd& d = out_.deadlock;
+    for (Eigen::Index i = 0; i < d.rows(); ++i) d(i, k_ / save_every_) = liveness_->side[i] != 0;
+  }
   if (k_ < steps_) count_liveness_step(*liveness_);  // the last state is measured, not advanced
 }
 

@@ -248,4 +248,12 @@ void read_correction_npy(const std::string& path, const Scenario& sc, RunResult&
   read_frame_values_npy(path, sc, run, run.correction);
 }
 
+void write_deadlock_npy(const std::string& path, const RunResult& run) {
+  write_frame_values_npy(path, run.deadlock);
+}
+
+void read_deadlock_npy(const std::string& path, const Scenario& sc, RunResult& run) {
+  read_frame_values_npy(path, sc, run, run.deadlock);
+}
+
 }  // namespace polywall::store

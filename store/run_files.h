@@ -36,5 +36,9 @@ void read_pressure_npy(const std::string& path, const Scenario& scenario, RunRes
 // with control.safety on has one.
 void write_correction_npy(const std::string& path, const RunResult& run);
 void read_correction_npy(const std::string& path, const Scenario& scenario, RunResult& run);
+// deadlock.npy: the liveness stage's 1 (in an escape) or 0 of each kept frame, the same shape and layout;
+// only a run with control.liveness on.
+void write_deadlock_npy(const std::string& path, const RunResult& run);
+void read_deadlock_npy(const std::string& path, const Scenario& scenario, RunResult& run);
 
 }  // namespace polywall::store

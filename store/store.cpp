@@ -48,6 +48,8 @@ std::optional<RunResult> find_run(const std::string& dir, const Scenario& sc, Me
   if (mps && !fs::exists(sub + "/pressure.npy")) return std::nullopt;
   const bool filtered = sc.control.safety.filter != SafetyFilter::none;
   if (filtered && !fs::exists(sub + "/correction.npy")) return std::nullopt;
+  const bool live = sc.control.liveness.rule != LivenessRule::none;
+  if (live && !fs::exists(sub + "/deadlock.npy")) return std::nullopt;
   // A folder whose command was killed or failed holds no run to trust, whatever its files look like.
   if (std::string why; !folder_finished(dir, &why)) {
     static std::set<std::string> told;  // once a folder, not once a method
@@ -61,6 +63,7 @@ std::optional<RunResult> find_run(const std::string& dir, const Scenario& sc, Me
   read_series_csv(sub + "/series.csv", *run);
   if (mps) read_pressure_npy(sub + "/pressure.npy", sc, *run);
   if (filtered) read_correction_npy(sub + "/correction.npy", sc, *run);
+  if (live) read_deadlock_npy(sub + "/deadlock.npy", sc, *run);
   return run;
 }
 
@@ -70,7 +73,7 @@ namespace {
 // a fresh one would. A view: nothing is copied.
 void thin(RunResult& run, int save_every) {
   run.trajectory = run.trajectory.every(save_every / run.save_every);
-  for (Eigen::MatrixXd* values : {&run.pressure, &run.correction}) {
+  for (Eigen::MatrixXd* values : {&run.pressure, &run.correction, &run.deadlock}) {
     if (!values->size()) continue;
     const int keep = save_every / run.save_every;
     const Eigen::Index frames = run.trajectory.frames();

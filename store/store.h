@@ -8,6 +8,7 @@
 //   DIR/<method>/metrics.json    the metrics table (sim/metrics_table.h) with the run's scenario hash
 //   DIR/<method>/pressure.npy    MPS runs only: float64 (floor(K/S)+1, N), the pressure P_i of each frame
 //   DIR/<method>/correction.npy  safety-filter runs only: the same shape, |u_i - u_nom_i| of each frame
+//   DIR/<method>/deadlock.npy    liveness runs only: the same shape, 1 where a robot is deadlocked, else 0
 //   DIR/summary.json             every method's metrics.json, written last
 //
 // Every file is written atomically (store/output_file.h); `polywall run` streams trajectory.npy, tracked.csv
