@@ -102,7 +102,7 @@ TEST_F(MpsCommand, PressureNpyAndMetricsJsonHoldThePressure) {
   EXPECT_NE(r.output().find("Gaussian"), std::string::npos) << r.output();
   r = polywall(fmt::format("render {} --out {} --colour heat", kCentral, dir_.string()));
   EXPECT_EQ(r.code, 2) << r.output();
-  EXPECT_NE(r.output().find("expected plain, pressure or safety"), std::string::npos) << r.output();
+  EXPECT_NE(r.output().find("expected plain, pressure, safety or deadlock"), std::string::npos) << r.output();
 }
 
 TEST_F(MpsCommand, RenderColoursByPressureFromTheRunsFiles) {

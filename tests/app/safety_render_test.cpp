@@ -1,5 +1,5 @@
-// `polywall render --colour safety` through the real binary: robots coloured by the filter's correction,
-// from the run's correction.npy, and a clear input error without the filter.
+// `polywall render --colour safety` (and `--colour deadlock`) through the real binary: robots coloured by the
+// filter's correction, from the run's correction.npy, and a clear input error without the filter.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -57,6 +57,31 @@ TEST(SafetyRender, WithoutTheFilterIsABadInputNamed) {
   r = run_polywall({"render", filtered(dir), "--out", dir, "--trajectories", "--colour", "safety"});
   EXPECT_EQ(r.code, 2) << r.output();
   EXPECT_NE(r.output().find("--snapshots, --frames and --video"), std::string::npos) << r.output();
+  fs::remove_all(dir);
+}
+
+// `--colour deadlock`: deadlock.npy beside correction.npy with the liveness stage on, drawn from the run's
+// files; a clear input error without the stage.
+TEST(SafetyRender, ColoursByDeadlockWithTheLivenessStage) {
+  const fs::path dir = polywall::testing::fresh_test_dir("polywall-deadlock-render");
+  nlohmann::json j = nlohmann::json::parse(read_file(filtered(dir)));
+  j["control"]["liveness"] = nlohmann::json::object();
+  std::ofstream(dir / "live.json") << j.dump(2);
+  const std::string sc = (dir / "live.json").string();
+  auto r = run_polywall({"run", sc, "--out", dir, "--quiet"});
+  ASSERT_EQ(r.code, 0) << r.output();
+  ASSERT_TRUE(fs::exists(dir / "polygon_wall" / "deadlock.npy"));
+  const nlohmann::json m = nlohmann::json::parse(read_file(dir / "polygon_wall" / "metrics.json"));
+  EXPECT_TRUE(m["liveness"].is_object()) << m.dump(2);
+  r = run_polywall({"render", sc, "--out", dir, "--snapshots", "--colour", "deadlock", "--size", "640x360",
+                    "--method", "polygon_wall"});
+  ASSERT_EQ(r.code, 0) << r.output();
+  EXPECT_NE(r.output().find("using the trajectories in"), std::string::npos) << r.output();
+  EXPECT_TRUE(fs::exists(dir / "polygon_wall" / "snapshots-deadlock.png"));
+  r = run_polywall(
+      {"render", filtered(dir), "--out", dir / "off", "--snapshots", "--colour", "deadlock", "--quiet"});
+  EXPECT_EQ(r.code, 2) << r.output();
+  EXPECT_NE(r.output().find("control.liveness"), std::string::npos) << r.output();
   fs::remove_all(dir);
 }
 
