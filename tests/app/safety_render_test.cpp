@@ -1,5 +1,6 @@
-// `polywall render --colour safety` (and `--colour deadlock`) through the real binary: robots coloured by the
-// filter's correction, from the run's correction.npy, and a clear input error without the filter.
+// `polywall render --colour safety` and `--colour deadlock` through the real binary: robots coloured by the
+// filter's correction from the run's correction.npy, or by the liveness stage's deadlock.npy, and a clear
+// input error without the filter or the stage.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
