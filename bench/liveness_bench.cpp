@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "scenario/formation.h"
+#include "scenario/geometry.h"
 #include "scenario/scenario.h"
 #include "scenario/scenario_safety.h"
 #include "sim/forces.h"
@@ -84,7 +85,7 @@ void BM_LivenessStep(benchmark::State& state) {
     LiveState& at = *states[next];
     next = (next + 1) % kStates;
     const Eigen::Matrix2Xd& p = at.p;
-    const LivenessContext ctx{&sc.control, &lattice.x_goal, nullptr, past_obstacles_x(sc), &at.od};
+    const LivenessContext ctx{&sc.control, &lattice.x_goal, nullptr, clear_line_x(sc), &at.od};
     const auto t0 = Clock::now();
     u.setZero();
     add_formation_input(p, lattice, sc.swarm.spacing, sc.control, u);

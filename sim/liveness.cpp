@@ -180,7 +180,7 @@ void update_robot(const LivenessContext& ctx, const LivenessDef& def, const Vect
     s.normal.col(i) = Vector2d(f.active_normal(2 * w, i), f.active_normal(2 * w + 1, i));
     if (s.side[i] == 0) s.cause[i] = pair_row ? kHeldByPair : kHeldByWall;
   }
-  const bool past = p.x() > ctx.clear_x;
+  const bool past = p.x() >= ctx.clear_x;  // docs/model.md, "Past the obstacles"
   const Vector2d d = goal_direction(ctx, p, i);
   // What the goal pull alone would carry it over the window, unobstructed (the pull changes slowly).
   const double pulled = since * std::abs(goal_pull(ctx, p, i));
@@ -296,7 +296,7 @@ void write_liveness_metrics(const LivenessState& s, const Matrix2Xd& final_posit
   for (Eigen::Index i = 0; i < final_positions.cols(); ++i) {
     if (!s.ever[i]) continue;
     m.liveness_deadlocked_robots++;
-    m.liveness_escaped_robots += final_positions(0, i) > clear_x;
+    m.liveness_escaped_robots += final_positions(0, i) >= clear_x;
   }
 }
 

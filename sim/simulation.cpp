@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <thread>
 
+#include "scenario/geometry.h"
 #include "sim/mps.h"
 #include "sim/navigation_field.h"
 #include "sim/safety.h"
@@ -68,7 +69,7 @@ Simulation::Simulation(const Scenario& sc, Method method, int steps, int save_ev
       liveness_ = std::make_unique<LivenessState>();
       init_liveness_state(p_, *liveness_);
       out_.deadlock.setZero(sc.swarm.count(), steps / save_every_ + 1);
-      liveness_context_ = {&sc.control, &lattice_.x_goal, field_.get(), past_obstacles_x(sc), &ctx_.od};
+      liveness_context_ = {&sc.control, &lattice_.x_goal, field_.get(), clear_line_x(sc), &ctx_.od};
     }
     out_.correction.setZero(sc.swarm.count(), steps / save_every_ + 1);
   }
