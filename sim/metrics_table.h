@@ -44,6 +44,7 @@ enum class MetricScope {
   field,      // a run steered by the navigation field (control.guidance = harmonic, with obstacles)
   safety,     // a run with the safety filter (control.safety is not none)
   liveness,   // a run with the liveness stage (control.liveness is not none)
+  orca,       // a run of the method orca (a scenario that defines it)
 };
 
 struct MetricDef {

@@ -99,6 +99,12 @@ struct Metrics {
   long long liveness_deadlock_steps = 0;  // robot-steps in an escape
   int liveness_deadlocked_robots = 0;     // robots ever found deadlocked
   int liveness_escaped_robots = 0;        // of those, the robots past the obstacles at the last step
+
+  // ORCA's fallback (method orca, sim/orca.h); unset, and missing, for the other methods.
+  bool has_orca = false;
+  long long orca_fallback_steps = 0;       // robot-steps where LP2 failed and LP3 ran
+  long long orca_obstacle_infeasible = 0;  // ... of them, where the obstacle lines alone had no solution
+  double orca_max_penetration = 0;         // the largest violation of a robot line LP3 accepted (length)
 };
 
 // The last steps over which a robot behind must move half a spacing to count as late rather than stalled.

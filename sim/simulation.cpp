@@ -136,6 +136,7 @@ bool Simulation::filter_inputs() {
 }
 
 void Simulation::advance() {
+  nominal_->applied(u_);
   for_ranges(&pool_, static_cast<int>(p_.cols()),
              [&](int, RobotRange r) { p_.middleCols(r.lo, r.size()) += u_.middleCols(r.lo, r.size()); });
   recorder_.add_displacement(u_, &pool_);
@@ -153,6 +154,7 @@ RunResult Simulation::finish() {
   }
   if (safety_) write_safety_metrics(safety_->totals, out_.metrics);
   if (liveness_) write_liveness_metrics(*liveness_, p_, liveness_context_.clear_x, out_.metrics);
+  nominal_->write_metrics(out_.metrics);
   return std::move(out_);
 }
 
