@@ -1,5 +1,7 @@
 #include "scenario/scenario_json.h"
 
+#include "scenario/names.h"
+
 namespace polywall {
 
 using nlohmann::ordered_json;
@@ -98,9 +100,22 @@ ordered_json control_to_json(const ControlDef& c, bool every_stage) {
                    {"pair_range", f.pair_range},   {"wall_range", f.wall_range},
                    {"max_step", f.max_step}};
   }
+  if (c.liveness.rule != LivenessRule::none) {  // every key, so the file reads back to the same rule
+    const LivenessDef& l = c.liveness;
+    ordered_json& o = j["liveness"];
+    o = {{"rule", liveness_rule_name(l.rule)},
+         {"window", l.window},
+         {"progress", l.progress},
+         {"removed", l.removed},
+         {"hold", l.hold}};
+    if (l.rule == LivenessRule::tangent) o["flips"] = l.flips;
+    if (l.rule == LivenessRule::yield) o["yield"] = l.yield;
+    if (l.rule == LivenessRule::noise) o["noise"] = l.noise;
+  }
   if (every_stage && c.collision.law == CollisionLaw::gaussian) j["collision"] = "gaussian";
   if (every_stage && c.guidance.field == Guidance::straight) j["guidance"] = "straight";
   if (every_stage && c.safety.filter == SafetyFilter::none) j["safety"] = "none";
+  if (every_stage && c.liveness.rule == LivenessRule::none) j["liveness"] = "none";
   return j;
 }
 

@@ -39,6 +39,7 @@ MetricsRecorder::MetricsRecorder(const Scenario& sc, const Lattice& l, int steps
   pair_collided_.assign(n, 0);
   clear_x_ = clear_line_x(sc);  // the scenario's line, whichever method runs
   stuck_from_ = steps - std::max(1, steps / 10);
+  late_from_ = std::max(0, steps - kLateSteps);
   m_.has_obstacles = !sc.obstacles.empty();
   m_.min_pair_distance = m_.min_wall_distance = std::numeric_limits<double>::infinity();
   size_t row_size = 0;
@@ -130,6 +131,7 @@ void MetricsRecorder::record(int step, const Matrix2Xd& p, const PairStats& pair
   if (!m_.cleared_step && *std::min_element(least_x.begin(), least_x.end()) >= clear_x_)
     m_.cleared_step = step;
   if (step == stuck_from_) stuck_start_ = p;
+  if (step == late_from_) late_start_ = p;
 }
 
 void MetricsRecorder::count_stuck(const Matrix2Xd& final_positions) {
@@ -145,8 +147,13 @@ void MetricsRecorder::count_stuck(const Matrix2Xd& final_positions) {
 }
 
 void MetricsRecorder::count_behind(const Matrix2Xd& final_positions) {
+  const bool late_known = late_start_.cols() == final_positions.cols();
   for (int i = 0; i < final_positions.cols(); ++i) {
-    if (final_positions(0, i) >= clear_x_) continue;                                 // past: not behind
+    if (final_positions(0, i) >= clear_x_) continue;  // past: not behind
+    if (late_known) {
+      const bool moved = (final_positions.col(i) - late_start_.col(i)).norm() >= 0.5 * sc_.swarm.spacing;
+      (moved ? m_.behind_late : m_.behind_stalled)++;
+    }
     if (m_.behind_robots++ < kBehindIdsShown) m_.behind_first_ids.push_back(i + 1);  // ids are 1-based
   }
 }

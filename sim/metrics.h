@@ -54,6 +54,8 @@ class MetricsRecorder {
   double clear_x_;                   // x_clear: a robot below it is behind (docs/model.md)
   int stuck_from_ = 0;               // the step that opens the last 10% of the run, for `stuck`
   Eigen::Matrix2Xd stuck_start_;     // positions at that step (2 x N)
+  int late_from_ = 0;                // the step kLateSteps before the end, for behind's late and stalled
+  Eigen::Matrix2Xd late_start_;      // positions at that step (2 x N)
   Metrics m_;
   StepSeries series_;
   std::vector<TrackedSeries> tracked_;

@@ -89,6 +89,16 @@ struct Metrics {
   double safety_correction_mean = 0;   // mean |u - u_nom| over those; NaN when there are none
   double safety_correction_max = 0;    // the largest |u - u_nom|
   long long safety_zeroed_steps = 0;   // robot-steps where rounding left no point and u = 0 was used
+  // Of the robots behind at the last step (filtered runs): those that moved at least half a spacing over the
+  // last kLateSteps steps (late: on their way) and those that did not (stalled).
+  int behind_late = 0;
+  int behind_stalled = 0;
+
+  // The liveness stage (control.liveness, sim/liveness.h); unset, and missing, with it off.
+  bool has_liveness = false;
+  long long liveness_deadlock_steps = 0;  // robot-steps in an escape
+  int liveness_deadlocked_robots = 0;     // robots ever found deadlocked
+  int liveness_escaped_robots = 0;        // of those, the robots past the obstacles at the last step
 
   // ORCA's fallback (method orca, sim/orca.h); unset, and missing, for the other methods.
   bool has_orca = false;
@@ -96,6 +106,9 @@ struct Metrics {
   long long orca_obstacle_infeasible = 0;  // ... of them, where the obstacle lines alone had no solution
   double orca_max_penetration = 0;         // the largest violation of a robot line LP3 accepted (length)
 };
+
+// The last steps over which a robot behind must move half a spacing to count as late rather than stalled.
+inline constexpr int kLateSteps = 300;
 
 struct RunResult {
   Method method = Method::polygon_wall;
@@ -113,6 +126,9 @@ struct RunResult {
   // The safety filter's |u_i - u_nom_i| of the step that starts from each kept frame, like `pressure`
   // (N x frames); empty when control.safety is none.
   Eigen::MatrixXd correction;
+  // The liveness stage's state at each kept frame: 1 where the robot is in an escape (found deadlocked), 0
+  // where free, like `pressure` (N x frames); empty when control.liveness is none.
+  Eigen::MatrixXd deadlock;
   // Every step's series; empty when the run's sink took them row by row instead (FrameSink::step_sink),
   // and then `tracked` holds only each tracked robot's id and neighbours.
   StepSeries series;

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <thread>
 
+#include "scenario/geometry.h"
 #include "sim/mps.h"
 #include "sim/navigation_field.h"
 #include "sim/safety.h"
@@ -63,7 +64,14 @@ Simulation::Simulation(const Scenario& sc, Method method, int steps, int save_ev
   if (nominal_->mps()) out_.pressure.resize(sc.swarm.count(), steps / save_every_ + 1);
   if (sc.control.safety.filter == SafetyFilter::barrier) {
     safety_ = std::make_unique<SafetyState>();
-    init_safety_state(sc.swarm.count(), *safety_);
+    const bool liveness = sc.control.liveness.rule != LivenessRule::none;
+    init_safety_state(sc.swarm.count(), *safety_, liveness);
+    if (liveness) {
+      liveness_ = std::make_unique<LivenessState>();
+      init_liveness_state(p_, *liveness_);
+      out_.deadlock.setZero(sc.swarm.count(), steps / save_every_ + 1);
+      liveness_context_ = {&sc.control, &lattice_.x_goal, field_.get(), clear_line_x(sc), &ctx_.od};
+    }
     out_.correction.setZero(sc.swarm.count(), steps / save_every_ + 1);
   }
 }
@@ -76,6 +84,7 @@ bool Simulation::step() {
   if (k_ > steps_) return false;
   save_frame();
   const bool nominal_ran_away = nominal_input();
+  if (liveness_ && !nominal_ran_away) liveness_inputs();
   const bool filter_ran_away = safety_ && !nominal_ran_away && filter_inputs();
   recorder_.record(k_, p_, ctx_.pairs, ctx_.od, &pool_);
   if (nominal_ran_away || filter_ran_away) {
@@ -102,6 +111,17 @@ bool Simulation::nominal_input() {
   if (const MpsState* mps = nominal_->mps(); mps && k_ % save_every_ == 0)
     out_.pressure.col(k_ / save_every_) = mps->P;
   return ran_away;
+}
+
+void Simulation::liveness_inputs() {
+  for_ranges(&pool_, static_cast<int>(p_.cols()), [&](int, RobotRange r) {
+    apply_liveness(liveness_context_, p_, k_, *safety_, u_, *liveness_, r);
+  });
+  if (k_ % save_every_ == 0) {
+    Eigen::MatrixXd& d = out_.deadlock;
+    for (Eigen::Index i = 0; i < d.rows(); ++i) d(i, k_ / save_every_) = liveness_->side[i] != 0;
+  }
+  if (k_ < steps_) count_liveness_step(*liveness_);  // the last state is measured, not advanced
 }
 
 bool Simulation::filter_inputs() {
@@ -134,6 +154,7 @@ RunResult Simulation::finish() {
     out_.metrics.field_solve_seconds = field_->solve_seconds;
   }
   if (safety_) write_safety_metrics(safety_->totals, out_.metrics);
+  if (liveness_) write_liveness_metrics(*liveness_, p_, liveness_context_.clear_x, out_.metrics);
   nominal_->write_metrics(out_.metrics);
   return std::move(out_);
 }

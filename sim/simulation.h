@@ -7,6 +7,7 @@
 
 #include "scenario/formation.h"
 #include "sim/forces.h"
+#include "sim/liveness.h"
 #include "sim/metrics.h"
 #include "sim/neighbour_grid.h"
 #include "sim/nominal_input.h"
@@ -25,6 +26,7 @@ inline constexpr int kMinRobotsPerThread = 8'000;
 int threads_for_robots(int robots, int threads);
 
 struct SafetyState;
+struct LivenessState;
 
 class Simulation {
  public:
@@ -58,6 +60,8 @@ class Simulation {
   void save_frame();
   // The preferred input and the method's nominal input into u_; true when one ran away.
   bool nominal_input();
+  // The liveness stage over u_ (sim/liveness.h): deadlocked robots turn their nominal inputs.
+  void liveness_inputs();
   // The safety filter over u_ (sim/safety.h), split across the pool; true when a filtered input ran away.
   bool filter_inputs();
   // p[k+1] = p[k] + u, and the path lengths.
@@ -83,6 +87,10 @@ class Simulation {
   std::unique_ptr<NominalInput> nominal_;
   // The safety filter's state (sim/safety.h) when control.safety is on, else null.
   std::unique_ptr<SafetyState> safety_;
+  // The liveness stage's state (sim/liveness.h) when control.liveness is on, else null; what it reads of
+  // the run.
+  std::unique_ptr<LivenessState> liveness_;
+  LivenessContext liveness_context_;
 };
 
 }  // namespace polywall

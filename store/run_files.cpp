@@ -173,6 +173,7 @@ std::optional<RunResult> read_run_header(const std::string& path, const Scenario
   run.metrics.has_pressure = sc.control.collision.law == CollisionLaw::mps;
   run.metrics.has_field = sc.control.guidance.field == Guidance::harmonic && !sc.obstacles.empty();
   run.metrics.has_safety = sc.control.safety.filter != SafetyFilter::none;
+  run.metrics.has_liveness = sc.control.liveness.rule != LivenessRule::none;
   run.metrics.has_orca = method == Method::orca;
   for (const MetricDef& def : metric_defs()) {
     const json* v = find_slot(m, def.key);
@@ -258,6 +259,14 @@ void write_correction_npy(const std::string& path, const RunResult& run) {
 
 void read_correction_npy(const std::string& path, const Scenario& sc, RunResult& run) {
   read_frame_values_npy(path, sc, run, run.correction);
+}
+
+void write_deadlock_npy(const std::string& path, const RunResult& run) {
+  write_frame_values_npy(path, run.deadlock);
+}
+
+void read_deadlock_npy(const std::string& path, const Scenario& sc, RunResult& run) {
+  read_frame_values_npy(path, sc, run, run.deadlock);
 }
 
 }  // namespace polywall::store

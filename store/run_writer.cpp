@@ -55,6 +55,7 @@ void RunWriter::commit(const std::vector<RunResult>& runs) {
     files->rows.commit();
     if (run.pressure.size()) write_pressure_npy(files->sub + "/pressure.npy", run);
     if (run.correction.size()) write_correction_npy(files->sub + "/correction.npy", run);
+    if (run.deadlock.size()) write_deadlock_npy(files->sub + "/deadlock.npy", run);
     const nlohmann::json m = metrics_to_json(contender_scenario(scenario_, files->contender), run);
     write_file_atomic(files->sub + "/metrics.json", m.dump(2) + "\n");
     // "methods" still: a scenario without contenders keeps the summary it always had.

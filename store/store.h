@@ -5,12 +5,13 @@
 // One folder per contender (sim/contenders.h), named after it: the method's name for a scenario without
 // `contenders`.
 //
-//   DIR/<method>/trajectory.npy  float64 (floor(K/S)+1, N, 2), C order: positions after 0, S, 2S, ... steps
-//   DIR/<method>/tracked.csv     per step: each tracked robot's distance to its neighbours and to a wall
-//   DIR/<method>/series.csv      per step: the closest pair, the closest wall, the formation RMS error
-//   DIR/<method>/metrics.json    the metrics table (sim/metrics_table.h) with the run's scenario hash
-//   DIR/<method>/pressure.npy    MPS runs only: float64 (floor(K/S)+1, N), the pressure P_i of each frame
-//   DIR/<method>/correction.npy  safety-filter runs only: the same shape, |u_i - u_nom_i| of each frame
+//   DIR/<contender>/trajectory.npy float64 (floor(K/S)+1, N, 2), C order: positions after 0, S, 2S, ... steps
+//   DIR/<contender>/tracked.csv    per step: each tracked robot's distance to its neighbours and to a wall
+//   DIR/<contender>/series.csv     per step: the closest pair, the closest wall, the formation RMS error
+//   DIR/<contender>/metrics.json   the metrics table (sim/metrics_table.h) with the run's scenario hash
+//   DIR/<contender>/pressure.npy   MPS runs only: float64 (floor(K/S)+1, N), the pressure P_i of each frame
+//   DIR/<contender>/correction.npy safety-filter runs only: the same shape, |u_i - u_nom_i| of each frame
+//   DIR/<contender>/deadlock.npy liveness runs only: the same shape, 1 where a robot is deadlocked, else 0
 //   DIR/summary.json             every contender's metrics.json, written last
 //
 // Every file is written atomically (store/output_file.h); `polywall run` streams trajectory.npy, tracked.csv
