@@ -11,6 +11,7 @@ pybind11_add_module(polywall_python NO_EXTRAS
   scenario_binding.cpp
   result.cpp
   simulate_binding.cpp
+  controller.cpp
   sweep_binding.cpp
 )
 set_target_properties(polywall_python PROPERTIES OUTPUT_NAME polywall)

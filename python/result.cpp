@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "store/run_files.h"
+#include "store/store.h"
 
 namespace py = pybind11;
 
@@ -85,10 +86,22 @@ py::object make_result(const Scenario& scenario, RunResult run) {
   // metrics.json's own text, read back by Python's json: the same keys, values and order as the file.
   py::object metrics =
       py::module_::import("json").attr("loads")(store::metrics_to_json(scenario, run).dump());
-  return py::cast(PyResult{std::move(run), std::move(metrics)});
+  return py::cast(PyResult{std::move(run), std::move(metrics), std::make_shared<const Scenario>(scenario)});
 }
 
 void add_result(py::module_& m) {
+  m.def(
+      "save_run",
+      [](const PyResult& r, const std::string& dir) {
+        store::write_runs(dir, *r.scenario, {r.run});
+        return store::contender_dir(dir, run_name(r.run));
+      },
+      py::arg("result"), py::arg("dir"),
+      R"(Writes a Result as `polywall run` writes a run: DIR/<result.name>/ with trajectory.npy,
+tracked.csv, series.csv, metrics.json (and pressure.npy or correction.npy where the run has them),
+each file atomically, and DIR/summary.json. Returns the run's folder, which a scenario's contenders
+can name as {"name": ..., "run": "<that folder>"} (docs/scenarios.md, "Your own method"). Raises
+ScenarioError when DIR can't be written.)");
   py::class_<PyResult>(
       m, "Result",
       "One method's run, as simulate returns it. Its arrays are read-only numpy views of the "
@@ -96,6 +109,10 @@ void add_result(py::module_& m) {
       .def_property_readonly(
           "method", [](const PyResult& r) { return std::string(method_name(r.run.method)); },
           "'potential' or 'polygon_wall'.")
+      .def_property_readonly(
+          "name", [](const PyResult& r) { return run_name(r.run); },
+          "The contender's name (its folder, column and caption): the method's for a built-in run, "
+          "simulate(name=...) for a controller's.")
       .def_property_readonly(
           "steps", [](const PyResult& r) { return r.run.steps; }, "K: steps simulated.")
       .def_property_readonly(
@@ -132,7 +149,7 @@ void add_result(py::module_& m) {
           "field, safety), a group null where it does not apply (pressure with the Gaussian law, safety "
           "without the filter).")
       .def("__repr__", [](const PyResult& r) {
-        return fmt::format("<polywall.Result {}: {} robots, {} steps, {} frames>", method_name(r.run.method),
+        return fmt::format("<polywall.Result {}: {} robots, {} steps, {} frames>", run_name(r.run),
                            r.run.robots(), r.run.steps, r.run.frames());
       });
 }

@@ -3,6 +3,8 @@
 
 #include <pybind11/pybind11.h>
 
+#include <memory>
+
 #include "scenario/scenario.h"
 #include "sim/run.h"
 
@@ -11,6 +13,7 @@ namespace polywall::python {
 struct PyResult {
   RunResult run;
   pybind11::object metrics;  // dict with metrics.json's keys, made once
+  std::shared_ptr<const Scenario> scenario;  // what it ran, for save_run
 };
 
 void add_result(pybind11::module_& m);  // the Result class

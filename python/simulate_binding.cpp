@@ -5,12 +5,16 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "python/bindings.h"
+#include "python/controller.h"
 #include "python/result.h"
+#include "scenario/contenders.h"
+#include "sim/forces.h"
 #include "scenario/text.h"
 #include "sim/run.h"
 
@@ -96,15 +100,38 @@ class ProgressRelay {
   std::optional<py::error_already_set> error_;
 };
 
+// A controller's run (python/controller.h), named `name`.
+py::object simulate_own(const Scenario& sc, const py::object& method, const py::object& controller,
+                        const py::object& name, int steps, int save_every, std::optional<double> range,
+                        const py::object& progress) {
+  if (!method.is_none())
+    throw ScenarioError("method and controller: give one of them (the controller is the method)");
+  if (!PyCallable_Check(controller.ptr()))
+    throw py::type_error("controller must be a callable taking a ControllerState and returning (N, 2)");
+  const std::string label = name.is_none() ? "controller" : name.cast<std::string>();
+  if (const std::string problem = contender_name_problem(label); !problem.empty())
+    throw ScenarioError(fmt::format("name=\"{}\": {}", label, problem));
+  const double neighbour_range = range.value_or(repulsion_cutoff(sc.control));
+  if (!(neighbour_range > 0) || !std::isfinite(neighbour_range))
+    throw ScenarioError(fmt::format("neighbour_range={}: expected a finite distance above 0", neighbour_range));
+  return make_result(sc, simulate_controller(sc, controller, label, steps, save_every, neighbour_range, progress));
+}
+
 py::object simulate(const PyScenario& s, const py::object& method, std::optional<int> steps, int save_every,
-                    int threads, const py::object& progress) {
+                    int threads, const py::object& progress, const py::object& controller,
+                    const py::object& name, std::optional<double> neighbour_range) {
   const Scenario& sc = s.scenario;
-  const std::vector<Method> methods = select_methods(sc, method);
   if (steps && *steps < 0) throw ScenarioError(fmt::format("steps={}: expected 0 or more", *steps));
   if (save_every < 1) throw ScenarioError(fmt::format("save_every={}: expected 1 or more", save_every));
   if (threads < 0) throw ScenarioError(fmt::format("threads={}: expected 0 (one per core) or more", threads));
   if (!progress.is_none() && !PyCallable_Check(progress.ptr()))
     throw py::type_error("progress must be a callable taking (steps done, steps total), or None");
+  if (!controller.is_none())
+    return simulate_own(sc, method, controller, name, steps.value_or(sc.steps), save_every, neighbour_range,
+                        progress);
+  if (!name.is_none() || neighbour_range)
+    throw ScenarioError("name and neighbour_range go with controller=");
+  const std::vector<Method> methods = select_methods(sc, method);
 
   RunOptions opt;
   opt.steps = steps.value_or(sc.steps);
@@ -133,10 +160,13 @@ py::object simulate(const PyScenario& s, const py::object& method, std::optional
 
 void add_simulate(py::module_& m) {
   add_result(m);
+  add_controller(m);
   m.def("simulate", &simulate, py::arg("scenario"), py::arg("method") = py::none(), py::kw_only(),
         py::arg("steps") = py::none(), py::arg("save_every") = 1, py::arg("threads") = 0,
-        py::arg("progress") = py::none(),
-        R"(Simulates a scenario with one obstacle method, or several side by side, as `polywall run` does.
+        py::arg("progress") = py::none(), py::arg("controller") = py::none(), py::arg("name") = py::none(),
+        py::arg("neighbour_range") = py::none(),
+        R"(Simulates a scenario with one obstacle method, or several side by side, as `polywall run` does,
+or with a controller of your own.
 
 method: 'potential' or 'polygon_wall' returns that method's Result; a list of them, or None (every
     method the scenario defines), returns a dict {method: Result}.
@@ -148,6 +178,15 @@ threads: threads in all (0: one per core), shared among the methods; threads bey
     it says.
 progress: a callable receiving (steps done, steps total), over all methods, now and then. An exception
     raised in it stops the run and comes out of simulate; so does Ctrl-C.
+controller: your own method (docs/python.md, "Your own controller"): f(state) is called once a step
+    with a ControllerState and returns the nominal input, an (N, 2) float array; control.safety filters
+    it and control.guidance steers state.goal, as for any method. Returns one Result. A bad return
+    (another shape, NaN or inf) or an exception in f stops the run with SimulationError naming the step
+    (the exception as its __cause__). The GIL is held; the run is on one thread.
+name: the controller's contender name (1 to 40 of a-z, 0-9, '_', '-'; default 'controller'): its
+    folder (save_run), column and caption.
+neighbour_range: state.neighbour_index lists the pairs within it; default min(S, 6 sigma_c), the
+    Gaussian repulsion's reach.
 
 The GIL is released while simulating: other Python threads keep running. Deterministic: the same
 scenario and arguments give the same bits as `polywall run`. Raises ScenarioError for bad arguments and

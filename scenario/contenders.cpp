@@ -16,9 +16,6 @@ json merge_control_patch(const json& base, const json& patch) {
   return out;
 }
 
-namespace {
-
-// "" when `name` keeps to the rule, otherwise what is wrong.
 std::string contender_name_problem(const std::string& name) {
   const std::string rule =
       fmt::format("expected 1 to {} characters of a-z, 0-9, '_' and '-'", kMaxContenderName);
@@ -30,6 +27,8 @@ std::string contender_name_problem(const std::string& name) {
   }
   return "";
 }
+
+namespace {
 
 std::string method_list() {
   std::string out;

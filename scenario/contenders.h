@@ -15,6 +15,9 @@ namespace polywall {
 // Longest contender name: it heads a table column and a caption, and names a folder.
 inline constexpr size_t kMaxContenderName = 40;
 
+// "" when `name` keeps to the rule of contender names, otherwise what is wrong.
+std::string contender_name_problem(const std::string& name);
+
 // One entry of `contenders`, its name and method checked, its control not yet read.
 struct ContenderEntry {
   std::string name;

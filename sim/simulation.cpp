@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <exception>
 
 #include <fmt/format.h>
@@ -26,10 +27,27 @@ int threads_for_robots(int robots, int threads) {
   return std::max(1, std::min(threads, robots / kMinRobotsPerThread));
 }
 
+double custom_exact_below(const Scenario& sc) {
+  return std::max({sc.swarm.robot_radius, sc.polygon_wall ? sc.polygon_wall->H : 0.0,
+                   sc.control.safety.filter == SafetyFilter::barrier ? sc.control.safety.wall_range : 0.0});
+}
+
 Simulation::Simulation(const Scenario& sc, Method method, int steps, int save_every, int threads,
                        FrameSink* sink, std::shared_ptr<const NavigationField> field)
+    : Simulation(sc, method, make_nominal_input(sc, method, sc.control.safety.filter == SafetyFilter::barrier),
+                 false, steps, save_every, threads, sink, std::move(field)) {}
+
+Simulation::Simulation(const Scenario& sc, std::unique_ptr<NominalInput> nominal, int steps, int save_every,
+                       FrameSink* sink, std::shared_ptr<const NavigationField> field)
+    : Simulation(sc, Method::polygon_wall, std::move(nominal), true, steps, save_every, 1, sink,
+                 std::move(field)) {}
+
+Simulation::Simulation(const Scenario& sc, Method method, std::unique_ptr<NominalInput> nominal, bool custom,
+                       int steps, int save_every, int threads, FrameSink* sink,
+                       std::shared_ptr<const NavigationField> field)
     : sc_(sc),
       method_(method),
+      custom_(custom),
       steps_(steps),
       save_every_(std::max(1, save_every)),
       lattice_(make_lattice(sc.swarm, sc.control)),
@@ -50,12 +68,15 @@ Simulation::Simulation(const Scenario& sc, Method method, int steps, int save_ev
            field_.get(),
            pool_,
            recorder_,
-           std::max({sc.swarm.robot_radius, method == Method::polygon_wall ? sc.polygon_wall->H : 0.0,
-                     sc.control.safety.filter == SafetyFilter::barrier ? sc.control.safety.wall_range : 0.0}),
+           custom ? custom_exact_below(sc)
+                  : std::max({sc.swarm.robot_radius, method == Method::polygon_wall ? sc.polygon_wall->H : 0.0,
+                              sc.control.safety.filter == SafetyFilter::barrier ? sc.control.safety.wall_range
+                                                                                 : 0.0}),
            {},
            {},
            {}},
-      nominal_(make_nominal_input(sc, method, sc.control.safety.filter == SafetyFilter::barrier)) {
+      nominal_(std::move(nominal)) {
+  if (custom) u_.setZero();  // the caller's method reads the last step's input, none before step 0
   out_.method = method;
   out_.steps = steps;
   out_.save_every = save_every_;
@@ -80,8 +101,10 @@ bool Simulation::step() {
   if (nominal_ran_away || filter_ran_away) {
     Eigen::Matrix2Xd filter_term;
     if (filter_ran_away) filter_term = u_ - safety_->u_nom;
-    runaway_ = find_runaway(sc_, method_, lattice_, p_, k_, nominal_->mps(),
-                            filter_ran_away ? &filter_term : nullptr, field_.get());
+    runaway_ = custom_ ? largest_input(filter_ran_away ? "the safety filter's correction"
+                                                       : "the controller's nominal input")
+                       : find_runaway(sc_, method_, lattice_, p_, k_, nominal_->mps(),
+                                      filter_ran_away ? &filter_term : nullptr, field_.get());
   }
   if (k_ == steps_ || runaway_) {
     k_++;  // the last state is measured, not advanced
@@ -90,6 +113,22 @@ bool Simulation::step() {
   advance();
   k_++;
   return true;
+}
+
+Runaway Simulation::largest_input(const char* input) const {
+  // A term that is not finite first, then the largest; the lowest robot on a tie.
+  Runaway out{k_, 0, input, -1.0, Eigen::Vector2d::Zero()};
+  bool found_nan = false;
+  for (int i = 0; i < u_.cols(); ++i) {
+    const double size = u_.col(i).norm();
+    const bool nan = !std::isfinite(size);
+    if (found_nan || (!nan && size <= out.size)) continue;
+    found_nan = nan;
+    out.robot = i + 1;
+    out.size = size;
+    out.position = p_.col(i);
+  }
+  return out;
 }
 
 void Simulation::save_frame() {
@@ -123,6 +162,7 @@ void Simulation::advance() {
 
 RunResult Simulation::finish() {
   recorder_.finish(p_, method_, out_);
+  if (custom_) out_.metrics.tunable_parameters = 0;  // the caller's own law: polywall cannot count them
   if (kept_) out_.trajectory = kept_->take();
   if (const MpsState* mps = nominal_->mps()) write_pressure_metrics(*mps, out_.metrics);
   if (field_) {

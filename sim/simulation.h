@@ -26,6 +26,10 @@ int threads_for_robots(int robots, int threads);
 
 struct SafetyState;
 
+// Below this the obstacle distances a caller's own method reads (ObstacleDistances) are exact: any
+// method's reach, the collision radius r, polygon_wall's H and the filter's wall_range.
+double custom_exact_below(const Scenario& scenario);
+
 class Simulation {
  public:
   // `scenario` must outlive the simulation. Runs `steps` steps, handing every `save_every`-th state to
@@ -35,6 +39,12 @@ class Simulation {
   // A control.guidance = harmonic scenario steers by `field` (which must outlive the simulation), or, when
   // null, by one it solves itself.
   Simulation(const Scenario& scenario, Method method, int steps, int save_every, int threads = 1,
+             FrameSink* sink = nullptr, std::shared_ptr<const NavigationField> field = nullptr);
+  // A method of the caller's own (a Python controller: python/controller.cpp): `nominal` gives the
+  // nominal input and filters it, every other stage is the same. It runs on one thread; RunResult::method
+  // is polygon_wall only as a label, with no tunable parameters counted. The obstacle distances it reads
+  // are exact below custom_exact_below(scenario).
+  Simulation(const Scenario& scenario, std::unique_ptr<NominalInput> nominal, int steps, int save_every,
              FrameSink* sink = nullptr, std::shared_ptr<const NavigationField> field = nullptr);
   ~Simulation();
   int threads() const { return pool_.size(); }
@@ -54,8 +64,13 @@ class Simulation {
   RunResult finish();
 
  private:
+  Simulation(const Scenario& scenario, Method method, std::unique_ptr<NominalInput> nominal, bool custom,
+             int steps, int save_every, int threads, FrameSink* sink,
+             std::shared_ptr<const NavigationField> field);
   // The stages of one step, in order (docs/model.md, "One step"); each is one call of step().
   void save_frame();
+  // A caller's own method ran away: the robot whose input `input` is largest (a non-finite one first).
+  Runaway largest_input(const char* input) const;
   // The preferred input and the method's nominal input into u_; true when one ran away.
   bool nominal_input();
   // The safety filter over u_ (sim/safety.h), split across the pool; true when a filtered input ran away.
@@ -65,6 +80,7 @@ class Simulation {
 
   const Scenario& sc_;
   Method method_;
+  bool custom_;  // the nominal input is the caller's, not method_'s
   int steps_, save_every_;
   int k_ = 0;
   std::optional<Runaway> runaway_;

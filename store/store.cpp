@@ -150,6 +150,8 @@ ObtainedRuns reuse_or_simulate(const std::string& dir, const Scenario& sc,
 
 Contender run_contender(const Scenario& sc, const RunResult& run) {
   if (const Contender* c = find_contender(sc, run.contender)) return *c;
+  // A method of the user's own (a Python controller): its name, under the scenario's control.
+  if (!run.contender.empty()) return {run.contender, run.method, sc.control, sc.hash};
   // A run of simulate() alone: the scenario's control, named after its method.
   return {method_name(run.method), run.method, sc.control, sc.hash};
 }

@@ -85,7 +85,8 @@ std::vector<Contender> runs_to_simulate(const std::string& dir, const Scenario& 
                                         const std::vector<Contender>& contenders, int save_every);
 
 // The contender `run` is the run of: the scenario's contender of its name, or, for a run without one
-// (simulate() alone), the scenario's control under the method's name.
+// (simulate() alone), the scenario's control under the method's name; a run named after no contender of the
+// scenario (a Python controller's), the scenario's control under the run's name.
 Contender run_contender(const Scenario& scenario, const RunResult& run);
 
 }  // namespace polywall::store

@@ -1,0 +1,51 @@
+"""A method of your own beside polywall's: the social-force model (Helbing & Molnar 1995) as a Python
+controller, on the u-trap, bare and under polywall's safety filter (docs/python.md, "Your own
+controller"). Each run is saved as a run folder that a scenario's contenders name as {"run": ...}, so
+`polywall report examples/social-force-u-trap.json` shows it beside polygon_wall and the potential method.
+
+    PYTHONPATH=build/python python3 examples/social_force.py [OUT]   (OUT defaults to out/mine)
+"""
+
+import json
+import pathlib
+import sys
+
+import numpy as np
+
+import polywall
+
+V0, TAU = 0.025, 10.0  # desired speed (units a step) and relaxation time (steps)
+A_R, B_R = 0.02, 0.3  # robot repulsion: strength and range
+A_W, B_W = 0.05, 0.2  # wall repulsion: strength and range
+
+
+def social_force(state):
+    """u_i = (v0 e_i - u_i) / tau + sum_j A_r exp(-d_ij / B_r) n_ij + A_w exp(-s_i / B_w) n_i."""
+    p, last = state.positions, state.last_input
+    goal = state.goal  # towards the goal, or along the field when control.guidance says so
+    speed = np.linalg.norm(goal, axis=1, keepdims=True)
+    e = np.divide(goal, speed, out=np.zeros_like(goal), where=speed > 0)
+    u = last + (V0 * e - last) / TAU  # the driving term relaxes the velocity towards v0 e
+    start, index = state.neighbour_start, state.neighbour_index
+    i = np.repeat(np.arange(state.robots), np.diff(start))  # each listed pair (i, index)
+    d = p[i] - p[index]
+    dist = np.linalg.norm(d, axis=1, keepdims=True)
+    push = A_R * np.exp(-dist / B_R) * d / np.maximum(dist, 1e-12)
+    np.add.at(u, i, push)
+    s = state.wall_distance[:, None]
+    near = np.isfinite(s)  # +inf without obstacles
+    u += np.where(near, A_W * np.exp(-np.where(near, s, 0) / B_W), 0) * state.wall_normal
+    return u + state.formation  # keep the lattice as polywall's methods do
+
+
+def main(out="out/mine"):
+    here = pathlib.Path(__file__).resolve().parent
+    sc = polywall.load_scenario(str(here.parent / "scenarios" / "compare" / "u-trap.json"))
+    filtered = sc.with_values({"control.safety": {"filter": "barrier"}})
+    for name, scenario in (("social-force", sc), ("social-force-safe", filtered)):
+        r = polywall.simulate(scenario, controller=social_force, name=name, neighbour_range=1.5)
+        print(polywall.save_run(r, out), json.dumps(r.metrics["robot_robot"]))
+
+
+if __name__ == "__main__":
+    main(*sys.argv[1:])
