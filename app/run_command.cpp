@@ -69,8 +69,15 @@ int run_command(int argc, char** argv) {
   const cli::Args& args = *parsed;
   if (args.positionals().size() != 1) throw InputError("expected one SCENARIO file (see --help)");
   const Scenario sc = load_scenario(args.positionals()[0]);
-  const std::vector<Contender> contenders =
-      select_contenders(sc, args.value_or("method", "both"), args.value_or("contenders", ""));
+  // The user's own methods (a run folder, a trajectory) are read by render and report, never simulated.
+  std::vector<Contender> contenders;
+  for (Contender& c : select_contenders(sc, args.value_or("method", "both"), args.value_or("contenders", "")))
+    if (c.simulated()) contenders.push_back(std::move(c));
+  if (contenders.empty())
+    throw InputError(
+        fmt::format("{}: every contender chosen is a run or trajectory of its own: nothing to "
+                    "simulate (polywall report reads them)",
+                    sc.source));
   RunOptions opt;
   opt.steps = static_cast<int>(args.integer("steps", 0, 1'000'000'000).value_or(sc.steps));
   opt.save_every = static_cast<int>(args.integer("save-every", 1, 1'000'000'000).value_or(1));

@@ -1,9 +1,9 @@
 """A method of your own beside polywall's: the social-force model (Helbing & Molnar 1995) as a Python
 controller, on the u-trap, bare and under polywall's safety filter (docs/python.md, "Your own
 controller"). Each run is saved as a run folder that a scenario's contenders name as {"run": ...}, so
-`polywall report examples/social-force-u-trap.json` shows it beside polygon_wall and the potential method.
+`polywall report OUT/u-trap-mine.json` shows it beside polygon_wall and the potential method.
 
-    PYTHONPATH=build/python python3 examples/social_force.py [OUT]   (OUT defaults to out/mine)
+    PYTHONPATH=build/python python3 examples/social_force.py [OUT [STEPS]]   (OUT: out/mine)
 """
 
 import json
@@ -38,13 +38,25 @@ def social_force(state):
     return u + state.formation  # keep the lattice as polywall's methods do
 
 
-def main(out="out/mine"):
+def main(out="out/mine", steps=None):
+    """Runs the controller bare and filtered, saves both runs under OUT and writes OUT/u-trap-mine.json:
+    the u-trap with polygon_wall, the potential method and the two runs as its contenders."""
     here = pathlib.Path(__file__).resolve().parent
-    sc = polywall.load_scenario(str(here.parent / "scenarios" / "compare" / "u-trap.json"))
+    base = json.loads((here.parent / "scenarios" / "compare" / "u-trap.json").read_text())
+    base["name"] = "u-trap-mine"
+    if steps is not None:
+        base["steps"] = int(steps)
+        base["snapshots"] = [s for s in base["snapshots"] if s <= int(steps)]
+    base["contenders"] = [{"name": "polygon_wall"}, {"name": "potential"}]
+    sc = polywall.parse_scenario(json.dumps(base), "u-trap-mine.json")
     filtered = sc.with_values({"control.safety": {"filter": "barrier"}})
     for name, scenario in (("social-force", sc), ("social-force-safe", filtered)):
         r = polywall.simulate(scenario, controller=social_force, name=name, neighbour_range=1.5)
         print(polywall.save_run(r, out), json.dumps(r.metrics["robot_robot"]))
+        base["contenders"].append({"name": name, "run": name})  # relative to the scenario file
+    path = pathlib.Path(out) / "u-trap-mine.json"
+    path.write_text(json.dumps(base, indent=2))
+    print(f"polywall report {path} --out {out}/report")
 
 
 if __name__ == "__main__":

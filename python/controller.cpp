@@ -181,7 +181,8 @@ class PyController final : public NominalInput {
       st.formation = points_view(formation_.data(), n_, keeper_);
       st.goal = points_view(goal_.data(), n_, keeper_);
       st.wall_normal = points_view(wall_n_.data(), n_, keeper_);
-      py::array ws(py::dtype::of<double>(), {static_cast<py::ssize_t>(n_)}, {kDouble}, wall_s_.data(), keeper_);
+      py::array ws(py::dtype::of<double>(), {static_cast<py::ssize_t>(n_)}, {kDouble}, wall_s_.data(),
+                   keeper_);
       make_read_only(ws);
       st.wall_distance = ws;
       st.neighbour_start = int_view(start_, n_ + 1);
@@ -275,9 +276,9 @@ RunResult simulate_controller(const Scenario& sc, const py::object& f, const std
     throw SimulationError(message);
   }
   if (const auto& r = sim->runaway())
-    throw SimulationError(fmt::format("{}: step {}: {} ran away at robot {} (|u| = {:.3g}, at ({:.6g}, {:.6g}))",
-                                      name, r->step, r->input, r->robot, r->size, r->position.x(),
-                                      r->position.y()));
+    throw SimulationError(
+        fmt::format("{}: step {}: {} ran away at robot {} (|u| = {:.3g}, at ({:.6g}, {:.6g}))", name, r->step,
+                    r->input, r->robot, r->size, r->position.x(), r->position.y()));
   if (!progress.is_none()) progress(steps, steps);
   RunResult out = sim->finish();
   out.contender = name;

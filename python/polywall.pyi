@@ -49,6 +49,9 @@ class Result:
     @property
     def method(self) -> str: ...
     @property
+    def name(self) -> str:
+        """The contender's name: the method's for a built-in run, simulate(name=...) for a controller's."""
+    @property
     def steps(self) -> int: ...
     @property
     def save_every(self) -> int: ...
@@ -81,6 +84,38 @@ def parse_scenario(text: str, source: str = "<string>") -> Scenario:
 
 Progress = Callable[[int, int], object]
 
+class ControllerState:
+    """What a controller sees of one step (docs/python.md, "Your own controller"). Every array is a
+    read-only view of polywall's memory for this step (no copy): copy one to keep it past the call."""
+
+    step: int
+    """k: the positions are those after k steps."""
+    robots: int
+    """N."""
+    neighbour_range: float
+    """The range of neighbour_index, as simulate(neighbour_range=...) set it."""
+    positions: npt.NDArray[np.float64]
+    """(N, 2): p_i at step k; robot id i at index i-1."""
+    last_input: npt.NDArray[np.float64]
+    """(N, 2): the input applied at step k-1 (after the filter); zeros at step 0."""
+    formation: npt.NDArray[np.float64]
+    """(N, 2): u_f, eq. 24."""
+    goal: npt.NDArray[np.float64]
+    """(N, 2): u_g, section 3.2, or along the navigation field when control.guidance says so."""
+    wall_distance: npt.NDArray[np.float64]
+    """(N,): signed distance to the nearest obstacle; +inf without obstacles. Exact below
+    max(r, H, safety.wall_range), a lower bound beyond."""
+    wall_normal: npt.NDArray[np.float64]
+    """(N, 2): the outward unit normal at the nearest obstacle; zero where wall_distance is a bound."""
+    obstacle_distance: npt.NDArray[np.float64]
+    """(N, M): the signed distance to each obstacle, as wall_distance."""
+    neighbour_start: npt.NDArray[np.int32]
+    """(N+1,): robot i's neighbours are neighbour_index[start[i]:start[i+1]]."""
+    neighbour_index: npt.NDArray[np.int32]
+    """Indices (id - 1) of the robots within neighbour_range, ascending per robot, each pair under both."""
+
+Controller = Callable[[ControllerState], npt.ArrayLike]
+
 @overload
 def simulate(scenario: Scenario, method: MethodName, *, steps: Optional[int] = None, save_every: int = 1,
              threads: int = 0, progress: Optional[Progress] = None) -> Result: ...
@@ -92,6 +127,19 @@ def simulate(scenario: Scenario, method: Optional[Sequence[MethodName]] = None, 
     progress receives (steps done, steps total); an exception raised in it stops the run.
     Raises ScenarioError for bad arguments, SimulationError when a run diverges.
     """
+
+@overload
+def simulate(scenario: Scenario, method: None = None, *, steps: Optional[int] = None, save_every: int = 1,
+             threads: int = 0, progress: Optional[Progress] = None, controller: Controller,
+             name: Optional[str] = None, neighbour_range: Optional[float] = None) -> Result:
+    """Your own method: controller(state) returns the nominal input (N, 2) once a step; control.safety and
+    control.guidance apply over it. A bad return or an exception stops the run with SimulationError naming
+    the step. name: the contender name (default 'controller'); neighbour_range: default min(S, 6 sigma_c)."""
+
+def save_run(result: Result, dir: str) -> str:
+    """Writes result as `polywall run` writes a run: DIR/<result.name>/ (trajectory.npy, tracked.csv,
+    series.csv, metrics.json, ...) and DIR/summary.json. Returns the run's folder, which a contender can
+    name as {"name": ..., "run": "<folder>"}. Raises ScenarioError when DIR can't be written."""
 
 def sweep(path: str, *, out: Optional[str] = None, jobs: int = 0, force: bool = False,
           progress: Optional[Progress] = None) -> dict[str, object]:

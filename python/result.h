@@ -12,7 +12,7 @@ namespace polywall::python {
 
 struct PyResult {
   RunResult run;
-  pybind11::object metrics;  // dict with metrics.json's keys, made once
+  pybind11::object metrics;                  // dict with metrics.json's keys, made once
   std::shared_ptr<const Scenario> scenario;  // what it ran, for save_run
 };
 

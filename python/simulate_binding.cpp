@@ -14,8 +14,8 @@
 #include "python/controller.h"
 #include "python/result.h"
 #include "scenario/contenders.h"
-#include "sim/forces.h"
 #include "scenario/text.h"
+#include "sim/forces.h"
 #include "sim/run.h"
 
 namespace py = pybind11;
@@ -113,8 +113,10 @@ py::object simulate_own(const Scenario& sc, const py::object& method, const py::
     throw ScenarioError(fmt::format("name=\"{}\": {}", label, problem));
   const double neighbour_range = range.value_or(repulsion_cutoff(sc.control));
   if (!(neighbour_range > 0) || !std::isfinite(neighbour_range))
-    throw ScenarioError(fmt::format("neighbour_range={}: expected a finite distance above 0", neighbour_range));
-  return make_result(sc, simulate_controller(sc, controller, label, steps, save_every, neighbour_range, progress));
+    throw ScenarioError(
+        fmt::format("neighbour_range={}: expected a finite distance above 0", neighbour_range));
+  return make_result(
+      sc, simulate_controller(sc, controller, label, steps, save_every, neighbour_range, progress));
 }
 
 py::object simulate(const PyScenario& s, const py::object& method, std::optional<int> steps, int save_every,
@@ -129,8 +131,7 @@ py::object simulate(const PyScenario& s, const py::object& method, std::optional
   if (!controller.is_none())
     return simulate_own(sc, method, controller, name, steps.value_or(sc.steps), save_every, neighbour_range,
                         progress);
-  if (!name.is_none() || neighbour_range)
-    throw ScenarioError("name and neighbour_range go with controller=");
+  if (!name.is_none() || neighbour_range) throw ScenarioError("name and neighbour_range go with controller=");
   const std::vector<Method> methods = select_methods(sc, method);
 
   RunOptions opt;

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
+
 #include "report/contender_style.h"
 #include "report/html_summary.h"
 #include "report/html_tables.h"
@@ -10,6 +12,8 @@
 #include "scenario/names.h"
 
 namespace polywall::report {
+
+namespace fs = std::filesystem;
 
 std::string section_anchor(size_t i) { return fmt::format("scenario-{}", i + 1); }
 
@@ -98,6 +102,18 @@ std::string contenders_html(const ScenarioSection& s) {
     const RunResult& r = *s.runs[i];
     const Contender* c = find_contender(sc, r.contender);
     const ControlDef& control = c ? c->control : sc.control;
+    if (c && !c->simulated()) {  // the user's own method: what polywall knows of it is its file
+      const bool folder = c->source == ContenderSource::run;
+      out += fmt::format(
+          "<tr><th scope=\"row\" class=\"{}\">{}</th><td>your own: {} <code>{}</code></td><td "
+          "colspan=\"2\">its own</td><td>{}</td></tr>\n",
+          run_class(sc, r, i), html_escape(run_name(r)), folder ? "run folder" : "trajectory",
+          html_escape(fs::path(c->path).filename().string()),
+          r.metrics.has_safety ? "barrier (in the run)"
+          : folder             ? "none"
+                               : "not known");
+      continue;
+    }
     out += fmt::format(
         "<tr><th scope=\"row\" class=\"{}\">{}</th><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
         run_class(sc, r, i), html_escape(run_name(r)), method_name(r.method),
@@ -106,6 +122,22 @@ std::string contenders_html(const ScenarioSection& s) {
         safety_filter_name(control.safety.filter));
   }
   out += "</tbody>\n</table>\n";
+  std::string own, traced;
+  for (const RunResult* r : s.runs)
+    if (const Contender* c = find_contender(sc, r->contender); c && !c->simulated()) {
+      own += (own.empty() ? "" : ", ") + html_escape(run_name(*r));
+      if (c->source == ContenderSource::trajectory)
+        traced += (traced.empty() ? "" : ", ") + html_escape(run_name(*r));
+    }
+  if (!own.empty())
+    out += fmt::format(
+        "<p class=\"note\">Methods of your own, read from their files rather than simulated: {}. Their "
+        "metrics, series and distances are measured as every run's are.{}</p>\n",
+        own,
+        traced.empty() ? ""
+                       : fmt::format(" A trajectory holds positions only: {} show no filter correction, "
+                                     "pressure or tunable parameters, which need the run's inputs.",
+                                     traced));
   if (!s.hidden.empty()) {
     std::string hidden, shown;
     for (const std::string& h : s.hidden) hidden += (hidden.empty() ? "" : ", ") + h;

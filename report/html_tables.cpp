@@ -110,8 +110,10 @@ bool applies_to_any(const MetricDef& def, const Scenario& sc, const Runs& runs) 
 }
 
 // "pw-safe (polygon_wall)": a contender's name with its method where they differ.
-std::string run_label(const RunResult& r) {
+std::string run_label(const Scenario& sc, const RunResult& r) {
   const std::string name = run_name(r);
+  if (const Contender* c = find_contender(sc, r.contender); c && !c->simulated())
+    return fmt::format("{} (your own)", name);
   return name == method_name(r.method) ? name : fmt::format("{} ({})", name, method_name(r.method));
 }
 
@@ -123,19 +125,22 @@ std::string method_parameter_table(const Scenario& sc, const std::vector<const R
       "parameters</th><th scope=\"col\">tunable parameters</th></tr></thead>\n<tbody>\n";
   for (const RunResult* const& r : runs) {
     std::string own;
-    if (r->method == Method::potential && sc.potential) {
+    const Contender* contender = find_contender(sc, r->contender);
+    if (r->method == Method::potential && sc.potential && !(contender && !contender->simulated())) {
       const PotentialDef& p = *sc.potential;
       own = fmt::format(
           "k<sub>o</sub> = {}, σ<sub>o</sub> = {}, k<sub>σ</sub> = {}, k<sub>θ</sub> = {}, "
           "θ<sub>s</sub> = {}; per obstacle p<sub>o</sub> and R",
           num(p.k_o), num(p.sigma_o), num(p.k_sigma), num(p.k_theta), num(p.theta_s));
+    } else if (const Contender* c = find_contender(sc, r->contender); c && !c->simulated()) {
+      own = "your own method: polywall does not count its parameters";
     } else if (r->method == Method::polygon_wall && sc.polygon_wall) {
       own = fmt::format("k<sub>w</sub> = {}, H = {}; obstacles by their vertices", num(sc.polygon_wall->k_w),
                         num(sc.polygon_wall->H));
     }
     out += fmt::format(
         "<tr><th scope=\"row\" class=\"{0}\">{1}</th><td>{2}</td><td class=\"num\">{3}</td></tr>\n",
-        run_class(sc, *r, static_cast<size_t>(&r - runs.data())), html_escape(run_label(*r)), own,
+        run_class(sc, *r, static_cast<size_t>(&r - runs.data())), html_escape(run_label(sc, *r)), own,
         r->metrics.tunable_parameters);
   }
   out += "</tbody>\n</table>\n";

@@ -23,13 +23,19 @@ struct ContenderEntry {
   std::string name;
   Method method = Method::polygon_wall;
   nlohmann::json control;  // the scenario's `control` with the entry's patch merged over it
+  ContenderSource source = ContenderSource::simulated;
+  std::string path{};  // "run" or "trajectory" as written
+  int save_every = 1;
+  bool check_start = true;
 };
 
 // `patch` over `base`: where both are objects, key by key (recursively); anywhere else the patch's value
 // replaces the base's whole.
 nlohmann::json merge_control_patch(const nlohmann::json& base, const nlohmann::json& patch);
 
-// The entries of `contenders` (the file's list), in order. Fails with the entry's path on a name outside
+// The entries of `contenders` (the file's list), in order. An entry with "run" (a run folder) or
+// "trajectory" (a .npy or .csv file, with "save_every" and "check_start") is a method polywall does not
+// simulate: it takes no "method" or "control". Fails with the entry's path on a name outside
 // 1 to 40 of [a-z0-9_-], a repeated name, a method polywall does not have, a method without parameters
 // under `methods` (`scenario` has them read), an unknown key, or a patch that is not an object.
 std::vector<ContenderEntry> read_contender_entries(const JsonReader<nlohmann::json>& rd,

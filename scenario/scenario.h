@@ -134,6 +134,8 @@ struct Obstacle {
 // One variant a scenario compares (docs/scenarios.md, "Contenders"): a method and the scenario's `control`
 // with the contender's patch applied, resolved and validated like the base. Its run is the run of the
 // scenario written with that control and only that method (contender_scenario).
+enum class ContenderSource { simulated, run, trajectory };
+
 struct Contender {
   std::string name;  // 1 to 40 of [a-z0-9_-]: the run's folder, column and caption
   Method method = Method::polygon_wall;
@@ -141,6 +143,13 @@ struct Contender {
   // Hex digest of the scenario this contender alone amounts to; the scenario's own hash when the file
   // names no contenders, so that a run is matched to it as before.
   std::string hash;
+  // Where its run comes from (docs/scenarios.md, "Your own method"): polywall simulates it, or it is a
+  // run folder (polywall.save_run's, a `polywall run`'s) or a trajectory file of the user's own method.
+  ContenderSource source = ContenderSource::simulated;
+  std::string path{};       // the folder or file, resolved against the scenario file's folder
+  int save_every = 1;       // a trajectory's steps from one frame to the next
+  bool check_start = true;  // a trajectory's first frame must be the scenario's start within 1e-6
+  bool simulated() const { return source == ContenderSource::simulated; }
 };
 
 // Optional camera window in world units, for the renderer.

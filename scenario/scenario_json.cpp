@@ -135,9 +135,17 @@ ordered_json scenario_to_json(const Scenario& sc) {
   if (sc.named_contenders) {
     j["contenders"] = ordered_json::array();
     for (const Contender& c : sc.contenders)
-      j["contenders"].push_back({{"name", c.name},
-                                 {"method", method_name(c.method)},
-                                 {"control", control_to_json(c.control, true)}});
+      if (c.source == ContenderSource::run)
+        j["contenders"].push_back({{"name", c.name}, {"run", c.path}});
+      else if (c.source == ContenderSource::trajectory)
+        j["contenders"].push_back({{"name", c.name},
+                                   {"trajectory", c.path},
+                                   {"save_every", c.save_every},
+                                   {"check_start", c.check_start}});
+      else
+        j["contenders"].push_back({{"name", c.name},
+                                   {"method", method_name(c.method)},
+                                   {"control", control_to_json(c.control, true)}});
   }
   return j;
 }

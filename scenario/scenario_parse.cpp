@@ -401,6 +401,15 @@ void read_contenders(const Reader& rd, const json& j, Scenario& sc) {
     const ContenderEntry& e = entries[i];
     if (!e.control.is_object()) at.fail("control", "expected an object");
     Contender c{e.name, e.method, {}, {}};
+    c.source = e.source;
+    c.save_every = e.save_every;
+    c.check_start = e.check_start;
+    if (!e.path.empty()) {
+      const std::filesystem::path given(e.path);
+      c.path = (given.is_absolute() ? given : std::filesystem::path(rd.source()).parent_path() / given)
+                   .lexically_normal()
+                   .string();
+    }
     read_control(at, e.control, c.control, sc.swarm.spacing, sc.swarm.robot_radius);
     json alone = j;
     alone.erase("contenders");

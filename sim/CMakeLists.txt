@@ -12,6 +12,7 @@ add_library(polywall_sim
   metrics_table.cpp
   step_pool.cpp
   simulation.cpp
+  replay.cpp
   contenders.cpp
   trajectory.cpp
   runaway.cpp

@@ -34,8 +34,9 @@ double custom_exact_below(const Scenario& sc) {
 
 Simulation::Simulation(const Scenario& sc, Method method, int steps, int save_every, int threads,
                        FrameSink* sink, std::shared_ptr<const NavigationField> field)
-    : Simulation(sc, method, make_nominal_input(sc, method, sc.control.safety.filter == SafetyFilter::barrier),
-                 false, steps, save_every, threads, sink, std::move(field)) {}
+    : Simulation(sc, method,
+                 make_nominal_input(sc, method, sc.control.safety.filter == SafetyFilter::barrier), false,
+                 steps, save_every, threads, sink, std::move(field)) {}
 
 Simulation::Simulation(const Scenario& sc, std::unique_ptr<NominalInput> nominal, int steps, int save_every,
                        FrameSink* sink, std::shared_ptr<const NavigationField> field)
@@ -53,6 +54,7 @@ Simulation::Simulation(const Scenario& sc, Method method, std::unique_ptr<Nomina
       lattice_(make_lattice(sc.swarm, sc.control)),
       p_(start_positions(sc.swarm)),
       u_(2, sc.swarm.count()),
+      moved_(2, sc.swarm.count()),
       pool_(std::max(1, threads)),
       recorder_(sc, lattice_, steps, p_, sink ? sink->step_sink() : nullptr),
       kept_(sink ? nullptr : std::make_unique<MemoryFrames>(steps / save_every_ + 1, sc.swarm.count())),
@@ -68,10 +70,11 @@ Simulation::Simulation(const Scenario& sc, Method method, std::unique_ptr<Nomina
            field_.get(),
            pool_,
            recorder_,
-           custom ? custom_exact_below(sc)
-                  : std::max({sc.swarm.robot_radius, method == Method::polygon_wall ? sc.polygon_wall->H : 0.0,
-                              sc.control.safety.filter == SafetyFilter::barrier ? sc.control.safety.wall_range
-                                                                                 : 0.0}),
+           custom
+               ? custom_exact_below(sc)
+               : std::max({sc.swarm.robot_radius, method == Method::polygon_wall ? sc.polygon_wall->H : 0.0,
+                           sc.control.safety.filter == SafetyFilter::barrier ? sc.control.safety.wall_range
+                                                                             : 0.0}),
            {},
            {},
            {}},
@@ -154,10 +157,17 @@ bool Simulation::filter_inputs() {
   return std::count(ran_away.begin(), ran_away.end(), 1) > 0;
 }
 
+// The path lengths add p[k+1] - p[k], not u: what a trajectory alone says, so that a run's own
+// trajectory read back gives the same metrics to the bit (sim/replay.h).
 void Simulation::advance() {
-  for_ranges(&pool_, static_cast<int>(p_.cols()),
-             [&](int, RobotRange r) { p_.middleCols(r.lo, r.size()) += u_.middleCols(r.lo, r.size()); });
-  recorder_.add_displacement(u_, &pool_);
+  for_ranges(&pool_, static_cast<int>(p_.cols()), [&](int, RobotRange r) {
+    for (int i = r.lo; i < r.hi; ++i) {
+      const Eigen::Vector2d next = p_.col(i) + u_.col(i);
+      moved_.col(i) = next - p_.col(i);
+      p_.col(i) = next;
+    }
+  });
+  recorder_.add_displacement(moved_, &pool_);
 }
 
 RunResult Simulation::finish() {

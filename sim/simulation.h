@@ -85,8 +85,9 @@ class Simulation {
   int k_ = 0;
   std::optional<Runaway> runaway_;
   Lattice lattice_;
-  Eigen::Matrix2Xd p_;  // position of robot (2 x N)
-  Eigen::Matrix2Xd u_;  // this step's input, all terms summed (2 x N)
+  Eigen::Matrix2Xd p_;      // position of robot (2 x N)
+  Eigen::Matrix2Xd u_;      // this step's input, all terms summed (2 x N)
+  Eigen::Matrix2Xd moved_;  // p[k+1] - p[k], for the path lengths (2 x N)
   StepPool pool_;
   MetricsRecorder recorder_;
   RunResult out_;

@@ -4,6 +4,7 @@ add_library(polywall_store
   output_path.cpp
   output_folder.cpp
   run_files.cpp
+  imported.cpp
   npy.cpp
   step_csv.cpp
   run_writer.cpp

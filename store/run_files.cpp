@@ -137,7 +137,8 @@ json metrics_to_json(const Scenario& sc, const RunResult& run) {
   return j;
 }
 
-std::optional<RunResult> read_run_header(const std::string& path, const Scenario& sc, Method method) {
+std::optional<RunResult> read_run_header(const std::string& path, const Scenario& sc, Method method,
+                                         bool any_scenario) {
   json m;
   try {
     std::ifstream in(path);
@@ -151,7 +152,8 @@ std::optional<RunResult> read_run_header(const std::string& path, const Scenario
         fmt::format("{}: not a polywall metrics.json (scenario_hash, steps and save_every are "
                     "missing or of the wrong type); {}",
                     path, kRunAgain));
-  if (m["scenario_hash"].get<std::string>() != sc.hash) return std::nullopt;  // another scenario's outputs
+  if (!any_scenario && m["scenario_hash"].get<std::string>() != sc.hash)
+    return std::nullopt;  // another scenario's outputs
   RunResult run;
   run.method = method;
   run.steps = m["steps"].get<int>();

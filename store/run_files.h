@@ -16,8 +16,10 @@ namespace polywall::store {
 nlohmann::json metrics_to_json(const Scenario& scenario, const RunResult& run);
 
 // The run metrics.json at `path` describes (method, steps, save_every, seconds, metrics), or nothing when
-// it was made from another scenario (another hash). InputError when it is not a polywall metrics.json.
-std::optional<RunResult> read_run_header(const std::string& path, const Scenario& scenario, Method method);
+// it was made from another scenario (another hash; `any_scenario` reads it whatever its hash). InputError
+// when it is not a polywall metrics.json.
+std::optional<RunResult> read_run_header(const std::string& path, const Scenario& scenario, Method method,
+                                         bool any_scenario = false);
 // The trajectory of `run`'s steps and save_every for the scenario's N, mapped from trajectory.npy (a
 // NumPy .npy 1.0 float64 C-order (frames, N, 2) array: store/npy.h). InputError when its shape or size is
 // not that.

@@ -9,6 +9,7 @@
 
 #include "sim/contenders.h"
 #include "store/field_file.h"
+#include "store/imported.h"
 #include "store/output_file.h"
 #include "store/output_folder.h"
 #include "store/run_files.h"
@@ -105,7 +106,7 @@ std::vector<Contender> runs_to_simulate(const std::string& dir, const Scenario& 
                                         const std::vector<Contender>& contenders, int save_every) {
   std::vector<Contender> missing;
   for (const Contender& c : contenders)
-    if (!usable(find_run(dir, sc, c), sc, save_every)) missing.push_back(c);
+    if (c.simulated() && !usable(find_run(dir, sc, c), sc, save_every)) missing.push_back(c);
   return missing;
 }
 
@@ -117,6 +118,17 @@ ObtainedRuns reuse_or_simulate(const std::string& dir, const Scenario& sc,
   std::vector<Contender> missing;
   std::vector<size_t> missing_at;
   for (size_t i = 0; i < contenders.size(); ++i) {
+    if (!contenders[i].simulated()) {  // the user's own method: read, never simulated (store/imported.h)
+      out.runs[i] = read_own_run(sc, contenders[i]);
+      if (save_every % out.runs[i].save_every != 0)
+        throw InputError(
+            fmt::format("{}: kept every {} steps, the report draws every {}: save it with "
+                        "save_every dividing {}",
+                        contenders[i].path, out.runs[i].save_every, save_every, save_every));
+      thin(out.runs[i], save_every);
+      out.reused.push_back(contenders[i].name);
+      continue;
+    }
     std::optional<RunResult> run = find_run(dir, sc, contenders[i]);
     if (usable(run, sc, save_every)) {
       out.runs[i] = std::move(*run);

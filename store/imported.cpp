@@ -1,0 +1,255 @@
+#include "store/imported.h"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "scenario/formation.h"
+#include "sim/replay.h"
+#include "store/run_files.h"
+
+namespace fs = std::filesystem;
+
+namespace polywall::store {
+
+namespace {
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(fmt::format("{}: cannot be read ({})", path, std::strerror(errno)));
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The value of `key` in a .npy header's dict ("{'descr': '<f8', 'fortran_order': False, 'shape': (3, 2), }").
+std::string header_value(const std::string& header, const std::string& key) {
+  const size_t at = header.find("'" + key + "'");
+  if (at == std::string::npos) return "";
+  size_t v = header.find(':', at);
+  if (v == std::string::npos) return "";
+  ++v;
+  while (v < header.size() && header[v] == ' ') ++v;
+  const char open = header[v];
+  const char close = open == '(' ? ')' : open == '\'' ? '\'' : ',';
+  const size_t end = header.find(close, v + 1);
+  if (end == std::string::npos) return "";
+  return header.substr(v, end - v + (close == ',' ? 0 : 1));
+}
+
+std::vector<long long> parse_shape(const std::string& text) {
+  std::vector<long long> out;
+  for (size_t i = 1; i + 1 < text.size();) {
+    while (i + 1 < text.size() && (text[i] == ' ' || text[i] == ',')) ++i;
+    if (i + 1 >= text.size()) break;
+    size_t used = 0;
+    out.push_back(std::stoll(text.substr(i), &used));
+    i += used;
+  }
+  return out;
+}
+
+// (frames, N, 2) float64 or float32 C order, as doubles (2N x frames).
+Eigen::MatrixXd read_npy_frames(const std::string& path, int robots) {
+  const std::string data = read_bytes(path);
+  if (data.size() < 10 || data.compare(0, 6, "\x93NUMPY") != 0)
+    throw InputError(fmt::format("{}: not a .npy file (no \\x93NUMPY magic)", path));
+  const int major = static_cast<unsigned char>(data[6]);
+  const size_t len_bytes = major == 1 ? 2 : 4, start = 8 + len_bytes;
+  if (data.size() < start) throw InputError(fmt::format("{}: truncated in its header", path));
+  size_t header_len = 0;
+  for (size_t b = 0; b < len_bytes; ++b)
+    header_len |= size_t{static_cast<unsigned char>(data[8 + b])} << (8 * b);
+  if (data.size() < start + header_len) throw InputError(fmt::format("{}: truncated in its header", path));
+  const std::string header = data.substr(start, header_len);
+  const std::string descr = header_value(header, "descr");
+  if (descr != "'<f8'" && descr != "'<f4'")
+    throw InputError(fmt::format("{}: dtype {}: expected float64 ('<f8') or float32 ('<f4')", path, descr));
+  if (header_value(header, "fortran_order") != "True" && header_value(header, "fortran_order") != "False")
+    throw InputError(fmt::format("{}: its header has no fortran_order", path));
+  if (header_value(header, "fortran_order") == "True")
+    throw InputError(
+        fmt::format("{}: Fortran order: expected C order (numpy.save of a C-contiguous array)", path));
+  std::vector<long long> shape;
+  try {
+    shape = parse_shape(header_value(header, "shape"));
+  } catch (const std::exception&) {
+    throw InputError(fmt::format("{}: unreadable shape {}", path, header_value(header, "shape")));
+  }
+  if (shape.size() != 3 || shape[2] != 2)
+    throw InputError(fmt::format("{}: shape {}: expected (frames, N, 2) = (frames, {}, 2)", path,
+                                 header_value(header, "shape"), robots));
+  if (shape[1] != robots)
+    throw InputError(fmt::format("{}: shape {}: {} robots, the scenario has N = {}", path,
+                                 header_value(header, "shape"), shape[1], robots));
+  const size_t item = descr == "'<f8'" ? 8 : 4;
+  const size_t values = static_cast<size_t>(shape[0]) * static_cast<size_t>(robots) * 2;
+  const size_t have = data.size() - start - header_len;
+  if (have != values * item)
+    throw InputError(fmt::format("{}: holds {} bytes of values, its shape {} needs {}: truncated or damaged",
+                                 path, have, header_value(header, "shape"), values * item));
+  Eigen::MatrixXd out(2 * robots, shape[0]);
+  const char* v = data.data() + start + header_len;
+  if (item == 8) {
+    std::memcpy(out.data(), v, values * 8);
+  } else {
+    for (size_t i = 0; i < values; ++i) {
+      float f;
+      std::memcpy(&f, v + 4 * i, 4);
+      out.data()[i] = f;
+    }
+  }
+  return out;
+}
+
+// step,id,x,y rows in any order, every robot at every kept step up to `steps` (2N x steps/S + 1).
+Eigen::MatrixXd read_csv_frames(const std::string& path, int robots, int steps, int save_every) {
+  std::ifstream in(path);
+  if (!in) throw InputError(fmt::format("{}: cannot be read ({})", path, std::strerror(errno)));
+  const int frames = steps / save_every + 1;
+  Eigen::MatrixXd out(2 * robots, frames);
+  std::vector<char> seen(static_cast<size_t>(robots) * frames, 0);
+  std::string line;
+  long long row = 0;
+  bool header = false;
+  while (std::getline(in, line)) {
+    ++row;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    if (!header) {
+      std::string h;
+      for (char c : line)
+        if (c != ' ') h += c;
+      if (h != "step,id,x,y")
+        throw InputError(
+            fmt::format("{}: row {}: expected the header step,id,x,y, got \"{}\"", path, row, line));
+      header = true;
+      continue;
+    }
+    long long step = 0, id = 0;
+    double x = 0, y = 0;
+    char rest = 0;
+    // numpy.savetxt writes every column in the format given: steps and ids may come as 1.000e+00.
+    double step_d = 0, id_d = 0;
+    if (std::sscanf(line.c_str(), " %lf , %lf , %lf , %lf %c", &step_d, &id_d, &x, &y, &rest) != 4)
+      throw InputError(fmt::format("{}: row {}: expected step,id,x,y numbers, got \"{}\"", path, row, line));
+    step = std::llround(step_d);
+    id = std::llround(id_d);
+    if (step != step_d || id != id_d)
+      throw InputError(
+          fmt::format("{}: row {}: step and id must be whole numbers, got \"{}\"", path, row, line));
+    if (id < 1 || id > robots)
+      throw InputError(fmt::format("{}: row {}: id {}: expected 1 to N = {}", path, row, id, robots));
+    if (step < 0) throw InputError(fmt::format("{}: row {}: step {}: expected 0 or more", path, row, step));
+    if (step % save_every != 0)
+      throw InputError(fmt::format("{}: row {}: step {} is not a multiple of save_every = {}", path, row,
+                                   step, save_every));
+    if (step > steps) continue;  // past the scenario's steps: not shown
+    if (!std::isfinite(x) || !std::isfinite(y))
+      throw InputError(fmt::format("{}: row {}: robot {} at step {} is at ({}, {}): expected finite values",
+                                   path, row, id, step, x, y));
+    const long long f = step / save_every;
+    char& s = seen[static_cast<size_t>(f) * robots + (id - 1)];
+    if (s)
+      throw InputError(fmt::format("{}: row {}: a second row for robot {} at step {}", path, row, id, step));
+    s = 1;
+    out(2 * (id - 1), f) = x;
+    out(2 * (id - 1) + 1, f) = y;
+  }
+  if (!header) throw InputError(fmt::format("{}: empty: expected the header step,id,x,y and rows", path));
+  for (int f = 0; f < frames; ++f)
+    for (int i = 0; i < robots; ++i)
+      if (!seen[static_cast<size_t>(f) * robots + i])
+        throw InputError(
+            fmt::format("{}: no row for robot {} at step {}: every robot needs a row at every "
+                        "kept step 0, {}, ... up to the scenario's {} steps",
+                        path, i + 1, f * save_every, save_every, steps));
+  return out;
+}
+
+}  // namespace
+
+Eigen::MatrixXd read_trajectory_file(const Scenario& sc, const Contender& c) {
+  const int n = sc.swarm.count(), s = c.save_every;
+  if (!fs::exists(c.path))
+    throw InputError(
+        fmt::format("{}: no such file (contender \"{}\", relative to {})", c.path, c.name, sc.source));
+  if (sc.steps % s != 0)
+    throw InputError(
+        fmt::format("{}: save_every = {} does not divide the scenario's {} steps", c.path, s, sc.steps));
+  const int needed = sc.steps / s + 1;
+  Eigen::MatrixXd frames;
+  if (c.path.ends_with(".csv")) {
+    frames = read_csv_frames(c.path, n, sc.steps, s);
+  } else {
+    frames = read_npy_frames(c.path, n);
+    if (frames.cols() < needed)
+      throw InputError(
+          fmt::format("{}: {} frames (steps 0 to {}, save_every {}): the scenario's {} steps need {}", c.path,
+                      frames.cols(), (frames.cols() - 1) * s, s, sc.steps, needed));
+    if (frames.cols() > needed) frames.conservativeResize(Eigen::NoChange, needed);
+    for (Eigen::Index f = 0; f < frames.cols(); ++f)
+      for (Eigen::Index v = 0; v < frames.rows(); ++v)
+        if (!std::isfinite(frames(v, f)))
+          throw InputError(
+              fmt::format("{}: index [{}, {}, {}] (step {}, robot {}) is {}: expected finite values", c.path,
+                          f, v / 2, v % 2, f * s, v / 2 + 1, frames(v, f)));
+  }
+  if (c.check_start) {
+    const Eigen::Matrix2Xd start = start_positions(sc.swarm);
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector2d at(frames(2 * i, 0), frames(2 * i + 1, 0));
+      if ((at - start.col(i)).cwiseAbs().maxCoeff() > kStartTolerance)
+        throw InputError(fmt::format(
+            "{}: robot {} starts at ({:.9g}, {:.9g}), the scenario's start is ({:.9g}, {:.9g}) (within {}; "
+            "\"check_start\": false to allow it)",
+            c.path, i + 1, at.x(), at.y(), start(0, i), start(1, i), kStartTolerance));
+    }
+  }
+  if (s != 1)
+    throw InputError(
+        fmt::format("{}: save_every = {}: the metrics need every step; give save_every 1 (a frame a "
+                    "step) for now",
+                    c.path, s));
+  return frames;
+}
+
+RunResult read_own_run(const Scenario& sc, const Contender& c) {
+  if (c.source == ContenderSource::trajectory) {
+    RunResult run = replay_trajectory(sc, Trajectory(read_trajectory_file(sc, c)), c.name);
+    return run;
+  }
+  const std::string metrics = c.path + "/metrics.json";
+  for (const char* name : {"/metrics.json", "/trajectory.npy", "/tracked.csv", "/series.csv"})
+    if (!fs::exists(c.path + name))
+      throw InputError(
+          fmt::format("{}{}: missing: contender \"{}\" names {} as a run folder (polywall.save_run "
+                      "or polywall run writes one)",
+                      c.path, name, c.name, c.path));
+  RunResult run = *read_run_header(metrics, sc, c.method, true);
+  if (run.steps != sc.steps)
+    throw InputError(
+        fmt::format("{}: {} steps, the scenario {} has {}", metrics, run.steps, sc.source, sc.steps));
+  run.contender = c.name;
+  read_trajectory_npy(c.path + "/trajectory.npy", sc, run);
+  read_tracked_csv(c.path + "/tracked.csv", run);
+  read_series_csv(c.path + "/series.csv", run);
+  std::vector<int> ids;
+  for (const TrackedSeries& t : run.tracked) ids.push_back(t.id);
+  if (ids != sc.tracked)
+    throw InputError(fmt::format("{}/tracked.csv: tracks robots {}, the scenario {} tracks {}", c.path,
+                                 fmt::join(ids, ","), sc.source, fmt::join(sc.tracked, ",")));
+  run.metrics.has_pressure = fs::exists(c.path + "/pressure.npy");
+  run.metrics.has_safety = fs::exists(c.path + "/correction.npy");
+  if (run.metrics.has_pressure) read_pressure_npy(c.path + "/pressure.npy", sc, run);
+  if (run.metrics.has_safety) read_correction_npy(c.path + "/correction.npy", sc, run);
+  return run;
+}
+
+}  // namespace polywall::store
