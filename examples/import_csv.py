@@ -18,7 +18,9 @@ import polywall
 def main(out="out/csv", steps=400):
     here = pathlib.Path(__file__).resolve().parent
     base = json.loads((here.parent / "scenarios" / "paper-diamond.json").read_text())
-    base.update(name="diamond-csv", steps=int(steps))
+    base.update(name="diamond-csv", steps=int(steps),
+                description="The paper's diamond: polygon_wall beside a trajectory written by "
+                            "numpy.savetxt (examples/import_csv.py).")
     base["snapshots"] = [s for s in base["snapshots"] if s <= int(steps)]
     sc = polywall.parse_scenario(json.dumps(base), "diamond-csv.json")
     start = polywall.simulate(sc, "polygon_wall", steps=0).trajectory[0]  # (N, 2): the scenario's start
@@ -27,7 +29,7 @@ def main(out="out/csv", steps=400):
     k = np.arange(sc.steps + 1)[:, None, None]
     p = start[None] + k * np.array([0.03, 0.0])
     dy = p[..., 1] - 170.0
-    p[..., 1] += np.sign(dy + 1e-9) * 4.0 * np.exp(-((p[..., 0] - 59.5) / 6.0) ** 2)
+    p[..., 1] += np.sign(dy + 1e-9) * 4.0 * np.exp(-((p[..., 0] - 59.5) / 6.0) ** 2) * (k[..., 0] > 0)
 
     n = sc.robots
     rows = np.column_stack([np.repeat(k.ravel(), n), np.tile(np.arange(1, n + 1), sc.steps + 1),

@@ -15,7 +15,7 @@ import numpy as np
 import polywall
 
 V0, TAU = 0.025, 10.0  # desired speed (units a step) and relaxation time (steps)
-A_R, B_R = 0.02, 0.3  # robot repulsion: strength and range
+A_R, B_R = 0.1, 0.2  # robot repulsion: strength and range
 A_W, B_W = 0.05, 0.2  # wall repulsion: strength and range
 
 
@@ -44,6 +44,9 @@ def main(out="out/mine", steps=None):
     here = pathlib.Path(__file__).resolve().parent
     base = json.loads((here.parent / "scenarios" / "compare" / "u-trap.json").read_text())
     base["name"] = "u-trap-mine"
+    base["description"] = ("The suite's U-shaped trap: polygon_wall and the potential method beside the "
+                           "social-force model (Helbing & Molnar 1995) as a Python controller, bare and "
+                           "under the safety filter (examples/social_force.py).")
     if steps is not None:
         base["steps"] = int(steps)
         base["snapshots"] = [s for s in base["snapshots"] if s <= int(steps)]

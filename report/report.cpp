@@ -167,6 +167,9 @@ ReportSummary build_report(const std::vector<Scenario>& scenarios, const ReportO
       summary.reused.push_back(fmt::format("{}: reused the {} run{} in {}", sc.name, names,
                                            got.reused.size() == 1 ? "" : "s", runs_dir));
     }
+    for (const Contender& c : contenders)
+      if (!c.simulated())
+        summary.reused.push_back(fmt::format("{}: read {} from {}", sc.name, c.name, c.path));
 
     ScenarioSection& s = sections[i];
     s.scenario = &sc;

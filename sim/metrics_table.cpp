@@ -158,7 +158,11 @@ MetricValue metric_value(const MetricDef& def, const Metrics& m) {
     MetricValue operator()(double Metrics::*f) const {
       return std::isfinite(m.*f) ? MetricValue(m.*f) : MetricValue();
     }
-    MetricValue operator()(int Metrics::*f) const { return static_cast<long long>(m.*f); }
+    MetricValue operator()(int Metrics::*f) const {
+      // No method of polywall's has none: 0 is a method of the user's own, whose parameters it can't count.
+      if (f == &Metrics::tunable_parameters && m.*f <= 0) return {};
+      return static_cast<long long>(m.*f);
+    }
     MetricValue operator()(long long Metrics::*f) const { return m.*f; }
     MetricValue operator()(std::string Metrics::*f) const { return m.*f; }
     MetricValue operator()(int (Metrics::*f)[2]) const { return std::array<int, 2>{(m.*f)[0], (m.*f)[1]}; }

@@ -65,7 +65,7 @@ struct Metrics {
   int behind_robots = 0;
   std::vector<int> behind_first_ids;
 
-  int tunable_parameters = 0;  // the paper's headline comparison
+  int tunable_parameters = 0;  // the paper's headline comparison; 0 (missing) for a method of the user's own
 
   // The navigation field (control.guidance = harmonic, sim/navigation_field.h); unset, and missing, with
   // the straight goal term.

@@ -126,7 +126,6 @@ ObtainedRuns reuse_or_simulate(const std::string& dir, const Scenario& sc,
                         "save_every dividing {}",
                         contenders[i].path, out.runs[i].save_every, save_every, save_every));
       thin(out.runs[i], save_every);
-      out.reused.push_back(contenders[i].name);
       continue;
     }
     std::optional<RunResult> run = find_run(dir, sc, contenders[i]);

@@ -66,7 +66,8 @@ void check_fresh_runs(const Scenario& scenario, int save_every, size_t methods, 
 
 struct ObtainedRuns {
   std::vector<RunResult> runs;      // in the order of the contenders asked for
-  std::vector<std::string> reused;  // the contenders found in DIR; the others were simulated
+  std::vector<std::string> reused;  // the contenders found in DIR; the others were simulated or, a method of
+                                    // the user's own, read from their files
 };
 
 // Each contender's run of the whole scenario at a stride dividing `save_every`: the one in DIR when there
@@ -77,7 +78,8 @@ struct ObtainedRuns {
 // solved here.
 ObtainedRuns reuse_or_simulate(const std::string& dir, const Scenario& scenario,
                                const std::vector<Contender>& contenders, int save_every,
-                               const std::function<RunOptions(const Contender&)>& options_for, int threads = 0);
+                               const std::function<RunOptions(const Contender&)>& options_for,
+                               int threads = 0);
 
 // The contenders of `contenders` that reuse_or_simulate would simulate: those without a run in DIR it can
 // use.
