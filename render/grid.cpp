@@ -64,12 +64,17 @@ void true_size_swarm(Renderer::Impl& r, const Scene& scene, const RunResult& run
 }
 
 void zoom_swarm_panel(Renderer::Impl& r, Frame& f, const Scene& scene, const RunResult& run, int step,
-                      const PixelRect& panel) {
+                      const PixelRect& panel, bool with_step) {
   check_step(run, step);
   const Camera c = panel_camera(*scene.zoom, panel, r.font());
-  // The method alone: the row gives the step, the axes say it is zoomed, and a longer title would run
-  // into the scale bar of a panel this narrow.
-  PanelText text{panel, c, run_name(run), {}, std::nullopt};
+  // Beside the full panels, the method alone: the row gives the step, the axes say it is zoomed, and a
+  // longer title would run into the scale bar of a panel this narrow.
+  // In a block of its own (past kMaxGridBesideZoom runs) no full panel beside it gives the step.
+  PanelText text{panel,
+                 c,
+                 with_step ? fmt::format("{} · step {}", run_name(run), step) : run_name(run),
+                 {},
+                 std::nullopt};
   r.obstacles(scene, c);
   for (size_t k = 0; k < scene.scenario->tracked.size(); ++k)
     tracked_path(r, run, scene.scenario->tracked[k], step, c, tracked_colour(k),
@@ -132,7 +137,7 @@ Frame Renderer::grid(const Scene& scene, const std::vector<int>& steps) {
     for (int i = 0; i < n; ++i) {
       const PixelRect zoom = below ? PixelRect{i * full_w, rows * h + row * zoom_h, zoom_w, zoom_h}
                                    : PixelRect{n * full_w + i * zoom_w, top, zoom_w, h};
-      zoom_swarm_panel(r, f, scene, *scene.runs[size_t(i)], steps[size_t(row)], zoom);
+      zoom_swarm_panel(r, f, scene, *scene.runs[size_t(i)], steps[size_t(row)], zoom, below);
     }
   }
   r.finish(f);
@@ -144,19 +149,24 @@ Frame Renderer::trajectories_zoom(const Scene& scene) {
   if (!scene.zoom) throw RenderError(scene.scenario->name + " has no obstacles to zoom on");
   Impl& r = *impl_;
   const int count = int(scene.runs.size()) + 1;
-  const int panel_w = width() / count;
+  // Past kMaxGridBesideZoom runs the panels wrap into two rows, each at least a quarter of the width.
+  const bool wrap = int(scene.runs.size()) > kMaxGridBesideZoom;
+  const int cols = wrap ? (count + 1) / 2 : count;
+  const int panel_w = width() / cols;
   const int h = panel_height_for(*scene.zoom, panel_w, r.font(), int(8 * r.font()), height());
-  Frame f = r.begin(scene, "trajectories_zoom", panel_w * count, h);
+  const auto place = [&](int k) { return PixelRect{panel_w * (k % cols), h * (k / cols), panel_w, h}; };
+  Frame f = r.begin(scene, "trajectories_zoom", panel_w * cols, h * ((count + cols - 1) / cols));
   std::string all;
-  PixelRect both{panel_w * (count - 1), 0, panel_w, h};
+  PixelRect both = place(count - 1);
   const Camera cb = panel_camera(*scene.zoom, both, r.font());
   PanelText both_text{both, cb, "", {}, std::nullopt};
   for (size_t i = 0; i < scene.runs.size(); ++i) {
     const RunResult& run = *scene.runs[i];
     const int last = (run.frames() - 1) * run.save_every;
-    const PixelRect panel{panel_w * int(i), 0, panel_w, h};
+    const PixelRect panel = place(int(i));
     const Camera c = panel_camera(*scene.zoom, panel, r.font());
-    PanelText text{panel, c, fmt::format("{} · paths", run_name(run)), {}, std::nullopt};
+    PanelText text{
+        panel, c, wrap ? run_name(run) : fmt::format("{} · paths", run_name(run)), {}, std::nullopt};
     r.paths(scene, run, c, text, false);
     r.obstacles(scene, c);
     for (size_t k = 0; k < scene.scenario->tracked.size(); ++k)
@@ -179,9 +189,10 @@ Frame Renderer::trajectories_zoom(const Scene& scene) {
                    run_colour(scene.scenario->named_contenders, run.method, i),
                    i == 0 ? std::to_string(id) : "", kText, both_text);
   }
-  both_text.title = scene.scenario->named_contenders ? "tracked · every contender"
-                    : scene.runs.size() == 2         ? "tracked · both"
-                                                     : "tracked · every run";
+  both_text.title = wrap                               ? "tracked · all"
+                    : scene.scenario->named_contenders ? "tracked · every contender"
+                    : scene.runs.size() == 2           ? "tracked · both"
+                                                       : "tracked · every run";
   r.texts.push_back(std::move(both_text));
   f.panels.push_back({all, last, cb});
   r.finish(f);
