@@ -35,7 +35,6 @@ def polygon_wall_law(sc):
     return law
 
 
-@pytest.mark.slow
 def test_polygon_wall_rebuilt_from_the_state_follows_polygon_wall():
     sc = polywall.load_scenario(str(DIAMOND))
     mine = polywall.simulate(sc, controller=polygon_wall_law(sc), name="mine", steps=500, save_every=10)

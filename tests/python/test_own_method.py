@@ -20,7 +20,6 @@ def example(name):
     return module
 
 
-@pytest.mark.slow
 def test_social_force_runs_are_contenders_of_the_report(tmp_path, exe):
     example("social_force").main(str(tmp_path), STEPS)
     code, _, err = run_polywall(exe, "report", str(tmp_path / "u-trap-mine.json"), "--out",
