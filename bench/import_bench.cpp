@@ -1,7 +1,7 @@
 // A trajectory of the user's own method as a contender (store/imported.h): reading a 3000-step,
-// 1600-robot .npy and measuring its metrics (the checks, the pairs, the walls and the recorder: sim/replay.h),
-// against the metrics pass of a built-in run of the same size (the recorder alone, fed what the step
-// measured anyway). docs/scenarios.md, "Your own method", asks at most 2x.
+// 1600-robot .npy and measuring its metrics (the checks, the pairs, the walls and the recorder:
+// sim/replay.h), against the metrics pass of a built-in run of the same size (the recorder alone, fed what
+// the step measured anyway). docs/scenarios.md, "Your own method", asks at most 2x.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>

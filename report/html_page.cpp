@@ -134,10 +134,12 @@ std::string contenders_html(const ScenarioSection& s) {
         "<p class=\"note\">Methods of your own, read from their files rather than simulated: {}. Their "
         "metrics, series and distances are measured as every run's are.{}</p>\n",
         own,
-        traced.empty() ? ""
-                       : fmt::format(" A trajectory holds positions only: {} show no filter correction, "
-                                     "pressure or tunable parameters, which need the run's inputs.",
-                                     traced));
+        traced.empty()
+            ? ""
+            : fmt::format(" A trajectory holds positions only, so for {} the filter's correction, "
+                          "the pressure and the tunable parameters are absent: they need the run's "
+                          "inputs.",
+                          traced));
   if (!s.hidden.empty()) {
     std::string hidden, shown;
     for (const std::string& h : s.hidden) hidden += (hidden.empty() ? "" : ", ") + h;

@@ -141,7 +141,7 @@ std::string method_parameter_table(const Scenario& sc, const std::vector<const R
     out += fmt::format(
         "<tr><th scope=\"row\" class=\"{0}\">{1}</th><td>{2}</td><td class=\"num\">{3}</td></tr>\n",
         run_class(sc, *r, static_cast<size_t>(&r - runs.data())), html_escape(run_label(sc, *r)), own,
-        r->metrics.tunable_parameters);
+        r->metrics.tunable_parameters > 0 ? std::to_string(r->metrics.tunable_parameters) : "—");
   }
   out += "</tbody>\n</table>\n";
   return out;
