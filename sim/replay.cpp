@@ -1,5 +1,7 @@
 #include "sim/replay.h"
 
+#include <cmath>
+
 #include "sim/metrics.h"
 #include "sim/mps.h"
 
@@ -13,15 +15,19 @@ RunResult replay_trajectory(const Scenario& sc, Trajectory trajectory, const std
   Eigen::Matrix2Xd p = trajectory.frame(0), moved(2, n);
   MetricsRecorder recorder(sc, lattice, steps, p);
   const double collision = 2 * sc.swarm.robot_radius;
-  // The closest pair is the smallest over any reach that holds it: the Gaussian's is the default's.
-  const double reach = std::max(collision, repulsion_cutoff(sc.control));
-  MpsCandidates candidates;
+  // The closest pair is the smallest over any reach that holds it, ties broken the same way: look within
+  // d* (a lattice's neighbours), and only where no pair is that close as far as the Gaussian's reach.
+  const double near = std::max(collision, sc.swarm.spacing);
+  const double reach = std::max(near, repulsion_cutoff(sc.control));
+  MpsCandidates candidates, far_candidates;
   PairStats pairs;
   ObstacleDistances od;
   ObstacleParts parts;
   const RobotRange all{0, n};
   for (int k = 0; k <= steps; ++k) {
-    measure_pairs(p, reach, collision, candidates, pairs, recorder.pair_collided());
+    measure_pairs(p, near, collision, candidates, pairs, recorder.pair_collided());
+    if (!std::isfinite(pairs.min_d2) && reach > near)
+      measure_pairs(p, reach, collision, far_candidates, pairs, recorder.pair_collided());
     prepare_obstacle_distances(n, sc.obstacles, 1, od, parts);
     measure_obstacle_distances(p, sc.obstacles, od, sc.swarm.robot_radius, all, parts, 0);
     settle_obstacle_minimum(p, sc.obstacles, od, sc.swarm.robot_radius, parts, &pool);

@@ -23,9 +23,10 @@ namespace {
 std::string read_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(fmt::format("{}: cannot be read ({})", path, std::strerror(errno)));
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  std::string data(fs::file_size(path), '\0');
+  if (!in.read(data.data(), static_cast<std::streamsize>(data.size())))
+    throw InputError(fmt::format("{}: cannot be read ({})", path, std::strerror(errno)));
+  return data;
 }
 
 // The value of `key` in a .npy header's dict ("{'descr': '<f8', 'fortran_order': False, 'shape': (3, 2), }").
