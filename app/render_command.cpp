@@ -42,8 +42,8 @@ outputs (any combination; with none of them, --snapshots --trajectories):
                      with both methods, needs --side-by-side
 
 options:
-  --method M         potential, polygon_wall or both (default both: every method the scenario defines);
-                     with `contenders`, those that run M
+  --method M         potential, polygon_wall, orca or both (default both: every method the scenario
+                     defines); with `contenders`, those that run M
   --contenders A,B   draw only these contenders, in this order (default: all); folders are named after
                      them (DIR/<contender>/, the method's name without `contenders`)
   --out DIR          output folder (default out/<scenario name>)

@@ -32,8 +32,8 @@ and DIR/summary.json with every contender's metrics. Frames are written as the r
 does not grow with the run's length; every file appears only when complete.
 
 options:
-  --method M       potential, polygon_wall or both (default both: every method the scenario defines);
-                   with `contenders`, those that run M
+  --method M       potential, polygon_wall, orca or both (default both: every method the scenario
+                   defines); with `contenders`, those that run M
   --contenders A,B run only these contenders, in this order (default: all, in the scenario's order)
   --steps K        simulate K steps instead of the scenario's "steps"
   --save-every S   keep every S-th step in trajectory.npy (default 1); metrics use every step

@@ -46,9 +46,16 @@ class NominalInput {
                       RobotRange r) = 0;
   // The MPS pressure's state, for the run's pressure frames, metrics and runaway report; else null.
   virtual const MpsState* mps() const { return nullptr; }
+  // The input u (2 x N) the step applies, filtered or not, before p[k+1] = p[k] + u: a method whose state
+  // is the last step's input (ORCA's velocity) keeps it here.
+  virtual void applied(const Eigen::Matrix2Xd& /*u*/) {}
+  // The method's own metrics group (ORCA's fallback), at the end of the run.
+  virtual void write_metrics(Metrics& /*metrics*/) const {}
 };
 
 // The implementation for `method` and the scenario's control.collision.
 std::unique_ptr<NominalInput> make_nominal_input(const Scenario& scenario, Method method, bool filtered);
+// ORCA's (sim/orca_method.cpp): the preferred input, then each robot's velocity from its linear programs.
+std::unique_ptr<NominalInput> make_orca_input(const Scenario& scenario, bool filtered);
 
 }  // namespace polywall

@@ -160,6 +160,7 @@ bool Simulation::filter_inputs() {
 // The path lengths add p[k+1] - p[k], not u: what a trajectory alone says, so that a run's own
 // trajectory read back gives the same metrics to the bit (sim/replay.h).
 void Simulation::advance() {
+  nominal_->applied(u_);
   for_ranges(&pool_, static_cast<int>(p_.cols()), [&](int, RobotRange r) {
     for (int i = r.lo; i < r.hi; ++i) {
       const Eigen::Vector2d next = p_.col(i) + u_.col(i);
@@ -182,6 +183,7 @@ RunResult Simulation::finish() {
     out_.metrics.field_solve_seconds = field_->solve_seconds;
   }
   if (safety_) write_safety_metrics(safety_->totals, out_.metrics);
+  nominal_->write_metrics(out_.metrics);
   return std::move(out_);
 }
 
