@@ -19,6 +19,7 @@ add_library(polywall_sim
   orca_method.cpp
   simulation.cpp
   side_by_side.cpp
+  replay.cpp
   contenders.cpp
   trajectory.cpp
   runaway.cpp

@@ -24,6 +24,8 @@ std::string contender_dir(const std::string& dir, const std::string& contender) 
 
 Contender run_contender(const Scenario& sc, const RunResult& run) {
   if (const Contender* c = find_contender(sc, run.contender)) return *c;
+  // A method of the user's own (a Python controller): its name, under the scenario's control.
+  if (!run.contender.empty()) return {run.contender, run.method, sc.control, sc.hash};
   // A run of simulate() alone: the scenario's control, named after its method.
   return {method_name(run.method), run.method, sc.control, sc.hash};
 }
@@ -147,7 +149,8 @@ json metrics_to_json(const Scenario& sc, const RunResult& run) {
   return j;
 }
 
-std::optional<RunResult> read_run_header(const std::string& path, const Scenario& sc, Method method) {
+std::optional<RunResult> read_run_header(const std::string& path, const Scenario& sc, Method method,
+                                         bool any_scenario) {
   json m;
   try {
     std::ifstream in(path);
@@ -161,7 +164,8 @@ std::optional<RunResult> read_run_header(const std::string& path, const Scenario
         fmt::format("{}: not a polywall metrics.json (scenario_hash, steps and save_every are "
                     "missing or of the wrong type); {}",
                     path, kRunAgain));
-  if (m["scenario_hash"].get<std::string>() != sc.hash) return std::nullopt;  // another scenario's outputs
+  if (!any_scenario && m["scenario_hash"].get<std::string>() != sc.hash)
+    return std::nullopt;  // another scenario's outputs
   RunResult run;
   run.method = method;
   run.steps = m["steps"].get<int>();

@@ -14,7 +14,8 @@ namespace polywall::store {
 std::string contender_dir(const std::string& dir, const std::string& contender);
 
 // The contender `run` is the run of: the scenario's contender of its name, or, for a run without one
-// (simulate() alone), the scenario's control under the method's name.
+// (simulate() alone), the scenario's control under the method's name; a run named after no contender of the
+// scenario (a Python controller's), the scenario's control under the run's name.
 Contender run_contender(const Scenario& scenario, const RunResult& run);
 
 // metrics.json's object for one run: the run's header (scenario, hash, method, robots, steps,
@@ -23,8 +24,10 @@ Contender run_contender(const Scenario& scenario, const RunResult& run);
 nlohmann::json metrics_to_json(const Scenario& scenario, const RunResult& run);
 
 // The run metrics.json at `path` describes (method, steps, save_every, seconds, metrics), or nothing when
-// it was made from another scenario (another hash). InputError when it is not a polywall metrics.json.
-std::optional<RunResult> read_run_header(const std::string& path, const Scenario& scenario, Method method);
+// it was made from another scenario (another hash; `any_scenario` reads it whatever its hash). InputError
+// when it is not a polywall metrics.json.
+std::optional<RunResult> read_run_header(const std::string& path, const Scenario& scenario, Method method,
+                                         bool any_scenario = false);
 // The trajectory of `run`'s steps and save_every for the scenario's N, mapped from trajectory.npy (a
 // NumPy .npy 1.0 float64 C-order (frames, N, 2) array: store/npy.h). InputError when its shape or size is
 // not that.

@@ -65,7 +65,8 @@ void check_fresh_runs(const Scenario& scenario, int save_every, size_t methods, 
 
 struct ObtainedRuns {
   std::vector<RunResult> runs;      // in the order of the contenders asked for
-  std::vector<std::string> reused;  // the contenders found in DIR; the others were simulated
+  std::vector<std::string> reused;  // the contenders found in DIR; the others were simulated or, a method of
+                                    // the user's own, read from their files
 };
 
 // Each contender's run of the whole scenario at a stride dividing `save_every`: the one in DIR when there
