@@ -48,7 +48,7 @@ TEST(LivenessRuns, TheDiamondTurned90IsPassedByThePotentialMethod) {
 TEST(LivenessRuns, ThePapersDiamondIsTheSameBitsWhereNobodyDeadlocks) {
   const Scenario off = guided("paper-diamond.json", "none"),
                  on = guided("paper-diamond.json", json::object());
-  for (Method m : kAllMethods) {
+  for (Method m : off.methods()) {  // the scenario's own: potential and polygon_wall
     const RunResult a = run(off, m, 100), b = run(on, m, 100);
     ASSERT_EQ(b.metrics.liveness_deadlocked_robots, 0) << method_name(m);
     ASSERT_EQ(a.frames(), b.frames());
