@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <span>
 
@@ -33,34 +35,36 @@ void row(std::string& out, const std::string& symbols, const std::string& value,
 std::string parameter_table(const Scenario& sc) {
   const SwarmDef& s = sc.swarm;
   const ControlDef& c = sc.control;
+  // What every method of the scenario uses: "both" for the paper's two.
+  const std::string all = sc.methods().size() == 2 ? "both" : "every method";
   std::string out =
       "<table class=\"params\">\n<thead><tr><th scope=\"col\">parameter</th><th scope=\"col\">value</th>"
       "<th scope=\"col\">used by</th></tr></thead>\n<tbody>\n";
-  row(out, "N, m, n", fmt::format("{}, {}, {}", s.count(), s.rows, s.cols), "both");
-  row(out, "d*", num(s.spacing), "both");
-  row(out, "ε, α, S", fmt::format("{}, {}, {}", num(c.epsilon), num(c.alpha), num(c.sensor_range)), "both");
-  row(out, "x<sub>g</sub>", num(c.x_goal), "both");
+  row(out, "N, m, n", fmt::format("{}, {}, {}", s.count(), s.rows, s.cols), all);
+  row(out, "d*", num(s.spacing), all);
+  row(out, "ε, α, S", fmt::format("{}, {}, {}", num(c.epsilon), num(c.alpha), num(c.sensor_range)), all);
+  row(out, "x<sub>g</sub>", num(c.x_goal), all);
   if (c.collision.law == CollisionLaw::gaussian) {
     row(out, "k<sub>g</sub>, k<sub>c</sub>, σ<sub>c</sub>",
-        fmt::format("{}, {}, {}", num(c.k_g), num(c.k_c), num(c.sigma_c)), "both");
+        fmt::format("{}, {}, {}", num(c.k_g), num(c.k_c), num(c.sigma_c)), all);
   } else {  // docs/model.md's extension: the pressure replaces u_c, whose gains are not used
     const CollisionDef& m = c.collision;
-    row(out, "k<sub>g</sub>", num(c.k_g), "both");
-    row(out, "robot–robot collision law", html_escape(collision_label(m)), "both");
+    row(out, "k<sub>g</sub>", num(c.k_g), all);
+    row(out, "robot–robot collision law", html_escape(collision_label(m)), all);
     row(out, "r<sub>e</sub>, β, γ (relaxation)",
-        fmt::format("{}, {}, {}", num(m.r_e), num(m.beta), num(m.relaxation)), "both");
+        fmt::format("{}, {}, {}", num(m.r_e), num(m.beta), num(m.relaxation)), all);
   }
   if (c.safety.filter != SafetyFilter::none) {  // docs/model.md's extension, after every other term
     const SafetyDef& f = c.safety;
-    row(out, "safety filter", safety_filter_name(f.filter), "both");
+    row(out, "safety filter", safety_filter_name(f.filter), all);
     row(out, "γ, pair and wall margins, pair and wall ranges, max step",
         fmt::format("{}, {}, {}, {}, {}, {}", num(f.gamma), num(f.pair_margin), num(f.wall_margin),
                     num(f.pair_range), num(f.wall_range), num(f.max_step)),
-        "both");
+        all);
   }
-  row(out, "a<sub>ij</sub> weights", c.weights == Weights::exponential ? "exponential" : "binary", "both");
-  row(out, "start (front x, bottom y)", fmt::format("{}, {}", num(s.front_x), num(s.bottom_y)), "both");
-  row(out, "steps K", fmt::format("{}", sc.steps), "both");
+  row(out, "a<sub>ij</sub> weights", c.weights == Weights::exponential ? "exponential" : "binary", all);
+  row(out, "start (front x, bottom y)", fmt::format("{}, {}", num(s.front_x), num(s.bottom_y)), all);
+  row(out, "steps K", fmt::format("{}", sc.steps), all);
   if (!sc.obstacles.empty()) {
     std::string syms, radii = "r";
     std::vector<std::string> centres, sizes = {num(s.robot_radius)}, names;
@@ -73,11 +77,11 @@ std::string parameter_table(const Scenario& sc) {
       names.push_back(fmt::format("{} ({})", sc.obstacles[i].name,
                                   sc.obstacles[i].type == ObstacleType::circle ? "circle" : "polygon"));
     }
-    row(out, "obstacles", join(names), "both");
+    row(out, "obstacles", join(names), all);
     row(out, syms, join(centres), "potential");
-    row(out, radii, join(sizes), "R: potential; r: both");
+    row(out, radii, join(sizes), "R: potential; r: " + all);
   } else {
-    row(out, "r", num(s.robot_radius), "both");
+    row(out, "r", num(s.robot_radius), all);
   }
   if (sc.potential) {
     const PotentialDef& p = *sc.potential;
@@ -90,6 +94,13 @@ std::string parameter_table(const Scenario& sc) {
     const PolygonWallDef& w = *sc.polygon_wall;
     row(out, "k<sub>w</sub>, H", fmt::format("{}, {}", num(w.k_w), num(w.H)), "polygon_wall");
   }
+  if (sc.orca) {  // docs/model.md, "Extension: ORCA", "Parameters"
+    const OrcaDef& o = *sc.orca;
+    row(out, "τ, τ<sub>o</sub>, neighbour distance, most neighbours, max speed, ORCA radius",
+        fmt::format("{}, {}, {}, {}, {}, {}", num(o.time_horizon), num(o.time_horizon_obst),
+                    num(o.neighbor_dist), o.max_neighbors, num(o.max_speed), num(o.radius)),
+        "orca");
+  }
   out += "</tbody>\n</table>\n";
   return out;
 }
@@ -98,15 +109,17 @@ namespace {
 
 using Runs = std::vector<const RunResult*>;
 
-// A metric applies when it does to any run's own scenario (a contender may run the filter or the
-// pressure where the scenario's control does not).
-bool applies_to_any(const MetricDef& def, const Scenario& sc, const Runs& runs) {
+// A metric applies to a run when it does to the run's own scenario (a contender may run the filter or the
+// pressure where the scenario's control does not); a row is shown when it applies to any run.
+bool applies_to_run(const MetricDef& def, const Scenario& sc, const RunResult& r) {
   if (!sc.named_contenders) return metric_applies(def, sc);
-  for (const RunResult* r : runs)
-    if (const Contender* c = find_contender(sc, r->contender);
-        c && metric_applies(def, contender_scenario(sc, *c)))
-      return true;
-  return false;
+  const Contender* c = find_contender(sc, r.contender);
+  return c && metric_applies(def, contender_scenario(sc, *c));
+}
+
+bool applies_to_any(const MetricDef& def, const Scenario& sc, const Runs& runs) {
+  return std::any_of(runs.begin(), runs.end(),
+                     [&](const RunResult* r) { return applies_to_run(def, sc, *r); });
 }
 
 // "pw-safe (polygon_wall)": a contender's name with its method where they differ.
@@ -137,6 +150,13 @@ std::string method_parameter_table(const Scenario& sc, const std::vector<const R
     } else if (r->method == Method::polygon_wall && sc.polygon_wall) {
       own = fmt::format("k<sub>w</sub> = {}, H = {}; obstacles by their vertices", num(sc.polygon_wall->k_w),
                         num(sc.polygon_wall->H));
+    } else if (r->method == Method::orca && sc.orca) {
+      const OrcaDef& o = *sc.orca;
+      own = fmt::format(
+          "τ = {}, τ<sub>o</sub> = {}, neighbour distance {}, at most {} neighbours, max speed {}, "
+          "radius {}; obstacles by their vertices",
+          num(o.time_horizon), num(o.time_horizon_obst), num(o.neighbor_dist), o.max_neighbors,
+          num(o.max_speed), num(o.radius));
     }
     out += fmt::format(
         "<tr><th scope=\"row\" class=\"{0}\">{1}</th><td>{2}</td><td class=\"num\">{3}</td></tr>\n",
@@ -185,11 +205,15 @@ std::string details_text(std::span<const MetricDef> table, size_t measure, const
   return parts.empty() ? "" : fmt::format(" <span class=\"at\">({})</span>", parts);
 }
 
-std::string metric_row(std::span<const MetricDef> table, size_t i, const Runs& runs) {
+std::string metric_row(const Scenario& sc, std::span<const MetricDef> table, size_t i, const Runs& runs) {
   const MetricDef& def = table[i];
   const std::optional<double> best = best_value(def, runs);
   std::string out = fmt::format("<tr><th scope=\"row\">{}</th>", def.label);
   for (const RunResult* r : runs) {
+    if (!applies_to_run(def, sc, *r)) {  // a stage this contender does not run: nothing to say
+      out += "<td class=\"num\"></td>";
+      continue;
+    }
     const MetricValue value = metric_value(def, r->metrics);
     const std::optional<double> v = metric_number(value);
     const bool is_best = best && v && *v == *best;
@@ -224,7 +248,7 @@ std::string metrics_table(const Scenario& sc, const Runs& runs) {
   const std::span<const MetricDef> table = metric_defs();
   for (size_t i = 0; i < table.size(); ++i)
     if (table[i].role != MetricRole::detail && applies_to_any(table[i], sc, runs))
-      out += metric_row(table, i, runs);
+      out += metric_row(sc, table, i, runs);
   return out + wall_time_row(runs) + "</tbody>\n</table>\n";
 }
 
