@@ -64,17 +64,10 @@ void true_size_swarm(Renderer::Impl& r, const Scene& scene, const RunResult& run
 }
 
 void zoom_swarm_panel(Renderer::Impl& r, Frame& f, const Scene& scene, const RunResult& run, int step,
-                      const PixelRect& panel, bool with_step) {
+                      const PixelRect& panel, const std::string& title) {
   check_step(run, step);
   const Camera c = panel_camera(*scene.zoom, panel, r.font());
-  // Beside the full panels, the method alone: the row gives the step, the axes say it is zoomed, and a
-  // longer title would run into the scale bar of a panel this narrow.
-  // In a block of its own (past kMaxGridBesideZoom runs) no full panel beside it gives the step.
-  PanelText text{panel,
-                 c,
-                 with_step ? fmt::format("{} · step {}", run_name(run), step) : run_name(run),
-                 {},
-                 std::nullopt};
+  PanelText text{panel, c, title, {}, std::nullopt};
   r.obstacles(scene, c);
   for (size_t k = 0; k < scene.scenario->tracked.size(); ++k)
     tracked_path(r, run, scene.scenario->tracked[k], step, c, tracked_colour(k),
@@ -137,7 +130,12 @@ Frame Renderer::grid(const Scene& scene, const std::vector<int>& steps) {
     for (int i = 0; i < n; ++i) {
       const PixelRect zoom = below ? PixelRect{i * full_w, rows * h + row * zoom_h, zoom_w, zoom_h}
                                    : PixelRect{n * full_w + i * zoom_w, top, zoom_w, h};
-      zoom_swarm_panel(r, f, scene, *scene.runs[size_t(i)], steps[size_t(row)], zoom, below);
+      // Beside the full panels, the run alone: the row gives the step, the axes say it is zoomed, and a
+      // longer title would run into the scale bar of a panel this narrow. In a block of its own (past
+      // kMaxGridBesideZoom runs) the same short titles as the full panels above it.
+      const RunResult& run = *scene.runs[size_t(i)];
+      const std::string title = below && row > 0 ? fmt::format("step {}", steps[size_t(row)]) : run_name(run);
+      zoom_swarm_panel(r, f, scene, run, steps[size_t(row)], zoom, title);
     }
   }
   r.finish(f);
