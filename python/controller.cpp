@@ -118,11 +118,7 @@ class PyController final : public NominalInput {
 
   void filter(const Eigen::Matrix2Xd& p, StepContext& ctx, SafetyState& safety, Eigen::Matrix2Xd& u,
               RobotRange r) override {
-    const SafetyDef& def = ctx.sc.control.safety;
-    apply_safety_filter(
-        p, ctx.sc.obstacles, ctx.od, def,
-        [&](int i, RowBuffer& rows, int at, int) { return table_rows(p, table_, i, def, rows, at); }, u,
-        safety, r);
+    filter_with_table(p, ctx, table_, safety, u, r);
   }
 
  private:

@@ -20,6 +20,34 @@ void preferred_input(const Eigen::Matrix2Xd& p, const StepContext& ctx, Eigen::M
     add_goal_input(p, ctx.lattice, ctx.sc.control, u, r);
 }
 
+bool finish_parts(const Eigen::Matrix2Xd& p, StepContext& ctx, const std::vector<PairStats>& part_pairs,
+                  const std::vector<char>& part_ran_away) {
+  ctx.pairs = part_pairs[0];
+  for (size_t q = 1; q < part_pairs.size(); ++q) merge_pair_stats(ctx.pairs, part_pairs[q]);
+  settle_obstacle_minimum(p, ctx.sc.obstacles, ctx.od, ctx.exact_below, ctx.od_parts, &ctx.pool);
+  return std::count(part_ran_away.begin(), part_ran_away.end(), 1) > 0;
+}
+
+void filter_with_pair_list(const Eigen::Matrix2Xd& p, const StepContext& ctx, const PairList& list,
+                           SafetyState& safety, Eigen::Matrix2Xd& u, RobotRange r) {
+  const SafetyDef& def = ctx.sc.control.safety;
+  apply_safety_filter(
+      p, ctx.sc.obstacles, ctx.od, def,
+      [&](int i, RowBuffer& rows, int at, int before) {
+        return pair_list_rows(list, i, def, rows, at, before);
+      },
+      u, safety, r);
+}
+
+void filter_with_table(const Eigen::Matrix2Xd& p, const StepContext& ctx, const SafetyPairs& table,
+                       SafetyState& safety, Eigen::Matrix2Xd& u, RobotRange r) {
+  const SafetyDef& def = ctx.sc.control.safety;
+  apply_safety_filter(
+      p, ctx.sc.obstacles, ctx.od, def,
+      [&](int i, RowBuffer& rows, int at, int) { return table_rows(p, table, i, def, rows, at); }, u, safety,
+      r);
+}
+
 namespace {
 
 // The method's obstacle term for robots r, added to u: eq. 26 reads the distances already measured, eq. 25
@@ -65,21 +93,12 @@ class GaussianMethod final : public NominalInput {
       obstacle_(p, ctx, u, r);
       part_ran_away_[q] = ran_away(u, r);
     });
-    ctx.pairs = part_pairs_[0];
-    for (int q = 1; q < parts; ++q) merge_pair_stats(ctx.pairs, part_pairs_[q]);
-    settle_obstacle_minimum(p, sc.obstacles, ctx.od, ctx.exact_below, ctx.od_parts, &ctx.pool);
-    return std::count(part_ran_away_.begin(), part_ran_away_.end(), 1) > 0;
+    return finish_parts(p, ctx, part_pairs_, part_ran_away_);
   }
 
   void filter(const Eigen::Matrix2Xd& p, StepContext& ctx, SafetyState& safety, Eigen::Matrix2Xd& u,
               RobotRange r) override {
-    const SafetyDef& def = ctx.sc.control.safety;
-    apply_safety_filter(
-        p, ctx.sc.obstacles, ctx.od, def,
-        [&](int i, RowBuffer& rows, int at, int before) {
-          return pair_list_rows(list_, i, def, rows, at, before);
-        },
-        u, safety, r);
+    filter_with_pair_list(p, ctx, list_, safety, u, r);
   }
 
  private:
@@ -118,11 +137,7 @@ class MpsMethod final : public NominalInput {
 
   void filter(const Eigen::Matrix2Xd& p, StepContext& ctx, SafetyState& safety, Eigen::Matrix2Xd& u,
               RobotRange r) override {
-    const SafetyDef& def = ctx.sc.control.safety;
-    apply_safety_filter(
-        p, ctx.sc.obstacles, ctx.od, def,
-        [&](int i, RowBuffer& rows, int at, int) { return table_rows(p, table_, i, def, rows, at); }, u,
-        safety, r);
+    filter_with_table(p, ctx, table_, safety, u, r);
   }
 
   const MpsState* mps() const override { return &mps_; }

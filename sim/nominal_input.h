@@ -34,6 +34,20 @@ struct StepContext {
 // The preferred input of robots r: u_f (eq. 24) plus u_g (section 3.2, or along the field), written over u.
 void preferred_input(const Eigen::Matrix2Xd& p, const StepContext& ctx, Eigen::Matrix2Xd& u, RobotRange r);
 
+struct PairList;
+struct SafetyPairs;
+
+// The step's parts done: their pair stats merged into ctx.pairs in part order and the obstacle minimum
+// settled. True when any part's input ran away.
+bool finish_parts(const Eigen::Matrix2Xd& p, StepContext& ctx, const std::vector<PairStats>& part_pairs,
+                  const std::vector<char>& part_ran_away);
+// The safety filter (sim/safety.h) over robots r with the pairs of a pair list, or of a table of pairs
+// within pair_range (the MPS law's, a controller's).
+void filter_with_pair_list(const Eigen::Matrix2Xd& p, const StepContext& ctx, const PairList& list,
+                           SafetyState& safety, Eigen::Matrix2Xd& u, RobotRange r);
+void filter_with_table(const Eigen::Matrix2Xd& p, const StepContext& ctx, const SafetyPairs& table,
+                       SafetyState& safety, Eigen::Matrix2Xd& u, RobotRange r);
+
 // One method's nominal input with its collision law.
 class NominalInput {
  public:

@@ -50,21 +50,12 @@ class OrcaMethod final : public NominalInput {
         for (int i = r.lo; i < r.hi; ++i)
           measure_orca_pairs(i, p, state_.list, collision, stats, ctx.recorder.pair_collided());
     });
-    ctx.pairs = part_pairs_[0];
-    for (int q = 1; q < parts; ++q) merge_pair_stats(ctx.pairs, part_pairs_[q]);
-    settle_obstacle_minimum(p, sc.obstacles, ctx.od, ctx.exact_below, ctx.od_parts, &ctx.pool);
-    return std::count(part_ran_away_.begin(), part_ran_away_.end(), 1) > 0;
+    return finish_parts(p, ctx, part_pairs_, part_ran_away_);
   }
 
   void filter(const Eigen::Matrix2Xd& p, StepContext& ctx, SafetyState& safety, Eigen::Matrix2Xd& u,
               RobotRange r) override {
-    const SafetyDef& def = ctx.sc.control.safety;
-    apply_safety_filter(
-        p, ctx.sc.obstacles, ctx.od, def,
-        [&](int i, RowBuffer& rows, int at, int before) {
-          return pair_list_rows(list_, i, def, rows, at, before);
-        },
-        u, safety, r);
+    filter_with_pair_list(p, ctx, list_, safety, u, r);
   }
 
   // v[k+1] = the input applied, the filter's when it is on.
