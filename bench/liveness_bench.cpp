@@ -14,6 +14,7 @@
 #include <memory>
 #include <vector>
 
+#include "bench/paper_nominal.h"
 #include "scenario/formation.h"
 #include "scenario/geometry.h"
 #include "scenario/scenario.h"
@@ -68,7 +69,6 @@ void BM_LivenessStep(benchmark::State& state) {
   sc.control.liveness.rule = LivenessRule::tangent;
   const int n = static_cast<int>(states[0]->p.cols());
   const Lattice lattice = make_lattice(sc.swarm, sc.control);
-  const double collision = 2 * sc.swarm.robot_radius;
   const SafetyDef& def = sc.control.safety;
   PairStats stats;
   std::vector<char> collided(n, 0);
@@ -87,15 +87,7 @@ void BM_LivenessStep(benchmark::State& state) {
     const Eigen::Matrix2Xd& p = at.p;
     const LivenessContext ctx{&sc.control, &lattice.x_goal, nullptr, clear_line_x(sc), &at.od};
     const auto t0 = Clock::now();
-    u.setZero();
-    add_formation_input(p, lattice, sc.swarm.spacing, sc.control, u);
-    add_goal_input(p, lattice, sc.control, u);
-    add_repulsion_input(p, sc.control, collision, u, stats, collided, at.list);
-    compute_obstacle_distances(p, sc.obstacles, at.od, def.wall_range);
-    if (method == Method::polygon_wall)
-      add_polygon_wall_input(at.od, *sc.polygon_wall, u);
-    else
-      add_potential_input(p, sc.obstacles, *sc.potential, sc.control.alpha, sc.swarm.robot_radius, u);
+    paper_nominal_input(p, sc, lattice, method, at.list, def.wall_range, stats, collided, at.od, u);
     benchmark::DoNotOptimize(u.data());
     u_plain = u;
     const auto pairs = [&](int i, RowBuffer& rows, int from, int before) {
