@@ -16,6 +16,7 @@ add_library(polywall_sim
   orca_lines.cpp
   orca_lp.cpp
   orca.cpp
+  orca_pairs.cpp
   orca_method.cpp
   simulation.cpp
   side_by_side.cpp

@@ -59,11 +59,17 @@ struct OrcaCounts {
   void add(const OrcaCounts& o);
 };
 
+// A kept robot neighbour: |p_i - p_j|^2, j, and its slot in the neighbour list.
+struct OrcaNeighbour {
+  double d2;
+  int j, slot;
+};
+
 // One thread's scratch for a robot's lines, reused robot after robot (no per-robot allocation).
 struct OrcaScratch {
   std::vector<OrcaLine> lines, proj;
   std::vector<std::pair<double, int>> edges, circles;
-  std::vector<std::pair<double, int>> neighbours;  // (|p_i - p_j|^2, j), the kept ones, in order
+  std::vector<OrcaNeighbour> neighbours;  // the kept ones first, nearest first
 };
 
 // The lines of one robot (docs/model.md, "One robot's new velocity"). Each appends to `lines`.
@@ -72,8 +78,8 @@ void add_orca_edge_lines(const Eigen::Vector2d& p, const Eigen::Vector2d& v, con
                          const OrcaDef& def, OrcaScratch& scratch);
 // The pair line ("The pair line"): relative position a, relative velocity b, combined radius R, inverse
 // horizon iT, share f. Inline: each robot builds one for every neighbour, the step's hottest call.
-inline OrcaLine orca_pair_line(const Eigen::Vector2d& v, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                               double R, double iT, double f) {
+// orca_pair_offset gives its u (in q) and d; the line is q = v + f u.
+inline OrcaLine orca_pair_offset(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double R, double iT) {
   using V2 = Eigen::Vector2d;
   const double a2 = a.squaredNorm(), R2 = R * R;
   V2 d, u;
@@ -100,7 +106,12 @@ inline OrcaLine orca_pair_line(const Eigen::Vector2d& v, const Eigen::Vector2d& 
     d = V2(n.y(), -n.x());
     u = (R - wl) * n;
   }
-  return {v + f * u, d};
+  return {u, d};
+}
+inline OrcaLine orca_pair_line(const Eigen::Vector2d& v, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                               double R, double iT, double f) {
+  const OrcaLine off = orca_pair_offset(a, b, R, iT);
+  return {v + f * off.q, off.d};
 }
 
 // Circles within reach, nearest first, each a static robot.
@@ -123,9 +134,20 @@ struct OrcaNeighbourList {
   Eigen::Matrix2Xd built_at;  // positions at the last build (2 x N)
   double reach = -1;          // the list's radius at the last build
   double skin = 0;
-  std::vector<int> start;  // robot a's partners are other[start[a] .. start[a + 1]) (N + 1)
-  std::vector<int> other;  // index = id - 1
-  std::vector<int> found;  // scratch for a build: (a, b), a < b
+  std::vector<int> start;        // robot a's partners are other[start[a] .. start[a + 1]) (N + 1)
+  std::vector<int> other;        // index = id - 1
+  std::vector<int> mirror;       // slot t's pair (a, b) as slot mirror[t] under b
+  std::vector<int> higher;       // robot a's partners b > a, which come first in its slots (N)
+  std::vector<int> by_distance;  // robot a's slots, nearest first at the build (a permutation of each's)
+  std::vector<int> found;        // scratch for a build: (a, b), a < b
+};
+
+// The robot lines of a step, each pair's computed once (prepare_orca_pairs) and read by both robots: per
+// candidate slot t of the list (robot a's partner b), |p_a - p_b|^2 and, from a < b's side, the pair
+// line's u and d (d2 < neighbor_dist^2 only).
+struct OrcaPairTable {
+  std::vector<double> d2;             // per slot
+  std::vector<Eigen::Vector2d> u, d;  // per slot whose robot is the pair's lower one
 };
 
 // Robot i's new velocity from the positions p and velocities v of step k (2 x N) and its preferred velocity.
@@ -142,6 +164,30 @@ Eigen::Vector2d orca_velocity(int i, const Eigen::Matrix2Xd& p, const Eigen::Mat
                               const Eigen::Vector2d& v_pref, const OrcaObstacles& obst, const OrcaDef& def,
                               const OrcaNeighbourList& list, OrcaScratch& scratch, OrcaCounts& counts,
                               const OrcaPairWatch* watch = nullptr);
+// The same velocity with the robot lines from a table prepare_orca_pairs filled this step: the bits of
+// orca_velocity (an exact zero may differ in sign, which no position shows). Sets robot i's collided flag.
+Eigen::Vector2d orca_velocity_from_pairs(int i, const Eigen::Matrix2Xd& p, const Eigen::Matrix2Xd& v,
+                                         const Eigen::Vector2d& v_pref, const OrcaObstacles& obst,
+                                         const OrcaDef& def, const OrcaNeighbourList& list,
+                                         const OrcaPairTable& table, OrcaScratch& scratch, OrcaCounts& counts,
+                                         double collision, std::vector<char>& collided);
+// Robot i's kept neighbours at the front of scratch.neighbours; returns how many. With `watch`, its pairs are
+// measured on the way.
+int find_orca_neighbours(int i, const Eigen::Matrix2Xd& p, const OrcaDef& def, const OrcaNeighbourList& list,
+                         OrcaScratch& scratch, const OrcaPairWatch* watch);
+// The step's first pass over the robots of `range`: each pair (i, j > i) of the list measured (into
+// `stats`, the metrics' rule) and written to both robots' slots, and its line where it is within
+// neighbor_dist. Every part must finish it before any robot reads the table.
+void prepare_orca_pairs(const Eigen::Matrix2Xd& p, const Eigen::Matrix2Xd& v, const OrcaDef& def,
+                        const OrcaNeighbourList& list, OrcaPairTable& table, RobotRange range,
+                        double collision, PairStats& stats);
+// find_orca_neighbours from the table: robot i's kept neighbours, and its collided flag.
+int select_orca_neighbours(int i, const OrcaDef& def, const OrcaNeighbourList& list,
+                           const OrcaPairTable& table, OrcaScratch& scratch, double collision,
+                           std::vector<char>& collided);
+// LP2, then LP3 if it failed, over `lines` (the first n_obst are the obstacles'), counting the fallback.
+Eigen::Vector2d orca_solve(const std::vector<OrcaLine>& lines, int n_obst, const Eigen::Vector2d& v_pref,
+                           const OrcaDef& def, std::vector<OrcaLine>& proj, OrcaCounts& counts);
 // The list over p, rebuilt when it may have missed a pair within neighbor_dist (or `collision`). The
 // staleness test is split across `pool`; a rebuild runs on one thread.
 void update_orca_list(const Eigen::Matrix2Xd& p, const OrcaDef& def, double collision,
@@ -158,6 +204,7 @@ struct OrcaState {
   Eigen::Matrix2Xd v;  // velocity of robot (2 x N), v[0] = 0
   NeighbourGrid grid;  // for the list's builds
   OrcaNeighbourList list;
+  OrcaPairTable pairs;  // this step's robot lines
   OrcaObstacles obstacles;
   std::vector<OrcaScratch> scratch;  // per part
   std::vector<OrcaCounts> part;      // per part, this step's
@@ -167,9 +214,10 @@ void init_orca_state(const Scenario& sc, int parts, OrcaState& state);
 // Once a step, before the parts: the neighbour list over p.
 void prepare_orca_step(const Eigen::Matrix2Xd& p, const OrcaDef& def, double collision, OrcaState& state,
                        StepPool* pool);
-// Replaces u (holding u_f + u_g, the preferred velocity) by ORCA's new velocity for the robots of `range`.
+// Replaces u (holding u_f + u_g, the preferred velocity) by ORCA's new velocity for the robots of `range`,
+// from the table prepare_orca_pairs filled, setting their collided flags.
 void apply_orca(const Eigen::Matrix2Xd& p, const OrcaDef& def, Eigen::Matrix2Xd& u, OrcaState& state,
-                RobotRange range, int part, const OrcaPairWatch* watch = nullptr);
+                RobotRange range, int part, double collision, std::vector<char>& collided);
 // After the step (and the safety filter): v[k+1] = the applied input; folds the parts' counts in part order.
 void finish_orca_step(const Eigen::Matrix2Xd& u, OrcaState& state, bool count);
 // The run's fallback counts into its metrics (the group "orca").

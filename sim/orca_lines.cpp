@@ -167,7 +167,11 @@ void add_orca_circle_lines(const V2& p, const V2& v, const OrcaObstacles& o, con
   const double range = def.time_horizon_obst * def.max_speed + def.radius;
   scratch.circles.clear();
   for (size_t c = 0; c < o.circle_center.size(); ++c) {
-    const double s = (o.circle_center[c] - p).norm() - o.circle_radius[c];
+    // Far beyond reach by the squared distance (with a margin far above rounding), no square root needed;
+    // nearer, the rule's own test decides.
+    const double d2 = (o.circle_center[c] - p).squaredNorm(), far = range + o.circle_radius[c];
+    if (d2 > 1.0000001 * far * far) continue;
+    const double s = std::sqrt(d2) - o.circle_radius[c];
     if (s < range) scratch.circles.push_back({s, static_cast<int>(c)});
   }
   insertion_sort(scratch.circles);  // circles are in file order, so c orders as the obstacle index does

@@ -33,22 +33,29 @@ class OrcaMethod final : public NominalInput {
     if (filtered_) update_pair_list(p, sc.control, collision, parts, list_, &ctx.pool);
     prepare_obstacle_distances(n, sc.obstacles, parts, ctx.od, ctx.od_parts);
     prepare_orca_step(p, def_, collision, state_, &ctx.pool);
+    // First pass: each robot's neighbours and each pair's line (once, for both robots), measuring the
+    // pairs for the metrics on the way.
     ctx.pool.run([&](int q) {
-      const RobotRange r = even_range(n, parts, q);
-      preferred_input(p, ctx, u, r);
       PairStats& stats = part_pairs_[q];
       stats = PairStats{};
       stats.min_d2 = std::numeric_limits<double>::infinity();
+      prepare_orca_pairs(p, state_.v, def_, state_.list, state_.pairs, even_range(n, parts, q), collision,
+                         stats);
+    });
+    std::vector<char>& collided = ctx.recorder.pair_collided();
+    ctx.pool.run([&](int q) {
+      const RobotRange r = even_range(n, parts, q);
+      preferred_input(p, ctx, u, r);
       measure_obstacle_distances(p, sc.obstacles, ctx.od, ctx.exact_below, r, ctx.od_parts, q);
-      // Ran away already in the preferred input: ORCA's answer is capped at max_speed. The pairs are
-      // measured on the way through each robot's candidates, or alone when ORCA does not run.
+      // Ran away already in the preferred input: ORCA's answer is capped at max_speed.
       part_ran_away_[q] = !(u.middleCols(r.lo, r.size()).array().abs() < kRunawayDistance).all();
-      const OrcaPairWatch watch{collision, &stats, &ctx.recorder.pair_collided()};
-      if (!part_ran_away_[q])
-        apply_orca(p, def_, u, state_, r, q, &watch);
-      else
+      if (!part_ran_away_[q]) {
+        apply_orca(p, def_, u, state_, r, q, collision, collided);
+      } else {
+        state_.part[q] = {};  // no fallback ran here
         for (int i = r.lo; i < r.hi; ++i)
-          measure_orca_pairs(i, p, state_.list, collision, stats, ctx.recorder.pair_collided());
+          select_orca_neighbours(i, def_, state_.list, state_.pairs, state_.scratch[q], collision, collided);
+      }
     });
     return finish_parts(p, ctx, part_pairs_, part_ran_away_);
   }

@@ -2,13 +2,14 @@
 // method)"): two robots head-on pass point-symmetrically, or stop at twice the ORCA radius when exactly in
 // line; a robot driven at a convex edge slides along it and one driven into a concave corner stops, and
 // neither enters; a robot meeting a circle goes round it; the lines' order does not depend on the order the
-// robots are processed in; and a whole run, the fallback included, gives the same bytes on any number of
-// threads.
+// robots are processed in, nor on whether a pair's line is computed once for both robots; and a whole run,
+// the fallback included, gives the same bytes on any number of threads.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <numeric>
 
 #include "scenario/geometry.h"
@@ -199,6 +200,24 @@ TEST(Orca, TheProcessingOrderChangesNoBit) {
       } else {
         ASSERT_EQ(std::memcmp(first.data(), next.data(), sizeof(double) * 2 * n), 0) << k;
       }
+    }
+    // The step's way: each pair's line computed once, by its lower robot, in two parts, and read by
+    // both. The same values (== treats the two zeros alike: a reflected exact zero may change sign,
+    // which no position shows).
+    OrcaPairTable table;
+    table.d2.resize(c.list.other.size());
+    table.u.resize(c.list.other.size());
+    table.d.resize(c.list.other.size());
+    PairStats stats;
+    stats.min_d2 = std::numeric_limits<double>::infinity();
+    prepare_orca_pairs(c.p, c.v, c.def, c.list, table, {n / 2, n}, 0.2, stats);
+    prepare_orca_pairs(c.p, c.v, c.def, c.list, table, {0, n / 2}, 0.2, stats);
+    std::vector<char> collided(n, 0);
+    OrcaCounts counts;
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector2d x = orca_velocity_from_pairs(i, c.p, c.v, c.preferred(i), c.obstacles, c.def,
+                                                         c.list, table, c.scratch, counts, 0.2, collided);
+      ASSERT_TRUE(x.x() == first(0, i) && x.y() == first(1, i)) << k << " " << i;
     }
     c.v = first;
     c.p += c.v;
