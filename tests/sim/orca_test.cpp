@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <numeric>
@@ -24,6 +25,13 @@ namespace {
 constexpr double kSymmetryTol = 1e-12;
 // How far inside its disc ORCA may let a robot's path reach: rounding of the lines, none of substance.
 constexpr double kClearanceTol = 1e-9;
+
+// RVO2's Circle: the straight crossing is 400 / 0.25 = 1600 steps; the jam in the centre may take as
+// long again.
+constexpr int kCircleStepLimit = 4000;
+// The Circle's closest pair: LP3 may give up a pair's half-plane in the central jam (RVO2 itself comes to
+// 2.38 of the combined 3.0), but never by half the combined radius.
+constexpr double kCircleClosestFloor = 1.5;
 
 // docs/model.md's defaults for the paper's units, a little slower: at 0.05 two robots in line meet the
 // neighbour distance 2 with a relative speed of exactly 2 / tau, where w = 0 sends both to the right leg and
@@ -161,6 +169,54 @@ TEST(Orca, ARobotMeetingACircleGoesRoundIt) {
   EXPECT_GE(closest, c.def.radius - kClearanceTol);
   EXPECT_LT(closest, c.def.radius + 0.05);
   EXPECT_GT(c.p(0, 0), 19.0);
+}
+
+TEST(Orca, RvoCircleEveryAgentReachesItsAntipode) {
+  // RVO2's own example Circle (examples/Circle.cc) in this model's units, one step = its 0.25 s: 250
+  // agents on a circle of radius 200, each heading for the antipode at its preferred 1 per second (0.25 a
+  // step), radius 1.5, neighbour distance 15, 10 neighbours, horizons of 10 s (40 steps), top speed 2 per
+  // second (0.5 a step). RVO2's end: every agent within its radius of its goal.
+  Crowd c;
+  const int n = 250;
+  c.def.neighbor_dist = 15;
+  c.def.max_neighbors = 10;
+  c.def.time_horizon = 40;
+  c.def.time_horizon_obst = 40;
+  c.def.radius = 1.5;
+  c.def.max_speed = 0.5;
+  c.p.resize(2, n);
+  for (int i = 0; i < n; ++i) {
+    const double a = i * 2 * M_PI * 0.004;
+    c.p.col(i) << 200 * std::cos(a), 200 * std::sin(a);
+  }
+  c.goal = -c.p;
+  c.v.setZero(2, n);
+  // RVO2's preferred velocity: the unit vector to the goal a second, the goal vector itself within 1.
+  const auto preferred = [&](int i) {
+    const Eigen::Vector2d to = c.goal.col(i) - c.p.col(i);
+    return Eigen::Vector2d(0.25 * (to.squaredNorm() > 1 ? Eigen::Vector2d(to / to.norm()) : to));
+  };
+  double closest = std::numeric_limits<double>::infinity();
+  int steps = 0;
+  const auto arrived = [&] {
+    for (int i = 0; i < n; ++i)
+      if ((c.p.col(i) - c.goal.col(i)).squaredNorm() > c.def.radius * c.def.radius) return false;
+    return true;
+  };
+  for (; steps < kCircleStepLimit && !arrived(); ++steps) {
+    update_orca_list(c.p, c.def, 0.0, c.list, c.grid);
+    Eigen::Matrix2Xd next(2, n);
+    for (int i = 0; i < n; ++i)
+      next.col(i) = orca_velocity(i, c.p, c.v, preferred(i), c.obstacles, c.def, c.list, c.scratch, c.counts);
+    c.v = next;
+    c.p += c.v;
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j) closest = std::min(closest, (c.p.col(i) - c.p.col(j)).norm());
+  }
+  EXPECT_LT(steps, kCircleStepLimit);  // every agent arrived
+  std::printf("RVO2 Circle: %d steps, closest pair %.4f against %.1f, LP3 robot-steps %lld\n", steps, closest,
+              2 * c.def.radius, c.counts.lp3_steps);
+  EXPECT_GT(closest, kCircleClosestFloor);
 }
 
 TEST(Orca, TheProcessingOrderChangesNoBit) {
