@@ -241,11 +241,29 @@ OrcaDef read_orca(const Reader& rd, const json& m, const Scenario& sc) {
             fmt::format("expected a positive number; its default 2 alpha 2 k_g |x_goal - front_x| is {}",
                         d.max_speed));
   d.radius = m.contains("radius") ? rd.positive(m, p, "radius") : 1.1 * sc.swarm.robot_radius;
-  // ORCA is itself the collision law: u_c is not added, so another law has nothing to replace.
-  if (c.collision.law != CollisionLaw::gaussian)
-    rd.fail("control.collision.law",
-            "expected the Gaussian default with methods.orca (ORCA is itself the collision law)");
   return d;
+}
+
+// ORCA is itself the collision law: u_c is not added, so another law has nothing to replace. The rule is a
+// contender's: an ORCA contender whose control names another law is refused at its own path (the file's
+// `control` for the contenders a file without `contenders` compares), and other contenders keep theirs.
+void check_orca_collision(const Scenario& sc) {
+  for (size_t i = 0; i < sc.contenders.size(); ++i) {
+    const Contender& c = sc.contenders[i];
+    if (c.method != Method::orca || !c.simulated() || c.control.collision.law == CollisionLaw::gaussian)
+      continue;
+    if (sc.named_contenders)
+      Reader(sc.source, fmt::format("contenders[{}]", i))
+          .fail("control.collision.law",
+                fmt::format("expected the Gaussian default for the ORCA contender \"{}\" (ORCA is itself the "
+                            "collision law)",
+                            c.name));
+    Reader(sc.source).fail(
+        "control.collision.law",
+        "expected the Gaussian default beside methods.orca, whose contender runs with the file's control "
+        "(ORCA is itself the collision law): list `contenders` and give ORCA's the patch "
+        "{\"collision\": \"gaussian\"}");
+  }
 }
 
 void read_methods(const Reader& rd, const json& j, Scenario& sc) {
@@ -501,11 +519,11 @@ Scenario parse_scenario(const std::string& text, const std::string& source) {
   check_field_grid(rd, sc);
   check_safety_start(rd, sc);
   sc.hash = hash_of(j);
-  if (!j.contains("contenders")) {
+  if (!j.contains("contenders"))
     sc.contenders = default_contenders(sc);
-    return sc;
-  }
-  read_contenders(rd, j, sc);
+  else
+    read_contenders(rd, j, sc);
+  check_orca_collision(sc);
   return sc;
 }
 

@@ -85,5 +85,32 @@ TEST(ScenarioOrca, BadValuesNameTheirPath) {
   EXPECT_ERROR(mps, "control.collision.law", "ORCA is itself the collision law");
 }
 
+TEST(ScenarioOrca, TheGaussianRuleIsEachOrcaContenders) {
+  // An MPS file may compare ORCA when ORCA's own contender runs with the Gaussian default: the rule
+  // refuses a contender, at its own path, not the file.
+  json j = with_orca(json::object());
+  j["control"]["collision"] = {{"law", "mps"}, {"solver", "central"}};
+  j["contenders"] = json::array({{{"name", "potential"}},
+                                 {{"name", "polygon_wall"}},
+                                 {{"name", "orca"}, {"control", {{"collision", "gaussian"}}}}});
+  const Scenario sc = parse_scenario(j.dump(), "t");
+  ASSERT_EQ(sc.contenders.size(), 3u);
+  EXPECT_EQ(sc.contenders[0].control.collision.law, CollisionLaw::mps);
+  EXPECT_EQ(sc.contenders[2].control.collision.law, CollisionLaw::gaussian);
+  // An ORCA contender that keeps the file's MPS law, or patches it in, is refused at its index.
+  j["contenders"][2] = {{"name", "orca"}};
+  EXPECT_ERROR(j, "contenders[2].control.collision.law", "ORCA contender \"orca\"");
+  json g = with_orca(json::object());
+  g["contenders"] = json::array(
+      {{{"name", "pw"}, {"method", "polygon_wall"}},
+       {{"name", "orca-mps"}, {"method", "orca"}, {"control", {{"collision", {{"law", "mps"}}}}}}});
+  EXPECT_ERROR(g, "contenders[1].control.collision.law", "ORCA contender \"orca-mps\"");
+  // Another method's MPS contender beside ORCA's Gaussian one is fine.
+  g["contenders"][1] = {
+      {"name", "pw-mps"}, {"method", "polygon_wall"}, {"control", {{"collision", {{"law", "mps"}}}}}};
+  g["contenders"].push_back({{"name", "orca"}});
+  EXPECT_NO_THROW(parse_scenario(g.dump(), "t"));
+}
+
 }  // namespace
 }  // namespace polywall

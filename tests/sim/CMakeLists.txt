@@ -65,6 +65,11 @@ add_test(NAME sim.orca_reference
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/orca_reference.py
                  ${CMAKE_CURRENT_SOURCE_DIR}/orca_concave.json 300 --compare $<TARGET_FILE:polywall>)
 set_tests_properties(sim.orca_reference PROPERTIES LABELS sim)
+# The paper diamond's whole run, where the fallback never runs (docs/model.md, "How exact"): a minute or two.
+add_test(NAME sim.orca_reference_paper_diamond
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/orca_reference.py
+                 ${PROJECT_SOURCE_DIR}/scenarios/paper-diamond.json 3000 --whole --compare $<TARGET_FILE:polywall>)
+set_tests_properties(sim.orca_reference_paper_diamond PROPERTIES LABELS "sim;slow" TIMEOUT 900)
 
 # control.safety "none", control.guidance "straight" and missing keys: the bytes polywall wrote before the
 # filter and the field existed.

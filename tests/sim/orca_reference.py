@@ -8,6 +8,7 @@ robots, every edge by looking at all edges, the preferred velocity u_f + u_g sum
   orca_reference.py SCENARIO STEPS                    print the fallback count and the closest pair
   orca_reference.py SCENARIO STEPS --compare POLYWALL run `POLYWALL run --method orca` and compare every
                                                       saved position and the fallback's metrics
+  ... --whole                                         the same over arrays, for a whole paper-scale run
 """
 import json
 import math
@@ -63,7 +64,7 @@ def left_of(a, b, c):
 
 
 def orca_defaults(sc):
-    o = dict(sc["methods"]["orca"])
+    o = dict(sc.get("methods", {}).get("orca", {}))
     c, s = sc["control"], sc["swarm"]
     o.setdefault("time_horizon", 20.0)
     o.setdefault("time_horizon_obst", 20.0)
@@ -344,10 +345,119 @@ def simulate(sc, steps):
     return np.array(frames), fallback, worst
 
 
+def pair_lines_vec(v, a, b, R, iT, f):
+    """pair_line over arrays of pairs (rows), the same arithmetic element by element."""
+    ax, ay, bx, by = a[:, 0], a[:, 1], b[:, 0], b[:, 1]
+    asq, RR = ax * ax + ay * ay, R * R
+    with np.errstate(invalid="ignore", divide="ignore"):
+        wx, wy = bx - iT * ax, by - iT * ay
+        wsq, wa = wx * wx + wy * wy, wx * ax + wy * ay
+        cut = (asq > RR) & (wa < 0) & (wa * wa > RR * wsq)
+        leg_case = (asq > RR) & ~cut
+        wl = np.sqrt(wsq)
+        nx, ny = wx * (1.0 / wl), wy * (1.0 / wl)
+        leg = np.sqrt(asq - RR)
+        inv = 1.0 / asq
+        left = ax * wy - ay * wx > 0
+        lx = np.where(left, (ax * leg - ay * R) * inv, -((ax * leg + ay * R) * inv))
+        ly = np.where(left, (ax * R + ay * leg) * inv, -((-ax * R + ay * leg) * inv))
+        bd = bx * lx + by * ly
+        ox, oy = bx - ax, by - ay  # overlapping: w = b - a
+        ol = np.sqrt(ox * ox + oy * oy)
+        mx, my = ox * (1.0 / ol), oy * (1.0 / ol)
+    dx = np.where(cut, ny, np.where(leg_case, lx, my))
+    dy = np.where(cut, -nx, np.where(leg_case, ly, -mx))
+    ux = np.where(cut, (R * iT - wl) * nx, np.where(leg_case, bd * lx - bx, (R - ol) * mx))
+    uy = np.where(cut, (R * iT - wl) * ny, np.where(leg_case, bd * ly - by, (R - ol) * my))
+    return np.stack([v[:, 0] + f * ux, v[:, 1] + f * uy], 1), np.stack([dx, dy], 1)
+
+
+def simulate_whole(sc, steps):
+    """simulate() for a whole paper-scale run: the same rules, with the robots' distances, their pair
+    lines and the preferred input computed over arrays. Each robot's obstacle lines and its programs stay
+    the scalar functions above, run only for robots with an obstacle in reach or a line the preferred
+    velocity breaks (LP2 returns the start point untouched for the others). Returns what simulate() does."""
+    o = orca_defaults(sc)
+    verts, circles = polygons(sc)
+    p, edges, xg = lattice(sc)
+    c, d = sc["control"], sc["swarm"]["spacing"]
+    ei = np.array([e[0] for e in edges])
+    ej = np.array([e[1] for e in edges])
+    eoff = np.array([e[2] for e in edges], float)
+    exponential = c.get("weights", "exponential") == "exponential"
+    v = np.zeros_like(p)
+    N = len(p)
+    frames = [p.copy()]
+    fallback, worst = 0, 0.0
+    M, r, maxn = o["max_speed"], o["radius"], o["max_neighbors"]
+    rng = o["time_horizon_obst"] * M + r
+    nd2 = o["neighbor_dist"] ** 2
+    # Robots farther than reach from every obstacle's box (with a margin) have no obstacle line.
+    boxes = [(np.min(np.array(ob["vertices"], float), 0), np.max(np.array(ob["vertices"], float), 0))
+             for ob in sc["obstacles"] if ob["type"] != "circle"]
+    boxes += [(np.array(cc) - R, np.array(cc) + R) for cc, R in circles]
+    for _ in range(steps):
+        D = p[ei] - p[ej]
+        dist = np.sqrt(D[:, 0] * D[:, 0] + D[:, 1] * D[:, 1])
+        w = np.exp(-np.abs(dist - d)) if exponential else np.ones_like(dist)
+        terms = (-c["epsilon"] * (w * (dist <= c["sensor_range"])))[:, None] * (D - eoff)
+        pref = np.zeros_like(p)
+        np.add.at(pref, ei, terms)  # in the edges' order, as preferred() sums them
+        pref[:, 0] += -c["alpha"] * 2 * c["k_g"] * (p[:, 0] - xg)
+        # Neighbours: every pair within neighbor_dist, each robot's sorted by (d2, j), the first maxn.
+        gx = p[None, :, 0] - p[:, None, 0]
+        gy = p[None, :, 1] - p[:, None, 1]
+        d2 = gx * gx + gy * gy
+        np.fill_diagonal(d2, np.inf)
+        ii, jj = np.nonzero(d2 < nd2)
+        dd = d2[ii, jj]
+        order = np.lexsort((jj, dd, ii))
+        ii, jj = ii[order], jj[order]
+        first = np.searchsorted(ii, np.arange(N + 1))
+        keep = np.arange(len(ii)) - first[ii] < maxn
+        ii, jj = ii[keep], jj[keep]
+        first = np.searchsorted(ii, np.arange(N + 1))
+        q, dl = pair_lines_vec(v[ii], p[jj] - p[ii], v[ii] - v[jj], r + r, 1.0 / o["time_horizon"], 0.5)
+        # LP2's start point, and whether any robot line breaks it.
+        o2 = pref[:, 0] ** 2 + pref[:, 1] ** 2
+        with np.errstate(invalid="ignore", divide="ignore"):
+            inv = 1.0 / np.sqrt(o2)
+        big = o2 > M * M
+        x0 = np.where(big[:, None], pref * inv[:, None] * M, pref)
+        broken = dl[:, 0] * (q[:, 1] - x0[ii, 1]) - dl[:, 1] * (q[:, 0] - x0[ii, 0]) > 0
+        scalar = np.zeros(N, bool)
+        scalar[ii[broken]] = True
+        for lo, hi in boxes:
+            out = np.maximum(np.maximum(lo - p, p - hi), 0)
+            scalar |= out[:, 0] ** 2 + out[:, 1] ** 2 < (rng * 1.01) ** 2
+        new = x0.copy()
+        for i in np.nonzero(scalar)[0]:
+            pi, vi = tuple(p[i]), tuple(v[i])
+            lines = []
+            edge_lines(pi, vi, verts, o, lines)
+            near = sorted((math.sqrt(norm2(sub(cc, pi))) - R, k) for k, (cc, R) in enumerate(circles))
+            for s_, k in near:
+                if s_ < rng:
+                    cc, R = circles[k]
+                    lines.append(pair_line(vi, sub(cc, pi), vi, R + r, 1.0 / o["time_horizon_obst"], 1.0))
+            n_obst = len(lines)
+            lines += [(tuple(q[t]), tuple(dl[t])) for t in range(first[i], first[i + 1])]
+            n_fail, x = lp2(lines, M, tuple(pref[i]), False)
+            if n_fail < len(lines):
+                x = lp3(lines, n_obst, n_fail, M, x)
+                fallback += 1
+                worst = max([worst] + [det(dd_, sub(qq, x)) for qq, dd_ in lines[n_obst:]])
+            new[i] = x
+        v = new
+        p = p + v
+        frames.append(p.copy())
+    return np.array(frames), fallback, worst
+
+
 def main():
     scenario, steps = sys.argv[1], int(sys.argv[2])
     sc = json.load(open(scenario))
-    frames, fallback, worst = simulate(sc, steps)
+    frames, fallback, worst = (simulate_whole if "--whole" in sys.argv else simulate)(sc, steps)
     print(f"orca: {fallback} robot-steps through LP3, largest robot-line violation {worst!r}")
     if "--compare" in sys.argv:
         exe = sys.argv[sys.argv.index("--compare") + 1]
