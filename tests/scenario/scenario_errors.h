@@ -16,7 +16,11 @@ using nlohmann::json;
 
 inline json diamond_json() {
   std::ifstream in(POLYWALL_SOURCE_DIR "/scenarios/paper-diamond.json");
-  return json::parse(in);
+  json j = json::parse(in);
+  // The paper's two methods: the shipped file also compares ORCA, which the tests that want it add back
+  // (an ORCA contender refuses the MPS law that many of them set).
+  j["methods"].erase("orca");
+  return j;
 }
 
 // The ScenarioError message for `j`, or "" when it parses.

@@ -9,6 +9,7 @@ robots, every edge by looking at all edges, the preferred velocity u_f + u_g sum
   orca_reference.py SCENARIO STEPS --compare POLYWALL run `POLYWALL run --method orca` and compare every
                                                       saved position and the fallback's metrics
   ... --whole                                         the same over arrays, for a whole paper-scale run
+  ... --save FRAMES.npy                               also save every frame
 """
 import json
 import math
@@ -459,6 +460,8 @@ def main():
     sc = json.load(open(scenario))
     frames, fallback, worst = (simulate_whole if "--whole" in sys.argv else simulate)(sc, steps)
     print(f"orca: {fallback} robot-steps through LP3, largest robot-line violation {worst!r}")
+    if "--save" in sys.argv:  # every frame, for measuring a whole run by metric
+        np.save(sys.argv[sys.argv.index("--save") + 1], frames)
     if "--compare" in sys.argv:
         exe = sys.argv[sys.argv.index("--compare") + 1]
         with tempfile.TemporaryDirectory() as out:
