@@ -262,7 +262,7 @@ void check_orca_collision(const Scenario& sc) {
         "control.collision.law",
         "expected the Gaussian default beside methods.orca, whose contender runs with the file's control "
         "(ORCA is itself the collision law): list `contenders` and give ORCA's the patch "
-        "{\"collision\": \"gaussian\"}");
+        "{\"collision\": \"gaussian\"} (with k_c and sigma_c when the file's control has none)");
   }
 }
 

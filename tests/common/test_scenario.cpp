@@ -12,6 +12,7 @@ Scenario test_scenario(const std::string& json_text) {
         nlohmann::json::parse(read_scenario_text(POLYWALL_SOURCE_DIR "/scenarios/paper-diamond.json"));
     for (const char* key : {"name", "description", "tracked", "snapshots", "view"}) j.erase(key);
     j["obstacles"] = nlohmann::json::array();
+    j["methods"].erase("orca");  // the paper's two: a test that wants ORCA adds {"methods": {"orca": {}}}
     return j;
   }();
   nlohmann::json j = paper;
