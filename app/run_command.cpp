@@ -86,7 +86,7 @@ int run_command(int argc, char** argv) {
 
   store::claim_output_folder(dir);
   store::note_scenario(sc);
-  store::check_resources(sc, *opt.steps, opt.save_every, contenders.size(), dir, FrameStorage::streamed);
+  store::check_resources(sc, contenders, *opt.steps, opt.save_every, dir, FrameStorage::streamed);
 
   // Each contender's frames go to its trajectory.npy as they are made, under a temporary name until the end.
   store::RunWriter writer(dir, sc, contenders, *opt.steps, opt.save_every);

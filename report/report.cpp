@@ -124,9 +124,8 @@ ReportSummary build_report(const std::vector<Scenario>& scenarios, const ReportO
   for (const Scenario& sc : scenarios) {
     const int save_every = store::save_every_for(sc.snapshots, kSaveEveryAtMost);
     const std::string dir = (std::filesystem::path(options.runs_dir) / sc.name).string();
-    store::check_fresh_runs(
-        sc, save_every, store::runs_to_simulate(dir, sc, shown_contenders(sc, options), save_every).size(),
-        dir);
+    store::check_fresh_runs(sc, store::runs_to_simulate(dir, sc, shown_contenders(sc, options), save_every),
+                            save_every, dir);
   }
 
   std::vector<std::vector<RunResult>> results(scenarios.size());

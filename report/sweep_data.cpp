@@ -116,11 +116,26 @@ SweepAxis read_axis(const PlanReader& r, const json& j, const std::string& at) {
 SweepStudy read_study(const PlanReader& r, const json& j, const std::string& at) {
   SweepStudy s;
   s.name = r.text(j, at, "name");
-  const std::string method = r.text(j, at, "method");
-  const auto m = parse_method(method);
-  if (!m)
-    r.fail(at + ".method", fmt::format("expected \"potential\" or \"polygon_wall\", got \"{}\"", method));
-  s.method = *m;
+  const auto read_method = [&](const json& obj, const std::string& where) {
+    const std::string method = r.text(obj, where, "method");
+    const auto m = parse_method(method);
+    if (!m)
+      r.fail(PlanReader::join(where, "method"),
+             fmt::format("expected \"potential\" or \"polygon_wall\", got \"{}\"", method));
+    return *m;
+  };
+  // A contender axis's study lists its contenders, each with its method; any other study has one method.
+  if (j.contains("contenders")) {
+    const json& list = r.array(j, at, "contenders");
+    for (size_t i = 0; i < list.size(); ++i) {
+      const std::string where = fmt::format("{}.contenders[{}]", at, i);
+      s.contenders.emplace_back(r.text(list[i], where, "name"), read_method(list[i], where));
+    }
+    s.method = s.contenders.front().second;
+  } else {
+    s.method = read_method(j, at);
+  }
+  if (j.contains("contender")) s.contender = r.text(j, at, "contender");
   s.base = r.text(j, at, "base");
   s.scenario = r.text(j, at, "scenario");
   const json& axes = r.array(j, at, "axes");
@@ -199,12 +214,25 @@ SweepData read_plan(const std::string& text, const std::string& file) {
                                         near.empty() ? "" : fmt::format(" (did you mean \"{}\"?)", near)));
     }
     const SweepStudy& study = d.studies[s->second];
-    if (r.text(run, at, "method") != method_name(study.method))
-      r.fail(at + ".method", fmt::format("expected \"{}\", the method of study \"{}\"",
-                                         method_name(study.method), study.name));
-    row.method = study.method;
     row.run_id = r.text(run, at, "run_id");
     row.cell = read_cell(r, study, r.member(run, at, "values"), at + ".values");
+    // A run of a contender axis takes its contender's method; any other run its study's.
+    row.method = study.method;
+    row.contender = study.contender;
+    if (!study.contenders.empty()) {
+      const std::string name = r.text(r.member(run, at, "values"), at + ".values", kContenderAxisPath);
+      auto c = std::find_if(study.contenders.begin(), study.contenders.end(),
+                            [&](const auto& x) { return x.first == name; });
+      if (c == study.contenders.end())
+        r.fail(at + ".values.contender",
+               fmt::format("\"{}\" is not a contender of study \"{}\"", name, study.name));
+      row.method = c->second;
+      row.contender = name;
+    }
+    if (r.text(run, at, "method") != method_name(row.method))
+      r.fail(at + ".method", fmt::format("expected \"{}\", the method of {} \"{}\"", method_name(row.method),
+                                         row.contender.empty() ? "study" : "contender",
+                                         row.contender.empty() ? study.name : row.contender));
     if (!seen[s->second].insert(row.cell).second)
       r.fail(at + ".values", fmt::format("a second run of study \"{}\" at the same axis values", study.name));
     d.rows.push_back(std::move(row));
@@ -257,7 +285,7 @@ void read_results(const std::string& text, const std::string& file, SweepData& d
   std::string line;
   std::vector<std::string> header;
   size_t line_no = 0, row = 0;
-  std::set<std::string> labelled;  // axis paths whose values are not numbers
+  std::set<std::string> labelled = {kContenderAxisPath};  // columns whose values are not numbers
   for (const SweepStudy& st : d.studies)
     for (const SweepAxis& a : st.axes)
       if (!a.labels.empty()) labelled.insert(a.path);
@@ -316,6 +344,11 @@ void read_results(const std::string& text, const std::string& file, SweepData& d
 }
 
 }  // namespace
+
+std::string SweepStudy::label() const {
+  if (!contender.empty()) return contender;
+  return contenders.empty() ? std::string(method_name(method)) : std::string("contenders");
+}
 
 size_t SweepStudy::runs() const {
   size_t n = 1;

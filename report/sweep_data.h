@@ -37,9 +37,20 @@ struct SweepAxis {
 // An axis value for tables: the number to `digits` significant digits, or the label of a labelled axis.
 std::string axis_value_text(const SweepAxis& axis, size_t index, int digits);
 
+// The axis that varies a study's contender (docs/sweeps.md, "Contenders"): a labelled axis of names.
+inline constexpr const char* kContenderAxisPath = "contender";
+
 struct SweepStudy {
   std::string name;
+  // The study's method: the one it runs, or its contender's; with a contender axis, that of the axis's
+  // first contender (each run has its own, SweepRow::method).
   Method method = Method::polygon_wall;
+  std::string contender;  // the contender the study runs, "" for a study of a method or a contender axis
+  // A contender axis's names and their methods, in the axis's order; empty otherwise.
+  std::vector<std::pair<std::string, Method>> contenders;
+  // Names the study in titles and tables: its contender, "contenders" for a contender axis, else its method.
+  std::string label() const;
+  bool of_method() const { return contender.empty() && contenders.empty(); }
   std::string base;      // the study's scenario file (absolute)
   std::string scenario;  // that scenario's name: studies on the same scenario are compared
   std::vector<SweepAxis> axes;
@@ -53,6 +64,8 @@ struct SweepRow {
   int index = 0;
   std::string study;
   Method method = Method::polygon_wall;
+  std::string contender;  // the contender it ran (its study's, or its contender axis's value), or ""
+  std::string label() const { return contender.empty() ? std::string(method_name(method)) : contender; }
   std::string run_id;
   bool diverged = false;
   std::vector<size_t> cell;                     // per axis of its study, the index into SweepAxis::values

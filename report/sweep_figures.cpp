@@ -97,7 +97,7 @@ HeatmapSpec study_heatmap(const StudySummary& study, const SweepMetric& metric, 
   const std::vector<size_t> axes = varying_axes(s);
   const SweepAxis &ax = s.axes.at(axes.at(0)), &ay = s.axes.at(axes.at(1));
   HeatmapSpec h;
-  h.title = fmt::format("{}: {} ({})", metric_text(metric), s.name, method_name(s.method));
+  h.title = fmt::format("{}: {} ({})", metric_text(metric), s.name, s.label());
   h.x = {axis_title(ax), value_labels(ax), base_position(ax)};
   h.y = {axis_title(ay), value_labels(ay), base_position(ay)};
   const size_t nx = ax.values.size();
@@ -145,7 +145,7 @@ PlotSpec study_line_plot(const StudySummary& study, const SweepMetric& metric, d
   const size_t k = varying_axes(s).at(0);
   const SweepAxis& a = s.axes[k];
   PlotSpec p;
-  p.title = fmt::format("{}: {} ({})", metric_text(metric), s.name, method_name(s.method));
+  p.title = fmt::format("{}: {} ({})", metric_text(metric), s.name, s.label());
   p.x_label = axis_title(a);
   p.y_label = metric_axis_title(metric);
   p.x_log = a.scale == AxisScale::log;
@@ -154,7 +154,7 @@ PlotSpec study_line_plot(const StudySummary& study, const SweepMetric& metric, d
   p.refs = refs;
   for (const RefLine& r : refs) p.y_include.push_back(r.y);
   Series line, crossed;
-  line.label = method_name(s.method);
+  line.label = s.label();
   line.colour = method_colour(s.method);
   line.marker = Marker::dot;
   crossed.label = "collision";

@@ -19,16 +19,21 @@ size_t index_of(std::vector<std::string>& list, const std::string& s) {
   return list.size() - 1;
 }
 
+// A contender axis makes groups, not an axis of the matrix.
+bool matrix_axis(const SweepStudy& s, const SweepAxis& a) {
+  return !a.labels.empty() && !(a.path == kContenderAxisPath && !s.contenders.empty());
+}
+
 std::vector<std::string> labelled_paths(const SweepStudy& s) {
   std::vector<std::string> out;
   for (const SweepAxis& a : s.axes)
-    if (!a.labels.empty()) out.push_back(a.path);
+    if (matrix_axis(s, a)) out.push_back(a.path);
   return out;
 }
 
-// The column of a run: its method, then its label on each axis, the last axis fastest.
-size_t column_of(const SweepMatrix& m, size_t method, const std::vector<size_t>& label) {
-  size_t c = method;
+// The column of a run: its group, then its label on each axis, the last axis fastest.
+size_t column_of(const SweepMatrix& m, size_t group, const std::vector<size_t>& label) {
+  size_t c = group;
   for (size_t k = 0; k < m.axes.size(); ++k) c = c * m.labels[k].size() + label[k];
   return c;
 }
@@ -96,11 +101,12 @@ std::string cell_html(const SweepRow* r, size_t column, const SweepMatrix& m) {
 }
 
 std::string header_html(const SweepMatrix& m) {
-  std::string out = "<thead>\n<tr><th scope=\"row\" class=\"mx-level\">method</th>";
+  std::string out = fmt::format("<thead>\n<tr><th scope=\"row\" class=\"mx-level\">{}</th>",
+                                m.by_contender ? "contender" : "method");
   const size_t per_method = span_of(m, 0);
-  for (Method method : m.methods)
+  for (size_t g = 0; g < m.groups.size(); ++g)
     out += fmt::format("<th scope=\"colgroup\" colspan=\"{}\" class=\"mx-edge m-{}\">{}</th>", per_method,
-                       method_name(method), method_name(method));
+                       method_name(m.group_methods[g]), html_escape(m.groups[g]));
   out += "</tr>\n";
   for (size_t k = 0; k < m.axes.size(); ++k) {
     out +=
@@ -152,7 +158,7 @@ bool categorical(const SweepStudy& study) {
 }
 
 size_t SweepMatrix::columns() const {
-  size_t n = methods.size();
+  size_t n = groups.size();
   for (const auto& l : labels) n *= l.size();
   return n;
 }
@@ -166,15 +172,19 @@ std::vector<SweepMatrix> sweep_matrices(const SweepData& sweep) {
     const std::vector<std::string> paths = labelled_paths(s);
     auto it = std::find_if(out.begin(), out.end(), [&](const SweepMatrix& m) { return m.axes == paths; });
     if (it == out.end()) {
-      out.push_back(SweepMatrix{paths, std::vector<std::vector<std::string>>(paths.size()), {}, {}, {}});
+      out.push_back(SweepMatrix{});
       it = out.end() - 1;
+      it->axes = paths;
+      it->labels.resize(paths.size());
     }
-    if (std::find(it->methods.begin(), it->methods.end(), s.method) == it->methods.end())
-      it->methods.push_back(s.method);
+    it->by_contender = it->by_contender || !s.of_method();
+    for (const SweepRow& r : sweep.rows)
+      if (r.study == s.name && std::find(it->groups.begin(), it->groups.end(), r.label()) == it->groups.end())
+        it->groups.push_back(r.label()), it->group_methods.push_back(r.method);
     index_of(it->scenarios, s.scenario);
     size_t k = 0;
     for (const SweepAxis& a : s.axes) {
-      if (a.labels.empty()) continue;
+      if (!matrix_axis(s, a)) continue;
       for (const std::string& l : a.labels) index_of(it->labels[k], l);
       ++k;
     }
@@ -183,16 +193,15 @@ std::vector<SweepMatrix> sweep_matrices(const SweepData& sweep) {
   for (SweepMatrix& m : out) m.cells.assign(m.scenarios.size() * m.columns(), nullptr);
   for (const auto& [study, which] : member) {
     SweepMatrix& m = out[which];
-    const size_t method =
-        static_cast<size_t>(std::find(m.methods.begin(), m.methods.end(), study->method) - m.methods.begin());
     const size_t scenario = index_of(m.scenarios, study->scenario);
     for (const SweepRow& r : sweep.rows) {
       if (r.study != study->name) continue;
+      const size_t group = index_of(m.groups, r.label());
       std::vector<size_t> label;
       for (size_t a = 0; a < study->axes.size(); ++a)
-        if (!study->axes[a].labels.empty())
+        if (matrix_axis(*study, study->axes[a]))
           label.push_back(index_of(m.labels[label.size()], study->axes[a].labels[r.cell[a]]));
-      m.cells[scenario * m.columns() + column_of(m, method, label)] = &r;
+      m.cells[scenario * m.columns() + column_of(m, group, label)] = &r;
     }
   }
   return out;

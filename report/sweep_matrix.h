@@ -18,14 +18,19 @@ inline constexpr const char* kColBehind = "behind.robots";
 // objects (a labelled axis), not numbers.
 bool categorical(const SweepStudy& study);
 
-// One matrix: the categorical studies that share the same labelled axes (same paths, same order).
+// One matrix: the categorical studies that share the same labelled axes (same paths, same order; a
+// contender axis is not one of them, its contenders are groups).
 struct SweepMatrix {
   std::vector<std::string> axes;                 // the labelled axes' paths, in the studies' order
   std::vector<std::vector<std::string>> labels;  // per axis, its values' labels (first seen first)
-  std::vector<Method> methods;                   // in plan order of first appearance
-  std::vector<std::string> scenarios;            // the rows, in plan order of first appearance
-  // scenarios x columns; nullptr where the sweep has no such run. A column is a method and one label
-  // per axis: method slowest, then the axes in order, the last fastest (column_of).
+  // The runs' methods, or contenders where a study names them (SweepRow::label), in plan order of first
+  // appearance, and the method of each.
+  std::vector<std::string> groups;
+  std::vector<Method> group_methods;
+  bool by_contender = false;           // some group is a contender's: the header says "contender"
+  std::vector<std::string> scenarios;  // the rows, in plan order of first appearance
+  // scenarios x columns; nullptr where the sweep has no such run. A column is a group and one label per
+  // axis: group slowest, then the axes in order, the last fastest (column_of).
   std::vector<const SweepRow*> cells;
 
   size_t columns() const;

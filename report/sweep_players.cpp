@@ -40,7 +40,7 @@ std::string run_page(const SweepData& sweep, const SweepRow& row, const std::str
       "dd {{ margin: 0; }}</style>\n</head>\n<body>\n<h1>{0}: run {1}</h1>\n"
       "<p><a href=\"../index.html\">Back to the report</a></p>\n<dl>\n<dt>study</dt><dd>{2} ({3})</dd>\n{4}"
       "<dt>diverged</dt><dd>{5}</dd>\n</dl>\n{6}{7}</body>\n</html>\n",
-      html_escape(sweep.name), html_escape(row.run_id), html_escape(row.study), method_name(row.method),
+      html_escape(sweep.name), html_escape(row.run_id), html_escape(row.study), html_escape(row.label()),
       cells, row.diverged ? "yes" : "no", player, script);
 }
 
@@ -64,7 +64,7 @@ std::map<std::string, std::string> add_run_players(const SweepData& sweep, Asset
       in.name = row.run_id;
       in.element = "player";
       in.scenario = &sc;
-      in.variants.emplace_back(method_name(row.method), &*run);
+      in.variants.emplace_back(row.label(), &*run);
       in.budget = kSweepPlayerBudgetBytes;
       const std::string page_stem = fmt::format("{}-run-{}", stem, safe_file_name(row.run_id));
       const std::string player = add_player(store, page_stem, in, PageAt::assets);

@@ -35,8 +35,9 @@ std::string headline_row(const StudySummary& s) {
       "<tr><th scope=\"row\">{}</th><td class=\"m-{}\">{}</td><td>{}</td><td>{}</td><td class=\"num\">{}</td>"
       "<td class=\"num\">{}</td><td class=\"num\">{} ({})</td><td class=\"num\">{} "
       "({})</td><td>{}</td></tr>\n",
-      html_escape(st.name), m, m, html_escape(st.scenario), axes_list(st), s.rows.size(), s.diverged,
-      percent(s.free_fraction()), s.collision_free, percent(s.near_best_fraction()), s.near_best, best);
+      html_escape(st.name), m, html_escape(st.label()), html_escape(st.scenario), axes_list(st),
+      s.rows.size(), s.diverged, percent(s.free_fraction()), s.collision_free,
+      percent(s.near_best_fraction()), s.near_best, best);
 }
 
 // What a study with more than two varying axes needs before it can be drawn.
@@ -175,12 +176,15 @@ std::string compared_figures(const std::vector<const StudySummary*>& group, Asse
 }  // namespace
 
 std::string sweep_headline_table(const SweepData& sweep) {
-  std::string out =
-      "<table class=\"sweep-headline\">\n<thead><tr><th scope=\"col\">study</th><th scope=\"col\">method</th>"
+  bool contenders = false;
+  for (const SweepStudy& s : sweep.studies) contenders = contenders || !s.of_method();
+  std::string out = fmt::format(
+      "<table class=\"sweep-headline\">\n<thead><tr><th scope=\"col\">study</th><th scope=\"col\">{}</th>"
       "<th scope=\"col\">scenario</th><th scope=\"col\">axes (values)</th><th scope=\"col\">runs</th>"
       "<th scope=\"col\">diverged</th><th scope=\"col\">collision-free</th>"
       "<th scope=\"col\">collision-free, mean detour within 1% of the best</th>"
-      "<th scope=\"col\">best run (collision-free, least mean detour)</th></tr></thead>\n<tbody>\n";
+      "<th scope=\"col\">best run (collision-free, least mean detour)</th></tr></thead>\n<tbody>\n",
+      contenders ? "method or contender" : "method");
   for (const SweepStudy& s : sweep.studies) out += headline_row(summarise(sweep, s));
   return out + "</tbody>\n</table>\n";
 }
@@ -217,7 +221,9 @@ RawSection sweep_section(const SweepData& sweep, AssetStore& store, const std::s
   for (const SweepMatrix& m : sweep_matrices(sweep)) {
     std::string title;
     for (const std::string& a : m.axes) title += fmt::format(" &times; <code>{}</code>", html_escape(a));
-    out += fmt::format("<h3>Matrix: scenario &times; method{}</h3>\n", title) + sweep_matrix_html(m);
+    out += fmt::format("<h3>Matrix: scenario &times; {}{}</h3>\n", m.by_contender ? "contender" : "method",
+                       title) +
+           sweep_matrix_html(m);
   }
   out += "<h3>Headline</h3>\n" + sweep_headline_table(sweep);
 

@@ -44,8 +44,10 @@ std::vector<std::pair<size_t, size_t>> pair_studies(const std::vector<SweepStudy
     if (used[i]) continue;
     used[i] = true;
     size_t partner = kNoStudy;
-    for (size_t j = i + 1; j < studies.size() && partner == kNoStudy; ++j)
-      if (!used[j] && studies[j].scenario == studies[i].scenario && studies[j].method != studies[i].method)
+    // The paper's claim compares the two methods; a study of contenders is shown on its own.
+    for (size_t j = i + 1; j < studies.size() && partner == kNoStudy && studies[i].of_method(); ++j)
+      if (!used[j] && studies[j].of_method() && studies[j].scenario == studies[i].scenario &&
+          studies[j].method != studies[i].method)
         partner = j;
     if (partner != kNoStudy) used[partner] = true;
     out.emplace_back(i, partner);

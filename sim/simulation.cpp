@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <thread>
 
+#include "scenario/field_box.h"
 #include "scenario/geometry.h"
 #include "sim/mps.h"
 #include "sim/navigation_field.h"
@@ -236,6 +237,13 @@ std::vector<RunResult> simulate_methods(const Scenario& sc, const std::vector<Me
   return results;
 }
 
+namespace {
+// The field keeps 34 bytes a node (four doubles, two flags); its sparse system's triplets, matrix and
+// factor take more while it is solved. 300 bytes a node is an estimate, not a measurement, that errs
+// towards refusing.
+constexpr double kFieldBytesPerNode = 300.0;
+}  // namespace
+
 double estimate_run_bytes(const Scenario& sc, int steps, int save_every, FrameStorage storage) {
   const double n = sc.swarm.count();
   const double frames = steps / std::max(1, save_every) + 1.0;
@@ -253,7 +261,15 @@ double estimate_run_bytes(const Scenario& sc, int steps, int save_every, FrameSt
   // the MPS law's table of pairs) a step.
   const bool filtered = sc.control.safety.filter == SafetyFilter::barrier;
   const double correction = filtered ? frames * n * 8 + n * 80.0 : 0.0;
-  return kept + pressure + correction + series +
+  // The liveness stage keeps its flag a robot and frame, like the pressure.
+  const double deadlock = sc.control.liveness.rule != LivenessRule::none ? frames * n * 8 : 0.0;
+  // The navigation field, solved once per run (sim/field_grid.h).
+  double field = 0;
+  if (sc.control.guidance.field == Guidance::harmonic && !sc.obstacles.empty()) {
+    const FieldBox box = field_box(sc);
+    field = box.nx * box.ny * kFieldBytesPerNode;
+  }
+  return kept + pressure + correction + deadlock + field + series +
          n * (940.0 + 24.0 * static_cast<double>(sc.obstacles.size()));
 }
 

@@ -138,7 +138,7 @@ ObtainedRuns reuse_or_simulate(const std::string& dir, const Scenario& sc,
     }
   }
   if (missing.empty()) return out;
-  check_fresh_runs(sc, save_every, missing.size(), dir);
+  check_fresh_runs(sc, missing, save_every, dir);
   // Fresh runs are not written. A contender given no field takes the one stored for it, or solves one.
   std::vector<RunOptions> opts;
   std::vector<Contender> unsteered;

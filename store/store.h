@@ -54,14 +54,23 @@ double memory_budget_bytes();
 // Refuses, before any work, a run whose memory (and, when `out_dir` is not empty, disk) needs exceed what
 // the machine has, and says which --save-every or --steps would fit. `frames` says where the run keeps
 // its frames (estimate_run_bytes). InputError.
-void check_resources(const Scenario& scenario, int steps, int save_every, size_t runs,
-                     const std::string& out_dir, FrameStorage frames);
+// Each contender counts with its own control (contender_scenario): one that adds the MPS law, the filter or
+// the navigation field needs more than the scenario's `control` alone would say.
+void check_resources(const Scenario& scenario, const std::vector<Contender>& contenders, int steps,
+                     int save_every, const std::string& out_dir, FrameStorage frames);
 
-// Refuses, before any work, simulating `methods` runs of the whole scenario in this command with their
-// frames in memory at `save_every`, as reuse_or_simulate does for the runs not in DIR; the message names
-// the `polywall run ... --save-every` into DIR that would fit instead (its frames go to files, read back
-// from there). InputError.
-void check_fresh_runs(const Scenario& scenario, int save_every, size_t methods, const std::string& dir);
+// The memory and disk the contenders' runs need together, each by its own control (estimate_run_bytes).
+double contenders_run_bytes(const Scenario& scenario, const std::vector<Contender>& contenders, int steps,
+                            int save_every, FrameStorage frames);
+double contenders_disk_bytes(const Scenario& scenario, const std::vector<Contender>& contenders, int steps,
+                             int save_every);
+
+// Refuses, before any work, simulating the runs of `contenders` (each with its own control) of the whole
+// scenario in this command with their frames in memory at `save_every`, as reuse_or_simulate does for the
+// runs not in DIR; the message names the `polywall run ... --save-every` into DIR that would fit instead (its
+// frames go to files, read back from there). InputError.
+void check_fresh_runs(const Scenario& scenario, const std::vector<Contender>& contenders, int save_every,
+                      const std::string& dir);
 
 struct ObtainedRuns {
   std::vector<RunResult> runs;      // in the order of the contenders asked for

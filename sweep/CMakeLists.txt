@@ -3,6 +3,7 @@
 add_library(polywall_sweep
   axes.cpp
   sweep_file.cpp
+  study_contenders.cpp
   plan.cpp
   plan_json.cpp
   claims.cpp

@@ -21,8 +21,13 @@ unsigned long long fnv1a(std::string_view bytes, unsigned long long h = 14695981
   return h;
 }
 
-std::uint64_t digest(const std::string& canonical, Method method) {
-  return fnv1a(canonical, fnv1a(std::string(method_name(method)) + "\n"));
+// A contender named otherwise than its method is in the digest too: its run's metrics.json names it
+// (store/run_files.h), so its folder is its own. A method's run, and a contender named after its method,
+// digest as before contenders.
+std::uint64_t digest(const std::string& canonical, Method method, const std::string& contender) {
+  std::string head = std::string(method_name(method)) + "\n";
+  if (!contender.empty() && contender != method_name(method)) head += "contender " + contender + "\n";
+  return fnv1a(canonical, fnv1a(head));
 }
 
 std::string value_text(const json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
@@ -38,13 +43,20 @@ std::string describe_failure(const SweepDef& def, const Study& st, const std::ve
   if (parts.empty())
     for (size_t a = 0; a < st.axes.size(); ++a)
       parts.push_back(fmt::format("{} = {}", st.axes[a].path, value_text(values[a])));
-  return fmt::format("{}: study \"{}\", {}: {}", def.file, st.name, fmt::join(parts, ", "), scenario_message);
+  const std::string contender = st.contender.empty() ? "" : fmt::format(" (contender \"{}\")", st.contender);
+  return fmt::format("{}: study \"{}\"{}, {}: {}", def.file, st.name, contender, fmt::join(parts, ", "),
+                     scenario_message);
 }
 
-// The study's base with the axis values set; only the study's method kept.
+// The study's base (or its run's contender alone) with the axis values set; only the run's method kept.
 json resolve_json(const SweepDef& def, const Study& st, const std::vector<json>& values) {
-  json resolved = st.base;
+  const StudyContender* contender = run_contender(st, values);
+  const Method method = contender ? contender->method : st.method;
+  json resolved = contender ? contender->scenario : st.base;
+  // A study of a method runs the base's own control: the base's contenders are not its runs.
+  resolved.erase("contenders");
   for (size_t a = 0; a < st.axes.size(); ++a) {
+    if (static_cast<int>(a) == st.contender_axis) continue;
     try {
       set_json_path(resolved, st.axes[a].path, values[a], PathMode::new_last_key);
     } catch (const JsonPathError& e) {
@@ -54,9 +66,9 @@ json resolve_json(const SweepDef& def, const Study& st, const std::vector<json>&
   }
   // Only the study's method runs, so only its parameters belong to the run (and to its id); its margin
   // past the obstacles stays the base's, so a run counts `behind` as `polywall run` does.
-  if (!keep_only_method(resolved, st.method))
+  if (!keep_only_method(resolved, method))
     throw ScenarioError(fmt::format("{}: study \"{}\": {} defines no methods.{} parameters", def.file,
-                                    st.name, st.base_file, method_name(st.method)));
+                                    st.name, st.base_file, method_name(method)));
   return resolved;
 }
 
@@ -73,7 +85,7 @@ std::uint64_t check_run(const SweepDef& def, const Study& st, const std::vector<
     throw ScenarioError(describe_failure(def, st, values, e.what()));
   }
   if (resolved_out) *resolved_out = std::move(resolved);
-  return digest(canonical, st.method);
+  return digest(canonical, run_method(st, values), run_contender_name(st, values));
 }
 
 // The axes' digits of offset `k` in a study, the last axis fastest.
@@ -142,8 +154,8 @@ class Planner {
 
 std::string run_id_text(std::uint64_t id) { return fmt::format("{:016x}", id); }
 
-std::string run_id(const json& resolved, Method method) {
-  return run_id_text(digest(resolved.dump(), method));
+std::string run_id(const json& resolved, Method method, const std::string& contender) {
+  return run_id_text(digest(resolved.dump(), method, contender));
 }
 
 int study_of(const Plan& plan, size_t index) {
@@ -166,6 +178,10 @@ Plan make_plan(const SweepDef& def, int threads) {
   for (const Study& st : def.studies) {
     plan.study_begin.push_back(total);
     size_t runs = 1;
+    // A study of one contender names it in the contender column, as a contender axis does.
+    if (!st.contender.empty() && std::find(plan.axis_columns.begin(), plan.axis_columns.end(),
+                                           kContenderAxis) == plan.axis_columns.end())
+      plan.axis_columns.emplace_back(kContenderAxis);
     for (const Axis& a : st.axes) {
       runs *= a.values.size();
       if (std::find(plan.axis_columns.begin(), plan.axis_columns.end(), a.path) == plan.axis_columns.end())
@@ -186,8 +202,9 @@ PlannedRun planned_run(const SweepDef& def, const Plan& plan, size_t index) {
   run.index = static_cast<int>(index);
   run.study = study_of(plan, index);
   const Study& st = def.studies[run.study];
-  run.method = st.method;
   run.values = axis_values(st, index - plan.study_begin[run.study]);
+  run.method = run_method(st, run.values);
+  run.contender = run_contender_name(st, run.values);
   const std::uint64_t id = check_run(def, st, run.values, &run.scenario, &run.resolved);
   run.run_id = run_id_text(id);
   return run;

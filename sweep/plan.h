@@ -25,9 +25,10 @@ struct PlannedRun {
   int index = 0;  // position in the plan, 0-based
   int study = 0;  // index into SweepDef::studies
   Method method = Method::polygon_wall;
+  std::string contender;               // the contender it runs (docs/sweeps.md), "" for a study's method
   std::vector<nlohmann::json> values;  // the value of each of the study's axes, in axis order
-  std::string run_id;                  // run_id(resolved, method): names runs/<2 hex>/<id>/
-  nlohmann::json resolved;             // the scenario's JSON for this run (only the study's method kept)
+  std::string run_id;                  // run_id(resolved, method, contender): names runs/<2 hex>/<id>/
+  nlohmann::json resolved;             // the scenario's JSON for this run (only the run's method kept)
   Scenario scenario;                   // the same, parsed and validated
 };
 
@@ -44,9 +45,10 @@ std::vector<nlohmann::json> axis_values(const Study& study, size_t offset_in_stu
 // Run `index` of the plan, resolved and validated again (the same as make_plan found it).
 PlannedRun planned_run(const SweepDef& def, const Plan& plan, size_t index);
 
-// A stable digest of the canonical scenario JSON (keys sorted, no whitespace) and the method: key
-// order and whitespace of the files do not change it, any value does. 16 hex digits.
-std::string run_id(const nlohmann::json& resolved, Method method);
+// A stable digest of the canonical scenario JSON (keys sorted, no whitespace), the method and a
+// contender's name when it is not the method's: key order and whitespace of the files do not change it,
+// any value does. 16 hex digits.
+std::string run_id(const nlohmann::json& resolved, Method method, const std::string& contender = "");
 std::string run_id_text(std::uint64_t id);
 
 // Writes plan.json to `path` (atomically), one run a line as it goes: name, description, sweep_file,

@@ -25,11 +25,19 @@ void write_plan_json(const std::string& path, const SweepDef& def, const Plan& p
                       {"values", values},
                       {"base_value", ojson::parse(a.base_value.dump())}});
     }
-    head["studies"].push_back({{"name", st.name},
-                               {"method", method_name(st.method)},
-                               {"base", st.base_file},
-                               {"scenario", st.scenario},
-                               {"axes", axes}});
+    ojson study = {{"name", st.name}};
+    // A study of one contender names it beside its method; a contender axis names each with its method.
+    if (st.contender_axis < 0) study["method"] = method_name(st.method);
+    if (!st.contender.empty()) study["contender"] = st.contender;
+    if (st.contender_axis >= 0) {
+      study["contenders"] = ojson::array();
+      for (const StudyContender& c : st.contenders)
+        study["contenders"].push_back({{"name", c.name}, {"method", method_name(c.method)}});
+    }
+    study["base"] = st.base_file;
+    study["scenario"] = st.scenario;
+    study["axes"] = axes;
+    head["studies"].push_back(study);
   }
   head["runs"] = ojson::array();
   // The head as dump(2) spells it, up to the empty list of runs; the runs follow, one a line.
@@ -46,8 +54,10 @@ void write_plan_json(const std::string& path, const SweepDef& def, const Plan& p
     std::vector<size_t> digit(st.axes.size(), 0);  // the odometer, the last axis fastest
     for (size_t i = plan.study_begin[s]; i < plan.study_begin[s + 1]; ++i) {
       text += i == 0 ? "\n    " : ",\n    ";
+      const Method method =
+          st.contender_axis < 0 ? st.method : st.contenders[digit[st.contender_axis]].method;
       fmt::format_to(std::back_inserter(text), R"({{"index": {}, "study": {}, "method": "{}", "values": {{)",
-                     i, prefix[s], method_name(st.method));
+                     i, prefix[s], method_name(method));
       for (size_t a = 0; a < st.axes.size(); ++a)
         fmt::format_to(std::back_inserter(text), "{}{}: {}", a ? ", " : "", keys[a],
                        st.axes[a].values[digit[a]].dump());

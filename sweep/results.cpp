@@ -112,10 +112,12 @@ void append_results_row(std::string& out, const SweepDef& def, const Plan& plan,
                         const std::vector<json>& values, const json& rec,
                         const std::vector<std::string>& metrics) {
   const Study& st = def.studies[study_of(plan, index)];
-  fmt::format_to(std::back_inserter(out), "{},{},{},{},{}", index, st.name, method_name(st.method),
-                 run_id_text(plan.ids[index]), status_of(rec));
+  fmt::format_to(std::back_inserter(out), "{},{},{},{},{}", index, st.name,
+                 method_name(run_method(st, values)), run_id_text(plan.ids[index]), status_of(rec));
   for (const std::string& column : plan.axis_columns) {
     out += ",";
+    // The contender column holds a study's own contender as it holds a contender axis's value.
+    if (column == kContenderAxis && st.contender_axis < 0) out += csv_cell(st.contender);
     for (size_t a = 0; a < st.axes.size(); ++a)
       if (st.axes[a].path == column) out += csv_cell(values[a]);
   }
@@ -127,10 +129,11 @@ void append_results_row(std::string& out, const SweepDef& def, const Plan& plan,
 }
 
 void append_timings_row(std::string& out, const SweepDef& def, const Plan& plan, size_t index,
-                        const json& rec) {
+                        const std::vector<json>& values, const json& rec) {
   const Study& st = def.studies[study_of(plan, index)];
-  fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{}\n", index, st.name, method_name(st.method),
-                 run_id_text(plan.ids[index]), status_of(rec), csv_cell(rec.value("seconds", json())));
+  fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{}\n", index, st.name,
+                 method_name(run_method(st, values)), run_id_text(plan.ids[index]), status_of(rec),
+                 csv_cell(rec.value("seconds", json())));
 }
 
 MissingRuns write_tables(const std::string& dir, const SweepDef& def, const Plan& plan, int shard_count) {
@@ -150,9 +153,9 @@ MissingRuns write_tables(const std::string& dir, const SweepDef& def, const Plan
         continue;
       }
       if (missing.count) continue;  // nothing is written now: only count what else is missing
-      append_results_row(rows, def, plan, i, axis_values(def.studies[s], i - plan.study_begin[s]), *rec,
-                         metrics);
-      append_timings_row(times, def, plan, i, *rec);
+      const std::vector<json> values = axis_values(def.studies[s], i - plan.study_begin[s]);
+      append_results_row(rows, def, plan, i, values, *rec, metrics);
+      append_timings_row(times, def, plan, i, values, *rec);
       if (rows.size() > (1 << 20)) results.write(rows), rows.clear();
       if (times.size() > (1 << 20)) timings.write(times), times.clear();
     }

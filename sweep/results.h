@@ -32,7 +32,8 @@ std::optional<nlohmann::json> read_run_metrics(const std::string& dir, const std
 // The metric columns of results.csv, in order: metrics.json keys ('.' between levels).
 std::vector<std::string> metric_columns();
 
-// results.csv: index,study,method,run_id,status, one column per axis path, then the metrics, one row
+// results.csv: index,study,method,run_id,status, one column per axis path (`contender` among them when a
+// study names a contender or has a contender axis), then the metrics, one row
 // per plan run in plan order. Numbers print in the shortest form that reads back to the same double; a
 // missing value is an empty cell. Depends on nothing but the inputs.
 std::string results_header(const Plan& plan, const std::vector<std::string>& metrics);
@@ -42,7 +43,7 @@ void append_results_row(std::string& out, const SweepDef& def, const Plan& plan,
                         const std::vector<std::string>& metrics);
 // timings.csv: index,study,method,run_id,status,seconds.
 void append_timings_row(std::string& out, const SweepDef& def, const Plan& plan, size_t index,
-                        const nlohmann::json& record);
+                        const std::vector<nlohmann::json>& values, const nlohmann::json& record);
 
 // The runs of the plan whose metrics.json is missing: how many, the first few (plan order), and
 // whether each shard of `shard_count` (when known, else none) has one.

@@ -24,10 +24,14 @@ json simulate_run(const PlannedRun& run, const std::string& trajectory_npy, int 
   }
   const std::optional<int> diverged = sim.diverged_at();
   RunResult result = sim.finish();
+  // A contender's run is named as `polywall run` names it (store/run_files.h).
+  result.contender = run.contender;
   json record;
   if (diverged) {
     record = {{"scenario", sc.name},        {"scenario_hash", sc.hash}, {"method", method_name(run.method)},
               {"robots", sc.swarm.count()}, {"steps", sc.steps},        {"diverged_step", *diverged}};
+    if (!run.contender.empty() && run.contender != method_name(run.method))
+      record["contender"] = run.contender;
     record["status"] = "diverged";
   } else {
     if (kept) kept->commit();

@@ -153,8 +153,10 @@ void check_memory(const Prepared& p, const std::vector<size_t>& todo, int jobs, 
     if (!largest || bytes > most) most = bytes, largest = std::move(r);
   }
   if (!largest) return;
-  store::check_resources(largest->scenario, largest->scenario.steps, save_every,
-                         static_cast<size_t>(std::min<size_t>(jobs, todo.size())), "",
+  // A run's scenario is its contender alone, so its one contender carries the run's own control.
+  const std::vector<Contender> at_once(std::min<size_t>(jobs, todo.size()),
+                                       largest->scenario.contenders.front());
+  store::check_resources(largest->scenario, at_once, largest->scenario.steps, save_every, "",
                          FrameStorage::streamed);
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "scenario/json_reader.h"
@@ -12,6 +13,7 @@
 #include "scenario/names.h"
 #include "scenario/scenario_paths.h"
 #include "scenario/text.h"
+#include "sweep/study_contenders.h"
 
 namespace polywall::sweep {
 
@@ -83,6 +85,18 @@ Axis read_axis(const Reader& rd, const std::string& path, const std::string& key
   return axis;
 }
 
+// "polygon_wall", or "polygon_wall and potential", for messages.
+std::string method_list(const std::vector<Method>& methods) {
+  std::string out;
+  for (size_t i = 0; i < methods.size(); ++i)
+    out += fmt::format("{}{}",
+                       i == 0                    ? ""
+                       : i + 1 == methods.size() ? " and "
+                                                 : ", ",
+                       method_name(methods[i]));
+  return out;
+}
+
 // The scenario file's JSON, with the sweep's overrides applied. The scenario is checked whole later,
 // run by run, so here only the JSON and the override paths must hold.
 json read_base(const Reader& rd, const std::string& path, const std::string& file, const ojson& overrides) {
@@ -101,14 +115,9 @@ json read_base(const Reader& rd, const std::string& path, const std::string& fil
 Study read_study(const Reader& rd, const ojson& j, size_t index, const fs::path& dir, const ojson& top) {
   const std::string p = fmt::format("studies[{}]", index);
   if (!j.is_object()) rd.fail(p, "expected an object {\"name\", \"method\", \"axes\"}");
-  rd.check_keys(j, p, {"name", "method", "base", "axes"});
+  rd.check_keys(j, p, {"name", "method", "contender", "base", "axes"});
   Study st;
   st.name = rd.plain_name(rd.required(j, p, "name"), p + ".name");
-  const std::string m = rd.string(rd.required(j, p, "method"), p + ".method");
-  if (auto method = parse_method(m))
-    st.method = *method;
-  else
-    rd.fail(p + ".method", fmt::format("expected \"potential\" or \"polygon_wall\", got \"{}\"", m));
   const ojson* base = j.contains("base") ? &j["base"] : top.contains("base") ? &top["base"] : nullptr;
   if (!base) rd.fail(p + ".base", "missing: give a base scenario here or at the top level");
   const std::string base_path = j.contains("base") ? p + ".base" : "base";
@@ -117,18 +126,32 @@ Study read_study(const Reader& rd, const ojson& j, size_t index, const fs::path&
   st.scenario = st.base.contains("name") && st.base["name"].is_string()
                     ? st.base["name"].get<std::string>()
                     : fs::path(st.base_file).stem().string();
+  read_study_runs(rd, j, p, st);
   const ojson& axes = rd.required(j, p, "axes");
   if (!axes.is_object() || axes.empty())
     rd.fail(p + ".axes", "expected an object of one or more axes {path: values}");
-  const std::string other =
-      std::string("methods.") +
-      method_name(st.method == Method::potential ? Method::polygon_wall : Method::potential);
+  // The contender axis first, wherever it stands: the other axes are checked against its methods.
+  std::optional<Axis> contender_axis;
+  if (axes.contains(kContenderAxis))
+    contender_axis = read_contender_axis(rd, key_path(p + ".axes", kContenderAxis), axes[kContenderAxis], st);
+  const std::vector<Method> used = study_methods(st);
   for (const auto& [key, value] : axes.items()) {
+    if (key == kContenderAxis) {
+      st.contender_axis = static_cast<int>(st.axes.size());
+      st.axes.push_back(std::move(*contender_axis));
+      continue;
+    }
     Axis axis = read_axis(rd, p + ".axes", key, value);
-    if (key == other || key.rfind(other + ".", 0) == 0 || key.rfind(other + "[", 0) == 0)
-      rd.fail(key_path(p + ".axes", key),
-              fmt::format("the study runs {} only; this axis would change nothing", m));
-    if (const json* at = find_json_path(st.base, key)) axis.base_value = *at;
+    for (Method other : kAllMethods) {
+      const std::string at = std::string("methods.") + method_name(other);
+      if (std::find(used.begin(), used.end(), other) != used.end()) continue;
+      if (key == at || key.rfind(at + ".", 0) == 0 || key.rfind(at + "[", 0) == 0)
+        rd.fail(key_path(p + ".axes", key),
+                fmt::format("the study runs {} only; this axis would change nothing", method_list(used)));
+    }
+    // A study of one contender varies that contender's scenario, so its own values are the base's.
+    const json& own = st.contender.empty() ? st.base : st.contenders.front().scenario;
+    if (const json* at = find_json_path(own, key)) axis.base_value = *at;
     st.axes.push_back(std::move(axis));
   }
   return st;

@@ -89,7 +89,9 @@ TEST(SweepMatrix, RowsAreScenariosColumnsMethodTimesEachAxis) {
   const SweepMatrix& m = ms[0];
   EXPECT_EQ(m.axes, (std::vector<std::string>{"control.collision", "control.safety"}));
   EXPECT_EQ(m.labels[1], (std::vector<std::string>{"none", "filter barrier"}));
-  EXPECT_EQ(m.methods, (std::vector<Method>{Method::polygon_wall, Method::potential}));
+  EXPECT_EQ(m.groups, (std::vector<std::string>{"polygon_wall", "potential"}));
+  EXPECT_EQ(m.group_methods, (std::vector<Method>{Method::polygon_wall, Method::potential}));
+  EXPECT_FALSE(m.by_contender);
   EXPECT_EQ(m.scenarios, (std::vector<std::string>{"a", "b"}));
   ASSERT_EQ(m.columns(), 8u);
   for (size_t method = 0; method < 2; ++method)

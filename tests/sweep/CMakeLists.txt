@@ -1,6 +1,7 @@
 # Sweep tests: the engine's pieces (axes, sweep files, run ids, claims, CSV cells, the job script), the
 # command through the real binary, and a private Slurm cluster running the generated job script.
-add_executable(sweep_test axes_test.cpp sweep_file_test.cpp claims_test.cpp results_test.cpp past_obstacles_test.cpp)
+add_executable(sweep_test axes_test.cpp sweep_file_test.cpp claims_test.cpp results_test.cpp past_obstacles_test.cpp
+               contenders_test.cpp)
 target_link_libraries(sweep_test PRIVATE polywall_sweep polywall_test_common fmt::fmt GTest::gtest_main
                       polywall_warnings)
 target_compile_definitions(sweep_test PRIVATE POLYWALL_SWEEP_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -23,6 +24,15 @@ target_include_directories(sweep_command_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(sweep_command_test PRIVATE POLYWALL_SWEEP_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_dependencies(sweep_command_test polywall)
 gtest_discover_tests(sweep_command_test PROPERTIES LABELS "sweep")
+
+# Sweeps over a scenario's contenders: each point equals, to the byte, `polywall run` of that contender.
+add_executable(sweep_contenders_command_test contenders_command_test.cpp)
+target_link_libraries(sweep_contenders_command_test PRIVATE polywall_test_common nlohmann_json::nlohmann_json
+                      fmt::fmt GTest::gtest_main polywall_warnings)
+target_include_directories(sweep_contenders_command_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(sweep_contenders_command_test PRIVATE POLYWALL_SWEEP_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+add_dependencies(sweep_contenders_command_test polywall)
+gtest_discover_tests(sweep_contenders_command_test PROPERTIES LABELS "sweep")
 
 # A private single-node Slurm (munged, slurmctld, slurmd from Debian) runs the generated sweep.sbatch: 12
 # runs in 6 shards, two arrays (MaxArraySize=4) and the merge job; its results.csv must equal a local run's;
