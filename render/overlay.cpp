@@ -148,16 +148,26 @@ struct Overlay::Impl {
          below ? 0 : 1, l.colour, true);
   }
 
+  // The scale bar's round length in world units, and its label.
+  static double bar_length(const Camera& c) { return nice_step(c.width / c.scale, 8); }
+  static std::string bar_label(double length) {
+    return fmt::format("{} unit{}", tick_label(length, length), length == 1 ? "" : "s");
+  }
+  int width_of(const std::string& s, double size_px, bool is_bold) {
+    int w = 0, h = 0;
+    pango_layout_get_pixel_size(layout_for(s, size_px, is_bold), &w, &h);
+    return w;
+  }
+
   // A bar of round length at the top right, above the plot, so it never hides a robot.
   void scale_bar(const Camera& c, double f) {
-    double length = nice_step(c.width / c.scale, 8);
+    double length = bar_length(c);
     double px = length * c.scale;
     double right = c.left + c.width, y = c.top - 0.8 * f;
     line(right - px, y, right, y, 2, kText);
     line(right - px, y - 0.25 * f, right - px, y + 0.25 * f, 1, kText);
     line(right, y - 0.25 * f, right, y + 0.25 * f, 1, kText);
-    std::string label = fmt::format("{} unit{}", tick_label(length, length), length == 1 ? "" : "s");
-    text(label, right - px - 0.5 * f, y, 0.8 * f, false, 1, 0.5, kText);
+    text(bar_label(length), right - px - 0.5 * f, y, 0.8 * f, false, 1, 0.5, kText);
   }
 
   // The bar as a stack of thin bands (each its viridis colour), framed, with ticks at 0, 1/2 and 1.
@@ -197,7 +207,7 @@ void Overlay::draw(std::uint8_t* bgra, int width, int height, const std::vector<
   for (const PanelText& p : panels) {
     impl_->axes(p.camera, f);
     impl_->scale_bar(p.camera, f);
-    impl_->text(p.title, p.camera.left, p.panel.top + 0.35 * f, f, true, 0, 0, kText);
+    impl_->text(p.title, p.camera.left, p.panel.top + 0.35 * f, f * p.title_size, true, 0, 0, kText);
     if (p.colour_bar) impl_->colour_bar(*p.colour_bar, f);
     // Labels stay inside the plot area, like the robots they name.
     cairo_save(cr);
@@ -210,6 +220,15 @@ void Overlay::draw(std::uint8_t* bgra, int width, int height, const std::vector<
   cairo_destroy(cr);
   cairo_surface_flush(surface);
   cairo_surface_destroy(surface);
+}
+
+double Overlay::title_width(const std::string& title, double size_px) {
+  return impl_->width_of(title, size_px, true);
+}
+
+double Overlay::scale_bar_width(const Camera& c, double f) {
+  const double length = Impl::bar_length(c);
+  return length * c.scale + 0.5 * f + impl_->width_of(Impl::bar_label(length), 0.8 * f, false);
 }
 
 }  // namespace polywall::render

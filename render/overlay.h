@@ -35,6 +35,9 @@ struct PanelText {
   std::string title;  // top left, bold
   std::vector<PointLabel> labels;
   std::optional<ColourBar> colour_bar;
+  // The title's size in font heights: below 1 only where a long title would otherwise run into the
+  // scale bar of a narrow panel (render/grid.cpp).
+  double title_size = 1.0;
 };
 
 class Overlay {
@@ -47,6 +50,12 @@ class Overlay {
 
   // Draws onto B, G, R, A bytes (Cairo ARGB32 on little-endian), width * 4 bytes a row.
   void draw(std::uint8_t* bgra, int width, int height, const std::vector<PanelText>& panels, double font_px);
+
+  // The width in pixels of `panel`'s title at `size_px`, bold, as draw() lays it out.
+  double title_width(const std::string& title, double size_px);
+  // The room the scale bar takes at the top right of `camera`'s plot area: the bar and its label, from
+  // the plot's right edge leftwards, in pixels.
+  double scale_bar_width(const Camera& camera, double font_px);
 
  private:
   struct Impl;
