@@ -22,14 +22,17 @@ namespace {
 constexpr const char* kHelp = R"(usage: polywall sweep SWEEP.json [options]
 
 Runs every scenario variant a sweep file plans: for each study, the cartesian product of its axes (the
-first axis varies slowest), each resolved scenario validated before any run starts. Writes under DIR:
+first axis varies slowest), each resolved scenario validated before any run starts. A study runs a
+method, or one contender of its base ("contender": NAME), or several (an axis "contender": [NAME, ...]),
+each run the contender alone. Writes under DIR:
   plan.json            the ordered runs: index, study, method, axis values, run id
   runs/<ab>/<id>/      <ab>: the id's first two hex digits, so no folder holds more than a few thousand;
                        metrics.json (the metrics of `polywall run`, status ok or diverged, seconds) and
                        scenario.json (the resolved scenario: `polywall run` reproduces the run from it);
                        no trajectory, unless --keep-trajectories
   results.csv          one row per run in plan order: index,study,method,run_id,status, one column per
-                       axis path, then every metric; it depends on nothing but the inputs
+                       axis path (and `contender`, when a study names one), then every metric; it
+                       depends on nothing but the inputs
   timings.csv          the seconds each run took
 Runs already done (their metrics.json exists) are not simulated again, so an interrupted sweep resumes.
 

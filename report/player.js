@@ -71,7 +71,8 @@
     this.colourData = {};
     Object.keys(d.colours || {}).forEach(function (name) {
       var c = d.colours[name];
-      self.colourData[name] = {max: c.max, values: c.values.map(bytes)};
+      // A variant without this quantity (a contender without MPS, or without the filter) has null.
+      self.colourData[name] = {max: c.max, values: c.values.map(function (v) { return v === null ? null : bytes(v); })};
     });
     this.build(root);
     this.reset();
@@ -239,9 +240,17 @@
   Player.prototype.pin = function (id) { this.pinned = id === undefined ? null : id; this.draw(); };
 
   Player.prototype.state = function () {
+    var self = this;
     return {step: this.frame * this.d.every, frame: this.frame, every: this.d.every, view: this.view.slice(),
       pinned: this.pinned, playing: this.playing, mode: this.mode, modes: Array.prototype.map.call(this.modeSelect.options, function (o) { return o.value; }),
-      canvas: [this.width, this.height], variants: this.d.variants.map(function (v) { return v.name; })};
+      canvas: [this.width, this.height], variants: this.d.variants.map(function (v) { return v.name; }),
+      plain: this.d.variants.map(function (v, i) { return self.lacksMode(i); })};
+  };
+
+  // Whether `variant` lacks the current colour mode's quantity, and so is drawn plain.
+  Player.prototype.lacksMode = function (variant) {
+    var c = this.colourData[this.mode];
+    return !!c && !c.values[variant];
   };
 
   // Each robot's colour band (0 .. BANDS-1) in the current mode, or null for plain.
@@ -256,7 +265,7 @@
       return out;
     }
     var c = this.colourData[this.mode];
-    if (!c) return null;
+    if (!c || !c.values[variant]) return null;
     var values = c.values[variant];
     for (var k = 0; k < n; ++k) out[k] = Math.min(BANDS - 1, values[f * n + k] * BANDS >> 8);
     return out;
@@ -338,6 +347,16 @@
       g.lineWidth = 2;
       g.stroke();
       disc(this.pinned, COLOURS.pinned, Math.max(r, PINNED_RADIUS_PX));
+    }
+    if (this.lacksMode(variant)) {
+      // Its robots are plain because it has no such quantity, not because every value is 0.
+      g.font = '12px "DejaVu Sans", sans-serif';
+      g.textBaseline = 'top';
+      var note = 'no ' + this.mode + ' here: plain colour', w = g.measureText(note).width;
+      g.fillStyle = 'rgba(255,255,255,0.85)';
+      g.fillRect(4, 4, w + 8, 18);
+      g.fillStyle = COLOURS.outline;
+      g.fillText(note, 8, 7);
     }
   };
 

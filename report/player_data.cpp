@@ -80,16 +80,14 @@ PlayerData build(const PlayerInput& in, int every, int frames) {
   for (int id : sc.tracked)
     if (id >= 1 && id <= n) tracked.push_back(id);
   d["tracked"] = tracked;
+  // Every mode some variant holds, in the order of colour_fields (the first variant holding it first).
   std::vector<std::string> modes;
-  for (const auto& field : colour_fields(*in.variants.front().second)) {
-    const std::string& name = field.first;  // a plain reference: lambdas may not capture a structured binding
-    bool all = true;
-    for (const auto& v : in.variants) {
-      auto fields = colour_fields(*v.second);
-      all = all && std::any_of(fields.begin(), fields.end(), [&](const auto& f) { return f.first == name; });
-    }
-    if (all) modes.push_back(name);
-  }
+  for (const auto& v : in.variants)
+    for (const auto& field : colour_fields(*v.second))
+      if (std::find(modes.begin(), modes.end(), field.first) == modes.end()) modes.push_back(field.first);
+  std::sort(modes.begin(), modes.end(), [](const std::string& a, const std::string& b) {
+    return (a == "pressure" ? 0 : 1) < (b == "pressure" ? 0 : 1);
+  });
   std::string bytes(static_cast<size_t>(frames) * n * 4, '\0');
   for (const auto& [label, run] : in.variants) {
     for (int f = 0; f < frames; ++f) {
@@ -106,20 +104,24 @@ PlayerData build(const PlayerInput& in, int every, int frames) {
     d["variants"].push_back({{"name", label}, {"positions", base64(bytes)}});
   }
   // Each colour mode: every robot's value per kept frame as a byte, 0 .. 255 for 0 .. the largest value
-  // of any variant.
+  // of any variant; null for a variant that does not hold it (the player draws it plain, and says so).
   for (const std::string& mode : modes) {
-    std::vector<const Eigen::MatrixXd*> per_variant;
+    std::vector<const Eigen::MatrixXd*> per_variant(in.variants.size(), nullptr);
     double top = 0;
-    for (const auto& v : in.variants)
-      for (const auto& [name, m] : colour_fields(*v.second))
+    for (size_t k = 0; k < in.variants.size(); ++k)
+      for (const auto& [name, m] : colour_fields(*in.variants[k].second))
         if (name == mode) {
-          per_variant.push_back(m);
+          per_variant[k] = m;
           for (int f = 0; f < frames; ++f)
-            top = std::max(top, m->col(f * every / v.second->save_every).maxCoeff());
+            top = std::max(top, m->col(f * every / in.variants[k].second->save_every).maxCoeff());
         }
     nlohmann::json values = nlohmann::json::array();
     std::string b(static_cast<size_t>(frames) * n, '\0');
     for (size_t v = 0; v < per_variant.size(); ++v) {
+      if (!per_variant[v]) {
+        values.push_back(nullptr);
+        continue;
+      }
       const int save_every = in.variants[v].second->save_every;
       for (int f = 0; f < frames; ++f)
         for (int i = 0; i < n; ++i) {

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "scenario/scenario_paths.h"
+#include "sweep/study_contenders.h"
 
 namespace polywall::sweep {
 

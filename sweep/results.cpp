@@ -7,6 +7,7 @@
 
 #include "sim/metrics_table.h"
 #include "store/output_file.h"
+#include "sweep/study_contenders.h"
 
 namespace polywall::sweep {
 

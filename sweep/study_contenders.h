@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "scenario/json_reader.h"
-#include "sweep/sweep_file.h"
+#include "sweep/study.h"
 
 namespace polywall::sweep {
 
@@ -31,6 +31,14 @@ void read_study_runs(const SweepReader& rd, const nlohmann::ordered_json& j, con
 // taken in the axis's order into study.contenders.
 Axis read_contender_axis(const SweepReader& rd, const std::string& path, const nlohmann::ordered_json& v,
                          Study& study);
+
+// The contender run with the axis `values` of a study (the study's own, or its contender axis's value),
+// or nullptr for a study of a method.
+const StudyContender* run_contender(const Study& study, const std::vector<nlohmann::json>& values);
+// The method of that run: its contender's, else the study's.
+Method run_method(const Study& study, const std::vector<nlohmann::json>& values);
+// The contender name of that run for tables and records, "" for a study of a method.
+std::string run_contender_name(const Study& study, const std::vector<nlohmann::json>& values);
 
 // The methods the study's runs use: its method, or its contenders' (each once, in order).
 std::vector<Method> study_methods(const Study& study);

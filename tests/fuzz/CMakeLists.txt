@@ -18,7 +18,7 @@ set(fuzz_npy_sources npy_fuzz.cpp)
 set(fuzz_npy_libs polywall_store polywall_sim)
 
 set(fuzz_sweep_sources sweep_fuzz.cpp ${PROJECT_SOURCE_DIR}/sweep/sweep_file.cpp ${PROJECT_SOURCE_DIR}/sweep/axes.cpp
-                       ${PROJECT_SOURCE_DIR}/sweep/plan.cpp)
+                       ${PROJECT_SOURCE_DIR}/sweep/plan.cpp ${PROJECT_SOURCE_DIR}/sweep/study_contenders.cpp)
 set(fuzz_sweep_libs polywall_sim)
 
 set(POLYWALL_FUZZ_TARGETS scenario png npy sweep CACHE INTERNAL "")

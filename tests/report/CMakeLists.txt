@@ -52,3 +52,13 @@ if(TARGET polywall)
   set_tests_properties(report.sweep_player PROPERTIES LABELS report RUN_SERIAL TRUE
                        ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
 endif()
+# Reports of 4 and 6 contenders: a colour mode any contender holds is offered, chosen with the keyboard,
+# and the contenders without it are drawn plain with a note. Leaves screenshots in
+# build-*/tests/report/contenders_player/.
+if(TARGET polywall)
+  add_test(NAME report.contenders_player
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/contenders_player_test.py $<TARGET_FILE:polywall>
+                   ${CMAKE_CURRENT_BINARY_DIR}/contenders_player ${CMAKE_CURRENT_SOURCE_DIR}/small.json)
+  set_tests_properties(report.contenders_player PROPERTIES LABELS report RUN_SERIAL TRUE
+                       ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
+endif()
