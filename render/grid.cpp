@@ -63,18 +63,27 @@ void true_size_swarm(Renderer::Impl& r, const Scene& scene, const RunResult& run
   }
 }
 
-// The smallest share of the font a title may shrink to; shorter than that, it keeps this size.
-constexpr double kMinTitleSize = 0.7;
+// The smallest share of the font a title beside the scale bar may shrink to.
+constexpr double kMinTitleSize = 0.8;
 
 // A title in its panel's top band shares it with the scale bar: where a long one (a contender's name in a
 // panel a fifth of the page wide) would reach the bar's label, it is set smaller, so the two keep a gap
-// of half a font height. A title that fits keeps its size, and so every image it already fitted.
+// of half a font height; where even that is too small to read, the panel leaves its scale bar out and
+// the title takes the band (every panel of a grid's row, and of the rows below, is at one scale, and
+// their bars show it). A title that fits keeps its size, and so every image it already fitted.
 void fit_title(Renderer::Impl& r, PanelText& text) {
   const double f = r.font();
-  const double room = text.camera.width - r.overlay.scale_bar_width(text.camera, f) - 0.5 * f;
+  const double gap = 0.5 * f;
   const double wide = r.overlay.title_width(text.title, f);
-  if (wide <= room || wide <= 0) return;
-  text.title_size = std::max(kMinTitleSize, std::floor(room / wide * 100) / 100);
+  const double beside = text.camera.width - r.overlay.scale_bar_width(text.camera, f) - gap;
+  if (wide <= beside || wide <= 0) return;
+  if (wide * kMinTitleSize <= beside) {
+    text.title_size = std::floor(beside / wide * 100) / 100;
+    return;
+  }
+  text.scale_bar = false;
+  const double alone = text.panel.left + text.panel.width - text.camera.left - gap;
+  text.title_size = std::min(1.0, std::floor(alone / wide * 100) / 100);
 }
 
 void zoom_swarm_panel(Renderer::Impl& r, Frame& f, const Scene& scene, const RunResult& run, int step,

@@ -206,7 +206,7 @@ void Overlay::draw(std::uint8_t* bgra, int width, int height, const std::vector<
   pango_cairo_update_context(cr, impl_->context);
   for (const PanelText& p : panels) {
     impl_->axes(p.camera, f);
-    impl_->scale_bar(p.camera, f);
+    if (p.scale_bar) impl_->scale_bar(p.camera, f);
     impl_->text(p.title, p.camera.left, p.panel.top + 0.35 * f, f * p.title_size, true, 0, 0, kText);
     if (p.colour_bar) impl_->colour_bar(*p.colour_bar, f);
     // Labels stay inside the plot area, like the robots they name.

@@ -38,6 +38,9 @@ struct PanelText {
   // The title's size in font heights: below 1 only where a long title would otherwise run into the
   // scale bar of a narrow panel (render/grid.cpp).
   double title_size = 1.0;
+  // False where the title needs the whole top band: a grid's panel whose row shows the same scale in
+  // its other panels.
+  bool scale_bar = true;
 };
 
 class Overlay {

@@ -353,7 +353,7 @@
       g.font = '12px "DejaVu Sans", sans-serif';
       g.textBaseline = 'top';
       var note = 'no ' + this.mode + ' here: plain colour', w = g.measureText(note).width;
-      g.fillStyle = 'rgba(255,255,255,0.85)';
+      g.fillStyle = 'rgba(240,240,240,0.9)';
       g.fillRect(4, 4, w + 8, 18);
       g.fillStyle = COLOURS.outline;
       g.fillText(note, 8, 7);

@@ -80,14 +80,12 @@ PlayerData build(const PlayerInput& in, int every, int frames) {
   for (int id : sc.tracked)
     if (id >= 1 && id <= n) tracked.push_back(id);
   d["tracked"] = tracked;
-  // Every mode some variant holds, in the order of colour_fields (the first variant holding it first).
+  // Every mode some variant holds (the page lists them in the order of the data's keys).
   std::vector<std::string> modes;
   for (const auto& v : in.variants)
     for (const auto& field : colour_fields(*v.second))
       if (std::find(modes.begin(), modes.end(), field.first) == modes.end()) modes.push_back(field.first);
-  std::sort(modes.begin(), modes.end(), [](const std::string& a, const std::string& b) {
-    return (a == "pressure" ? 0 : 1) < (b == "pressure" ? 0 : 1);
-  });
+
   std::string bytes(static_cast<size_t>(frames) * n * 4, '\0');
   for (const auto& [label, run] : in.variants) {
     for (int f = 0; f < frames; ++f) {

@@ -20,7 +20,8 @@ from cdp import Chromium  # noqa: E402
 
 POLYWALL, WORK, SMALL = sys.argv[1:4]
 ROBOT = (0x1F, 0x56, 0xA0)  # player.js COLOURS.robot, the plain colour
-NOTE_BACKGROUND_MIN = 230   # the note's box: white at 85% over the white page, so every channel stays high
+DARK = 128                  # a channel below this on every channel: the note's text (COLOURS.outline, #404040)
+NOTE_PIXELS = 10            # dark pixels that make a note, where the top-left corner is otherwise page
 
 FOUR = [
     {"name": "polygon_wall"},
@@ -109,7 +110,7 @@ class ContendersPlayerTest(unittest.TestCase):
         for name, contenders in self.files:
             s = self.js(self.player(name) + ".state()")
             self.assertEqual(s["variants"], [c["name"] for c in contenders])
-            self.assertEqual(s["modes"], ["plain", "speed", "pressure", "correction"], name)
+            self.assertEqual(s["modes"], ["plain", "speed", "correction", "pressure"], name)
 
     def test_contenders_without_it_are_plain_with_a_note(self):
         for name, contenders in self.files:
@@ -123,8 +124,8 @@ class ContendersPlayerTest(unittest.TestCase):
                 for v, c in enumerate(contenders):
                     img = self.canvas_pixels(name, v)
                     plain = int(np.all(img[:, :, :3] == ROBOT, axis=2).sum())
-                    note = img[7:19, 8:40, :3]
-                    has_note = bool(note.min() < 128 and np.percentile(note, 25) >= NOTE_BACKGROUND_MIN)
+                    # The note's text, top left (player.js drawVariant): nothing else there is that dark.
+                    has_note = int(np.all(img[5:21, 6:120, :3] < DARK, axis=2).sum()) > NOTE_PIXELS
                     where = "%s, %s, %s" % (name, mode, c["name"])
                     if mode == "plain" or lacks[v]:
                         self.assertGreater(plain, 20, where + ": robots in the plain colour")
