@@ -3,7 +3,11 @@
 // after its contender, and the shared panel draws each contender in the palette's colour by its place.
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <iterator>
 #include <nlohmann/json.hpp>
+
+#include "render/layout.h"
 
 #include "tests/render/render_fixture.h"
 
@@ -53,6 +57,62 @@ TEST_P(ContendersGrid, PastThreeTheZoomPanelsGoBelow) {
       EXPECT_EQ(f.image.width, n * full_w);
     }
   }
+}
+
+// The columns of a full panel's title band (from the image's top to its plot) that hold any ink.
+std::vector<int> inked_columns(const Frame& f, const Camera& c) {
+  std::vector<int> out;
+  for (int x = 0; x < f.image.width; ++x) {
+    if (x < c.left - 1 || x >= c.left + c.width + 8) continue;
+    for (int y = 0; y < c.top - 3; ++y)
+      if (!colour_near(f.image.at(x, y), kBackground)) {
+        out.push_back(x);
+        break;
+      }
+  }
+  return out;
+}
+
+// A long contender name in a grid of five (each panel a fifth of the report's 1280 px) keeps clear of
+// its panel's scale bar: set smaller beside it, or in a band of its own without it. The bar's ink is
+// where a one-letter name's panel has ink past its name.
+TEST_P(ContendersGrid, ALongNameKeepsClearOfTheScaleBar) {
+  std::unique_ptr<Renderer> wide;
+  try {
+    wide = std::make_unique<Renderer>(GetParam(), 1280, 720);
+  } catch (const RenderError& e) {
+    GTEST_SKIP() << e.what();
+  }
+  Scenario s = small_scenario();
+  s.named_contenders = true;
+  const auto grid_with = [&](const std::string& name) {
+    std::vector<RunResult> runs = named_runs(5);
+    for (RunResult& r : runs) r.contender = name;
+    std::vector<const RunResult*> ptrs;
+    for (const RunResult& r : runs) ptrs.push_back(&r);
+    return wide->grid(make_scene(s, ptrs), {0, 10});
+  };
+  const Frame ref = grid_with("x"), named = grid_with("potential-mps-safe");
+  const Camera c = camera_from_json(nlohmann::json::parse(sidecar_json(named))["panels"][0]["transform"]);
+  const std::vector<int> ref_ink = inked_columns(ref, c), ink = inked_columns(named, c);
+  ASSERT_FALSE(ref_ink.empty());
+  const double font = render::font_px_for(1280, 720);
+  std::vector<int> bar;  // past the one-letter name: the scale bar and its label
+  for (int x : ref_ink)
+    if (x > c.left + font) bar.push_back(x);
+  ASSERT_FALSE(bar.empty()) << "the reference panel has its scale bar";
+  const bool bar_kept = std::includes(ink.begin(), ink.end(), bar.begin(), bar.end());
+  std::vector<int> title;
+  std::set_difference(ink.begin(), ink.end(), bar.begin(), bar.end(), std::back_inserter(title));
+  ASSERT_FALSE(title.empty());
+  if (bar_kept) {
+    EXPECT_LE(title.back() + 0.4 * font, bar.front()) << "the title ends clear of the bar's label";
+  } else {
+    EXPECT_LE(title.back(), c.left + c.width + 8) << "alone in its band, the title stays in its panel";
+  }
+  // A short name is drawn as before, beside the bar at full size.
+  const std::vector<int> short_ink = inked_columns(grid_with("pw"), c);
+  EXPECT_TRUE(std::includes(short_ink.begin(), short_ink.end(), bar.begin(), bar.end()));
 }
 
 TEST_P(ContendersGrid, TheSharedPanelColoursEachContenderByItsPlace) {
