@@ -173,7 +173,10 @@ PlayerData player_data(const PlayerInput& in) {
   }
   const auto& front = *in.variants.front().second;
   const size_t n = static_cast<size_t>(front.robots()), v = in.variants.size();
-  const size_t per_frame = v * (base64_size(n * 4) + colour_fields(front).size() * base64_size(n));
+  // Each variant's positions, and a byte a robot for each colour quantity it holds (build() gives the
+  // others null).
+  size_t per_frame = v * base64_size(n * 4);
+  for (const auto& [label, run] : in.variants) per_frame += colour_fields(*run).size() * base64_size(n);
   int every = player_stride(steps, save_every, per_frame, kFixedBytes, in.budget);
   PlayerData out = build(in, every, steps / every + 1);
   // The estimate leaves room for the rest; should a scenario's obstacles outgrow it, S grows again.
