@@ -4,7 +4,9 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "tests/common/process.h"
 #include "tests/sweep/sweep_test_files.h"
@@ -24,6 +26,28 @@ json without_header(json m) {
   for (const char* key : {"scenario_hash", "seconds", "status", "run_id"}) m.erase(key);
   if (m.contains("field") && m["field"].is_object()) m["field"].erase("solve_seconds");  // a wall time
   return m;
+}
+
+// results.csv without its field.solve_seconds column: the field's solve time is a metric of the metrics
+// table (sim/metrics_table.h), the one wall time among them, so a guided run's row differs in it from run
+// to run.
+std::string without_solve_time(const std::string& csv) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(csv);
+  for (std::string line; std::getline(in, line);) {
+    rows.emplace_back();
+    std::istringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) rows.back().push_back(cell);
+    if (!line.empty() && line.back() == ',') rows.back().push_back("");
+  }
+  const auto at = std::find(rows[0].begin(), rows[0].end(), "field.solve_seconds") - rows[0].begin();
+  std::string out;
+  for (auto& row : rows) {
+    if (at < static_cast<long>(row.size())) row.erase(row.begin() + at);
+    for (size_t c = 0; c < row.size(); ++c) out += (c ? "," : "") + row[c];
+    out += "\n";
+  }
+  return out;
 }
 
 class SweepContendersCommand : public ::testing::Test {
@@ -89,6 +113,22 @@ TEST_F(SweepContendersCommand, TheReportNamesTheContenders) {
   // The headline row of the study of one contender names it.
   EXPECT_NE(html.find("<th scope=\"row\">mps-rounds</th><td class=\"m-polygon_wall\">pw-mps</td>"),
             std::string::npos);
+}
+
+// Resuming, sharding and merging go by run id as for methods: a contender's run is found done again.
+TEST_F(SweepContendersCommand, ShardsResumeAndMergeAsForMethods) {
+  ASSERT_EQ(run_polywall({"sweep", sweep_, "--out", dir_ / "whole", "--quiet"}).code, 0);
+  for (int k = 0; k < 2; ++k)
+    ASSERT_EQ(
+        run_polywall({"sweep", sweep_, "--out", dir_ / "sharded", "--shard", fmt::format("{}/2", k)}).code,
+        0);
+  ASSERT_EQ(run_polywall({"sweep", sweep_, "--out", dir_ / "sharded", "--merge"}).code, 0);
+  EXPECT_EQ(without_solve_time(read_file(dir_ / "sharded" / "results.csv")),
+            without_solve_time(read_file(dir_ / "whole" / "results.csv")));
+  Result again = run_polywall({"sweep", sweep_, "--out", dir_ / "whole"});
+  ASSERT_EQ(again.code, 0) << again.output();
+  EXPECT_NE(again.output().find("6 runs planned: 0 to simulate, 6 found done"), std::string::npos)
+      << again.output();
 }
 
 TEST_F(SweepContendersCommand, AnUnknownContenderExitsTwoWithItsPath) {
