@@ -112,6 +112,23 @@ class ContendersPlayerTest(unittest.TestCase):
             self.assertEqual(s["variants"], [c["name"] for c in contenders])
             self.assertEqual(s["modes"], ["plain", "speed", "correction", "pressure"], name)
 
+    def test_play_is_clicked_and_every_contender_follows(self):
+        for name, contenders in self.files:
+            p = self.player(name)
+            self.js(p + ".seek(0)")
+            r = self.js("(function(){var b=%s.playButton; b.scrollIntoView({block:'center'});"
+                        "var q=b.getBoundingClientRect(); return [q.left+q.width/2, q.top+q.height/2];})()" % p)
+            for kind in ("mouseMoved", "mousePressed", "mouseReleased"):
+                self.chromium.mouse(kind, round(r[0]), round(r[1]))
+            self.assertTrue(self.js(p + ".state().playing"), name)
+            self.js("new Promise(function (r) { setTimeout(r, 400); })")
+            for kind in ("mousePressed", "mouseReleased"):
+                self.chromium.mouse(kind, round(r[0]), round(r[1]))
+            s = self.js(p + ".state()")
+            self.assertFalse(s["playing"], name)
+            self.assertGreater(s["step"], 0, name)
+            self.assertEqual(len(s["variants"]), len(contenders))
+
     def test_contenders_without_it_are_plain_with_a_note(self):
         for name, contenders in self.files:
             p = self.player(name)
