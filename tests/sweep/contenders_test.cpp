@@ -92,6 +92,15 @@ TEST_F(SweepContenders, ABaseWithoutContendersHasItsMethods) {
   EXPECT_EQ(by_name.ids, by_method.ids);
 }
 
+// A study of a method runs the base's own control: contenders that name the method it drops do not stop it.
+TEST_F(SweepContenders, AStudyOfAMethodLeavesTheBasesContendersOut) {
+  const SweepDef def = load(R"({"name": "a", "method": "potential", "axes": {"steps": [5]}})");
+  const PlannedRun r = planned_run(def, make_plan(def), 0);
+  EXPECT_FALSE(r.resolved.contains("contenders"));
+  EXPECT_EQ(r.contender, "");
+  EXPECT_EQ(r.scenario.contenders.size(), 1u);
+}
+
 TEST_F(SweepContenders, ARunIsTheContenderAlone) {
   const SweepDef def = load(R"({"name": "a", "axes": {"contender": ["pw-mps", "pot"], "steps": [5, 6]}})");
   const Plan plan = make_plan(def);
