@@ -196,6 +196,7 @@ bench-rvo2: configure
 	@cmake -S . -B $(BUILD) -DPOLYWALL_RVO2_DIR=$(abspath $(RVO2_DIR)) >/dev/null
 	@cmake --build $(BUILD) -j$(JOBS) --target polywall_rvo2_compare
 	@./$(BUILD)/bench/polywall_rvo2_compare scenarios/paper-diamond.json scenarios/paper-three-obstacles.json
+	@./$(BUILD)/bench/polywall_rvo2_compare --circle
 
 # What `polywall run` costs beyond its steps (bench/run_overhead.py): the whole command's CPU time against
 # the same steps through the Python module, on the paper diamond, one method and one thread; prints the

@@ -5,7 +5,8 @@
 // RVO2 computes in float: the sanity check is the same collision and behind counts, the closest pair within
 // 0.01 and the mean detour within 1%.
 //
-// usage: polywall_rvo2_compare [--rounds R] SCENARIO... (each with methods.orca at its defaults). Each side
+// usage: polywall_rvo2_compare --circle (RVO2's Circle example beside polywall's ORCA, see print_circle), or
+// polywall_rvo2_compare [--rounds R] SCENARIO... (each with methods.orca at its defaults). Each side
 // runs R times (default 3), alternating, and the fastest round's CPU time is printed: on a shared machine the
 // fastest is the one least slowed by others.
 #include <RVOSimulator.h>
@@ -157,11 +158,124 @@ void print(const std::string& name, const Side& pw, const Side& rvo) {
                    : "DIFFERENT beyond the tolerances");
 }
 
+// RVO2's own example Circle (its examples/Circle.cc) in polywall's units, one step its 0.25 s: 250 agents on
+// a circle of radius 200 heading for their antipodes at 1 a second (0.25 a step), radius 1.5, neighbour
+// distance 15, 10 neighbours, horizons of 10 s (40 steps), top speed 2 a second (0.5 a step); until every
+// agent is within its radius of its goal (RVO2's own end). polywall's side is its ORCA core driven with the
+// same preferred velocities (tests/sim/orca_test.cpp runs the same). Prints the steps, the closest pair
+// over every step against the combined radius 3, and the CPU time a step.
+constexpr int kCircleAgents = 250, kCircleStepLimit = 10000;
+
+struct CircleSide {
+  int steps = 0;
+  double closest = std::numeric_limits<double>::infinity(), ms_per_step = 0;
+};
+
+double closest_pair(const Eigen::Matrix2Xd& p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < p.cols(); ++i)
+    for (int j = i + 1; j < p.cols(); ++j) best = std::min(best, (p.col(i) - p.col(j)).norm());
+  return best;
+}
+
+// RVO2's preferred velocity: the unit vector to the goal a second, the goal vector itself within 1.
+Eigen::Vector2d circle_preferred(const Eigen::Vector2d& p, const Eigen::Vector2d& goal) {
+  const Eigen::Vector2d to = goal - p;
+  return 0.25 * (to.squaredNorm() > 1 ? Eigen::Vector2d(to / to.norm()) : to);
+}
+
+CircleSide circle_polywall() {
+  OrcaDef def;
+  def.neighbor_dist = 15;
+  def.max_neighbors = 10;
+  def.time_horizon = 40;
+  def.time_horizon_obst = 40;
+  def.radius = 1.5;
+  def.max_speed = 0.5;
+  Eigen::Matrix2Xd p(2, kCircleAgents), v = Eigen::Matrix2Xd::Zero(2, kCircleAgents), next(2, kCircleAgents);
+  for (int i = 0; i < kCircleAgents; ++i)
+    p.col(i) << 200 * std::cos(i * 2 * M_PI * 0.004), 200 * std::sin(i * 2 * M_PI * 0.004);
+  const Eigen::Matrix2Xd goal = -p;
+  const OrcaObstacles none = prepare_orca_obstacles({});
+  OrcaNeighbourList list;
+  NeighbourGrid grid;
+  OrcaScratch scratch;
+  OrcaCounts counts;
+  CircleSide out;
+  double cpu = 0;
+  const auto arrived = [&] {
+    for (int i = 0; i < kCircleAgents; ++i)
+      if ((p.col(i) - goal.col(i)).squaredNorm() > def.radius * def.radius) return false;
+    return true;
+  };
+  for (; out.steps < kCircleStepLimit && !arrived(); ++out.steps) {
+    const auto t0 = Clock::now();
+    update_orca_list(p, def, 0.0, list, grid);
+    for (int i = 0; i < kCircleAgents; ++i)
+      next.col(i) =
+          orca_velocity(i, p, v, circle_preferred(p.col(i), goal.col(i)), none, def, list, scratch, counts);
+    v = next;
+    p += v;
+    cpu += std::chrono::duration<double>(Clock::now() - t0).count();
+    out.closest = std::min(out.closest, closest_pair(p));
+  }
+  out.ms_per_step = 1e3 * cpu / std::max(out.steps, 1);
+  return out;
+}
+
+CircleSide circle_rvo2() {
+  RVO::RVOSimulator rvo;
+  rvo.setTimeStep(0.25F);
+  rvo.setAgentDefaults(15.0F, 10U, 10.0F, 10.0F, 1.5F, 2.0F);
+  std::vector<RVO::Vector2> goals;
+  for (int i = 0; i < kCircleAgents; ++i) {
+    const float a = static_cast<float>(i) * 2 * static_cast<float>(M_PI) * 0.004F;
+    rvo.addAgent(200.0F * RVO::Vector2(std::cos(a), std::sin(a)));
+    goals.push_back(-rvo.getAgentPosition(i));
+  }
+  CircleSide out;
+  double cpu = 0;
+  Eigen::Matrix2Xd p(2, kCircleAgents);
+  const auto arrived = [&] {
+    for (int i = 0; i < kCircleAgents; ++i)
+      if (RVO::absSq(rvo.getAgentPosition(i) - goals[i]) > 1.5F * 1.5F) return false;
+    return true;
+  };
+  for (; out.steps < kCircleStepLimit && !arrived(); ++out.steps) {
+    for (int i = 0; i < kCircleAgents; ++i) {
+      RVO::Vector2 g = goals[i] - rvo.getAgentPosition(i);
+      if (RVO::absSq(g) > 1.0F) g = RVO::normalize(g);
+      rvo.setAgentPrefVelocity(i, g);
+    }
+    const auto t0 = Clock::now();
+    rvo.doStep();
+    cpu += std::chrono::duration<double>(Clock::now() - t0).count();
+    for (int i = 0; i < kCircleAgents; ++i)
+      p.col(i) << rvo.getAgentPosition(i).x(), rvo.getAgentPosition(i).y();
+    out.closest = std::min(out.closest, closest_pair(p));
+  }
+  out.ms_per_step = 1e3 * cpu / std::max(out.steps, 1);
+  return out;
+}
+
+void print_circle() {
+  const CircleSide pw = circle_polywall(), rvo = circle_rvo2();
+  std::printf("RVO2's Circle (250 agents to their antipodes, one step = 0.25 s)\n");
+  std::printf("  %-34s %16s %16s\n", "", "polywall orca", "RVO2 2.0.3");
+  std::printf("  %-34s %16d %16d\n", "steps until every agent arrived", pw.steps, rvo.steps);
+  std::printf("  %-34s %16.4f %16.4f\n", "closest pair (combined radius 3)", pw.closest, rvo.closest);
+  std::printf("  %-34s %16.4f %16.4f\n\n", "CPU time a step (ms)", pw.ms_per_step, rvo.ms_per_step);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 2 && std::string(argv[1]) == "--circle") {
+    print_circle();
+    return 0;
+  }
   if (argc < 2) {
-    std::fprintf(stderr, "usage: %s SCENARIO...\n", argv[0]);
+    std::fprintf(stderr, "usage: %s [--rounds R] SCENARIO... | --circle\n", argv[0]);
     return 2;
   }
   int rounds = 3, first = 1;
