@@ -71,7 +71,7 @@
     this.colourData = {};
     Object.keys(d.colours || {}).forEach(function (name) {
       var c = d.colours[name];
-      self.colourData[name] = {max: c.max, values: c.values.map(bytes)};
+      self.colourData[name] = {max: c.max, values: c.values.map(function (v) { return v === null ? null : bytes(v); })};
     });
     this.build(root);
     this.reset();
@@ -258,6 +258,7 @@
     var c = this.colourData[this.mode];
     if (!c) return null;
     var values = c.values[variant];
+    if (!values) return null;  // this variant does not hold the mode (a run without the liveness stage)
     for (var k = 0; k < n; ++k) out[k] = Math.min(BANDS - 1, values[f * n + k] * BANDS >> 8);
     return out;
   };
@@ -278,8 +279,8 @@
     this.canvases.forEach(function (c, i) { self.drawVariant(c, i); });
     this.stepLabel.textContent = ' step ' + this.frame * this.d.every + ' / ' + this.d.steps;
     var top = this.mode === 'speed' ? this.speedMax() : this.colourData[this.mode] && this.colourData[this.mode].max;
-    this.legend.textContent = this.mode === 'plain' ? '' : '0 … ' + Number(top).toPrecision(3) +
-      (this.mode === 'speed' ? ' units/step' : '');
+    this.legend.textContent = this.mode === 'plain' ? '' : this.mode === 'deadlock' ? 'dark: free, yellow: deadlocked' :
+      '0 … ' + Number(top).toPrecision(3) + (this.mode === 'speed' ? ' units/step' : '');
   };
 
   Player.prototype.drawVariant = function (c, variant) {

@@ -80,16 +80,12 @@ PlayerData build(const PlayerInput& in, int every, int frames) {
   for (int id : sc.tracked)
     if (id >= 1 && id <= n) tracked.push_back(id);
   d["tracked"] = tracked;
+  // A mode is offered when any variant holds it; a variant without it (a run without the liveness stage
+  // beside one with it) is drawn plain in that mode.
   std::vector<std::string> modes;
-  for (const auto& field : colour_fields(*in.variants.front().second)) {
-    const std::string& name = field.first;  // a plain reference: lambdas may not capture a structured binding
-    bool all = true;
-    for (const auto& v : in.variants) {
-      auto fields = colour_fields(*v.second);
-      all = all && std::any_of(fields.begin(), fields.end(), [&](const auto& f) { return f.first == name; });
-    }
-    if (all) modes.push_back(name);
-  }
+  for (const auto& v : in.variants)
+    for (const auto& field : colour_fields(*v.second))
+      if (std::find(modes.begin(), modes.end(), field.first) == modes.end()) modes.push_back(field.first);
   std::string bytes(static_cast<size_t>(frames) * n * 4, '\0');
   for (const auto& [label, run] : in.variants) {
     for (int f = 0; f < frames; ++f) {
@@ -108,18 +104,25 @@ PlayerData build(const PlayerInput& in, int every, int frames) {
   // Each colour mode: every robot's value per kept frame as a byte, 0 .. 255 for 0 .. the largest value
   // of any variant.
   for (const std::string& mode : modes) {
-    std::vector<const Eigen::MatrixXd*> per_variant;
+    std::vector<const Eigen::MatrixXd*> per_variant;  // null where the variant does not hold the mode
     double top = 0;
-    for (const auto& v : in.variants)
+    for (const auto& v : in.variants) {
+      per_variant.push_back(nullptr);
       for (const auto& [name, m] : colour_fields(*v.second))
         if (name == mode) {
-          per_variant.push_back(m);
+          per_variant.back() = m;
           for (int f = 0; f < frames; ++f)
             top = std::max(top, m->col(f * every / v.second->save_every).maxCoeff());
         }
+    }
+    if (mode == "deadlock") top = 1;  // one scale, deadlocked or not, as polywall render's
     nlohmann::json values = nlohmann::json::array();
     std::string b(static_cast<size_t>(frames) * n, '\0');
     for (size_t v = 0; v < per_variant.size(); ++v) {
+      if (!per_variant[v]) {
+        values.push_back(nullptr);
+        continue;
+      }
       const int save_every = in.variants[v].second->save_every;
       for (int f = 0; f < frames; ++f)
         for (int i = 0; i < n; ++i) {
@@ -149,6 +152,8 @@ std::vector<std::pair<std::string, const Eigen::MatrixXd*>> colour_fields(const 
     out.emplace_back("pressure", &run.pressure);
   if (run.correction.cols() == run.frames() && run.correction.rows() == run.robots() && run.frames() > 0)
     out.emplace_back("correction", &run.correction);
+  if (run.deadlock.cols() == run.frames() && run.deadlock.rows() == run.robots() && run.frames() > 0)
+    out.emplace_back("deadlock", &run.deadlock);
   return out;
 }
 

@@ -26,7 +26,8 @@ struct PlayerInput {
 };
 
 // The per-robot quantities a run holds besides its positions, as the player's colour modes: "pressure"
-// (MPS) and "correction" (the safety filter's |u - u_nom|). A mode is offered when every variant holds it.
+// (MPS), "correction" (the safety filter's |u - u_nom|) and "deadlock" (the liveness stage's 1 where a
+// robot is in an escape). A mode is offered when any variant holds it; the others are drawn plain in it.
 std::vector<std::pair<std::string, const Eigen::MatrixXd*>> colour_fields(const RunResult& run);
 
 // S: the smallest multiple of `save_every` for which `steps` steps of data, `bytes_per_frame` a kept

@@ -74,7 +74,7 @@ class PlanReader {
 // ({"law": "mps", "solver": "central"} is "law mps, solver central"), anything else as compact JSON.
 std::string value_label(const json& v) {
   if (v.is_string()) return v.get<std::string>();
-  if (!v.is_object()) return v.dump();
+  if (!v.is_object() || v.empty()) return v.dump();  // {}: a stage's recommended law, as the file says it
   std::string out;
   for (const auto& [key, value] : v.items())
     out += fmt::format("{}{} {}", out.empty() ? "" : ", ", key,

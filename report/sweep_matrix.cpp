@@ -166,7 +166,7 @@ std::vector<SweepMatrix> sweep_matrices(const SweepData& sweep) {
     const std::vector<std::string> paths = labelled_paths(s);
     auto it = std::find_if(out.begin(), out.end(), [&](const SweepMatrix& m) { return m.axes == paths; });
     if (it == out.end()) {
-      out.push_back(SweepMatrix{paths, std::vector<std::vector<std::string>>(paths.size()), {}, {}, {}});
+      out.push_back(SweepMatrix{"", paths, std::vector<std::vector<std::string>>(paths.size()), {}, {}, {}});
       it = out.end() - 1;
     }
     if (std::find(it->methods.begin(), it->methods.end(), s.method) == it->methods.end())
@@ -194,6 +194,26 @@ std::vector<SweepMatrix> sweep_matrices(const SweepData& sweep) {
           label.push_back(index_of(m.labels[label.size()], study->axes[a].labels[r.cell[a]]));
       m.cells[scenario * m.columns() + column_of(m, method, label)] = &r;
     }
+  }
+  return out;
+}
+
+std::vector<SweepMatrix> readable_slices(const SweepMatrix& m) {
+  if (m.columns() <= kMatrixColumns || m.axes.empty()) return {m};
+  std::vector<SweepMatrix> out;
+  const size_t last = m.axes.size() - 1, width = m.labels[last].size();
+  for (size_t l = 0; l < width; ++l) {
+    SweepMatrix s{m.slice,
+                  {m.axes.begin(), m.axes.begin() + static_cast<std::ptrdiff_t>(last)},
+                  {m.labels.begin(), m.labels.begin() + static_cast<std::ptrdiff_t>(last)},
+                  m.methods,
+                  m.scenarios,
+                  {}};
+    s.slice += (s.slice.empty() ? "" : ", ") + m.axes[last] + " = " + m.labels[last][l];
+    // The last axis runs fastest (column_of): this label's columns are every width-th from l.
+    for (size_t r = 0; r < m.scenarios.size(); ++r)
+      for (size_t c = 0; c < m.columns(); c += width) s.cells.push_back(m.at(r, c + l));
+    for (SweepMatrix& narrower : readable_slices(s)) out.push_back(std::move(narrower));
   }
   return out;
 }

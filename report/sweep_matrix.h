@@ -20,6 +20,7 @@ bool categorical(const SweepStudy& study);
 
 // One matrix: the categorical studies that share the same labelled axes (same paths, same order).
 struct SweepMatrix {
+  std::string slice;                             // "path = label" when this is one slice of a wider one
   std::vector<std::string> axes;                 // the labelled axes' paths, in the studies' order
   std::vector<std::vector<std::string>> labels;  // per axis, its values' labels (first seen first)
   std::vector<Method> methods;                   // in plan order of first appearance
@@ -34,6 +35,13 @@ struct SweepMatrix {
 
 // The matrices of a sweep's categorical studies, in plan order of their first study.
 std::vector<SweepMatrix> sweep_matrices(const SweepData& sweep);
+
+// A matrix holds at most this many columns: 16 cells of a dozen characters fill a 1400-pixel page.
+inline constexpr size_t kMatrixColumns = 16;
+
+// The matrix as slices narrow enough to read: itself when it has kMatrixColumns or fewer columns, else one
+// matrix per label of its last axis (that axis fixed, named in `slice`), sliced again while still too wide.
+std::vector<SweepMatrix> readable_slices(const SweepMatrix& matrix);
 
 // What one cell says.
 enum class CellState { missing, diverged, collision_free, collided, stalled, collided_and_stalled };

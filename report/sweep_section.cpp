@@ -214,11 +214,13 @@ RawSection sweep_section(const SweepData& sweep, AssetStore& store, const std::s
       "when both grids span like factors around the base values.</p>\n";
   // The matrix first: it is the one picture of a categorical sweep, and the headline's row per study
   // would push it a page down.
-  for (const SweepMatrix& m : sweep_matrices(sweep)) {
-    std::string title;
-    for (const std::string& a : m.axes) title += fmt::format(" &times; <code>{}</code>", html_escape(a));
-    out += fmt::format("<h3>Matrix: scenario &times; method{}</h3>\n", title) + sweep_matrix_html(m);
-  }
+  for (const SweepMatrix& whole : sweep_matrices(sweep))
+    for (const SweepMatrix& m : readable_slices(whole)) {
+      std::string title;
+      for (const std::string& a : m.axes) title += fmt::format(" &times; <code>{}</code>", html_escape(a));
+      if (!m.slice.empty()) title += fmt::format(", with <code>{}</code>", html_escape(m.slice));
+      out += fmt::format("<h3>Matrix: scenario &times; method{}</h3>\n", title) + sweep_matrix_html(m);
+    }
   out += "<h3>Headline</h3>\n" + sweep_headline_table(sweep);
 
   const std::string stem = safe_file_name(sweep.name);

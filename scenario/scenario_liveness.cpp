@@ -89,11 +89,6 @@ LivenessDef read_liveness(const JsonReader<json>& rd, const json& j) {
 
 void check_liveness_needs(const JsonReader<json>& rd, const ControlDef& c) {
   if (c.liveness.rule == LivenessRule::none) return;
-  if (c.safety.filter == SafetyFilter::none)
-    rd.fail(
-        "control.liveness",
-        "needs the safety filter (control.safety {\"filter\": \"barrier\"}): it detects a deadlock from the "
-        "filter's active rows");
   if (c.liveness.rule == LivenessRule::field && c.guidance.field != Guidance::harmonic)
     rd.fail("control.liveness.rule",
             "\"field\" needs the navigation field (control.guidance {\"field\": \"harmonic\"})");

@@ -16,8 +16,9 @@ inline constexpr LivenessRule kRecommendedLiveness = LivenessRule::tangent;
 // naming the JSON path of the first value it refuses, and a key that belongs to another rule.
 LivenessDef read_liveness(const JsonReader<nlohmann::json>& rd, const nlohmann::json& j);
 
-// The stage reads the filter's active rows, and the field rule the navigation field: fails, naming
-// control.liveness, when the scenario's control lacks what its rule needs.
+// The field rule reads the navigation field: fails, naming control.liveness.rule, without it. (The stage
+// reads the filter's active rows when the filter is on; without it, only its window's tests can find a
+// deadlock.)
 void check_liveness_needs(const JsonReader<nlohmann::json>& rd, const ControlDef& control);
 
 }  // namespace polywall

@@ -24,6 +24,10 @@ constexpr double kRaySlack = 1e-9;
 // The cone test holds for this many steps running before it counts: one step in the cone is what a robot
 // in a moving queue sees whenever its front neighbour's half of a pair row stops it for that step.
 constexpr int kConeSteps = 10;
+// Windows running without progress down the field before a robot counts as held by its own terms. Measured
+// (docs/liveness.md): one window finds robots that wait at a vertex of the paper's three obstacles and
+// changes their detour by up to 1.3%; five keep it within 0.3%.
+constexpr int kLagWindows = 5;
 
 // Section 3.2's pull along +x, signed: alpha 2 k_g (xg_i - x_i).
 double goal_pull(const LivenessContext& ctx, const Vector2d& p, int i) {
@@ -159,6 +163,18 @@ void open_window(const Vector2d& p, int i, LivenessState& s) {
 // The escape's heading from the binding row's normal n: its tangent on the robot's side.
 Vector2d tangent_of(const Vector2d& n, int side) { return side * Vector2d(-n.y(), n.x()); }
 
+// (b') tangent, for a robot its own terms hold: its nominal input is small (that is the balance), so the
+// escape takes the goal pull's size (or the input's, if larger): along the nearest wall's tangent on its
+// side where a wall lies within wall_range, else down the field (its descent with weight 1), else along d.
+Vector2d balanced_escape(const LivenessContext& ctx, const Vector2d& p, int i, const Vector2d& u_nom,
+                         const Vector2d& normal, int side) {
+  const double size = std::max(u_nom.norm(), std::abs(goal_pull(ctx, p, i)));
+  if (near_wall(ctx, i)) return size * tangent_of(normal, side);
+  Vector2d down = goal_direction(ctx, p, i);
+  if (ctx.field) field_descent(*ctx.field, p.x(), p.y(), down.x(), down.y());
+  return size * down;
+}
+
 // Detection and judgement for robot i at p, from the step before.
 void update_robot(const LivenessContext& ctx, const LivenessDef& def, const Vector2d& p, int i,
                   const Vector2d& own_nominal, const SafetyState& f, LivenessState& s) {
@@ -206,24 +222,27 @@ void update_robot(const LivenessContext& ctx, const LivenessDef& def, const Vect
     open_window(p, i, s);
     return;
   }
-  s.held[i] =
-      f.active_count[i] > 0 && nominal_in_cone(u_nom, f.active_normal.col(i).data(), f.active_count[i])
-          ? s.held[i] + 1
-          : 0;
+  // The filter removed most of its nominal input at this step.
+  const bool removed = move.squaredNorm() < (1 - def.removed) * (1 - def.removed) * u_nom.squaredNorm();
+  // In the cone, and held there: a robot whose nominal input lies in the cone but that still moves (ORCA's
+  // robots, whose input already gives way to the neighbour ahead, follow it at the filter's margin) is in a
+  // moving column, not a deadlock.
+  s.held[i] = f.active_count[i] > 0 && removed &&
+                      nominal_in_cone(u_nom, f.active_normal.col(i).data(), f.active_count[i])
+                  ? s.held[i] + 1
+                  : 0;
   // A robot held by its neighbours alone is in a queue, which moves once its front does: only a wall row
   // makes it a deadlock, or a single neighbour met head-on (its one row's cone is the line between them).
   const bool wall = w >= 0 && !pair_row;
   const bool head_on = pair_row && f.active_count[i] == 1;
-  // The filter removed most of its nominal input at the window's last step.
-  const bool removed = move.squaredNorm() < (1 - def.removed) * (1 - def.removed) * u_nom.squaredNorm();
   const bool held =
       (wall || head_on) && (s.held[i] >= kConeSteps || (wall && window_done && still && removed));
-  // Held by its own terms: its method's terms cancel most of the goal pull (a saddle of the field, a wall
-  // law's push against the pull). No filter row sees it. Only near a wall: in the middle of a crowd the
-  // same balance is a queue waiting for its front.
-  const bool balanced = window_done && still &&
-                        u_nom.norm() < (1 - def.removed) * std::abs(goal_pull(ctx, p, i)) &&
-                        near_wall(ctx, i);
+  // Lagging: its windows ended without progress down the field this many times running, whatever holds it
+  // (its own terms balance it, and no filter row sees that: field-12's saddles, eq. 25's push from a
+  // centre). Several windows, because a robot that waits one window at a vertex of the paper's obstacles
+  // then goes on round it.
+  if (window_done) s.lag[i] = progressed ? 0 : s.lag[i] + 1;
+  const bool balanced = window_done && s.lag[i] >= kLagWindows;
   const bool deadlocked = !past && (held || balanced);
   if (window_done || deadlocked) open_window(p, i, s);
   if (!deadlocked) return;
@@ -236,6 +255,7 @@ void update_robot(const LivenessContext& ctx, const LivenessDef& def, const Vect
   s.timer[i] = def.hold;
   s.flips[i] = 0;
   s.held[i] = 0;
+  s.lag[i] = 0;
   s.ever[i] = 1;
 }
 
@@ -247,6 +267,7 @@ void init_liveness_state(const Matrix2Xd& p, LivenessState& s) {
   s.previous = p;
   s.since.assign(n, 0);
   s.held.assign(n, 0);
+  s.lag.assign(n, 0);
   s.side.assign(n, 0);
   s.timer.assign(n, 0);
   s.flips.assign(n, 0);
@@ -269,7 +290,8 @@ void apply_liveness(const LivenessContext& ctx, const Matrix2Xd& p, int step, co
         u.col(i) = field_rule(ctx, pi, i, u_nom);
         break;
       case LivenessRule::tangent:
-        u.col(i) = tangent_rule(u_nom, tangent_of(s.normal.col(i), s.side[i]));
+        u.col(i) = s.cause[i] == kBalanced ? balanced_escape(ctx, pi, i, u_nom, s.normal.col(i), s.side[i])
+                                           : tangent_rule(u_nom, tangent_of(s.normal.col(i), s.side[i]));
         break;
       case LivenessRule::yield:
         u.col(i) = yield_rule(u_nom, s.normal.col(i), s.cause[i] == kHeldByPair, goal_direction(ctx, pi, i),

@@ -36,6 +36,7 @@ struct LivenessState {
   Eigen::Matrix2Xd previous;  // position of the step before (2 x N)
   std::vector<int> since;     // steps since the window opened (N)
   std::vector<int> held;      // consecutive steps its nominal input lay in its active rows' cone (N)
+  std::vector<int> lag;       // consecutive windows that ended without progress down the field (N)
   // The escape: side 0 when free, else the hand (+1 left of the binding row's normal, -1 right).
   std::vector<signed char> side;  // (N)
   std::vector<int> timer;         // steps left in the hold (N)

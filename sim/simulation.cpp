@@ -86,17 +86,20 @@ Simulation::Simulation(const Scenario& sc, Method method, std::unique_ptr<Nomina
   out_.steps = steps;
   out_.save_every = save_every_;
   if (nominal_->mps()) out_.pressure.resize(sc.swarm.count(), steps / save_every_ + 1);
+  const bool liveness = sc.control.liveness.rule != LivenessRule::none;
   if (sc.control.safety.filter == SafetyFilter::barrier) {
     safety_ = std::make_unique<SafetyState>();
-    const bool liveness = sc.control.liveness.rule != LivenessRule::none;
     init_safety_state(sc.swarm.count(), *safety_, liveness);
-    if (liveness) {
-      liveness_ = std::make_unique<LivenessState>();
-      init_liveness_state(p_, *liveness_);
-      out_.deadlock.setZero(sc.swarm.count(), steps / save_every_ + 1);
-      liveness_context_ = {&sc.control, &lattice_.x_goal, field_.get(), clear_line_x(sc), &ctx_.od};
-    }
     out_.correction.setZero(sc.swarm.count(), steps / save_every_ + 1);
+  }
+  if (liveness) {
+    // Without the filter the stage reads a filter state with no active row, whose u_nom it fills itself:
+    // only its window's tests can then find a deadlock.
+    if (!safety_) init_safety_state(sc.swarm.count(), unfiltered_, true);
+    liveness_ = std::make_unique<LivenessState>();
+    init_liveness_state(p_, *liveness_);
+    out_.deadlock.setZero(sc.swarm.count(), steps / save_every_ + 1);
+    liveness_context_ = {&sc.control, &lattice_.x_goal, field_.get(), clear_line_x(sc), &ctx_.od};
   }
 }
 
@@ -157,8 +160,9 @@ bool Simulation::nominal_input() {
 
 void Simulation::liveness_inputs() {
   for_ranges(&pool_, static_cast<int>(p_.cols()), [&](int, RobotRange r) {
-    apply_liveness(liveness_context_, p_, k_, *safety_, u_, *liveness_, r);
+    apply_liveness(liveness_context_, p_, k_, safety_ ? *safety_ : unfiltered_, u_, *liveness_, r);
   });
+  if (!safety_) unfiltered_.u_nom = u_;  // what the filter would have been handed
   if (k_ % save_every_ == 0) {
     Eigen::MatrixXd& d = out_.deadlock;
     for (Eigen::Index i = 0; i < d.rows(); ++i) d(i, k_ / save_every_) = liveness_->side[i] != 0;

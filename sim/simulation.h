@@ -13,6 +13,7 @@
 #include "sim/nominal_input.h"
 #include "sim/run.h"
 #include "sim/runaway.h"
+#include "sim/safety.h"
 #include "sim/step_pool.h"
 
 namespace polywall {
@@ -108,6 +109,7 @@ class Simulation {
   // the run.
   std::unique_ptr<LivenessState> liveness_;
   LivenessContext liveness_context_;
+  SafetyState unfiltered_;  // the liveness stage without the filter: no active row, u_nom the stage's own
 };
 
 }  // namespace polywall

@@ -84,5 +84,36 @@ TEST(PlayerData, PositionsDecodeToTheTrajectoryWithinHalfAQuantum) {
   EXPECT_EQ(small.every % kSaveEvery, 0);
 }
 
+// The deadlock mode is offered when one variant holds deadlock.npy's frames: that variant's bytes are 255
+// where a robot is in an escape and 0 elsewhere (one scale, as polywall render's), the other's null (drawn
+// plain).
+TEST(PlayerData, TheDeadlockModeIsOfferedForTheVariantsThatHoldIt) {
+  Scenario sc;
+  sc.name = "t";
+  constexpr int kRobots = 2, kFrames = 3;
+  Eigen::MatrixXd frames = Eigen::MatrixXd::Constant(2 * kRobots, kFrames, 1.0);
+  RunResult plain, live;
+  for (RunResult* r : {&plain, &live}) {
+    r->steps = kFrames - 1;
+    r->save_every = 1;
+    r->trajectory = Trajectory(frames);
+  }
+  live.deadlock.setZero(kRobots, kFrames);
+  live.deadlock(1, 2) = 1;  // robot 2 deadlocked at the last frame
+  PlayerInput in{"t", "player-1", &sc, {{"without", &plain}, {"with", &live}}};
+  const std::string js = player_data(in).js;
+  const size_t a = js.find("push(") + 5, b = js.rfind(");");
+  const nlohmann::json j = nlohmann::json::parse(js.substr(a, b - a));
+  ASSERT_TRUE(j["colours"].contains("deadlock"));
+  const nlohmann::json& c = j["colours"]["deadlock"];
+  EXPECT_EQ(c["max"], 1);
+  EXPECT_TRUE(c["values"][0].is_null());
+  const std::string bytes = unbase64(c["values"][1]);
+  ASSERT_EQ(bytes.size(), size_t(kRobots * kFrames));
+  for (int f = 0; f < kFrames; ++f)
+    for (int i = 0; i < kRobots; ++i)
+      EXPECT_EQ(static_cast<std::uint8_t>(bytes[f * kRobots + i]), f == 2 && i == 1 ? 255 : 0) << f << i;
+}
+
 }  // namespace
 }  // namespace polywall::report

@@ -77,9 +77,10 @@ TEST(ScenarioLiveness, BadValuesNameTheirPath) {
       std::string::npos);
 }
 
-TEST(ScenarioLiveness, ItNeedsTheFilterAndTheFieldRuleTheField) {
-  EXPECT_NE(error_of(with_liveness(json::object(), false)).find("control.liveness: needs the safety filter"),
-            std::string::npos);
+TEST(ScenarioLiveness, ItRunsWithoutTheFilterAndTheFieldRuleNeedsTheField) {
+  // Without the filter only the window's tests find a deadlock, but the stage is a valid choice: the safety
+  // matrix crosses it with the filter off.
+  EXPECT_EQ(error_of(with_liveness(json::object(), false)), "");
   EXPECT_NE(error_of(with_liveness({{"rule", "field"}}))
                 .find("control.liveness.rule: \"field\" needs the navigation field"),
             std::string::npos);

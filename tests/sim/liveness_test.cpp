@@ -145,6 +145,38 @@ TEST(Liveness, EveryRuleKeepsTheMargins) {
   }
 }
 
+// A robot its own terms hold: its nominal input is zero (the goal pull balanced by the rest, as at a saddle
+// of the field), no filter row is active, no wall is near: only the window's lag sees it. Without the filter
+// (a filter state with no active row, its u_nom the stage's own, as sim/simulation.cpp keeps it) it is
+// found after kLagWindows windows without progress and escapes down the goal direction at the pull's size.
+TEST(Liveness, ARobotItsOwnTermsHoldIsFoundByItsWindowsAndGetsOut) {
+  ControlDef control;
+  control.liveness.rule = LivenessRule::tangent;
+  Matrix2Xd p(2, 1);
+  p << 0.0, 0.0;
+  const Eigen::VectorXd x_goal = (Eigen::VectorXd(1) << 460.0).finished();
+  const LivenessContext ctx{&control, &x_goal, nullptr, std::numeric_limits<double>::infinity()};
+  SafetyState rowless;
+  init_safety_state(1, rowless, true);
+  LivenessState live;
+  init_liveness_state(p, live);
+  const int lag_windows = 5, until = lag_windows * control.liveness.window;
+  int found = -1;
+  for (int k = 0; k < until + 20; ++k) {
+    Matrix2Xd u = Matrix2Xd::Zero(2, 1);
+    apply_liveness(ctx, p, k, rowless, u, live, {0, 1});
+    rowless.u_nom = u;
+    if (found < 0 && live.side[0] != 0) found = k;
+    p += u;
+  }
+  EXPECT_EQ(found, until);  // the step its fifth window without progress ended
+  EXPECT_TRUE(live.ever[0]);
+  // Twenty steps of escape at the pull's size alpha 2 k_g |x - xg|, along +x.
+  const double pull = control.alpha * 2 * control.k_g * 460.0;
+  EXPECT_NEAR(p(0, 0), 20 * pull, 20 * pull * 1e-3);
+  EXPECT_NEAR(p(1, 0), 0.0, 1e-12);
+}
+
 TEST(Liveness, ThreadsGiveTheSameBits) {
   // 25,600 robots, so that the step splits into parts (sim/simulation.h, kMinRobotsPerThread), the front
   // column against a wall square to their path from the first steps, with a short window so that the stage
