@@ -199,21 +199,35 @@ std::vector<SweepMatrix> sweep_matrices(const SweepData& sweep) {
 }
 
 std::vector<SweepMatrix> readable_slices(const SweepMatrix& m) {
-  if (m.columns() <= kMatrixColumns || m.axes.empty()) return {m};
+  if (m.columns() <= kMatrixColumns) return {m};
   std::vector<SweepMatrix> out;
+  const auto add = [&](const SweepMatrix& s) {
+    for (SweepMatrix& narrower : readable_slices(s)) out.push_back(std::move(narrower));
+  };
+  const auto named = [&](const std::string& what) { return m.slice + (m.slice.empty() ? "" : ", ") + what; };
+  if (m.methods.size() > 1) {  // one table per method first: a method's columns are contiguous
+    const size_t span = m.columns() / m.methods.size();
+    for (size_t k = 0; k < m.methods.size(); ++k) {
+      SweepMatrix s{named(method_name(m.methods[k])), m.axes, m.labels, {m.methods[k]}, m.scenarios, {}};
+      for (size_t r = 0; r < m.scenarios.size(); ++r)
+        for (size_t c = 0; c < span; ++c) s.cells.push_back(m.at(r, k * span + c));
+      add(s);
+    }
+    return out;
+  }
+  if (m.axes.empty()) return {m};
   const size_t last = m.axes.size() - 1, width = m.labels[last].size();
   for (size_t l = 0; l < width; ++l) {
-    SweepMatrix s{m.slice,
+    SweepMatrix s{named(m.axes[last] + " = " + m.labels[last][l]),
                   {m.axes.begin(), m.axes.begin() + static_cast<std::ptrdiff_t>(last)},
                   {m.labels.begin(), m.labels.begin() + static_cast<std::ptrdiff_t>(last)},
                   m.methods,
                   m.scenarios,
                   {}};
-    s.slice += (s.slice.empty() ? "" : ", ") + m.axes[last] + " = " + m.labels[last][l];
     // The last axis runs fastest (column_of): this label's columns are every width-th from l.
     for (size_t r = 0; r < m.scenarios.size(); ++r)
       for (size_t c = 0; c < m.columns(); c += width) s.cells.push_back(m.at(r, c + l));
-    for (SweepMatrix& narrower : readable_slices(s)) out.push_back(std::move(narrower));
+    add(s);
   }
   return out;
 }

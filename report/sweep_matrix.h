@@ -36,11 +36,13 @@ struct SweepMatrix {
 // The matrices of a sweep's categorical studies, in plan order of their first study.
 std::vector<SweepMatrix> sweep_matrices(const SweepData& sweep);
 
-// A matrix holds at most this many columns: 16 cells of a dozen characters fill a 1400-pixel page.
-inline constexpr size_t kMatrixColumns = 16;
+// A table holds at most this many columns: cells of a dozen characters at the matrix's type size, 8 of
+// them beside the scenario names fill a 1400-pixel page (16 took 2211 pixels).
+inline constexpr size_t kMatrixColumns = 8;
 
-// The matrix as slices narrow enough to read: itself when it has kMatrixColumns or fewer columns, else one
-// matrix per label of its last axis (that axis fixed, named in `slice`), sliced again while still too wide.
+// The matrix as tables narrow enough to read: itself when it has kMatrixColumns or fewer columns; else one
+// table per method, then one per label of its last axis (that axis fixed), until each fits. `slice` names
+// what each table fixes ("polygon_wall, control.liveness = none"), in that order.
 std::vector<SweepMatrix> readable_slices(const SweepMatrix& matrix);
 
 // What one cell says.

@@ -218,7 +218,7 @@ RawSection sweep_section(const SweepData& sweep, AssetStore& store, const std::s
     for (const SweepMatrix& m : readable_slices(whole)) {
       std::string title;
       for (const std::string& a : m.axes) title += fmt::format(" &times; <code>{}</code>", html_escape(a));
-      if (!m.slice.empty()) title += fmt::format(", with <code>{}</code>", html_escape(m.slice));
+      if (!m.slice.empty()) title += fmt::format(": <code>{}</code>", html_escape(m.slice));
       out += fmt::format("<h3>Matrix: scenario &times; method{}</h3>\n", title) + sweep_matrix_html(m);
     }
   out += "<h3>Headline</h3>\n" + sweep_headline_table(sweep);

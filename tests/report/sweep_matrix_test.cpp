@@ -143,33 +143,34 @@ TEST(SweepMatrix, WithoutTheBehindColumnNoCellIsStalled) {
   for (size_t c = 0; c < m.columns(); ++c) EXPECT_EQ(cell_state(m.at(0, c)), CellState::collision_free);
 }
 
-// Two methods and four axes of two labels are 32 columns, too wide for a page: two slices of 16, one per
-// label of the last axis, each cell the run of the wide matrix with that label.
-TEST(SweepMatrix, AWideMatrixIsDrawnAsOneSlicePerLabelOfItsLastAxis) {
+// Two methods and four axes of two labels are 32 columns, too wide for a page: a table per method, then
+// per label of the last axis, 8 columns each, each cell the run of the wide matrix in that place.
+TEST(SweepMatrix, AWideMatrixIsDrawnAsATablePerMethodThenPerLabelOfItsLastAxis) {
   SweepMatrix m;
   m.axes = {"control.collision", "control.safety", "control.guidance", "control.liveness"};
   m.labels = {{"gaussian", "mps"}, {"none", "barrier"}, {"straight", "harmonic"}, {"none", "{}"}};
   m.methods = {Method::polygon_wall, Method::potential};
   m.scenarios = {"a", "b"};
   std::vector<SweepRow> rows(m.scenarios.size() * m.columns());
-  for (size_t k = 0; k < rows.size(); ++k) {
-    rows[k].index = static_cast<int>(k);
-    m.cells.push_back(&rows[k]);
-  }
+  for (size_t k = 0; k < rows.size(); ++k) m.cells.push_back(&rows[k]);
   ASSERT_EQ(m.columns(), 32u);
   const std::vector<SweepMatrix> slices = readable_slices(m);
-  ASSERT_EQ(slices.size(), 2u);
-  for (size_t l = 0; l < 2; ++l) {
-    const SweepMatrix& s = slices[l];
-    EXPECT_EQ(s.slice, "control.liveness = " + m.labels[3][l]);
-    EXPECT_EQ(s.axes.size(), 3u);
-    ASSERT_EQ(s.columns(), kMatrixColumns);
-    for (size_t r = 0; r < 2; ++r)
-      for (size_t c = 0; c < s.columns(); ++c) EXPECT_EQ(s.at(r, c), m.at(r, 2 * c + l)) << l << r << c;
-  }
+  ASSERT_EQ(slices.size(), 4u);
+  for (size_t method = 0; method < 2; ++method)
+    for (size_t l = 0; l < 2; ++l) {
+      const SweepMatrix& s = slices[method * 2 + l];
+      EXPECT_EQ(s.slice,
+                std::string(method_name(m.methods[method])) + ", control.liveness = " + m.labels[3][l]);
+      EXPECT_EQ(s.methods, std::vector<Method>{m.methods[method]});
+      EXPECT_EQ(s.axes.size(), 3u);
+      ASSERT_EQ(s.columns(), kMatrixColumns);
+      for (size_t r = 0; r < 2; ++r)
+        for (size_t c = 0; c < s.columns(); ++c)
+          EXPECT_EQ(s.at(r, c), m.at(r, method * 16 + 2 * c + l)) << method << l << r << c;
+    }
   SweepMatrix narrow = slices[0];
   narrow.slice.clear();
-  EXPECT_EQ(readable_slices(narrow).size(), 1u);  // 16 columns fit: itself
+  EXPECT_EQ(readable_slices(narrow).size(), 1u);  // 8 columns fit: itself
 }
 
 }  // namespace
