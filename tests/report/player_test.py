@@ -46,8 +46,20 @@ class PlayerTest(unittest.TestCase):
         runs = os.path.join(WORK, "runs")
         # Runs kept on disk first, so the report reuses them and the test reads the very same positions.
         polywall("run", SCENARIO, "--save-every", str(SAVE_EVERY), "--out", os.path.join(runs, cls.name))
+        # The same scenario as two contenders, without and with the liveness stage (a short window, so that
+        # it finds a robot within the 400 steps): the deadlock mode, offered for the one that holds it.
+        live = read_json(SCENARIO)
+        live["name"] = cls.live_name = live["name"] + "-liveness"
+        live["contenders"] = [{"name": "plain", "method": "polygon_wall"},
+                              {"name": "live", "method": "polygon_wall",
+                               "control": {"safety": {"filter": "barrier"}, "liveness": {"window": 5, "hold": 10}}}]
+        live_file = os.path.join(WORK, "liveness.json")
+        with open(live_file, "w") as f:
+            json.dump(live, f)
+        polywall("run", live_file, "--save-every", str(SAVE_EVERY), "--out", os.path.join(runs, cls.live_name))
+        cls.deadlock = np.load(os.path.join(runs, cls.live_name, "live", "deadlock.npy"))
         cls.report = os.path.join(WORK, "report")
-        polywall("report", SCENARIO, MPS_SCENARIO, "--runs", runs, "--out", cls.report, "--no-video")
+        polywall("report", SCENARIO, MPS_SCENARIO, live_file, "--runs", runs, "--out", cls.report, "--no-video")
         cls.npy = {m: np.load(os.path.join(runs, cls.name, m, "trajectory.npy")) for m in ("potential", "polygon_wall")}
         cls.chromium = Chromium(1400, 1000)
         cls.chromium.open("file://" + os.path.abspath(os.path.join(cls.report, "index.html")))
@@ -102,7 +114,8 @@ class PlayerTest(unittest.TestCase):
         return int(np.argmin(np.hypot(p[:, 0] - xy[0], p[:, 1] - xy[1]))) + 1
 
     def test_1_one_player_per_scenario_and_the_modes_the_runs_hold(self):
-        self.assertEqual(sorted(self.js("Object.keys(window.polywall.players)")), sorted([self.name, self.mps_name]))
+        self.assertEqual(sorted(self.js("Object.keys(window.polywall.players)")),
+                         sorted([self.name, self.mps_name, self.live_name]))
         s = self.state()
         self.assertEqual(s["variants"], ["potential", "polygon_wall"])
         self.assertEqual(s["modes"], ["plain", "speed"])
@@ -195,6 +208,22 @@ class PlayerTest(unittest.TestCase):
         self.assertGreater(s["step"], 0)
         self.js("new Promise(function (r) { setTimeout(r, 300); })")
         self.assertEqual(self.state()["step"], s["step"])
+
+    def test_6_the_deadlock_mode_colours_who_is_deadlocked(self):
+        p = "window.polywall.players[%s]" % json.dumps(self.live_name)
+        s = self.js(p + ".state()")
+        self.assertEqual(s["variants"], ["plain", "live"])
+        self.assertIn("deadlock", s["modes"])
+        self.js(p + ".modeSelect.value = 'deadlock'; " + p + ".modeSelect.dispatchEvent(new Event('change'))")
+        frame, robot = (int(v[0]) for v in np.nonzero(self.deadlock))  # the first kept frame with one (frames x N)
+        self.js(p + ".seek(%d)" % (frame * SAVE_EVERY))
+        self.assertIsNone(self.js(p + ".bands(0)"), "the contender without the stage is drawn plain")
+        bands = self.js("Array.from(%s.bands(1))" % p)
+        held = {i for i, b in enumerate(bands) if b > 0}
+        self.assertEqual(held, set(int(i) for i in np.nonzero(self.deadlock[frame])[0]))
+        self.assertIn(robot, held)
+        self.assertEqual(bands[robot], 31, "deadlocked: the colour map's bright end")
+        self.assertIn("deadlocked", self.js(p + ".legend.textContent"))
 
     def test_9_no_network_and_a_clean_console(self):
         self.js(self.p + ".modeSelect.value = 'speed'; " + self.p + ".modeSelect.dispatchEvent(new Event('change'))")
