@@ -63,35 +63,12 @@ void true_size_swarm(Renderer::Impl& r, const Scene& scene, const RunResult& run
   }
 }
 
-// The smallest share of the font a title beside the scale bar may shrink to.
-constexpr double kMinTitleSize = 0.8;
-
-// A title in its panel's top band shares it with the scale bar: where a long one (a contender's name in a
-// panel a fifth of the page wide) would reach the bar's label, it is set smaller, so the two keep a gap
-// of half a font height; where even that is too small to read, the panel leaves its scale bar out and
-// the title takes the band (every panel of a grid's row, and of the rows below, is at one scale, and
-// their bars show it). A title that fits keeps its size, and so every image it already fitted.
-void fit_title(Renderer::Impl& r, PanelText& text) {
-  const double f = r.font();
-  const double gap = 0.5 * f;
-  const double wide = r.overlay.title_width(text.title, f);
-  const double beside = text.camera.width - r.overlay.scale_bar_width(text.camera, f) - gap;
-  if (wide <= beside || wide <= 0) return;
-  if (wide * kMinTitleSize <= beside) {
-    text.title_size = std::floor(beside / wide * 100) / 100;
-    return;
-  }
-  text.scale_bar = false;
-  const double alone = text.panel.left + text.panel.width - text.camera.left - gap;
-  text.title_size = std::min(1.0, std::floor(alone / wide * 100) / 100);
-}
-
 void zoom_swarm_panel(Renderer::Impl& r, Frame& f, const Scene& scene, const RunResult& run, int step,
                       const PixelRect& panel, const std::string& title) {
   check_step(run, step);
   const Camera c = panel_camera(*scene.zoom, panel, r.font());
   PanelText text{panel, c, title, {}, std::nullopt};
-  fit_title(r, text);
+  r.fit_title(text);
   r.obstacles(scene, c);
   for (size_t k = 0; k < scene.scenario->tracked.size(); ++k)
     tracked_path(r, run, scene.scenario->tracked[k], step, c, tracked_colour(k),
@@ -149,7 +126,7 @@ Frame Renderer::grid(const Scene& scene, const std::vector<int>& steps) {
                                 : row == 0 ? run_name(run)
                                            : fmt::format("step {}", steps[size_t(row)]);
       r.swarm_panel(f, scene, run, steps[size_t(row)], {i * full_w, top, full_w, h}, title);
-      fit_title(r, r.texts.back());
+      r.fit_title(r.texts.back());
     }
     if (!scene.zoom) continue;
     for (int i = 0; i < n; ++i) {
@@ -190,7 +167,7 @@ Frame Renderer::trajectories_zoom(const Scene& scene) {
     const Camera c = panel_camera(*scene.zoom, panel, r.font());
     PanelText text{
         panel, c, wrap ? run_name(run) : fmt::format("{} · paths", run_name(run)), {}, std::nullopt};
-    fit_title(r, text);
+    r.fit_title(text);
     r.paths(scene, run, c, text, false);
     r.obstacles(scene, c);
     for (size_t k = 0; k < scene.scenario->tracked.size(); ++k)

@@ -25,6 +25,30 @@ Frame Renderer::snapshot(const Scene& scene, size_t run, int step) {
   return f;
 }
 
+// The smallest share of the font a title beside the scale bar may shrink to.
+constexpr double kMinTitleSize = 0.8;
+
+// A title in its panel's top band shares it with the scale bar: where a long one (a contender's name in a
+// grid's panel a fifth of the page wide, or in one of six side-by-side panels) would reach the bar's
+// label, it is set smaller, so the two keep a gap of half a font height; where even that is too small to
+// read, the panel leaves its scale bar out and the title takes the band (a grid's panels, and a frame's,
+// are at one scale: another panel's bar, and the axes' ticks, show it). A title that fits keeps its size,
+// and so every image it already fitted. The grid and the side-by-side frames both call this one.
+void Renderer::Impl::fit_title(PanelText& text) {
+  const double f = font();
+  const double gap = 0.5 * f;
+  const double wide = overlay.title_width(text.title, f);
+  const double beside = text.camera.width - overlay.scale_bar_width(text.camera, f) - gap;
+  if (wide <= beside || wide <= 0) return;
+  if (wide * kMinTitleSize <= beside) {
+    text.title_size = std::floor(beside / wide * 100) / 100;
+    return;
+  }
+  text.scale_bar = false;
+  const double alone = text.panel.left + text.panel.width - text.camera.left - gap;
+  text.title_size = std::min(1.0, std::floor(alone / wide * 100) / 100);
+}
+
 Frame Renderer::side_by_side(const Scene& scene, int step) {
   if (scene.runs.empty()) throw RenderError("a side-by-side frame needs at least one run");
   Frame f = impl_->begin(scene, "side_by_side", width(), height());
@@ -32,6 +56,7 @@ Frame Renderer::side_by_side(const Scene& scene, int step) {
   for (size_t i = 0; i < scene.runs.size(); ++i) {
     const RunResult& r = *scene.runs[i];
     impl_->swarm_panel(f, scene, r, step, panels[i], fmt::format("{} · step {}", run_name(r), step));
+    impl_->fit_title(impl_->texts.back());
   }
   impl_->finish(f);
   return f;

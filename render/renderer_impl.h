@@ -265,6 +265,9 @@ struct Renderer::Impl {
     }
   }
 
+  // Sets a long title smaller, or leaves the panel's scale bar out, so it fits its panel (renderer.cpp).
+  void fit_title(PanelText& text);
+
   void swarm_panel(Frame& f, const Scene& scene, const RunResult& run, int step, const PixelRect& panel,
                    std::string title) {
     check_step(run, step);

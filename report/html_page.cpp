@@ -51,6 +51,8 @@ table.summary { font-size: 0.74em; }
 table.summary th, table.summary td { padding: 2px 2px; }
 table.summary tbody th { font-weight: normal; white-space: nowrap; }
 table.summary tr.family > * { border-top: 3px solid #888; }
+table.by-run tbody { border-top: 2px solid #888; } table.by-run tbody.family { border-top-width: 4px; }
+table.by-run th[scope=rowgroup] { white-space: normal; } table.by-run a.thumbs { flex-wrap: wrap; width: 210px; }
 a.thumbs { display: flex; gap: 3px; margin-top: 3px; }
 a.thumbs img { border: 1px solid #e4e4e4; }
 h2 .filter { font-size: 0.7em; font-weight: normal; color: #fff; background: #0072b2; padding: 1px 8px;
@@ -263,8 +265,9 @@ std::string html_page(const std::vector<ScenarioSection>& sections, const PhaseT
   if (sections.size() > 1)
     // Scrolled on its own when wider than the page (the filter's columns on a narrow window).
     out += "<section id=\"summary\">\n<h2>Summary across scenarios</h2>\n<div class=\"mx-wrap\">" +
-           summary_table(sections) + "</div>\n<p>" + std::string(named ? "Each contender" : "Each method") +
-           " in its own column; red: collisions, stuck robots or robots behind; ✓: the "
+           summary_table(sections) + "</div>\n<p>" +
+           std::string(named ? "Each contender in its own row" : "Each method in its own column") +
+           "; red: collisions, stuck robots or robots behind; ✓: the "
            "better value. "
            "\"never\": some robot was not past the obstacles by the last step. A row's pictures lead to its "
            "section. The same figures are in <a href=\"report.json\">report.json</a>.</p>\n</section>\n";

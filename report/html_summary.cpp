@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <numeric>
 
+#include "report/contender_style.h"
 #include "report/html_tables.h"
 #include "report/html_text.h"
 #include "scenario/names.h"
@@ -64,24 +65,16 @@ const RunResult* run_of(const Runs& runs, const std::string& name) {
   return nullptr;
 }
 
-// The page's run columns: the methods the sections ran, as before, when no scenario names contenders;
-// else every run's name, in the order they first appear.
+// The page's run columns without contenders: the methods some section ran, in kAllMethods order (a
+// method no scenario defines gets no column).
 std::vector<std::string> run_columns(const std::vector<ScenarioSection>& sections) {
   std::vector<std::string> out;
-  bool named = false;
-  for (const ScenarioSection& s : sections) named = named || s.scenario->named_contenders;
-  if (!named) {  // the methods some section ran, in kAllMethods order
-    for (Method m : kAllMethods)
-      for (const ScenarioSection& s : sections)
-        if (run_of(s.runs, method_name(m))) {
-          out.emplace_back(method_name(m));
-          break;
-        }
-    return out;
-  }
-  for (const ScenarioSection& s : sections)
-    for (const RunResult* r : s.runs)
-      if (std::find(out.begin(), out.end(), run_name(*r)) == out.end()) out.push_back(run_name(*r));
+  for (Method m : kAllMethods)
+    for (const ScenarioSection& s : sections)
+      if (run_of(s.runs, method_name(m))) {
+        out.emplace_back(method_name(m));
+        break;
+      }
   return out;
 }
 
@@ -132,6 +125,19 @@ bool any_mps(const std::vector<ScenarioSection>& sections) {
   return false;
 }
 
+// A metric applies to a section when it does to its scenario or, with contenders, to a contender's own
+// scenario (a contender may run the filter where the scenario's control does not).
+bool applies_to_section(const MetricDef& def, const ScenarioSection& s) {
+  const Scenario& sc = *s.scenario;
+  if (metric_applies(def, sc)) return true;
+  if (!sc.named_contenders) return false;
+  for (const RunResult* r : s.runs)
+    if (const Contender* c = find_contender(sc, r->contender);
+        c && c->simulated() && metric_applies(def, contender_scenario(sc, *c)))
+      return true;
+  return false;
+}
+
 // The columns of the page: every one whose metric exists, the filter's only when a scenario has it.
 std::vector<std::pair<const SummaryColumn*, const MetricDef*>> shown_columns(
     const std::vector<ScenarioSection>& sections) {
@@ -140,7 +146,7 @@ std::vector<std::pair<const SummaryColumn*, const MetricDef*>> shown_columns(
     const MetricDef* def = find_metric(c.key);
     if (!def) continue;
     bool shown = !std::string_view(c.key).starts_with("safety.");
-    for (const ScenarioSection& s : sections) shown = shown || metric_applies(*def, *s.scenario);
+    for (const ScenarioSection& s : sections) shown = shown || applies_to_section(*def, s);
     if (shown) out.emplace_back(&c, def);
   }
   return out;
@@ -152,10 +158,83 @@ bool any_filter(const std::vector<ScenarioSection>& sections) {
   return false;
 }
 
-// The methods any section ran, in kAllMethods order: a method no scenario defines gets no column.
-}  // namespace
+// A name may break after an underscore or a hyphen, so a narrow column holds a long name.
+std::string breakable(const std::string& name) {
+  std::string text = html_escape(name);
+  for (const char* mark : {"_", "-"})
+    for (size_t at = text.find(mark); at != std::string::npos; at = text.find(mark, at + 6))
+      text.insert(at + 1, "<wbr>");
+  return text;
+}
 
-std::string summary_table(const std::vector<ScenarioSection>& sections) {
+// The control a run ran with: its contender's patched one; the scenario's without contenders, or for a
+// contender read from the user's own files (nullptr: polywall does not know its stages).
+const ControlDef* run_control(const Scenario& sc, const RunResult& r) {
+  if (!sc.named_contenders) return &sc.control;
+  const Contender* c = find_contender(sc, r.contender);
+  if (!c) return &sc.control;
+  return c->simulated() ? &c->control : nullptr;
+}
+
+// Whether some run of the page runs with `pred` of its control true.
+template <class Pred>
+bool any_run(const std::vector<ScenarioSection>& sections, Pred pred) {
+  for (const ScenarioSection& s : sections)
+    for (const RunResult* r : s.runs)
+      if (const ControlDef* c = run_control(*s.scenario, *r); c && pred(*c)) return true;
+  return false;
+}
+
+// With contenders: a row per scenario and contender, a column per metric, so six contenders of nine
+// metrics stay as wide as nine columns rather than fifty-four. The scenario's cell spans its contenders'
+// rows; each scenario is one row group. Law and filter are each contender's own.
+std::string by_contender_table(const std::vector<ScenarioSection>& sections) {
+  const bool laws =
+      any_run(sections, [](const ControlDef& c) { return c.collision.law == CollisionLaw::mps; });
+  const bool filters =
+      any_run(sections, [](const ControlDef& c) { return c.safety.filter != SafetyFilter::none; });
+  const auto columns = shown_columns(sections);
+  std::string out = "<table class=\"summary by-run\">\n<thead>\n<tr><th scope=\"col\">scenario</th>";
+  out += "<th scope=\"col\">contender</th>";
+  if (laws) out += "<th scope=\"col\">robot–robot law</th>";
+  if (filters) out += "<th scope=\"col\">safety filter</th>";
+  for (const auto& [c, def] : columns)
+    out += fmt::format("<th scope=\"col\">{}</th>", html_escape(c->heading));
+  out += "</tr>\n</thead>\n";
+  std::vector<size_t> order(sections.size());
+  std::iota(order.begin(), order.end(), 0);
+  if (laws || filters) order = rows_by_family(sections);
+  for (size_t row = 0; row < order.size(); ++row) {
+    const size_t i = order[row];
+    const ScenarioSection& s = sections[i];
+    const bool family_start =
+        row == 0 || family_of(*sections[order[row - 1]].scenario) != family_of(*s.scenario);
+    out += (laws || filters) && family_start ? "<tbody class=\"family\">\n" : "<tbody>\n";
+    for (size_t k = 0; k < s.runs.size(); ++k) {
+      const RunResult& r = *s.runs[k];
+      out += "<tr>";
+      if (k == 0)
+        out += fmt::format("<th scope=\"rowgroup\" rowspan=\"{}\"><a href=\"#{}\">{}</a><br>{}</th>",
+                           s.runs.size(), html_escape(section_anchor(i)), html_escape(s.scenario->name),
+                           thumbnails(s, section_anchor(i)));
+      out += fmt::format("<th scope=\"row\" class=\"{}\">{}</th>", run_class(*s.scenario, r, k),
+                         breakable(run_name(r)));
+      const ControlDef* control = run_control(*s.scenario, r);
+      if (laws)
+        out += fmt::format("<td>{}</td>",
+                           control ? html_escape(collision_label(control->collision)) : "its own");
+      if (filters)
+        out += fmt::format("<td>{}</td>", control ? safety_filter_name(control->safety.filter) : "its own");
+      for (const auto& [c, def] : columns) out += cell(*def, &r, s.runs);
+      out += "</tr>\n";
+    }
+    out += "</tbody>\n";
+  }
+  return out + "</table>\n";
+}
+
+// Without contenders: a row per scenario, each metric's methods in adjacent columns, as it always was.
+std::string by_scenario_table(const std::vector<ScenarioSection>& sections) {
   // With the MPS pressure in the page, a column names each row's collision law.
   // With the safety filter in the page, likewise a column names each row's filter.
   const bool laws = any_mps(sections), filters = any_filter(sections);
@@ -164,21 +243,11 @@ std::string summary_table(const std::vector<ScenarioSection>& sections) {
   if (filters) head1 += "<th scope=\"col\" rowspan=\"2\">safety filter</th>";
   const auto columns = shown_columns(sections);
   const std::vector<std::string> runs = run_columns(sections);
-  bool named = false;
-  for (const ScenarioSection& s : sections) named = named || s.scenario->named_contenders;
   for (const auto& [c, def] : columns) {
     head1 +=
         fmt::format("<th scope=\"colgroup\" colspan=\"{}\">{}</th>", runs.size(), html_escape(c->heading));
-    for (size_t k = 0; k < runs.size(); ++k) {
-      // A name may break after an underscore or a hyphen: twenty columns must fit the page.
-      std::string text = html_escape(runs[k]);
-      for (const char* mark : {"_", "-"})
-        for (size_t at = text.find(mark); at != std::string::npos; at = text.find(mark, at + 6))
-          text.insert(at + 1, "<wbr>");
-      const std::optional<Method> m = parse_method(runs[k]);
-      head2 += fmt::format("<th scope=\"col\" class=\"{}\">{}</th>",
-                           !named && m ? fmt::format("m-{}", runs[k]) : fmt::format("c-{}", k % 7), text);
-    }
+    for (const std::string& run : runs)
+      head2 += fmt::format("<th scope=\"col\" class=\"m-{}\">{}</th>", run, breakable(run));
   }
   std::string out =
       "<table class=\"summary\">\n<thead>\n" + head1 + "</tr>\n" + head2 + "</tr>\n</thead>\n<tbody>\n";
@@ -201,6 +270,14 @@ std::string summary_table(const std::vector<ScenarioSection>& sections) {
     out += "</tr>\n";
   }
   return out + "</tbody>\n</table>\n";
+}
+
+}  // namespace
+
+std::string summary_table(const std::vector<ScenarioSection>& sections) {
+  for (const ScenarioSection& s : sections)
+    if (s.scenario->named_contenders) return by_contender_table(sections);
+  return by_scenario_table(sections);
 }
 
 std::string report_json(const std::vector<ScenarioSection>& sections) {

@@ -23,7 +23,9 @@ extern const std::vector<SummaryColumn> kSummaryColumns;
 // When a scenario uses the MPS pressure, a column names each row's robot-robot law, and when one uses the
 // safety filter, a column names each row's filter; scenarios that differ only in those (the Gaussian, mps
 // central, mps distributed; the filter off and on) are grouped in adjacent rows. The filter's own metrics
-// get columns only when a scenario of the page has the filter.
+// get columns only when a scenario of the page has the filter. A page with contenders has a row per
+// scenario and contender instead (the scenario's cell spanning its contenders' rows) and a column per
+// metric, so six contenders fit a 1400-pixel page; the law and filter columns are then each contender's.
 std::string summary_table(const std::vector<ScenarioSection>& sections);
 
 // report.json: {"scenarios": [{"name", "file", "hash", "section", "methods": {METHOD: {KEY: value}}}]},

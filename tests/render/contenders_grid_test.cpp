@@ -115,6 +115,40 @@ TEST_P(ContendersGrid, ALongNameKeepsClearOfTheScaleBar) {
   EXPECT_TRUE(std::includes(short_ink.begin(), short_ink.end(), bar.begin(), bar.end()));
 }
 
+// The same fit in a side-by-side frame of six (render --side-by-side, the report's video): a long name in
+// the first panel is set smaller or takes the band alone, so it stays in its panel and leaves the gap
+// before the next panel's title blank, as a short name does.
+TEST_P(ContendersGrid, ALongNameStaysInItsSideBySidePanel) {
+  std::unique_ptr<Renderer> wide;
+  try {
+    wide = std::make_unique<Renderer>(GetParam(), 1280, 720);
+  } catch (const RenderError& e) {
+    GTEST_SKIP() << e.what();
+  }
+  Scenario s = small_scenario();
+  s.named_contenders = true;
+  const auto frame_with = [&](const std::string& first) {
+    std::vector<RunResult> runs = named_runs(6);
+    runs[0].contender = first;
+    std::vector<const RunResult*> ptrs;
+    for (const RunResult& r : runs) ptrs.push_back(&r);
+    return wide->side_by_side(make_scene(s, ptrs), 10);
+  };
+  for (const std::string name : {"c0", "pw-mps-safe-guided-and-a-long-name"}) {
+    SCOPED_TRACE(name);
+    const Frame f = frame_with(name);
+    const nlohmann::json panels = nlohmann::json::parse(sidecar_json(f))["panels"];
+    ASSERT_EQ(panels.size(), 6u);
+    const Camera first = camera_from_json(panels[0]["transform"]),
+                 next = camera_from_json(panels[1]["transform"]);
+    int inked = 0;  // in the title band, between the first plot's right edge (and its frame) and the next's
+    for (int x = first.left + first.width + 8; x < next.left - 1; ++x)
+      for (int y = 0; y < std::min(first.top, next.top) - 3; ++y)
+        inked += colour_near(f.image.at(x, y), kBackground) ? 0 : 1;
+    EXPECT_EQ(inked, 0);
+  }
+}
+
 TEST_P(ContendersGrid, TheSharedPanelColoursEachContenderByItsPlace) {
   Scenario s = small_scenario();
   s.named_contenders = true;

@@ -22,6 +22,7 @@ POLYWALL, WORK, SMALL = sys.argv[1:4]
 ROBOT = (0x1F, 0x56, 0xA0)  # player.js COLOURS.robot, the plain colour
 DARK = 128                  # a channel below this on every channel: the note's text (COLOURS.outline, #404040)
 NOTE_PIXELS = 10            # dark pixels that make a note, where the top-left corner is otherwise page
+SUBPIXEL = 1.0              # px: layout rounding, not a table past the page
 
 FOUR = [
     {"name": "polygon_wall"},
@@ -111,6 +112,23 @@ class ContendersPlayerTest(unittest.TestCase):
             s = self.js(self.player(name) + ".state()")
             self.assertEqual(s["variants"], [c["name"] for c in contenders])
             self.assertEqual(s["modes"], ["plain", "speed", "correction", "pressure"], name)
+
+    def test_every_table_fits_the_page(self):
+        """Six contenders on a 1400-pixel-wide page: no table (the summary, the metrics, the parameters,
+        the contenders) reaches past the body's content box, not even inside a box that scrolls it, and the
+        page does not scroll sideways."""
+        body, over, page = self.js("""(function () {
+            var b = document.body, s = getComputedStyle(b), r = b.getBoundingClientRect();
+            var right = r.right - parseFloat(s.paddingRight), over = [];
+            document.querySelectorAll('table').forEach(function (t) {
+              var q = t.getBoundingClientRect();
+              if (q.right > right + %g) over.push([t.className, Math.round(q.right)]);
+            });
+            return [right, over, document.documentElement.scrollWidth - innerWidth];
+        })()""" % SUBPIXEL)
+        self.assertGreater(self.js("document.querySelectorAll('table.summary').length"), 0)
+        self.assertEqual(over, [], "tables wider than the page's %d px" % body)
+        self.assertLessEqual(page, 0)
 
     def test_play_is_clicked_and_every_contender_follows(self):
         for name, contenders in self.files:

@@ -97,7 +97,7 @@ TEST(ContendersTable, HasAColumnPerContenderInOrder) {
   EXPECT_NE(t.find("safety filter"), std::string::npos) << t;
 }
 
-TEST(ContendersSummary, ColumnsAndReportJsonAreByContender) {
+TEST(ContendersSummary, RowsAndReportJsonAreByContender) {
   const Scenario sc = four_contenders();
   const RunResult a = contender_run("polygon_wall", Method::polygon_wall, 6, 1.0030);
   const RunResult b = contender_run("pw-safe", Method::polygon_wall, 0, 1.0020);
@@ -107,6 +107,27 @@ TEST(ContendersSummary, ColumnsAndReportJsonAreByContender) {
   const std::string table = summary_table({s});
   EXPECT_NE(table.find(">pw-<wbr>safe</th>"), std::string::npos) << table;
   EXPECT_EQ(table.find("potential"), std::string::npos) << table;  // no empty column of a method
+  // A row per contender under one scenario cell, a column per metric: as wide with six as with two.
+  EXPECT_NE(table.find("<th scope=\"rowgroup\" rowspan=\"2\"><a href=\"#scenario-1\">four</a>"),
+            std::string::npos)
+      << table;
+  const auto count = [&](const std::string& what) {
+    size_t n = 0;
+    for (size_t at = table.find(what); at != std::string::npos; at = table.find(what, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count("<tr>"), 3u);  // the head's and a row per contender
+  EXPECT_EQ(count(">mean detour</th>"), 1u);
+  EXPECT_LT(table.find("class=\"c-0\">polygon_<wbr>wall</th>"),
+            table.find("class=\"c-1\">pw-<wbr>safe</th>"));
+  // Each contender's own filter, and its own filter's metric: pw-safe runs it, polygon_wall does not.
+  const size_t safe_row = table.find("pw-<wbr>safe</th>");
+  EXPECT_LT(table.find("<td>none</td>"), safe_row);
+  EXPECT_GT(table.find("<td>barrier</td>"), safe_row);
+  EXPECT_NE(table.find("filter&#39;s changed robot-steps</th>"), std::string::npos) << table;
+  // Best values are marked among the scenario's contenders, as in the metrics table.
+  const size_t safe_detour = table.find("1.002 <span class=\"mark\"");
+  EXPECT_GT(safe_detour, safe_row) << table;
   const nlohmann::json j = nlohmann::json::parse(report_json({s}));
   const nlohmann::json& one = j["scenarios"][0];
   ASSERT_EQ(one["contenders"].size(), 2u);
