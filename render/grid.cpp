@@ -68,6 +68,7 @@ void zoom_swarm_panel(Renderer::Impl& r, Frame& f, const Scene& scene, const Run
   check_step(run, step);
   const Camera c = panel_camera(*scene.zoom, panel, r.font());
   PanelText text{panel, c, title, {}, std::nullopt};
+  r.fit_title(text);
   r.obstacles(scene, c);
   for (size_t k = 0; k < scene.scenario->tracked.size(); ++k)
     tracked_path(r, run, scene.scenario->tracked[k], step, c, tracked_colour(k),
@@ -125,6 +126,7 @@ Frame Renderer::grid(const Scene& scene, const std::vector<int>& steps) {
                                 : row == 0 ? run_name(run)
                                            : fmt::format("step {}", steps[size_t(row)]);
       r.swarm_panel(f, scene, run, steps[size_t(row)], {i * full_w, top, full_w, h}, title);
+      r.fit_title(r.texts.back());
     }
     if (!scene.zoom) continue;
     for (int i = 0; i < n; ++i) {
@@ -165,6 +167,7 @@ Frame Renderer::trajectories_zoom(const Scene& scene) {
     const Camera c = panel_camera(*scene.zoom, panel, r.font());
     PanelText text{
         panel, c, wrap ? run_name(run) : fmt::format("{} · paths", run_name(run)), {}, std::nullopt};
+    r.fit_title(text);
     r.paths(scene, run, c, text, false);
     r.obstacles(scene, c);
     for (size_t k = 0; k < scene.scenario->tracked.size(); ++k)

@@ -6,19 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "scenario/scenario.h"
-#include "sweep/axes.h"
+#include "sweep/study.h"
 
 namespace polywall::sweep {
-
-struct Study {
-  std::string name;  // sim/names.h's rule, unique in the sweep
-  Method method = Method::polygon_wall;
-  std::string base_file;   // absolute path of the study's scenario file
-  nlohmann::json base;     // that scenario's JSON with the sweep's overrides applied
-  std::string scenario;    // the base scenario's name (its "name", or the file's stem)
-  std::vector<Axis> axes;  // the first varies slowest
-};
 
 struct SweepDef {
   std::string name;  // sim/names.h's rule: names the default folder out/sweeps/<name>

@@ -89,7 +89,9 @@ TEST(SweepMatrix, RowsAreScenariosColumnsMethodTimesEachAxis) {
   const SweepMatrix& m = ms[0];
   EXPECT_EQ(m.axes, (std::vector<std::string>{"control.collision", "control.safety"}));
   EXPECT_EQ(m.labels[1], (std::vector<std::string>{"none", "filter barrier"}));
-  EXPECT_EQ(m.methods, (std::vector<Method>{Method::polygon_wall, Method::potential}));
+  EXPECT_EQ(m.groups, (std::vector<std::string>{"polygon_wall", "potential"}));
+  EXPECT_EQ(m.group_methods, (std::vector<Method>{Method::polygon_wall, Method::potential}));
+  EXPECT_FALSE(m.by_contender);
   EXPECT_EQ(m.scenarios, (std::vector<std::string>{"a", "b"}));
   ASSERT_EQ(m.columns(), 8u);
   for (size_t method = 0; method < 2; ++method)
@@ -149,7 +151,8 @@ TEST(SweepMatrix, AWideMatrixIsDrawnAsATablePerMethodThenPerLabelOfItsLastAxis) 
   SweepMatrix m;
   m.axes = {"control.collision", "control.safety", "control.guidance", "control.liveness"};
   m.labels = {{"gaussian", "mps"}, {"none", "barrier"}, {"straight", "harmonic"}, {"none", "{}"}};
-  m.methods = {Method::polygon_wall, Method::potential};
+  m.groups = {"polygon_wall", "potential"};
+  m.group_methods = {Method::polygon_wall, Method::potential};
   m.scenarios = {"a", "b"};
   std::vector<SweepRow> rows(m.scenarios.size() * m.columns());
   for (size_t k = 0; k < rows.size(); ++k) m.cells.push_back(&rows[k]);
@@ -159,9 +162,9 @@ TEST(SweepMatrix, AWideMatrixIsDrawnAsATablePerMethodThenPerLabelOfItsLastAxis) 
   for (size_t method = 0; method < 2; ++method)
     for (size_t l = 0; l < 2; ++l) {
       const SweepMatrix& s = slices[method * 2 + l];
-      EXPECT_EQ(s.slice,
-                std::string(method_name(m.methods[method])) + ", control.liveness = " + m.labels[3][l]);
-      EXPECT_EQ(s.methods, std::vector<Method>{m.methods[method]});
+      EXPECT_EQ(s.slice, m.groups[method] + ", control.liveness = " + m.labels[3][l]);
+      EXPECT_EQ(s.groups, std::vector<std::string>{m.groups[method]});
+      EXPECT_EQ(s.group_methods, std::vector<Method>{m.group_methods[method]});
       EXPECT_EQ(s.axes.size(), 3u);
       ASSERT_EQ(s.columns(), kMatrixColumns);
       for (size_t r = 0; r < 2; ++r)
