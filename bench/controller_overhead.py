@@ -1,11 +1,24 @@
-"""What a Python controller costs polywall a step, besides the controller itself: simulate(controller=f)
-with an f that returns a preallocated array, on the paper's diamond (N = 1600), timed per step, less f's
-own time measured inside it; beside polygon_wall's own step on the same machine.
+"""What a Python controller costs polywall a step, besides the controller itself (docs/python.md, "Your own
+controller"; the issue's budget is 20 us at N = 1600):
 
-    PYTHONPATH=build/python /usr/bin/python3 bench/controller_overhead.py [STEPS]
+    overhead = (a step of simulate(controller=f)) - (a step of bookkeeping alone)
+
+on the paper's diamond (N = 1600), in CPU time (the least of several runs: the machine's other work
+adds to a step, never takes away). f returns a preallocated array (its own few
+instructions are too small to time inside it, so they count as overhead); "bookkeeping alone" is
+polywall_bench's BM_BookkeepingStep (bench/controller_bench.cpp): the same run with a C++ law that
+returns the same array, so it holds everything a step does besides the law (the metrics' pairs and
+obstacle distances, the recorder, the frame, the advance). A controller step is timed as the difference
+of two run lengths, so the run's set-up and finish drop out. Also timed: f reading every helper of the
+state, which are measured only when read.
+
+    make bench-controller
+    PYTHONPATH=build/python /usr/bin/python3 bench/controller_overhead.py build/bench/polywall_bench
 """
 
+import json
 import pathlib
+import subprocess
 import sys
 import time
 
@@ -14,32 +27,46 @@ import numpy as np
 import polywall
 
 SOURCE = pathlib.Path(__file__).resolve().parents[1]
+DRIFT = 0.005  # bench/controller_bench.cpp's kDrift: the same input on both sides
+SHORT, LONG = 100, 400
+REPEATS = 9
 
 
-def main(steps=300):
-    steps = int(steps)
+def bookkeeping_us(bench):
+    out = subprocess.run([str(bench), "--benchmark_filter=BM_BookkeepingStep", "--benchmark_format=json"],
+                         check=True, capture_output=True, text=True).stdout
+    return json.loads(out)["benchmarks"][0]["us_per_step"]
+
+
+def controller_us(sc, f):
+    """CPU microseconds a step of simulate(controller=f): the best of REPEATS."""
+    def run(steps):
+        t0 = time.process_time()
+        polywall.simulate(sc, controller=f, name="bench", steps=steps, save_every=steps)
+        return time.process_time() - t0
+    return 1e6 * min((run(LONG) - run(SHORT)) / (LONG - SHORT) for _ in range(REPEATS))
+
+
+def main(bench=SOURCE / "build" / "bench" / "polywall_bench"):
     sc = polywall.load_scenario(str(SOURCE / "scenarios" / "paper-diamond.json"))
     u = np.zeros((sc.robots, 2))
-    inside = [0.0]
+    u[:, 0] = DRIFT
 
-    def f(state):
-        t = time.perf_counter()
-        out = u
-        inside[0] += time.perf_counter() - t
-        return out
+    def fixed(state):  # its own time is too small to time inside it: counted as overhead
+        return u
 
-    best = float("inf")
-    for _ in range(3):
-        inside[0] = 0.0
-        t0 = time.perf_counter()
-        polywall.simulate(sc, controller=f, name="idle", steps=steps, save_every=steps)
-        best = min(best, (time.perf_counter() - t0 - inside[0]) / (steps + 1))
-    t0 = time.perf_counter()
-    polywall.simulate(sc, "polygon_wall", steps=steps, save_every=steps, threads=1)
-    builtin = (time.perf_counter() - t0) / (steps + 1)
-    print(f"N = {sc.robots}: a controller step costs {best * 1e6:.1f} us besides f "
-          f"(the whole step: pairs, walls, formation, goal, views, the call, the check, the metrics); "
-          f"polygon_wall's own step {builtin * 1e6:.1f} us")
+    def reads_all(state):
+        for name in ("formation", "goal", "wall_distance", "wall_normal", "neighbour_start",
+                     "neighbour_index"):
+            getattr(state, name)
+        return u
+
+    base = bookkeeping_us(bench)
+    step = controller_us(sc, fixed)
+    every = controller_us(sc, reads_all)
+    print(f"N = {sc.robots}: a controller step {step:.1f} us (f's own time included), bookkeeping alone "
+          f"{base:.1f} us: overhead {step - base:.1f} us a step (budget 20 us); with f reading every "
+          f"helper, {every - base:.1f} us (the helpers' measuring included)")
 
 
 if __name__ == "__main__":

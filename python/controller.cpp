@@ -11,6 +11,7 @@
 
 #include "sim/mps.h"
 #include "sim/navigation_field.h"
+#include "sim/replay.h"
 #include "sim/runaway.h"
 #include "sim/safety.h"
 #include "sim/simulation.h"
@@ -21,14 +22,19 @@ namespace polywall::python {
 
 namespace {
 
-// What the controller sees of a step (docs/python.md, "Your own controller"): read-only numpy views of
-// the run's own arrays, made once, and the neighbour table of this step.
+class PyController;
+
+// What the controller sees of a step (docs/python.md, "Your own controller"). The positions, the last
+// input and the obstacle distances are views bound once (their memory stays put for the run); the other
+// helpers are measured on first access within the call (PyController's lazy getters) and are views of
+// buffers the next step overwrites. `owner` is set only during the call: a helper asked for afterwards is
+// a RuntimeError, not a read of a stale step.
 struct ControllerState {
   int step = 0;
   int robots = 0;
   double neighbour_range = 0;
-  py::object positions, last_input, formation, goal, wall_distance, wall_normal, obstacle_distance;
-  py::object neighbour_start, neighbour_index;
+  py::object positions, last_input, obstacle_distance;
+  PyController* owner = nullptr;
 };
 
 void make_read_only(py::array& a) {
@@ -40,6 +46,12 @@ constexpr auto kDouble = static_cast<py::ssize_t>(sizeof(double));
 // (N, 2) over a 2 x N column-major matrix (x1 y1 x2 y2 ...), which is C order already: no copy.
 py::array points_view(const double* data, py::ssize_t n, py::handle base) {
   py::array a(py::dtype::of<double>(), {n, py::ssize_t{2}}, {2 * kDouble, kDouble}, data, base);
+  make_read_only(a);
+  return a;
+}
+
+py::array values_view(const double* data, py::ssize_t n, py::handle base) {
+  py::array a(py::dtype::of<double>(), {n}, {kDouble}, data, base);
   make_read_only(a);
   return a;
 }
@@ -58,12 +70,18 @@ class PyController final : public NominalInput {
         range_(neighbour_range),
         n_(sc.swarm.count()),
         filtered_(sc.control.safety.filter == SafetyFilter::barrier),
-        formation_(Eigen::Matrix2Xd::Zero(2, n_)),
-        goal_(Eigen::Matrix2Xd::Zero(2, n_)),
+        formation_(2, n_),
+        goal_(2, n_),
         wall_s_(Eigen::VectorXd::Constant(n_, std::numeric_limits<double>::infinity())),
         wall_n_(Eigen::Matrix2Xd::Zero(2, n_)),
         start_(py::array_t<int>(n_ + 1)),
         index_(py::array_t<int>(std::max(16, 8 * n_))) {
+    // The metrics' pairs within d* (and the filter's reach, whose table reads them), as far as the
+    // neighbour range only when none is that close: the closest pair of the whole neighbour range.
+    const double collision = 2 * sc.swarm.robot_radius;
+    passes_.near =
+        std::max({collision, sc.swarm.spacing, filtered_ ? safety_pair_reach(sc.control.safety) : 0.0});
+    passes_.far = std::max(passes_.near, range_);
     ControllerState st;
     st.robots = n_;
     st.neighbour_range = range_;
@@ -72,48 +90,46 @@ class PyController final : public NominalInput {
   }
 
   // The run's memory, which the views keep alive (python/controller.cpp, simulate_controller).
-  void set_keeper(py::handle keeper) { keeper_ = keeper; }
+  void set_keeper(py::handle keeper) {
+    keeper_ = keeper;
+    formation_view_ = points_view(formation_.data(), n_, keeper_);
+    goal_view_ = points_view(goal_.data(), n_, keeper_);
+    wall_n_view_ = points_view(wall_n_.data(), n_, keeper_);
+    wall_s_view_ = values_view(wall_s_.data(), n_, keeper_);
+    start_view_ = int_view(start_, n_ + 1);
+  }
   // Drops the controller and its state: the views then keep the run alive, and nothing keeps them.
   void release() {
     f_ = py::none();
+    if (state_ptr_) state_ptr_->owner = nullptr;
     state_ = py::none();
     state_ptr_ = nullptr;
+    formation_view_ = goal_view_ = wall_n_view_ = wall_s_view_ = start_view_ = index_view_ = py::none();
   }
   const std::string& failure() const { return failure_; }
   std::optional<py::error_already_set>& cause() { return cause_; }
 
   bool compute(const Eigen::Matrix2Xd& p, StepContext& ctx, Eigen::Matrix2Xd& u) override {
     const int k = step_++;
-    measure(p, ctx);
+    passes_.exact_below = ctx.exact_below;
+    measure_for_metrics(p, ctx.sc, passes_, ctx.pairs, ctx.recorder.pair_collided(), ctx.od, &ctx.pool);
+    if (filtered_)
+      build_safety_pairs(p, passes_.candidates, safety_pair_reach(ctx.sc.control.safety), table_);
     bind_views(p, u, ctx.od);
-    build_neighbours(p);
     ControllerState& st = *state_ptr_;
     st.step = k;
-    st.neighbour_index = int_view(index_, start_.data()[n_]);
-    py::object ret;
-    try {
-      if (PyErr_CheckSignals() != 0) throw py::error_already_set();
-      ret = f_(state_);
-    } catch (py::error_already_set& e) {
+    p_ = &p;
+    ctx_ = &ctx;
+    fresh_ = 0;
+    st.owner = this;
+    PyObject* ret = PyErr_CheckSignals() == 0 ? PyObject_CallOneArg(f_.ptr(), state_.ptr()) : nullptr;
+    st.owner = nullptr;
+    if (!ret) {
+      py::error_already_set e;
       std::string message = fmt::format("the controller raised {}", e.what());
       return fail(k, std::move(message), std::move(e));
     }
-    const bool arraylike = py::isinstance<py::array>(ret) || py::isinstance<py::sequence>(ret);
-    auto a = arraylike ? py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(ret)
-                       : py::array_t<double, py::array::c_style | py::array::forcecast>();
-    if (!arraylike || !a)
-      return fail(k, fmt::format("the controller returned {}, expected a float array of shape ({}, 2)",
-                                 py::str(py::type::of(ret).attr("__name__")).cast<std::string>(), n_));
-    if (a.ndim() != 2 || a.shape(0) != n_ || a.shape(1) != 2)
-      return fail(k, fmt::format("the controller returned an array of shape {}, expected ({}, 2)",
-                                 py::str(a.attr("shape")).cast<std::string>(), n_));
-    const double* d = a.data();
-    for (int i = 0; i < 2 * n_; ++i)
-      if (!std::isfinite(d[i]))
-        return fail(k, fmt::format("the controller returned {} for robot {} (row {}), expected finite values",
-                                   d[i], i / 2 + 1, i / 2));
-    std::memcpy(u.data(), d, sizeof(double) * 2 * static_cast<size_t>(n_));
-    return !(u.array().abs() < kRunawayDistance).all();
+    return take_input(k, py::reinterpret_steal<py::object>(ret), u);
   }
 
   void filter(const Eigen::Matrix2Xd& p, StepContext& ctx, SafetyState& safety, Eigen::Matrix2Xd& u,
@@ -121,28 +137,76 @@ class PyController final : public NominalInput {
     filter_with_table(p, ctx, table_, safety, u, r);
   }
 
+  // The lazy helpers: measured at this step's p on first access, then the same view until the next step.
+  py::object formation() {
+    if (once(kFormation)) {
+      formation_.setZero();
+      add_formation_input(*p_, ctx_->lattice, ctx_->sc.swarm.spacing, ctx_->sc.control, formation_,
+                          RobotRange{0, n_});
+    }
+    return formation_view_;
+  }
+  py::object goal() {
+    if (once(kGoal)) {
+      goal_.setZero();
+      const RobotRange all{0, n_};
+      if (ctx_->field)
+        add_guided_goal_input(*p_, ctx_->lattice.x_goal, ctx_->sc.control, *ctx_->field, goal_, all);
+      else
+        add_goal_input(*p_, ctx_->lattice, ctx_->sc.control, goal_, all);
+    }
+    return goal_view_;
+  }
+  py::object wall_distance() {
+    if (once(kWall)) nearest_wall(ctx_->od);
+    return wall_s_view_;
+  }
+  py::object wall_normal() {
+    if (once(kWall)) nearest_wall(ctx_->od);
+    return wall_n_view_;
+  }
+  py::object neighbour_start() {
+    if (once(kNeighbours)) build_neighbours(*p_);
+    return start_view_;
+  }
+  py::object neighbour_index() {
+    if (once(kNeighbours)) build_neighbours(*p_);
+    return index_view_;
+  }
+
  private:
-  // Every term polywall measures at p[k]: the pairs (for the metrics and the filter), the obstacle
-  // distances, the formation and goal terms and each robot's nearest wall.
-  void measure(const Eigen::Matrix2Xd& p, StepContext& ctx) {
-    const Scenario& sc = ctx.sc;
-    const double collision = 2 * sc.swarm.robot_radius;
-    const double pair_reach = safety_pair_reach(sc.control.safety);
-    measure_pairs(p, std::max({range_, collision, pair_reach}), collision, candidates_, ctx.pairs,
-                  ctx.recorder.pair_collided());
-    if (filtered_) build_safety_pairs(p, candidates_, pair_reach, table_);
-    const RobotRange all{0, n_};
-    prepare_obstacle_distances(n_, sc.obstacles, 1, ctx.od, ctx.od_parts);
-    measure_obstacle_distances(p, sc.obstacles, ctx.od, ctx.exact_below, all, ctx.od_parts, 0);
-    settle_obstacle_minimum(p, sc.obstacles, ctx.od, ctx.exact_below, ctx.od_parts, &ctx.pool);
-    formation_.setZero();
-    add_formation_input(p, ctx.lattice, sc.swarm.spacing, sc.control, formation_, all);
-    goal_.setZero();
-    if (ctx.field)
-      add_guided_goal_input(p, ctx.lattice.x_goal, sc.control, *ctx.field, goal_, all);
-    else
-      add_goal_input(p, ctx.lattice, sc.control, goal_, all);
-    nearest_wall(ctx.od);
+  enum Helper : unsigned { kFormation = 1, kGoal = 2, kWall = 4, kNeighbours = 8 };
+  // True the first time `h` is asked for in this step.
+  bool once(Helper h) {
+    if (fresh_ & h) return false;
+    fresh_ |= h;
+    return true;
+  }
+
+  // The return as the nominal input: an (N, 2) float array of finite values, copied into u. True when
+  // the run stops (a bad return, or an input that ran away).
+  bool take_input(int k, py::object ret, Eigen::Matrix2Xd& u) {
+    using Input = py::array_t<double, py::array::c_style | py::array::forcecast>;
+    const bool exact = Input::check_(ret);  // float64 in C order already: no copy
+    if (!exact && !py::isinstance<py::array>(ret) && !py::isinstance<py::sequence>(ret))
+      return fail(k, fmt::format("the controller returned {}, expected a float array of shape ({}, 2)",
+                                 py::str(py::type::of(ret).attr("__name__")).cast<std::string>(), n_));
+    Input a = exact ? py::reinterpret_borrow<Input>(ret) : Input::ensure(ret);
+    if (!a)
+      return fail(k, fmt::format("the controller returned {}, expected a float array of shape ({}, 2)",
+                                 py::str(py::type::of(ret).attr("__name__")).cast<std::string>(), n_));
+    if (a.ndim() != 2 || a.shape(0) != n_ || a.shape(1) != 2)
+      return fail(k, fmt::format("the controller returned an array of shape {}, expected ({}, 2)",
+                                 py::str(a.attr("shape")).cast<std::string>(), n_));
+    const double* d = a.data();
+    if (!Eigen::Map<const Eigen::ArrayXd>(d, 2 * n_).isFinite().all())
+      for (int i = 0; i < 2 * n_; ++i)
+        if (!std::isfinite(d[i]))
+          return fail(
+              k, fmt::format("the controller returned {} for robot {} (row {}), expected finite values", d[i],
+                             i / 2 + 1, i / 2));
+    std::memcpy(u.data(), d, sizeof(double) * 2 * static_cast<size_t>(n_));
+    return !(u.array().abs() < kRunawayDistance).all();
   }
 
   // Each robot's nearest obstacle: its signed distance and outward normal (the lowest obstacle on a tie).
@@ -160,40 +224,35 @@ class PyController final : public NominalInput {
 
   // The views over memory that stays put for the run; made again only if an array moved.
   void bind_views(const Eigen::Matrix2Xd& p, const Eigen::Matrix2Xd& u, const ObstacleDistances& od) {
+    if (p.data() == bound_p_ && u.data() == bound_u_ && od.s.data() == bound_s_) return;
     ControllerState& st = *state_ptr_;
-    if (p.data() != bound_p_ || u.data() != bound_u_ || od.s.data() != bound_s_) {
-      bound_p_ = p.data();
-      bound_u_ = u.data();
-      bound_s_ = od.s.data();
-      st.positions = points_view(p.data(), n_, keeper_);
-      st.last_input = points_view(u.data(), n_, keeper_);
-      const auto m = static_cast<py::ssize_t>(od.s.rows());
-      py::array s(py::dtype::of<double>(), {static_cast<py::ssize_t>(n_), m}, {m * kDouble, kDouble},
-                  od.s.data(), keeper_);
-      make_read_only(s);
-      st.obstacle_distance = s;
-    }
-    if (!st.formation) {
-      st.formation = points_view(formation_.data(), n_, keeper_);
-      st.goal = points_view(goal_.data(), n_, keeper_);
-      st.wall_normal = points_view(wall_n_.data(), n_, keeper_);
-      py::array ws(py::dtype::of<double>(), {static_cast<py::ssize_t>(n_)}, {kDouble}, wall_s_.data(),
-                   keeper_);
-      make_read_only(ws);
-      st.wall_distance = ws;
-      st.neighbour_start = int_view(start_, n_ + 1);
-    }
+    bound_p_ = p.data();
+    bound_u_ = u.data();
+    bound_s_ = od.s.data();
+    st.positions = points_view(p.data(), n_, keeper_);
+    st.last_input = points_view(u.data(), n_, keeper_);
+    const auto m = static_cast<py::ssize_t>(od.s.rows());
+    py::array s(py::dtype::of<double>(), {static_cast<py::ssize_t>(n_), m}, {m * kDouble, kDouble},
+                od.s.data(), keeper_);
+    make_read_only(s);
+    st.obstacle_distance = s;
   }
 
   // The pairs within range_ as a symmetric compressed table: robot i's neighbours are
   // index[start[i]:start[i+1]], ascending. The candidates list each pair once under its lower robot, in
-  // increasing (i, j), so filling both rows in that order leaves every row ascending.
+  // increasing (i, j), so filling both rows in that order leaves every row ascending. The metrics' list
+  // serves when it reaches as far; else the neighbours keep a list of their own.
   void build_neighbours(const Eigen::Matrix2Xd& p) {
+    const MpsCandidates* list = &passes_.candidates;
+    if (range_ > passes_.near) {
+      update_candidates(p, range_, neighbours_);
+      list = &neighbours_;
+    }
+    const MpsCandidates& c = *list;
     const double r2 = range_ * range_;
     int* start = start_.mutable_data();
     std::fill(start, start + n_ + 1, 0);
     kept_.clear();
-    const auto& c = candidates_;
     for (int i = 0; i < n_; ++i)
       for (int t = c.row_start[i]; t < c.row_start[i + 1]; ++t) {
         const int j = c.partner[t];
@@ -216,6 +275,7 @@ class PyController final : public NominalInput {
       index[fill_[row]++] = j;
       index[fill_[j]++] = row;
     }
+    index_view_ = int_view(index_, total);
   }
 
   bool fail(int step, std::string message, std::optional<py::error_already_set> cause = std::nullopt) {
@@ -229,20 +289,34 @@ class PyController final : public NominalInput {
   int n_;
   bool filtered_;
   int step_ = 0;
-  MpsCandidates candidates_;
+  MetricPasses passes_;       // the metrics' pairs and obstacle distances, measured every step
+  MpsCandidates neighbours_;  // the neighbours' own list, when range_ reaches past the metrics'
   SafetyPairs table_;
-  Eigen::Matrix2Xd formation_, goal_;
-  Eigen::VectorXd wall_s_;
-  Eigen::Matrix2Xd wall_n_;
-  py::array_t<int> start_, index_;  // numpy's own memory: a view outlives a regrown table
+  Eigen::Matrix2Xd formation_, goal_;  // (2 x N) u_f and u_g of this step, once asked for
+  Eigen::VectorXd wall_s_;             // (N) the nearest obstacle's s_i, once asked for
+  Eigen::Matrix2Xd wall_n_;            // (2 x N) its normal
+  py::array_t<int> start_, index_;     // numpy's own memory: a view outlives a regrown table
   std::vector<int> kept_, fill_;
+  py::object formation_view_, goal_view_, wall_n_view_, wall_s_view_, start_view_, index_view_;
   py::object state_;
   ControllerState* state_ptr_ = nullptr;
-  py::handle keeper_;  // borrowed: the views own it
+  const Eigen::Matrix2Xd* p_ = nullptr;  // this step's, during the call
+  StepContext* ctx_ = nullptr;
+  unsigned fresh_ = 0;  // the helpers measured in this step (Helper bits)
+  py::handle keeper_;   // borrowed: the views own it
   const double *bound_p_ = nullptr, *bound_u_ = nullptr, *bound_s_ = nullptr;
   std::string failure_;
   std::optional<py::error_already_set> cause_;
 };
+
+// The controller of a state, during its call only.
+PyController& owner_of(const ControllerState& st) {
+  if (!st.owner)
+    throw std::runtime_error(
+        "this ControllerState's helpers are measured during the controller's call only: copy what you "
+        "need to keep (state.goal.copy()) inside the call");
+  return *st.owner;
+}
 
 }  // namespace
 
@@ -286,7 +360,10 @@ void add_controller(py::module_& m) {
   py::class_<ControllerState>(
       m, "ControllerState",
       "What a controller sees of one step (docs/python.md, \"Your own controller\"). Every array is a "
-      "read-only view of polywall's memory for this step (no copy): copy one to keep it past the call.")
+      "read-only view of polywall's memory for this step (no copy), valid until the call returns: the "
+      "next step overwrites it, so copy one to keep it. formation, goal, wall_distance, wall_normal and "
+      "the neighbours are measured on first access within the call (a controller pays only for what it "
+      "reads); asked for after the call, they raise RuntimeError.")
       .def_readonly("step", &ControllerState::step, "k: the state is the positions after k steps.")
       .def_readonly("robots", &ControllerState::robots, "N.")
       .def_readonly("neighbour_range", &ControllerState::neighbour_range,
@@ -294,23 +371,30 @@ void add_controller(py::module_& m) {
       .def_readonly("positions", &ControllerState::positions, "(N, 2) float64: p_i at step k, id i at i-1.")
       .def_readonly("last_input", &ControllerState::last_input,
                     "(N, 2) float64: the input applied at step k-1 (after the filter); zeros at step 0.")
-      .def_readonly("formation", &ControllerState::formation, "(N, 2) float64: u_f, eq. 24.")
-      .def_readonly("goal", &ControllerState::goal,
-                    "(N, 2) float64: u_g, section 3.2, or along the navigation field when "
-                    "control.guidance says so.")
-      .def_readonly("wall_distance", &ControllerState::wall_distance,
-                    "(N,) float64: signed distance s_i to the nearest obstacle (negative inside); +inf "
-                    "without obstacles. Exact below max(r, H, safety.wall_range), a lower bound beyond.")
-      .def_readonly("wall_normal", &ControllerState::wall_normal,
-                    "(N, 2) float64: the outward unit normal at the nearest obstacle's closest point; zero "
-                    "where wall_distance is only a bound.")
+      .def_property_readonly(
+          "formation", [](const ControllerState& st) { return owner_of(st).formation(); },
+          "(N, 2) float64: u_f, eq. 24.")
+      .def_property_readonly(
+          "goal", [](const ControllerState& st) { return owner_of(st).goal(); },
+          "(N, 2) float64: u_g, section 3.2, or along the navigation field when "
+          "control.guidance says so.")
+      .def_property_readonly(
+          "wall_distance", [](const ControllerState& st) { return owner_of(st).wall_distance(); },
+          "(N,) float64: signed distance s_i to the nearest obstacle (negative inside); +inf "
+          "without obstacles. Exact below max(r, H, safety.wall_range), a lower bound beyond.")
+      .def_property_readonly(
+          "wall_normal", [](const ControllerState& st) { return owner_of(st).wall_normal(); },
+          "(N, 2) float64: the outward unit normal at the nearest obstacle's closest point; zero "
+          "where wall_distance is only a bound.")
       .def_readonly("obstacle_distance", &ControllerState::obstacle_distance,
                     "(N, M) float64: s_i to each obstacle, as wall_distance.")
-      .def_readonly("neighbour_start", &ControllerState::neighbour_start,
-                    "(N+1,) int32: robot i's neighbours are neighbour_index[start[i]:start[i+1]].")
-      .def_readonly("neighbour_index", &ControllerState::neighbour_index,
-                    "int32: indices (id - 1) of the robots within neighbour_range, ascending per robot, "
-                    "each pair under both robots.");
+      .def_property_readonly(
+          "neighbour_start", [](const ControllerState& st) { return owner_of(st).neighbour_start(); },
+          "(N+1,) int32: robot i's neighbours are neighbour_index[start[i]:start[i+1]].")
+      .def_property_readonly(
+          "neighbour_index", [](const ControllerState& st) { return owner_of(st).neighbour_index(); },
+          "int32: indices (id - 1) of the robots within neighbour_range, ascending per robot, "
+          "each pair under both robots.");
 }
 
 }  // namespace polywall::python

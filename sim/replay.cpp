@@ -1,11 +1,31 @@
 #include "sim/replay.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "sim/metrics.h"
-#include "sim/mps.h"
 
 namespace polywall {
+
+MetricPasses replay_passes(const Scenario& sc) {
+  MetricPasses m;
+  m.near = std::max(2 * sc.swarm.robot_radius, sc.swarm.spacing);  // a lattice's neighbours
+  m.far = std::max(m.near, repulsion_cutoff(sc.control));
+  m.exact_below = sc.swarm.robot_radius;
+  return m;
+}
+
+void measure_for_metrics(const Eigen::Matrix2Xd& p, const Scenario& sc, MetricPasses& m, PairStats& pairs,
+                         std::vector<char>& collided, ObstacleDistances& od, StepPool* pool) {
+  const double collision = 2 * sc.swarm.robot_radius;
+  measure_pairs(p, m.near, collision, m.candidates, pairs, collided);
+  if (!std::isfinite(pairs.min_d2) && m.far > m.near)
+    measure_pairs(p, m.far, collision, m.far_candidates, pairs, collided);
+  const int n = static_cast<int>(p.cols());
+  prepare_obstacle_distances(n, sc.obstacles, 1, od, m.parts);
+  measure_obstacle_distances(p, sc.obstacles, od, m.exact_below, RobotRange{0, n}, m.parts, 0);
+  settle_obstacle_minimum(p, sc.obstacles, od, m.exact_below, m.parts, pool);
+}
 
 RunResult replay_trajectory(const Scenario& sc, Trajectory trajectory, const std::string& name) {
   const int steps = trajectory.frames() - 1;
@@ -14,23 +34,11 @@ RunResult replay_trajectory(const Scenario& sc, Trajectory trajectory, const std
   StepPool pool(1);  // the recorder's sums in the fixed blocks a run's pool gives them
   Eigen::Matrix2Xd p = trajectory.frame(0), moved(2, n);
   MetricsRecorder recorder(sc, lattice, steps, p);
-  const double collision = 2 * sc.swarm.robot_radius;
-  // The closest pair is the smallest over any reach that holds it, ties broken the same way: look within
-  // d* (a lattice's neighbours), and only where no pair is that close as far as the Gaussian's reach.
-  const double near = std::max(collision, sc.swarm.spacing);
-  const double reach = std::max(near, repulsion_cutoff(sc.control));
-  MpsCandidates candidates, far_candidates;
+  MetricPasses passes = replay_passes(sc);
   PairStats pairs;
   ObstacleDistances od;
-  ObstacleParts parts;
-  const RobotRange all{0, n};
   for (int k = 0; k <= steps; ++k) {
-    measure_pairs(p, near, collision, candidates, pairs, recorder.pair_collided());
-    if (!std::isfinite(pairs.min_d2) && reach > near)
-      measure_pairs(p, reach, collision, far_candidates, pairs, recorder.pair_collided());
-    prepare_obstacle_distances(n, sc.obstacles, 1, od, parts);
-    measure_obstacle_distances(p, sc.obstacles, od, sc.swarm.robot_radius, all, parts, 0);
-    settle_obstacle_minimum(p, sc.obstacles, od, sc.swarm.robot_radius, parts, &pool);
+    measure_for_metrics(p, sc, passes, pairs, recorder.pair_collided(), od, &pool);
     recorder.record(k, p, pairs, od, &pool);
     if (k == steps) break;
     const auto next = trajectory.frame(k + 1);

@@ -4,12 +4,38 @@
 // bit (docs/scenarios.md, "Your own method").
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "scenario/scenario.h"
+#include "sim/forces.h"
+#include "sim/mps.h"
 #include "sim/run.h"
+#include "sim/step_pool.h"
 
 namespace polywall {
+
+// What a step measures of p[k] for the metrics when no law of polywall's measured it on the way (an
+// imported trajectory, a Python controller): the closest pair and the collisions, and every robot's
+// obstacle distances. The closest pair is the same over any reach that holds it, ties broken the same
+// way, so it is looked for within `near` and, only where no pair is that close, as far as `far`.
+struct MetricPasses {
+  double near = 0;         // the pairs' first reach: at least the collision distance 2r
+  double far = 0;          // the reach looked in when no pair is within `near` (far <= near: none)
+  double exact_below = 0;  // obstacle distances below it are exact (sim/forces.h)
+  MpsCandidates candidates, far_candidates;  // near's pair list (a filter may read it), far's
+  ObstacleParts parts;
+};
+
+// The passes for a replay: near the lattice's spacing d*, far the Gaussian's reach, walls exact below r.
+MetricPasses replay_passes(const Scenario& scenario);
+
+// pairs, the collided flags (N) and od measured at p, as a run's step leaves them for the
+// recorder (MetricsRecorder::record).
+void measure_for_metrics(const Eigen::Matrix2Xd& p, const Scenario& scenario, MetricPasses& passes,
+                         PairStats& pairs, std::vector<char>& collided, ObstacleDistances& od,
+                         StepPool* pool);
 
 // `trajectory` holds every step 0..K (K = its frames - 1) of the scenario's swarm. The run's
 // metrics need no inputs: the pressure and the filter's correction are missing (has_pressure and

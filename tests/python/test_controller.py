@@ -65,6 +65,26 @@ def test_state_is_read_only_and_shaped():
     assert r.name == "drift"
 
 
+def test_helpers_are_measured_when_read_and_only_during_the_call():
+    """A helper read twice in a step is the same view; each step's is that step's; asked for after the
+    call, it is an error rather than a stale step (docs/python.md, "Your own controller")."""
+    sc = polywall.load_scenario(str(SMALL))
+    seen = {}
+
+    def f(state):
+        if state.step in (1, 2):
+            assert state.goal is state.goal and state.neighbour_index is state.neighbour_index
+            seen[state.step] = state.goal.copy()
+            seen["state"] = state
+        return np.full((state.robots, 2), 0.01)
+
+    polywall.simulate(sc, controller=f, name="drift", steps=3)
+    assert not np.array_equal(seen[1], seen[2])  # the swarm moved: each step measured its own
+    with pytest.raises(RuntimeError, match="during the controller's call only"):
+        seen["state"].goal
+    assert seen["state"].positions.shape == (sc.robots, 2)  # the bound views stay readable
+
+
 def test_the_filter_applies_after_the_controller():
     sc = polywall.load_scenario(str(SMALL)).with_values({"control.safety": {"filter": "barrier"}})
     r = polywall.simulate(sc, controller=lambda s: np.zeros((s.robots, 2)) + [0.2, 0.0], name="rush", steps=60)
