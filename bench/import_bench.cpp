@@ -75,8 +75,8 @@ void BM_BuiltInMetricsPass(benchmark::State& s) {
   }
 }
 
-BENCHMARK(BM_ImportTrajectoryMetrics)->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK(BM_BuiltInMetricsPass)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_ImportTrajectoryMetrics)->Unit(benchmark::kMillisecond)->Iterations(5)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_BuiltInMetricsPass)->Unit(benchmark::kMillisecond)->Iterations(5)->MeasureProcessCPUTime()->UseRealTime();
 
 }  // namespace
 }  // namespace polywall

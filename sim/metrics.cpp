@@ -33,6 +33,7 @@ int tunable_parameters(const Scenario& sc, Method method) {
 MetricsRecorder::MetricsRecorder(const Scenario& sc, const Lattice& l, int steps, const Matrix2Xd& start,
                                  StepSink* rows)
     : sc_(sc), lattice_(l), start_(start), rows_(rows) {
+  steps_ = steps;
   const int n = static_cast<int>(start.cols());
   path_length_ = Eigen::VectorXd::Zero(n);
   wall_collided_.assign(n, 0);
@@ -64,6 +65,13 @@ MetricsRecorder::MetricsRecorder(const Scenario& sc, const Lattice& l, int steps
   }
 }
 
+void MetricsRecorder::sample_every(int s) {
+  every_ = std::max(1, s);
+  stuck_from_ -= stuck_from_ % every_;
+  late_from_ -= late_from_ % every_;
+  m_.sampled_every = every_;
+}
+
 void MetricsRecorder::put_row(int step, double min_pair, double min_wall, double rms, const Matrix2Xd& p) {
   size_t at = 0;
   for (const TrackedSeries& t : tracked_) {
@@ -74,18 +82,22 @@ void MetricsRecorder::put_row(int step, double min_pair, double min_wall, double
     for (const Obstacle& o : sc_.obstacles) wall = std::min(wall, signed_distance(o, p.col(i)).s);
     row_tracked_[at++] = wall;
   }
-  if (rows_) {
-    rows_->record({step, min_pair, min_wall, rms, row_tracked_});
-    return;
-  }
-  series_.min_pair_distance[step] = min_pair;
-  series_.min_wall_distance[step] = min_wall;
-  series_.formation_rms[step] = rms;
-  at = 0;
-  for (TrackedSeries& t : tracked_) {
-    for (Eigen::Index k = 0; k < t.neighbour_distance.cols(); ++k)
-      t.neighbour_distance(step, k) = row_tracked_[at++];
-    t.wall_distance[step] = row_tracked_[at++];
+  // A sampled run's row holds until the next measured step (sample_every).
+  const int last = every_ > 1 ? std::min(step + every_ - 1, steps_) : step;
+  for (int k = step; k <= last; ++k) {
+    if (rows_) {
+      rows_->record({k, min_pair, min_wall, rms, row_tracked_});
+      continue;
+    }
+    series_.min_pair_distance[k] = min_pair;
+    series_.min_wall_distance[k] = min_wall;
+    series_.formation_rms[k] = rms;
+    at = 0;
+    for (TrackedSeries& t : tracked_) {
+      for (Eigen::Index j = 0; j < t.neighbour_distance.cols(); ++j)
+        t.neighbour_distance(k, j) = row_tracked_[at++];
+      t.wall_distance[k] = row_tracked_[at++];
+    }
   }
 }
 

@@ -28,6 +28,10 @@ class MetricsRecorder {
   // RunResult::series and the tracked distances stay empty; without, they are kept for RunResult.
   MetricsRecorder(const Scenario& scenario, const Lattice& lattice, int steps, const Eigen::Matrix2Xd& start,
                   StepSink* rows = nullptr);
+  // The run is measured at steps 0, S, 2S, ... only (S divides the steps): the stuck and late windows open
+  // at a measured step (rounded down), each measured row stands for the S - 1 steps after it as well, and
+  // the displacements given are a frame's to the next.
+  void sample_every(int s);
   // The state after `step` steps, with what the step's passes measured of it; the pool, if any, shares
   // the per-robot work.
   void record(int step, const Eigen::Matrix2Xd& p, const PairStats& pairs, const ObstacleDistances& od,
@@ -55,6 +59,8 @@ class MetricsRecorder {
   int stuck_from_ = 0;               // the step that opens the last 10% of the run, for `stuck`
   Eigen::Matrix2Xd stuck_start_;     // positions at that step (2 x N)
   int late_from_ = 0;                // the step kLateSteps before the end, for behind's late and stalled
+  int every_ = 1;                    // S: steps 0, S, 2S, ... are measured (sample_every)
+  int steps_ = 0;                    // K
   Eigen::Matrix2Xd late_start_;      // positions at that step (2 x N)
   Metrics m_;
   StepSeries series_;

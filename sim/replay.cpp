@@ -1,16 +1,30 @@
 #include "sim/replay.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <thread>
 
 #include "sim/metrics.h"
 
 namespace polywall {
 
+double metric_pass_near(const Scenario& sc) {
+  constexpr double kNearSpacings = 1.15;  // a lattice's neighbours, stretched a little: the far pass is rare
+  return std::max(2 * sc.swarm.robot_radius, kNearSpacings * sc.swarm.spacing);
+}
+
+void set_pass_reach(MetricPasses& m, double near, double far) {
+  m.near = near;
+  m.far = far;
+  m.candidates.skin = kMetricPassSkin * near;
+  m.far_candidates.skin = kMetricPassSkin * far;
+}
+
 MetricPasses replay_passes(const Scenario& sc) {
   MetricPasses m;
-  m.near = std::max(2 * sc.swarm.robot_radius, sc.swarm.spacing);  // a lattice's neighbours
-  m.far = std::max(m.near, repulsion_cutoff(sc.control));
+  const double near = metric_pass_near(sc);
+  set_pass_reach(m, near, std::max(near, repulsion_cutoff(sc.control)));
   m.exact_below = sc.swarm.robot_radius;
   return m;
 }
@@ -27,31 +41,70 @@ void measure_for_metrics(const Eigen::Matrix2Xd& p, const Scenario& sc, MetricPa
   settle_obstacle_minimum(p, sc.obstacles, od, m.exact_below, m.parts, pool);
 }
 
-RunResult replay_trajectory(const Scenario& sc, Trajectory trajectory, const std::string& name) {
-  const int steps = trajectory.frames() - 1;
+namespace {
+
+// One frame's measures, handed from the measuring thread to the recording one.
+struct MeasuredFrame {
+  Eigen::Matrix2Xd p;  // the frame's positions (2 x N)
+  PairStats pairs;
+  ObstacleDistances od;
+};
+
+// Frames measured ahead of the recorder: enough to ride over a stall of either thread.
+constexpr int kAhead = 32;
+
+}  // namespace
+
+// Two threads, one measuring each frame's pairs and walls (measure_for_metrics: they depend on that frame
+// alone) and one recording them in order (MetricsRecorder, as a run's step): the same values in the same
+// order as one thread would give, so the same bits. The collided flags are the measuring thread's own,
+// merged before the run's totals are taken.
+RunResult replay_trajectory(const Scenario& sc, Trajectory trajectory, int save_every,
+                            const std::string& name) {
+  const int frames = trajectory.frames(), steps = (frames - 1) * save_every;
   const int n = trajectory.robots();
   const Lattice lattice = make_lattice(sc.swarm, sc.control);
   StepPool pool(1);  // the recorder's sums in the fixed blocks a run's pool gives them
-  Eigen::Matrix2Xd p = trajectory.frame(0), moved(2, n);
-  MetricsRecorder recorder(sc, lattice, steps, p);
-  MetricPasses passes = replay_passes(sc);
-  PairStats pairs;
-  ObstacleDistances od;
-  for (int k = 0; k <= steps; ++k) {
-    measure_for_metrics(p, sc, passes, pairs, recorder.pair_collided(), od, &pool);
-    recorder.record(k, p, pairs, od, &pool);
-    if (k == steps) break;
-    const auto next = trajectory.frame(k + 1);
-    moved = next - p;
-    p = next;
-    recorder.add_displacement(moved, &pool);
+  Eigen::Matrix2Xd moved(2, n);
+  MetricsRecorder recorder(sc, lattice, steps, trajectory.frame(0));
+  recorder.sample_every(save_every);
+
+  std::vector<MeasuredFrame> ring(std::min(kAhead, frames));
+  std::atomic<int> measured{0}, recorded{0};  // frames done by each thread
+  std::vector<char> collided(n, 0);
+  std::thread measurer([&] {
+    MetricPasses passes = replay_passes(sc);
+    StepPool own(1);
+    for (int f = 0; f < frames; ++f) {
+      for (int r = recorded.load(); f - r >= static_cast<int>(ring.size()); r = recorded.load())
+        recorded.wait(r);  // the ring is full: wait for the recorder to free a slot
+      MeasuredFrame& slot = ring[f % ring.size()];
+      slot.p = trajectory.frame(f);
+      measure_for_metrics(slot.p, sc, passes, slot.pairs, collided, slot.od, &own);
+      measured.store(f + 1);
+      measured.notify_one();
+    }
+  });
+  for (int f = 0; f < frames; ++f) {
+    for (int m = measured.load(); m <= f; m = measured.load()) measured.wait(m);
+    const MeasuredFrame& slot = ring[f % ring.size()];
+    recorder.record(f * save_every, slot.p, slot.pairs, slot.od, &pool);
+    if (f + 1 < frames) {
+      moved = trajectory.frame(f + 1) - slot.p;
+      recorder.add_displacement(moved, &pool);
+    }
+    recorded.store(f + 1);
+    recorded.notify_one();
   }
+  measurer.join();
+  for (int i = 0; i < n; ++i) recorder.pair_collided()[i] |= collided[i];
+
   RunResult out;
   out.method = Method::polygon_wall;
   out.contender = name;
   out.steps = steps;
-  out.save_every = 1;
-  recorder.finish(p, out.method, out);
+  out.save_every = save_every;
+  recorder.finish(trajectory.frame(frames - 1), out.method, out);
   out.metrics.tunable_parameters = 0;
   out.metrics.has_pressure = out.metrics.has_safety = out.metrics.has_field = false;  // they need inputs
   out.trajectory = std::move(trajectory);

@@ -28,7 +28,15 @@ struct MetricPasses {
   ObstacleParts parts;
 };
 
-// The passes for a replay: near the lattice's spacing d*, far the Gaussian's reach, walls exact below r.
+// The pair lists' skin, as a share of their reach: the lists hold the pairs within reach + skin and are
+// built again only once a robot has moved half of it (sim/mps.h), which leaves the pairs found unchanged.
+inline constexpr double kMetricPassSkin = 0.2;
+// The near reach for a swarm: the collision distance 2r, or a little past the lattice's spacing d*.
+double metric_pass_near(const Scenario& scenario);
+// Sets the reaches (and the lists' skins) of `passes`.
+void set_pass_reach(MetricPasses& passes, double near, double far);
+
+// The passes for a replay: near metric_pass_near, far the Gaussian's reach, walls exact below r.
 MetricPasses replay_passes(const Scenario& scenario);
 
 // pairs, the collided flags (N) and od measured at p, as a run's step leaves them for the
@@ -37,9 +45,11 @@ void measure_for_metrics(const Eigen::Matrix2Xd& p, const Scenario& scenario, Me
                          PairStats& pairs, std::vector<char>& collided, ObstacleDistances& od,
                          StepPool* pool);
 
-// `trajectory` holds every step 0..K (K = its frames - 1) of the scenario's swarm. The run's
-// metrics need no inputs: the pressure and the filter's correction are missing (has_pressure and
-// has_safety false), its tunable parameters 0. RunResult::method is polygon_wall as a label only.
-RunResult replay_trajectory(const Scenario& scenario, Trajectory trajectory, const std::string& name);
+// `trajectory` holds steps 0, S, 2S, ... K (S = save_every, K = S (its frames - 1)) of the scenario's swarm,
+// measured at those steps (MetricsRecorder::sample_every when S > 1). The run's metrics need no inputs: the
+// pressure and the filter's correction are missing (has_pressure and has_safety false), its tunable
+// parameters 0. RunResult::method is polygon_wall as a label only.
+RunResult replay_trajectory(const Scenario& scenario, Trajectory trajectory, int save_every,
+                            const std::string& name);
 
 }  // namespace polywall

@@ -68,6 +68,11 @@ struct Metrics {
 
   int tunable_parameters = 0;  // the paper's headline comparison; 0 (missing) for a method of the user's own
 
+  // 1: every step measured. S > 1: a trajectory kept every S steps (an imported one), measured at those
+  // steps alone (MetricsRecorder::sample_every): docs/scenarios.md, "Frames every S steps", says which
+  // metrics that changes and how.
+  int sampled_every = 1;
+
   // The navigation field (control.guidance = harmonic, sim/navigation_field.h); unset, and missing, with
   // the straight goal term.
   bool has_field = false;

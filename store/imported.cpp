@@ -7,11 +7,13 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <vector>
 
 #include "scenario/formation.h"
 #include "sim/replay.h"
+#include "store/npy.h"
 #include "store/run_files.h"
 
 namespace fs = std::filesystem;
@@ -20,12 +22,13 @@ namespace polywall::store {
 
 namespace {
 
-std::string read_bytes(const std::string& path) {
+// The first `count` bytes of `path` (fewer when the file is shorter).
+std::string read_prefix(const std::string& path, size_t count) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(fmt::format("{}: cannot be read ({})", path, std::strerror(errno)));
-  std::string data(fs::file_size(path), '\0');
-  if (!in.read(data.data(), static_cast<std::streamsize>(data.size())))
-    throw InputError(fmt::format("{}: cannot be read ({})", path, std::strerror(errno)));
+  std::string data(count, '\0');
+  in.read(data.data(), static_cast<std::streamsize>(count));
+  data.resize(static_cast<size_t>(in.gcount()));
   return data;
 }
 
@@ -56,9 +59,33 @@ std::vector<long long> parse_shape(const std::string& text) {
   return out;
 }
 
-// (frames, N, 2) float64 or float32 C order, as doubles (2N x frames).
-Eigen::MatrixXd read_npy_frames(const std::string& path, int robots) {
-  const std::string data = read_bytes(path);
+// Every value of `t` finite, in one pass that the compiler vectorises; the first that is not, named.
+void check_finite(const std::string& path, const Trajectory& t, int save_every) {
+  const size_t count = static_cast<size_t>(t.frames()) * t.robots() * 2;
+  const double* v = t.data();
+  constexpr double kMax = std::numeric_limits<double>::max();
+  constexpr size_t kBlock = 4096;
+  for (size_t at = 0; at < count; at += kBlock) {
+    const size_t end = std::min(count, at + kBlock);
+    size_t bad = 0;
+    for (size_t i = at; i < end; ++i) bad += !(std::abs(v[i]) <= kMax);
+    if (bad == 0) continue;
+    for (size_t i = at; i < end; ++i)
+      if (!std::isfinite(v[i])) {
+        const size_t per_frame = static_cast<size_t>(t.robots()) * 2, f = i / per_frame, r = i % per_frame;
+        throw InputError(
+            fmt::format("{}: index [{}, {}, {}] (step {}, robot {}) is {}: expected finite values", path, f,
+                        r / 2, r % 2, f * save_every, r / 2 + 1, v[i]));
+      }
+  }
+}
+
+// The first `frames` frames of a (frames', N, 2) float64 or float32 C-order .npy, checked: its header,
+// N, the frames it holds and its size (before anything is mapped or allocated), then every value finite
+// (one pass). float64 is mapped, not copied; float32 is read at once and widened.
+Trajectory read_npy_frames(const std::string& path, int robots, int frames, int save_every, int steps) {
+  constexpr size_t kPreamble = 12;  // magic (6), version (2), header length (2 or 4)
+  std::string data = read_prefix(path, kPreamble);
   if (data.size() < 10 || data.compare(0, 6, "\x93NUMPY") != 0)
     throw InputError(fmt::format("{}: not a .npy file (no \\x93NUMPY magic)", path));
   const int major = static_cast<unsigned char>(data[6]);
@@ -67,6 +94,7 @@ Eigen::MatrixXd read_npy_frames(const std::string& path, int robots) {
   size_t header_len = 0;
   for (size_t b = 0; b < len_bytes; ++b)
     header_len |= size_t{static_cast<unsigned char>(data[8 + b])} << (8 * b);
+  data = read_prefix(path, start + header_len);
   if (data.size() < start + header_len) throw InputError(fmt::format("{}: truncated in its header", path));
   const std::string header = data.substr(start, header_len);
   const std::string descr = header_value(header, "descr");
@@ -83,29 +111,47 @@ Eigen::MatrixXd read_npy_frames(const std::string& path, int robots) {
   } catch (const std::exception&) {
     throw InputError(fmt::format("{}: unreadable shape {}", path, header_value(header, "shape")));
   }
-  if (shape.size() != 3 || shape[2] != 2)
+  if (shape.size() != 3 || shape[2] != 2 || shape[0] < 0)
     throw InputError(fmt::format("{}: shape {}: expected (frames, N, 2) = (frames, {}, 2)", path,
                                  header_value(header, "shape"), robots));
   if (shape[1] != robots)
     throw InputError(fmt::format("{}: shape {}: {} robots, the scenario has N = {}", path,
                                  header_value(header, "shape"), shape[1], robots));
-  const size_t item = descr == "'<f8'" ? 8 : 4;
-  const size_t values = static_cast<size_t>(shape[0]) * static_cast<size_t>(robots) * 2;
-  const size_t have = data.size() - start - header_len;
+  const size_t item = descr == "'<f8'" ? 8 : 4, offset = start + header_len;
+  const size_t per_frame = static_cast<size_t>(robots) * 2;
+  const size_t values = static_cast<size_t>(shape[0]) * per_frame;
+  std::error_code ec;
+  const auto size = fs::file_size(path, ec);
+  if (ec) throw InputError(fmt::format("{}: cannot be read ({})", path, ec.message()));
+  const size_t have = size >= offset ? size - offset : 0;
   if (have != values * item)
     throw InputError(fmt::format("{}: holds {} bytes of values, its shape {} needs {}: truncated or damaged",
                                  path, have, header_value(header, "shape"), values * item));
-  Eigen::MatrixXd out(2 * robots, shape[0]);
-  const char* v = data.data() + start + header_len;
-  if (item == 8) {
-    std::memcpy(out.data(), v, values * 8);
+  if (shape[0] < frames)
+    throw InputError(fmt::format(
+        "{}: {} frames (steps 0 to {}, save_every {}): the scenario's {} steps need {} (steps 0, {}, ... {})",
+        path, shape[0], (shape[0] - 1) * save_every, save_every, steps, frames, save_every, steps));
+  const size_t count = static_cast<size_t>(frames) * per_frame;
+  Trajectory out;
+  if (item == 8 && offset % 8 == 0) {
+    out = Trajectory(map_doubles(path, offset, count, true), frames, robots);
   } else {
-    for (size_t i = 0; i < values; ++i) {
-      float f;
-      std::memcpy(&f, v + 4 * i, 4);
-      out.data()[i] = f;
+    std::ifstream in(path, std::ios::binary);
+    in.seekg(static_cast<std::streamoff>(offset));
+    std::vector<char> raw(count * item);
+    if (!in.read(raw.data(), static_cast<std::streamsize>(raw.size())))
+      throw InputError(fmt::format("{}: cannot be read ({})", path, std::strerror(errno)));
+    Eigen::MatrixXd widened(per_frame, frames);
+    if (item == 8) {
+      std::memcpy(widened.data(), raw.data(), raw.size());
+    } else {
+      const Eigen::Map<const Eigen::ArrayXf> f(reinterpret_cast<const float*>(raw.data()),
+                                               static_cast<Eigen::Index>(count));
+      widened.reshaped() = f.cast<double>().matrix();
     }
+    out = Trajectory(std::move(widened));
   }
+  check_finite(path, out, save_every);
   return out;
 }
 
@@ -176,55 +222,34 @@ Eigen::MatrixXd read_csv_frames(const std::string& path, int robots, int steps, 
 
 }  // namespace
 
-Eigen::MatrixXd read_trajectory_file(const Scenario& sc, const Contender& c) {
+Trajectory read_trajectory_file(const Scenario& sc, const Contender& c) {
   const int n = sc.swarm.count(), s = c.save_every;
   if (!fs::exists(c.path))
     throw InputError(
         fmt::format("{}: no such file (contender \"{}\", relative to {})", c.path, c.name, sc.source));
   if (sc.steps % s != 0)
-    throw InputError(
-        fmt::format("{}: save_every = {} does not divide the scenario's {} steps", c.path, s, sc.steps));
+    throw InputError(fmt::format(
+        "{}: save_every = {} does not divide the scenario's {} steps: the last frame must be step {}", c.path,
+        s, sc.steps, sc.steps));
   const int needed = sc.steps / s + 1;
-  Eigen::MatrixXd frames;
-  if (c.path.ends_with(".csv")) {
-    frames = read_csv_frames(c.path, n, sc.steps, s);
-  } else {
-    frames = read_npy_frames(c.path, n);
-    if (frames.cols() < needed)
-      throw InputError(
-          fmt::format("{}: {} frames (steps 0 to {}, save_every {}): the scenario's {} steps need {}", c.path,
-                      frames.cols(), (frames.cols() - 1) * s, s, sc.steps, needed));
-    if (frames.cols() > needed) frames.conservativeResize(Eigen::NoChange, needed);
-    for (Eigen::Index f = 0; f < frames.cols(); ++f)
-      for (Eigen::Index v = 0; v < frames.rows(); ++v)
-        if (!std::isfinite(frames(v, f)))
-          throw InputError(
-              fmt::format("{}: index [{}, {}, {}] (step {}, robot {}) is {}: expected finite values", c.path,
-                          f, v / 2, v % 2, f * s, v / 2 + 1, frames(v, f)));
-  }
+  const Trajectory frames = c.path.ends_with(".csv") ? Trajectory(read_csv_frames(c.path, n, sc.steps, s))
+                                                     : read_npy_frames(c.path, n, needed, s, sc.steps);
   if (c.check_start) {
     const Eigen::Matrix2Xd start = start_positions(sc.swarm);
-    for (int i = 0; i < n; ++i) {
-      const Eigen::Vector2d at(frames(2 * i, 0), frames(2 * i + 1, 0));
-      if ((at - start.col(i)).cwiseAbs().maxCoeff() > kStartTolerance)
+    const auto first = frames.frame(0);
+    for (int i = 0; i < n; ++i)
+      if ((first.col(i) - start.col(i)).cwiseAbs().maxCoeff() > kStartTolerance)
         throw InputError(fmt::format(
             "{}: robot {} starts at ({:.9g}, {:.9g}), the scenario's start is ({:.9g}, {:.9g}) (within {}; "
             "\"check_start\": false to allow it)",
-            c.path, i + 1, at.x(), at.y(), start(0, i), start(1, i), kStartTolerance));
-    }
+            c.path, i + 1, first(0, i), first(1, i), start(0, i), start(1, i), kStartTolerance));
   }
-  if (s != 1)
-    throw InputError(
-        fmt::format("{}: save_every = {}: the metrics need every step; give save_every 1 (a frame a "
-                    "step) for now",
-                    c.path, s));
   return frames;
 }
 
 RunResult read_own_run(const Scenario& sc, const Contender& c) {
   if (c.source == ContenderSource::trajectory) {
-    RunResult run = replay_trajectory(sc, Trajectory(read_trajectory_file(sc, c)), c.name);
-    return run;
+    return replay_trajectory(sc, read_trajectory_file(sc, c), c.save_every, c.name);
   }
   const std::string metrics = c.path + "/metrics.json";
   for (const char* name : {"/metrics.json", "/trajectory.npy", "/tracked.csv", "/series.csv"})

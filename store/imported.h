@@ -20,10 +20,11 @@ inline constexpr double kStartTolerance = 1e-6;
 // InputError naming the file and what is wrong (the row or index, what was expected).
 RunResult read_own_run(const Scenario& scenario, const Contender& contender);
 
-// The positions of steps 0..K of a trajectory file (2N x K+1, column k = x1 y1 x2 y2 ... of step k),
-// checked: N robots, every kept step up to the scenario's K present, finite, the start within
-// kStartTolerance unless check_start is false. .npy float64 or float32 (frames, N, 2), frames every
-// save_every steps; .csv columns step,id,x,y with 1-based ids in any order.
-Eigen::MatrixXd read_trajectory_file(const Scenario& scenario, const Contender& contender);
+// The positions of steps 0, S, 2S, ... K of a trajectory file (S = the contender's save_every, which must
+// divide the scenario's K), checked: N robots, every kept step up to K present, finite, the start within
+// kStartTolerance unless check_start is false. .npy float64 (mapped, not copied) or float32 (frames, N, 2),
+// frame f the positions after f*S steps, frames past K ignored; .csv columns step,id,x,y with 1-based ids
+// in any order, steps multiples of S.
+Trajectory read_trajectory_file(const Scenario& scenario, const Contender& contender);
 
 }  // namespace polywall::store

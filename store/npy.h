@@ -50,6 +50,12 @@ class TrajectoryNpy : public FrameSink {
 std::shared_ptr<const TrajectoryStorage> map_npy(const std::string& path, const std::vector<long long>& shape,
                                                  const std::string& shape_text);
 
+// `count` float64 values of the file at `path` from byte `offset` on (a multiple of 8, the file at least that
+// long: the caller has checked its header and size), mapped read-only; `populate` faults every page in at
+// once, for a reader that will read them all.
+std::shared_ptr<const TrajectoryStorage> map_doubles(const std::string& path, std::size_t offset,
+                                                     std::size_t count, bool populate);
+
 // The (frames, robots, 2) array at `path`, mapped read-only rather than read in: its pages come from the
 // file as frames are read and leave again (TrajectoryStorage::release). InputError when the file is not
 // exactly that array: its header differs, or its size is not the header's claim (checked before mapping).

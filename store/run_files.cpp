@@ -141,6 +141,15 @@ json metrics_to_json(const Scenario& sc, const RunResult& run) {
   j["seconds"] = run.seconds;
   for (const MetricDef& def : metric_defs())
     *slot_of(j, def.key) = metric_json(metric_value(def, run.metrics));
+  // A trajectory kept every S steps was measured at those steps alone (sim/metrics.h, sample_every).
+  if (const int every = run.metrics.sampled_every; every > 1)
+    j["sampled"] = {{"every", every},
+                    {"note", fmt::format("measured at steps 0, {0}, {1}, ... only (the trajectory's frames): "
+                                         "the closest pair and wall and the collisions at those steps, the "
+                                         "detour along straight segments between them, stuck and behind "
+                                         "over windows that open at one; each series row holds for {0} "
+                                         "steps",
+                                         every, 2 * every)}};
   // A group none of whose metrics applies (robot_obstacle without obstacles) is null as a whole.
   for (auto& [key, group] : j.items())
     if (group.is_object() &&

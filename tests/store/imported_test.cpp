@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "sim/metrics_table.h"
+#include "store/run_files.h"
 #include "store/store.h"
 #include "tests/common/files.h"
 
@@ -145,6 +146,54 @@ TEST_F(OwnMethod, BadTrajectoriesNameTheFileAndWhatIsWrong) {
   std::ofstream(csv) << "step,id,x,y\n0,99,0,0\n";
   EXPECT_NE(message(trajectory(csv)).find("row 2: id 99: expected 1 to N"), std::string::npos)
       << message(trajectory(csv));
+}
+
+// A trajectory kept every S steps is measured at those steps (MetricsRecorder::sample_every): its frames
+// and its series at the kept steps are the run's to the bit, every other metric is the run's sampled
+// (no closer pair, no more collisions, no longer path than the run's own), and it says so.
+TEST_F(OwnMethod, AKeptEverySStepsTrajectoryIsMeasuredAtItsFrames) {
+  constexpr int kEvery = 4;
+  const RunResult& built = runs_[1];
+  const Eigen::MatrixXd all = frames_of(built);
+  Eigen::MatrixXd kept(all.rows(), built.steps / kEvery + 1);
+  for (Eigen::Index f = 0; f < kept.cols(); ++f) kept.col(f) = all.col(f * kEvery);
+  const std::string p = dir_ + "/every4.npy";
+  write_npy(p, kept, built.robots());
+  Contender c = trajectory(p);
+  c.save_every = kEvery;
+  const RunResult back = read_own_run(sc_, c);
+  EXPECT_EQ(back.save_every, kEvery);
+  EXPECT_EQ(back.steps, built.steps);
+  EXPECT_EQ(back.metrics.sampled_every, kEvery);
+  EXPECT_EQ(back.trajectory, built.trajectory.every(kEvery));
+  ASSERT_EQ(back.series.min_pair_distance.size(), built.series.min_pair_distance.size());
+  for (int k = 0; k <= built.steps; ++k) {
+    const int measured = k - k % kEvery;  // the kept step whose row holds at k
+    EXPECT_EQ(back.series.min_pair_distance[k], built.series.min_pair_distance[measured]) << k;
+    EXPECT_EQ(back.series.min_wall_distance[k], built.series.min_wall_distance[measured]) << k;
+    EXPECT_EQ(back.series.formation_rms[k], built.series.formation_rms[measured]) << k;
+    EXPECT_EQ(back.tracked[0].wall_distance[k], built.tracked[0].wall_distance[measured]) << k;
+  }
+  const Metrics &b = back.metrics, &m = built.metrics;
+  EXPECT_GE(b.min_pair_distance, m.min_pair_distance);
+  EXPECT_GE(b.min_wall_distance, m.min_wall_distance);
+  EXPECT_LE(b.pair_collision_steps, m.pair_collision_steps);
+  EXPECT_LE(b.detour_mean, m.detour_mean);
+  EXPECT_EQ(b.formation_rms_final, m.formation_rms_final);  // step K is kept
+  const auto j = metrics_to_json(sc_, back);
+  ASSERT_TRUE(j.contains("sampled")) << j.dump();
+  EXPECT_EQ(j["sampled"]["every"], kEvery);
+  EXPECT_FALSE(metrics_to_json(sc_, built).contains("sampled"));
+
+  // Frames that do not cover the steps, or a stride that does not divide them, are named.
+  write_npy(p, kept.leftCols(kept.cols() - 1), built.robots());
+  EXPECT_NE(message(c).find("every4.npy: 20 frames (steps 0 to 76, save_every 4): the scenario's 80 steps "
+                            "need 21"),
+            std::string::npos)
+      << message(c);
+  c.save_every = 3;
+  EXPECT_NE(message(c).find("save_every = 3 does not divide the scenario's 80 steps"), std::string::npos)
+      << message(c);
 }
 
 TEST_F(OwnMethod, ARunFolderIsReadWhateverItsScenarioHash) {
