@@ -76,12 +76,12 @@ class PyController final : public NominalInput {
         wall_n_(Eigen::Matrix2Xd::Zero(2, n_)),
         start_(py::array_t<int>(n_ + 1)),
         index_(py::array_t<int>(std::max(16, 8 * n_))) {
-    // The metrics' pairs within d* (and the filter's reach, whose table reads them), as far as the
+    // The metrics' pairs near (and the filter's reach, whose table reads them), as far as the
     // neighbour range only when none is that close: the closest pair of the whole neighbour range.
-    const double collision = 2 * sc.swarm.robot_radius;
-    passes_.near =
-        std::max({collision, sc.swarm.spacing, filtered_ ? safety_pair_reach(sc.control.safety) : 0.0});
-    passes_.far = std::max(passes_.near, range_);
+    const double near =
+        std::max(metric_pass_near(sc), filtered_ ? safety_pair_reach(sc.control.safety) : 0.0);
+    set_pass_reach(passes_, near, std::max(near, range_));
+    neighbours_.skin = kMetricPassSkin * range_;
     ControllerState st;
     st.robots = n_;
     st.neighbour_range = range_;

@@ -31,10 +31,20 @@ MetricPasses replay_passes(const Scenario& sc) {
 
 void measure_for_metrics(const Eigen::Matrix2Xd& p, const Scenario& sc, MetricPasses& m, PairStats& pairs,
                          std::vector<char>& collided, ObstacleDistances& od, StepPool* pool) {
+  measure_metric_pairs(p, sc, m, pairs, collided);
+  measure_metric_walls(p, sc, m, od, pool);
+}
+
+void measure_metric_pairs(const Eigen::Matrix2Xd& p, const Scenario& sc, MetricPasses& m, PairStats& pairs,
+                          std::vector<char>& collided) {
   const double collision = 2 * sc.swarm.robot_radius;
   measure_pairs(p, m.near, collision, m.candidates, pairs, collided);
   if (!std::isfinite(pairs.min_d2) && m.far > m.near)
     measure_pairs(p, m.far, collision, m.far_candidates, pairs, collided);
+}
+
+void measure_metric_walls(const Eigen::Matrix2Xd& p, const Scenario& sc, MetricPasses& m,
+                          ObstacleDistances& od, StepPool* pool) {
   const int n = static_cast<int>(p.cols());
   prepare_obstacle_distances(n, sc.obstacles, 1, od, m.parts);
   measure_obstacle_distances(p, sc.obstacles, od, m.exact_below, RobotRange{0, n}, m.parts, 0);
@@ -43,21 +53,23 @@ void measure_for_metrics(const Eigen::Matrix2Xd& p, const Scenario& sc, MetricPa
 
 namespace {
 
-// One frame's measures, handed from the measuring thread to the recording one.
+// One frame's pairs, handed from the measuring thread to the recording one.
 struct MeasuredFrame {
   Eigen::Matrix2Xd p;  // the frame's positions (2 x N)
   PairStats pairs;
-  ObstacleDistances od;
 };
 
 // Frames measured ahead of the recorder: enough to ride over a stall of either thread.
 constexpr int kAhead = 32;
+// Robot-frames below which the second thread costs more than it saves.
+constexpr double kThreadedFrom = 1e5;
 
 }  // namespace
 
-// Two threads, one measuring each frame's pairs and walls (measure_for_metrics: they depend on that frame
-// alone) and one recording them in order (MetricsRecorder, as a run's step): the same values in the same
-// order as one thread would give, so the same bits. The collided flags are the measuring thread's own,
+// Two threads, one measuring each frame's pairs (they depend on that frame alone) ahead of the other,
+// which measures its walls and records it (MetricsRecorder, as a run's step), frame after frame: the same
+// values in the same order as one thread would give, so the same bits (the two halves take about as
+// long). The collided flags are the measuring thread's own,
 // merged before the run's totals are taken.
 RunResult replay_trajectory(const Scenario& sc, Trajectory trajectory, int save_every,
                             const std::string& name) {
@@ -69,34 +81,43 @@ RunResult replay_trajectory(const Scenario& sc, Trajectory trajectory, int save_
   MetricsRecorder recorder(sc, lattice, steps, trajectory.frame(0));
   recorder.sample_every(save_every);
 
-  std::vector<MeasuredFrame> ring(std::min(kAhead, frames));
-  std::atomic<int> measured{0}, recorded{0};  // frames done by each thread
   std::vector<char> collided(n, 0);
-  std::thread measurer([&] {
-    MetricPasses passes = replay_passes(sc);
-    StepPool own(1);
+  MetricPasses pair_passes = replay_passes(sc), wall_passes = pair_passes;
+  ObstacleDistances od;
+  auto measure = [&](int f, MeasuredFrame& slot) {
+    slot.p = trajectory.frame(f);
+    measure_metric_pairs(slot.p, sc, pair_passes, slot.pairs, collided);
+  };
+  auto record = [&](int f, const MeasuredFrame& slot) {
+    measure_metric_walls(slot.p, sc, wall_passes, od, &pool);
+    recorder.record(f * save_every, slot.p, slot.pairs, od, &pool);
+    if (f + 1 == frames) return;
+    moved = trajectory.frame(f + 1) - slot.p;
+    recorder.add_displacement(moved, &pool);
+  };
+  if (static_cast<double>(frames) * n < kThreadedFrom) {
+    MeasuredFrame slot;
+    for (int f = 0; f < frames; ++f) measure(f, slot), record(f, slot);
+  } else {
+    std::vector<MeasuredFrame> ring(std::min(kAhead, frames));
+    std::atomic<int> measured{0}, recorded{0};  // frames done by each thread
+    std::thread measurer([&] {
+      for (int f = 0; f < frames; ++f) {
+        for (int r = recorded.load(); f - r >= static_cast<int>(ring.size()); r = recorded.load())
+          recorded.wait(r);  // the ring is full: wait for the recorder to free a slot
+        measure(f, ring[f % ring.size()]);
+        measured.store(f + 1);
+        measured.notify_one();
+      }
+    });
     for (int f = 0; f < frames; ++f) {
-      for (int r = recorded.load(); f - r >= static_cast<int>(ring.size()); r = recorded.load())
-        recorded.wait(r);  // the ring is full: wait for the recorder to free a slot
-      MeasuredFrame& slot = ring[f % ring.size()];
-      slot.p = trajectory.frame(f);
-      measure_for_metrics(slot.p, sc, passes, slot.pairs, collided, slot.od, &own);
-      measured.store(f + 1);
-      measured.notify_one();
+      for (int m = measured.load(); m <= f; m = measured.load()) measured.wait(m);
+      record(f, ring[f % ring.size()]);
+      recorded.store(f + 1);
+      recorded.notify_one();
     }
-  });
-  for (int f = 0; f < frames; ++f) {
-    for (int m = measured.load(); m <= f; m = measured.load()) measured.wait(m);
-    const MeasuredFrame& slot = ring[f % ring.size()];
-    recorder.record(f * save_every, slot.p, slot.pairs, slot.od, &pool);
-    if (f + 1 < frames) {
-      moved = trajectory.frame(f + 1) - slot.p;
-      recorder.add_displacement(moved, &pool);
-    }
-    recorded.store(f + 1);
-    recorded.notify_one();
+    measurer.join();
   }
-  measurer.join();
   for (int i = 0; i < n; ++i) recorder.pair_collided()[i] |= collided[i];
 
   RunResult out;

@@ -36,6 +36,12 @@ double metric_pass_near(const Scenario& scenario);
 // Sets the reaches (and the lists' skins) of `passes`.
 void set_pass_reach(MetricPasses& passes, double near, double far);
 
+// The two halves of measure_for_metrics: the pairs (the candidates' lists) and the walls (the parts).
+void measure_metric_pairs(const Eigen::Matrix2Xd& p, const Scenario& scenario, MetricPasses& passes,
+                          PairStats& pairs, std::vector<char>& collided);
+void measure_metric_walls(const Eigen::Matrix2Xd& p, const Scenario& scenario, MetricPasses& passes,
+                          ObstacleDistances& od, StepPool* pool);
+
 // The passes for a replay: near metric_pass_near, far the Gaussian's reach, walls exact below r.
 MetricPasses replay_passes(const Scenario& scenario);
 
