@@ -90,6 +90,26 @@ TEST_F(OwnMethod, ABuiltInRunsOwnTrajectoryGivesItsMetricsToTheBit) {
   }
 }
 
+// Past 1e5 robot-frames the replay measures the pairs on a second thread (sim/replay.cpp): the same bits.
+TEST_F(OwnMethod, ALargeTrajectoryReplayedOnTwoThreadsGivesItsMetricsToTheBit) {
+  Scenario sc = load_scenario(POLYWALL_SOURCE_DIR "/scenarios/paper-diamond.json");
+  sc.steps = 70;  // 1600 robots x 71 frames
+  RunOptions opt;
+  opt.save_every = 1;
+  const RunResult built = simulate(sc, Method::polygon_wall, opt, 1);
+  write_npy(dir_ + "/diamond.npy", frames_of(built), built.robots());
+  Contender c{"mine", Method::polygon_wall, sc.control, sc.hash};
+  c.source = ContenderSource::trajectory;
+  c.path = dir_ + "/diamond.npy";
+  const RunResult back = read_own_run(sc, c);
+  EXPECT_EQ(back.series.min_pair_distance, built.series.min_pair_distance);
+  EXPECT_EQ(back.series.min_wall_distance, built.series.min_wall_distance);
+  EXPECT_EQ(back.series.formation_rms, built.series.formation_rms);
+  EXPECT_EQ(metrics_to_json(sc, back)["robot_robot"], metrics_to_json(sc, built)["robot_robot"]);
+  EXPECT_EQ(metrics_to_json(sc, back)["robot_obstacle"], metrics_to_json(sc, built)["robot_obstacle"]);
+  EXPECT_EQ(metrics_to_json(sc, back)["detour"], metrics_to_json(sc, built)["detour"]);
+}
+
 TEST_F(OwnMethod, AnImportedCsvInAnyOrderIsTheSameRun) {
   const RunResult& built = runs_[0];
   const std::string path = dir_ + "/mine.csv";
