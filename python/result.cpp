@@ -93,13 +93,14 @@ void add_result(py::module_& m) {
   m.def(
       "save_run",
       [](const PyResult& r, const std::string& dir) {
-        store::write_runs(dir, *r.scenario, {r.run});
+        store::write_runs(dir, *r.scenario, {r.run}, true);
         return store::contender_dir(dir, run_name(r.run));
       },
       py::arg("result"), py::arg("dir"),
       R"(Writes a Result as `polywall run` writes a run: DIR/<result.name>/ with trajectory.npy,
 tracked.csv, series.csv, metrics.json (and pressure.npy or correction.npy where the run has them),
-each file atomically, and DIR/summary.json. Returns the run's folder, which a scenario's contenders
+each file atomically, and DIR/summary.json, which keeps the runs already saved there (of the same
+scenario: saving into a folder of another scenario's runs is a ScenarioError). Returns the run's folder, which a scenario's contenders
 can name as {"name": ..., "run": "<that folder>"} (docs/scenarios.md, "Your own method"). Raises
 ScenarioError when DIR can't be written.)");
   py::class_<PyResult>(

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "store/npy.h"
@@ -43,8 +44,28 @@ FrameSink* RunWriter::sink(const std::string& contender) {
   return nullptr;
 }
 
+// DIR/summary.json as another command left it, when it is this scenario's; else an empty object.
+nlohmann::json RunWriter::other_runs() const {
+  const std::string path = (std::filesystem::path(dir_) / "summary.json").string();
+  if (!keep_others_ || !std::filesystem::exists(path)) return nlohmann::json::object();
+  nlohmann::json old;
+  try {
+    std::ifstream in(path);
+    old = nlohmann::json::parse(in);
+  } catch (const std::exception& e) {
+    throw InputError(
+        fmt::format("{}: unreadable ({}): save into another folder, or delete it", path, e.what()));
+  }
+  if (!old.is_object() || old.value("scenario_hash", nlohmann::json()) != scenario_.hash)
+    throw InputError(fmt::format(
+        "{}: the summary of another scenario's runs ({}), this run is of {}: save it into another folder "
+        "(a folder's summary.json covers one scenario)",
+        path, old.is_object() ? old.value("scenario", std::string("?")) : std::string("?"), scenario_.name));
+  return old;
+}
+
 void RunWriter::commit(const std::vector<RunResult>& runs) {
-  nlohmann::json summary;
+  nlohmann::json summary = other_runs();  // checked before any file is renamed
   summary["scenario"] = scenario_.name;
   summary["scenario_hash"] = scenario_.hash;
   for (const RunResult& run : runs) {

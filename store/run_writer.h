@@ -16,6 +16,7 @@
 #pragma once
 
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,10 @@ class RunWriter {
   // Where the contender's frames and step rows go (FrameSink::step_sink), for RunOptions::sink; null for
   // a contender this writer was not given.
   FrameSink* sink(const std::string& contender);
+  // commit() keeps the runs another command left in DIR/summary.json (the same scenario's: another
+  // scenario's summary is an InputError naming it), replacing only the entries of this writer's runs: for
+  // polywall.save_run, which adds one run to a folder.
+  void keep_other_runs() { keep_others_ = true; }
   // After the runs (one per contender given, as simulate_contenders returns them): each trajectory.npy,
   // tracked.csv and series.csv renamed once every frame and row is in, metrics.json per contender, and
   // summary.json last. RuntimeError when a write fails or a contender's frames or rows are missing.
@@ -44,9 +49,11 @@ class RunWriter {
 
  private:
   struct ContenderFiles;
+  nlohmann::json other_runs() const;
   std::string dir_;
   const Scenario& scenario_;
   std::vector<std::unique_ptr<ContenderFiles>> contenders_;
+  bool keep_others_ = false;
 };
 
 }  // namespace polywall::store

@@ -20,12 +20,14 @@ namespace polywall::store {
 
 namespace fs = std::filesystem;
 
-void write_runs(const std::string& dir, const Scenario& sc, const std::vector<RunResult>& runs) {
+void write_runs(const std::string& dir, const Scenario& sc, const std::vector<RunResult>& runs,
+                bool keep_other_runs) {
   std::vector<Contender> contenders;
   for (const RunResult& run : runs) contenders.push_back(run_contender(sc, run));
   const int steps = runs.empty() ? 0 : runs.front().steps,
             save_every = runs.empty() ? 1 : runs.front().save_every;
   RunWriter writer(dir, sc, contenders, steps, save_every);
+  if (keep_other_runs) writer.keep_other_runs();
   for (const RunResult& run : runs) {
     FrameSink* sink = writer.sink(contenders[&run - runs.data()].name);
     for (int f = 0; f < run.frames(); ++f) {

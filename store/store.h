@@ -34,7 +34,9 @@ namespace polywall::store {
 // in memory), each atomically, and DIR/summary.json last, through RunWriter (store/run_writer.h), which
 // `polywall run` uses to stream its frames instead. Throws InputError (DIR can't be written) or
 // RuntimeError (a write failed midway).
-void write_runs(const std::string& dir, const Scenario& scenario, const std::vector<RunResult>& runs);
+// `keep_other_runs`: DIR/summary.json keeps the entries of runs already there (RunWriter::keep_other_runs).
+void write_runs(const std::string& dir, const Scenario& scenario, const std::vector<RunResult>& runs,
+                bool keep_other_runs = false);
 
 // The run of `contender` that `polywall run` left in DIR for this very scenario (same hash), with its
 // trajectory (mapped from trajectory.npy, not read in: store/npy.h), tracked and per-step series and

@@ -122,3 +122,29 @@ def test_save_run_writes_a_run_folder(tmp_path):
     saved = np.load(folder + "/trajectory.npy")
     assert np.array_equal(saved, r.trajectory)
     assert json.loads((tmp_path / "mine" / "metrics.json").read_text())["contender"] == "mine"
+
+
+def test_save_run_into_a_folder_keeps_the_runs_already_there(tmp_path):
+    """Two controllers saved into one folder: summary.json lists both, each as its own metrics.json says;
+    saving a run of another scenario there is refused, leaving the summary as it was."""
+    sc = polywall.load_scenario(str(SMALL))
+    first = polywall.simulate(sc, controller=lambda s: s.formation + s.goal, name="first", steps=20)
+    second = polywall.simulate(sc, controller=lambda s: 0.5 * s.goal, name="second", steps=20)
+    polywall.save_run(first, str(tmp_path))
+    polywall.save_run(second, str(tmp_path))
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert sorted(summary["methods"]) == ["first", "second"]
+    for name in ("first", "second"):
+        assert summary["methods"][name] == json.loads((tmp_path / name / "metrics.json").read_text())
+    polywall.save_run(first, str(tmp_path))  # again: its entry replaced, the other kept
+    assert sorted(json.loads((tmp_path / "summary.json").read_text())["methods"]) == ["first", "second"]
+
+    other = json.loads(sc.text)
+    other["name"] = "another"
+    (tmp_path / "other.json").write_text(json.dumps(other))
+    elsewhere = polywall.simulate(polywall.load_scenario(str(tmp_path / "other.json")), "polygon_wall",
+                                  steps=20)
+    before = (tmp_path / "summary.json").read_text()
+    with pytest.raises(polywall.ScenarioError, match="summary.json: the summary of another scenario's runs"):
+        polywall.save_run(elsewhere, str(tmp_path))
+    assert (tmp_path / "summary.json").read_text() == before
