@@ -4,6 +4,7 @@
 #include "app/commands.h"
 #include "scenario/scenario.h"
 #include "scenario/scenario_json.h"
+#include "store/imported.h"
 
 namespace polywall::app {
 
@@ -13,7 +14,9 @@ constexpr const char* kHelp = R"(usage: polywall validate FILE...
 
 Parses and checks each scenario file. Prints "FILE: ok" (with the file's contenders, if it names any) or
 the first error of each file, naming the JSON path and what was expected, e.g.
-contenders[2].control.safety.gamma. Exit code 0 when every file is valid, 2 otherwise.
+contenders[2].control.safety.gamma. A contender of your own is checked too: its trajectory file (N, the
+frames covering the steps, finite values, the start) or its run folder, the error naming the file and the
+row or index. Exit code 0 when every file is valid, 2 otherwise.
 
   --print   print the resolved scenario of FILE as JSON on stdout instead: obstacle transforms applied,
             every default filled in (centres, sizes R, theta_s, weights, snapshots). It is itself a
@@ -35,6 +38,10 @@ int validate_command(int argc, char** argv) {
   for (const auto& file : args.positionals()) {
     try {
       Scenario sc = load_scenario(file);
+      for (const Contender& c : sc.contenders) {
+        if (c.source == ContenderSource::trajectory) store::read_trajectory_file(sc, c);
+        if (c.source == ContenderSource::run) store::read_own_run(sc, c);
+      }
       std::string contenders;
       // A file's own contenders, each with its method where the name is not the method's.
       for (const Contender& c : sc.contenders)
@@ -43,7 +50,7 @@ int validate_command(int argc, char** argv) {
                         c.name == method_name(c.method) ? "" : fmt::format(" ({})", method_name(c.method)));
       fmt::print("{}: ok ({}, {} robots, {} steps, {} obstacles{})\n", file, sc.name, sc.swarm.count(),
                  sc.steps, sc.obstacles.size(), sc.named_contenders ? contenders : "");
-    } catch (const ScenarioError& e) {
+    } catch (const InputError& e) {  // the scenario, or a file of its own method
       fmt::print(stderr, "{}\n", e.what());
       code = kExitInput;
     }

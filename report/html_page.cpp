@@ -120,24 +120,31 @@ std::string contenders_html(const ScenarioSection& s) {
         safety_filter_name(control.safety.filter));
   }
   out += "</tbody>\n</table>\n";
-  std::string own, traced;
+  std::string own, traced, sampled;
   for (const RunResult* r : s.runs)
     if (const Contender* c = find_contender(sc, r->contender); c && !c->simulated()) {
       own += (own.empty() ? "" : ", ") + html_escape(run_name(*r));
       if (c->source == ContenderSource::trajectory)
         traced += (traced.empty() ? "" : ", ") + html_escape(run_name(*r));
+      if (const int every = r->metrics.sampled_every; every > 1)
+        sampled += fmt::format(
+            " {}'s frames are {} steps apart: its closest pair and wall, collisions, formation error, "
+            "detour (along straight segments), stuck and behind are measured at those frames only, and its "
+            "curves hold each value for {} steps (docs/scenarios.md, \"Frames every S steps\").",
+            html_escape(run_name(*r)), every, every);
     }
   if (!own.empty())
     out += fmt::format(
         "<p class=\"note\">Methods of your own, read from their files rather than simulated: {}. Their "
-        "metrics, series and distances are measured as every run's are.{}</p>\n",
+        "metrics, series and distances are measured as every run's are.{}{}</p>\n",
         own,
         traced.empty()
             ? ""
             : fmt::format(" A trajectory holds positions only, so for {} the filter's correction, "
                           "the pressure and the tunable parameters are absent: they need the run's "
                           "inputs.",
-                          traced));
+                          traced),
+        sampled);
   if (!s.hidden.empty()) {
     std::string hidden, shown;
     for (const std::string& h : s.hidden) hidden += (hidden.empty() ? "" : ", ") + h;

@@ -44,7 +44,8 @@ FrameSink* RunWriter::sink(const std::string& contender) {
   return nullptr;
 }
 
-// DIR/summary.json as another command left it, when it is this scenario's; else an empty object.
+// DIR/summary.json as another command left it, when it is this scenario's (by name: its variants, a
+// contender's control, differ in hash, and each entry keeps its own); else an empty object.
 nlohmann::json RunWriter::other_runs() const {
   const std::string path = (std::filesystem::path(dir_) / "summary.json").string();
   if (!keep_others_ || !std::filesystem::exists(path)) return nlohmann::json::object();
@@ -56,10 +57,10 @@ nlohmann::json RunWriter::other_runs() const {
     throw InputError(
         fmt::format("{}: unreadable ({}): save into another folder, or delete it", path, e.what()));
   }
-  if (!old.is_object() || old.value("scenario_hash", nlohmann::json()) != scenario_.hash)
+  if (!old.is_object() || old.value("scenario", nlohmann::json()) != scenario_.name)
     throw InputError(fmt::format(
-        "{}: the summary of another scenario's runs ({}), this run is of {}: save it into another folder "
-        "(a folder's summary.json covers one scenario)",
+        "{}: the summary of another scenario's runs (\"{}\"), this run is of \"{}\": save it into another "
+        "folder (a folder's summary.json covers one scenario)",
         path, old.is_object() ? old.value("scenario", std::string("?")) : std::string("?"), scenario_.name));
   return old;
 }

@@ -38,7 +38,7 @@ class RunWriter {
   // Where the contender's frames and step rows go (FrameSink::step_sink), for RunOptions::sink; null for
   // a contender this writer was not given.
   FrameSink* sink(const std::string& contender);
-  // commit() keeps the runs another command left in DIR/summary.json (the same scenario's: another
+  // commit() keeps the runs another command left in DIR/summary.json (the same scenario's, by name: another
   // scenario's summary is an InputError naming it), replacing only the entries of this writer's runs: for
   // polywall.save_run, which adds one run to a folder.
   void keep_other_runs() { keep_others_ = true; }

@@ -82,3 +82,86 @@ def test_a_truncated_npy_is_exit_2_naming_it(tmp_path, exe):
     code, _, err = run_polywall(exe, "report", str(tmp_path / "npy.json"), "--out", str(tmp_path / "report"),
                                 "--runs", str(tmp_path / "runs"))
     assert code == 2 and "1599 robots, the scenario has N = 1600" in err, err
+
+
+def npy_scenario(tmp_path, frames, save_every=1):
+    """examples/import_csv.py's scenario (10 steps) with its trajectory as mine.npy (frames kept every
+    save_every steps), as `polywall report` and `validate` take it."""
+    example("import_csv").main(str(tmp_path), 10)
+    sc = json.loads((tmp_path / "diamond-csv.json").read_text())
+    sc["contenders"][1] = {"name": "mine", "trajectory": "mine.npy"}
+    if save_every != 1:
+        sc["contenders"][1]["save_every"] = save_every
+    (tmp_path / "npy.json").write_text(json.dumps(sc))
+    np.save(tmp_path / "mine.npy", frames)
+    return tmp_path / "npy.json"
+
+
+def example_frames(tmp_path):
+    example("import_csv").main(str(tmp_path), 10)
+    rows = np.loadtxt(tmp_path / "mine.csv", delimiter=",", skiprows=1)
+    frames = np.zeros((11, 1600, 2))
+    frames[rows[:, 0].astype(int), rows[:, 1].astype(int) - 1] = rows[:, 2:]
+    return frames
+
+
+def nan_at(frames, f, i):
+    frames = frames.copy()
+    frames[f, i, 1] = np.nan
+    return frames
+
+
+def moved(frames):
+    frames = frames.copy()
+    frames[0, 4] += [0.0, 1e-3]
+    return frames
+
+
+# Each bad import the issue names, through both commands: exit 2, the file and what is wrong named.
+@pytest.mark.parametrize("command", ["report", "validate"])
+@pytest.mark.parametrize("damage, expected", [
+    (lambda f: f[:, :1599], "mine.npy: shape (11, 1599, 2): 1599 robots, the scenario has N = 1600"),
+    (lambda f: f[:10], "mine.npy: 10 frames (steps 0 to 9, save_every 1): the scenario's 10 steps need 11"),
+    (lambda f: nan_at(f, 6, 40), "mine.npy: index [6, 40, 1] (step 6, robot 41) is nan"),
+    (moved, "mine.npy: robot 5 starts at"),
+])
+def test_a_bad_npy_is_exit_2_naming_it(tmp_path, exe, command, damage, expected):
+    path = npy_scenario(tmp_path, damage(example_frames(tmp_path)))
+    args = [command, str(path)] + (["--out", str(tmp_path / "report"), "--runs", str(tmp_path / "runs")]
+                                   if command == "report" else [])
+    code, out, err = run_polywall(exe, *args)
+    assert code == 2, (out, err)
+    assert expected in err, err
+
+
+@pytest.mark.parametrize("command", ["report", "validate"])
+def test_a_truncated_npy_is_exit_2_through_both_commands(tmp_path, exe, command):
+    path = npy_scenario(tmp_path, example_frames(tmp_path))
+    data = (tmp_path / "mine.npy").read_bytes()
+    (tmp_path / "mine.npy").write_bytes(data[:-100])
+    args = [command, str(path)] + (["--out", str(tmp_path / "report"), "--runs", str(tmp_path / "runs")]
+                                   if command == "report" else [])
+    code, _, err = run_polywall(exe, *args)
+    assert code == 2 and "mine.npy: holds" in err and "truncated or damaged" in err, err
+
+
+def test_frames_every_5_steps_are_a_contender_and_say_so(tmp_path, exe):
+    """The report draws this scenario every 5 steps: frames kept every 5 steps serve it (every 2 would
+    not, and the message says what would)."""
+    frames = example_frames(tmp_path)
+    path = npy_scenario(tmp_path, frames[::2], save_every=2)
+    code, _, err = run_polywall(exe, "report", str(path), "--out", str(tmp_path / "report"), "--runs",
+                                str(tmp_path / "runs"))
+    assert code == 2 and "mine.npy: kept every 2 steps, the report draws every 5" in err, err
+    path = npy_scenario(tmp_path, frames[::5], save_every=5)
+    code, out, err = run_polywall(exe, "validate", str(path))
+    assert code == 0, err
+    code, _, err = run_polywall(exe, "report", str(path), "--out", str(tmp_path / "report"), "--runs",
+                                str(tmp_path / "runs"))
+    assert code == 0, err
+    assert "mine's frames are 5 steps apart" in (tmp_path / "report" / "index.html").read_text()
+    sc = json.loads(path.read_text())
+    sc["contenders"][1]["save_every"] = 3
+    path.write_text(json.dumps(sc))
+    code, _, err = run_polywall(exe, "validate", str(path))
+    assert code == 2 and "mine.npy: save_every = 3 does not divide the scenario's 10 steps" in err, err
