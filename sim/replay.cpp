@@ -55,7 +55,8 @@ namespace {
 
 // One frame's pairs, handed from the measuring thread to the recording one.
 struct MeasuredFrame {
-  Eigen::Matrix2Xd p;  // the frame's positions (2 x N)
+  Eigen::Matrix2Xd p;      // the frame's positions (2 x N)
+  Eigen::Matrix2Xd moved;  // the next frame's less these (2 x N), for the path lengths; empty at the last
   PairStats pairs;
 };
 
@@ -68,16 +69,15 @@ constexpr double kThreadedFrom = 1e5;
 
 // Two threads, one measuring each frame's pairs (they depend on that frame alone) ahead of the other,
 // which measures its walls and records it (MetricsRecorder, as a run's step), frame after frame: the same
-// values in the same order as one thread would give, so the same bits (the two halves take about as
-// long). The collided flags are the measuring thread's own,
-// merged before the run's totals are taken.
+// values in the same order as one thread would give, so the same bits. The two halves take about as long
+// (the pairs, their lists and the displacement; the walls and the recorder). The collided flags are the
+// measuring thread's own, merged before the run's totals are taken.
 RunResult replay_trajectory(const Scenario& sc, Trajectory trajectory, int save_every,
                             const std::string& name) {
   const int frames = trajectory.frames(), steps = (frames - 1) * save_every;
   const int n = trajectory.robots();
   const Lattice lattice = make_lattice(sc.swarm, sc.control);
   StepPool pool(1);  // the recorder's sums in the fixed blocks a run's pool gives them
-  Eigen::Matrix2Xd moved(2, n);
   MetricsRecorder recorder(sc, lattice, steps, trajectory.frame(0));
   recorder.sample_every(save_every);
 
@@ -87,13 +87,12 @@ RunResult replay_trajectory(const Scenario& sc, Trajectory trajectory, int save_
   auto measure = [&](int f, MeasuredFrame& slot) {
     slot.p = trajectory.frame(f);
     measure_metric_pairs(slot.p, sc, pair_passes, slot.pairs, collided);
+    if (f + 1 < frames) slot.moved = trajectory.frame(f + 1) - slot.p;
   };
   auto record = [&](int f, const MeasuredFrame& slot) {
     measure_metric_walls(slot.p, sc, wall_passes, od, &pool);
     recorder.record(f * save_every, slot.p, slot.pairs, od, &pool);
-    if (f + 1 == frames) return;
-    moved = trajectory.frame(f + 1) - slot.p;
-    recorder.add_displacement(moved, &pool);
+    if (f + 1 < frames) recorder.add_displacement(slot.moved, &pool);
   };
   if (static_cast<double>(frames) * n < kThreadedFrom) {
     MeasuredFrame slot;
