@@ -206,6 +206,15 @@ bench-run-overhead: deps-bench build
 	@/usr/bin/python3 bench/run_overhead.py $(BUILD)/app/polywall $(BUILD)/python scenarios/paper-diamond.json \
 	  --method polygon_wall --rounds $(ROUNDS)
 
+# A user's own method (docs/python.md, "Your own controller"; docs/scenarios.md, "Your own method"): a
+# Python controller's overhead a step beside a step's bookkeeping alone (bench/controller_overhead.py over
+# bench/controller_bench.cpp), and importing a 3000-step, 1600-robot trajectory with its metrics beside
+# a built-in run's metrics pass (bench/import_bench.cpp).
+.PHONY: bench-own-method
+bench-own-method: build
+	@PYTHONPATH=$(BUILD)/python /usr/bin/python3 bench/controller_overhead.py $(BUILD)/bench/polywall_bench
+	@./$(BUILD)/bench/polywall_bench --benchmark_filter='BM_ImportTrajectoryMetrics|BM_BuiltInMetricsPass'
+
 update-golden: build
 	@cmake --build $(BUILD) --target update-golden
 

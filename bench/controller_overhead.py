@@ -12,7 +12,7 @@ obstacle distances, the recorder, the frame, the advance). A controller step is 
 of two run lengths, so the run's set-up and finish drop out. Also timed: f reading every helper of the
 state, which are measured only when read.
 
-    make bench-controller
+    make bench-own-method
     PYTHONPATH=build/python /usr/bin/python3 bench/controller_overhead.py build/bench/polywall_bench
 """
 
