@@ -89,7 +89,9 @@ Progress = Callable[[int, int], object]
 
 class ControllerState:
     """What a controller sees of one step (docs/python.md, "Your own controller"). Every array is a
-    read-only view of polywall's memory for this step (no copy): copy one to keep it past the call."""
+    read-only view of polywall's memory for this step (no copy), valid until the call returns: copy one to
+    keep it. formation, goal, wall_distance, wall_normal and the neighbours are measured on first access
+    within the call; asked for after it, they raise RuntimeError."""
 
     step: int
     """k: the positions are those after k steps."""
@@ -143,8 +145,10 @@ def simulate(scenario: Scenario, method: None = None, *, steps: Optional[int] = 
 
 def save_run(result: Result, dir: str) -> str:
     """Writes result as `polywall run` writes a run: DIR/<result.name>/ (trajectory.npy, tracked.csv,
-    series.csv, metrics.json, ...) and DIR/summary.json. Returns the run's folder, which a contender can
-    name as {"name": ..., "run": "<folder>"}. Raises ScenarioError when DIR can't be written."""
+    series.csv, metrics.json, ...) and DIR/summary.json, which keeps the runs already saved there (of the
+    same scenario). Returns the run's folder, which a contender can name as {"name": ..., "run":
+    "<folder>"}. Raises ScenarioError when DIR can't be written or its summary.json is another
+    scenario's."""
 
 def sweep(path: str, *, out: Optional[str] = None, jobs: int = 0, force: bool = False,
           progress: Optional[Progress] = None) -> dict[str, object]:
