@@ -1,7 +1,8 @@
 // A trajectory of the user's own method as a contender (store/imported.h): reading a 3000-step,
 // 1600-robot .npy and measuring its metrics (the checks, the pairs, the walls and the recorder:
 // sim/replay.h), against the metrics pass of a built-in run of the same size (the recorder alone, fed what
-// the step measured anyway). docs/scenarios.md, "Your own method", asks at most 2x.
+// the step measured anyway). docs/scenarios.md, "Your own method", asks at most 2x. Wall time and the
+// process's CPU time (both threads of the replay) are reported.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -75,8 +76,16 @@ void BM_BuiltInMetricsPass(benchmark::State& s) {
   }
 }
 
-BENCHMARK(BM_ImportTrajectoryMetrics)->Unit(benchmark::kMillisecond)->Iterations(5)->MeasureProcessCPUTime()->UseRealTime();
-BENCHMARK(BM_BuiltInMetricsPass)->Unit(benchmark::kMillisecond)->Iterations(5)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_ImportTrajectoryMetrics)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(5)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+BENCHMARK(BM_BuiltInMetricsPass)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(5)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace polywall
