@@ -59,9 +59,9 @@ class MetricsRecorder {
   int stuck_from_ = 0;               // the step that opens the last 10% of the run, for `stuck`
   Eigen::Matrix2Xd stuck_start_;     // positions at that step (2 x N)
   int late_from_ = 0;                // the step kLateSteps before the end, for behind's late and stalled
+  Eigen::Matrix2Xd late_start_;      // positions at that step (2 x N)
   int every_ = 1;                    // S: steps 0, S, 2S, ... are measured (sample_every)
   int steps_ = 0;                    // K
-  Eigen::Matrix2Xd late_start_;      // positions at that step (2 x N)
   Metrics m_;
   StepSeries series_;
   std::vector<TrackedSeries> tracked_;
