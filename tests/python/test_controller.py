@@ -65,6 +65,26 @@ def test_state_is_read_only_and_shaped():
     assert r.name == "drift"
 
 
+def test_helpers_are_measured_when_read_and_only_during_the_call():
+    """A helper read twice in a step is the same view; each step's is that step's; asked for after the
+    call, it is an error rather than a stale step (docs/python.md, "Your own controller")."""
+    sc = polywall.load_scenario(str(SMALL))
+    seen = {}
+
+    def f(state):
+        if state.step in (1, 2):
+            assert state.goal is state.goal and state.neighbour_index is state.neighbour_index
+            seen[state.step] = state.goal.copy()
+            seen["state"] = state
+        return np.full((state.robots, 2), 0.01)
+
+    polywall.simulate(sc, controller=f, name="drift", steps=3)
+    assert not np.array_equal(seen[1], seen[2])  # the swarm moved: each step measured its own
+    with pytest.raises(RuntimeError, match="during the controller's call only"):
+        seen["state"].goal
+    assert seen["state"].positions.shape == (sc.robots, 2)  # the bound views stay readable
+
+
 def test_the_filter_applies_after_the_controller():
     sc = polywall.load_scenario(str(SMALL)).with_values({"control.safety": {"filter": "barrier"}})
     r = polywall.simulate(sc, controller=lambda s: np.zeros((s.robots, 2)) + [0.2, 0.0], name="rush", steps=60)
@@ -102,3 +122,29 @@ def test_save_run_writes_a_run_folder(tmp_path):
     saved = np.load(folder + "/trajectory.npy")
     assert np.array_equal(saved, r.trajectory)
     assert json.loads((tmp_path / "mine" / "metrics.json").read_text())["contender"] == "mine"
+
+
+def test_save_run_into_a_folder_keeps_the_runs_already_there(tmp_path):
+    """Two controllers saved into one folder: summary.json lists both, each as its own metrics.json says;
+    saving a run of another scenario there is refused, leaving the summary as it was."""
+    sc = polywall.load_scenario(str(SMALL))
+    first = polywall.simulate(sc, controller=lambda s: s.formation + s.goal, name="first", steps=20)
+    second = polywall.simulate(sc, controller=lambda s: 0.5 * s.goal, name="second", steps=20)
+    polywall.save_run(first, str(tmp_path))
+    polywall.save_run(second, str(tmp_path))
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert sorted(summary["methods"]) == ["first", "second"]
+    for name in ("first", "second"):
+        assert summary["methods"][name] == json.loads((tmp_path / name / "metrics.json").read_text())
+    polywall.save_run(first, str(tmp_path))  # again: its entry replaced, the other kept
+    assert sorted(json.loads((tmp_path / "summary.json").read_text())["methods"]) == ["first", "second"]
+
+    other = json.loads(sc.text)
+    other["name"] = "another"
+    (tmp_path / "other.json").write_text(json.dumps(other))
+    elsewhere = polywall.simulate(polywall.load_scenario(str(tmp_path / "other.json")), "polygon_wall",
+                                  steps=20)
+    before = (tmp_path / "summary.json").read_text()
+    with pytest.raises(polywall.ScenarioError, match="summary.json: the summary of another scenario's runs"):
+        polywall.save_run(elsewhere, str(tmp_path))
+    assert (tmp_path / "summary.json").read_text() == before
