@@ -287,8 +287,8 @@
     this.canvases.forEach(function (c, i) { self.drawVariant(c, i); });
     this.stepLabel.textContent = ' step ' + this.frame * this.d.every + ' / ' + this.d.steps;
     var top = this.mode === 'speed' ? this.speedMax() : this.colourData[this.mode] && this.colourData[this.mode].max;
-    this.legend.textContent = this.mode === 'plain' ? '' : '0 … ' + Number(top).toPrecision(3) +
-      (this.mode === 'speed' ? ' units/step' : '');
+    this.legend.textContent = this.mode === 'plain' ? '' : this.mode === 'deadlock' ? 'dark: free, yellow: deadlocked' :
+      '0 … ' + Number(top).toPrecision(3) + (this.mode === 'speed' ? ' units/step' : '');
   };
 
   Player.prototype.drawVariant = function (c, variant) {

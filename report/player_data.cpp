@@ -113,6 +113,7 @@ PlayerData build(const PlayerInput& in, int every, int frames) {
           for (int f = 0; f < frames; ++f)
             top = std::max(top, m->col(f * every / in.variants[k].second->save_every).maxCoeff());
         }
+    if (mode == "deadlock") top = 1;  // one scale, deadlocked or not, as polywall render's
     nlohmann::json values = nlohmann::json::array();
     std::string b(static_cast<size_t>(frames) * n, '\0');
     for (size_t v = 0; v < per_variant.size(); ++v) {
@@ -149,6 +150,8 @@ std::vector<std::pair<std::string, const Eigen::MatrixXd*>> colour_fields(const 
     out.emplace_back("pressure", &run.pressure);
   if (run.correction.cols() == run.frames() && run.correction.rows() == run.robots() && run.frames() > 0)
     out.emplace_back("correction", &run.correction);
+  if (run.deadlock.cols() == run.frames() && run.deadlock.rows() == run.robots() && run.frames() > 0)
+    out.emplace_back("deadlock", &run.deadlock);
   return out;
 }
 

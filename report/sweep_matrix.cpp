@@ -207,6 +207,45 @@ std::vector<SweepMatrix> sweep_matrices(const SweepData& sweep) {
   return out;
 }
 
+std::vector<SweepMatrix> readable_slices(const SweepMatrix& m) {
+  if (m.columns() <= kMatrixColumns) return {m};
+  std::vector<SweepMatrix> out;
+  const auto add = [&](const SweepMatrix& s) {
+    for (SweepMatrix& narrower : readable_slices(s)) out.push_back(std::move(narrower));
+  };
+  // The slice's shape: m's, with `cells` to fill and `slice` naming what it fixes.
+  const auto part = [&](const std::string& what) {
+    SweepMatrix s = m;
+    s.slice = m.slice + (m.slice.empty() ? "" : ", ") + what;
+    s.cells.clear();
+    return s;
+  };
+  if (m.groups.size() > 1) {  // one table per method (or contender) first: its columns are contiguous
+    const size_t span = m.columns() / m.groups.size();
+    for (size_t g = 0; g < m.groups.size(); ++g) {
+      SweepMatrix s = part(m.groups[g]);
+      s.groups = {m.groups[g]};
+      s.group_methods = {m.group_methods[g]};
+      for (size_t r = 0; r < m.scenarios.size(); ++r)
+        for (size_t c = 0; c < span; ++c) s.cells.push_back(m.at(r, g * span + c));
+      add(s);
+    }
+    return out;
+  }
+  if (m.axes.empty()) return {m};
+  const size_t last = m.axes.size() - 1, width = m.labels[last].size();
+  for (size_t l = 0; l < width; ++l) {
+    SweepMatrix s = part(m.axes[last] + " = " + m.labels[last][l]);
+    s.axes.pop_back();
+    s.labels.pop_back();
+    // The last axis runs fastest (column_of): this label's columns are every width-th from l.
+    for (size_t r = 0; r < m.scenarios.size(); ++r)
+      for (size_t c = 0; c < m.columns(); c += width) s.cells.push_back(m.at(r, c + l));
+    add(s);
+  }
+  return out;
+}
+
 CellState cell_state(const SweepRow* row) {
   if (!row) return CellState::missing;
   if (row->diverged) return CellState::diverged;

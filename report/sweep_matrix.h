@@ -21,6 +21,7 @@ bool categorical(const SweepStudy& study);
 // One matrix: the categorical studies that share the same labelled axes (same paths, same order; a
 // contender axis is not one of them, its contenders are groups).
 struct SweepMatrix {
+  std::string slice;                             // "path = label" when this is one slice of a wider one
   std::vector<std::string> axes;                 // the labelled axes' paths, in the studies' order
   std::vector<std::vector<std::string>> labels;  // per axis, its values' labels (first seen first)
   // The runs' methods, or contenders where a study names them (SweepRow::label), in plan order of first
@@ -39,6 +40,15 @@ struct SweepMatrix {
 
 // The matrices of a sweep's categorical studies, in plan order of their first study.
 std::vector<SweepMatrix> sweep_matrices(const SweepData& sweep);
+
+// A table holds at most this many columns: cells of a dozen characters at the matrix's type size, 8 of
+// them beside the scenario names fill a 1400-pixel page (16 took 2211 pixels).
+inline constexpr size_t kMatrixColumns = 8;
+
+// The matrix as tables narrow enough to read: itself when it has kMatrixColumns or fewer columns; else one
+// table per method, then one per label of its last axis (that axis fixed), until each fits. `slice` names
+// what each table fixes ("polygon_wall, control.liveness = none"), in that order.
+std::vector<SweepMatrix> readable_slices(const SweepMatrix& matrix);
 
 // What one cell says.
 enum class CellState { missing, diverged, collision_free, collided, stalled, collided_and_stalled };

@@ -1,49 +1,130 @@
 #include "sim/replay.h"
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <thread>
 
 #include "sim/metrics.h"
-#include "sim/mps.h"
 
 namespace polywall {
 
-RunResult replay_trajectory(const Scenario& sc, Trajectory trajectory, const std::string& name) {
-  const int steps = trajectory.frames() - 1;
+double metric_pass_near(const Scenario& sc) {
+  constexpr double kNearSpacings = 1.15;  // a lattice's neighbours, stretched a little: the far pass is rare
+  return std::max(2 * sc.swarm.robot_radius, kNearSpacings * sc.swarm.spacing);
+}
+
+void set_pass_reach(MetricPasses& m, double near, double far) {
+  m.near = near;
+  m.far = far;
+  m.candidates.skin = kMetricPassSkin * near;
+  m.far_candidates.skin = kMetricPassSkin * far;
+}
+
+MetricPasses replay_passes(const Scenario& sc) {
+  MetricPasses m;
+  const double near = metric_pass_near(sc);
+  set_pass_reach(m, near, std::max(near, repulsion_cutoff(sc.control)));
+  m.exact_below = sc.swarm.robot_radius;
+  return m;
+}
+
+void measure_for_metrics(const Eigen::Matrix2Xd& p, const Scenario& sc, MetricPasses& m, PairStats& pairs,
+                         std::vector<char>& collided, ObstacleDistances& od, StepPool* pool) {
+  measure_metric_pairs(p, sc, m, pairs, collided);
+  measure_metric_walls(p, sc, m, od, pool);
+}
+
+void measure_metric_pairs(const Eigen::Matrix2Xd& p, const Scenario& sc, MetricPasses& m, PairStats& pairs,
+                          std::vector<char>& collided) {
+  const double collision = 2 * sc.swarm.robot_radius;
+  measure_pairs(p, m.near, collision, m.candidates, pairs, collided);
+  if (!std::isfinite(pairs.min_d2) && m.far > m.near)
+    measure_pairs(p, m.far, collision, m.far_candidates, pairs, collided);
+}
+
+void measure_metric_walls(const Eigen::Matrix2Xd& p, const Scenario& sc, MetricPasses& m,
+                          ObstacleDistances& od, StepPool* pool) {
+  const int n = static_cast<int>(p.cols());
+  prepare_obstacle_distances(n, sc.obstacles, 1, od, m.parts);
+  measure_obstacle_distances(p, sc.obstacles, od, m.exact_below, RobotRange{0, n}, m.parts, 0);
+  settle_obstacle_minimum(p, sc.obstacles, od, m.exact_below, m.parts, pool);
+}
+
+namespace {
+
+// One frame's pairs, handed from the measuring thread to the recording one.
+struct MeasuredFrame {
+  Eigen::Matrix2Xd p;      // the frame's positions (2 x N)
+  Eigen::Matrix2Xd moved;  // the next frame's less these (2 x N), for the path lengths; empty at the last
+  PairStats pairs;
+};
+
+// Frames measured ahead of the recorder: enough to ride over a stall of either thread.
+constexpr int kAhead = 32;
+// Robot-frames below which the second thread costs more than it saves.
+constexpr double kThreadedFrom = 1e5;
+
+}  // namespace
+
+// Two threads, one measuring each frame's pairs (they depend on that frame alone) ahead of the other,
+// which measures its walls and records it (MetricsRecorder, as a run's step), frame after frame: the same
+// values in the same order as one thread would give, so the same bits. The two halves take about as long
+// (the pairs, their lists and the displacement; the walls and the recorder). The collided flags are the
+// measuring thread's own, merged before the run's totals are taken.
+RunResult replay_trajectory(const Scenario& sc, Trajectory trajectory, int save_every,
+                            const std::string& name) {
+  const int frames = trajectory.frames(), steps = (frames - 1) * save_every;
   const int n = trajectory.robots();
   const Lattice lattice = make_lattice(sc.swarm, sc.control);
   StepPool pool(1);  // the recorder's sums in the fixed blocks a run's pool gives them
-  Eigen::Matrix2Xd p = trajectory.frame(0), moved(2, n);
-  MetricsRecorder recorder(sc, lattice, steps, p);
-  const double collision = 2 * sc.swarm.robot_radius;
-  // The closest pair is the smallest over any reach that holds it, ties broken the same way: look within
-  // d* (a lattice's neighbours), and only where no pair is that close as far as the Gaussian's reach.
-  const double near = std::max(collision, sc.swarm.spacing);
-  const double reach = std::max(near, repulsion_cutoff(sc.control));
-  MpsCandidates candidates, far_candidates;
-  PairStats pairs;
+  MetricsRecorder recorder(sc, lattice, steps, trajectory.frame(0));
+  recorder.sample_every(save_every);
+
+  std::vector<char> collided(n, 0);
+  MetricPasses pair_passes = replay_passes(sc), wall_passes = pair_passes;
   ObstacleDistances od;
-  ObstacleParts parts;
-  const RobotRange all{0, n};
-  for (int k = 0; k <= steps; ++k) {
-    measure_pairs(p, near, collision, candidates, pairs, recorder.pair_collided());
-    if (!std::isfinite(pairs.min_d2) && reach > near)
-      measure_pairs(p, reach, collision, far_candidates, pairs, recorder.pair_collided());
-    prepare_obstacle_distances(n, sc.obstacles, 1, od, parts);
-    measure_obstacle_distances(p, sc.obstacles, od, sc.swarm.robot_radius, all, parts, 0);
-    settle_obstacle_minimum(p, sc.obstacles, od, sc.swarm.robot_radius, parts, &pool);
-    recorder.record(k, p, pairs, od, &pool);
-    if (k == steps) break;
-    const auto next = trajectory.frame(k + 1);
-    moved = next - p;
-    p = next;
-    recorder.add_displacement(moved, &pool);
+  auto measure = [&](int f, MeasuredFrame& slot) {
+    slot.p = trajectory.frame(f);
+    measure_metric_pairs(slot.p, sc, pair_passes, slot.pairs, collided);
+    if (f + 1 < frames) slot.moved = trajectory.frame(f + 1) - slot.p;
+  };
+  auto record = [&](int f, const MeasuredFrame& slot) {
+    measure_metric_walls(slot.p, sc, wall_passes, od, &pool);
+    recorder.record(f * save_every, slot.p, slot.pairs, od, &pool);
+    if (f + 1 < frames) recorder.add_displacement(slot.moved, &pool);
+  };
+  if (static_cast<double>(frames) * n < kThreadedFrom) {
+    MeasuredFrame slot;
+    for (int f = 0; f < frames; ++f) measure(f, slot), record(f, slot);
+  } else {
+    std::vector<MeasuredFrame> ring(std::min(kAhead, frames));
+    std::atomic<int> measured{0}, recorded{0};  // frames done by each thread
+    std::thread measurer([&] {
+      for (int f = 0; f < frames; ++f) {
+        for (int r = recorded.load(); f - r >= static_cast<int>(ring.size()); r = recorded.load())
+          recorded.wait(r);  // the ring is full: wait for the recorder to free a slot
+        measure(f, ring[f % ring.size()]);
+        measured.store(f + 1);
+        measured.notify_one();
+      }
+    });
+    for (int f = 0; f < frames; ++f) {
+      for (int m = measured.load(); m <= f; m = measured.load()) measured.wait(m);
+      record(f, ring[f % ring.size()]);
+      recorded.store(f + 1);
+      recorded.notify_one();
+    }
+    measurer.join();
   }
+  for (int i = 0; i < n; ++i) recorder.pair_collided()[i] |= collided[i];
+
   RunResult out;
   out.method = Method::polygon_wall;
   out.contender = name;
   out.steps = steps;
-  out.save_every = 1;
-  recorder.finish(p, out.method, out);
+  out.save_every = save_every;
+  recorder.finish(trajectory.frame(frames - 1), out.method, out);
   out.metrics.tunable_parameters = 0;
   out.metrics.has_pressure = out.metrics.has_safety = out.metrics.has_field = false;  // they need inputs
   out.trajectory = std::move(trajectory);
