@@ -176,6 +176,17 @@ void MetricsRecorder::add_displacement(const Matrix2Xd& u, StepPool* pool) {
   });
 }
 
+void add_frame_displacement(const Matrix2Xd& from, Eigen::Map<const Matrix2Xd> to, Eigen::VectorXd& lengths) {
+  const double *a = from.data(), *b = to.data();  // x at 2i, y at 2i + 1
+  double* length = lengths.data();
+  // Each robot's sqrt(dx^2 + dy^2), as Eigen's norm of the difference's column gives it: a loop the
+  // compiler vectorises, with no 2 x N difference written and read back.
+  for (Eigen::Index i = 0; i < from.cols(); ++i) {
+    const double dx = b[2 * i] - a[2 * i], dy = b[2 * i + 1] - a[2 * i + 1];
+    length[i] += std::sqrt(dx * dx + dy * dy);
+  }
+}
+
 void MetricsRecorder::finish(const Matrix2Xd& final_positions, Method method, RunResult& out) {
   double sum = 0, worst = 0;
   int counted = 0;

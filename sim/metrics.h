@@ -22,6 +22,11 @@ double formation_rms(const Eigen::Matrix2Xd& p, const Lattice& lattice, double s
 // k_o, sigma_o, k_sigma, k_theta and each obstacle's centre and size; polygon_wall needs k_w and H.
 int tunable_parameters(const Scenario& scenario, Method method);
 
+// lengths_i += ||to_i - from_i|| for every robot, as MetricsRecorder::add_displacement(to - from) adds
+// them, without the difference stored: a trajectory's frame and the next (sim/replay.h).
+void add_frame_displacement(const Eigen::Matrix2Xd& from, Eigen::Map<const Eigen::Matrix2Xd> to,
+                            Eigen::VectorXd& lengths);
+
 class MetricsRecorder {
  public:
   // With `rows` (which must outlive the recorder), each step's series go there as they are measured, and
@@ -40,6 +45,9 @@ class MetricsRecorder {
   std::vector<char>& pair_collided() { return pair_collided_; }
   // The displacement applied after a recorded step, for path lengths.
   void add_displacement(const Eigen::Matrix2Xd& u, StepPool* pool = nullptr);
+  // Path lengths summed elsewhere, from zero, frame after frame (add_frame_displacement): with none added
+  // here, the same bits as add_displacement's sums.
+  void add_path_lengths(const Eigen::VectorXd& lengths) { path_length_ += lengths; }
   void finish(const Eigen::Matrix2Xd& final_positions, Method method, RunResult& out);
 
  private:

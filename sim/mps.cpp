@@ -92,7 +92,8 @@ void update_candidates(const Matrix2Xd& q, double cutoff, MpsCandidates& c) {
   const int n = static_cast<int>(q.cols());
   // Half the skin, less a margin for the rounding of the distances (sim/neighbour_grid.h).
   const double moved2 = 0.45 * c.skin * 0.45 * c.skin;
-  if (c.at.cols() == n && cutoff + c.skin <= c.reach && spread_since_squared(q, c.at, nullptr) <= moved2)
+  if (c.at.cols() == n && cutoff + c.skin <= c.reach &&
+      spread_since_squared(q, c.at, nullptr, moved2) <= moved2)
     return;
   c.reach = cutoff + c.skin;
   c.at = q;
@@ -108,6 +109,9 @@ void update_candidates(const Matrix2Xd& q, double cutoff, MpsCandidates& c) {
   for (int i = 0; i < n; ++i)
     std::sort(partner.begin() + c.row_start[i], partner.begin() + c.row_start[i + 1]);
   c.partner.swap(partner);
+  c.owner.resize(c.partner.size());
+  for (int i = 0; i < n; ++i)
+    std::fill(c.owner.begin() + c.row_start[i], c.owner.begin() + c.row_start[i + 1], i);
 }
 
 void find_mps_pairs(const Matrix2Xd& q, double r_e, MpsCandidates& c, MpsPairs& pairs) {
@@ -382,22 +386,28 @@ void measure_pairs(const Matrix2Xd& p, double reach, double collision_distance, 
   const double reach2 = reach * reach, col2 = collision_distance * collision_distance;
   stats = PairStats{std::numeric_limits<double>::infinity(), -1, -1, 0};
   // The pairs come in increasing (i, j): the first of equally close pairs is the lowest, as the Gaussian's
-  // pass keeps it.
-  for (int i = 0; i + 1 < static_cast<int>(c.row_start.size()); ++i)
-    for (int t = c.row_start[i]; t < c.row_start[i + 1]; ++t) {
-      const int j = c.partner[t];
-      const double dx = p(0, i) - p(0, j), dy = p(1, i) - p(1, j), d2 = dx * dx + dy * dy;
-      if (d2 > reach2) continue;
-      if (d2 < stats.min_d2) {
-        stats.min_d2 = d2;
-        stats.min_i = i;
-        stats.min_j = j;
-      }
-      if (d2 < col2) {
-        stats.collisions++;
-        collided[i] = collided[j] = 1;
-      }
+  // pass keeps it. One flat loop over them (owner beside partner): a robot's few pairs make the inner loop
+  // of a loop over robots a branch mispredicted at almost every robot. The closest is kept as its index t,
+  // the pair read back once at the end.
+  const double* q = p.data();  // x at 2i, y at 2i + 1
+  const int* owner = c.owner.data();
+  const int* partner = c.partner.data();
+  const int pairs = static_cast<int>(c.partner.size());
+  double least = stats.min_d2;
+  int closest = -1;
+  long long hits = 0;
+  for (int t = 0; t < pairs; ++t) {
+    const int i = owner[t], j = partner[t];
+    const double dx = q[2 * i] - q[2 * j], dy = q[2 * i + 1] - q[2 * j + 1], d2 = dx * dx + dy * dy;
+    if (d2 > reach2) continue;
+    if (d2 < least) least = d2, closest = t;
+    if (d2 < col2) {
+      hits++;
+      collided[i] = collided[j] = 1;
     }
+  }
+  stats.collisions = hits;
+  if (closest >= 0) stats.min_d2 = least, stats.min_i = owner[closest], stats.min_j = partner[closest];
 }
 
 void write_pressure_metrics(const MpsState& st, Metrics& m) {

@@ -52,6 +52,7 @@ struct MpsCandidates {
   double reach = 0;                     // the list's cutoff at its last build
   Eigen::Matrix2Xd at;                  // positions at the last build (2 x N); empty before the first
   std::vector<int> row_start, partner;  // pairs (i, j), i < j, under robot i in increasing j (N + 1)
+  std::vector<int> owner;               // each pair's i, beside partner: one loop over the pairs, not N rows
   NeighbourGrid grid;                   // over `at`, cells of `reach`
   int builds = 0;
 };

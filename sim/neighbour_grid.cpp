@@ -62,26 +62,43 @@ void find_pairs_within(const Eigen::Matrix2Xd& p, double radius, NeighbourGrid& 
   });
 }
 
-double spread_since_squared(const Eigen::Matrix2Xd& p, const Eigen::Matrix2Xd& built_at, StepPool* pool) {
+double spread_since_squared(const Eigen::Matrix2Xd& p, const Eigen::Matrix2Xd& built_at, StepPool* pool,
+                            double enough) {
   const int n = static_cast<int>(p.cols()), parts = pool ? pool->size() : 1;
   const double inf = std::numeric_limits<double>::infinity();
   const double *q = p.data(), *b = built_at.data();  // x at 2i, y at 2i + 1
   // Per part: the largest and the negated smallest displacement along x and y.
   std::vector<std::array<double, 4>> box(parts, {-inf, -inf, -inf, -inf});
-  // Order-free maxima: the loops may be vector reductions.
+  // Order-free maxima: each robot's (dx, dy) as one 2-vector, into four independent pairs of running
+  // maxima (a single pair waits on the one before at every robot).
   for_ranges(pool, n, [&](int part, RobotRange r) {
-    double hx = -inf, hy = -inf, lx = -inf, ly = -inf;
-#pragma omp simd reduction(max : hx, hy, lx, ly)
-    for (int i = r.lo; i < r.hi; ++i) {
-      const double dx = q[2 * i] - b[2 * i], dy = q[2 * i + 1] - b[2 * i + 1];
-      hx = std::max(hx, dx), hy = std::max(hy, dy), lx = std::max(lx, -dx), ly = std::max(ly, -dy);
-    }
-    box[part] = {hx, hy, lx, ly};
+    using Eigen::Array2d;
+    constexpr int kLanes = 4;
+    std::array<Array2d, kLanes> high, low;  // max of (dx, dy) and of (-dx, -dy)
+    high.fill(Array2d::Constant(-inf));
+    low.fill(Array2d::Constant(-inf));
+    auto take = [&](int lane, int i) {
+      const Array2d d = Eigen::Map<const Array2d>(q + 2 * i) - Eigen::Map<const Array2d>(b + 2 * i);
+      high[lane] = high[lane].max(d);
+      low[lane] = low[lane].max(-d);
+    };
+    int i = r.lo;
+    for (; i + kLanes <= r.hi; i += kLanes)
+      for (int lane = 0; lane < kLanes; ++lane) take(lane, i + lane);
+    for (; i < r.hi; ++i) take(0, i);
+    for (int lane = 1; lane < kLanes; ++lane)
+      high[0] = high[0].max(high[lane]), low[0] = low[0].max(low[lane]);
+    box[part] = {high[0].x(), high[0].y(), low[0].x(), low[0].y()};
   });
   std::array<double, 4> all = box[0];
   for (const auto& m : box)
     for (int k = 0; k < 4; ++k) all[k] = std::max(all[k], m[k]);
   const double cx = 0.5 * (all[0] - all[2]), cy = 0.5 * (all[1] - all[3]);
+  // Every displacement is within the box's half-widths of its centre c.
+  constexpr double kRoundingMargin = 1 + 1e-9;
+  const double wx = 0.5 * (all[0] + all[2]), wy = 0.5 * (all[1] + all[3]);
+  const double box_bound = kRoundingMargin * (wx * wx + wy * wy);
+  if (enough > 0 && box_bound <= enough) return box_bound;
   std::vector<double> worst(parts, 0.0);
   for_ranges(pool, n, [&](int part, RobotRange r) {
     double w = 0;

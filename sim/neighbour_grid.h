@@ -35,7 +35,11 @@ void find_pairs_within(const Eigen::Matrix2Xd& p, double radius, NeighbourGrid& 
 // with that skin still holds every pair it must. c is the centre of the displacements' bounding box,
 // which makes the largest difference as small as such a c can make it per axis. Minima and maxima do not
 // depend on the order they are taken in, so the answer is the same for any split across `pool`.
-double spread_since_squared(const Eigen::Matrix2Xd& p, const Eigen::Matrix2Xd& built_at, StepPool* pool);
+// With `enough` > 0: when the box alone bounds the answer by `enough` (its half-diagonal, squared, with a
+// margin over the rounding), that bound is returned and the second pass skipped: a caller asking only
+// whether the spread is within `enough` gets the same answer for half the reading.
+double spread_since_squared(const Eigen::Matrix2Xd& p, const Eigen::Matrix2Xd& built_at, StepPool* pool,
+                            double enough = 0);
 
 // Calls f(a, b) once for every unordered pair of slots a != b in neighbouring cells (a candidate pair;
 // the caller tests the distance). Slots index grid.order / grid.sorted.

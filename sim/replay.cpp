@@ -55,8 +55,7 @@ namespace {
 
 // One frame's pairs, handed from the measuring thread to the recording one.
 struct MeasuredFrame {
-  Eigen::Matrix2Xd p;      // the frame's positions (2 x N)
-  Eigen::Matrix2Xd moved;  // the next frame's less these (2 x N), for the path lengths; empty at the last
+  Eigen::Matrix2Xd p;  // the frame's positions (2 x N)
   PairStats pairs;
 };
 
@@ -70,10 +69,12 @@ constexpr double kThreadedFrom = 1e5;
 // Two threads, one measuring each frame's pairs (they depend on that frame alone) ahead of the other,
 // which measures its walls and records it (MetricsRecorder, as a run's step), frame after frame: the same
 // values in the same order as one thread would give, so the same bits. The two halves take about as long
-// (the pairs, their lists and the displacement; the walls and the recorder). The collided flags are the
-// measuring thread's own, merged before the run's totals are taken.
+// (the check, the frame read from memory, the pairs and their lists; the walls, the recorder and the path
+// lengths, from frames still in the cache). The collided flags are the measuring thread's own, merged
+// before the run's totals are taken.
 RunResult replay_trajectory(const Scenario& sc, Trajectory trajectory, int save_every,
-                            const std::string& name) {
+                            const std::string& name, const FrameCheck& check) {
+  if (check && !check(0)) return {};
   const int frames = trajectory.frames(), steps = (frames - 1) * save_every;
   const int n = trajectory.robots();
   const Lattice lattice = make_lattice(sc.swarm, sc.control);
@@ -82,42 +83,54 @@ RunResult replay_trajectory(const Scenario& sc, Trajectory trajectory, int save_
   recorder.sample_every(save_every);
 
   std::vector<char> collided(n, 0);
+  Eigen::VectorXd path_length = Eigen::VectorXd::Zero(n);
   MetricPasses pair_passes = replay_passes(sc), wall_passes = pair_passes;
   ObstacleDistances od;
+  // Frame f's pairs, and the next frame checked (frame 0 is, above), before the recorder reads it for the
+  // path lengths; false if it fails.
   auto measure = [&](int f, MeasuredFrame& slot) {
     slot.p = trajectory.frame(f);
     measure_metric_pairs(slot.p, sc, pair_passes, slot.pairs, collided);
-    if (f + 1 < frames) slot.moved = trajectory.frame(f + 1) - slot.p;
+    return f + 1 == frames || !check || check(f + 1);
   };
   auto record = [&](int f, const MeasuredFrame& slot) {
     measure_metric_walls(slot.p, sc, wall_passes, od, &pool);
     recorder.record(f * save_every, slot.p, slot.pairs, od, &pool);
-    if (f + 1 < frames) recorder.add_displacement(slot.moved, &pool);
+    if (f + 1 < frames) add_frame_displacement(slot.p, trajectory.frame(f + 1), path_length);
   };
   if (static_cast<double>(frames) * n < kThreadedFrom) {
     MeasuredFrame slot;
-    for (int f = 0; f < frames; ++f) measure(f, slot), record(f, slot);
+    for (int f = 0; f < frames; ++f) {
+      if (!measure(f, slot)) return {};
+      record(f, slot);
+    }
   } else {
     std::vector<MeasuredFrame> ring(std::min(kAhead, frames));
     std::atomic<int> measured{0}, recorded{0};  // frames done by each thread
+    std::atomic<bool> stopped{false};           // a frame failed the check: no more frames come
     std::thread measurer([&] {
       for (int f = 0; f < frames; ++f) {
         for (int r = recorded.load(); f - r >= static_cast<int>(ring.size()); r = recorded.load())
           recorded.wait(r);  // the ring is full: wait for the recorder to free a slot
-        measure(f, ring[f % ring.size()]);
-        measured.store(f + 1);
+        const bool ok = measure(f, ring[f % ring.size()]);
+        if (!ok) stopped.store(true);  // before `measured` moves, so the recorder sees it when it wakes
+        measured.store(ok ? f + 1 : frames + 1);
         measured.notify_one();
+        if (!ok) return;
       }
     });
     for (int f = 0; f < frames; ++f) {
       for (int m = measured.load(); m <= f; m = measured.load()) measured.wait(m);
+      if (stopped.load()) break;
       record(f, ring[f % ring.size()]);
       recorded.store(f + 1);
       recorded.notify_one();
     }
     measurer.join();
+    if (stopped.load()) return {};
   }
   for (int i = 0; i < n; ++i) recorder.pair_collided()[i] |= collided[i];
+  recorder.add_path_lengths(path_length);
 
   RunResult out;
   out.method = Method::polygon_wall;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -55,7 +56,12 @@ void measure_for_metrics(const Eigen::Matrix2Xd& p, const Scenario& scenario, Me
 // measured at those steps (MetricsRecorder::sample_every when S > 1). The run's metrics need no inputs: the
 // pressure and the filter's correction are missing (has_pressure and has_safety false), its tunable
 // parameters 0. RunResult::method is polygon_wall as a label only.
+//
+// With `check`, check(f) is called before frame f is measured, frame after frame, on the thread that
+// measures it; false stops the replay there, and what it returns is incomplete, for the caller (which
+// knows what was wrong with the frame) to drop.
+using FrameCheck = std::function<bool(int frame)>;
 RunResult replay_trajectory(const Scenario& scenario, Trajectory trajectory, int save_every,
-                            const std::string& name);
+                            const std::string& name, const FrameCheck& check = {});
 
 }  // namespace polywall

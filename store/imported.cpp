@@ -59,31 +59,43 @@ std::vector<long long> parse_shape(const std::string& text) {
   return out;
 }
 
-// Every value of `t` finite, in one pass that the compiler vectorises; the first that is not, named.
-void check_finite(const std::string& path, const Trajectory& t, int save_every) {
-  const size_t count = static_cast<size_t>(t.frames()) * t.robots() * 2;
-  const double* v = t.data();
+// The index of the first value in [begin, end) of v that is not finite, or end: blocks summed in a loop
+// that the compiler vectorises, a block with a bad value searched again.
+size_t first_not_finite(const double* v, size_t begin, size_t end) {
   constexpr double kMax = std::numeric_limits<double>::max();
   constexpr size_t kBlock = 4096;
-  for (size_t at = 0; at < count; at += kBlock) {
-    const size_t end = std::min(count, at + kBlock);
+  for (size_t at = begin; at < end; at += kBlock) {
+    const size_t stop = std::min(end, at + kBlock);
     size_t bad = 0;
-    for (size_t i = at; i < end; ++i) bad += !(std::abs(v[i]) <= kMax);
+    for (size_t i = at; i < stop; ++i) bad += !(std::abs(v[i]) <= kMax);
     if (bad == 0) continue;
-    for (size_t i = at; i < end; ++i)
-      if (!std::isfinite(v[i])) {
-        const size_t per_frame = static_cast<size_t>(t.robots()) * 2, f = i / per_frame, r = i % per_frame;
-        throw InputError(
-            fmt::format("{}: index [{}, {}, {}] (step {}, robot {}) is {}: expected finite values", path, f,
-                        r / 2, r % 2, f * save_every, r / 2 + 1, v[i]));
-      }
+    for (size_t i = at; i < stop; ++i)
+      if (!std::isfinite(v[i])) return i;
   }
+  return end;
+}
+
+// The error for t's value at `index`, which is not finite.
+[[noreturn]] void throw_not_finite(const std::string& path, const Trajectory& t, int save_every,
+                                   size_t index) {
+  const size_t per_frame = static_cast<size_t>(t.robots()) * 2, f = index / per_frame, r = index % per_frame;
+  throw InputError(fmt::format("{}: index [{}, {}, {}] (step {}, robot {}) is {}: expected finite values",
+                               path, f, r / 2, r % 2, f * save_every, r / 2 + 1, t.data()[index]));
+}
+
+// Every value of frames [0, frames) of `t` finite; the first that is not, named.
+void check_finite(const std::string& path, const Trajectory& t, int save_every, int frames) {
+  const size_t count = static_cast<size_t>(frames) * t.robots() * 2;
+  const size_t bad = first_not_finite(t.data(), 0, count);
+  if (bad != count) throw_not_finite(path, t, save_every, bad);
 }
 
 // The first `frames` frames of a (frames', N, 2) float64 or float32 C-order .npy, checked: its header,
 // N, the frames it holds and its size (before anything is mapped or allocated), then every value finite
-// (one pass). float64 is mapped, not copied; float32 is read at once and widened.
-Trajectory read_npy_frames(const std::string& path, int robots, int frames, int save_every, int steps) {
+// (check_finite), or with `check_all` false only the first frame's (the rest are the caller's to check).
+// float64 is mapped, not copied; float32 is read at once and widened.
+Trajectory read_npy_frames(const std::string& path, int robots, int frames, int save_every, int steps,
+                           bool check_all) {
   constexpr size_t kPreamble = 12;  // magic (6), version (2), header length (2 or 4)
   std::string data = read_prefix(path, kPreamble);
   if (data.size() < 10 || data.compare(0, 6, "\x93NUMPY") != 0)
@@ -134,7 +146,7 @@ Trajectory read_npy_frames(const std::string& path, int robots, int frames, int 
   const size_t count = static_cast<size_t>(frames) * per_frame;
   Trajectory out;
   if (item == 8 && offset % 8 == 0) {
-    out = Trajectory(map_doubles(path, offset, count, true), frames, robots);
+    out = Trajectory(map_doubles(path, offset, count, false), frames, robots);
   } else {
     std::ifstream in(path, std::ios::binary);
     in.seekg(static_cast<std::streamoff>(offset));
@@ -151,7 +163,7 @@ Trajectory read_npy_frames(const std::string& path, int robots, int frames, int 
     }
     out = Trajectory(std::move(widened));
   }
-  check_finite(path, out, save_every);
+  check_finite(path, out, save_every, check_all ? frames : std::min(frames, 1));
   return out;
 }
 
@@ -222,7 +234,10 @@ Eigen::MatrixXd read_csv_frames(const std::string& path, int robots, int steps, 
 
 }  // namespace
 
-Trajectory read_trajectory_file(const Scenario& sc, const Contender& c) {
+namespace {
+
+// read_trajectory_file, with `check_all` false leaving a .npy's frames after the first unchecked.
+Trajectory read_trajectory_frames(const Scenario& sc, const Contender& c, bool check_all) {
   const int n = sc.swarm.count(), s = c.save_every;
   if (!fs::exists(c.path))
     throw InputError(
@@ -232,8 +247,9 @@ Trajectory read_trajectory_file(const Scenario& sc, const Contender& c) {
         "{}: save_every = {} does not divide the scenario's {} steps: the last frame must be step {}", c.path,
         s, sc.steps, sc.steps));
   const int needed = sc.steps / s + 1;
-  const Trajectory frames = c.path.ends_with(".csv") ? Trajectory(read_csv_frames(c.path, n, sc.steps, s))
-                                                     : read_npy_frames(c.path, n, needed, s, sc.steps);
+  const Trajectory frames = c.path.ends_with(".csv")
+                                ? Trajectory(read_csv_frames(c.path, n, sc.steps, s))
+                                : read_npy_frames(c.path, n, needed, s, sc.steps, check_all);
   if (c.check_start) {
     const Eigen::Matrix2Xd start = start_positions(sc.swarm);
     const auto first = frames.frame(0);
@@ -247,10 +263,35 @@ Trajectory read_trajectory_file(const Scenario& sc, const Contender& c) {
   return frames;
 }
 
+// The replay of a trajectory file. A .npy's values are checked frame by frame just before the replay
+// measures them, while they are in the cache: the file is read from memory once, not twice. The first
+// bad value is still the one named: the frames are checked in order, and the replay stops at it.
+RunResult replay_trajectory_file(const Scenario& sc, const Contender& c) {
+  const bool csv = c.path.ends_with(".csv");  // its values are checked as they are parsed
+  Trajectory frames = read_trajectory_frames(sc, c, csv);
+  if (csv) return replay_trajectory(sc, std::move(frames), c.save_every, c.name);
+  const double* values = frames.data();
+  const size_t per_frame = static_cast<size_t>(frames.robots()) * 2;
+  size_t bad = std::numeric_limits<size_t>::max();
+  const FrameCheck finite = [&](int f) {
+    const size_t begin = static_cast<size_t>(f) * per_frame, end = begin + per_frame,
+                 at = first_not_finite(values, begin, end);
+    if (at != end) bad = at;
+    return at == end;
+  };
+  RunResult run = replay_trajectory(sc, frames, c.save_every, c.name, finite);  // frames' data shared
+  if (bad != std::numeric_limits<size_t>::max()) throw_not_finite(c.path, frames, c.save_every, bad);
+  return run;
+}
+
+}  // namespace
+
+Trajectory read_trajectory_file(const Scenario& sc, const Contender& c) {
+  return read_trajectory_frames(sc, c, true);
+}
+
 RunResult read_own_run(const Scenario& sc, const Contender& c) {
-  if (c.source == ContenderSource::trajectory) {
-    return replay_trajectory(sc, read_trajectory_file(sc, c), c.save_every, c.name);
-  }
+  if (c.source == ContenderSource::trajectory) return replay_trajectory_file(sc, c);
   const std::string metrics = c.path + "/metrics.json";
   for (const char* name : {"/metrics.json", "/trajectory.npy", "/tracked.csv", "/series.csv"})
     if (!fs::exists(c.path + name))

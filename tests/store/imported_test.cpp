@@ -108,6 +108,20 @@ TEST_F(OwnMethod, ALargeTrajectoryReplayedOnTwoThreadsGivesItsMetricsToTheBit) {
   EXPECT_EQ(metrics_to_json(sc, back)["robot_robot"], metrics_to_json(sc, built)["robot_robot"]);
   EXPECT_EQ(metrics_to_json(sc, back)["robot_obstacle"], metrics_to_json(sc, built)["robot_obstacle"]);
   EXPECT_EQ(metrics_to_json(sc, back)["detour"], metrics_to_json(sc, built)["detour"]);
+
+  // The values are checked frame by frame as the two threads replay them: a bad one late in the file
+  // stops the replay, and the first bad value, not the second, is named.
+  Eigen::MatrixXd bad = frames_of(built);
+  bad(2 * 99 + 1, 60) = std::numeric_limits<double>::infinity();
+  bad(2 * 9, 65) = std::numeric_limits<double>::quiet_NaN();
+  write_npy(dir_ + "/diamond.npy", bad, built.robots());
+  try {
+    read_own_run(sc, c);
+    ADD_FAILURE() << "no error for a trajectory with inf at frame 60";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("index [60, 99, 1] (step 60, robot 100) is inf"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST_F(OwnMethod, AnImportedCsvInAnyOrderIsTheSameRun) {
