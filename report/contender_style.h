@@ -31,12 +31,27 @@ inline std::string run_names(const std::vector<const RunResult*>& runs) {
   return s;
 }
 
-// "polygon_wall blue, pw-safe vermillion, ...": each contender with its colour, for a caption.
-inline std::string run_colour_words(const std::vector<const RunResult*>& runs) {
+// Whether `runs` are exactly the paper's pair, potential and polygon_wall under their methods' names: a
+// section of them keeps the paper's two-method words ("Both methods"). Named contenders, ORCA beside them
+// or a single method take the words written for any number.
+inline bool paper_pair(const std::vector<const RunResult*>& runs) {
+  if (runs.size() != 2 || runs[0]->method == runs[1]->method) return false;
+  for (const RunResult* r : runs)
+    if (r->method == Method::orca || run_name(*r) != method_name(r->method)) return false;
+  return true;
+}
+
+// "polygon_wall blue, pw-safe vermillion, ...": each run with its colour (run_plot_colour's), for a caption.
+inline std::string run_colour_words(const Scenario& sc, const std::vector<const RunResult*>& runs) {
   std::string s;
-  for (size_t i = 0; i < runs.size(); ++i)
-    s += fmt::format("{}{} {}", i == 0 ? "" : ", ", run_name(*runs[i]),
-                     kContenderColourNames[i % std::size(kContenderColourNames)]);
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const Method m = runs[i]->method;
+    const char* colour = sc.named_contenders ? kContenderColourNames[i % std::size(kContenderColourNames)]
+                         : m == Method::potential ? "brown"
+                         : m == Method::orca      ? "bluish green"
+                                                  : "blue";
+    s += fmt::format("{}{} {}", i == 0 ? "" : ", ", run_name(*runs[i]), colour);
+  }
   return s;
 }
 

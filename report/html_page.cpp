@@ -34,6 +34,7 @@ td.bad { font-weight: bold; background: #fdece3; }
 .at { color: #666; font-weight: normal; font-size: 0.9em; }
 .m-potential { color: #9a6400; }
 .m-polygon_wall { color: #0072b2; }
+.m-orca { color: #009e73; }
 table.many td.num { white-space: normal; min-width: 7em; }
 table.many tbody th { min-width: 13em; }
 .c-0 { color: #0072b2; } .c-1 { color: #d55e00; } .c-2 { color: #009e73; } .c-3 { color: #cc79a7; }
@@ -181,6 +182,7 @@ std::string section(const ScenarioSection& s, size_t index) {
     times += fmt::format("{}{} {} s", times.empty() ? "" : ", ", html_escape(run_name(*r)),
                          format_number(r->seconds, 3));
   const bool named = sc.named_contenders;
+  const bool pair = paper_pair(s.runs);
   out += fmt::format("<dt>run time</dt><dd>{}</dd>\n", times);
   out += fmt::format("<dt>scenario file</dt><dd>{}</dd>\n", html_escape(sc.source));
   if (!sc.hash.empty())
@@ -214,13 +216,18 @@ std::string section(const ScenarioSection& s, size_t index) {
     for (const std::vector<Figure>& row : s.distances) out += figures(row, true);
   }
   if (!s.comparisons.empty())
-    out += fmt::format("<h3>{} compared</h3>\n", named ? "The contenders" : "Both methods") +
+    out += fmt::format("<h3>{} compared</h3>\n", named  ? "The contenders"
+                                                 : pair ? "Both methods"
+                                                        : "The methods") +
            figures(s.comparisons, true);
   if (!s.video_href.empty())
     out += fmt::format(
         "<h3>Video, {} side by side</h3>\n<video controls preload=\"metadata\" "
         "width=\"{}\" height=\"{}\" src=\"{}\"></video>\n",
-        named ? "the contenders" : "both methods", s.video_width, s.video_height, html_escape(s.video_href));
+        named  ? "the contenders"
+        : pair ? "both methods"
+               : "the methods",
+        s.video_width, s.video_height, html_escape(s.video_href));
   return out + "</section>\n";
 }
 
@@ -248,10 +255,14 @@ std::string figure_html(const Figure& f) {
 
 std::string html_page(const std::vector<ScenarioSection>& sections, const PhaseTimes& t,
                       const std::vector<RawSection>& more, const std::string& scripts) {
-  bool named = false;
-  for (const ScenarioSection& s : sections) named = named || s.scenario->named_contenders;
-  const char* title =
-      named ? "polywall report: contenders compared" : "polywall report: potential vs polygon_wall";
+  bool named = false, pairs = true;
+  for (const ScenarioSection& s : sections) {
+    named = named || s.scenario->named_contenders;
+    pairs = pairs && paper_pair(s.runs);
+  }
+  const char* title = named   ? "polywall report: contenders compared"
+                      : pairs ? "polywall report: potential vs polygon_wall"
+                              : "polywall report: the methods compared";
   std::string out = fmt::format(
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
@@ -259,9 +270,10 @@ std::string html_page(const std::vector<ScenarioSection>& sections, const PhaseT
       title);
   out += kStyle;
   out += fmt::format("</style>\n</head>\n<body>\n<header>\n<h1>{}</h1>\n", title);
-  out +=
+  out += fmt::format(
       "<p>Shibahara &amp; Sawada, “Polygonal Obstacle Avoidance Method for Swarm Robots via Fluid Dynamics”: "
-      "the potential method (eq. 25) and the polygon-wall method (eq. 26) run on the same scenarios.</p>\n";
+      "the potential method (eq. 25) and the polygon-wall method (eq. 26){} run on the same scenarios.</p>\n",
+      pairs ? "" : ", with what each scenario sets beside them (ORCA, contenders),");
   out += "<nav><ul>\n";
   for (size_t i = 0; i < sections.size(); ++i)
     out += fmt::format("<li><a href=\"#{}\">{}</a></li>\n", section_anchor(i),
@@ -273,7 +285,9 @@ std::string html_page(const std::vector<ScenarioSection>& sections, const PhaseT
     // Scrolled on its own when wider than the page (the filter's columns on a narrow window).
     out += "<section id=\"summary\">\n<h2>Summary across scenarios</h2>\n<div class=\"mx-wrap\">" +
            summary_table(sections) + "</div>\n<p>" +
-           std::string(named ? "Each contender in its own row" : "Each method in its own column") +
+           std::string(named   ? "Each contender in its own row"
+                       : pairs ? "Each method in its own column"
+                               : "Each method in its own row") +
            "; red: collisions, stuck robots or robots behind; ✓: the "
            "better value. "
            "\"never\": some robot was not past the obstacles by the last step. A row's pictures lead to its "

@@ -185,9 +185,9 @@ bool any_run(const std::vector<ScenarioSection>& sections, Pred pred) {
   return false;
 }
 
-// With contenders: a row per scenario and contender, a column per metric, so six contenders of nine
-// metrics stay as wide as nine columns rather than fifty-four. The scenario's cell spans its contenders'
-// rows; each scenario is one row group. Law and filter are each contender's own.
+// With contenders or past the paper's pair: a row per scenario and run, a column per metric, so six
+// contenders of nine metrics stay as wide as nine columns rather than fifty-four. The scenario's cell spans
+// its contenders' rows; each scenario is one row group. Law and filter are each contender's own.
 std::string by_contender_table(const std::vector<ScenarioSection>& sections) {
   const bool laws =
       any_run(sections, [](const ControlDef& c) { return c.collision.law == CollisionLaw::mps; });
@@ -195,7 +195,9 @@ std::string by_contender_table(const std::vector<ScenarioSection>& sections) {
       any_run(sections, [](const ControlDef& c) { return c.safety.filter != SafetyFilter::none; });
   const auto columns = shown_columns(sections);
   std::string out = "<table class=\"summary by-run\">\n<thead>\n<tr><th scope=\"col\">scenario</th>";
-  out += "<th scope=\"col\">contender</th>";
+  bool named = false;
+  for (const ScenarioSection& s : sections) named = named || s.scenario->named_contenders;
+  out += named ? "<th scope=\"col\">contender</th>" : "<th scope=\"col\">method</th>";
   if (laws) out += "<th scope=\"col\">robot–robot law</th>";
   if (filters) out += "<th scope=\"col\">safety filter</th>";
   for (const auto& [c, def] : columns)
@@ -275,8 +277,9 @@ std::string by_scenario_table(const std::vector<ScenarioSection>& sections) {
 }  // namespace
 
 std::string summary_table(const std::vector<ScenarioSection>& sections) {
+  // A column per run and metric fits the page for the paper's pair; more runs take a row each.
   for (const ScenarioSection& s : sections)
-    if (s.scenario->named_contenders) return by_contender_table(sections);
+    if (s.scenario->named_contenders || !paper_pair(s.runs)) return by_contender_table(sections);
   return by_scenario_table(sections);
 }
 

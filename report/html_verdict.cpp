@@ -7,6 +7,7 @@
 #include <string_view>
 #include <utility>
 
+#include "report/contender_style.h"
 #include "report/html_text.h"
 #include "sim/metrics_table.h"
 
@@ -105,6 +106,10 @@ std::string listed(const std::vector<std::string>& names) {
 // robots behind, what the filter did, which detours least and which passes closest to the walls. No
 // clause assumes two.
 std::string contenders_verdict(const std::vector<const RunResult*>& runs, bool has_obstacles) {
+  // Runs under their methods' names (ORCA beside the paper's pair) are methods; named ones contenders.
+  bool by_method = true;
+  for (const RunResult* r : runs) by_method = by_method && run_name(*r) == method_name(r->method);
+  const char* each = by_method ? "method" : "contender";
   std::vector<std::string> clauses, free, colliding;
   for (const RunResult* r : runs)
     (collides(r->metrics) ? colliding : free)
@@ -112,9 +117,9 @@ std::string contenders_verdict(const std::vector<const RunResult*>& runs, bool h
                                         : run_name(*r));
   if (colliding.empty())
     clauses.push_back(runs.size() == 1 ? fmt::format("{} avoids every collision", free[0])
-                                       : "Every contender avoids every collision");
+                                       : fmt::format("Every {} avoids every collision", each));
   else if (free.empty())
-    clauses.push_back(fmt::format("Every contender collides: {}", listed(colliding)));
+    clauses.push_back(fmt::format("Every {} collides: {}", each, listed(colliding)));
   else
     clauses.push_back(fmt::format("{} avoid{} every collision; {} collide{}", listed(free),
                                   free.size() == 1 ? "s" : "", listed(colliding),
@@ -130,7 +135,7 @@ std::string contenders_verdict(const std::vector<const RunResult*>& runs, bool h
   }
   if (behind.empty())
     clauses.push_back(runs.size() == 1 ? "it brings every robot past the obstacles"
-                                       : "every contender brings every robot past the obstacles");
+                                       : fmt::format("every {} brings every robot past the obstacles", each));
   else
     clauses.push_back(
         fmt::format("robots are left behind the obstacles at the last step by {}", listed(behind)));
@@ -170,17 +175,15 @@ std::string contenders_verdict(const std::vector<const RunResult*>& runs, bool h
   return s + ".";
 }
 
-// The two methods of a scenario without `contenders`, each under its own name.
-bool the_two_methods(const std::vector<const RunResult*>& runs) {
-  for (const RunResult* r : runs)
-    if (run_name(*r) != method_name(r->method)) return false;
-  return true;
-}
-
 }  // namespace
 
 std::string verdict(const std::vector<const RunResult*>& runs, bool has_obstacles) {
-  if (!runs.empty() && !the_two_methods(runs)) return contenders_verdict(runs, has_obstacles);
+  // The paper's pair, or one of its methods alone, gets the paper's comparison; any other set (contenders,
+  // ORCA beside them) the sentences written for any number.
+  if (runs.size() > 1 ? !paper_pair(runs)
+                      : !runs.empty() && (runs[0]->method == Method::orca ||
+                                          run_name(*runs[0]) != method_name(runs[0]->method)))
+    return contenders_verdict(runs, has_obstacles);
   const RunResult* pot = nullptr;
   const RunResult* pw = nullptr;
   for (const RunResult* r : runs) (r->method == Method::potential ? pot : pw) = r;

@@ -85,12 +85,12 @@ void add_grid_and_zooms(render::Renderer& renderer, const render::Scene& scene, 
   times.write += since(t0);
   section.overlay_zoom.push_back(written_figure(
       store, name, zoom, "trajectories zoomed on the obstacles",
-      named ? fmt::format("Zoomed on {}: each contender's paths, then every contender's tracked paths in one "
-                          "panel ({}).",
-                          zoom_words(sc), run_colour_words(section.runs))
-            : fmt::format("Zoomed on {}: each method's paths, then both methods' tracked paths in one panel "
-                          "(potential brown, polygon_wall blue).",
-                          zoom_words(sc))));
+      !paper_pair(section.runs)
+          ? fmt::format("Zoomed on {}: each {}'s paths, then every {}'s tracked paths in one panel ({}).",
+                        zoom_words(sc), each, each, run_colour_words(sc, section.runs))
+          : fmt::format("Zoomed on {}: each method's paths, then both methods' tracked paths in one panel "
+                        "(potential brown, polygon_wall blue).",
+                        zoom_words(sc))));
 }
 
 }  // namespace polywall::report

@@ -62,6 +62,23 @@ TEST(Verdict, ComesFromTheMetrics) {
             "walls (closest 0.4 against 0.7); it needs 2 tunable parameters against 6.");
 }
 
+// ORCA beside the paper's pair: three runs under their methods' names. The sentences are the ones written
+// for any number (never "Both methods"), and each figure is its own run's: ORCA's closest wall is not
+// reported as polygon_wall's.
+TEST(Verdict, ThreeMethodsAreNotReadAsThePaperPair) {
+  const RunResult a = run_of(Method::potential, 0, 1.0100, 6, 0.7);
+  const RunResult b = run_of(Method::polygon_wall, 0, 1.0060, 2, 0.4);
+  const RunResult c = run_of(Method::orca, 0, 1.0020, 6, 0.11);
+  const std::string v = verdict({&a, &b, &c}, true);
+  EXPECT_EQ(v.find("Both"), std::string::npos) << v;
+  EXPECT_EQ(v.rfind("Every method avoids every collision", 0), 0u) << v;
+  EXPECT_NE(v.find("orca detours least"), std::string::npos) << v;
+  EXPECT_NE(v.find("orca passes closest to the walls (0.11)"), std::string::npos) << v;
+  // Two runs, one of them ORCA: not the paper's pair either.
+  const std::string w = verdict({&b, &c}, true);
+  EXPECT_EQ(w.find("polygon_wall's mean detour"), std::string::npos) << w;
+}
+
 TEST(Verdict, NamesTheMethodThatCollides) {
   const RunResult a = run_of(Method::potential, 12, 1.01, 6);
   const RunResult b = run_of(Method::polygon_wall, 0, 1.01, 2);
