@@ -9,8 +9,8 @@
 namespace polywall::testing {
 
 // `json_text` merged (JSON merge patch, RFC 7386) onto the paper's scenario (scenarios/paper-diamond.json
-// without its name, obstacles, tracked robots, snapshots and ORCA), then parsed by parse_scenario, which fills
-// in its own defaults and checks everything as it does for a file. So a test writes only what it
+// without its name, obstacles, tracked robots, snapshots and ORCA), then parsed by parse_scenario, which
+// fills in its own defaults and checks everything as it does for a file. So a test writes only what it
 // changes: `{"steps": 10, "swarm": {"rows": 3, "cols": 3}}`; a null removes a key:
 // `{"methods": {"potential": null}}` leaves polygon_wall alone. Messages name the file "test.json", and
 // without a "name" the scenario is called "test". Throws ScenarioError, like the parser.
