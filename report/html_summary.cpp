@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
-#include <numeric>
 
 #include "report/contender_style.h"
 #include "report/html_tables.h"
@@ -102,21 +101,32 @@ std::string family_of(const Scenario& sc) {
   return j.dump();
 }
 
-// Section indices, each family together, in the order families first appear.
-std::vector<size_t> rows_by_family(const std::vector<ScenarioSection>& sections) {
+// A summary row: its section, and whether it starts its family (drawn with a heavy top border).
+struct SummaryRow {
+  size_t section;
+  bool family_start;
+};
+
+// The sections in the summary's order: as given, or (`grouped`, when laws or filters are shown) each family
+// together in the order families first appear.
+std::vector<SummaryRow> summary_rows(const std::vector<ScenarioSection>& sections, bool grouped) {
+  std::vector<SummaryRow> rows;
+  if (!grouped) {
+    for (size_t i = 0; i < sections.size(); ++i) rows.push_back({i, false});
+    return rows;
+  }
   std::vector<std::string> families;
   for (const ScenarioSection& s : sections) families.push_back(family_of(*s.scenario));
-  std::vector<size_t> order;
   std::vector<char> placed(sections.size(), 0);
   for (size_t i = 0; i < sections.size(); ++i) {
     if (placed[i]) continue;
     for (size_t k = i; k < sections.size(); ++k)
       if (!placed[k] && families[k] == families[i]) {
         placed[k] = 1;
-        order.push_back(k);
+        rows.push_back({k, k == i});
       }
   }
-  return order;
+  return rows;
 }
 
 bool any_mps(const std::vector<ScenarioSection>& sections) {
@@ -203,15 +213,9 @@ std::string by_contender_table(const std::vector<ScenarioSection>& sections) {
   for (const auto& [c, def] : columns)
     out += fmt::format("<th scope=\"col\">{}</th>", html_escape(c->heading));
   out += "</tr>\n</thead>\n";
-  std::vector<size_t> order(sections.size());
-  std::iota(order.begin(), order.end(), 0);
-  if (laws || filters) order = rows_by_family(sections);
-  for (size_t row = 0; row < order.size(); ++row) {
-    const size_t i = order[row];
+  for (const auto& [i, family_start] : summary_rows(sections, laws || filters)) {
     const ScenarioSection& s = sections[i];
-    const bool family_start =
-        row == 0 || family_of(*sections[order[row - 1]].scenario) != family_of(*s.scenario);
-    out += (laws || filters) && family_start ? "<tbody class=\"family\">\n" : "<tbody>\n";
+    out += family_start ? "<tbody class=\"family\">\n" : "<tbody>\n";
     for (size_t k = 0; k < s.runs.size(); ++k) {
       const RunResult& r = *s.runs[k];
       out += "<tr>";
@@ -253,18 +257,11 @@ std::string by_scenario_table(const std::vector<ScenarioSection>& sections) {
   }
   std::string out =
       "<table class=\"summary\">\n<thead>\n" + head1 + "</tr>\n" + head2 + "</tr>\n</thead>\n<tbody>\n";
-  std::vector<size_t> order(sections.size());
-  std::iota(order.begin(), order.end(), 0);
-  if (laws || filters) order = rows_by_family(sections);
-  for (size_t row = 0; row < order.size(); ++row) {
-    const size_t i = order[row];
+  for (const auto& [i, family_start] : summary_rows(sections, laws || filters)) {
     const ScenarioSection& s = sections[i];
-    const bool family_start =
-        row == 0 || family_of(*sections[order[row - 1]].scenario) != family_of(*s.scenario);
     out += fmt::format("<tr{}><th scope=\"row\"><a href=\"#{}\">{}</a><br>{}</th>",
-                       (laws || filters) && family_start ? " class=\"family\"" : "",
-                       html_escape(section_anchor(i)), html_escape(s.scenario->name),
-                       thumbnails(s, section_anchor(i)));
+                       family_start ? " class=\"family\"" : "", html_escape(section_anchor(i)),
+                       html_escape(s.scenario->name), thumbnails(s, section_anchor(i)));
     if (laws) out += fmt::format("<td>{}</td>", html_escape(collision_label(s.scenario->control.collision)));
     if (filters) out += fmt::format("<td>{}</td>", safety_filter_name(s.scenario->control.safety.filter));
     for (const auto& [c, def] : columns)
