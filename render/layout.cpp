@@ -30,17 +30,27 @@ Camera panel_camera(const WorldBox& view, const PixelRect& panel, double font_px
 }
 
 std::vector<PixelRect> tile_panels(const WorldBox& view, int count, int width, int height, double font_px) {
-  std::vector<PixelRect> row, column;
-  for (int i = 0; i < count; ++i) {
-    int x0 = width * i / count, x1 = width * (i + 1) / count;
-    int y0 = height * i / count, y1 = height * (i + 1) / count;
-    row.push_back({x0, 0, x1 - x0, height});
-    column.push_back({0, y0, width, y1 - y0});
+  // Every grid of `rows` rows and ceil(count / rows) columns, filled row by row; the one showing `view`
+  // largest wins, the fewest rows on a tie (two panels: a row, or a column when that is strictly larger).
+  std::vector<PixelRect> best;
+  double best_scale = -1;
+  for (int rows = 1; rows <= std::max(count, 1); ++rows) {
+    const int cols = (count + rows - 1) / rows;
+    if (rows > 1 && (rows - 1) * cols >= count) continue;  // a row left empty: fewer rows do the same
+    std::vector<PixelRect> grid;
+    for (int i = 0; i < count; ++i) {
+      const int c = i % cols, r = i / cols;
+      const int x0 = width * c / cols, x1 = width * (c + 1) / cols;
+      const int y0 = height * r / rows, y1 = height * (r + 1) / rows;
+      grid.push_back({x0, y0, x1 - x0, y1 - y0});
+    }
+    const double scale = count > 0 ? panel_camera(view, grid[0], font_px).scale : 0;
+    if (scale > best_scale) {
+      best_scale = scale;
+      best = std::move(grid);
+    }
   }
-  if (count <= 1) return row;
-  double row_scale = panel_camera(view, row[0], font_px).scale;
-  double column_scale = panel_camera(view, column[0], font_px).scale;
-  return column_scale > row_scale ? column : row;
+  return best;
 }
 
 int panel_height_for(const WorldBox& view, int width, double font_px, int min_height, int max_height) {

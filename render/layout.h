@@ -16,7 +16,8 @@ PixelRect plot_area(const PixelRect& panel, double font_px);
 // The camera showing `view` in the plot area of `panel`.
 Camera panel_camera(const WorldBox& view, const PixelRect& panel, double font_px);
 
-// `count` equal panels tiling width x height, in one row or one column, whichever shows `view` larger.
+// `count` panels tiling width x height in a grid (one row, one column, or rows of equal columns), whichever
+// shows `view` largest.
 std::vector<PixelRect> tile_panels(const WorldBox& view, int count, int width, int height, double font_px);
 
 // A panel height for `width` that fits `view`'s aspect, clamped to [min_height, max_height].

@@ -80,6 +80,22 @@ TEST(Layout, SideBySideStacksWideViewsAndPlacesTallOnesInARow) {
   EXPECT_EQ(tall[1].left, 640);
 }
 
+// Five runs of a roughly square view on a 16:9 frame: one row would make five tall, narrow panels and one
+// column five flat ones; two rows of three (the last row two) show the view larger than either.
+TEST(Layout, ManyPanelsTileTheGridThatShowsTheViewLargest) {
+  const double f = font_px_for(1280, 720);
+  const WorldBox view{30, 100, 140, 200};
+  const auto grid = tile_panels(view, 5, 1280, 720, f);
+  ASSERT_EQ(grid.size(), 5u);
+  EXPECT_EQ(grid[2].left, 1280 * 2 / 3);
+  EXPECT_EQ(grid[3].left, 0);
+  EXPECT_EQ(grid[3].top, 360);
+  EXPECT_EQ(grid[4].top, 360);
+  const double shown = panel_camera(view, grid[0], f).scale;
+  EXPECT_GT(shown, panel_camera(view, {0, 0, 1280 / 5, 720}, f).scale);
+  EXPECT_GT(shown, panel_camera(view, {0, 0, 1280, 720 / 5}, f).scale);
+}
+
 TEST(Layout, NiceStepsAreOneTwoFive) {
   EXPECT_DOUBLE_EQ(nice_step(100, 10), 10);
   EXPECT_DOUBLE_EQ(nice_step(100, 5), 20);

@@ -134,17 +134,19 @@ TEST_P(ContendersGrid, ALongNameStaysInItsSideBySidePanel) {
     for (const RunResult& r : runs) ptrs.push_back(&r);
     return wide->side_by_side(make_scene(s, ptrs), 10);
   };
-  for (const std::string name : {"c0", "pw-mps-safe-guided-and-a-long-name"}) {
+  for (const std::string name : {"c0", "pw-mps-safe-guided-and-a-name-of-forty-c"}) {
     SCOPED_TRACE(name);
     const Frame f = frame_with(name);
     const nlohmann::json panels = nlohmann::json::parse(sidecar_json(f))["panels"];
     ASSERT_EQ(panels.size(), 6u);
     const Camera first = camera_from_json(panels[0]["transform"]),
                  next = camera_from_json(panels[1]["transform"]);
-    int inked = 0;  // in the title band, between the first plot's right edge (and its frame) and the next's
+    // In the title band, between the first plot's right edge (and its frame) and the next's, above the
+    // next panel's top tick label (it reaches about half a font height above its plot).
+    const int band = std::min(first.top, next.top) - 3 - static_cast<int>(0.6 * font_px_for(1280, 720));
+    int inked = 0;
     for (int x = first.left + first.width + 8; x < next.left - 1; ++x)
-      for (int y = 0; y < std::min(first.top, next.top) - 3; ++y)
-        inked += colour_near(f.image.at(x, y), kBackground) ? 0 : 1;
+      for (int y = 0; y < band; ++y) inked += colour_near(f.image.at(x, y), kBackground) ? 0 : 1;
     EXPECT_EQ(inked, 0);
   }
 }
