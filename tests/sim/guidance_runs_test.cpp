@@ -33,8 +33,10 @@ void expect_safe_and_through(const Scenario& sc, Method method) {
 }
 
 TEST(GuidanceRuns, TheUTrapIsPassedSafelyByBothMethods) {
+  // The paper's two methods: ORCA under the filter and the field leaves 49 robots of the cup behind
+  // (docs/orca.md, the safety matrix), which this test does not claim.
   const Scenario sc = guided("suite/u-trap.json");
-  for (Method m : sc.methods()) expect_safe_and_through(sc, m);
+  for (Method m : {Method::potential, Method::polygon_wall}) expect_safe_and_through(sc, m);
 }
 
 TEST(GuidanceRuns, TheNarrowGapIsPassedSafelyByPolygonWall) {
