@@ -306,6 +306,30 @@ def lattice(sc):
     return np.array(p, float), edges, xg
 
 
+def obstacle_lines(pi, vi, verts, circles, o):
+    """A robot's obstacle lines: its polygons' edges, then the circles within reach nearest first."""
+    M, r = o["max_speed"], o["radius"]
+    rng = o["time_horizon_obst"] * M + r
+    lines = []
+    edge_lines(pi, vi, verts, o, lines)
+    near = sorted((math.sqrt(norm2(sub(c, pi))) - R, k) for k, (c, R) in enumerate(circles))
+    for s, k in near:
+        if s < rng:
+            c, R = circles[k]
+            lines.append(pair_line(vi, sub(c, pi), vi, R + r, 1.0 / o["time_horizon_obst"], 1.0))
+    return lines
+
+
+def solve(lines, n_obst, M, pref):
+    """LP2 from the preferred velocity, LP3 when it fails: (velocity, 1 if LP3 ran, the largest violation
+    of a robot line LP3 accepted)."""
+    n_fail, x = lp2(lines, M, pref, False)
+    if n_fail == len(lines):
+        return x, 0, 0.0
+    x = lp3(lines, n_obst, n_fail, M, x)
+    return x, 1, max([0.0] + [det(d, sub(q, x)) for q, d in lines[n_obst:]])
+
+
 def simulate(sc, steps):
     o = orca_defaults(sc)
     verts, circles = polygons(sc)
@@ -315,31 +339,21 @@ def simulate(sc, steps):
     frames = [p.copy()]
     fallback, worst = 0, 0.0
     M, r = o["max_speed"], o["radius"]
-    rng = o["time_horizon_obst"] * M + r
     for _ in range(steps):
         pref = preferred(sc, p, edges, xg)
         new = np.zeros_like(p)
         for i in range(N):
             pi, vi = tuple(p[i]), tuple(v[i])
-            lines = []
-            edge_lines(pi, vi, verts, o, lines)
-            near = sorted((math.sqrt(norm2(sub(c, pi))) - R, k) for k, (c, R) in enumerate(circles))
-            for s, k in near:
-                if s < rng:
-                    c, R = circles[k]
-                    lines.append(pair_line(vi, sub(c, pi), vi, R + r, 1.0 / o["time_horizon_obst"], 1.0))
+            lines = obstacle_lines(pi, vi, verts, circles, o)
             n_obst = len(lines)
             cand = sorted((norm2(sub(tuple(p[j]), pi)), j) for j in range(N) if j != i)
             kept = [(d2, j) for d2, j in cand if d2 < o["neighbor_dist"] ** 2][: o["max_neighbors"]]
             for _, j in kept:
                 lines.append(pair_line(vi, sub(tuple(p[j]), pi), sub(vi, tuple(v[j])), r + r,
                                        1.0 / o["time_horizon"], 0.5))
-            n_fail, x = lp2(lines, M, tuple(pref[i]), False)
-            if n_fail < len(lines):
-                x = lp3(lines, n_obst, n_fail, M, x)
-                fallback += 1
-                worst = max([worst] + [det(d, sub(q, x)) for q, d in lines[n_obst:]])
-            new[i] = x
+            new[i], fell_back, violation = solve(lines, n_obst, M, tuple(pref[i]))
+            fallback += fell_back
+            worst = max(worst, violation)
         v = new
         p = p + v
         frames.append(p.copy())
@@ -434,21 +448,12 @@ def simulate_whole(sc, steps):
         new = x0.copy()
         for i in np.nonzero(scalar)[0]:
             pi, vi = tuple(p[i]), tuple(v[i])
-            lines = []
-            edge_lines(pi, vi, verts, o, lines)
-            near = sorted((math.sqrt(norm2(sub(cc, pi))) - R, k) for k, (cc, R) in enumerate(circles))
-            for s_, k in near:
-                if s_ < rng:
-                    cc, R = circles[k]
-                    lines.append(pair_line(vi, sub(cc, pi), vi, R + r, 1.0 / o["time_horizon_obst"], 1.0))
+            lines = obstacle_lines(pi, vi, verts, circles, o)
             n_obst = len(lines)
             lines += [(tuple(q[t]), tuple(dl[t])) for t in range(first[i], first[i + 1])]
-            n_fail, x = lp2(lines, M, tuple(pref[i]), False)
-            if n_fail < len(lines):
-                x = lp3(lines, n_obst, n_fail, M, x)
-                fallback += 1
-                worst = max([worst] + [det(dd_, sub(qq, x)) for qq, dd_ in lines[n_obst:]])
-            new[i] = x
+            new[i], fell_back, violation = solve(lines, n_obst, M, tuple(pref[i]))
+            fallback += fell_back
+            worst = max(worst, violation)
         v = new
         p = p + v
         frames.append(p.copy())
