@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include "scenario/names.h"
 #include "scenario/text.h"
 
 namespace polywall::report {
@@ -121,7 +122,7 @@ SweepStudy read_study(const PlanReader& r, const json& j, const std::string& at)
     const auto m = parse_method(method);
     if (!m)
       r.fail(PlanReader::join(where, "method"),
-             fmt::format("expected \"potential\" or \"polygon_wall\", got \"{}\"", method));
+             fmt::format("expected {}, got \"{}\"", method_choices(), method));
     return *m;
   };
   // A contender axis's study lists its contenders, each with its method; any other study has one method.

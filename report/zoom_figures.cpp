@@ -85,12 +85,9 @@ void add_grid_and_zooms(render::Renderer& renderer, const render::Scene& scene, 
   times.write += since(t0);
   section.overlay_zoom.push_back(written_figure(
       store, name, zoom, "trajectories zoomed on the obstacles",
-      !paper_pair(section.runs)
-          ? fmt::format("Zoomed on {}: each {}'s paths, then every {}'s tracked paths in one panel ({}).",
-                        zoom_words(sc), each, each, run_colour_words(sc, section.runs))
-          : fmt::format("Zoomed on {}: each method's paths, then both methods' tracked paths in one panel "
-                        "(potential brown, polygon_wall blue).",
-                        zoom_words(sc))));
+      fmt::format("Zoomed on {}: each {}'s paths, then {} tracked paths in one panel ({}).", zoom_words(sc),
+                  each, paper_pair(section.runs) ? "both methods'" : fmt::format("every {}'s", each),
+                  run_colour_words(sc, section.runs))));
 }
 
 }  // namespace polywall::report

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <string>
 
+#include "scenario/names.h"
+
 namespace polywall {
 
 using nlohmann::json;
@@ -28,21 +30,6 @@ std::string contender_name_problem(const std::string& name) {
   }
   return "";
 }
-
-namespace {
-
-std::string method_list() {
-  std::string out;
-  for (size_t i = 0; i < kAllMethods.size(); ++i)
-    out += fmt::format("{}\"{}\"",
-                       i == 0                        ? ""
-                       : i + 1 == kAllMethods.size() ? " or "
-                                                     : ", ",
-                       method_name(kAllMethods[i]));
-  return out;
-}
-
-}  // namespace
 
 // A contender of the user's own method (docs/scenarios.md, "Your own method"): a run folder or a
 // trajectory file, which polywall reads instead of simulating.
@@ -105,10 +92,10 @@ std::vector<ContenderEntry> read_contender_entries(const JsonReader<json>& rd, c
     const bool named = e.contains("method");
     const std::string method = named ? rd.string(e["method"], p + ".method") : entry.name;
     const std::optional<Method> m = parse_method(method);
-    if (!m && named) rd.fail(p + ".method", fmt::format("expected {}, got \"{}\"", method_list(), method));
+    if (!m && named) rd.fail(p + ".method", fmt::format("expected {}, got \"{}\"", method_choices(), method));
     if (!m)
       rd.fail(p, fmt::format("missing \"method\": the name \"{}\" is not a method ({})", entry.name,
-                             method_list()));
+                             method_choices()));
     if (!sc.has_method(*m))
       rd.fail(named ? p + ".method" : p + ".name",
               fmt::format("the method {} has no parameters: add methods.{}", method, method));

@@ -63,6 +63,17 @@ std::string sanitized_path_name(std::string_view text) {
 
 const char* safety_filter_name(SafetyFilter f) { return f == SafetyFilter::barrier ? "barrier" : "none"; }
 
+std::string method_choices() {
+  std::string out;
+  for (size_t i = 0; i < kAllMethods.size(); ++i)
+    out += fmt::format("{}\"{}\"",
+                       i == 0                        ? ""
+                       : i + 1 == kAllMethods.size() ? " or "
+                                                     : ", ",
+                       method_name(kAllMethods[i]));
+  return out;
+}
+
 std::optional<SafetyFilter> parse_safety_filter(std::string_view s) {
   for (SafetyFilter f : {SafetyFilter::none, SafetyFilter::barrier})
     if (s == safety_filter_name(f)) return f;

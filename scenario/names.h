@@ -29,6 +29,9 @@ std::string path_name_problem(std::string_view name);
 // kMaxPathNameLength, and an empty one becomes "scenario".
 std::string sanitized_path_name(std::string_view text);
 
+// Every method's name quoted, for messages: "\"potential\", \"polygon_wall\" or \"orca\"".
+std::string method_choices();
+
 // control.safety's filters: "none" or "barrier", the same token in JSON, tables and code.
 const char* safety_filter_name(SafetyFilter f);
 std::optional<SafetyFilter> parse_safety_filter(std::string_view s);

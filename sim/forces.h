@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "scenario/formation.h"
@@ -54,6 +55,16 @@ struct PairStats {
   int min_i = -1, min_j = -1;  // its robots (index = id - 1), min_i < min_j; the lowest pair on a tie
   long long collisions = 0;    // pairs closer than the collision distance
 };
+
+// The metrics' rule for pair (i, j), i < j, at squared distance d2, seen once from its lower robot: a
+// collision below col2, and the closest pair, the lowest (i, j) on a tie whatever order pairs come in.
+// Returns whether it became the closest pair.
+inline bool count_pair(int i, int j, double d2, double col2, PairStats& st) {
+  if (d2 < col2) st.collisions++;
+  if (!(d2 < st.min_d2 || (d2 == st.min_d2 && std::pair(i, j) < std::pair(st.min_i, st.min_j)))) return false;
+  st.min_d2 = d2, st.min_i = i, st.min_j = j;
+  return true;
+}
 
 // One part's scratch for a block of robots (sim/repulsion.cpp): each robot's repulsion sum so far and the
 // smallest squared distance of its dense pairs, to higher and to lower robots; one offset's pair terms and

@@ -42,13 +42,13 @@ V2 orca_solve(const std::vector<OrcaLine>& lines, int n_obst, const V2& v_pref, 
 
 V2 orca_velocity(int i, const Eigen::Matrix2Xd& p, const Eigen::Matrix2Xd& v, const V2& v_pref,
                  const OrcaObstacles& obst, const OrcaDef& def, const OrcaNeighbourList& list,
-                 OrcaScratch& sc, OrcaCounts& counts, const OrcaPairWatch* watch) {
+                 OrcaScratch& sc, OrcaCounts& counts) {
   const V2 pi = p.col(i), vi = v.col(i);
   sc.lines.clear();
   add_orca_edge_lines(pi, vi, obst, def, sc);
   add_orca_circle_lines(pi, vi, obst, def, sc);
   const int n_obst = static_cast<int>(sc.lines.size());
-  const int kept = find_orca_neighbours(i, p, def, list, sc, watch);
+  const int kept = find_orca_neighbours(i, p, def, list, sc);
   const double R = def.radius + def.radius, iT = 1.0 / def.time_horizon;
   for (int k = 0; k < kept; ++k) {
     const int j = sc.neighbours[k].j;
@@ -97,7 +97,7 @@ void update_orca_list(const Eigen::Matrix2Xd& p, const OrcaDef& def, double coll
   const double need = std::max(def.neighbor_dist, collision);
   if (list.reach > 0 && list.reach - list.skin >= need && list.built_at.cols() == p.cols()) {
     const double half = list.skin / 2;
-    if (spread_since_squared(p, list.built_at, pool) < half * half) return;
+    if (spread_since_squared(p, list.built_at, pool, half * half) < half * half) return;
   }
   // A tenth of the reach: the lattice's robots move together, so a build still lasts many steps, and each
   // robot has few candidates beyond neighbor_dist to look at (12 on the lattice, 8 of them within it).
@@ -138,13 +138,7 @@ void measure_orca_pairs(int i, const Eigen::Matrix2Xd& p, const OrcaNeighbourLis
     const double dx = p(0, i) - p(0, j), dy = p(1, i) - p(1, j);
     const double d2 = dx * dx + dy * dy;
     if (d2 < col2) collided[i] = 1;
-    if (j < i) continue;
-    if (d2 < col2) stats.collisions++;
-    if (d2 < stats.min_d2 || (d2 == stats.min_d2 && std::pair(i, j) < std::pair(stats.min_i, stats.min_j))) {
-      stats.min_d2 = d2;
-      stats.min_i = i;
-      stats.min_j = j;
-    }
+    if (j > i) count_pair(i, j, d2, col2, stats);
   }
 }
 

@@ -152,18 +152,11 @@ struct OrcaPairTable {
 
 // Robot i's new velocity from the positions p and velocities v of step k (2 x N) and its preferred velocity.
 // Its neighbours are found among the list's candidates of robot i, which must hold every robot within
-// def.neighbor_dist; the list is updated once a step (update_orca_list).
-// With `watch`, the same pass over the candidates measures robot i's pairs for the metrics, as
-// measure_orca_pairs does.
-struct OrcaPairWatch {
-  double collision;             // pairs closer than this collide
-  PairStats* stats;             // the part's closest pair and collision count
-  std::vector<char>* collided;  // (N): robot i's flag is set
-};
+// def.neighbor_dist; the list is updated once a step (update_orca_list). The run itself takes
+// orca_velocity_from_pairs; this one, robot by robot, is the definition the tests and benchmarks hold it to.
 Eigen::Vector2d orca_velocity(int i, const Eigen::Matrix2Xd& p, const Eigen::Matrix2Xd& v,
                               const Eigen::Vector2d& v_pref, const OrcaObstacles& obst, const OrcaDef& def,
-                              const OrcaNeighbourList& list, OrcaScratch& scratch, OrcaCounts& counts,
-                              const OrcaPairWatch* watch = nullptr);
+                              const OrcaNeighbourList& list, OrcaScratch& scratch, OrcaCounts& counts);
 // The same velocity with the robot lines from a table prepare_orca_pairs filled this step: the bits of
 // orca_velocity (an exact zero may differ in sign, which no position shows). Sets robot i's collided flag.
 Eigen::Vector2d orca_velocity_from_pairs(int i, const Eigen::Matrix2Xd& p, const Eigen::Matrix2Xd& v,
@@ -171,10 +164,9 @@ Eigen::Vector2d orca_velocity_from_pairs(int i, const Eigen::Matrix2Xd& p, const
                                          const OrcaDef& def, const OrcaNeighbourList& list,
                                          const OrcaPairTable& table, OrcaScratch& scratch, OrcaCounts& counts,
                                          double collision, std::vector<char>& collided);
-// Robot i's kept neighbours at the front of scratch.neighbours; returns how many. With `watch`, its pairs are
-// measured on the way.
+// Robot i's kept neighbours at the front of scratch.neighbours; returns how many.
 int find_orca_neighbours(int i, const Eigen::Matrix2Xd& p, const OrcaDef& def, const OrcaNeighbourList& list,
-                         OrcaScratch& scratch, const OrcaPairWatch* watch);
+                         OrcaScratch& scratch);
 // The step's first pass over the robots of `range`: each pair (i, j > i) of the list measured (into
 // `stats`, the metrics' rule) and written to both robots' slots, and its line where it is within
 // neighbor_dist. Every part must finish it before any robot reads the table.

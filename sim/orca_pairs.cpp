@@ -27,34 +27,18 @@ void keep_nearest(OrcaNeighbour* kept, int& n, int cap, double d2, int j, int sl
   kept[k] = {d2, j, slot};
 }
 
-// The metrics' rule for pair (i, j > i) at d2 (measure_orca_pairs's).
-void count_pair(int i, int j, double d2, double col2, PairStats& st) {
-  if (d2 < col2) st.collisions++;
-  if (d2 <= st.min_d2 && (d2 < st.min_d2 || std::pair(i, j) < std::pair(st.min_i, st.min_j)))
-    st.min_d2 = d2, st.min_i = i, st.min_j = j;
-}
-
 }  // namespace
 
 int find_orca_neighbours(int i, const Eigen::Matrix2Xd& p, const OrcaDef& def, const OrcaNeighbourList& list,
-                         OrcaScratch& sc, const OrcaPairWatch* watch) {
-  const double col2 = watch ? watch->collision * watch->collision : -1.0;
+                         OrcaScratch& sc) {
   const double reach2 = def.neighbor_dist * def.neighbor_dist;
   if (static_cast<int>(sc.neighbours.size()) < def.max_neighbors) sc.neighbours.resize(def.max_neighbors);
   int n = 0;
-  PairStats st = watch ? *watch->stats : PairStats{};
-  bool collided = false;
   for (int t = list.start[i]; t < list.start[i + 1]; ++t) {
     const int j = list.other[t];
     const double dx = p(0, i) - p(0, j), dy = p(1, i) - p(1, j);
     const double d2 = dx * dx + dy * dy;
-    collided |= d2 < col2;
-    if (watch && j > i) count_pair(i, j, d2, col2, st);
     if (d2 < reach2) keep_nearest(sc.neighbours.data(), n, def.max_neighbors, d2, j, t);
-  }
-  if (watch) {
-    *watch->stats = st;
-    if (collided) (*watch->collided)[i] = 1;
   }
   return n;
 }

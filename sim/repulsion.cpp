@@ -74,13 +74,7 @@ struct PairWatch {
   void see(int a, int b, double d2, PairStats& stats, std::vector<char>& collided) {
     if (d2 < col2) collided[a] = 1;
     if (b < a) return;
-    if (d2 < col2) stats.collisions++;
-    if (d2 < stats.min_d2 || (d2 == stats.min_d2 && std::pair(a, b) < std::pair(stats.min_i, stats.min_j))) {
-      stats.min_d2 = d2;
-      stats.min_i = a;
-      stats.min_j = b;
-      near2 = std::max(d2, col2);
-    }
+    if (count_pair(a, b, d2, col2, stats)) near2 = std::max(d2, col2);
   }
 };
 

@@ -26,7 +26,6 @@ inline constexpr int kMinRobotsPerThread = 8'000;
 // kMinRobotsPerThread robots.
 int threads_for_robots(int robots, int threads);
 
-struct SafetyState;
 struct LivenessState;
 
 // Below this the obstacle distances a caller's own method reads (ObstacleDistances) are exact: any

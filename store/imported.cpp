@@ -146,7 +146,7 @@ Trajectory read_npy_frames(const std::string& path, int robots, int frames, int 
   const size_t count = static_cast<size_t>(frames) * per_frame;
   Trajectory out;
   if (item == 8 && offset % 8 == 0) {
-    out = Trajectory(map_doubles(path, offset, count, false), frames, robots);
+    out = Trajectory(map_doubles(path, offset, count), frames, robots);
   } else {
     std::ifstream in(path, std::ios::binary);
     in.seekg(static_cast<std::streamoff>(offset));
@@ -314,8 +314,10 @@ RunResult read_own_run(const Scenario& sc, const Contender& c) {
                                  fmt::join(ids, ","), sc.source, fmt::join(sc.tracked, ",")));
   run.metrics.has_pressure = fs::exists(c.path + "/pressure.npy");
   run.metrics.has_safety = fs::exists(c.path + "/correction.npy");
+  run.metrics.has_liveness = fs::exists(c.path + "/deadlock.npy");
   if (run.metrics.has_pressure) read_pressure_npy(c.path + "/pressure.npy", sc, run);
   if (run.metrics.has_safety) read_correction_npy(c.path + "/correction.npy", sc, run);
+  if (run.metrics.has_liveness) read_deadlock_npy(c.path + "/deadlock.npy", sc, run);
   return run;
 }
 

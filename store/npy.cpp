@@ -83,17 +83,16 @@ std::shared_ptr<const TrajectoryStorage> map_npy(const std::string& path, const 
         "{}: its header claims {:.0f} float64 elements ({:.1f} GB), but the file holds {} bytes, expected "
         "{}: truncated or padded; {}",
         path, elements, elements * sizeof(double) / 1e9, size, want, kRunAgain));
-  return map_doubles(path, header.size(), static_cast<std::size_t>(elements), false);
+  return map_doubles(path, header.size(), static_cast<std::size_t>(elements));
 }
 
 std::shared_ptr<const TrajectoryStorage> map_doubles(const std::string& path, std::size_t offset,
-                                                     std::size_t count, bool populate) {
+                                                     std::size_t count) {
   auto storage = std::make_shared<MappedStorage>();
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) throw InputError(fmt::format("{}: cannot open: {}", path, std::strerror(errno)));
   storage->length = offset + count * sizeof(double);
-  storage->base =
-      ::mmap(nullptr, storage->length, PROT_READ, MAP_SHARED | (populate ? MAP_POPULATE : 0), fd, 0);
+  storage->base = ::mmap(nullptr, storage->length, PROT_READ, MAP_SHARED, fd, 0);
   const int err = errno;
   ::close(fd);
   if (storage->base == MAP_FAILED)

@@ -51,10 +51,9 @@ std::shared_ptr<const TrajectoryStorage> map_npy(const std::string& path, const 
                                                  const std::string& shape_text);
 
 // `count` float64 values of the file at `path` from byte `offset` on (a multiple of 8, the file at least that
-// long: the caller has checked its header and size), mapped read-only; `populate` faults every page in at
-// once, for a reader that will read them all.
+// long: the caller has checked its header and size), mapped read-only; pages come in as they are read.
 std::shared_ptr<const TrajectoryStorage> map_doubles(const std::string& path, std::size_t offset,
-                                                     std::size_t count, bool populate);
+                                                     std::size_t count);
 
 // The (frames, robots, 2) array at `path`, mapped read-only rather than read in: its pages come from the
 // file as frames are read and leave again (TrajectoryStorage::release). InputError when the file is not

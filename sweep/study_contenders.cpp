@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "scenario/contenders.h"
+#include "scenario/names.h"
 #include "scenario/text.h"
 
 namespace polywall::sweep {
@@ -98,7 +99,7 @@ void read_study_runs(const SweepReader& rd, const ojson& j, const std::string& p
   if (auto parsed = parse_method(m))
     st.method = *parsed;
   else
-    rd.fail(p + ".method", fmt::format("expected \"potential\" or \"polygon_wall\", got \"{}\"", m));
+    rd.fail(p + ".method", fmt::format("expected {}, got \"{}\"", method_choices(), m));
 }
 
 Axis read_contender_axis(const SweepReader& rd, const std::string& p, const ojson& v, Study& st) {

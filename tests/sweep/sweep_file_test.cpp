@@ -65,7 +65,7 @@ TEST_F(SweepErrors, BadValuesSayWhatWasExpected) {
              "expected \"linear\" or \"log\", got \"cubic\"");
   EXPECT_HAS(error_of(study(R"({"swarm.rows": []})")), "expected at least one value");
   EXPECT_HAS(error_of(R"({"base": "tiny.json", "studies": [{"name": "a", "method": "wall", "axes": {}}]})"),
-             "studies[0].method: expected \"potential\" or \"polygon_wall\", got \"wall\"");
+             "studies[0].method: expected \"potential\", \"polygon_wall\" or \"orca\", got \"wall\"");
   EXPECT_HAS(error_of(R"({"base": "nowhere.json", "studies": [{"name": "a", "method": "potential",
     "axes": {"steps": [1]}}]})"),
              "nowhere.json: cannot open the scenario file");
