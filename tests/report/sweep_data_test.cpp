@@ -92,7 +92,8 @@ TEST(SweepData, PlanErrorsNameTheFileAndTheJsonPath) {
   EXPECT_THAT(
       message_of(plan_with("\"method\": \"potential\", \"base\"", "\"method\": \"potentail\", \"base\""),
                  csv),
-      HasSubstr("studies[1].method: expected \"potential\", \"polygon_wall\" or \"orca\", got \"potentail\""));
+      HasSubstr(
+          "studies[1].method: expected \"potential\", \"polygon_wall\" or \"orca\", got \"potentail\""));
   EXPECT_THAT(message_of(plan_with("\"study\": \"pot\"", "\"study\": \"pott\""), csv),
               HasSubstr("runs[4].study: no study named \"pott\" (did you mean \"pot\"?)"));
   EXPECT_THAT(message_of(plan_with("\"methods.polygon_wall.H\": 2", "\"methods.polygon_wall.H\": 3"), csv),
