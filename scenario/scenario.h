@@ -89,8 +89,8 @@ struct SafetyDef {
 };
 
 // The liveness stage between the nominal input and the safety filter (docs/model.md, "Extension: liveness"):
-// none (the step as without it, bit for bit) or a rule that turns a deadlocked robot's nominal input. It
-// needs the filter (it reads the filter's active rows).
+// none (the step as without it, bit for bit) or a rule that turns a deadlocked robot's nominal input. With
+// the filter it also reads the filter's active rows; without it only the window's lag finds a deadlock.
 enum class LivenessRule { none, field, tangent, yield, noise };
 
 // The stage's keys; every rule shares the detection's, and each rule reads only its own of the rest.

@@ -230,6 +230,28 @@ TEST_F(OwnMethod, AKeptEverySStepsTrajectoryIsMeasuredAtItsFrames) {
       << message(c);
 }
 
+// A run folder of a run with the liveness stage brings its deadlock record, as the filter's correction and
+// MPS's pressure come with theirs: the player's deadlock mode draws from it.
+TEST_F(OwnMethod, ARunFolderKeepsItsDeadlockRecord) {
+  Scenario live = sc_;
+  live.control.safety.filter = SafetyFilter::barrier;
+  live.control.liveness.rule = LivenessRule::tangent;
+  live.control.liveness.window = 5;
+  RunOptions opt;
+  opt.save_every = 1;
+  const std::vector<RunResult> runs = simulate_methods(live, {Method::polygon_wall}, opt, 1);
+  ASSERT_GT(runs[0].deadlock.size(), 0);
+  const std::string dir = dir_ + "/live";
+  write_runs(dir, live, runs);
+  ASSERT_TRUE(fs::exists(dir + "/polygon_wall/deadlock.npy"));
+  Contender c{"theirs", Method::polygon_wall, live.control, live.hash};
+  c.source = ContenderSource::run;
+  c.path = dir + "/polygon_wall";
+  const RunResult back = read_own_run(live, c);
+  EXPECT_TRUE(back.metrics.has_liveness);
+  EXPECT_EQ(back.deadlock, runs[0].deadlock);
+}
+
 TEST_F(OwnMethod, ARunFolderIsReadWhateverItsScenarioHash) {
   Scenario other = sc_;
   other.hash = "another";  // the comparison's file, not the one the run was made from
