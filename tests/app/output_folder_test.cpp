@@ -171,11 +171,25 @@ TEST_F(OutputFolder, AReadOnlyFolderIsABadInputFoundBeforeSimulating) {
   fs::permissions(dir_ / "ro", fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
                                    fs::perms::group_exec | fs::perms::others_read | fs::perms::others_exec);
   polywall::testing::ProcessOptions as_user{.timeout_seconds = 120};
-  if (::geteuid() == 0) as_user.user = 65534;
+  std::string exe = polywall::testing::polywall_exe(), scenario = small_;
+  if (::geteuid() == 0) {
+    as_user.user = 65534;
+    // The build may lie in a folder only its owner can enter (a clone in `mktemp -d`): nobody runs a copy
+    // of the binary on a copy of the scenario, from the test's own folder, which anyone may enter.
+    as_user.cwd = dir_;
+    exe = (dir_ / "polywall").string();
+    scenario = (dir_ / "small.json").string();
+    fs::copy_file(polywall::testing::polywall_exe(), exe);
+    fs::copy_file(small_, scenario);
+    fs::permissions(exe, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                             fs::perms::others_read | fs::perms::others_exec);
+    fs::permissions(scenario, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read |
+                                  fs::perms::others_read);
+  }
   // Five million steps would simulate for minutes: finishing within the timeout shows nothing was simulated.
-  const auto r = run_polywall(
-      {"run", small_, "--steps", "5000000", "--save-every", "1000000", "--out", dir_ / "ro", "--quiet"},
-      as_user);
+  const auto r = polywall::testing::run_process({exe, "run", scenario, "--steps", "5000000", "--save-every",
+                                                 "1000000", "--out", (dir_ / "ro").string(), "--quiet"},
+                                                as_user);
   EXPECT_EQ(r.code, 2) << r.output();
   EXPECT_NE(r.output().find(
                 fmt::format("output folder {} is not writable: Permission denied", (dir_ / "ro").string())),
