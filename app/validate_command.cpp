@@ -46,11 +46,10 @@ int validate_command(int argc, char** argv) {
       // A file's own contenders, each with its method where the name is not the method's (a method of the
       // user's own has none of polywall's).
       for (const Contender& c : sc.contenders)
-        contenders +=
-            fmt::format("{}{}{}", contenders.empty() ? "; contenders " : ", ", c.name,
-                        !c.simulated()                    ? std::string(" (your own)")
-                        : c.name == method_name(c.method) ? std::string()
-                                                          : fmt::format(" ({})", method_name(c.method)));
+        contenders += fmt::format("{}{}{}", contenders.empty() ? "; contenders " : ", ", c.name,
+                                  !c.simulated()               ? std::string(" (your own)")
+                                  : !renamed(c.name, c.method) ? std::string()
+                                                               : fmt::format(" ({})", method_name(c.method)));
       fmt::print("{}: ok ({}, {} robots, {} steps, {} obstacles{})\n", file, sc.name, sc.swarm.count(),
                  sc.steps, sc.obstacles.size(), sc.named_contenders ? contenders : "");
     } catch (const InputError& e) {  // the scenario, or a file of its own method

@@ -36,9 +36,7 @@ inline std::string run_names(const std::vector<const RunResult*>& runs) {
 // or a single method take the words written for any number.
 inline bool paper_pair(const std::vector<const RunResult*>& runs) {
   if (runs.size() != 2 || runs[0]->method == runs[1]->method) return false;
-  for (const RunResult* r : runs)
-    if (r->method == Method::orca || run_name(*r) != method_name(r->method)) return false;
-  return true;
+  return paper_method(*runs[0]) && paper_method(*runs[1]);
 }
 
 // "polygon_wall blue, pw-safe vermillion, ...": each run with its colour (run_plot_colour's), for a caption.

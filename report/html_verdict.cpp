@@ -108,7 +108,7 @@ std::string listed(const std::vector<std::string>& names) {
 std::string contenders_verdict(const std::vector<const RunResult*>& runs, bool has_obstacles) {
   // Runs under their methods' names (ORCA beside the paper's pair) are methods; named ones contenders.
   bool by_method = true;
-  for (const RunResult* r : runs) by_method = by_method && run_name(*r) == method_name(r->method);
+  for (const RunResult* r : runs) by_method = by_method && !renamed(*r);
   const char* each = by_method ? "method" : "contender";
   std::vector<std::string> clauses, free, colliding;
   for (const RunResult* r : runs)
@@ -180,9 +180,7 @@ std::string contenders_verdict(const std::vector<const RunResult*>& runs, bool h
 std::string verdict(const std::vector<const RunResult*>& runs, bool has_obstacles) {
   // The paper's pair, or one of its methods alone, gets the paper's comparison; any other set (contenders,
   // ORCA beside them) the sentences written for any number.
-  if (runs.size() > 1 ? !paper_pair(runs)
-                      : !runs.empty() && (runs[0]->method == Method::orca ||
-                                          run_name(*runs[0]) != method_name(runs[0]->method)))
+  if (runs.size() > 1 ? !paper_pair(runs) : !runs.empty() && !paper_method(*runs[0]))
     return contenders_verdict(runs, has_obstacles);
   const RunResult* pot = nullptr;
   const RunResult* pw = nullptr;

@@ -154,6 +154,16 @@ inline std::string run_name(const RunResult& run) {
   return run.contender.empty() ? std::string(method_name(run.method)) : run.contender;
 }
 
+// Whether `contender` names a run of `method` otherwise than the method (a scenario's `contenders`): its
+// records, digest and folder say so. Unnamed, or named after its method, it is recorded as the method's.
+inline bool renamed(const std::string& contender, Method method) {
+  return !contender.empty() && contender != method_name(method);
+}
+inline bool renamed(const RunResult& run) { return renamed(run.contender, run.method); }
+
+// One of the paper's methods under its own name (not ORCA, not a contender named otherwise).
+inline bool paper_method(const RunResult& run) { return run.method != Method::orca && !renamed(run); }
+
 struct NavigationField;
 
 struct RunOptions {

@@ -134,7 +134,7 @@ json metrics_to_json(const Scenario& sc, const RunResult& run) {
   j["scenario_hash"] = sc.hash;
   j["method"] = method_name(run.method);
   // A contender named otherwise than its method (a scenario's `contenders`) says so.
-  if (!run.contender.empty() && run.contender != method_name(run.method)) j["contender"] = run.contender;
+  if (renamed(run)) j["contender"] = run.contender;
   j["robots"] = sc.swarm.count();
   j["steps"] = run.steps;
   j["save_every"] = run.save_every;

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "scenario/scenario_paths.h"
+#include "sim/run.h"
 #include "sweep/study_contenders.h"
 
 namespace polywall::sweep {
@@ -27,7 +28,7 @@ unsigned long long fnv1a(std::string_view bytes, unsigned long long h = 14695981
 // digest as before contenders.
 std::uint64_t digest(const std::string& canonical, Method method, const std::string& contender) {
   std::string head = std::string(method_name(method)) + "\n";
-  if (!contender.empty() && contender != method_name(method)) head += "contender " + contender + "\n";
+  if (renamed(contender, method)) head += "contender " + contender + "\n";
   return fnv1a(canonical, fnv1a(head));
 }
 

@@ -30,8 +30,7 @@ json simulate_run(const PlannedRun& run, const std::string& trajectory_npy, int 
   if (diverged) {
     record = {{"scenario", sc.name},        {"scenario_hash", sc.hash}, {"method", method_name(run.method)},
               {"robots", sc.swarm.count()}, {"steps", sc.steps},        {"diverged_step", *diverged}};
-    if (!run.contender.empty() && run.contender != method_name(run.method))
-      record["contender"] = run.contender;
+    if (renamed(run.contender, run.method)) record["contender"] = run.contender;
     record["status"] = "diverged";
   } else {
     if (kept) kept->commit();
