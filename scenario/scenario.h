@@ -100,6 +100,7 @@ struct LivenessDef {
   double progress = 0.1;  // deadlocked when it moved forward less than this share of what it asked for...
   double removed = 0.5;   // ...and the filter removed more than this share of its nominal input
   int hold = 100;         // steps an escape is held before its progress is judged again
+  int lag = 5;            // windows running without progress down the field before a robot is lagging
   int flips = 3;          // tangent: how often a robot flips its side before it gives the escape up
   double yield = 0.2;     // yield: the share of its forward part a yielding robot keeps
   double noise = 0.05;    // noise: its size, as a share of |u_nom|

@@ -107,7 +107,8 @@ ordered_json control_to_json(const ControlDef& c, bool every_stage) {
          {"window", l.window},
          {"progress", l.progress},
          {"removed", l.removed},
-         {"hold", l.hold}};
+         {"hold", l.hold},
+         {"lag", l.lag}};
     if (l.rule == LivenessRule::tangent) o["flips"] = l.flips;
     if (l.rule == LivenessRule::yield) o["yield"] = l.yield;
     if (l.rule == LivenessRule::noise) o["noise"] = l.noise;

@@ -16,7 +16,7 @@ using nlohmann::json;
 namespace {
 
 // The keys every rule takes (the detection's), and each rule's own.
-const std::vector<std::string> kSharedKeys = {"rule", "window", "progress", "removed", "hold"};
+const std::vector<std::string> kSharedKeys = {"rule", "window", "progress", "removed", "hold", "lag"};
 
 std::vector<std::string> own_keys(LivenessRule r) {
   switch (r) {
@@ -81,6 +81,7 @@ LivenessDef read_liveness(const JsonReader<json>& rd, const json& j) {
   share("progress", d.progress, false);
   share("removed", d.removed, true);
   whole("hold", d.hold, 1, 1'000'000);
+  whole("lag", d.lag, 1, 1'000);
   whole("flips", d.flips, 0, 1'000);
   share("yield", d.yield, true);
   share("noise", d.noise, false);

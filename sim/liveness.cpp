@@ -24,10 +24,6 @@ constexpr double kRaySlack = 1e-9;
 // The cone test holds for this many steps running before it counts: one step in the cone is what a robot
 // in a moving queue sees whenever its front neighbour's half of a pair row stops it for that step.
 constexpr int kConeSteps = 10;
-// Windows running without progress down the field before a robot counts as held by its own terms. Measured
-// (docs/liveness.md): one window finds robots that wait at a vertex of the paper's three obstacles and
-// changes their detour by up to 1.3%; five keep it within 0.3%.
-constexpr int kLagWindows = 5;
 
 // Section 3.2's pull along +x, signed: alpha 2 k_g (xg_i - x_i).
 double goal_pull(const LivenessContext& ctx, const Vector2d& p, int i) {
@@ -92,8 +88,12 @@ Vector2d field_rule(const LivenessContext& ctx, const Vector2d& p, int i, const 
   return u_nom + std::abs(pull) * descent - pull * used;
 }
 
-// (b) tangent: the nominal input's size along the held escape heading.
-Vector2d tangent_rule(const Vector2d& u_nom, const Vector2d& heading) { return u_nom.norm() * heading; }
+// (b) tangent: along the held escape heading, at the nominal input's size or the goal pull's if that is
+// larger: a robot pinned at a wall, or in a cup's corner, is often pinned because its terms nearly cancel,
+// and at that small size it crawls along the wall and is pushed back at the hold's end.
+Vector2d tangent_rule(const Vector2d& u_nom, double pull, const Vector2d& heading) {
+  return std::max(u_nom.norm(), std::abs(pull)) * heading;
+}
 
 // (c) yield: where the binding row is a pair whose partner lies ahead (downstream), the forward part of
 // the nominal input scaled by `keep`, its sideways part kept.
@@ -168,11 +168,11 @@ Vector2d tangent_of(const Vector2d& n, int side) { return side * Vector2d(-n.y()
 // side where a wall lies within wall_range, else down the field (its descent with weight 1), else along d.
 Vector2d balanced_escape(const LivenessContext& ctx, const Vector2d& p, int i, const Vector2d& u_nom,
                          const Vector2d& normal, int side) {
-  const double size = std::max(u_nom.norm(), std::abs(goal_pull(ctx, p, i)));
-  if (near_wall(ctx, i)) return size * tangent_of(normal, side);
+  const double pull = goal_pull(ctx, p, i);
+  if (near_wall(ctx, i)) return tangent_rule(u_nom, pull, tangent_of(normal, side));
   Vector2d down = goal_direction(ctx, p, i);
   if (ctx.field) field_descent(*ctx.field, p.x(), p.y(), down.x(), down.y());
-  return size * down;
+  return std::max(u_nom.norm(), std::abs(pull)) * down;
 }
 
 // Detection and judgement for robot i at p, from the step before.
@@ -237,12 +237,12 @@ void update_robot(const LivenessContext& ctx, const LivenessDef& def, const Vect
   const bool head_on = pair_row && f.active_count[i] == 1;
   const bool held =
       (wall || head_on) && (s.held[i] >= kConeSteps || (wall && window_done && still && removed));
-  // Lagging: its windows ended without progress down the field this many times running, whatever holds it
-  // (its own terms balance it, and no filter row sees that: field-12's saddles, eq. 25's push from a
-  // centre). Several windows, because a robot that waits one window at a vertex of the paper's obstacles
-  // then goes on round it.
+  // Lagging: its windows ended without progress down the field `lag` times running, whatever holds it (its
+  // own terms balance it, and no filter row sees that: field-12's saddles, eq. 25's push from a centre).
+  // Five windows by default, because a robot that waits one window at a vertex of the paper's obstacles
+  // then goes on round it, and an escape there widens its detour by up to 1.3% (docs/liveness.md).
   if (window_done) s.lag[i] = progressed ? 0 : s.lag[i] + 1;
-  const bool balanced = window_done && s.lag[i] >= kLagWindows;
+  const bool balanced = window_done && s.lag[i] >= def.lag;
   const bool deadlocked = !past && (held || balanced);
   if (window_done || deadlocked) open_window(p, i, s);
   if (!deadlocked) return;
@@ -290,8 +290,9 @@ void apply_liveness(const LivenessContext& ctx, const Matrix2Xd& p, int step, co
         u.col(i) = field_rule(ctx, pi, i, u_nom);
         break;
       case LivenessRule::tangent:
-        u.col(i) = s.cause[i] == kBalanced ? balanced_escape(ctx, pi, i, u_nom, s.normal.col(i), s.side[i])
-                                           : tangent_rule(u_nom, tangent_of(s.normal.col(i), s.side[i]));
+        u.col(i) = s.cause[i] == kBalanced
+                       ? balanced_escape(ctx, pi, i, u_nom, s.normal.col(i), s.side[i])
+                       : tangent_rule(u_nom, goal_pull(ctx, pi, i), tangent_of(s.normal.col(i), s.side[i]));
         break;
       case LivenessRule::yield:
         u.col(i) = yield_rule(u_nom, s.normal.col(i), s.cause[i] == kHeldByPair, goal_direction(ctx, pi, i),

@@ -36,11 +36,13 @@ TEST(ScenarioLiveness, AnEmptyObjectIsTheRecommendedRuleWithItsDefaults) {
   EXPECT_DOUBLE_EQ(d.removed, 0.5);
   EXPECT_EQ(d.hold, 100);
   EXPECT_EQ(d.flips, 3);
+  EXPECT_EQ(d.lag, 5);
 }
 
 TEST(ScenarioLiveness, EachRuleReadsItsOwnKeys) {
-  const LivenessDef t = read({{"rule", "tangent"}, {"window", 20}, {"hold", 40}, {"flips", 0}});
+  const LivenessDef t = read({{"rule", "tangent"}, {"window", 20}, {"hold", 40}, {"flips", 0}, {"lag", 1}});
   EXPECT_EQ(t.window, 20);
+  EXPECT_EQ(t.lag, 1);
   EXPECT_EQ(t.hold, 40);
   EXPECT_EQ(t.flips, 0);
   EXPECT_DOUBLE_EQ(read({{"rule", "yield"}, {"yield", 0.5}}).yield, 0.5);
@@ -48,10 +50,12 @@ TEST(ScenarioLiveness, EachRuleReadsItsOwnKeys) {
 }
 
 TEST(ScenarioLiveness, ItWritesBackToTheSameRule) {
-  const Scenario sc = parse_scenario(with_liveness({{"rule", "noise"}, {"noise", 0.02}}).dump(), "t");
+  const Scenario sc =
+      parse_scenario(with_liveness({{"rule", "noise"}, {"noise", 0.02}, {"lag", 3}}).dump(), "t");
   const Scenario back = parse_scenario(scenario_to_json(sc).dump(), "back");
   EXPECT_EQ(back.control.liveness.rule, LivenessRule::noise);
   EXPECT_DOUBLE_EQ(back.control.liveness.noise, 0.02);
+  EXPECT_EQ(back.control.liveness.lag, 3);
   // Off, it writes nothing: the scenario's text (and so its hash) is as without the key.
   EXPECT_FALSE(
       scenario_to_json(parse_scenario(with_liveness("none").dump(), "t"))["control"].contains("liveness"));
@@ -65,6 +69,8 @@ TEST(ScenarioLiveness, BadValuesNameTheirPath) {
   EXPECT_NE(err({{"windw", 3}}).find("control.liveness.windw: unknown key"), std::string::npos);
   EXPECT_NE(err({{"window", 2.5}}).find("control.liveness.window: expected an integer"), std::string::npos);
   EXPECT_NE(err({{"window", 0}}).find("control.liveness.window"), std::string::npos);
+  EXPECT_NE(err({{"lag", 0}}).find("control.liveness.lag: expected an integer in 1..1000, got 0"),
+            std::string::npos);
   EXPECT_NE(err({{"progress", 0}}).find("control.liveness.progress: expected a number in (0, 1]"),
             std::string::npos);
   EXPECT_NE(err({{"removed", 1.5}}).find("control.liveness.removed: expected a number in [0, 1]"),
