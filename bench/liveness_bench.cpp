@@ -4,8 +4,8 @@
 // - BM_LivenessStep: 40 states of the filtered run from step 1500 in turn (as BM_SafetyStep, for the same
 //   reasons), each timed in four parts: the step's terms, the filter as it runs without the stage, the
 //   filter keeping each robot's active rows for the stage, and the stage. Counters: `filtered` (terms plus
-//   the plain filter, seconds a step), `stage` (the stage plus what keeping the rows adds to the filter) and
-//   `share` = stage / filtered. Parts are timed in this thread's CPU time.
+//   the plain filter, seconds a step), `stage` (the stage plus what keeping the rows adds to the filter),
+//   `own` (the stage alone) and `share` = stage / filtered. Parts are timed in this thread's CPU time.
 #include <benchmark/benchmark.h>
 
 #include <time.h>
@@ -115,6 +115,7 @@ void BM_LivenessStep(benchmark::State& state) {
   state.counters["filtered"] = filtered;
   state.counters["stage"] = stage;
   state.counters["share"] = stage / filtered;
+  state.counters["own"] = per_step(stage_time);
   state.counters["deadlocked"] = static_cast<double>(std::count(live.ever.begin(), live.ever.end(), 1));
   state.SetLabel(std::string(state.range(0) == 0 ? "paper-diamond " : "u-trap ") + method_name(method));
 }

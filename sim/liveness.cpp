@@ -197,14 +197,21 @@ void update_robot(const LivenessContext& ctx, const LivenessDef& def, const Vect
     if (s.side[i] == 0) s.cause[i] = pair_row ? kHeldByPair : kHeldByWall;
   }
   const bool past = p.x() >= ctx.clear_x;  // docs/model.md, "Past the obstacles"
-  const Vector2d d = goal_direction(ctx, p, i);
-  // What the goal pull alone would carry it over the window, unobstructed (the pull changes slowly).
-  const double pulled = since * std::abs(goal_pull(ctx, p, i));
-  const Vector2d travel = p - s.anchor.col(i);
-  const bool progressed = travel.dot(d) >= def.progress * pulled;
-  // Still: it moved, in any direction, less than the progress asked of it; a robot that slides along a wall
-  // or moves in a queue is on its way and is left alone.
-  const bool still = travel.norm() < def.progress * pulled;
+  // The window's judgement, measured only where it is read (at the end of a window or a hold, or on
+  // detection): most steps of a robot in an escape or with an active row read none of it.
+  struct Judgement {
+    Vector2d d;  // the goal direction
+    bool progressed, still;
+  };
+  const auto judge = [&] {
+    const Vector2d d = goal_direction(ctx, p, i);
+    // What the goal pull alone would carry it over the window, unobstructed (the pull changes slowly).
+    const double pulled = since * std::abs(goal_pull(ctx, p, i));
+    const Vector2d travel = p - s.anchor.col(i);
+    // Still: it moved, in any direction, less than the progress asked of it; a robot that slides along a
+    // wall or moves in a queue is on its way and is left alone.
+    return Judgement{d, travel.dot(d) >= def.progress * pulled, travel.norm() < def.progress * pulled};
+  };
   if (s.side[i] != 0) {  // in an escape: judge it at the end of its hold
     if (past || (s.cause[i] == kHeldByWall && walls_let_pass(ctx, i, own_nominal))) {
       s.side[i] = 0;
@@ -212,6 +219,7 @@ void update_robot(const LivenessContext& ctx, const LivenessDef& def, const Vect
       return;
     }
     if (--s.timer[i] > 0) return;
+    const auto [d, progressed, still] = judge();
     if (progressed || s.flips[i] >= def.flips) {
       s.side[i] = 0;  // out, or given up: the detection may find it again
     } else {
@@ -235,17 +243,19 @@ void update_robot(const LivenessContext& ctx, const LivenessDef& def, const Vect
   // makes it a deadlock, or a single neighbour met head-on (its one row's cone is the line between them).
   const bool wall = w >= 0 && !pair_row;
   const bool head_on = pair_row && f.active_count[i] == 1;
+  const Judgement j = window_done ? judge() : Judgement{};
   const bool held =
-      (wall || head_on) && (s.held[i] >= kConeSteps || (wall && window_done && still && removed));
+      (wall || head_on) && (s.held[i] >= kConeSteps || (wall && window_done && j.still && removed));
   // Lagging: its windows ended without progress down the field `lag` times running, whatever holds it (its
   // own terms balance it, and no filter row sees that: field-12's saddles, eq. 25's push from a centre).
   // Five windows by default, because a robot that waits one window at a vertex of the paper's obstacles
   // then goes on round it, and an escape there widens its detour by up to 1.3% (docs/liveness.md).
-  if (window_done) s.lag[i] = progressed ? 0 : s.lag[i] + 1;
+  if (window_done) s.lag[i] = j.progressed ? 0 : s.lag[i] + 1;
   const bool balanced = window_done && s.lag[i] >= def.lag;
   const bool deadlocked = !past && (held || balanced);
   if (window_done || deadlocked) open_window(p, i, s);
   if (!deadlocked) return;
+  const Vector2d d = window_done ? j.d : goal_direction(ctx, p, i);
   if (!held) {  // the escape's tangent along the nearest wall, or across the goal direction
     s.cause[i] = kBalanced;
     s.normal.col(i) = nearest_wall_normal(ctx, i, d);
