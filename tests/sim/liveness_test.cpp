@@ -145,41 +145,47 @@ TEST(Liveness, EveryRuleKeepsTheMargins) {
   }
 }
 
+// One robot at the origin under the tangent rule, its goal 460 ahead, no field, never past the obstacles.
+struct OneRobot {
+  ControlDef control;
+  Matrix2Xd p = Matrix2Xd::Zero(2, 1);
+  Eigen::VectorXd x_goal = Eigen::VectorXd::Constant(1, 460.0);
+  LivenessState live;
+  OneRobot() {
+    control.liveness.rule = LivenessRule::tangent;
+    init_liveness_state(p, live);
+  }
+  LivenessContext ctx() const {
+    return {&control, &x_goal, nullptr, std::numeric_limits<double>::infinity()};
+  }
+  double pull() const { return control.alpha * 2 * control.k_g * 460.0; }  // alpha 2 k_g |x - xg|
+};
+
 // A robot its own terms hold: its nominal input is zero (the goal pull balanced by the rest, as at a saddle
 // of the field), no filter row is active, no wall is near: only the window's lag sees it. Without the filter
 // (a filter state with no active row, its u_nom the stage's own, as sim/simulation.cpp keeps it) it is
 // found after `lag` windows without progress and escapes down the goal direction at the pull's size.
 TEST(Liveness, ARobotItsOwnTermsHoldIsFoundByItsWindowsAndGetsOut) {
-  ControlDef control;
-  control.liveness.rule = LivenessRule::tangent;
-  Matrix2Xd p(2, 1);
-  p << 0.0, 0.0;
-  const Eigen::VectorXd x_goal = (Eigen::VectorXd(1) << 460.0).finished();
-  const LivenessContext ctx{&control, &x_goal, nullptr, std::numeric_limits<double>::infinity()};
-  SafetyState rowless;
-  init_safety_state(1, rowless, true);
-  LivenessState live;
-  init_liveness_state(p, live);
   for (const int lag : {5, 2}) {  // the default, and the `lag` key
     SCOPED_TRACE(lag);
-    control.liveness.lag = lag;
-    p.setZero();
-    init_liveness_state(p, live);
-    const int until = lag * control.liveness.window;
+    OneRobot r;
+    r.control.liveness.lag = lag;
+    SafetyState rowless;
+    init_safety_state(1, rowless, true);
+    const int until = lag * r.control.liveness.window;
     int found = -1;
     for (int k = 0; k < until + 20; ++k) {
       Matrix2Xd u = Matrix2Xd::Zero(2, 1);
-      apply_liveness(ctx, p, k, rowless, u, live, {0, 1});
+      apply_liveness(r.ctx(), r.p, k, rowless, u, r.live, {0, 1});
       rowless.u_nom = u;
-      if (found < 0 && live.side[0] != 0) found = k;
-      p += u;
+      if (found < 0 && r.live.side[0] != 0) found = k;
+      r.p += u;
     }
     EXPECT_EQ(found, until);  // the step its lag-th window without progress ended
-    EXPECT_TRUE(live.ever[0]);
-    // Twenty steps of escape at the pull's size alpha 2 k_g |x - xg|, along +x.
-    const double pull = control.alpha * 2 * control.k_g * 460.0;
-    EXPECT_NEAR(p(0, 0), 20 * pull, 20 * pull * 1e-3);
-    EXPECT_NEAR(p(1, 0), 0.0, 1e-12);
+    EXPECT_TRUE(r.live.ever[0]);
+    // Twenty steps of escape at the pull's size, along +x.
+    EXPECT_NEAR(r.p(0, 0), 20 * r.pull(), 20 * r.pull() * 1e-3);
+    EXPECT_NEAR(r.p(1, 0), 0.0, 1e-12);
   }
 }
 
@@ -187,29 +193,21 @@ TEST(Liveness, ARobotItsOwnTermsHoldIsFoundByItsWindowsAndGetsOut) {
 // whose nominal input is a tenth of the goal pull (its terms nearly cancel, as in a cup's corner): after
 // 10 steps in the cone it escapes along the face at the goal pull's size, not at its input's tenth.
 TEST(Liveness, AWallEscapeMovesAtLeastAtTheGoalPullsSize) {
-  ControlDef control;
-  control.liveness.rule = LivenessRule::tangent;
-  Matrix2Xd p(2, 1);
-  p << 0.0, 0.0;
-  const Eigen::VectorXd x_goal = (Eigen::VectorXd(1) << 460.0).finished();
-  const LivenessContext ctx{&control, &x_goal, nullptr, std::numeric_limits<double>::infinity()};
-  const double pull = control.alpha * 2 * control.k_g * 460.0;
+  OneRobot r;
   SafetyState held;
   init_safety_state(1, held, true);
   held.active_count[0] = 1;
   held.active_key[0] = -1;  // the first edge of the first obstacle
   held.active_normal.col(0) << -1.0, 0.0, 0.0, 0.0;
-  LivenessState live;
-  init_liveness_state(p, live);
   Matrix2Xd u(2, 1);
   for (int k = 0; k <= 10; ++k) {
-    u << 0.1 * pull, 0.0;
+    u << 0.1 * r.pull(), 0.0;
     held.u_nom = u;
-    apply_liveness(ctx, p, k, held, u, live, {0, 1});  // the filter holds it: p never changes
+    apply_liveness(r.ctx(), r.p, k, held, u, r.live, {0, 1});  // the filter holds it: p never changes
   }
-  ASSERT_NE(live.side[0], 0);        // found at step 10, its tenth step in the cone
+  ASSERT_NE(r.live.side[0], 0);      // found at step 10, its tenth step in the cone
   EXPECT_NEAR(u(0, 0), 0.0, 1e-15);  // along the face: the tangent of the normal -x
-  EXPECT_NEAR(std::abs(u(1, 0)), pull, 1e-15);
+  EXPECT_NEAR(std::abs(u(1, 0)), r.pull(), 1e-15);
 }
 
 TEST(Liveness, ThreadsGiveTheSameBits) {
