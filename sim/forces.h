@@ -38,6 +38,10 @@ void add_formation_input(const Eigen::Matrix2Xd& p, const Lattice& lattice, doub
                          const ControlDef& control, Eigen::Matrix2Xd& u, RobotRange range);
 
 // Section 3.2, goal potential: u_g = (-alpha 2 k_g (x_i - xg_i), 0).
+// Its x part for one robot at x with target xg: the signed pull, towards the target either way.
+inline double goal_pull(const ControlDef& control, double x, double xg) {
+  return -control.alpha * 2 * control.k_g * (x - xg);
+}
 void add_goal_input(const Eigen::Matrix2Xd& p, const Lattice& lattice, const ControlDef& control,
                     Eigen::Matrix2Xd& u);
 void add_goal_input(const Eigen::Matrix2Xd& p, const Lattice& lattice, const ControlDef& control,

@@ -25,9 +25,9 @@ constexpr double kRaySlack = 1e-9;
 // in a moving queue sees whenever its front neighbour's half of a pair row stops it for that step.
 constexpr int kConeSteps = 10;
 
-// Section 3.2's pull along +x, signed: alpha 2 k_g (xg_i - x_i).
+// Section 3.2's pull along +x for robot i at p, signed.
 double goal_pull(const LivenessContext& ctx, const Vector2d& p, int i) {
-  return -ctx.control->alpha * 2 * ctx.control->k_g * (p.x() - (*ctx.x_goal)[i]);
+  return goal_pull(*ctx.control, p.x(), (*ctx.x_goal)[i]);
 }
 
 // The unit direction the robot's goal term pulls along: the field's (blended) direction where it bends the

@@ -12,6 +12,7 @@
 #include "scenario/field_box.h"
 #include "scenario/geometry.h"
 #include "sim/field_held.h"
+#include "sim/forces.h"
 
 namespace polywall {
 
@@ -232,7 +233,7 @@ void add_guided_goal_input(const Eigen::Matrix2Xd& p, const Eigen::VectorXd& x_g
                            const NavigationField& field, Eigen::Matrix2Xd& u, RobotRange r) {
   for (int i = r.lo; i < r.hi; ++i) {
     // Section 3.2's term along +x, signed: it pulls towards the column's target either way.
-    const double pull = -c.alpha * 2 * c.k_g * (p(0, i) - x_goal[i]);
+    const double pull = goal_pull(c, p(0, i), x_goal[i]);
     double dx, dy;
     if (field_direction(field, p(0, i), p(1, i), dx, dy)) {
       u(0, i) += pull * dx;
