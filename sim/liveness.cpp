@@ -172,7 +172,7 @@ Vector2d balanced_escape(const LivenessContext& ctx, const Vector2d& p, int i, c
   if (near_wall(ctx, i)) return tangent_rule(u_nom, pull, tangent_of(normal, side));
   Vector2d down = goal_direction(ctx, p, i);
   if (ctx.field) field_descent(*ctx.field, p.x(), p.y(), down.x(), down.y());
-  return std::max(u_nom.norm(), std::abs(pull)) * down;
+  return tangent_rule(u_nom, pull, down);
 }
 
 // Detection and judgement for robot i at p, from the step before.
