@@ -95,6 +95,12 @@ Image read_png(const std::string& path, size_t max_bytes) {
   png_set_sig_bytes(png, 8);
   // libpng's own side limit would call a large header "damaged"; check_png_size says what it claims.
   png_set_user_limits(png, PNG_UINT_31_MAX, PNG_UINT_31_MAX);
+  // Only the pixels are read: every ancillary chunk but tRNS (a palette's transparency) is skipped in small
+  // reads. libpng reads such a chunk whole into one buffer of the length its header claims, and only warns
+  // when that is over a limit, so a damaged length asks for gigabytes (the PNG fuzzer found a 1.5 GB sPLT).
+  static constexpr png_byte kSkipped[] =
+      "bKGD\0cHRM\0eXIf\0gAMA\0hIST\0iCCP\0iTXt\0oFFs\0pCAL\0pHYs\0sBIT\0sCAL\0sPLT\0sRGB\0tEXt\0tIME\0zTXt";
+  png_set_keep_unknown_chunks(png, PNG_HANDLE_CHUNK_NEVER, kSkipped, sizeof kSkipped / 5);
   png_read_info(png, info);
   check_png_size(path, png_get_image_width(png, info), png_get_image_height(png, info), max_bytes);
   // Normalise every PNG flavour to 8-bit RGBA.

@@ -46,6 +46,9 @@ foreach(name ${POLYWALL_FUZZ_TARGETS})
       list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
     endif()
     add_test(NAME fuzz.regressions.${name} COMMAND fuzz_replay_${name} ${inputs})
-    set_tests_properties(fuzz.regressions.${name} PROPERTIES LABELS fuzz)
+    # Under the sanitizers (make test-sanitize) an allocation the fuzzers would call out of memory
+    # (run_fuzzers.sh's -malloc_limit_mb=512) fails the replay too; other builds ignore the option.
+    set_tests_properties(fuzz.regressions.${name} PROPERTIES LABELS fuzz
+                         ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:max_allocation_size_mb=512")
   endif()
 endforeach()
