@@ -10,7 +10,6 @@
 #include <vector>
 
 #include "sim/mps.h"
-#include "sim/navigation_field.h"
 #include "sim/replay.h"
 #include "sim/runaway.h"
 #include "sim/safety.h"
@@ -149,11 +148,7 @@ class PyController final : public NominalInput {
   py::object goal() {
     if (once(kGoal)) {
       goal_.setZero();
-      const RobotRange all{0, n_};
-      if (ctx_->field)
-        add_guided_goal_input(*p_, ctx_->lattice.x_goal, ctx_->sc.control, *ctx_->field, goal_, all);
-      else
-        add_goal_input(*p_, ctx_->lattice, ctx_->sc.control, goal_, all);
+      add_goal_term(*p_, *ctx_, goal_, RobotRange{0, n_});
     }
     return goal_view_;
   }

@@ -11,13 +11,17 @@
 
 namespace polywall {
 
-void preferred_input(const Eigen::Matrix2Xd& p, const StepContext& ctx, Eigen::Matrix2Xd& u, RobotRange r) {
-  u.middleCols(r.lo, r.size()).setZero();
-  add_formation_input(p, ctx.lattice, ctx.sc.swarm.spacing, ctx.sc.control, u, r);
+void add_goal_term(const Eigen::Matrix2Xd& p, const StepContext& ctx, Eigen::Matrix2Xd& u, RobotRange r) {
   if (ctx.field)
     add_guided_goal_input(p, ctx.lattice.x_goal, ctx.sc.control, *ctx.field, u, r);
   else
     add_goal_input(p, ctx.lattice, ctx.sc.control, u, r);
+}
+
+void preferred_input(const Eigen::Matrix2Xd& p, const StepContext& ctx, Eigen::Matrix2Xd& u, RobotRange r) {
+  u.middleCols(r.lo, r.size()).setZero();
+  add_formation_input(p, ctx.lattice, ctx.sc.swarm.spacing, ctx.sc.control, u, r);
+  add_goal_term(p, ctx, u, r);
 }
 
 bool finish_parts(const Eigen::Matrix2Xd& p, StepContext& ctx, const std::vector<PairStats>& part_pairs,

@@ -31,7 +31,9 @@ struct StepContext {
   PairStats pairs;  // the closest pair and the collisions at p[k], for the metrics
 };
 
-// The preferred input of robots r: u_f (eq. 24) plus u_g (section 3.2, or along the field), written over u.
+// The goal term u_g of robots r (section 3.2, or along the field where the scenario has one), added to u.
+void add_goal_term(const Eigen::Matrix2Xd& p, const StepContext& ctx, Eigen::Matrix2Xd& u, RobotRange r);
+// The preferred input of robots r: u_f (eq. 24) plus u_g (add_goal_term), written over u.
 void preferred_input(const Eigen::Matrix2Xd& p, const StepContext& ctx, Eigen::Matrix2Xd& u, RobotRange r);
 
 struct PairList;
