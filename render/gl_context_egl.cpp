@@ -3,6 +3,7 @@
 #include <EGL/eglext.h>
 
 #include <cstring>
+#include <mutex>
 
 #include <fmt/format.h>
 
@@ -14,6 +15,12 @@ namespace {
 
 std::string egl_error(const char* what) { return fmt::format("EGL: {} (error 0x{:x})", what, eglGetError()); }
 
+// EGL gives a process one display per platform, and eglInitialize and eglTerminate do not count its users:
+// the first context initialises it and the last one terminates it, so that destroying one renderer leaves
+// the others working.
+std::mutex display_mutex;
+int display_users = 0;
+
 class EglContext final : public GlContext {
  public:
   EglContext() {
@@ -23,9 +30,14 @@ class EglContext final : public GlContext {
     auto get_display =
         reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
     if (!get_display) throw RenderError("EGL: eglGetPlatformDisplayEXT is missing");
-    display_ = get_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-    if (display_ == EGL_NO_DISPLAY || !eglInitialize(display_, nullptr, nullptr))
-      throw RenderError(egl_error("cannot open the surfaceless display"));
+    {
+      const std::lock_guard lock(display_mutex);
+      const EGLDisplay display = get_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+      if (display == EGL_NO_DISPLAY || !eglInitialize(display, nullptr, nullptr))
+        throw RenderError(egl_error("cannot open the surfaceless display"));
+      display_ = display;
+      ++display_users;
+    }
     if (!eglBindAPI(EGL_OPENGL_API)) fail("desktop OpenGL is not supported");
     const EGLint config_attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
                                      EGL_NONE};
@@ -65,7 +77,8 @@ class EglContext final : public GlContext {
     if (display_ == EGL_NO_DISPLAY) return;
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (context_ != EGL_NO_CONTEXT) eglDestroyContext(display_, context_);
-    eglTerminate(display_);
+    const std::lock_guard lock(display_mutex);
+    if (--display_users == 0) eglTerminate(display_);
     display_ = EGL_NO_DISPLAY;
   }
 

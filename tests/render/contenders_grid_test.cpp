@@ -31,15 +31,19 @@ std::vector<RunResult> named_runs(int n) {
   return runs;
 }
 
+std::vector<const RunResult*> pointers(const std::vector<RunResult>& runs) {
+  std::vector<const RunResult*> ptrs;
+  for (const RunResult& r : runs) ptrs.push_back(&r);
+  return ptrs;
+}
+
 TEST_P(ContendersGrid, PastThreeTheZoomPanelsGoBelow) {
   Scenario s = small_scenario();
   s.named_contenders = true;
   for (int n : {3, 4}) {
     SCOPED_TRACE(n);
-    std::vector<RunResult> runs = named_runs(n);
-    std::vector<const RunResult*> ptrs;
-    for (const RunResult& r : runs) ptrs.push_back(&r);
-    const Frame f = renderer_->grid(make_scene(s, ptrs), {0, 10});
+    const std::vector<RunResult> runs = named_runs(n);
+    const Frame f = renderer_->grid(make_scene(s, pointers(runs)), {0, 10});
     const nlohmann::json side = nlohmann::json::parse(sidecar_json(f));
     const auto& panels = side["panels"];
     ASSERT_EQ(panels.size(), size_t(2 * 2 * n));  // two rows, a full and a zoom panel per run
@@ -77,20 +81,14 @@ std::vector<int> inked_columns(const Frame& f, const Camera& c) {
 // its panel's scale bar: set smaller beside it, or in a band of its own without it. The bar's ink is
 // where a one-letter name's panel has ink past its name.
 TEST_P(ContendersGrid, ALongNameKeepsClearOfTheScaleBar) {
-  std::unique_ptr<Renderer> wide;
-  try {
-    wide = std::make_unique<Renderer>(GetParam(), 1280, 720);
-  } catch (const RenderError& e) {
-    GTEST_SKIP() << e.what();
-  }
+  open_renderer(1280, 720);  // each panel a fifth or sixth of the report's frame
+  if (IsSkipped()) return;
   Scenario s = small_scenario();
   s.named_contenders = true;
   const auto grid_with = [&](const std::string& name) {
     std::vector<RunResult> runs = named_runs(5);
     for (RunResult& r : runs) r.contender = name;
-    std::vector<const RunResult*> ptrs;
-    for (const RunResult& r : runs) ptrs.push_back(&r);
-    return wide->grid(make_scene(s, ptrs), {0, 10});
+    return renderer_->grid(make_scene(s, pointers(runs)), {0, 10});
   };
   const Frame ref = grid_with("x"), named = grid_with("potential-mps-safe");
   const Camera c = camera_from_json(nlohmann::json::parse(sidecar_json(named))["panels"][0]["transform"]);
@@ -119,20 +117,14 @@ TEST_P(ContendersGrid, ALongNameKeepsClearOfTheScaleBar) {
 // the first panel is set smaller or takes the band alone, so it stays in its panel and leaves the gap
 // before the next panel's title blank, as a short name does.
 TEST_P(ContendersGrid, ALongNameStaysInItsSideBySidePanel) {
-  std::unique_ptr<Renderer> wide;
-  try {
-    wide = std::make_unique<Renderer>(GetParam(), 1280, 720);
-  } catch (const RenderError& e) {
-    GTEST_SKIP() << e.what();
-  }
+  open_renderer(1280, 720);  // each panel a fifth or sixth of the report's frame
+  if (IsSkipped()) return;
   Scenario s = small_scenario();
   s.named_contenders = true;
   const auto frame_with = [&](const std::string& first) {
     std::vector<RunResult> runs = named_runs(6);
     runs[0].contender = first;
-    std::vector<const RunResult*> ptrs;
-    for (const RunResult& r : runs) ptrs.push_back(&r);
-    return wide->side_by_side(make_scene(s, ptrs), 10);
+    return renderer_->side_by_side(make_scene(s, pointers(runs)), 10);
   };
   for (const std::string name : {"c0", "pw-mps-safe-guided-and-a-name-of-forty-c"}) {
     SCOPED_TRACE(name);
@@ -154,10 +146,8 @@ TEST_P(ContendersGrid, ALongNameStaysInItsSideBySidePanel) {
 TEST_P(ContendersGrid, TheSharedPanelColoursEachContenderByItsPlace) {
   Scenario s = small_scenario();
   s.named_contenders = true;
-  std::vector<RunResult> runs = named_runs(5);
-  std::vector<const RunResult*> ptrs;
-  for (const RunResult& r : runs) ptrs.push_back(&r);
-  const Frame f = renderer_->trajectories_zoom(make_scene(s, ptrs));
+  const std::vector<RunResult> runs = named_runs(5);
+  const Frame f = renderer_->trajectories_zoom(make_scene(s, pointers(runs)));
   const nlohmann::json side = nlohmann::json::parse(sidecar_json(f));
   ASSERT_EQ(side["panels"].size(), 6u);
   // Six panels in two rows of three.

@@ -119,6 +119,18 @@ TEST_P(Pixels, RejectsAStepThatWasNotSaved) {
   EXPECT_THROW(renderer_->snapshot(scene, 1, 5), RenderError);
 }
 
+// Two renderers of one backend at once, and one of them closed: the other keeps drawing the same pixels
+// (EGL's display is the process's, shared by every context: closing one must not terminate it).
+TEST_P(Pixels, ClosingOneRendererLeavesAnotherOfItsBackendDrawing) {
+  Scenario s = small_scenario();
+  RunResult run = small_run(Method::polygon_wall);
+  Scene scene = make_scene(s, {&run});
+  const Frame before = renderer_->snapshot(scene, 0, 5);
+  auto other = std::make_unique<Renderer>(GetParam(), 160, 120);
+  other.reset();
+  EXPECT_EQ(renderer_->snapshot(scene, 0, 5).image.rgba, before.image.rgba);
+}
+
 TEST(Renderers, TwoBackendsInOneProcessTakeTurns) {
   ::unsetenv("DISPLAY");
   Scenario s = small_scenario();

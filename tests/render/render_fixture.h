@@ -100,8 +100,13 @@ class BackendTest : public ::testing::TestWithParam<Backend> {
     // The renderer must need no display at all.
     ::unsetenv("DISPLAY");
     ::unsetenv("WAYLAND_DISPLAY");
+    open_renderer(320, 240);
+  }
+  // renderer_ of width x height; skips the test only where EGL cannot make a context (callers outside
+  // SetUp return when IsSkipped()). OSMesa must always start: its failure fails the test.
+  void open_renderer(int width, int height) {
     try {
-      renderer_ = std::make_unique<Renderer>(GetParam(), 320, 240);
+      renderer_ = std::make_unique<Renderer>(GetParam(), width, height);
     } catch (const RenderError& e) {
       if (GetParam() == Backend::egl) GTEST_SKIP() << "no EGL context here: " << e.what();
       throw;
