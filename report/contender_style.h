@@ -23,14 +23,6 @@ inline Rgb run_plot_colour(const Scenario& sc, const RunResult& run, size_t inde
   return {c.r / 255.0, c.g / 255.0, c.b / 255.0};
 }
 
-// "a, b and c": the runs' names in order.
-inline std::string run_names(const std::vector<const RunResult*>& runs) {
-  std::string s;
-  for (size_t i = 0; i < runs.size(); ++i)
-    s += (i == 0 ? "" : i + 1 == runs.size() ? " and " : ", ") + run_name(*runs[i]);
-  return s;
-}
-
 // Whether `runs` are exactly the paper's pair, potential and polygon_wall under their methods' names: a
 // section of them keeps the paper's two-method words ("Both methods"). Named contenders, ORCA beside them
 // or a single method take the words written for any number.

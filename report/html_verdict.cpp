@@ -9,6 +9,7 @@
 
 #include "report/contender_style.h"
 #include "report/html_text.h"
+#include "scenario/text.h"
 #include "sim/metrics_table.h"
 
 namespace polywall::report {
@@ -94,14 +95,6 @@ std::string relative(double ours, double theirs, const char* less, const char* m
   return fmt::format("{}% {}", format_number(std::abs(pct), 2), pct < 0 ? less : more);
 }
 
-// "a, b and c".
-std::string listed(const std::vector<std::string>& names) {
-  std::string s;
-  for (size_t i = 0; i < names.size(); ++i)
-    s += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
-  return s;
-}
-
 // The verdict of any number of contenders: which avoid every collision and which do not, which leave
 // robots behind, what the filter did, which detours least and which passes closest to the walls. No
 // clause assumes two.
@@ -119,10 +112,10 @@ std::string contenders_verdict(const std::vector<const RunResult*>& runs, bool h
     clauses.push_back(runs.size() == 1 ? fmt::format("{} avoids every collision", free[0])
                                        : fmt::format("Every {} avoids every collision", each));
   else if (free.empty())
-    clauses.push_back(fmt::format("Every {} collides: {}", each, listed(colliding)));
+    clauses.push_back(fmt::format("Every {} collides: {}", each, joined_words(colliding)));
   else
-    clauses.push_back(fmt::format("{} avoid{} every collision; {} collide{}", listed(free),
-                                  free.size() == 1 ? "s" : "", listed(colliding),
+    clauses.push_back(fmt::format("{} avoid{} every collision; {} collide{}", joined_words(free),
+                                  free.size() == 1 ? "s" : "", joined_words(colliding),
                                   colliding.size() == 1 ? "s" : ""));
   // Which leave robots behind, how many, and how many of those a trap holds (stuck).
   std::vector<std::string> behind;
@@ -138,7 +131,7 @@ std::string contenders_verdict(const std::vector<const RunResult*>& runs, bool h
                                        : fmt::format("every {} brings every robot past the obstacles", each));
   else
     clauses.push_back(
-        fmt::format("robots are left behind the obstacles at the last step by {}", listed(behind)));
+        fmt::format("robots are left behind the obstacles at the last step by {}", joined_words(behind)));
   for (auto& c : safety_clauses(runs)) clauses.push_back(std::move(c));
   // The least detour, and those within 0.05% of it share it.
   if (runs.size() > 1) {
@@ -155,7 +148,7 @@ std::string contenders_verdict(const std::vector<const RunResult*>& runs, bool h
     if (best.size() == runs.size())
       clauses.push_back("their mean detours are equal to within 0.05%");
     else
-      clauses.push_back(fmt::format("{} detour{} least (mean detour {}; the longest {})", listed(best),
+      clauses.push_back(fmt::format("{} detour{} least (mean detour {}; the longest {})", joined_words(best),
                                     best.size() == 1 ? "s" : "", format_number(least, 4),
                                     format_number(most, 4)));
   }

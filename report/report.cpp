@@ -20,6 +20,7 @@
 #include "report/render_figures.h"
 #include "report/sweep_data.h"
 #include "report/sweep_section.h"
+#include "scenario/text.h"
 #include "sim/run.h"
 #include "store/output_file.h"
 #include "store/store.h"
@@ -156,13 +157,7 @@ ReportSummary build_report(const std::vector<Scenario>& scenarios, const ReportO
     results[i] = std::move(got.runs);
     t.simulate += since(t0);
     if (!got.reused.empty()) {
-      std::string names;
-      for (size_t k = 0; k < got.reused.size(); ++k)
-        names += fmt::format("{}{}",
-                             k == 0                       ? ""
-                             : k + 1 == got.reused.size() ? " and "
-                                                          : ", ",
-                             got.reused[k]);
+      const std::string names = joined_words(got.reused);
       summary.reused.push_back(fmt::format("{}: reused the {} run{} in {}", sc.name, names,
                                            got.reused.size() == 1 ? "" : "s", runs_dir));
     }

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "report/html_text.h"
+#include "scenario/text.h"
 
 namespace polywall::report {
 
@@ -76,10 +77,9 @@ std::string share(const StudySummary& s) {
 }
 
 std::string axes_of(const SweepStudy& s) {
-  std::string out;
-  for (size_t k = 0; k < s.axes.size(); ++k)
-    out += (k == 0 ? "" : k + 1 == s.axes.size() ? " and " : ", ") + axis_symbol(s.axes[k].path);
-  return out;
+  std::vector<std::string> symbols;
+  for (const auto& axis : s.axes) symbols.push_back(axis_symbol(axis.path));
+  return joined_words(symbols);
 }
 
 std::string method_words(Method m) {

@@ -1,4 +1,5 @@
 #include "scenario/names.h"
+#include "scenario/text.h"
 
 #include <fmt/format.h>
 
@@ -64,14 +65,9 @@ std::string sanitized_path_name(std::string_view text) {
 const char* safety_filter_name(SafetyFilter f) { return f == SafetyFilter::barrier ? "barrier" : "none"; }
 
 std::string method_choices() {
-  std::string out;
-  for (size_t i = 0; i < kAllMethods.size(); ++i)
-    out += fmt::format("{}\"{}\"",
-                       i == 0                        ? ""
-                       : i + 1 == kAllMethods.size() ? " or "
-                                                     : ", ",
-                       method_name(kAllMethods[i]));
-  return out;
+  std::vector<std::string> quoted;
+  for (Method m : kAllMethods) quoted.push_back(fmt::format("\"{}\"", method_name(m)));
+  return joined_words(quoted, " or ");
 }
 
 std::optional<SafetyFilter> parse_safety_filter(std::string_view s) {

@@ -1,5 +1,6 @@
 // The one reader of a `control` stage's "off, or an object naming its law" shape (scenario/stage_reader.h).
 #include "scenario/stage_reader.h"
+#include "scenario/text.h"
 
 #include <fmt/format.h>
 
@@ -15,14 +16,9 @@ bool is_law(const StageShape& s, const std::string& name) {
 
 // "\"none\" or \"barrier\"", "\"none\", \"a\" or \"b\"": every choice, quoted.
 std::string choices(const StageShape& s) {
-  std::vector<std::string> all = {s.off};
-  all.insert(all.end(), s.laws.begin(), s.laws.end());
-  std::string out;
-  for (size_t i = 0; i < all.size(); ++i) {
-    if (i > 0) out += i + 1 == all.size() ? " or " : ", ";
-    out += fmt::format("\"{}\"", all[i]);
-  }
-  return out;
+  std::vector<std::string> all = {fmt::format("\"{}\"", s.off)};
+  for (const std::string& law : s.laws) all.push_back(fmt::format("\"{}\"", law));
+  return joined_words(all, " or ");
 }
 
 }  // namespace

@@ -24,6 +24,13 @@ int edit_distance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
+std::string joined_words(const std::vector<std::string>& words, const char* last) {
+  std::string out;
+  for (size_t i = 0; i < words.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == words.size() ? last : ", ") + words[i];
+  return out;
+}
+
 std::string nearest_word(const std::string& word, const std::vector<std::string>& candidates) {
   std::string best;
   int best_d = 1 << 30;

@@ -14,6 +14,9 @@ std::string nearest_word(const std::string& word, const std::vector<std::string>
 // What every file reader says of a key outside `allowed`: the nearest valid key, or the valid keys.
 std::string unknown_key_message(const std::string& key, const std::vector<std::string>& allowed);
 
+// "a, b and c" (or "a, b or c" with last = " or "): the words in order, for messages and captions.
+std::string joined_words(const std::vector<std::string>& words, const char* last = " and ");
+
 // A number for a table cell: up to `significant` digits, no trailing zeros, no exponent for the
 // magnitudes polywall shows (1e-4 .. 1e6); nan is "n/a", infinities "∞" and "−∞".
 std::string format_number(double v, int significant = 4);

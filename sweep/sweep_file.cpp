@@ -87,14 +87,9 @@ Axis read_axis(const Reader& rd, const std::string& path, const std::string& key
 
 // "polygon_wall", or "polygon_wall and potential", for messages.
 std::string method_list(const std::vector<Method>& methods) {
-  std::string out;
-  for (size_t i = 0; i < methods.size(); ++i)
-    out += fmt::format("{}{}",
-                       i == 0                    ? ""
-                       : i + 1 == methods.size() ? " and "
-                                                 : ", ",
-                       method_name(methods[i]));
-  return out;
+  std::vector<std::string> names;
+  for (Method m : methods) names.push_back(method_name(m));
+  return joined_words(names);
 }
 
 // The scenario file's JSON, with the sweep's overrides applied. The scenario is checked whole later,
